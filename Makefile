@@ -1,0 +1,30 @@
+# BADGR stack. Every target does its own set-up (idempotent, seconds when already done).
+#   make test      set up, build, run every test tier, print "N passed, N failed"
+#   make demo      set up, build, run the simulated navigation demo headless
+#   make bench     set up, build, run every benchmark in bench/ (B=<name> runs bench/<name>.py alone)
+SHELL := /bin/bash
+.DEFAULT_GOAL := build
+B ?=
+
+.PHONY: setup build test bench demo clean lint
+
+setup:
+	@scripts/install
+
+build: setup
+	@scripts/build
+
+test: build
+	@scripts/test
+
+lint: build
+	@scripts/test --lint-only
+
+bench: build
+	@scripts/bench $(B)
+
+demo: build
+	@scripts/demo
+
+clean:
+	rm -rf build devel install .test_results .ros_home

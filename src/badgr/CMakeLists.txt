@@ -1,0 +1,23 @@
+cmake_minimum_required(VERSION 3.10)
+project(badgr)
+
+find_package(catkin REQUIRED)
+catkin_package()
+
+# The user-facing launch files live in src/badgr/launch; the repository's top-level launch/ is a symlink
+# to it, so `roslaunch badgr <name>.launch` finds them and users find them at the top of the tree.
+# (The real folder sits inside the package because roslaunch-check resolves a file's package from its
+# real path.)
+install(DIRECTORY launch/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
+install(DIRECTORY config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  # Parse every launch file of the stack.
+  file(GLOB BADGR_LAUNCH_FILES ${CMAKE_CURRENT_SOURCE_DIR}/launch/*.launch)
+  foreach(f ${BADGR_LAUNCH_FILES})
+    roslaunch_add_file_check(${f} USE_TEST_DEPENDENCIES)
+  endforeach()
+  add_rostest(test/bringup.test)
+endif()

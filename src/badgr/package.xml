@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>badgr</name>
+  <version>0.1.0</version>
+  <description>Bringup for the BADGR stack: the user-facing launch files (collect, navigate, sim, record,
+    relabel), robot profiles and RViz configurations.</description>
+  <maintainer email="dev@badgr.invalid">BADGR developers</maintainer>
+  <license>MIT</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>badgr_msgs</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>nodelet</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>badgr_msgs</test_depend>
+</package>

@@ -1,0 +1,4 @@
+cmake_minimum_required(VERSION 3.10)
+project(badgr_drivers)
+find_package(catkin REQUIRED)
+catkin_package()

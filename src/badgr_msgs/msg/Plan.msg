@@ -1,0 +1,16 @@
+# One planning step of the MPPI planner: the chosen action sequence and what the model predicts for it.
+Header header                    # stamp of the camera image planned on; frame base_link
+string policy                    # badgr | lidar | naive [-]
+float32 dt_s                     # time between steps of the sequence [s]
+float32[] linear_mps             # chosen linear velocities, H entries [m/s]
+float32[] angular_radps          # chosen angular velocities, H entries [rad/s]
+float32[] collision_prob         # predicted collision probability per step, H entries [-]
+float32[] bumpy_prob             # predicted bumpiness probability per step, H entries [-]
+float32[] position_x_m           # predicted x per step in base_link at plan time, H entries [m]
+float32[] position_y_m           # predicted y per step in base_link at plan time, H entries [m]
+float32 reward                   # reward of the chosen sequence [-]
+float32 goal_distance_m          # distance to the GPS goal [m]
+float32 goal_bearing_rad         # bearing of the goal in base_link, counter-clockwise [rad]
+float32 planning_time_ms         # wall time of this planning step [ms]
+uint32 num_samples               # sampled action sequences N [-]
+bool goal_reached                # true once within the goal radius [-]
