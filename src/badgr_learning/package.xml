@@ -2,8 +2,19 @@
 <package format="2">
   <name>badgr_learning</name>
   <version>0.1.0</version>
-  <description>Random-walk collector, rosbag to dataset export, the BADGR predictive model, training and TorchScript export.</description>
+  <description>Random-walk collector, rosbag to dataset export, the BADGR predictive model, training and
+    TorchScript export.</description>
   <maintainer email="dev@badgr.invalid">BADGR developers</maintainer>
   <license>MIT</license>
+
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>badgr_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <test_depend>rostest</test_depend>
 </package>
