@@ -21,7 +21,9 @@ def main():
     if out:
         print(out)
     failed = p.returncode != 0
-    body = '<failure message="%s exited %d">%s</failure>' % (a.name, p.returncode, escape(out)) if failed else ""
+    body = ""
+    if failed:
+        body = '<failure message="%s exited %d">%s</failure>' % (a.name, p.returncode, escape(out))
     with open(a.out, "w") as f:
         f.write('<?xml version="1.0" encoding="utf-8"?>\n'
                 '<testsuite name="%s" tests="1" failures="%d" errors="0" time="%.2f">'

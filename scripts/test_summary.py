@@ -38,11 +38,10 @@ def main(dirs):
     for d, names in by_dir.items():
         has_rosunit = any(n.startswith("rosunit-") for n in names)
         for n in names:
-            if has_rosunit and n.startswith("rostest-"):
-                # keep rostest files only for tests whose checker wrote no rosunit file (crashed)
-                stem = n[len("rostest-"):]
-                if any(m.startswith("rosunit-") for m in names) and _rostest_ok(os.path.join(d, n)):
-                    continue
+            # A passing rostest-*.xml only repeats its checker's rosunit file; a failing one (a crashed or
+            # timed-out checker that wrote no cases) is counted.
+            if has_rosunit and n.startswith("rostest-") and _rostest_ok(os.path.join(d, n)):
+                continue
             counted.append(os.path.join(d, n))
     counts = {"passed": 0, "failed": 0, "skipped": 0}
     failed = []
