@@ -1,0 +1,30 @@
+# Training defaults of `rosrun badgr_learning train` (the same values as badgr_learning.train.DEFAULTS;
+# test_train.py checks they agree). Override any subset with --config YAML.
+seed: 0                      # seeds python, numpy and torch (per DDP rank: seed + rank)
+device: auto                 # auto (cuda if present) | cpu | cuda
+threads: 0                   # torch intra-op threads; 0 = torch's default
+horizon: 8                   # H: actions / predicted steps per window
+dt: 0.25                     # seconds per step; must match the dataset's rate [s]
+image_height: 96             # model input height; must match the dataset [px]
+image_width: 128             # model input width; must match the dataset [px]
+action_low: [0.75, -1.0]     # lower action limits: linear [m/s], angular [rad/s]
+action_high: [1.25, 1.0]     # upper action limits: linear [m/s], angular [rad/s]
+batch_size: 32               # windows per optimiser step and process
+lr: 1.0e-4                   # Adam learning rate
+steps: 20000                 # optimiser steps (the original code ran 2e5 on a GPU)
+loss_weights:                # multipliers of the per-head losses
+  collision: 2.0
+  bumpy: 1.0
+  position: 1.0
+bumpy_pos_weight: 0.2        # pos_weight of the bumpy cross-entropy (original code)
+l2_kernel: 1.0e-2            # loss += 0.5 * l2_kernel * sum(w^2) over kernels (no biases)
+balance_collision: true      # 50/50 windows with / without a collision label
+holdout_fraction: 0.1        # fraction of bags held out (at least one when there are 2+)
+holdout_bags: []             # or named bags (file stems); wins over the fraction
+eval_every: 1000             # steps between holdout evaluations
+eval_max_windows: 4096       # holdout windows evaluated (evenly spaced subset beyond this)
+checkpoint_every: 1000       # steps between checkpoints (checkpoints/last.pt)
+log_every: 50                # steps between CSV / TensorBoard rows
+num_workers: 0               # DataLoader workers per process
+preload_images: true         # load all images into memory (false: read from HDF5 per item)
+progress: true               # tqdm bar on rank 0

@@ -1,0 +1,238 @@
+"""Reading the streams export needs out of one rosbag (no rospy; the rosbag Python API only).
+
+Every stream is read in one pass over the bag. Images are kept as raw serialised bytes and only the ones
+export actually uses (at most one per 4 Hz step) are deserialised and resized: that is most of export's
+speed on 10 Hz camera bags.
+"""
+
+import math
+import os
+
+import cv2
+import numpy as np
+
+# Logical stream name -> message types accepted.
+STREAM_TYPES = {
+    'image': ('sensor_msgs/Image', 'sensor_msgs/CompressedImage'),
+    'cmd_vel': ('geometry_msgs/Twist', 'geometry_msgs/TwistStamped'),
+    'odometry': ('nav_msgs/Odometry',),
+    'gps': ('sensor_msgs/NavSatFix',),
+    'heading': ('badgr_msgs/Heading',),
+    'collision': ('badgr_msgs/Collision',),
+    'bumpiness': ('badgr_msgs/Bumpiness',),
+    'status': ('badgr_msgs/CollectorStatus',),
+}
+
+# Collision.KIND_FLIP and CollectorStatus constants (duplicated so the library needs no generated messages
+# at import time; test_export checks them against badgr_msgs).
+KIND_FLIP = 4
+STATE_DRIVING = 1
+STATE_FLIPPED = 4
+
+
+class BagError(Exception):
+    """A bag export cannot use: the message names the bag and, where one is at fault, the topic."""
+
+
+def _match_topic(bag_topics, name):
+    """Bag topics that are `name` in any namespace ('/camera/image_raw', '/robot1/camera/image_raw')."""
+    name = name.strip('/')
+    return sorted(t for t in bag_topics if t.strip('/') == name or t.endswith('/' + name))
+
+
+def resolve_topics(bag_name, topic_info, topics, required):
+    """Map logical streams to the bag's topics.
+
+    topic_info: {topic: msg_type} of the bag. topics: {stream: relative topic name}. required: streams that
+    must be present. Returns {stream: bag topic}; absent optional streams are left out.
+    """
+    resolved = {}
+    for stream, name in topics.items():
+        cands = _match_topic(topic_info, name)
+        if stream == 'image' and not cands:
+            cands = _match_topic(topic_info, name.rstrip('/') + '/compressed')
+        if len(cands) > 1:
+            raise BagError('%s: topic %r matches several topics %s; record one robot per bag or set '
+                           'the full name' % (bag_name, name, cands))
+        if not cands:
+            if stream in required:
+                raise BagError('%s: required topic %r (%s) is missing from the bag (it has: %s)'
+                               % (bag_name, name, stream, ', '.join(sorted(topic_info)) or 'no topics'))
+            continue
+        t = cands[0]
+        if topic_info[t] not in STREAM_TYPES[stream]:
+            raise BagError('%s: topic %s has type %s, expected %s'
+                           % (bag_name, t, topic_info[t], ' or '.join(STREAM_TYPES[stream])))
+        resolved[stream] = t
+    return resolved
+
+
+def _yaw(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def _stamp(msg):
+    s = msg.header.stamp
+    return s.secs + 1e-9 * s.nsecs
+
+
+class Streams:
+    """The columns read from one bag. Times are in seconds of the chosen time base."""
+
+    def __init__(self):
+        self.topics = {}
+        self.image_t, self.image_raw, self.image_type = [], [], None
+        self.image_pytype = None
+        self.image_header_t, self.image_bag_t = [], []   # header stamp and record time of each image
+        self.cmd_t, self.cmd = [], []              # [linear m/s, angular rad/s]
+        self.odom_t, self.odom = [], []            # [x m, y m, yaw rad]
+        self.gps_t, self.gps = [], []              # [lat deg, lon deg, alt m] (NaN without a fix)
+        self.heading_t, self.heading = [], []      # [rad]
+        self.coll_t, self.coll = [], []            # [collision, flip]
+        self.bump_t, self.bump = [], []            # [angular_speed_radps, bumpy]
+        self.status_t, self.status = [], []        # [state]
+
+    def finish(self):
+        """Lists -> sorted numpy arrays (bag order is by record time; header order may differ)."""
+        def arr(t, v, width):
+            t = np.asarray(t, np.float64)
+            v = np.asarray(v, np.float64).reshape(len(t), width)
+            order = np.argsort(t, kind='stable')
+            return t[order], v[order]
+        self.cmd_t, self.cmd = arr(self.cmd_t, self.cmd, 2)
+        self.odom_t, self.odom = arr(self.odom_t, self.odom, 3)
+        self.gps_t, self.gps = arr(self.gps_t, self.gps, 3)
+        self.heading_t, self.heading = arr(self.heading_t, self.heading, 1)
+        self.coll_t, self.coll = arr(self.coll_t, self.coll, 2)
+        self.bump_t, self.bump = arr(self.bump_t, self.bump, 2)
+        self.status_t, self.status = arr(self.status_t, self.status, 1)
+        t = np.asarray(self.image_t, np.float64)
+        order = np.argsort(t, kind='stable')
+        self.image_t = t[order]
+        self.image_raw = [self.image_raw[i] for i in order]
+        self.image_header_t = np.asarray(self.image_header_t, np.float64)[order]
+        self.image_bag_t = np.asarray(self.image_bag_t, np.float64)[order]
+
+
+def read_streams(path, topics, required, time_source='bag'):
+    """Read one bag into Streams. Raises BagError with the bag and topic named on any problem."""
+    import rosbag  # imported here so the rest of the library (model, training) works without ROS
+
+    name = os.path.basename(path)
+    try:
+        bag = rosbag.Bag(path, 'r', skip_index=False)
+    except rosbag.ROSBagUnindexedException:
+        raise BagError('%s: bag is unindexed (recording was interrupted?); run `rosbag reindex %s` first'
+                       % (name, name))
+    except Exception as e:  # truncated header, not a bag, unreadable
+        raise BagError('%s: cannot open bag: %s: %s' % (name, type(e).__name__, e))
+    try:
+        info = bag.get_type_and_topic_info().topics
+        topic_info = {t: v.msg_type for t, v in info.items()}
+        resolved = resolve_topics(name, topic_info, topics, required)
+        for stream in required:
+            if info[resolved[stream]].message_count == 0:
+                raise BagError('%s: required topic %s has no messages' % (name, resolved[stream]))
+        s = Streams()
+        s.topics = resolved
+        s.image_type = topic_info[resolved['image']] if 'image' in resolved else None
+        by_topic = {t: k for k, t in resolved.items()}
+        current = None
+        try:
+            for topic, raw, bag_t in bag.read_messages(topics=list(by_topic), raw=True):
+                current = topic
+                stream = by_topic[topic]
+                tb = bag_t.secs + 1e-9 * bag_t.nsecs
+                if stream == 'image':
+                    s.image_raw.append(raw[1])
+                    s.image_pytype = raw[4]
+                    # The image header stamp is read without deserialising the pixels: Header starts with
+                    # uint32 seq, then time (uint32 secs, uint32 nsecs), little endian.
+                    hdr = np.frombuffer(raw[1], dtype='<u4', count=3)
+                    th = float(hdr[1]) + 1e-9 * float(hdr[2])
+                    s.image_header_t.append(th)
+                    s.image_bag_t.append(tb)
+                    s.image_t.append(th if time_source == 'header' else tb)
+                    continue
+                msg = raw[4]()
+                msg.deserialize(raw[1])
+                t = tb
+                if time_source == 'header' and hasattr(msg, 'header'):
+                    t = _stamp(msg)
+                if stream == 'cmd_vel':
+                    tw = msg.twist if hasattr(msg, 'twist') else msg
+                    s.cmd_t.append(t)
+                    s.cmd.append((tw.linear.x, tw.angular.z))
+                elif stream == 'odometry':
+                    p = msg.pose.pose
+                    s.odom_t.append(t)
+                    s.odom.append((p.position.x, p.position.y, _yaw(p.orientation)))
+                elif stream == 'gps':
+                    s.gps_t.append(t)
+                    if msg.status.status < 0:
+                        s.gps.append((math.nan, math.nan, math.nan))
+                    else:
+                        s.gps.append((msg.latitude, msg.longitude, msg.altitude))
+                elif stream == 'heading':
+                    s.heading_t.append(t)
+                    s.heading.append(msg.heading_rad)
+                elif stream == 'collision':
+                    s.coll_t.append(t)
+                    s.coll.append((float(msg.collision), float(msg.collision and msg.kind == KIND_FLIP)))
+                elif stream == 'bumpiness':
+                    s.bump_t.append(t)
+                    s.bump.append((msg.angular_speed_radps, float(msg.bumpy)))
+                elif stream == 'status':
+                    s.status_t.append(t)
+                    s.status.append(msg.state)
+        except BagError:
+            raise
+        except Exception as e:  # corrupt chunk, bad compression, truncated data
+            raise BagError('%s: corrupt or truncated bag while reading %s: %s: %s'
+                           % (name, current or 'the first chunk', type(e).__name__, e))
+        s.duration_s = bag.get_end_time() - bag.get_start_time() if bag.get_message_count() else 0.0
+        s.message_count = bag.get_message_count()
+    finally:
+        bag.close()
+    s.finish()
+    return s
+
+
+def _raw_image_to_array(msg, bag_name):
+    enc = msg.encoding.lower()
+    channels = {'rgb8': 3, 'bgr8': 3, 'mono8': 1, '8uc1': 1, '8uc3': 3, 'rgba8': 4, 'bgra8': 4}
+    if enc not in channels:
+        raise BagError('%s: image encoding %r is not supported (rgb8, bgr8, rgba8, bgra8, mono8)'
+                       % (bag_name, msg.encoding))
+    c = channels[enc]
+    h, w, step = msg.height, msg.width, msg.step
+    data = np.frombuffer(msg.data, dtype=np.uint8)
+    if h == 0 or w == 0 or step < w * c or data.size < h * step:
+        raise BagError('%s: malformed image %dx%d step %d with %d bytes' % (bag_name, w, h, step, data.size))
+    img = data[:h * step].reshape(h, step)[:, :w * c].reshape(h, w, c)
+    if enc in ('bgr8', '8uc3'):
+        img = img[:, :, ::-1]
+    elif enc == 'bgra8':
+        img = img[:, :, 2::-1]
+    elif enc == 'rgba8':
+        img = img[:, :, :3]
+    elif c == 1:
+        img = np.repeat(img, 3, axis=2)
+    return img
+
+
+def decode_image(pytype, raw, height, width, bag_name):
+    """Serialised Image / CompressedImage -> uint8 [height, width, 3] RGB (cv2.INTER_AREA resize)."""
+    msg = pytype()
+    msg.deserialize(raw)
+    if hasattr(msg, 'format'):  # CompressedImage
+        buf = np.frombuffer(msg.data, dtype=np.uint8)
+        img = cv2.imdecode(buf, cv2.IMREAD_COLOR) if buf.size else None
+        if img is None:
+            raise BagError('%s: cannot decode compressed image (format %r)' % (bag_name, msg.format))
+        img = img[:, :, ::-1]
+    else:
+        img = _raw_image_to_array(msg, bag_name)
+    if img.shape[0] != height or img.shape[1] != width:
+        img = cv2.resize(np.ascontiguousarray(img), (width, height), interpolation=cv2.INTER_AREA)
+    return np.ascontiguousarray(img)

@@ -1,0 +1,199 @@
+"""Horizon windows cut at load time from the exported HDF5 files, the 50/50 collision sampler, bag splits.
+
+A window starts at any stored step t of an episode and covers actions t..t+H-1. Output h (0-based) is the
+state after executing actions 0..h, so its labels are: collision_h / bumpy_h = the labels of step t+h
+(what happened while action t+h ran), position_h = pose of step t+h+1 in the frame of step t.
+`done_h` = step t+h is past the episode's last step. After done:
+- actions are uniform random in the action limits (as the original code did), so the model learns that
+  after a collision nothing it does matters;
+- if the episode ended in a collision the collision label stays on (sticky) and is trained on;
+  otherwise (reset, gap, end of bag) it is masked;
+- bumpy and position are masked.
+"""
+
+import glob
+import os
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset, Sampler
+
+PER_STEP_KEYS = ('commands', 'collision', 'bumpy', 'position', 'yaw', 'episode', 'done')
+
+
+def dataset_files(data_dir):
+    files = sorted(glob.glob(os.path.join(data_dir, '*.h5')))
+    if not files:
+        raise FileNotFoundError('no dataset files (*.h5) in %s' % data_dir)
+    return files
+
+
+def split_by_bag(files, holdout_fraction=0.1, holdout_bags=(), seed=0):
+    """(train_files, holdout_files). Named holdout bags (file or bag stems) win over the fraction.
+
+    With fraction > 0 and at least 2 files, at least one file is held out; a single file is all train.
+    """
+    files = sorted(files)
+    stems = {f: os.path.splitext(os.path.basename(f))[0] for f in files}
+    if holdout_bags:
+        want = {os.path.splitext(os.path.basename(b))[0] for b in holdout_bags}
+        missing = want - set(stems.values())
+        if missing:
+            raise ValueError('holdout bags not in the dataset: %s' % sorted(missing))
+        hold = [f for f in files if stems[f] in want]
+    elif holdout_fraction > 0 and len(files) >= 2:
+        k = max(1, int(round(holdout_fraction * len(files))))
+        k = min(k, len(files) - 1)
+        order = np.random.default_rng(seed).permutation(len(files))
+        hold = sorted(files[i] for i in order[:k])
+    else:
+        hold = []
+    train = [f for f in files if f not in hold]
+    return train, hold
+
+
+class WindowDataset(Dataset):
+    """H-step windows over a set of dataset files.
+
+    Items are dicts of tensors: image uint8 [96,128,3], actions float32 [H,2] (m/s, rad/s), collision,
+    collision_mask, bumpy, bumpy_mask, done float32 [H], position float32 [H,2] (m, start frame),
+    position_mask float32 [H].
+    """
+
+    def __init__(self, files, horizon=8, action_low=(0.75, -1.0), action_high=(1.25, 1.0),
+                 preload_images=True):
+        import h5py
+        self.files = list(files)
+        self.horizon = int(horizon)
+        self.low = np.asarray(action_low, np.float32)
+        self.high = np.asarray(action_high, np.float32)
+        self.preload = preload_images
+        self._h5 = {}
+        cols = {k: [] for k in PER_STEP_KEYS}
+        self.images = [] if preload_images else None
+        file_of, local = [], []
+        ep_offset = 0
+        for fi, path in enumerate(self.files):
+            with h5py.File(path, 'r') as f:
+                n = f['stamp'].shape[0]
+                for k in PER_STEP_KEYS:
+                    v = f[k][:]
+                    if k == 'episode':
+                        v = v.astype(np.int64) + ep_offset
+                    cols[k].append(v)
+                ep_offset = int(cols['episode'][-1].max()) + 1 if n else ep_offset
+                if preload_images:
+                    self.images.append(f['image'][:])
+                file_of.append(np.full(n, fi, np.int32))
+                local.append(np.arange(n, dtype=np.int64))
+        if not file_of:
+            raise ValueError('no dataset files given')
+        for k in PER_STEP_KEYS:
+            setattr(self, k, np.concatenate(cols[k]))
+        self.file_of = np.concatenate(file_of)
+        self.local = np.concatenate(local)
+        self.images = np.concatenate(self.images) if preload_images else None
+        n = len(self.episode)
+        # last global index of each step's episode (episodes are contiguous within a file)
+        self.ep_last = np.empty(n, np.int64)
+        ends = np.nonzero(np.r_[self.episode[1:] != self.episode[:-1], True])[0]
+        starts = np.r_[0, ends[:-1] + 1]
+        for s, e in zip(starts, ends):
+            self.ep_last[s:e + 1] = e
+        self.ep_collided = self.collision[self.ep_last].astype(bool)
+        # window t contains a collision label (in the horizon or sticky after done)
+        h = self.horizon
+        self.has_collision = np.zeros(n, bool)
+        for t in range(n):
+            last = self.ep_last[t]
+            self.has_collision[t] = bool(self.collision[t:min(t + h, last + 1)].any()) or \
+                (self.ep_collided[t] and t + h - 1 > last)
+
+    def __len__(self):
+        return len(self.episode)
+
+    def _image(self, i):
+        if self.preload:
+            return self.images[i]
+        fi = int(self.file_of[i])
+        if fi not in self._h5:  # opened lazily per process (h5py handles do not survive fork)
+            import h5py
+            self._h5[fi] = h5py.File(self.files[fi], 'r')
+        return self._h5[fi]['image'][int(self.local[i])]
+
+    def window(self, t, rand_actions=None):
+        """Arrays of window t. rand_actions [H,2] in [0,1) fills the actions after done."""
+        h = self.horizon
+        last = int(self.ep_last[t])
+        steps = t + np.arange(h)
+        inside = steps <= last
+        done = ~inside
+        si = np.minimum(steps, last)
+        if rand_actions is None:
+            rand_actions = np.random.random_sample((h, 2))
+        rand = self.low + (self.high - self.low) * np.asarray(rand_actions, np.float32)
+        actions = np.where(inside[:, None], self.commands[si], rand).astype(np.float32)
+        collided = bool(self.ep_collided[t])
+        collision = np.where(inside, self.collision[si], collided).astype(np.float32)
+        # sticky within the horizon too: a collision at step t+c stays on for h > c
+        collision = np.maximum.accumulate(collision)
+        collision_mask = (inside | collided).astype(np.float32)
+        bumpy = np.where(inside, self.bumpy[si], False).astype(np.float32)
+        bumpy_mask = inside.astype(np.float32)
+        nxt = steps + 1
+        pos_ok = nxt <= last
+        ni = np.minimum(nxt, last)
+        c, s = np.cos(self.yaw[t]), np.sin(self.yaw[t])
+        d = self.position[ni] - self.position[t]
+        pos = np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
+        pos = np.where(pos_ok[:, None], pos, 0.0).astype(np.float32)
+        return {'actions': actions, 'collision': collision, 'collision_mask': collision_mask,
+                'bumpy': bumpy, 'bumpy_mask': bumpy_mask, 'position': pos,
+                'position_mask': pos_ok.astype(np.float32), 'done': done.astype(np.float32)}
+
+    def __getitem__(self, t):
+        t = int(t)
+        # torch's RNG: seeded by the training seed, distinct per DataLoader worker
+        w = self.window(t, torch.rand(self.horizon, 2, dtype=torch.float64).numpy())
+        out = {k: torch.from_numpy(v) for k, v in w.items()}
+        out['image'] = torch.from_numpy(np.ascontiguousarray(self._image(t)))
+        return out
+
+
+class BalancedCollisionSampler(Sampler):
+    """Draws windows with and without a collision label 50/50 (with replacement), as the original code.
+
+    With DDP, each rank draws its own num_samples from a generator seeded by (seed, epoch, rank).
+    If one class is empty, draws come from the other.
+    """
+
+    def __init__(self, has_collision, num_samples, seed=0, rank=0, positive_fraction=0.5):
+        self.pos = np.nonzero(np.asarray(has_collision))[0]
+        self.neg = np.nonzero(~np.asarray(has_collision, bool))[0]
+        if len(self.pos) + len(self.neg) == 0:
+            raise ValueError('empty dataset')
+        self.num_samples = int(num_samples)
+        self.seed, self.rank, self.epoch = int(seed), int(rank), 0
+        self.positive_fraction = positive_fraction
+
+    def set_epoch(self, epoch):
+        self.epoch = int(epoch)
+
+    def __len__(self):
+        return self.num_samples
+
+    def __iter__(self):
+        rng = np.random.default_rng([self.seed, self.epoch, self.rank])
+        frac = self.positive_fraction
+        if len(self.pos) == 0:
+            frac = 0.0
+        elif len(self.neg) == 0:
+            frac = 1.0
+        take_pos = rng.random(self.num_samples) < frac
+        out = np.empty(self.num_samples, np.int64)
+        npos = int(take_pos.sum())
+        if npos:
+            out[take_pos] = self.pos[rng.integers(0, len(self.pos), npos)]
+        if self.num_samples - npos:
+            out[~take_pos] = self.neg[rng.integers(0, len(self.neg), self.num_samples - npos)]
+        return iter(out.tolist())

@@ -1,0 +1,427 @@
+"""Training (Algorithm 1, line 15): Adam on the multi-head loss over H-step windows, holdout by bag.
+
+One entry point for one CPU, one GPU, or data-parallel under torchrun (DDP; gloo on CPU, nccl on GPU):
+the process group is set up when torchrun's WORLD_SIZE > 1, with no change to the command otherwise.
+Rank 0 evaluates, logs (CSV, TensorBoard), checkpoints and exports model.pt + model.json at the end.
+"""
+
+import argparse
+import copy
+import csv
+import json
+import math
+import os
+import random
+import sys
+import time
+
+import numpy as np
+import torch
+
+from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, dataset_files, split_by_bag
+from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
+
+# The defaults; config/train.yaml holds the same values (a test checks they agree).
+DEFAULTS = {
+    'seed': 0,                      # seeds python, numpy and torch (per rank: seed + rank)
+    'device': 'auto',               # auto (cuda if present) | cpu | cuda
+    'threads': 0,                   # torch intra-op threads; 0 = torch's default
+    'horizon': 8,                   # H: actions / predicted steps per window
+    'dt': 0.25,                     # seconds per step (must match the dataset's rate)
+    'image_height': 96,             # model input [px] (must match the dataset)
+    'image_width': 128,
+    'action_low': [0.75, -1.0],     # linear [m/s], angular [rad/s]
+    'action_high': [1.25, 1.0],
+    'batch_size': 32,               # per process
+    'lr': 1.0e-4,                   # Adam learning rate
+    'steps': 20000,                 # optimiser steps (the original code ran 2e5 on a GPU)
+    'loss_weights': {'collision': 2.0, 'bumpy': 1.0, 'position': 1.0},
+    'bumpy_pos_weight': 0.2,        # weighted cross-entropy for bumpy (ORIGINAL_CODE.md)
+    'l2_kernel': 1.0e-2,            # 0.5 * l2 * sum(w^2) over kernels, added to the loss
+    'balance_collision': True,      # 50/50 windows with / without a collision label
+    'holdout_fraction': 0.1,        # fraction of bags held out (at least one when there are 2+)
+    'holdout_bags': [],             # or named bags (stems); wins over the fraction
+    'eval_every': 1000,             # steps between holdout evaluations
+    'eval_max_windows': 4096,       # holdout windows evaluated (evenly spaced subset beyond this)
+    'checkpoint_every': 1000,       # steps between checkpoints (last.pt)
+    'log_every': 50,                # steps between CSV / TensorBoard rows
+    'num_workers': 0,               # DataLoader workers per process
+    'preload_images': True,         # load all images into memory (else read from HDF5 per item)
+    'progress': True,               # tqdm bar on rank 0
+}
+
+
+def load_config(path=None, overrides=None):
+    cfg = copy.deepcopy(DEFAULTS)
+    upd = {}
+    if path:
+        import yaml
+        with open(path) as f:
+            upd = yaml.safe_load(f) or {}
+        if not isinstance(upd, dict):
+            raise ValueError('%s: a config must be a mapping' % path)
+    upd.update(overrides or {})
+    unknown = set(upd) - set(DEFAULTS)
+    if unknown:
+        raise ValueError('unknown config keys: %s' % sorted(unknown))
+    for k, v in upd.items():
+        if k == 'loss_weights':
+            bad = set(v) - set(DEFAULTS['loss_weights'])
+            if bad:
+                raise ValueError('unknown loss weights: %s' % sorted(bad))
+            cfg[k].update(v)
+        else:
+            cfg[k] = v
+    if cfg['batch_size'] < 1 or cfg['steps'] < 0 or cfg['horizon'] < 1 or not cfg['lr'] > 0:
+        raise ValueError('batch_size, horizon must be >= 1, steps >= 0, lr > 0')
+    if cfg['device'] not in ('auto', 'cpu', 'cuda'):
+        raise ValueError('device must be auto, cpu or cuda')
+    return cfg
+
+
+def auc(scores, labels):
+    """Area under the ROC curve (Mann-Whitney, ties averaged); NaN if one class is absent."""
+    from scipy.stats import rankdata
+    scores, labels = np.asarray(scores, np.float64), np.asarray(labels, bool)
+    npos, nneg = int(labels.sum()), int((~labels).sum())
+    if npos == 0 or nneg == 0:
+        return float('nan')
+    r = rankdata(scores)
+    return float((r[labels].sum() - npos * (npos + 1) / 2) / (npos * nneg))
+
+
+def _binary_metrics(prob, label):
+    label = label.astype(bool)
+    pos_rate = float(label.mean()) if len(label) else float('nan')
+    const = max(pos_rate, 1 - pos_rate) if len(label) else float('nan')
+    pred = prob > 0.5
+    tpr = float(pred[label].mean()) if label.any() else float('nan')
+    tnr = float((~pred[~label]).mean()) if (~label).any() else float('nan')
+    return {'n': int(len(label)), 'positive_rate': pos_rate, 'accuracy': float((pred == label).mean()),
+            'balanced_accuracy': float(np.nanmean([tpr, tnr])), 'auc': auc(prob, label),
+            'constant_accuracy': const, 'constant_auc': 0.5}
+
+
+def unicycle(actions, dt):
+    """Dead-reckoned positions [N, H, 2] from commands [N, H, 2] (the position baseline)."""
+    n, h, _ = actions.shape
+    x = np.zeros(n)
+    y = np.zeros(n)
+    th = np.zeros(n)
+    out = np.zeros((n, h, 2))
+    for i in range(h):
+        v, w = actions[:, i, 0], actions[:, i, 1]
+        x = x + v * np.cos(th) * dt
+        y = y + v * np.sin(th) * dt
+        th = th + w * dt
+        out[:, i] = np.stack([x, y], 1)
+    return out
+
+
+@torch.no_grad()
+def evaluate(model, ds, cfg, device, seed=12345):
+    """Holdout metrics on windows of ds (a deterministic subset, fixed random fill after done)."""
+    model.eval()
+    n = len(ds)
+    idx = np.arange(n) if n <= cfg['eval_max_windows'] else \
+        np.linspace(0, n - 1, cfg['eval_max_windows']).round().astype(np.int64)
+    rng = np.random.default_rng(seed)
+    cols = {k: [] for k in ('pc', 'lc', 'mc', 'pb', 'lb', 'mb', 'pp', 'lp', 'mp', 'act')}
+    tot = {'loss': 0.0, 'collision': 0.0, 'bumpy': 0.0, 'position': 0.0}
+    bs = 256
+    nb = 0
+    for s in range(0, len(idx), bs):
+        ws = [ds.window(int(t), rng.random((ds.horizon, 2))) for t in idx[s:s + bs]]
+        batch = {k: torch.from_numpy(np.stack([w[k] for w in ws])).to(device) for k in ws[0]}
+        batch['image'] = torch.from_numpy(np.stack([ds._image(int(t)) for t in idx[s:s + bs]])).to(device)
+        out = model(batch['image'], batch['actions'])
+        loss, parts = losses(out, batch, cfg['loss_weights'], cfg['bumpy_pos_weight'])
+        tot['loss'] += float(loss)
+        for k, v in parts.items():
+            tot[k] += float(v)
+        nb += 1
+        cols['pc'].append(torch.sigmoid(out[0]).cpu().numpy())
+        cols['pb'].append(torch.sigmoid(out[1]).cpu().numpy())
+        cols['pp'].append(out[2].cpu().numpy())
+        for a, b in (('lc', 'collision'), ('mc', 'collision_mask'), ('lb', 'bumpy'), ('mb', 'bumpy_mask'),
+                     ('lp', 'position'), ('mp', 'position_mask'), ('act', 'actions')):
+            cols[a].append(batch[b].cpu().numpy())
+    model.train()
+    c = {k: np.concatenate(v) for k, v in cols.items()}
+    mc, mb, mp = c['mc'] > 0.5, c['mb'] > 0.5, c['mp'] > 0.5
+    err = np.linalg.norm(c['pp'] - c['lp'], axis=-1)
+    base = np.linalg.norm(unicycle(c['act'], cfg['dt']) - c['lp'], axis=-1)
+    last = mp[:, -1]
+    return {
+        'windows': int(len(idx)),
+        'loss': tot['loss'] / max(nb, 1),
+        'loss_parts': {k: tot[k] / max(nb, 1) for k in ('collision', 'bumpy', 'position')},
+        'collision': _binary_metrics(c['pc'][mc], c['lc'][mc]),
+        'bumpy': _binary_metrics(c['pb'][mb], c['lb'][mb]),
+        'position': {'n': int(mp.sum()),
+                     'mean_error_m': float(err[mp].mean()) if mp.any() else float('nan'),
+                     'final_step_error_m': float(err[last, -1].mean()) if last.any() else float('nan'),
+                     'dead_reckoning_mean_error_m': float(base[mp].mean()) if mp.any() else float('nan'),
+                     'dead_reckoning_final_step_error_m':
+                         float(base[last, -1].mean()) if last.any() else float('nan')},
+    }
+
+
+def _ddp_env():
+    ws = int(os.environ.get('WORLD_SIZE', '1'))
+    return ws, int(os.environ.get('RANK', '0')), int(os.environ.get('LOCAL_RANK', '0'))
+
+
+def load_init_weights(model, init):
+    """--init: a run dir, model.pt (model_state.pt beside it), a model_state.pt or a checkpoint."""
+    path = init
+    if os.path.isdir(path):
+        path = os.path.join(path, 'model_state.pt')
+    elif path.endswith('model.pt'):
+        path = os.path.join(os.path.dirname(path) or '.', 'model_state.pt')
+    if not os.path.exists(path):
+        raise FileNotFoundError('--init %s: no weights at %s (model_state.pt is written beside model.pt)'
+                                % (init, path))
+    state = torch.load(path, map_location='cpu', weights_only=True)
+    if 'model' in state and isinstance(state['model'], dict):
+        state = state['model']
+    model.load_state_dict(state)
+
+
+def _manifest_sha(data_dir):
+    import hashlib
+    p = os.path.join(data_dir, 'manifest.json')
+    if not os.path.exists(p):
+        return None
+    with open(p, 'rb') as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def train(data_dir, out_dir, cfg, init=None, resume=False):
+    """Train; returns the final holdout metrics (rank 0) or None (other ranks)."""
+    import torch.distributed as dist
+    world, rank, local_rank = _ddp_env()
+    use_cuda = cfg['device'] == 'cuda' or (cfg['device'] == 'auto' and torch.cuda.is_available())
+    if cfg['device'] == 'cuda' and not torch.cuda.is_available():
+        raise RuntimeError('device cuda requested but no GPU is available')
+    if world > 1:
+        dist.init_process_group('nccl' if use_cuda else 'gloo')
+    device = torch.device('cuda', local_rank % max(torch.cuda.device_count(), 1)) if use_cuda \
+        else torch.device('cpu')
+    if cfg['threads']:
+        torch.set_num_threads(int(cfg['threads']))
+    seed = int(cfg['seed']) + rank
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+    main = rank == 0
+
+    files = dataset_files(data_dir)
+    train_files, hold_files = split_by_bag(files, cfg['holdout_fraction'], cfg['holdout_bags'], cfg['seed'])
+    kw = dict(horizon=cfg['horizon'], action_low=cfg['action_low'], action_high=cfg['action_high'],
+              preload_images=cfg['preload_images'])
+    ds = WindowDataset(train_files, **kw)
+    _check_dataset(ds, cfg)
+    hold = WindowDataset(hold_files, **kw) if hold_files else None
+    model = BadgrModel(cfg['image_height'], cfg['image_width'], cfg['horizon'], cfg['action_low'],
+                       cfg['action_high'])
+    if init:
+        load_init_weights(model, init)
+    model.to(device)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg['lr'])
+    ckpt_dir = os.path.join(out_dir, 'checkpoints')
+    step = 0
+    if resume:
+        p = os.path.join(ckpt_dir, 'last.pt')
+        if not os.path.exists(p):
+            raise FileNotFoundError('--resume: no checkpoint at %s' % p)
+        ck = torch.load(p, map_location=device, weights_only=False)
+        model.load_state_dict(ck['model'])
+        opt.load_state_dict(ck['optimizer'])
+        step = int(ck['step'])
+        torch.set_rng_state(ck['torch_rng'])
+        np.random.set_state(ck['numpy_rng'])
+    net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
+
+    steps_per_epoch = max(1, min(len(ds), 100000) // cfg['batch_size'])
+    if cfg['balance_collision']:
+        sampler = BalancedCollisionSampler(ds.has_collision, steps_per_epoch * cfg['batch_size'],
+                                           seed=cfg['seed'], rank=rank)
+    else:
+        sampler = BalancedCollisionSampler(np.zeros(len(ds), bool), steps_per_epoch * cfg['batch_size'],
+                                           seed=cfg['seed'], rank=rank)
+    loader = torch.utils.data.DataLoader(ds, batch_size=cfg['batch_size'], sampler=sampler,
+                                         num_workers=cfg['num_workers'], drop_last=True,
+                                         persistent_workers=cfg['num_workers'] > 0)
+    writer = csv_f = csv_w = bar = None
+    if main:
+        os.makedirs(ckpt_dir, exist_ok=True)
+        with open(os.path.join(out_dir, 'config.yaml'), 'w') as f:
+            import yaml
+            yaml.safe_dump(cfg, f, sort_keys=True)
+        from torch.utils.tensorboard import SummaryWriter
+        writer = SummaryWriter(os.path.join(out_dir, 'tensorboard'), purge_step=step if resume else None)
+        new = not (resume and os.path.exists(os.path.join(out_dir, 'log.csv')))
+        csv_f = open(os.path.join(out_dir, 'log.csv'), 'w' if new else 'a', newline='')
+        csv_w = csv.writer(csv_f)
+        if new:
+            csv_w.writerow(['step', 'split', 'loss', 'collision', 'bumpy', 'position', 'samples_per_s'])
+        if cfg['progress']:
+            from tqdm import tqdm
+            bar = tqdm(total=cfg['steps'], initial=step, unit='step', desc='train')
+
+    def save_ckpt():
+        tmp = os.path.join(ckpt_dir, '.last.pt.tmp')
+        torch.save({'model': model.state_dict(), 'optimizer': opt.state_dict(), 'step': step,
+                    'config': cfg, 'torch_rng': torch.get_rng_state(), 'numpy_rng': np.random.get_state()},
+                   tmp)
+        os.replace(tmp, os.path.join(ckpt_dir, 'last.pt'))
+
+    last_eval = {}
+
+    def log_eval():
+        if last_eval.get('step') == step:
+            return last_eval['metrics']
+        m = evaluate(model, hold, cfg, device)
+        last_eval.update(step=step, metrics=m)
+        csv_w.writerow([step, 'holdout', m['loss'], m['loss_parts']['collision'], m['loss_parts']['bumpy'],
+                        m['loss_parts']['position'], ''])
+        writer.add_scalar('holdout/loss', m['loss'], step)
+        for k, v in m['loss_parts'].items():
+            writer.add_scalar('holdout/%s' % k, v, step)
+        writer.add_scalar('holdout/collision_auc', m['collision']['auc'], step)
+        writer.add_scalar('holdout/bumpy_auc', m['bumpy']['auc'], step)
+        writer.add_scalar('holdout/position_error_m', m['position']['mean_error_m'], step)
+        csv_f.flush()
+        return m
+
+    epoch = step // steps_per_epoch
+    acc = {'loss': 0.0, 'collision': 0.0, 'bumpy': 0.0, 'position': 0.0}
+    nacc = 0
+    t_log = time.time()
+    samples = 0
+    model.train()
+    while step < cfg['steps']:
+        sampler.set_epoch(epoch)
+        for batch in loader:
+            if step >= cfg['steps']:
+                break
+            batch = {k: v.to(device, non_blocking=True) for k, v in batch.items()}
+            out = net(batch['image'], batch['actions'])
+            loss, parts = losses(out, batch, cfg['loss_weights'], cfg['bumpy_pos_weight'])
+            total = loss + cfg['l2_kernel'] * l2_kernels(model) if cfg['l2_kernel'] else loss
+            opt.zero_grad(set_to_none=True)
+            total.backward()
+            opt.step()
+            step += 1
+            samples += cfg['batch_size'] * world
+            acc['loss'] += float(loss.detach())
+            for k, v in parts.items():
+                acc[k] += float(v)
+            nacc += 1
+            if not main:
+                continue
+            if bar is not None:
+                bar.update(1)
+            if step % cfg['log_every'] == 0 or step == cfg['steps']:
+                now = time.time()
+                sps = samples / max(now - t_log, 1e-9)
+                row = {k: v / nacc for k, v in acc.items()}
+                csv_w.writerow([step, 'train', row['loss'], row['collision'], row['bumpy'], row['position'],
+                                '%.1f' % sps])
+                for k, v in row.items():
+                    writer.add_scalar('train/%s' % k, v, step)
+                writer.add_scalar('train/samples_per_s', sps, step)
+                csv_f.flush()
+                if bar is not None:
+                    bar.set_postfix(loss='%.4f' % row['loss'])
+                acc = {k: 0.0 for k in acc}
+                nacc, samples, t_log = 0, 0, now
+            if hold is not None and step % cfg['eval_every'] == 0:
+                log_eval()
+            if step % cfg['checkpoint_every'] == 0:
+                save_ckpt()
+        epoch += 1
+    result = None
+    if main:
+        if bar is not None:
+            bar.close()
+        save_ckpt()
+        if hold is not None:
+            final = log_eval()
+            final['split'] = 'holdout'
+        else:
+            final = evaluate(model, ds, cfg, device)
+            final['split'] = 'train (no holdout bag: a single dataset file)'
+        final['step'] = step
+        final['train_files'] = [os.path.basename(f) for f in train_files]
+        final['holdout_files'] = [os.path.basename(f) for f in hold_files]
+        with open(os.path.join(out_dir, 'metrics.json'), 'w') as f:
+            json.dump(final, f, indent=1, sort_keys=True, default=float)
+            f.write('\n')
+        writer.close()
+        csv_f.close()
+        plot_curves(os.path.join(out_dir, 'log.csv'), os.path.join(out_dir, 'learning_curves.png'))
+        torch.save(model.state_dict(), os.path.join(out_dir, 'model_state.pt'))
+        export_torchscript(copy.deepcopy(model).cpu(), out_dir, config=cfg,
+                           manifest_sha256=_manifest_sha(data_dir), dt=cfg['dt'])
+        result = final
+    if world > 1:
+        dist.barrier()
+        dist.destroy_process_group()
+    return result
+
+
+def _check_dataset(ds, cfg):
+    import h5py
+    with h5py.File(ds.files[0], 'r') as f:
+        dt = float(f.attrs['dt'])
+        shape = f['image'].shape[1:3]
+    if abs(dt - cfg['dt']) > 1e-9:
+        raise ValueError('dataset dt %.4g s != config dt %.4g s' % (dt, cfg['dt']))
+    if tuple(shape) != (cfg['image_height'], cfg['image_width']):
+        raise ValueError('dataset images %s != config %dx%d' % (shape, cfg['image_height'], cfg['image_width']))
+
+
+def plot_curves(csv_path, png_path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rows = list(csv.DictReader(open(csv_path)))
+    fig, axes = plt.subplots(1, 4, figsize=(16, 3.5))
+    for ax, key in zip(axes, ('loss', 'collision', 'bumpy', 'position')):
+        for split in ('train', 'holdout'):
+            pts = [(int(r['step']), float(r[key])) for r in rows if r['split'] == split and r[key] != '']
+            if pts:
+                ax.plot(*zip(*pts), label=split, marker='.' if split == 'holdout' else None)
+        ax.set_title(key)
+        ax.set_xlabel('step')
+        ax.set_yscale('log' if key in ('loss', 'position') else 'linear')
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=80)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog='train', description='Train the BADGR predictive model.')
+    ap.add_argument('--data', required=True, metavar='DIR', help='dataset directory (export output)')
+    ap.add_argument('--out', required=True, metavar='RUN_DIR', help='run directory')
+    ap.add_argument('--init', metavar='MODEL', help='fine-tune from a model (run dir, model.pt or checkpoint)')
+    ap.add_argument('--config', metavar='YAML', help='overrides of config/train.yaml')
+    ap.add_argument('--resume', action='store_true', help='resume from RUN_DIR/checkpoints/last.pt')
+    ap.add_argument('--steps', type=int, help='override the number of steps')
+    args = ap.parse_args(argv)
+    try:
+        cfg = load_config(args.config, {'steps': args.steps} if args.steps is not None else None)
+        os.makedirs(args.out, exist_ok=True)
+        m = train(args.data, args.out, cfg, init=args.init, resume=args.resume)
+    except (ValueError, FileNotFoundError, RuntimeError) as e:
+        print('train: error: %s' % e, file=sys.stderr)
+        return 2
+    if m is not None:
+        print(json.dumps({'step': m['step'], 'split': m['split'], 'loss': m['loss'],
+                          'collision_auc': m['collision']['auc'], 'bumpy_auc': m['bumpy']['auc'],
+                          'position_error_m': m['position']['mean_error_m']},
+                         default=lambda x: None if isinstance(x, float) and math.isnan(x) else x))
+    return 0
