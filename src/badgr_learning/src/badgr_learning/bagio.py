@@ -122,8 +122,8 @@ def read_streams(path, topics, required, time_source='bag'):
     try:
         bag = rosbag.Bag(path, 'r', skip_index=False)
     except rosbag.ROSBagUnindexedException:
-        raise BagError('%s: bag is unindexed (recording was interrupted?); run `rosbag reindex %s` first'
-                       % (name, name))
+        raise BagError('%s: bag is unindexed or its index is damaged (recording interrupted, or a '
+                       'truncated / corrupt file); try `rosbag reindex %s`' % (name, name))
     except Exception as e:  # truncated header, not a bag, unreadable
         raise BagError('%s: cannot open bag: %s: %s' % (name, type(e).__name__, e))
     try:
@@ -188,8 +188,8 @@ def read_streams(path, topics, required, time_source='bag'):
         except BagError:
             raise
         except Exception as e:  # corrupt chunk, bad compression, truncated data
-            raise BagError('%s: corrupt or truncated bag while reading %s: %s: %s'
-                           % (name, current or 'the first chunk', type(e).__name__, e))
+            raise BagError('%s: corrupt or truncated bag (last good message on %s): %s: %s'
+                           % (name, current or 'none', type(e).__name__, e))
         s.duration_s = bag.get_end_time() - bag.get_start_time() if bag.get_message_count() else 0.0
         s.message_count = bag.get_message_count()
     finally:

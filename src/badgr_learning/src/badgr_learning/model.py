@@ -138,11 +138,23 @@ def model_metadata(model, config=None, manifest_sha256=None, dt=0.25):
     }
 
 
-def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.25, trace_n=64,
-                       check_tol=1e-4):
-    """Write out_dir/model.pt (traced, frozen, optimize_for_inference) and out_dir/model.json.
+def load_for_inference(path):
+    """model.pt -> the module to run: loaded, then torch.jit.optimize_for_inference.
 
-    The traced module is checked against eager for N = 1, 7 and trace_n; returns the max abs difference.
+    model.pt is saved frozen but not optimised: optimize_for_inference folds weights into MKLDNN constants
+    that torch.jit.save writes but torch.jit.load cannot read back ("required keyword attribute 'value' is
+    undefined", torch 2.13), so every consumer optimises after loading (C++:
+    torch::jit::optimize_for_inference(module), torch/csrc/jit/api/module.h).
+    """
+    return torch.jit.optimize_for_inference(torch.jit.load(path, map_location='cpu'))
+
+
+def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.25, trace_n=64,
+                       check_tol=1e-5):
+    """Write out_dir/model.pt (traced with N = trace_n, frozen) and out_dir/model.json.
+
+    The saved file is loaded back both plain and optimised for inference and checked against eager for
+    N = 1, 7 and trace_n; returns the max abs difference of any output.
     """
     model = model.cpu().eval()
     shipped = ShippedModel(model).eval()
@@ -152,25 +164,27 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
     def acts(n):
         r = torch.rand(n, model.horizon, 2, generator=g)
         return model.action_mid - model.action_half + 2 * model.action_half * r
-    with torch.no_grad():
-        traced = torch.jit.trace(shipped, (img, acts(trace_n)), check_trace=False)
-        traced = torch.jit.optimize_for_inference(torch.jit.freeze(traced.eval()))
-        worst = 0.0
-        for n in (1, 7, trace_n):
-            a = acts(n)
-            for _ in range(2):  # the profiling executor specialises on the first runs
-                got = traced(img, a)
-            ref = shipped(img, a)
-            for x, y in zip(got, ref):
-                if x.shape != y.shape:
-                    raise RuntimeError('traced model output shape %s != eager %s for N=%d'
-                                       % (tuple(x.shape), tuple(y.shape), n))
-                worst = max(worst, float((x - y).abs().max()))
-    if worst > check_tol:
-        raise RuntimeError('traced model differs from eager by %.3g > %.1g' % (worst, check_tol))
     os.makedirs(out_dir, exist_ok=True)
     tmp_pt = os.path.join(out_dir, '.model.pt.tmp')
-    torch.jit.save(traced, tmp_pt)
+    with torch.no_grad():
+        traced = torch.jit.trace(shipped, (img, acts(trace_n)), check_trace=False)
+        frozen = torch.jit.freeze(traced.eval())
+        torch.jit.save(frozen, tmp_pt)
+        worst = 0.0
+        for loaded in (torch.jit.load(tmp_pt), load_for_inference(tmp_pt)):
+            for n in (1, 7, trace_n):
+                a = acts(n)
+                for _ in range(2):  # the profiling executor specialises on the first runs
+                    got = loaded(img, a)
+                ref = shipped(img, a)
+                for x, y in zip(got, ref):
+                    if x.shape != y.shape:
+                        raise RuntimeError('traced model output shape %s != eager %s for N=%d'
+                                           % (tuple(x.shape), tuple(y.shape), n))
+                    worst = max(worst, float((x - y).abs().max()))
+    if worst > check_tol:
+        os.remove(tmp_pt)
+        raise RuntimeError('traced model differs from eager by %.3g > %.1g' % (worst, check_tol))
     os.replace(tmp_pt, os.path.join(out_dir, 'model.pt'))
     meta = model_metadata(model, config, manifest_sha256, dt)
     with open(os.path.join(out_dir, 'model.json'), 'w') as f:

@@ -1,0 +1,40 @@
+"""Hand-made dataset files for the dataset / model / training tests."""
+
+import numpy as np
+
+
+def write_h5(path, episodes, dt=0.25, image_fill=None):
+    """A hand-made dataset file. episodes: list of dicts with per-step lists 'collision', optional
+    'bumpy', 'x', 'y', 'yaw', 'linear', 'angular'; the last step of each episode gets done = True."""
+    import h5py
+    cols = {k: [] for k in ('collision', 'bumpy', 'x', 'y', 'yaw', 'linear', 'angular', 'episode')}
+    for e, ep in enumerate(episodes):
+        n = len(ep['collision'])
+        for k, default in (('bumpy', 0), ('x', None), ('y', 0.0), ('yaw', 0.0), ('linear', 1.0),
+                           ('angular', 0.0)):
+            v = ep.get(k)
+            if v is None:
+                v = list(np.arange(n) * 0.25) if k == 'x' else [default] * n
+            cols[k] += list(v)
+        cols['collision'] += list(ep['collision'])
+        cols['episode'] += [e] * n
+    n = len(cols['episode'])
+    ep = np.asarray(cols['episode'])
+    done = np.r_[ep[1:] != ep[:-1], True]
+    img = np.zeros((n, 96, 128, 3), np.uint8)
+    for i in range(n):
+        img[i] = (i * 10) % 256 if image_fill is None else image_fill(i)
+    with h5py.File(path, 'w') as f:
+        f['image'] = img
+        f['commands'] = np.stack([cols['linear'], cols['angular']], 1).astype(np.float32)
+        f['collision'] = np.asarray(cols['collision'], bool)
+        f['bumpy'] = np.asarray(cols['bumpy'], bool)
+        f['bumpiness'] = np.asarray(cols['bumpy'], np.float32)
+        f['position'] = np.stack([cols['x'], cols['y']], 1)
+        f['yaw'] = np.asarray(cols['yaw'], np.float64)
+        f['episode'] = ep.astype(np.int32)
+        f['done'] = done
+        f['stamp'] = np.arange(n) * dt
+        f.attrs['format'] = 'badgr-dataset'
+        f.attrs['dt'] = dt
+    return path

@@ -1,0 +1,113 @@
+"""Horizon windows (done masks, sticky collision, random actions after done), the 50/50 sampler, splits."""
+
+import numpy as np
+import pytest
+import torch
+
+from learning_fixtures import write_h5
+
+from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, split_by_bag
+
+
+@pytest.fixture
+def ds(tmp_path):
+    # episode 0: 5 steps, the last (index 4) a collision; episode 1: 4 steps ending without collision
+    # (a reset); H = 8 so every window runs past its episode's end.
+    p = write_h5(str(tmp_path / 'a.h5'), [
+        {'collision': [0, 0, 0, 0, 1], 'linear': [1.0, 0.9, 0.8, 1.1, 1.2],
+         'angular': [0.1, 0.2, 0.3, 0.4, 0.5]},
+        {'collision': [0, 0, 0, 0], 'bumpy': [0, 1, 1, 0]},
+    ])
+    return WindowDataset([p], horizon=8)
+
+
+def test_window_inside_then_done_after_collision(ds):
+    w = ds.window(2, rand_actions=np.full((8, 2), 0.5))
+    # steps 2, 3, 4 are inside episode 0 (last = 4); h = 3..7 are past it
+    np.testing.assert_array_equal(w['done'], [0, 0, 0, 1, 1, 1, 1, 1])
+    np.testing.assert_allclose(w['actions'][:3], [[0.8, 0.3], [1.1, 0.4], [1.2, 0.5]], atol=1e-6)
+    # after done: uniform random in the limits; rand 0.5 -> the middle (1.0 m/s, 0.0 rad/s)
+    np.testing.assert_allclose(w['actions'][3:], [[1.0, 0.0]] * 5, atol=1e-6)
+    # collision at h = 2 (step 4) stays on (sticky) and is trained on after done: the episode collided
+    np.testing.assert_array_equal(w['collision'], [0, 0, 1, 1, 1, 1, 1, 1])
+    np.testing.assert_array_equal(w['collision_mask'], [1] * 8)
+    # bumpy masked after done
+    np.testing.assert_array_equal(w['bumpy_mask'], [1, 1, 1, 0, 0, 0, 0, 0])
+    # position h is the pose of step 2 + h + 1: steps 3, 4 exist (x = 0.75, 1.0 -> 0.25, 0.5 ahead)
+    np.testing.assert_array_equal(w['position_mask'], [1, 1, 0, 0, 0, 0, 0, 0])
+    np.testing.assert_allclose(w['position'][:2], [[0.25, 0.0], [0.5, 0.0]], atol=1e-6)
+
+
+def test_window_after_reset_masks_collision(ds):
+    # episode 1 = global steps 5..8, no collision: after done the collision label is unknown -> masked
+    w = ds.window(6, rand_actions=np.zeros((8, 2)))
+    np.testing.assert_array_equal(w['done'], [0, 0, 0, 1, 1, 1, 1, 1])
+    np.testing.assert_array_equal(w['collision'], [0] * 8)
+    np.testing.assert_array_equal(w['collision_mask'], [1, 1, 1, 0, 0, 0, 0, 0])
+    np.testing.assert_array_equal(w['bumpy'], [1, 1, 0, 0, 0, 0, 0, 0])
+    # rand 0 -> the lower limits
+    np.testing.assert_allclose(w['actions'][3:], [[0.75, -1.0]] * 5)
+
+
+def test_random_fill_stays_in_limits(ds):
+    item = [ds[0] for _ in range(50)]
+    a = torch.stack([i['actions'] for i in item])[:, 5:]   # window 0: steps 0..4 inside, 5..7 random
+    assert (a[..., 0] >= 0.75).all() and (a[..., 0] <= 1.25).all()
+    assert (a[..., 1] >= -1.0).all() and (a[..., 1] <= 1.0).all()
+    assert a.std(0).min() > 0.05   # really random across draws
+    assert item[0]['image'].dtype == torch.uint8 and item[0]['image'].shape == (96, 128, 3)
+
+
+def test_position_in_start_frame(tmp_path):
+    # start at (1, 2) facing +y (yaw pi/2); next pose (1, 3): 1 m ahead -> (x 1, y 0) in the start frame;
+    # then (0, 3): also 1 m to the left -> (1, 1)
+    p = write_h5(str(tmp_path / 'r.h5'), [{'collision': [0, 0, 0], 'x': [1, 1, 0], 'y': [2, 3, 3],
+                                           'yaw': [np.pi / 2] * 3}])
+    w = WindowDataset([p], horizon=2).window(0)
+    np.testing.assert_allclose(w['position'], [[1, 0], [1, 1]], atol=1e-6)
+
+
+def test_has_collision_flags(ds):
+    # episode 0 collided: every window of it holds the collision (in the horizon); episode 1 never does
+    np.testing.assert_array_equal(ds.has_collision, [1, 1, 1, 1, 1, 0, 0, 0, 0])
+
+
+def test_balanced_sampler_is_50_50():
+    has = np.zeros(1000, bool)
+    has[:10] = True          # 1 % positives
+    s = BalancedCollisionSampler(has, 20000, seed=3)
+    idx = np.asarray(list(s))
+    frac = has[idx].mean()
+    # binomial: std = sqrt(0.25 / 20000) = 0.0035; 0.5 +- 0.02 is > 5 std
+    assert abs(frac - 0.5) < 0.02
+    assert len(set(idx[has[idx]])) == 10      # every positive is drawn
+    s.set_epoch(1)
+    assert list(s)[:50] != idx[:50].tolist()   # a new epoch draws anew
+    s.set_epoch(0)
+    assert list(s) == idx.tolist()             # and the same epoch repeats exactly
+    # one class empty: draws all come from the other
+    assert set(BalancedCollisionSampler(np.zeros(5, bool), 100)) <= set(range(5))
+    # distinct ranks draw different streams
+    assert list(BalancedCollisionSampler(has, 100, seed=3, rank=1)) != list(s)[:100]
+
+
+def test_split_by_bag(tmp_path):
+    files = ['%s/b%d.h5' % (tmp_path, i) for i in range(10)]
+    train, hold = split_by_bag(files, 0.2, seed=1)
+    assert len(hold) == 2 and len(train) == 8 and not set(train) & set(hold)
+    assert split_by_bag(files, 0.2, seed=1) == (train, hold)    # deterministic
+    train, hold = split_by_bag(files, 0.2, holdout_bags=['b3'])
+    assert hold == [files[3]]
+    assert split_by_bag(files[:1], 0.5) == (files[:1], [])      # one bag: nothing to hold out
+    with pytest.raises(ValueError):
+        split_by_bag(files, holdout_bags=['nope'])
+
+
+def test_windows_across_files_keep_episodes_apart(tmp_path):
+    a = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0, 0]}])
+    b = write_h5(str(tmp_path / 'b.h5'), [{'collision': [0, 1]}])
+    d = WindowDataset([a, b], horizon=3)
+    np.testing.assert_array_equal(d.episode, [0, 0, 1, 1])
+    w = d.window(1, rand_actions=np.zeros((3, 2)))
+    np.testing.assert_array_equal(w['done'], [0, 1, 1])          # file a's episode ends at its step 1
+    np.testing.assert_array_equal(w['collision_mask'], [1, 0, 0])  # ... without a collision
