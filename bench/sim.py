@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""Benchmark of the simulated Jackal (badgr_sim): real-time factor with every sensor at its default rate,
+plus physics, camera and LIDAR rates on their own. Prints one JSON object as its last line.
+
+    python bench/sim.py [--world urban] [--seconds 30] [--node]
+
+--node also measures the ROS node (roscore + sim_node at rtf 0, no subscribers) from /clock.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "src", "badgr_sim", "src"))
+
+from badgr_sim import glsetup  # noqa: E402
+
+glsetup.choose_backend()
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from badgr_sim import world as W  # noqa: E402
+from badgr_sim.simulator import SimConfig, Simulator  # noqa: E402
+
+
+def drive(sim, seconds):
+    """Time-correlated random driving like the collector (new command every 0.25 s); returns wall time."""
+    rng = np.random.default_rng(0)
+    steps = int(round(seconds / sim.control_period_s))
+    per_cmd = int(round(0.25 / sim.control_period_s))
+    cmd = (1.0, 0.0)
+    t0 = time.perf_counter()
+    for k in range(steps):
+        if k % per_cmd == 0:
+            cmd = (float(rng.uniform(0.75, 1.25)), float(np.clip(cmd[1] + rng.normal(0, 0.4), -1, 1)))
+        r = sim.step(cmd)
+        for g in r.ground_truth:
+            if g.flipped:
+                sim.reset_pose(*sim.random_free_pose())
+    return time.perf_counter() - t0
+
+
+def library_rtf(world, seconds, **cfg):
+    sim = Simulator(world, SimConfig(**cfg))
+    sim.step((0.0, 0.0))
+    wall = drive(sim, seconds)
+    sim.close()
+    return seconds / wall
+
+
+def component_rates(world):
+    sim = Simulator(world, SimConfig())
+    m, d = sim.model, sim.data
+    d.ctrl[:] = 1.0 / 0.098
+    n = 4000
+    t0 = time.perf_counter()
+    for _ in range(n):
+        mujoco.mj_step(m, d)
+    physics = n / (time.perf_counter() - t0)
+    sim.render()
+    n = 100
+    t0 = time.perf_counter()
+    for _ in range(n):
+        sim.render()
+    camera = n / (time.perf_counter() - t0)
+    n = 500
+    t0 = time.perf_counter()
+    for _ in range(n):
+        sim.scan()
+    lidar = n / (time.perf_counter() - t0)
+    sim.close()
+    return physics, camera, lidar
+
+
+def node_rtf(world_name, seconds):
+    """Start roscore and the node (rtf 0) under a private ROS_HOME/port; rtf from /clock over `seconds`."""
+    env = dict(os.environ)
+    port = 11400 + (os.getpid() % 600)
+    env["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    env["ROS_HOME"] = tempfile.mkdtemp(prefix="badgr-bench-")
+    procs = [subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL)]
+    try:
+        time.sleep(3.0)
+        procs.append(subprocess.Popen(["roslaunch", "--wait", "badgr", "sim.launch", "world:=" + world_name,
+                                       "rtf:=0"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        probe = ("import rospy,time,sys\nfrom rosgraph_msgs.msg import Clock\nrospy.init_node('bench',anonymous=True)\n"
+                 "c=[]\nrospy.Subscriber('/clock',Clock,lambda m:c.append((time.monotonic(),m.clock.to_sec())))\n"
+                 "t=time.monotonic()\nwhile not c and time.monotonic()-t<60: time.sleep(0.1)\n"
+                 "time.sleep(2.0); a=c[-1]; time.sleep(%f); b=c[-1]\n"
+                 "print((b[1]-a[1])/(b[0]-a[0]))\n" % seconds)
+        out = subprocess.run([sys.executable, "-c", probe], env=env, stdout=subprocess.PIPE, text=True,
+                             timeout=seconds + 90)
+        return float(out.stdout.strip().splitlines()[-1])
+    finally:
+        for p in reversed(procs):
+            p.send_signal(2)
+            try:
+                p.wait(20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--world", default="urban")
+    ap.add_argument("--seconds", type=float, default=30.0, help="sim seconds per measurement")
+    ap.add_argument("--node", action="store_true", help="also measure the ROS node")
+    args = ap.parse_args()
+    world = W.generate(args.world, 0)
+    rtf = library_rtf(world, args.seconds)
+    offroad = library_rtf(W.generate("offroad", 0), args.seconds)
+    physics, camera, lidar = component_rates(world)
+    result = {"world": args.world, "real_time_factor": round(rtf, 2), "real_time_factor_offroad": round(offroad, 2),
+              "physics_steps_per_s": round(physics), "physics_real_time_factor": round(physics * 0.005, 1),
+              "camera_fps": round(camera, 1), "lidar_scans_per_s": round(lidar, 1),
+              "camera": "160x120", "lidar_beams": 360, "sim_seconds": args.seconds,
+              "machine": "%s %s, %d cores" % (platform.machine(), platform.system(), os.cpu_count())}
+    if args.node:
+        result["node_real_time_factor"] = round(node_rtf(args.world, min(args.seconds, 20.0)), 2)
+    print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()

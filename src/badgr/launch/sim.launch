@@ -1,0 +1,55 @@
+<launch>
+  <!-- The simulated Jackal, headless by default: `roslaunch badgr sim.launch world:=offroad seed:=3 rtf:=10`.
+       Forwards every argument to badgr_sim/launch/sim.launch (see src/badgr_sim/README.md). -->
+  <arg name="world" default="urban" doc="urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
+  <arg name="seed" default="0" doc="world seed (generated worlds) and sensor-noise seed"/>
+  <arg name="rtf" default="1.0" doc="cap on the real-time factor; 0 = as fast as possible"/>
+  <arg name="start_x" default="" doc="start x in the world frame [m]; empty = the world's free start pose"/>
+  <arg name="start_y" default="" doc="start y in the world frame [m]; empty = the world's start"/>
+  <arg name="start_yaw" default="" doc="start yaw, ENU [rad]; empty = the world's start"/>
+  <arg name="start_paused" default="false" doc="start paused (use sim/pause and sim/step)"/>
+  <arg name="camera_rate" default="10.0" doc="camera frame rate [Hz]"/>
+  <arg name="camera_width" default="160" doc="image width [px]"/>
+  <arg name="camera_height" default="120" doc="image height [px]"/>
+  <arg name="camera_fovy" default="75.0" doc="vertical field of view [deg]"/>
+  <arg name="lidar_rate" default="10.0" doc="LIDAR scan rate [Hz]"/>
+  <arg name="imu_rate" default="100.0" doc="IMU rate [Hz]"/>
+  <arg name="odom_rate" default="50.0" doc="odometry/filtered and odom->base_link TF rate [Hz]"/>
+  <arg name="gps_rate" default="5.0" doc="navsat/fix rate [Hz]"/>
+  <arg name="compass_rate" default="10.0" doc="compass/heading rate [Hz]"/>
+  <arg name="ground_truth_rate" default="50.0" doc="sim/ground_truth/state rate [Hz]"/>
+  <arg name="gps_origin_lat" default="37.915021" doc="latitude of the world origin [deg]"/>
+  <arg name="gps_origin_lon" default="-122.334439" doc="longitude of the world origin [deg]"/>
+  <arg name="auto_reset_on_flip" default="false" doc="teleport to a random free pose when the robot flips"/>
+  <arg name="save_world" default="" doc="if set, write the world description (YAML) to this path"/>
+  <arg name="config" default="$(find badgr_sim)/config/sim.yaml" doc="YAML with the remaining simulator parameters"/>
+  <arg name="output" default="log" doc="screen | log"/>
+  <arg name="gui" default="false" doc="start RViz with badgr.rviz"/>
+
+  <include file="$(find badgr_sim)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="start_paused" value="$(arg start_paused)"/>
+    <arg name="camera_rate" value="$(arg camera_rate)"/>
+    <arg name="camera_width" value="$(arg camera_width)"/>
+    <arg name="camera_height" value="$(arg camera_height)"/>
+    <arg name="camera_fovy" value="$(arg camera_fovy)"/>
+    <arg name="lidar_rate" value="$(arg lidar_rate)"/>
+    <arg name="imu_rate" value="$(arg imu_rate)"/>
+    <arg name="odom_rate" value="$(arg odom_rate)"/>
+    <arg name="gps_rate" value="$(arg gps_rate)"/>
+    <arg name="compass_rate" value="$(arg compass_rate)"/>
+    <arg name="ground_truth_rate" value="$(arg ground_truth_rate)"/>
+    <arg name="gps_origin_lat" value="$(arg gps_origin_lat)"/>
+    <arg name="gps_origin_lon" value="$(arg gps_origin_lon)"/>
+    <arg name="auto_reset_on_flip" value="$(arg auto_reset_on_flip)"/>
+    <arg name="save_world" value="$(arg save_world)"/>
+    <arg name="config" value="$(arg config)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <node if="$(arg gui)" pkg="rviz" type="rviz" name="rviz" args="-d $(find badgr)/rviz/badgr.rviz"/>
+</launch>

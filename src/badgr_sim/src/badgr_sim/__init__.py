@@ -1,0 +1,1 @@
+"""badgr_sim: a MuJoCo Jackal for the BADGR stack (no ROS imports in this library)."""

@@ -1,0 +1,583 @@
+"""The simulated Jackal: MuJoCo physics, skid-steer drive, sensors with noise, ground truth.
+
+``Simulator.step(cmd)`` advances one control period and returns the sensor readings that fell due in it.
+No ROS here: the node in ``nodes/sim_node`` wraps it, and tests drive it directly. With the same world,
+config and seed, a sequence of ``step`` calls is deterministic.
+"""
+import math
+import os
+from dataclasses import dataclass, field, fields
+from typing import List, Optional
+
+import numpy as np
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+import mujoco  # noqa: E402  (MUJOCO_GL must be set before the import)
+
+from . import geo  # noqa: E402
+from . import model as M  # noqa: E402
+from . import world as W  # noqa: E402
+
+
+class ConfigError(ValueError):
+    """An impossible simulator configuration."""
+
+
+@dataclass
+class SimConfig:
+    """Simulator settings; names carry their units. Defaults are close to a real Jackal."""
+    seed: int = 0                        # noise / random-pose seed [-]
+    timestep_s: float = 0.005            # physics step [s]
+    control_rate_hz: float = 100.0       # one step() call = one control period; /clock ticks at this rate
+    # drive (Jackal: 2.0 m/s, ~4 rad/s; base stops when cmd_vel is older than 0.5 s)
+    max_linear_mps: float = 2.0
+    max_angular_radps: float = 4.0
+    accel_linear_mps2: float = 3.0
+    accel_angular_radps2: float = 6.0
+    cmd_timeout_s: float = 0.5
+    track_multiplier: float = 3.6        # skid-steer effective track / geometric track [-]
+    wheel_torque_nm: float = 6.0         # motor torque limit per wheel [N m]
+    # thick grass: resistance torque per wheel while the leading edge pushes into fresh thick grass [N m]
+    thick_grass_torque_nm: float = 9.0
+    thick_grass_recovery_s: float = 120.0  # trampled thick grass stands up again after this [s]
+    # camera
+    camera_enabled: bool = True
+    camera_rate_hz: float = 10.0
+    camera_width: int = 160
+    camera_height: int = 120
+    camera_fovy_deg: float = 75.0
+    # LIDAR
+    lidar_enabled: bool = True
+    lidar_rate_hz: float = 10.0
+    lidar_beams: int = 360
+    lidar_range_min_m: float = 0.1
+    lidar_range_max_m: float = 12.0
+    lidar_noise_m: float = 0.01
+    # IMU
+    imu_rate_hz: float = 100.0
+    gyro_noise_radps: float = 0.005
+    gyro_bias_radps: float = 0.003       # std of the per-run constant gyro bias [rad/s]
+    accel_noise_mps2: float = 0.05
+    orientation_noise_rad: float = 0.005
+    # wheel odometry fused with IMU yaw rate
+    odom_rate_hz: float = 50.0
+    wheel_scale_error: float = 0.02      # std of the per-run wheel-radius calibration error [-]
+    wheel_speed_noise: float = 0.02      # relative white noise on the measured wheel speed [-]
+    # GPS
+    gps_rate_hz: float = 5.0
+    gps_noise_m: float = 0.5             # white noise per axis [m]
+    gps_bias_m: float = 1.0              # std of the slowly wandering bias per axis [m]
+    gps_bias_tau_s: float = 60.0         # correlation time of that bias [s]
+    gps_origin_lat_deg: float = 37.915021
+    gps_origin_lon_deg: float = -122.334439
+    gps_origin_alt_m: float = 0.0
+    # compass
+    compass_rate_hz: float = 10.0
+    compass_noise_rad: float = 0.02
+    compass_bias_rad: float = 0.02       # std of the per-run constant bias [rad]
+    # ground truth
+    ground_truth_rate_hz: float = 50.0
+    flip_angle_deg: float = 60.0
+
+    def validate(self):
+        rates = ("control_rate_hz", "camera_rate_hz", "lidar_rate_hz", "imu_rate_hz", "odom_rate_hz",
+                 "gps_rate_hz", "compass_rate_hz", "ground_truth_rate_hz")
+        if not (0.0005 <= self.timestep_s <= 0.02):
+            raise ConfigError("timestep_s %g is outside [0.0005, 0.02]" % self.timestep_s)
+        for r in rates:
+            v = getattr(self, r)
+            if not (v > 0.0 and v <= 1.0 / self.timestep_s + 1e-9):
+                raise ConfigError("%s = %g must be in (0, 1/timestep_s = %g]" % (r, v, 1.0 / self.timestep_s))
+        for name in ("max_linear_mps", "max_angular_radps", "accel_linear_mps2", "accel_angular_radps2",
+                     "cmd_timeout_s", "track_multiplier", "wheel_torque_nm", "lidar_range_max_m"):
+            if not getattr(self, name) > 0:
+                raise ConfigError("%s must be > 0" % name)
+        if not (8 <= self.camera_width <= 1920 and 8 <= self.camera_height <= 1080):
+            raise ConfigError("camera size %dx%d is outside 8x8 .. 1920x1080"
+                              % (self.camera_width, self.camera_height))
+        if not (10.0 <= self.camera_fovy_deg <= 150.0):
+            raise ConfigError("camera_fovy_deg %g is outside [10, 150]" % self.camera_fovy_deg)
+        if not (1 <= self.lidar_beams <= 4096):
+            raise ConfigError("lidar_beams %d is outside [1, 4096]" % self.lidar_beams)
+        if not (0 <= self.lidar_range_min_m < self.lidar_range_max_m):
+            raise ConfigError("need 0 <= lidar_range_min_m < lidar_range_max_m")
+        for name in ("gyro_noise_radps", "gyro_bias_radps", "accel_noise_mps2", "orientation_noise_rad",
+                     "wheel_scale_error", "wheel_speed_noise", "gps_noise_m", "gps_bias_m", "compass_noise_rad",
+                     "compass_bias_rad", "lidar_noise_m", "thick_grass_torque_nm"):
+            if getattr(self, name) < 0:
+                raise ConfigError("%s must be >= 0" % name)
+        geo.LocalTangentPlane(self.gps_origin_lat_deg, self.gps_origin_lon_deg)
+        return self
+
+    @classmethod
+    def from_dict(cls, d):
+        known = {f.name: f for f in fields(cls)}
+        unknown = sorted(set(d) - set(known))
+        if unknown:
+            raise ConfigError("unknown simulator parameter(s): %s" % ", ".join(unknown))
+        kw = {}
+        for k, v in d.items():
+            t = known[k].type
+            kw[k] = (bool(v) if t in (bool, "bool") else int(v) if t in (int, "int") else float(v))
+        return cls(**kw).validate()
+
+
+@dataclass
+class ImuSample:
+    stamp: float
+    orientation_wxyz: np.ndarray         # imu_link in the world ENU frame
+    angular_velocity: np.ndarray         # imu_link frame [rad/s]
+    linear_acceleration: np.ndarray      # specific force in imu_link, +9.81 z at rest [m/s^2]
+
+
+@dataclass
+class OdomSample:
+    stamp: float
+    x: float                             # odom frame [m]
+    y: float
+    yaw: float                           # [rad]
+    v: float                             # body forward speed from the wheels [m/s]
+    w: float                             # yaw rate from the IMU gyro [rad/s]
+
+
+@dataclass
+class ScanSample:
+    stamp: float
+    ranges: np.ndarray                   # float32 [beams]; +inf where nothing within range_max
+
+
+@dataclass
+class ImageSample:
+    stamp: float
+    rgb: np.ndarray                      # uint8 [height, width, 3]
+
+
+@dataclass
+class GpsSample:
+    stamp: float
+    latitude_deg: float
+    longitude_deg: float
+    altitude_m: float
+    variance_m2: float
+
+
+@dataclass
+class CompassSample:
+    stamp: float
+    heading_rad: float                   # ENU yaw in (-pi, pi]
+    variance_rad2: float
+
+
+@dataclass
+class GroundTruth:
+    stamp: float
+    position: np.ndarray                 # world [m]
+    orientation_wxyz: np.ndarray
+    linear_velocity_body: np.ndarray     # [m/s]
+    angular_velocity_body: np.ndarray    # [rad/s]
+    in_contact: bool                     # touched a solid obstacle since the previous sample
+    contact_geom: str
+    contact_force_n: float
+    terrain: int
+    flipped: bool
+    wheel_speed_mps: float               # mean true wheel rim speed [m/s]
+
+
+@dataclass
+class Readings:
+    """What fell due during one control period (lists are empty when nothing was due)."""
+    time: float
+    imu: List[ImuSample] = field(default_factory=list)
+    odom: List[OdomSample] = field(default_factory=list)
+    scan: List[ScanSample] = field(default_factory=list)
+    image: List[ImageSample] = field(default_factory=list)
+    gps: List[GpsSample] = field(default_factory=list)
+    compass: List[CompassSample] = field(default_factory=list)
+    ground_truth: List[GroundTruth] = field(default_factory=list)
+
+
+def wrap_angle(a):
+    """Wrap to (-pi, pi]."""
+    a = math.fmod(a + math.pi, 2 * math.pi)
+    if a <= 0:
+        a += 2 * math.pi
+    return a - math.pi
+
+
+def quat_yaw(q):
+    w, x, y, z = q
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+class _Schedule:
+    """Fires every ``period`` seconds of sim time (with a tolerance of half a physics step)."""
+
+    def __init__(self, rate_hz, t0, eps):
+        self.period = 1.0 / rate_hz
+        self.next = t0
+        self.eps = eps
+
+    def due(self, t):
+        if t + self.eps >= self.next:
+            self.next += self.period
+            if self.next <= t:           # fell behind (e.g. after a pause): skip, never burst
+                self.next = t + self.period
+            return True
+        return False
+
+
+class Simulator:
+    """A Jackal-like skid-steer robot in a MuJoCo world; see the module docstring."""
+
+    WHEELS = ("front_left", "front_right", "rear_left", "rear_right")
+
+    def __init__(self, world, config=None):
+        self.config = (config or SimConfig()).validate()
+        c = self.config
+        self.world = world
+        self.model, self.terrain, self.heights = M.compile_model(
+            world, timestep=c.timestep_s, camera_fovy_deg=c.camera_fovy_deg)
+        m = self.model
+        m.actuator_forcerange[:, 0] = -c.wheel_torque_nm
+        m.actuator_forcerange[:, 1] = c.wheel_torque_nm
+        self.data = mujoco.MjData(m)
+        self.ltp = geo.LocalTangentPlane(c.gps_origin_lat_deg, c.gps_origin_lon_deg, c.gps_origin_alt_m)
+        self._steps_per_control = max(1, int(round(1.0 / (c.control_rate_hz * c.timestep_s))))
+        self.control_period_s = self._steps_per_control * c.timestep_s
+        self._root_qpos = m.jnt_qposadr[m.joint("root").id]
+        self._root_dof = m.jnt_dofadr[m.joint("root").id]
+        self._wheel_dof = np.array([m.jnt_dofadr[m.joint("wheel_" + n).id] for n in self.WHEELS])
+        self._wheel_left = np.array([1.0, 0.0, 1.0, 0.0])
+        self._body = m.body("base_link").id
+        self._imu_site = m.site("imu").id
+        self._laser_site = m.site("laser").id
+        self._sens = {n: (m.sensor_adr[m.sensor(n).id], m.sensor_dim[m.sensor(n).id])
+                      for n in ("accel", "gyro", "quat")}
+        # geom classification for contact checks
+        robot_bodies = {self._body} | {m.body("wheel_" + n).id for n in self.WHEELS}
+        self._is_robot_geom = np.array([m.geom_bodyid[g] in robot_bodies for g in range(m.ngeom)])
+        self._is_obstacle_geom = np.array([m.geom(g).name.startswith("obs_") for g in range(m.ngeom)])
+        self._obstacle_names = [m.geom(g).name[4:] if self._is_obstacle_geom[g] else "" for g in range(m.ngeom)]
+        # LIDAR rays in the laser (= base_link orientation) frame: angle_min = -pi, increment 2 pi / beams
+        n = c.lidar_beams
+        self.lidar_angle_min = -math.pi
+        self.lidar_angle_increment = 2 * math.pi / n
+        ang = self.lidar_angle_min + self.lidar_angle_increment * np.arange(n)
+        self._ray_local = np.stack([np.cos(ang), np.sin(ang), np.zeros(n)], axis=1)
+        self._ray_vec = np.zeros(3 * n)
+        self._ray_geom = np.zeros(n, np.int32)
+        self._ray_dist = np.zeros(n)
+        self._ray_group = np.zeros(6, np.uint8)
+        self._ray_group[M.GROUP_OBSTACLE] = 1
+        self._ray_group[M.GROUP_TALL_GRASS] = 1
+        # thick grass bookkeeping
+        self._has_thick = bool((self.terrain == W.THICK_GRASS).any())
+        self._trampled = np.full(self.terrain.shape, -np.inf)
+        fx, fy = np.meshgrid(np.linspace(-M.CHASSIS_L / 2, M.CHASSIS_L / 2, 7),
+                             np.linspace(-M.CHASSIS_W / 2, M.CHASSIS_W / 2, 5))
+        self._footprint = np.stack([fx.ravel(), fy.ravel()], 1)
+        self._edge_y = np.linspace(-M.CHASSIS_W / 2 + 0.02, M.CHASSIS_W / 2 - 0.02, 5)
+        self.thick_grass_resistance = 0.0
+        self.renderer = None
+        self._scene_option = None
+        self._rgb = None
+        self._init_state()
+
+    # ------------------------------------------------------------------------------------------- set-up
+    def _init_state(self):
+        c = self.config
+        self.rng = np.random.default_rng([int(c.seed), 1])
+        self.pose_rng = np.random.default_rng([int(c.seed), 2])
+        self.time = 0.0
+        self._cmd = (0.0, 0.0)
+        self._cmd_time = -np.inf
+        self.setpoint = np.zeros(2)        # ramped (v, w) actually sent to the wheels
+        eps = 0.5 * c.timestep_s
+        self._sched = {k: _Schedule(getattr(c, k + "_rate_hz"), 0.0, eps)
+                       for k in ("imu", "odom", "lidar", "camera", "gps", "compass", "ground_truth")}
+        self.gyro_bias = self.rng.normal(0.0, c.gyro_bias_radps, 3)
+        self.wheel_scale = 1.0 + self.rng.normal(0.0, c.wheel_scale_error)
+        self.compass_bias = self.rng.normal(0.0, c.compass_bias_rad)
+        self.gps_bias = self.rng.normal(0.0, c.gps_bias_m, 2)
+        self.odom = np.zeros(3)            # x, y, yaw in the odom frame
+        self._last_gyro = np.zeros(3)
+        self._contact_latch = (False, "", 0.0)
+        self.reset_pose(self.world["start"]["x"], self.world["start"]["y"], self.world["start"]["yaw"])
+
+    def reset_pose(self, x, y, yaw):
+        """Place the robot at rest at (x, y, yaw) in the world. Odometry keeps running (like a real robot
+        carried elsewhere). Raises ValueError if the pose is outside the world."""
+        sx, sy = self.world["size_m"]
+        if not (abs(x) < sx / 2 and abs(y) < sy / 2 and math.isfinite(yaw)):
+            raise ValueError("pose (%g, %g, %g) is outside the world (%g x %g m)" % (x, y, yaw, sx, sy))
+        d = self.data
+        q = self._root_qpos
+        ground = float(self.heights.max()) if self.heights.size else 0.0
+        d.qpos[q:q + 3] = (x, y, M.WHEEL_R + 0.005 + ground)
+        d.qpos[q + 3:q + 7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        d.qvel[:] = 0.0
+        d.qacc_warmstart[:] = 0.0
+        d.ctrl[:] = 0.0
+        d.qfrc_applied[:] = 0.0
+        self.setpoint[:] = 0.0
+        self._cmd = (0.0, 0.0)
+        self._cmd_time = -np.inf
+        self._trampled[:] = -np.inf
+        mujoco.mj_forward(self.model, d)
+
+    def random_free_pose(self, clearance=W.ROBOT_RADIUS_M + 0.3, tries=2000):
+        """A random collision-free pose on drivable ground (not thick grass), from the seeded pose RNG."""
+        sx, sy = self.world["size_m"]
+        for _ in range(tries):
+            x = float(self.pose_rng.uniform(-sx / 2 + 1.0, sx / 2 - 1.0))
+            y = float(self.pose_rng.uniform(-sy / 2 + 1.0, sy / 2 - 1.0))
+            if W.is_free(self.world, x, y, clearance, self.terrain):
+                return x, y, float(self.pose_rng.uniform(-math.pi, math.pi))
+        raise RuntimeError("no free pose found in %d tries" % tries)
+
+    def _ensure_renderer(self):
+        if self.renderer is None:
+            c = self.config
+            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, c.camera_width)
+            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, c.camera_height)
+            self.renderer = mujoco.Renderer(self.model, c.camera_height, c.camera_width)
+            opt = mujoco.MjvOption()
+            opt.geomgroup[:] = 0
+            for g in (M.GROUP_OBSTACLE, M.GROUP_TALL_GRASS, M.GROUP_ROBOT, M.GROUP_VISUAL_GROUND):
+                opt.geomgroup[g] = 1
+            opt.sitegroup[:] = 0
+            self._scene_option = opt
+            self._rgb = np.zeros((c.camera_height, c.camera_width, 3), np.uint8)
+
+    def close(self):
+        if self.renderer is not None:
+            self.renderer.close()
+            self.renderer = None
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    # --------------------------------------------------------------------------------------------- step
+    def set_cmd(self, linear_mps, angular_radps):
+        """A new velocity command, stamped now; it times out after cmd_timeout_s of sim time."""
+        if not (math.isfinite(linear_mps) and math.isfinite(angular_radps)):
+            return   # a NaN command is ignored (the previous one times out)
+        c = self.config
+        self._cmd = (float(np.clip(linear_mps, -c.max_linear_mps, c.max_linear_mps)),
+                     float(np.clip(angular_radps, -c.max_angular_radps, c.max_angular_radps)))
+        self._cmd_time = self.time
+
+    @property
+    def cmd_active(self):
+        return self.time - self._cmd_time <= self.config.cmd_timeout_s + 1e-9
+
+    def step(self, cmd=None):
+        """Advance one control period. ``cmd`` = (linear m/s, angular rad/s) sets a new command first;
+        None keeps the last one (which stops the robot once it is older than cmd_timeout_s)."""
+        if cmd is not None:
+            self.set_cmd(*cmd)
+        c = self.config
+        m, d = self.model, self.data
+        out = Readings(time=self.time)
+        target = np.array(self._cmd if self.cmd_active else (0.0, 0.0))
+        dt = self.control_period_s
+        lim = np.array([c.accel_linear_mps2, c.accel_angular_radps2]) * dt
+        self.setpoint += np.clip(target - self.setpoint, -lim, lim)
+        v, w = self.setpoint
+        half_track = 0.5 * M.TRACK * c.track_multiplier
+        left, right = (v - w * half_track) / M.WHEEL_R, (v + w * half_track) / M.WHEEL_R
+        d.ctrl[:] = np.where(self._wheel_left > 0, left, right)
+        if self._has_thick:
+            self._thick_grass(v)
+        for _ in range(self._steps_per_control):
+            mujoco.mj_step(m, d)
+            self.time += c.timestep_s
+            if d.ncon:
+                self._check_contacts()
+            self._sensors(out)
+        out.time = self.time
+        return out
+
+    def _check_contacts(self):
+        d = self.data
+        g = d.contact.geom[:d.ncon]
+        hit = (self._is_robot_geom[g[:, 0]] & self._is_obstacle_geom[g[:, 1]]) | \
+              (self._is_robot_geom[g[:, 1]] & self._is_obstacle_geom[g[:, 0]])
+        if hit.any():
+            i = int(np.argmax(hit))
+            f6 = np.zeros(6)
+            mujoco.mj_contactForce(self.model, d, i, f6)
+            other = g[i, 1] if self._is_obstacle_geom[g[i, 1]] else g[i, 0]
+            force = abs(float(f6[0]))
+            if not self._contact_latch[0] or force > self._contact_latch[2]:
+                self._contact_latch = (True, self._obstacle_names[other], force)
+
+    def _cell(self, xy):
+        sx, sy = self.world["size_m"]
+        res = self.world["resolution_m"]
+        ny, nx = self.terrain.shape
+        j = np.clip(np.rint((xy[..., 0] + sx / 2) / res).astype(int), 0, nx - 1)
+        i = np.clip(np.rint((xy[..., 1] + sy / 2) / res).astype(int), 0, ny - 1)
+        return i, j
+
+    def _thick_grass(self, v_set):
+        """Thick grass: while the leading edge (in the driving direction) pushes into fresh thick grass, a
+        resistance torque on every wheel (skid-steer sides are chained) opposes its rotation; the cells under
+        the chassis get trampled, so backing out along the own track or turning away is free."""
+        c = self.config
+        d = self.data
+        pos = d.xpos[self._body]
+        R = d.xmat[self._body].reshape(3, 3)
+        rot = R[:2, :2]
+        fp = pos[:2] + self._footprint @ rot.T
+        i, j = self._cell(fp)
+        self._trampled[i, j] = self.time
+        frac = 0.0
+        if abs(v_set) > 0.05:
+            sgn = 1.0 if v_set > 0 else -1.0
+            edge = np.stack([np.full(self._edge_y.size, sgn * (M.CHASSIS_L / 2 + 0.06)), self._edge_y], 1)
+            ep = pos[:2] + edge @ rot.T
+            i, j = self._cell(ep)
+            fresh = (self.terrain[i, j] == W.THICK_GRASS) & (self.time - self._trampled[i, j] >
+                                                            c.thick_grass_recovery_s)
+            frac = float(fresh.mean())
+        self.thick_grass_resistance = frac
+        wq = d.qvel[self._wheel_dof]
+        d.qfrc_applied[self._wheel_dof] = -frac * c.thick_grass_torque_nm * np.tanh(wq / 0.5)
+
+    # ------------------------------------------------------------------------------------------ sensors
+    def _sensors(self, out):
+        t = self.time
+        s = self._sched
+        if s["imu"].due(t):
+            out.imu.append(self._imu(t))
+        if s["odom"].due(t):
+            out.odom.append(self._odom(t))
+        if s["ground_truth"].due(t):
+            out.ground_truth.append(self.ground_truth(t))
+        if s["lidar"].due(t) and self.config.lidar_enabled:
+            out.scan.append(ScanSample(t, self.scan()))
+        if s["camera"].due(t) and self.config.camera_enabled:
+            out.image.append(ImageSample(t, self.render()))
+        if s["gps"].due(t):
+            out.gps.append(self._gps(t))
+        if s["compass"].due(t):
+            out.compass.append(self._compass(t))
+
+    def _imu(self, t):
+        c = self.config
+        sd = self.data.sensordata
+        a0, _ = self._sens["accel"]
+        g0, _ = self._sens["gyro"]
+        q0, _ = self._sens["quat"]
+        gyro = sd[g0:g0 + 3] + self.gyro_bias + self.rng.normal(0.0, c.gyro_noise_radps, 3)
+        accel = sd[a0:a0 + 3] + self.rng.normal(0.0, c.accel_noise_mps2, 3)
+        q = sd[q0:q0 + 4].copy()
+        if c.orientation_noise_rad > 0:
+            e = self.rng.normal(0.0, c.orientation_noise_rad, 3) * 0.5
+            dq = np.array([1.0, e[0], e[1], e[2]])
+            q = _quat_mul(q, dq / np.linalg.norm(dq))
+        self._last_gyro = gyro
+        return ImuSample(t, q, gyro, accel)
+
+    def _odom(self, t):
+        """Wheel speeds (with a calibration error and noise) for the forward speed, the IMU gyro for yaw."""
+        c = self.config
+        wq = self.data.qvel[self._wheel_dof]
+        v = M.WHEEL_R * self.wheel_scale * float(wq.mean())
+        v *= 1.0 + self.rng.normal(0.0, c.wheel_speed_noise)
+        w = float(self._last_gyro[2])
+        dt = self._sched["odom"].period
+        x, y, yaw = self.odom
+        yaw_mid = yaw + 0.5 * w * dt
+        self.odom = np.array([x + v * dt * math.cos(yaw_mid), y + v * dt * math.sin(yaw_mid),
+                              wrap_angle(yaw + w * dt)])
+        return OdomSample(t, float(self.odom[0]), float(self.odom[1]), float(self.odom[2]), v, w)
+
+    def _gps(self, t):
+        c = self.config
+        dt = self._sched["gps"].period
+        if c.gps_bias_tau_s > 0:
+            a = math.exp(-dt / c.gps_bias_tau_s)
+            self.gps_bias = a * self.gps_bias + math.sqrt(1 - a * a) * self.rng.normal(0.0, c.gps_bias_m, 2)
+        p = self.data.xpos[self._body]
+        e = p[0] + self.gps_bias[0] + self.rng.normal(0.0, c.gps_noise_m)
+        n = p[1] + self.gps_bias[1] + self.rng.normal(0.0, c.gps_noise_m)
+        lat, lon, alt = self.ltp.to_geodetic(e, n, p[2] + self.rng.normal(0.0, 2 * c.gps_noise_m))
+        return GpsSample(t, lat, lon, alt, c.gps_noise_m ** 2 + c.gps_bias_m ** 2)
+
+    def _compass(self, t):
+        c = self.config
+        yaw = quat_yaw(self.data.xquat[self._body])
+        h = wrap_angle(yaw + self.compass_bias + self.rng.normal(0.0, c.compass_noise_rad))
+        return CompassSample(t, h, c.compass_noise_rad ** 2 + c.compass_bias_rad ** 2)
+
+    def ground_truth(self, t=None):
+        d = self.data
+        q = self._root_qpos
+        R = d.xmat[self._body].reshape(3, 3)
+        dof = self._root_dof
+        v_world = d.qvel[dof:dof + 3]
+        i, j = self._cell(d.xpos[self._body][:2])
+        contact, name, force = self._contact_latch
+        self._contact_latch = (False, "", 0.0)
+        wheel = float(d.qvel[self._wheel_dof].mean()) * M.WHEEL_R
+        return GroundTruth(self.time if t is None else t, d.qpos[q:q + 3].copy(), d.qpos[q + 3:q + 7].copy(),
+                           R.T @ v_world, d.qvel[dof + 3:dof + 6].copy(), contact, name, force,
+                           int(self.terrain[i, j]), bool(R[2, 2] < math.cos(math.radians(self.config.flip_angle_deg))),
+                           wheel)
+
+    @property
+    def flipped(self):
+        R = self.data.xmat[self._body].reshape(3, 3)
+        return bool(R[2, 2] < math.cos(math.radians(self.config.flip_angle_deg)))
+
+    def scan(self):
+        """One LIDAR sweep: ranges [beams] (float32), +inf where no return; noise added, clipped to range_min."""
+        c = self.config
+        d = self.data
+        R = d.site_xmat[self._laser_site].reshape(3, 3)
+        np.matmul(self._ray_local, R.T, out=self._ray_vec.reshape(-1, 3))
+        mujoco.mj_multiRay(self.model, d, d.site_xpos[self._laser_site], self._ray_vec, self._ray_group, 1, -1,
+                           self._ray_geom, self._ray_dist, None, c.lidar_beams, c.lidar_range_max_m)
+        r = self._ray_dist.copy()
+        miss = self._ray_geom < 0
+        if c.lidar_noise_m > 0:
+            r += self.rng.normal(0.0, c.lidar_noise_m, r.size)
+        r = np.clip(r, c.lidar_range_min_m, c.lidar_range_max_m)
+        r[miss] = np.inf
+        return r.astype(np.float32)
+
+    def render(self):
+        """The front camera image, uint8 [height, width, 3]."""
+        self._ensure_renderer()
+        self.renderer.update_scene(self.data, camera="front", scene_option=self._scene_option)
+        return self.renderer.render(out=self._rgb).copy()
+
+    def camera_intrinsics(self):
+        """(fx, fy, cx, cy) of the pinhole camera [px]."""
+        c = self.config
+        fy = 0.5 * c.camera_height / math.tan(math.radians(c.camera_fovy_deg) / 2)
+        return fy, fy, 0.5 * c.camera_width, 0.5 * c.camera_height
+
+
+def _quat_mul(a, b):
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+
+
+def sensor_frames():
+    """Static transforms base_link -> sensor frames: {frame: (xyz, quaternion wxyz)}.
+    camera_link is x forward (REP 103, pitched down), camera_optical_frame is z forward, x right, y down."""
+    p = math.radians(M.CAMERA_PITCH_DEG)
+    cam = (math.cos(p / 2), 0.0, math.sin(p / 2), 0.0)       # pitch down = +rotation about y
+    optical = (0.5, -0.5, 0.5, -0.5)                           # x forward -> z forward, x right, y down
+    return {"imu_link": (M.IMU_POS, (1.0, 0.0, 0.0, 0.0)),
+            "laser": (M.LASER_POS, (1.0, 0.0, 0.0, 0.0)),
+            "camera_link": (M.CAMERA_POS, cam),
+            "camera_optical_frame": ((0.0, 0.0, 0.0), optical)}

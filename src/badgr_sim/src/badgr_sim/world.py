@@ -1,0 +1,458 @@
+"""World descriptions for the simulated Jackal: generation from (type, seed), YAML load/save, terrain maps.
+
+A world is a plain dictionary (so it round-trips through YAML unchanged):
+
+    name, type, seed          identification; ``seed`` also drives the heightfield noise and grass tufts
+    size_m: [sx, sy]          extent of the ground, centred on the world origin (x east, y north) [m]
+    resolution_m              heightfield / terrain-map cell size [m]
+    start: {x, y, yaw}        free start pose of base_link [m, m, rad]
+    terrain:
+      base: <class>           terrain class of the whole ground before regions are painted
+      regions: [...]          painted in order; each {class, shape: box|circle, center: [x, y],
+                              size: [sx, sy] (box, full lengths) | radius (circle), yaw (box, rad)}
+      roughness_m: {class: amplitude}   heightfield noise amplitude per class [m]
+    obstacles: [...]          solid geoms: {name, kind, shape: box|cylinder|ellipsoid, pos: [x, y, z],
+                              size: MuJoCo half sizes, yaw, rgba}
+    tall_grass: [...]         traversable patches seen by the LIDAR: {shape, center, size|radius, yaw,
+                              spacing_m, height_m}; tufts are placed from (seed, patch index)
+
+Terrain classes match badgr_msgs/SimGroundTruth TERRAIN_*.
+"""
+import copy
+import math
+
+import numpy as np
+import yaml
+
+CONCRETE, GRASS, TALL_GRASS, THICK_GRASS, DIRT = 0, 1, 2, 3, 4
+TERRAIN_IDS = {"concrete": CONCRETE, "grass": GRASS, "tall_grass": TALL_GRASS,
+               "thick_grass": THICK_GRASS, "dirt": DIRT}
+TERRAIN_NAMES = {v: k for k, v in TERRAIN_IDS.items()}
+
+#: default heightfield noise amplitude per terrain class [m]
+DEFAULT_ROUGHNESS_M = {"concrete": 0.0, "grass": 0.02, "tall_grass": 0.006, "thick_grass": 0.008,
+                       "dirt": 0.006}
+
+TEST_WORLDS = ("empty", "wall", "tall_grass", "grass_concrete", "thick_grass")
+GENERATED_WORLDS = ("urban", "offroad")
+WORLD_TYPES = GENERATED_WORLDS + TEST_WORLDS
+
+#: half-diagonal of the robot footprint (0.508 x 0.430 m) plus a margin, used for free-pose checks [m]
+ROBOT_RADIUS_M = 0.34
+
+WALL_RGBA = [0.62, 0.60, 0.58, 1.0]
+
+
+class WorldError(ValueError):
+    """A world description that cannot be built."""
+
+
+def _box(name, kind, x, y, hx, hy, hz, yaw=0.0, rgba=None, z=None):
+    return {"name": name, "kind": kind, "shape": "box", "pos": [float(x), float(y), float(hz if z is None else z)],
+            "size": [float(hx), float(hy), float(hz)], "yaw": float(yaw), "rgba": list(rgba or WALL_RGBA)}
+
+
+def _cyl(name, kind, x, y, r, hz, rgba):
+    return {"name": name, "kind": kind, "shape": "cylinder", "pos": [float(x), float(y), float(hz)],
+            "size": [float(r), float(hz)], "yaw": 0.0, "rgba": list(rgba)}
+
+
+def _ell(name, kind, x, y, rx, ry, rz, z, yaw, rgba):
+    return {"name": name, "kind": kind, "shape": "ellipsoid", "pos": [float(x), float(y), float(z)],
+            "size": [float(rx), float(ry), float(rz)], "yaw": float(yaw), "rgba": list(rgba)}
+
+
+def _perimeter(sx, sy, height=1.0, thick=0.2):
+    hx, hy = sx / 2.0, sy / 2.0
+    return [
+        _box("perimeter_n", "wall", 0.0, hy + thick / 2, hx + thick, thick / 2, height / 2),
+        _box("perimeter_s", "wall", 0.0, -hy - thick / 2, hx + thick, thick / 2, height / 2),
+        _box("perimeter_e", "wall", hx + thick / 2, 0.0, thick / 2, hy, height / 2),
+        _box("perimeter_w", "wall", -hx - thick / 2, 0.0, thick / 2, hy, height / 2),
+    ]
+
+
+def _base_world(name, seed, size, base, resolution=0.1):
+    return {"name": name, "type": name, "seed": int(seed), "size_m": [float(size[0]), float(size[1])],
+            "resolution_m": float(resolution), "start": {"x": 0.0, "y": 0.0, "yaw": 0.0},
+            "terrain": {"base": base, "regions": [], "roughness_m": dict(DEFAULT_ROUGHNESS_M)},
+            "obstacles": _perimeter(*size), "tall_grass": []}
+
+
+# ---------------------------------------------------------------------------------------------- test worlds
+def _test_world(kind, seed):
+    """Small worlds for other packages' tests. The robot starts at the origin facing +x (east)."""
+    if kind == "empty":
+        w = _base_world("empty", seed, (20.0, 20.0), "concrete")
+    elif kind == "wall":
+        # A 0.2 m thick, 1 m high wall whose near face is 3.0 m ahead of base_link (x = 3.0 .. 3.2 m),
+        # spanning y = -3 .. 3 m; the chassis front is 0.254 m ahead of base_link, so 2.746 m of free travel.
+        w = _base_world("wall", seed, (12.0, 12.0), "concrete")
+        w["obstacles"].append(_box("wall", "wall", 3.1, 0.0, 0.1, 3.0, 0.5))
+    elif kind == "tall_grass":
+        # A tall-grass band from x = 3.0 to 4.0 m (y = -3 .. 3 m), then free concrete up to the wall at 8 m.
+        w = _base_world("tall_grass", seed, (16.0, 12.0), "concrete")
+        w["tall_grass"].append({"shape": "box", "center": [3.5, 0.0], "size": [1.0, 6.0], "yaw": 0.0,
+                                "spacing_m": 0.25, "height_m": 0.7})
+        w["terrain"]["regions"].append({"class": "tall_grass", "shape": "box", "center": [3.5, 0.0],
+                                        "size": [1.0, 6.0], "yaw": 0.0})
+    elif kind == "grass_concrete":
+        # Concrete for x < 0, bumpy grass for x >= 0; x in [-12, 12], y in [-5, 5]; start at (-6, 0).
+        w = _base_world("grass_concrete", seed, (24.0, 10.0), "concrete")
+        w["terrain"]["regions"].append({"class": "grass", "shape": "box", "center": [6.0, 0.0],
+                                        "size": [12.0, 10.0], "yaw": 0.0})
+        w["start"] = {"x": -6.0, "y": 0.0, "yaw": 0.0}
+    elif kind == "thick_grass":
+        # Thick grass from x = 2.0 to 6.0 m (y = -4 .. 4 m); concrete elsewhere.
+        w = _base_world("thick_grass", seed, (16.0, 12.0), "concrete")
+        w["terrain"]["regions"].append({"class": "thick_grass", "shape": "box", "center": [4.0, 0.0],
+                                        "size": [4.0, 8.0], "yaw": 0.0})
+    else:
+        raise WorldError("unknown test world %r" % kind)
+    return w
+
+
+# ----------------------------------------------------------------------------------------- generated worlds
+def _free_of(obstacles, x, y, r):
+    for o in obstacles:
+        if _obstacle_distance(o, x, y) < r:
+            return False
+    return True
+
+
+def _obstacle_distance(o, x, y):
+    """Distance from (x, y) to the obstacle's footprint (negative inside) [m]."""
+    ox, oy = o["pos"][0], o["pos"][1]
+    if o["shape"] == "box" or o["shape"] == "ellipsoid":
+        c, s = math.cos(o["yaw"]), math.sin(o["yaw"])
+        lx = c * (x - ox) + s * (y - oy)
+        ly = -s * (x - ox) + c * (y - oy)
+        hx, hy = o["size"][0], o["size"][1]
+        dx, dy = abs(lx) - hx, abs(ly) - hy
+        out = math.hypot(max(dx, 0.0), max(dy, 0.0))
+        return out if out > 0 else max(dx, dy)
+    return math.hypot(x - ox, y - oy) - o["size"][0]
+
+
+def _urban(seed):
+    rng = np.random.default_rng(seed)
+    sx = sy = 40.0
+    w = _base_world("urban", seed, (sx, sy), "grass")
+    w["type"] = "urban"
+    regions = w["terrain"]["regions"]
+    half = sx / 2.0
+    # Path network: 2-3 east-west and 2-3 north-south concrete paths, 2-3.5 m wide, plus one diagonal.
+    xs, ys = [], []
+    for axis, store in ((0, ys), (1, xs)):
+        n = int(rng.integers(2, 4))
+        pos = np.sort(rng.uniform(-half + 5, half - 5, n))
+        for p in pos:
+            width = float(rng.uniform(2.0, 3.5))
+            store.append((float(p), width))
+            if axis == 0:
+                regions.append({"class": "concrete", "shape": "box", "center": [0.0, float(p)],
+                                "size": [sx, width], "yaw": 0.0})
+            else:
+                regions.append({"class": "concrete", "shape": "box", "center": [float(p), 0.0],
+                                "size": [width, sy], "yaw": 0.0})
+    ang = float(rng.uniform(-0.8, 0.8))
+    regions.append({"class": "concrete", "shape": "box", "center": [0.0, 0.0],
+                    "size": [sx * 1.2, float(rng.uniform(1.8, 2.6))], "yaw": ang})
+    plaza = rng.uniform(-half + 6, half - 6, 2)
+    regions.append({"class": "concrete", "shape": "circle", "center": [float(plaza[0]), float(plaza[1])],
+                    "radius": float(rng.uniform(2.5, 4.0))})
+    # Start on the first east-west path, facing east.
+    start = {"x": float(rng.uniform(-half + 4, -half + 10)), "y": ys[0][0], "yaw": 0.0}
+    w["start"] = start
+
+    def on_path(x, y, margin):
+        for p, width in ys:
+            if abs(y - p) < width / 2 + margin:
+                return True
+        for p, width in xs:
+            if abs(x - p) < width / 2 + margin:
+                return True
+        return False
+
+    obstacles = w["obstacles"]
+    keep_clear = [(start["x"], start["y"], 3.0)]
+
+    def place(make, tries, ok):
+        for _ in range(tries):
+            o = make()
+            if ok(o):
+                obstacles.append(o)
+                return o
+        return None
+
+    def clear_of_start(o, r):
+        return all(_obstacle_distance(o, cx, cy) > cr + r for cx, cy, cr in keep_clear)
+
+    # Buildings: big boxes in the grass blocks, off the paths.
+    for i in range(int(rng.integers(4, 7))):
+        def make(i=i):
+            hx, hy = rng.uniform(1.5, 4.0, 2)
+            x, y = rng.uniform(-half + hx + 1, half - hx - 1), rng.uniform(-half + hy + 1, half - hy - 1)
+            color = [float(c) for c in rng.uniform([0.55, 0.35, 0.3], [0.85, 0.6, 0.5])] + [1.0]
+            return _box("building_%d" % i, "building", x, y, hx, hy, float(rng.uniform(2.5, 5.0)), 0.0, color)
+        place(make, 50, lambda o: clear_of_start(o, 0.5) and not any(
+            on_path(o["pos"][0] + dx * o["size"][0], o["pos"][1] + dy * o["size"][1], 0.3)
+            for dx in (-1, 0, 1) for dy in (-1, 0, 1)) and _free_of(obstacles[4:], o["pos"][0], o["pos"][1],
+                                                                     max(o["size"][:2]) + 1.5))
+    # Walls: thin long boxes, some across grass, some bordering paths.
+    for i in range(int(rng.integers(4, 8))):
+        def make(i=i):
+            length = rng.uniform(2.0, 7.0)
+            yaw = float(rng.choice([0.0, math.pi / 2, rng.uniform(-math.pi, math.pi)]))
+            x, y = rng.uniform(-half + 2, half - 2, 2)
+            return _box("wall_%d" % i, "wall", x, y, length / 2, 0.1, float(rng.uniform(0.4, 1.2)), yaw,
+                        [0.7, 0.68, 0.65, 1.0])
+        place(make, 50, lambda o: clear_of_start(o, 0.5) and _free_of(obstacles[4:], o["pos"][0], o["pos"][1],
+                                                                       o["size"][0] + 0.8))
+    # Bushes beside paths and poles along paths' edges.
+    for i in range(int(rng.integers(10, 18))):
+        def make(i=i):
+            r = rng.uniform(0.35, 0.8)
+            x, y = rng.uniform(-half + 1, half - 1, 2)
+            green = [float(rng.uniform(0.1, 0.2)), float(rng.uniform(0.3, 0.45)), float(rng.uniform(0.08, 0.15)),
+                     1.0]
+            return _ell("bush_%d" % i, "bush", x, y, r, r * rng.uniform(0.8, 1.2), r * 0.8, r * 0.5, 0.0, green)
+        place(make, 50, lambda o: clear_of_start(o, 0.3) and _free_of(obstacles, o["pos"][0], o["pos"][1],
+                                                                       o["size"][0] + 0.4))
+    for i in range(int(rng.integers(8, 14))):
+        def make(i=i):
+            p, width = (ys + xs)[int(rng.integers(0, len(ys) + len(xs)))]
+            along = rng.uniform(-half + 1, half - 1)
+            side = rng.choice([-1.0, 1.0]) * (width / 2 + 0.3)
+            if (ys + xs).index((p, width)) < len(ys):
+                x, y = along, p + side
+            else:
+                x, y = p + side, along
+            return _cyl("pole_%d" % i, "pole", x, y, float(rng.uniform(0.05, 0.12)), 1.5,
+                        [0.3, 0.3, 0.32, 1.0])
+        place(make, 50, lambda o: clear_of_start(o, 0.3) and _free_of(obstacles, o["pos"][0], o["pos"][1], 0.6))
+    return w
+
+
+def _offroad(seed):
+    rng = np.random.default_rng(seed)
+    sx = sy = 40.0
+    half = sx / 2.0
+    w = _base_world("offroad", seed, (sx, sy), "dirt")
+    w["type"] = "offroad"
+    regions = w["terrain"]["regions"]
+    start = {"x": float(rng.uniform(-half + 3, -half + 8)), "y": float(rng.uniform(-5, 5)),
+             "yaw": float(rng.uniform(-0.5, 0.5))}
+    w["start"] = start
+    keep = (start["x"], start["y"])
+
+    def far_from_start(x, y, r):
+        return math.hypot(x - keep[0], y - keep[1]) > r + 3.0
+
+    def rand_patch(rmin, rmax):
+        for _ in range(100):
+            r = rng.uniform(rmin, rmax)
+            x, y = rng.uniform(-half + r, half - r, 2)
+            if far_from_start(x, y, r):
+                return float(x), float(y), float(r)
+        return None
+    # Bumpy grass meadows, thick grass patches (stuck) and tall grass patches (LIDAR-visible, traversable).
+    for _ in range(int(rng.integers(3, 6))):
+        p = rand_patch(3.0, 6.0)
+        if p:
+            regions.append({"class": "grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
+    for _ in range(int(rng.integers(3, 5))):
+        p = rand_patch(1.5, 3.0)
+        if p:
+            regions.append({"class": "thick_grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
+    for _ in range(int(rng.integers(4, 7))):
+        p = rand_patch(1.5, 3.5)
+        if p:
+            patch = {"shape": "circle", "center": [p[0], p[1]], "radius": p[2], "spacing_m": 0.45,
+                     "height_m": float(rng.uniform(0.5, 0.9))}
+            w["tall_grass"].append(patch)
+            regions.append({"class": "tall_grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
+    obstacles = w["obstacles"]
+    terrain = terrain_map(w)
+
+    def ok(x, y, r):
+        if not far_from_start(x, y, r) or not _free_of(obstacles, x, y, r + 0.8):
+            return False
+        cls = terrain[int((y + half) / w["resolution_m"]), int((x + half) / w["resolution_m"])] \
+            if abs(x) < half and abs(y) < half else None
+        return cls not in (TALL_GRASS, THICK_GRASS)
+    for i in range(int(rng.integers(18, 30))):
+        for _ in range(50):
+            r = float(rng.uniform(0.12, 0.35))
+            x, y = (float(v) for v in rng.uniform(-half + 1, half - 1, 2))
+            if ok(x, y, r):
+                bark = [float(rng.uniform(0.3, 0.42)), float(rng.uniform(0.22, 0.3)), 0.15, 1.0]
+                obstacles.append(_cyl("tree_%d" % i, "tree", x, y, r, 2.0, bark))
+                break
+    for i in range(int(rng.integers(10, 18))):
+        for _ in range(50):
+            rx, ry = (float(v) for v in rng.uniform(0.25, 0.8, 2))
+            x, y = (float(v) for v in rng.uniform(-half + 1, half - 1, 2))
+            if ok(x, y, max(rx, ry)):
+                grey = float(rng.uniform(0.4, 0.6))
+                rz = float(rng.uniform(0.25, 0.6))
+                obstacles.append(_ell("rock_%d" % i, "rock", x, y, rx, ry, rz, rz * 0.4,
+                                      float(rng.uniform(-math.pi, math.pi)), [grey, grey * 0.95, grey * 0.9, 1.0]))
+                break
+    return w
+
+
+def generate(kind, seed=0):
+    """Build the world description of ``kind`` (urban, offroad or a test world) for ``seed``."""
+    if kind == "urban":
+        return _urban(seed)
+    if kind in ("offroad", "off-road", "off_road"):
+        return _offroad(seed)
+    if kind in TEST_WORLDS:
+        return _test_world(kind, seed)
+    raise WorldError("unknown world type %r (known: %s)" % (kind, ", ".join(WORLD_TYPES)))
+
+
+def save(world, path):
+    with open(path, "w") as f:
+        yaml.safe_dump(world, f, sort_keys=False, default_flow_style=None)
+
+
+def load(path):
+    with open(path) as f:
+        world = yaml.safe_load(f)
+    validate(world)
+    return world
+
+
+def from_spec(spec, seed=0):
+    """A world from a launch-style spec: a type name (urban, offroad, wall, ...) or a path to a YAML file."""
+    if spec.endswith(".yaml") or spec.endswith(".yml"):
+        return load(spec)
+    return generate(spec, seed)
+
+
+def validate(world):
+    """Raise WorldError with a clear message if the description is not usable."""
+    if not isinstance(world, dict):
+        raise WorldError("a world description must be a mapping, got %r" % type(world).__name__)
+    for key in ("name", "seed", "size_m", "resolution_m", "start", "terrain", "obstacles"):
+        if key not in world:
+            raise WorldError("world description lacks %r" % key)
+    sx, sy = world["size_m"]
+    res = world["resolution_m"]
+    if not (sx > 0 and sy > 0 and 0.01 <= res <= 1.0):
+        raise WorldError("bad size_m %r or resolution_m %r" % (world["size_m"], res))
+    if sx / res > 4000 or sy / res > 4000:
+        raise WorldError("heightfield of %.0f x %.0f cells is too large" % (sx / res, sy / res))
+    terrain = world["terrain"]
+    classes = [terrain["base"]] + [r["class"] for r in terrain.get("regions", [])]
+    for c in classes:
+        if c not in TERRAIN_IDS:
+            raise WorldError("unknown terrain class %r (known: %s)" % (c, ", ".join(TERRAIN_IDS)))
+    for o in world["obstacles"]:
+        if o.get("shape") not in ("box", "cylinder", "ellipsoid"):
+            raise WorldError("obstacle %r has unknown shape %r" % (o.get("name"), o.get("shape")))
+    st = world["start"]
+    if abs(st["x"]) > sx / 2 or abs(st["y"]) > sy / 2:
+        raise WorldError("start pose %r is outside the world" % st)
+
+
+def _region_mask(region, X, Y):
+    cx, cy = region["center"]
+    if region["shape"] == "circle":
+        return (X - cx) ** 2 + (Y - cy) ** 2 <= region["radius"] ** 2
+    if region["shape"] == "box":
+        c, s = math.cos(region.get("yaw", 0.0)), math.sin(region.get("yaw", 0.0))
+        lx = c * (X - cx) + s * (Y - cy)
+        ly = -s * (X - cx) + c * (Y - cy)
+        return (np.abs(lx) <= region["size"][0] / 2) & (np.abs(ly) <= region["size"][1] / 2)
+    raise WorldError("region shape %r is not box or circle" % region["shape"])
+
+
+def grid_axes(world):
+    """Cell-centre coordinates (xs, ys) of the terrain map / heightfield grid [m]."""
+    sx, sy = world["size_m"]
+    res = world["resolution_m"]
+    nx, ny = int(round(sx / res)) + 1, int(round(sy / res)) + 1
+    return np.linspace(-sx / 2, sx / 2, nx), np.linspace(-sy / 2, sy / 2, ny)
+
+
+def terrain_map(world):
+    """uint8 array [ny, nx] of TERRAIN_* ids; row i is y = -sy/2 + i * res, column j is x = -sx/2 + j * res."""
+    xs, ys = grid_axes(world)
+    X, Y = np.meshgrid(xs, ys)
+    out = np.full(X.shape, TERRAIN_IDS[world["terrain"]["base"]], np.uint8)
+    for region in world["terrain"].get("regions", []):
+        out[_region_mask(region, X, Y)] = TERRAIN_IDS[region["class"]]
+    return out
+
+
+def heightfield(world, terrain=None):
+    """Heights [m] on the terrain grid: per-class noise amplitude times seeded noise, 0 on concrete."""
+    if terrain is None:
+        terrain = terrain_map(world)
+    rng = np.random.default_rng([int(world["seed"]), 7])
+    noise = rng.random(terrain.shape)
+    # Light 3-tap smoothing keeps bumps a few cells wide, like tufts and ruts rather than needles.
+    noise = (noise + np.roll(noise, 1, 0) + np.roll(noise, 1, 1)) / 3.0
+    rough = dict(DEFAULT_ROUGHNESS_M)
+    rough.update(world["terrain"].get("roughness_m", {}))
+    amp = np.zeros(terrain.shape)
+    for name, cid in TERRAIN_IDS.items():
+        amp[terrain == cid] = float(rough.get(name, 0.0))
+    h = amp * noise
+    # The perimeter cells stay flat so the heightfield's edge has no ledge.
+    h[0, :] = h[-1, :] = h[:, 0] = h[:, -1] = 0.0
+    return h
+
+
+def tall_grass_tufts(world):
+    """List of (x, y, radius, height) of tall-grass tufts, placed deterministically from the world seed."""
+    tufts = []
+    for i, patch in enumerate(world.get("tall_grass", [])):
+        rng = np.random.default_rng([int(world["seed"]), 11, i])
+        spacing = float(patch.get("spacing_m", 0.4))
+        height = float(patch.get("height_m", 0.7))
+        cx, cy = patch["center"]
+        if patch["shape"] == "circle":
+            ext = patch["radius"]
+            hx = hy = ext
+        else:
+            hx, hy = patch["size"][0] / 2, patch["size"][1] / 2
+        gx = np.arange(-hx + spacing / 2, hx, spacing)
+        gy = np.arange(-hy + spacing / 2, hy, spacing)
+        GX, GY = np.meshgrid(gx, gy)
+        GX = GX.ravel() + rng.uniform(-0.35, 0.35, GX.size) * spacing
+        GY = GY.ravel() + rng.uniform(-0.35, 0.35, GY.size) * spacing
+        yaw = patch.get("yaw", 0.0)
+        c, s = math.cos(yaw), math.sin(yaw)
+        X, Y = cx + c * GX - s * GY, cy + s * GX + c * GY
+        if patch["shape"] == "circle":
+            keep = (X - cx) ** 2 + (Y - cy) ** 2 <= patch["radius"] ** 2
+        else:
+            keep = np.ones(X.shape, bool)
+        radii = rng.uniform(0.03, 0.06, X.size)
+        heights = height * rng.uniform(0.7, 1.15, X.size)
+        for x, y, r, h in zip(X[keep], Y[keep], radii[keep], heights[keep]):
+            tufts.append((float(x), float(y), float(r), float(h)))
+    return tufts
+
+
+def is_free(world, x, y, clearance=ROBOT_RADIUS_M, terrain=None):
+    """True if a robot at (x, y) clears every obstacle by ``clearance`` and stands on drivable ground."""
+    sx, sy = world["size_m"]
+    if abs(x) > sx / 2 - clearance or abs(y) > sy / 2 - clearance:
+        return False
+    if not _free_of(world["obstacles"], x, y, clearance):
+        return False
+    if terrain is not None:
+        res = world["resolution_m"]
+        cls = terrain[int(round((y + sy / 2) / res)), int(round((x + sx / 2) / res))]
+        if cls == THICK_GRASS:
+            return False
+    return True
+
+
+def copy_world(world):
+    return copy.deepcopy(world)
