@@ -5,5 +5,25 @@
   <description>C++ MPPI planner nodelet on LibTorch with the BADGR reward; learned, LIDAR and naive policies.</description>
   <maintainer email="dev@badgr.invalid">BADGR developers</maintainer>
   <license>MIT</license>
+
   <buildtool_depend>catkin</buildtool_depend>
+  <!-- Eigen (libeigen3-dev), GeographicLib (libgeographiclib-dev) and LibTorch (the venv's torch wheel)
+       are installed by scripts/install; Debian's rosdep map has no keys for them. -->
+  <depend>badgr_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <exec_depend>badgr_learning</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>badgr_sim</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

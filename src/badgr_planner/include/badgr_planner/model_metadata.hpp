@@ -1,0 +1,48 @@
+/**
+ * @brief model.json: what a shipped model was trained for; the planner refuses a mismatch.
+ */
+#ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_MODEL_METADATA_HPP_
+#define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_MODEL_METADATA_HPP_
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace badgr_planner {
+
+struct ModelMetadata {
+  std::string format;                     ///< must be "badgr-model"
+  int version = 0;                        ///< must be 1
+  int image_height = 0;                   ///< [px]
+  int image_width = 0;                    ///< [px]
+  int image_channels = 0;                 ///< must be 3
+  std::string image_encoding;             ///< must be "rgb8"
+  int horizon = 0;                        ///< H [-]
+  double dt_s = 0.0;                      ///< [s]
+  std::vector<std::string> action_names;  ///< must be ["linear", "angular"]
+  std::array<double, 2> action_low{{0.0, 0.0}};
+  std::array<double, 2> action_high{{0.0, 0.0}};
+  std::vector<std::string> outputs;  ///< must be ["collision_prob", "bumpy_prob", "position"]
+  std::string torch_version;
+  std::string dataset_manifest_sha256;  ///< empty when null
+
+  /// Reads and checks the fixed fields; throws std::runtime_error naming the file and the field.
+  static ModelMetadata load(const std::string& path);
+};
+
+/// What the planner is configured for; a model must match it.
+struct ModelExpectation {
+  int image_height = 96;
+  int image_width = 128;
+  int horizon = 8;
+  double dt_s = 0.25;
+  std::array<double, 2> action_low{{0.75, -1.0}};
+  std::array<double, 2> action_high{{1.25, 1.0}};
+};
+
+/// Throws std::runtime_error listing every field of meta that disagrees with want.
+void checkMetadata(const ModelMetadata& meta, const ModelExpectation& want, const std::string& path);
+
+}  // namespace badgr_planner
+
+#endif  // SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_MODEL_METADATA_HPP_

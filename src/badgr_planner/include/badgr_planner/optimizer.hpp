@@ -1,0 +1,104 @@
+/**
+ * @file optimizer.hpp
+ * @brief The zeroth-order stochastic optimizer of BADGR (Kahn et al., after Nagabandi et al. 2019):
+ * time-correlated samples around the warm-started running estimate, reward-weighted update.
+ */
+#ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_OPTIMIZER_HPP_
+#define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_OPTIMIZER_HPP_
+
+#include "badgr_planner/types.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+
+namespace badgr_planner {
+
+/// How the filter's a~_{-1} is chosen.
+enum class FilterInit {
+  kZero,      ///< the paper: a~_{h<0} = 0 in normalised action units, i.e. the centre of the range
+  kPrevious,  ///< the authors' released code: the running estimate's first action before the shift
+};
+
+/**
+ * @brief Optimizer settings; units in the names. Filled from ROS parameters and checked by validate().
+ */
+struct OptimizerSettings {
+  int num_samples = 4096;  ///< N, sampled action sequences [-]
+  int horizon = 8;         ///< H, steps per sequence [-]
+  double sigma = 1.0;      ///< noise std in units of half the action range [-]
+  double beta = 0.6;       ///< time correlation of the samples, in [0, 1] [-]
+  double gamma = 50.0;     ///< reward sharpness of the update, > 0 [-]
+  std::array<double, kActionDim> action_low{{0.75, -1.0}};  ///< lower limits (m/s, rad/s)
+  std::array<double, kActionDim> action_high{{1.25, 1.0}};  ///< upper limits (m/s, rad/s)
+  /// Which dimensions are planned; the others are held at fixed_action (the released code planned
+  /// only the yaw rate with the linear velocity fixed at 0.8 m/s).
+  std::array<bool, kActionDim> planned{{false, true}};
+  std::array<double, kActionDim> fixed_action{{0.8, 0.0}};  ///< value of unplanned dims (m/s, rad/s)
+  FilterInit filter_init = FilterInit::kZero;
+
+  /// Throws std::invalid_argument with a message naming the bad setting.
+  void validate() const;
+};
+
+/**
+ * @brief MPPI-style optimizer of BADGR's Algorithm 2: one iteration per control step.
+ *
+ * Running estimate a^_{0:H}. sample(): with the shifted estimate m_h = a^_{h+1} (m_{H-1} = a^_{H-1}),
+ * a~^n_h = beta (m_h + eps^n_h) + (1 - beta) a~^n_{h-1}, eps ~ N(0, (sigma * half range)^2), then every
+ * a~ is clipped to the limits. update(): a^ = sum_n exp(gamma (R_n - max R)) a~^n / sum_n exp(...).
+ */
+class Optimizer {
+ public:
+  explicit Optimizer(const OptimizerSettings& settings);
+
+  const OptimizerSettings& settings() const { return settings_; }
+
+  /// Sets the running estimate to the fixed action (unplanned dims) / centre of the range (planned).
+  void reset();
+
+  /// Draws standard-normal noise, N x 2H (zero columns for unplanned dims).
+  void drawNoise(RowMatrixXf& eps);
+  /// Seeds the generator of drawNoise().
+  void seed(std::uint64_t seed) { rng_.seed(seed); }
+
+  /**
+   * @brief Samples N sequences around the shifted running estimate from the given standard-normal
+   * noise (N x 2H, the layout of ActionBatch); eps is scaled by sigma * half the range inside.
+   */
+  void sample(const RowMatrixXf& eps, ActionBatch& actions) const;
+
+  /**
+   * @brief Reward-weighted update of the running estimate from the sampled actions and their rewards.
+   * @return index of the highest reward.
+   * Throws std::invalid_argument on a size mismatch or a non-finite reward.
+   */
+  int update(const ActionBatch& actions, const Eigen::VectorXf& rewards);
+
+  /// The running estimate a^ (H x 2); after update() row 0 is the action to execute.
+  const ActionSequence& mean() const { return mean_; }
+  /// Replaces the running estimate (tests, warm start from elsewhere); must be H x 2.
+  void setMean(const ActionSequence& mean);
+  /// The shifted estimate m_h = a^_{h+1}, m_{H-1} = a^_{H-1} the sampler centres on.
+  ActionSequence shiftedMean() const;
+  /// Changes sigma, beta and gamma at run time (dynamic_reconfigure); validated like the settings.
+  void setSampling(double sigma, double beta, double gamma);
+  /// Normalised weights of the last update (N).
+  const Eigen::VectorXf& weights() const { return weights_; }
+
+ private:
+  OptimizerSettings settings_;
+  ActionSequence mean_;
+  Eigen::VectorXf weights_;
+  std::mt19937_64 rng_;
+};
+
+/// Parses "zero" / "previous"; throws std::invalid_argument otherwise.
+FilterInit filterInitFromString(const std::string& name);
+
+}  // namespace badgr_planner
+
+#endif  // SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_OPTIMIZER_HPP_

@@ -1,0 +1,109 @@
+/**
+ * @brief The ROS shell of the planner: inputs, watchdog, GPS goal, control timer, outputs.
+ * Shared by the nodelet badgr_planner/PlannerNodelet and the node planner_node.
+ */
+#ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_PLANNER_ROS_HPP_
+#define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_PLANNER_ROS_HPP_
+
+#include "badgr_planner/conversions.hpp"
+#include "badgr_planner/geodesy.hpp"
+#include "badgr_planner/lidar_model.hpp"
+#include "badgr_planner/mppi_planner.hpp"
+#include "badgr_planner/watchdog.hpp"
+
+#include <badgr_msgs/Heading.h>
+#include <badgr_msgs/SetGoal.h>
+#include <badgr_planner/PlannerConfig.h>
+#include <dynamic_reconfigure/server.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace badgr_planner {
+
+/// Everything read from the parameter server (private namespace); defaults as documented in README.
+struct PlannerRosSettings {
+  std::string policy = "badgr";          ///< badgr | lidar | naive
+  std::string model_path;                ///< model.pt (policy badgr)
+  std::string goal;                      ///< "lat,lon" or empty (then planner/set_goal)
+  double rate_hz = 4.0;                  ///< control rate [Hz]
+  double goal_radius_m = 2.0;            ///< reached within this distance [m]
+  double max_goal_distance_m = 10000.0;  ///< farther goals are refused [m]
+  double max_age_camera_s = 0.5;         ///< [s]
+  double max_age_scan_s = 0.5;           ///< [s]
+  double max_age_odom_s = 0.5;           ///< [s]
+  double max_age_gps_s = 1.5;            ///< [s]
+  double max_age_heading_s = 1.0;        ///< [s]
+  int image_height = 96;                 ///< [px]
+  int image_width = 128;                 ///< [px]
+  double dt_s = 0.25;                    ///< model step [s]
+  OptimizerSettings optimizer;
+  double alpha_pos = 1.0;
+  double alpha_bumpy = 1.0;
+  double action_magnitude_weight = 0.0;
+  double action_smoothness_weight = 0.0;
+  int seed = -1;        ///< -1: random seed
+  int num_threads = 2;  ///< LibTorch intra-op threads
+  bool profiling_executor = false;
+  LidarModelSettings lidar;
+  LaserPose laser;
+  NaivePolicy naive;
+  int marker_candidates = 64;  ///< candidates drawn in planner/candidates (0 = none)
+
+  /// Reads and validates; throws std::runtime_error naming the parameter.
+  static PlannerRosSettings read(const ros::NodeHandle& pnh);
+};
+
+class PlannerRos {
+ public:
+  /// Reads parameters, loads the model (throws std::runtime_error: refuse to start), starts the timer.
+  PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void imageCallback(const sensor_msgs::ImageConstPtr& msg);
+  void scanCallback(const sensor_msgs::LaserScanConstPtr& msg);
+  void odomCallback(const nav_msgs::OdometryConstPtr& msg);
+  void fixCallback(const sensor_msgs::NavSatFixConstPtr& msg);
+  void headingCallback(const badgr_msgs::HeadingConstPtr& msg);
+  bool setGoal(badgr_msgs::SetGoal::Request& req, badgr_msgs::SetGoal::Response& res);
+  void reconfigure(badgr_planner::PlannerConfig& config, uint32_t level);
+  void control(const ros::TimerEvent& event);
+  void stop(const std::string& why, bool error);
+  /// Empty if the goal is acceptable given the latest fix, else the reason.
+  std::string checkGoal(const GeoPoint& goal) const;
+
+  ros::NodeHandle nh_, pnh_;
+  PlannerRosSettings settings_;
+  std::unique_ptr<MppiPlanner> planner_;  ///< null for the naive policy
+  Watchdog watchdog_;
+
+  ros::Subscriber image_sub_, scan_sub_, odom_sub_, fix_sub_, heading_sub_;
+  ros::Publisher cmd_pub_, plan_pub_, markers_pub_;
+  ros::ServiceServer goal_srv_;
+  ros::Timer timer_;
+  std::unique_ptr<dynamic_reconfigure::Server<badgr_planner::PlannerConfig>> reconfigure_;
+
+  mutable std::mutex input_mutex_;  ///< guards the latest inputs and the goal
+  std::mutex plan_mutex_;           ///< guards the planner (timer vs dynamic_reconfigure)
+  sensor_msgs::ImageConstPtr image_;
+  sensor_msgs::LaserScanConstPtr scan_;
+  std::optional<GeoPoint> fix_;
+  double heading_rad_ = 0.0;
+  std::optional<GeoPoint> goal_;
+  bool goal_reached_ = false;
+  bool goal_new_ = false;
+  std::vector<std::uint8_t> rgb_;
+  Observation obs_;
+};
+
+}  // namespace badgr_planner
+
+#endif  // SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_PLANNER_ROS_HPP_

@@ -1,0 +1,51 @@
+// Minimal "--key value" argument parsing shared by the bench and replay tools.
+#ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_
+#define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_
+
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace badgr_planner {
+
+class ToolArgs {
+ public:
+  ToolArgs(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+      const std::string k = argv[i];
+      if (k.rfind("--", 0) != 0 || i + 1 >= argc)
+        throw std::invalid_argument("arguments are --key value pairs: " + k);
+      values_[k.substr(2)] = argv[++i];
+    }
+  }
+  std::string str(const std::string& k, const std::string& def = "") const {
+    auto it = values_.find(k);
+    if (it != values_.end()) return it->second;
+    if (def.empty()) throw std::invalid_argument("missing --" + k);
+    return def;
+  }
+  double num(const std::string& k, double def) const {
+    auto it = values_.find(k);
+    return it == values_.end() ? def : std::stod(it->second);
+  }
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+template <typename T>
+std::vector<T> readBinary(const std::string& path, size_t count) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::vector<T> v(count);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(count * sizeof(T)));
+  if (static_cast<size_t>(in.gcount()) != count * sizeof(T))
+    throw std::runtime_error(path + " holds fewer than " + std::to_string(count) + " values");
+  return v;
+}
+
+}  // namespace badgr_planner
+
+#endif  // SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_

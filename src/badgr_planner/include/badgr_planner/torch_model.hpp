@@ -1,0 +1,55 @@
+/**
+ * @brief The learned BADGR model (model.pt, TorchScript) behind the EventModel interface.
+ * The LibTorch headers stay inside torch_model.cpp (they cost ~20 s and ~1 GB per translation unit).
+ */
+#ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TORCH_MODEL_HPP_
+#define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TORCH_MODEL_HPP_
+
+#include "badgr_planner/event_model.hpp"
+#include "badgr_planner/model_metadata.hpp"
+
+#include <memory>
+#include <string>
+
+namespace badgr_planner {
+
+struct TorchModelSettings {
+  std::string model_path;           ///< model.pt; model.json must sit beside it
+  int num_threads = 2;              ///< intra-op threads (at::set_num_threads) [-]
+  bool profiling_executor = false;  ///< TorchScript profiling executor (false measured faster here)
+  /// Run torch::jit::optimize_for_inference (freeze + MKLDNN conversion) after loading. A module that
+  /// went through optimize_for_inference in Python cannot be saved and loaded again (its MKLDNN
+  /// constants are not serialised), so the shipped model.pt is frozen only and optimised here.
+  bool optimize_for_inference = true;
+  int warmup_iterations = 3;  ///< forward passes at load time [-]
+  int warmup_samples = 4096;  ///< N of the warm-up passes [-]
+};
+
+class TorchModel : public EventModel {
+ public:
+  /**
+   * @brief Loads model.pt and model.json, checks the metadata against want, warms up.
+   * Throws std::runtime_error with a clear message on a missing file, bad metadata or a failed forward.
+   */
+  TorchModel(const TorchModelSettings& settings, const ModelExpectation& want);
+  ~TorchModel() override;
+  std::string name() const override { return "badgr"; }
+  bool needsImage() const override { return true; }
+  bool needsScan() const override { return false; }
+  void predict(const Observation& obs, const ActionBatch& actions, Predictions& out) override;
+  const ModelMetadata& metadata() const { return meta_; }
+  /// The LibTorch version this binary was built with.
+  static std::string torchVersion();
+  /// Path of model.json for a model.pt path.
+  static std::string metadataPath(const std::string& model_path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  ModelMetadata meta_;
+  ModelExpectation want_;
+};
+
+}  // namespace badgr_planner
+
+#endif  // SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TORCH_MODEL_HPP_

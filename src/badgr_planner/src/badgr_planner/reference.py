@@ -1,0 +1,108 @@
+"""Python reference of the C++ MPPI planner: the same math in torch eager (no rospy).
+
+Used by the tests (C++ and Python choose the same action from the same noise) and by bench/planner.py.
+The optimizer is BADGR's (Kahn et al.), after Nagabandi et al. 2019:
+
+    m_h = a^_{h+1} (h < H-1), m_{H-1} = a^_{H-1}                     (warm start: shifted estimate)
+    a~_h = beta (m_h + eps_h) + (1 - beta) a~_{h-1},  a~_{-1} = 0 (normalised) or a^_0
+    eps_h ~ N(0, (sigma * half range)^2), then a~ clipped to the limits
+    R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum (+ optional action terms)]
+    a^ = sum_n exp(gamma (R_n - max R)) a~_n / sum_n exp(gamma (R_n - max R))
+"""
+
+import math
+
+import torch
+
+
+class ReferencePlanner:
+    """One MPPI iteration per call of step(); model(image, actions) -> (p_coll, p_bum, position)."""
+
+    def __init__(self, model, num_samples=4096, horizon=8, sigma=1.0, beta=0.6, gamma=50.0,
+                 action_low=(0.75, -1.0), action_high=(1.25, 1.0), planned=(False, True),
+                 fixed_action=(0.8, 0.0), filter_init='zero', alpha_pos=1.0, alpha_bumpy=1.0,
+                 action_magnitude_weight=0.0, action_smoothness_weight=0.0, seed=0):
+        if not 0.0 <= beta <= 1.0:
+            raise ValueError('beta must be in [0, 1]')
+        if not gamma > 0.0:
+            raise ValueError('gamma must be > 0')
+        if filter_init not in ('zero', 'previous'):
+            raise ValueError("filter_init must be 'zero' or 'previous'")
+        if not any(planned):
+            raise ValueError('at least one action dimension must be planned')
+        self.model = model
+        self.N, self.H = int(num_samples), int(horizon)
+        self.sigma, self.beta, self.gamma = float(sigma), float(beta), float(gamma)
+        self.low = torch.tensor(action_low, dtype=torch.float32)
+        self.high = torch.tensor(action_high, dtype=torch.float32)
+        self.planned = torch.tensor(planned, dtype=torch.bool)
+        self.fixed = torch.tensor(fixed_action, dtype=torch.float32)
+        self.filter_init = filter_init
+        self.alpha_pos, self.alpha_bumpy = float(alpha_pos), float(alpha_bumpy)
+        self.w_mag, self.w_smooth = float(action_magnitude_weight), float(action_smoothness_weight)
+        self.generator = torch.Generator().manual_seed(int(seed))
+        self.reset()
+
+    def reset(self):
+        centre = 0.5 * (self.low + self.high)
+        self.mean = torch.where(self.planned, centre, self.fixed).expand(self.H, 2).clone()
+
+    def shifted_mean(self):
+        return torch.cat([self.mean[1:], self.mean[-1:]], dim=0)
+
+    def draw_noise(self):
+        eps = torch.randn(self.N, self.H, 2, generator=self.generator)
+        return eps * self.planned.float()
+
+    def sample(self, eps):
+        """eps: standard normal [N, H, 2] -> actions [N, H, 2] (physical units, clipped)."""
+        if tuple(eps.shape) != (self.N, self.H, 2):
+            raise ValueError('eps must be [%d, %d, 2]' % (self.N, self.H))
+        scale = self.sigma * 0.5 * (self.high - self.low)
+        m = self.shifted_mean()
+        prev = (0.5 * (self.low + self.high) if self.filter_init == 'zero' else self.mean[0]).expand(self.N, 2)
+        out = []
+        for h in range(self.H):
+            cur = self.beta * (m[h] + scale * eps[:, h]) + (1.0 - self.beta) * prev
+            out.append(cur)
+            prev = cur
+        a = torch.stack(out, dim=1)
+        a = torch.maximum(torch.minimum(a, self.high), self.low)
+        return torch.where(self.planned, a, self.fixed)
+
+    def reward(self, coll, bump, pos, actions, goal):
+        """The paper's reward per sequence [N]; goal (x, y) in the robot frame."""
+        gx, gy = float(goal[0]), float(goal[1])
+        px, py = pos[..., 0], pos[..., 1]
+        angle = torch.atan2((px * gy - py * gx).abs(), px * gx + py * gy) / math.pi
+        r_coll = coll
+        r_pos = (1.0 - coll) * angle + coll
+        r_bum = (1.0 - coll) * bump + coll
+        cost = r_coll.sum(1) + self.alpha_pos * r_pos.sum(1) + self.alpha_bumpy * r_bum.sum(1)
+        if self.w_mag:
+            amax = max(abs(float(self.low[1])), abs(float(self.high[1])))
+            cost = cost + self.w_mag * ((actions[..., 1] / amax) ** 2).sum(1)
+        if self.w_smooth:
+            rng = float(self.high[1] - self.low[1])
+            cost = cost + self.w_smooth * (((actions[:, 1:, 1] - actions[:, :-1, 1]) / rng) ** 2).sum(1)
+        return -cost
+
+    def update(self, actions, rewards):
+        if not torch.isfinite(rewards).all():
+            raise ValueError('a reward is not finite')
+        best = int(torch.argmax(rewards))
+        w = torch.exp(self.gamma * (rewards - rewards.max()))
+        w = w / w.sum()
+        self.mean = (w[:, None, None] * actions).sum(0)
+        self.weights = w
+        return best
+
+    @torch.no_grad()
+    def step(self, image, goal, eps=None):
+        """image uint8 [1, H, W, 3]; returns the first action (linear, angular) as a tensor [2]."""
+        eps = self.draw_noise() if eps is None else eps
+        self.actions = self.sample(eps)
+        coll, bump, pos = self.model(image, self.actions)
+        self.rewards = self.reward(coll, bump, pos, self.actions, goal)
+        self.best = self.update(self.actions, self.rewards)
+        return self.mean[0].clone()

@@ -1,0 +1,123 @@
+#include "badgr_planner/critics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace badgr_planner {
+namespace {
+constexpr float kPi = 3.14159265358979323846f;
+
+void addWeighted(const RowMatrixXf& terms, double weight, Eigen::VectorXf& costs) {
+  costs += static_cast<float>(weight) * terms.rowwise().sum();
+}
+}  // namespace
+
+RowMatrixXf CollisionCritic::terms(const CriticData& data) const {
+  return data.predictions.collision;
+}
+
+void CollisionCritic::score(CriticData& data) const {
+  addWeighted(data.predictions.collision, weight_, data.costs);
+}
+
+float GoalAngleCritic::angle(float ax, float ay, float bx, float by) {
+  // atan2(|a x b|, a . b) is accurate at 0 and pi, unlike acos of the normalised dot product.
+  return std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
+}
+
+RowMatrixXf GoalAngleCritic::terms(const CriticData& data) const {
+  const Predictions& p = data.predictions;
+  const int N = p.samples(), H = p.horizon();
+  RowMatrixXf out(N, H);
+  const float gx = data.goal.x(), gy = data.goal.y();
+  for (int n = 0; n < N; ++n) {
+    const float* pos = p.position.row(n).data();
+    const float* pc = p.collision.row(n).data();
+    float* o = out.row(n).data();
+    for (int h = 0; h < H; ++h) {
+      const float a = angle(pos[2 * h], pos[2 * h + 1], gx, gy) / kPi;
+      o[h] = (1.0f - pc[h]) * a + pc[h];
+    }
+  }
+  return out;
+}
+
+void GoalAngleCritic::score(CriticData& data) const {
+  addWeighted(terms(data), weight_, data.costs);
+}
+
+RowMatrixXf BumpyCritic::terms(const CriticData& data) const {
+  const auto& pc = data.predictions.collision.array();
+  return ((1.0f - pc) * data.predictions.bumpy.array() + pc).matrix();
+}
+
+void BumpyCritic::score(CriticData& data) const {
+  addWeighted(terms(data), weight_, data.costs);
+}
+
+RowMatrixXf ActionMagnitudeCritic::terms(const CriticData& data) const {
+  const int N = static_cast<int>(data.actions.rows()), H = static_cast<int>(data.actions.cols()) / kActionDim;
+  RowMatrixXf out(N, H);
+  const float s = static_cast<float>(1.0 / angular_max_);
+  for (int h = 0; h < H; ++h)
+    out.col(h) = (data.actions.col(kActionDim * h + kAngular).array() * s).square().matrix();
+  return out;
+}
+
+void ActionMagnitudeCritic::score(CriticData& data) const {
+  addWeighted(terms(data), weight_, data.costs);
+}
+
+RowMatrixXf ActionSmoothnessCritic::terms(const CriticData& data) const {
+  const int N = static_cast<int>(data.actions.rows()), H = static_cast<int>(data.actions.cols()) / kActionDim;
+  RowMatrixXf out = RowMatrixXf::Zero(N, H);
+  const float s = static_cast<float>(1.0 / angular_range_);
+  // Step h holds the change into step h+1; the last step has none (as the released code).
+  for (int h = 0; h + 1 < H; ++h)
+    out.col(h) =
+        ((data.actions.col(kActionDim * (h + 1) + kAngular) - data.actions.col(kActionDim * h + kAngular))
+             .array() *
+         s)
+            .square()
+            .matrix();
+  return out;
+}
+
+void ActionSmoothnessCritic::score(CriticData& data) const {
+  addWeighted(terms(data), weight_, data.costs);
+}
+
+Critic* RewardFunction::find(const std::string& name) {
+  for (auto& c : critics_)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+void RewardFunction::evaluate(const Predictions& predictions, const ActionBatch& actions,
+                              const Eigen::Vector2f& goal, Eigen::VectorXf& rewards) const {
+  const int N = predictions.samples();
+  if (actions.rows() != N || actions.cols() != kActionDim * predictions.horizon() ||
+      predictions.bumpy.rows() != N || predictions.position.rows() != N ||
+      predictions.bumpy.cols() != predictions.horizon() ||
+      predictions.position.cols() != 2 * predictions.horizon())
+    throw std::invalid_argument("RewardFunction: predictions and actions disagree in N or H");
+  costs_.setZero(N);
+  CriticData data{predictions, actions, goal, costs_};
+  for (const auto& c : critics_)
+    if (c->weight() != 0.0) c->score(data);
+  rewards = -costs_;
+}
+
+RewardFunction RewardFunction::paper(double alpha_pos, double alpha_bumpy, double action_magnitude_weight,
+                                     double action_smoothness_weight, double angular_max,
+                                     double angular_range) {
+  RewardFunction r;
+  r.add(std::make_unique<CollisionCritic>(1.0));
+  r.add(std::make_unique<GoalAngleCritic>(alpha_pos));
+  r.add(std::make_unique<BumpyCritic>(alpha_bumpy));
+  r.add(std::make_unique<ActionMagnitudeCritic>(action_magnitude_weight, angular_max));
+  r.add(std::make_unique<ActionSmoothnessCritic>(action_smoothness_weight, angular_range));
+  return r;
+}
+
+}  // namespace badgr_planner

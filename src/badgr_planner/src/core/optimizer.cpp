@@ -1,0 +1,135 @@
+#include "badgr_planner/optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace badgr_planner {
+
+void OptimizerSettings::validate() const {
+  std::ostringstream err;
+  if (num_samples < 1) err << "num_samples must be >= 1 (got " << num_samples << "); ";
+  if (horizon < 1) err << "horizon must be >= 1 (got " << horizon << "); ";
+  if (!(sigma >= 0.0) || !std::isfinite(sigma))
+    err << "sigma must be finite and >= 0 (got " << sigma << "); ";
+  if (!(beta >= 0.0 && beta <= 1.0)) err << "beta must be in [0, 1] (got " << beta << "); ";
+  if (!(gamma > 0.0) || !std::isfinite(gamma)) err << "gamma must be finite and > 0 (got " << gamma << "); ";
+  for (int d = 0; d < kActionDim; ++d) {
+    if (!std::isfinite(action_low[d]) || !std::isfinite(action_high[d]) || !(action_low[d] <= action_high[d]))
+      err << "action limits of dim " << d << " must be finite with low <= high (got " << action_low[d] << ", "
+          << action_high[d] << "); ";
+    if (!planned[d] && !(fixed_action[d] >= action_low[d] && fixed_action[d] <= action_high[d]))
+      err << "fixed action of dim " << d << " (" << fixed_action[d] << ") must lie within the limits ["
+          << action_low[d] << ", " << action_high[d] << "]; ";
+  }
+  if (!planned[0] && !planned[1]) err << "at least one action dimension must be planned; ";
+  const std::string msg = err.str();
+  if (!msg.empty()) throw std::invalid_argument("invalid optimizer settings: " + msg);
+}
+
+FilterInit filterInitFromString(const std::string& name) {
+  if (name == "zero") return FilterInit::kZero;
+  if (name == "previous") return FilterInit::kPrevious;
+  throw std::invalid_argument("filter_init must be 'zero' or 'previous' (got '" + name + "')");
+}
+
+Optimizer::Optimizer(const OptimizerSettings& settings) : settings_(settings), rng_(0) {
+  settings_.validate();
+  reset();
+}
+
+void Optimizer::reset() {
+  mean_.resize(settings_.horizon, kActionDim);
+  for (int d = 0; d < kActionDim; ++d) {
+    const double centre = 0.5 * (settings_.action_low[d] + settings_.action_high[d]);
+    mean_.col(d).setConstant(static_cast<float>(settings_.planned[d] ? centre : settings_.fixed_action[d]));
+  }
+  weights_.resize(0);
+}
+
+void Optimizer::setSampling(double sigma, double beta, double gamma) {
+  OptimizerSettings s = settings_;
+  s.sigma = sigma;
+  s.beta = beta;
+  s.gamma = gamma;
+  s.validate();
+  settings_ = s;
+}
+
+void Optimizer::setMean(const ActionSequence& mean) {
+  if (mean.rows() != settings_.horizon)
+    throw std::invalid_argument("setMean: expected " + std::to_string(settings_.horizon) + " rows");
+  mean_ = mean;
+}
+
+ActionSequence Optimizer::shiftedMean() const {
+  const int H = settings_.horizon;
+  ActionSequence shifted(H, kActionDim);
+  if (H > 1) shifted.topRows(H - 1) = mean_.bottomRows(H - 1);
+  shifted.row(H - 1) = mean_.row(H - 1);
+  return shifted;
+}
+
+void Optimizer::drawNoise(RowMatrixXf& eps) {
+  const int N = settings_.num_samples, H = settings_.horizon;
+  eps.resize(N, kActionDim * H);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (int n = 0; n < N; ++n) {
+    float* row = eps.row(n).data();
+    for (int h = 0; h < H; ++h)
+      for (int d = 0; d < kActionDim; ++d)
+        row[kActionDim * h + d] = settings_.planned[d] ? normal(rng_) : 0.0f;
+  }
+}
+
+void Optimizer::sample(const RowMatrixXf& eps, ActionBatch& actions) const {
+  const int N = settings_.num_samples, H = settings_.horizon;
+  if (eps.rows() != N || eps.cols() != kActionDim * H)
+    throw std::invalid_argument("sample: eps must be " + std::to_string(N) + " x " +
+                                std::to_string(kActionDim * H));
+  const ActionSequence shifted = shiftedMean();
+  actions.resize(N, kActionDim * H);
+  const float beta = static_cast<float>(settings_.beta);
+  for (int d = 0; d < kActionDim; ++d) {
+    const float lo = static_cast<float>(settings_.action_low[d]);
+    const float hi = static_cast<float>(settings_.action_high[d]);
+    if (!settings_.planned[d]) {
+      const float fixed = static_cast<float>(settings_.fixed_action[d]);
+      for (int h = 0; h < H; ++h) actions.col(kActionDim * h + d).setConstant(fixed);
+      continue;
+    }
+    const float scale =
+        static_cast<float>(settings_.sigma * 0.5 * (settings_.action_high[d] - settings_.action_low[d]));
+    // a~_{-1}: the paper's 0 in normalised units (centre of the range), or the released code's a^_0.
+    const float init = settings_.filter_init == FilterInit::kZero ? 0.5f * (lo + hi) : mean_(0, d);
+    // Column-wise over the N samples: Eigen vectorises each step. The recursion uses the unclipped
+    // previous sample, as the paper writes the filter before the clip (and the released code does).
+    Eigen::ArrayXf prev = Eigen::ArrayXf::Constant(N, init);
+    for (int h = 0; h < H; ++h) {
+      const int c = kActionDim * h + d;
+      Eigen::ArrayXf cur = beta * (shifted(h, d) + scale * eps.col(c).array()) + (1.0f - beta) * prev;
+      actions.col(c) = cur.max(lo).min(hi).matrix();
+      prev.swap(cur);
+    }
+  }
+}
+
+int Optimizer::update(const ActionBatch& actions, const Eigen::VectorXf& rewards) {
+  const int N = settings_.num_samples, H = settings_.horizon;
+  if (actions.rows() != N || actions.cols() != kActionDim * H || rewards.size() != N)
+    throw std::invalid_argument("update: actions must be N x 2H and rewards N");
+  if (!rewards.allFinite())
+    throw std::invalid_argument("update: a reward is not finite (NaN/inf model output?)");
+  Eigen::Index best = 0;
+  const float rmax = rewards.maxCoeff(&best);
+  // exp(gamma (R - max R)) is in (0, 1] with at least one 1: no overflow, the sum is >= 1.
+  weights_ = ((rewards.array() - rmax) * static_cast<float>(settings_.gamma)).exp().matrix();
+  weights_ /= weights_.sum();
+  const Eigen::RowVectorXf avg = weights_.transpose() * actions;  // 1 x 2H
+  for (int h = 0; h < H; ++h)
+    for (int d = 0; d < kActionDim; ++d) mean_(h, d) = avg(kActionDim * h + d);
+  return static_cast<int>(best);
+}
+
+}  // namespace badgr_planner

@@ -1,0 +1,110 @@
+#include "badgr_planner/torch_model.hpp"
+
+#include <ATen/Parallel.h>
+#include <torch/script.h>
+#include <torch/version.h>
+
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+namespace badgr_planner {
+
+struct TorchModel::Impl {
+  torch::jit::Module module;
+};
+
+std::string TorchModel::torchVersion() {
+  return TORCH_VERSION;
+}
+
+std::string TorchModel::metadataPath(const std::string& model_path) {
+  const auto slash = model_path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : model_path.substr(0, slash);
+  return dir + "/model.json";
+}
+
+TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectation& want)
+    : impl_(std::make_unique<Impl>()), want_(want) {
+  if (settings.model_path.empty()) throw std::runtime_error("no model path given (parameter 'model')");
+  if (!std::ifstream(settings.model_path).good())
+    throw std::runtime_error("model file " + settings.model_path + " does not exist or cannot be read");
+  const std::string meta_path = metadataPath(settings.model_path);
+  meta_ = ModelMetadata::load(meta_path);
+  checkMetadata(meta_, want_, meta_path);
+  if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
+  at::set_num_threads(settings.num_threads);
+  torch::jit::getProfilingMode() = settings.profiling_executor;
+  try {
+    impl_->module = torch::jit::load(settings.model_path, torch::kCPU);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("cannot load TorchScript model " + settings.model_path + ": " +
+                             e.what_without_backtrace());
+  }
+  impl_->module.eval();
+  if (settings.optimize_for_inference) {
+    try {
+      impl_->module = torch::jit::optimize_for_inference(impl_->module);
+    } catch (const c10::Error& e) {
+      throw std::runtime_error("optimize_for_inference failed on " + settings.model_path + ": " +
+                               e.what_without_backtrace());
+    }
+  }
+  // Warm up at the planner's N: the first passes of a TorchScript graph compile and allocate.
+  std::vector<std::uint8_t> image(static_cast<size_t>(want_.image_height) * want_.image_width * 3, 127);
+  Observation obs;
+  obs.image = image.data();
+  obs.image_height = want_.image_height;
+  obs.image_width = want_.image_width;
+  ActionBatch actions(std::max(1, settings.warmup_samples), kActionDim * want_.horizon);
+  for (int h = 0; h < want_.horizon; ++h) {
+    actions.col(kActionDim * h + kLinear)
+        .setConstant(static_cast<float>(0.5 * (want_.action_low[0] + want_.action_high[0])));
+    actions.col(kActionDim * h + kAngular).setConstant(0.0f);
+  }
+  Predictions pred;
+  for (int i = 0; i < std::max(1, settings.warmup_iterations); ++i) predict(obs, actions, pred);
+}
+
+TorchModel::~TorchModel() = default;
+
+namespace {
+void copyOut(const at::Tensor& t, const std::vector<int64_t>& shape, const char* what, RowMatrixXf& dst) {
+  if (t.sizes().vec() != shape)
+    throw std::runtime_error(std::string("model output '") + what + "' has shape " + c10::str(t.sizes()) +
+                             ", expected " + c10::str(c10::IntArrayRef(shape)));
+  const at::Tensor c = t.to(torch::kFloat32).contiguous();
+  std::memcpy(dst.data(), c.data_ptr<float>(), sizeof(float) * static_cast<size_t>(c.numel()));
+}
+}  // namespace
+
+void TorchModel::predict(const Observation& obs, const ActionBatch& actions, Predictions& out) {
+  const int N = static_cast<int>(actions.rows()), H = want_.horizon;
+  if (actions.cols() != kActionDim * H) throw std::runtime_error("actions must be N x 2H");
+  if (obs.image == nullptr || obs.image_height != want_.image_height || obs.image_width != want_.image_width)
+    throw std::runtime_error("the learned model needs an rgb8 image of " +
+                             std::to_string(want_.image_height) + "x" + std::to_string(want_.image_width));
+  out.resize(N, H);
+  try {
+    c10::InferenceMode guard;
+    // from_blob: no copies of the inputs; the model converts and normalises inside.
+    at::Tensor image = torch::from_blob(const_cast<std::uint8_t*>(obs.image),
+                                        {1, want_.image_height, want_.image_width, 3}, torch::kUInt8);
+    at::Tensor act =
+        torch::from_blob(const_cast<float*>(actions.data()), {N, H, kActionDim}, torch::kFloat32);
+    const auto result = impl_->module.forward({image, act});
+    if (!result.isTuple()) throw std::runtime_error("model forward did not return a tuple");
+    const auto& elems = result.toTupleRef().elements();
+    if (elems.size() != 3) throw std::runtime_error("model forward must return 3 outputs");
+    copyOut(elems[0].toTensor(), {N, H}, "collision_prob", out.collision);
+    copyOut(elems[1].toTensor(), {N, H}, "bumpy_prob", out.bumpy);
+    copyOut(elems[2].toTensor(), {N, H, 2}, "position", out.position);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(std::string("model forward failed: ") + e.what_without_backtrace());
+  }
+  if (!out.collision.allFinite() || !out.bumpy.allFinite() || !out.position.allFinite())
+    throw std::runtime_error("model produced non-finite outputs");
+}
+
+}  // namespace badgr_planner

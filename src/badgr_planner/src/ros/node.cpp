@@ -1,0 +1,13 @@
+#include "badgr_planner/planner_ros.hpp"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "planner");
+  try {
+    badgr_planner::PlannerRos planner(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("planner refuses to start: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

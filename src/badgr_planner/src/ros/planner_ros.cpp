@@ -1,0 +1,388 @@
+#include "badgr_planner/planner_ros.hpp"
+
+#include "badgr_planner/torch_model.hpp"
+
+#include <badgr_msgs/Plan.h>
+#include <boost/make_shared.hpp>
+#include <geometry_msgs/Twist.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace badgr_planner {
+namespace {
+template <typename T>
+T param(const ros::NodeHandle& pnh, const std::string& name, const T& def) {
+  T v = def;
+  pnh.param<T>(name, v, def);
+  return v;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::runtime_error("bad parameter: " + what);
+}
+}  // namespace
+
+PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
+  PlannerRosSettings s;
+  s.policy = param<std::string>(pnh, "policy", s.policy);
+  require(s.policy == "badgr" || s.policy == "lidar" || s.policy == "naive",
+          "~policy must be badgr, lidar or naive (got '" + s.policy + "')");
+  s.model_path = param<std::string>(pnh, "model", s.model_path);
+  s.goal = param<std::string>(pnh, "goal", s.goal);
+  s.rate_hz = param(pnh, "rate", s.rate_hz);
+  require(s.rate_hz > 0.0 && s.rate_hz <= 50.0, "~rate must be in (0, 50] Hz");
+  s.goal_radius_m = param(pnh, "goal_radius_m", s.goal_radius_m);
+  require(s.goal_radius_m > 0.0, "~goal_radius_m must be > 0");
+  s.max_goal_distance_m = param(pnh, "max_goal_distance_m", s.max_goal_distance_m);
+  require(s.max_goal_distance_m > s.goal_radius_m, "~max_goal_distance_m must exceed ~goal_radius_m");
+  s.max_age_camera_s = param(pnh, "max_age_camera_s", s.max_age_camera_s);
+  s.max_age_scan_s = param(pnh, "max_age_scan_s", s.max_age_scan_s);
+  s.max_age_odom_s = param(pnh, "max_age_odom_s", s.max_age_odom_s);
+  s.max_age_gps_s = param(pnh, "max_age_gps_s", s.max_age_gps_s);
+  s.max_age_heading_s = param(pnh, "max_age_heading_s", s.max_age_heading_s);
+  s.image_height = param(pnh, "image_height", s.image_height);
+  s.image_width = param(pnh, "image_width", s.image_width);
+  require(s.image_height > 0 && s.image_width > 0, "~image_height and ~image_width must be > 0");
+  s.dt_s = param(pnh, "dt", s.dt_s);
+  require(s.dt_s > 0.0, "~dt must be > 0");
+
+  OptimizerSettings& o = s.optimizer;
+  o.num_samples = param(pnh, "num_samples", o.num_samples);
+  o.horizon = param(pnh, "horizon", o.horizon);
+  o.sigma = param(pnh, "sigma", o.sigma);
+  o.beta = param(pnh, "beta", o.beta);
+  o.gamma = param(pnh, "gamma", o.gamma);
+  o.action_low[kLinear] = param(pnh, "linear_min_mps", o.action_low[kLinear]);
+  o.action_high[kLinear] = param(pnh, "linear_max_mps", o.action_high[kLinear]);
+  o.action_low[kAngular] = param(pnh, "angular_min_radps", o.action_low[kAngular]);
+  o.action_high[kAngular] = param(pnh, "angular_max_radps", o.action_high[kAngular]);
+  o.planned[kLinear] = param(pnh, "plan_linear", static_cast<bool>(o.planned[kLinear]));
+  o.planned[kAngular] = param(pnh, "plan_angular", static_cast<bool>(o.planned[kAngular]));
+  o.fixed_action[kLinear] = param(pnh, "fixed_linear_mps", o.fixed_action[kLinear]);
+  o.fixed_action[kAngular] = param(pnh, "fixed_angular_radps", o.fixed_action[kAngular]);
+  o.filter_init = filterInitFromString(param<std::string>(pnh, "filter_init", "zero"));
+  try {
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("bad parameter: ") + e.what());
+  }
+  s.alpha_pos = param(pnh, "alpha_pos", s.alpha_pos);
+  s.alpha_bumpy = param(pnh, "alpha_bumpy", s.alpha_bumpy);
+  s.action_magnitude_weight = param(pnh, "action_magnitude_weight", s.action_magnitude_weight);
+  s.action_smoothness_weight = param(pnh, "action_smoothness_weight", s.action_smoothness_weight);
+  require(s.alpha_pos >= 0 && s.alpha_bumpy >= 0 && s.action_magnitude_weight >= 0 &&
+              s.action_smoothness_weight >= 0,
+          "reward weights must be >= 0");
+  s.seed = param(pnh, "seed", s.seed);
+  s.num_threads = param(pnh, "num_threads", s.num_threads);
+  require(s.num_threads >= 1, "~num_threads must be >= 1");
+  s.profiling_executor = param(pnh, "profiling_executor", s.profiling_executor);
+
+  s.lidar.dt_s = s.dt_s;
+  s.lidar.footprint_length_m = param(pnh, "footprint_length_m", s.lidar.footprint_length_m);
+  s.lidar.footprint_width_m = param(pnh, "footprint_width_m", s.lidar.footprint_width_m);
+  s.lidar.footprint_margin_m = param(pnh, "footprint_margin_m", s.lidar.footprint_margin_m);
+  try {
+    s.lidar.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("bad parameter: ") + e.what());
+  }
+  s.laser.x_m = param(pnh, "laser_x_m", s.laser.x_m);
+  s.laser.y_m = param(pnh, "laser_y_m", s.laser.y_m);
+  s.laser.yaw_rad = param(pnh, "laser_yaw_rad", s.laser.yaw_rad);
+  s.naive.gain_per_s = param(pnh, "naive_gain", s.naive.gain_per_s);
+  require(s.naive.gain_per_s > 0.0, "~naive_gain must be > 0");
+  s.naive.linear_mps = o.fixed_action[kLinear];
+  s.naive.angular_max_radps = std::min(std::fabs(o.action_low[kAngular]), std::fabs(o.action_high[kAngular]));
+  s.marker_candidates = param(pnh, "marker_candidates", s.marker_candidates);
+  require(s.marker_candidates >= 0, "~marker_candidates must be >= 0");
+  for (double a :
+       {s.max_age_camera_s, s.max_age_scan_s, s.max_age_odom_s, s.max_age_gps_s, s.max_age_heading_s})
+    require(a > 0.0, "every ~max_age_*_s must be > 0");
+  if (s.policy == "badgr")
+    require(!s.model_path.empty(), "~model (path of model.pt) is required by policy badgr");
+  return s;
+}
+
+PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  settings_ = PlannerRosSettings::read(pnh_);
+  const auto& s = settings_;
+  if (s.policy != "naive") {
+    std::unique_ptr<EventModel> model;
+    if (s.policy == "badgr") {
+      TorchModelSettings ts;
+      ts.model_path = s.model_path;
+      ts.num_threads = s.num_threads;
+      ts.profiling_executor = s.profiling_executor;
+      ts.warmup_samples = s.optimizer.num_samples;
+      ModelExpectation want;
+      want.image_height = s.image_height;
+      want.image_width = s.image_width;
+      want.horizon = s.optimizer.horizon;
+      want.dt_s = s.dt_s;
+      want.action_low = s.optimizer.action_low;
+      want.action_high = s.optimizer.action_high;
+      // Loading (and warming up) here is fine: no topic waits in onInit.
+      auto tm = std::make_unique<TorchModel>(ts, want);
+      ROS_INFO("planner: loaded model %s (trained with torch %s, dataset %s)", s.model_path.c_str(),
+               tm->metadata().torch_version.c_str(),
+               tm->metadata().dataset_manifest_sha256.empty()
+                   ? "unknown"
+                   : tm->metadata().dataset_manifest_sha256.c_str());
+      model = std::move(tm);
+    } else {
+      model = std::make_unique<LidarModel>(s.lidar);
+    }
+    const double angular_max =
+        std::max(std::fabs(s.optimizer.action_low[kAngular]), std::fabs(s.optimizer.action_high[kAngular]));
+    planner_ = std::make_unique<MppiPlanner>(
+        s.optimizer, std::move(model),
+        RewardFunction::paper(s.alpha_pos, s.alpha_bumpy, s.action_magnitude_weight,
+                              s.action_smoothness_weight, angular_max,
+                              s.optimizer.action_high[kAngular] - s.optimizer.action_low[kAngular]));
+    std::random_device entropy;
+    planner_->optimizer().seed(s.seed >= 0 ? static_cast<std::uint64_t>(s.seed) : entropy());
+  }
+
+  watchdog_.addInput("odometry", s.max_age_odom_s);
+  watchdog_.addInput("gps", s.max_age_gps_s);
+  watchdog_.addInput("heading", s.max_age_heading_s);
+  if (s.policy == "badgr") watchdog_.addInput("camera", s.max_age_camera_s);
+  if (s.policy == "lidar") watchdog_.addInput("scan", s.max_age_scan_s);
+
+  if (!s.goal.empty()) {
+    goal_ = parseGoal(s.goal);  // throws std::invalid_argument -> refuse to start
+    goal_new_ = true;
+  }
+
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  plan_pub_ = nh_.advertise<badgr_msgs::Plan>("planner/plan", 1);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner/candidates", 1);
+  if (s.policy == "badgr")
+    image_sub_ = nh_.subscribe("camera/image_raw", 1, &PlannerRos::imageCallback, this);
+  if (s.policy == "lidar") scan_sub_ = nh_.subscribe("scan", 1, &PlannerRos::scanCallback, this);
+  odom_sub_ = nh_.subscribe("odometry/filtered", 5, &PlannerRos::odomCallback, this);
+  fix_sub_ = nh_.subscribe("navsat/fix", 5, &PlannerRos::fixCallback, this);
+  heading_sub_ = nh_.subscribe("compass/heading", 5, &PlannerRos::headingCallback, this);
+  goal_srv_ = nh_.advertiseService("planner/set_goal", &PlannerRos::setGoal, this);
+
+  if (planner_) {
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<badgr_planner::PlannerConfig>>(pnh_);
+    reconfigure_->setCallback(
+        [this](badgr_planner::PlannerConfig& c, uint32_t level) { reconfigure(c, level); });
+  }
+  timer_ = nh_.createTimer(ros::Duration(1.0 / s.rate_hz), &PlannerRos::control, this);
+  ROS_INFO("planner: policy %s, %d samples x %d steps, %.1f Hz, goal %s", s.policy.c_str(),
+           s.optimizer.num_samples, s.optimizer.horizon, s.rate_hz,
+           s.goal.empty() ? "none (call planner/set_goal)" : s.goal.c_str());
+}
+
+void PlannerRos::reconfigure(badgr_planner::PlannerConfig& c, uint32_t /*level*/) {
+  std::lock_guard<std::mutex> lock(plan_mutex_);
+  RewardFunction& r = planner_->reward();
+  r.find("goal_angle")->setWeight(c.alpha_pos);
+  r.find("bumpy")->setWeight(c.alpha_bumpy);
+  r.find("action_magnitude")->setWeight(c.action_magnitude_weight);
+  r.find("action_smoothness")->setWeight(c.action_smoothness_weight);
+  try {
+    planner_->optimizer().setSampling(c.sigma, c.beta, c.gamma);
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR("planner: rejected reconfigure: %s", e.what());
+  }
+  ROS_INFO("planner: alpha_pos %.3f alpha_bumpy %.3f gamma %.2f beta %.2f sigma %.2f", c.alpha_pos,
+           c.alpha_bumpy, c.gamma, c.beta, c.sigma);
+}
+
+void PlannerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  image_ = msg;
+  watchdog_.stamp("camera", msg->header.stamp.toSec());
+}
+
+void PlannerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  scan_ = msg;
+  watchdog_.stamp("scan", msg->header.stamp.toSec());
+}
+
+void PlannerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  watchdog_.stamp("odometry", msg->header.stamp.toSec());
+}
+
+void PlannerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
+  // A fix without a position solution, or with invalid numbers, does not count as fresh.
+  const GeoPoint p{msg->latitude, msg->longitude};
+  if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX || !validateCoordinate(p).empty()) return;
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  fix_ = p;
+  watchdog_.stamp("gps", msg->header.stamp.toSec());
+}
+
+void PlannerRos::headingCallback(const badgr_msgs::HeadingConstPtr& msg) {
+  if (!std::isfinite(msg->heading_rad)) return;
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  heading_rad_ = msg->heading_rad;
+  watchdog_.stamp("heading", msg->header.stamp.toSec());
+}
+
+std::string PlannerRos::checkGoal(const GeoPoint& goal) const {
+  const std::string why = validateCoordinate(goal);
+  if (!why.empty()) return why;
+  if (fix_) {
+    const double d = geodesicDistance(*fix_, goal);
+    if (d > settings_.max_goal_distance_m) {
+      std::ostringstream s;
+      s << "goal is " << d << " m away, more than max_goal_distance_m " << settings_.max_goal_distance_m
+        << " m";
+      return s.str();
+    }
+  }
+  return "";
+}
+
+bool PlannerRos::setGoal(badgr_msgs::SetGoal::Request& req, badgr_msgs::SetGoal::Response& res) {
+  const GeoPoint g{req.latitude_deg, req.longitude_deg};
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  const std::string why = checkGoal(g);
+  if (!why.empty()) {
+    res.accepted = false;
+    res.reason = why;
+    ROS_WARN("planner: refused goal %.7f, %.7f: %s", g.latitude_deg, g.longitude_deg, why.c_str());
+    return true;
+  }
+  goal_ = g;
+  goal_reached_ = false;
+  goal_new_ = true;
+  res.accepted = true;
+  std::ostringstream s;
+  s.precision(9);
+  s << "goal " << g.latitude_deg << ", " << g.longitude_deg;
+  if (fix_)
+    s << " (" << geodesicDistance(*fix_, g) << " m away)";
+  else
+    s << " (no GPS fix yet: distance checked at the first fix)";
+  res.reason = s.str();
+  ROS_INFO("planner: %s", res.reason.c_str());
+  return true;
+}
+
+void PlannerRos::stop(const std::string& why, bool error) {
+  cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+  if (error)
+    ROS_ERROR_THROTTLE(2.0, "planner: stopped: %s", why.c_str());
+  else
+    ROS_WARN_THROTTLE(2.0, "planner: stopped: %s", why.c_str());
+}
+
+void PlannerRos::control(const ros::TimerEvent& /*event*/) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GeoPoint fix, goal;
+  double heading = 0.0;
+  sensor_msgs::ImageConstPtr image;
+  sensor_msgs::LaserScanConstPtr scan;
+  bool reset = false;
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    if (!goal_) {
+      stop("no goal (set ~goal or call planner/set_goal)", false);
+      return;
+    }
+    if (goal_reached_) {
+      cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+      return;
+    }
+    const double now = ros::Time::now().toSec();
+    const auto stale = watchdog_.stale(now);
+    if (!stale.empty()) {
+      stop("stale inputs: " + watchdog_.describe(now), false);
+      return;
+    }
+    fix = *fix_;
+    goal = *goal_;
+    heading = heading_rad_;
+    image = image_;
+    scan = scan_;
+    reset = goal_new_;
+    goal_new_ = false;
+    const std::string why = checkGoal(goal);
+    if (!why.empty()) {
+      stop("goal refused: " + why, true);
+      return;
+    }
+  }
+  const GoalInRobotFrame g = goalInRobotFrame(fix, heading, goal);
+  auto plan = boost::make_shared<badgr_msgs::Plan>();
+  plan->header.stamp = image ? image->header.stamp : (scan ? scan->header.stamp : ros::Time::now());
+  plan->header.frame_id = "base_link";
+  plan->policy = settings_.policy;
+  plan->dt_s = static_cast<float>(settings_.dt_s);
+  plan->goal_distance_m = static_cast<float>(g.distance_m);
+  plan->goal_bearing_rad = static_cast<float>(g.bearing_rad);
+  if (g.distance_m <= settings_.goal_radius_m) {
+    {
+      std::lock_guard<std::mutex> lock(input_mutex_);
+      goal_reached_ = true;
+    }
+    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+    plan->goal_reached = true;
+    plan_pub_.publish(plan);
+    ROS_INFO("planner: goal reached (%.2f m <= %.2f m); stopped", g.distance_m, settings_.goal_radius_m);
+    return;
+  }
+  const Eigen::Vector2f goal_xy = g.position.cast<float>();
+  Eigen::Vector2f action;
+  if (!planner_) {
+    action = settings_.naive.action(goal_xy);
+    plan->linear_mps = {action(0)};
+    plan->angular_radps = {action(1)};
+    plan->num_samples = 1;
+  } else {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    try {
+      if (reset) planner_->optimizer().reset();
+      if (settings_.policy == "badgr") {
+        Conversions::imageToRgb(*image, settings_.image_height, settings_.image_width, rgb_);
+        obs_.image = rgb_.data();
+        obs_.image_height = settings_.image_height;
+        obs_.image_width = settings_.image_width;
+      } else {
+        Conversions::scanToPoints(*scan, settings_.laser, obs_.scan_points);
+      }
+      const PlanResult r = planner_->step(obs_, goal_xy);
+      action = r.action;
+      const int H = settings_.optimizer.horizon;
+      const Predictions& p = planner_->predictions();
+      for (int h = 0; h < H; ++h) {
+        plan->linear_mps.push_back(r.plan(h, kLinear));
+        plan->angular_radps.push_back(r.plan(h, kAngular));
+        plan->collision_prob.push_back(p.collision(r.best_index, h));
+        plan->bumpy_prob.push_back(p.bumpy(r.best_index, h));
+        plan->position_x_m.push_back(p.position(r.best_index, 2 * h));
+        plan->position_y_m.push_back(p.position(r.best_index, 2 * h + 1));
+      }
+      plan->reward = r.best_reward;
+      plan->num_samples = static_cast<uint32_t>(settings_.optimizer.num_samples);
+      if (settings_.marker_candidates > 0 && markers_pub_.getNumSubscribers() > 0)
+        markers_pub_.publish(Conversions::candidatesToMarkers(p, r.best_index, settings_.marker_candidates,
+                                                              goal_xy, plan->header));
+    } catch (const std::exception& e) {
+      stop(std::string("model error: ") + e.what(), true);
+      return;
+    }
+  }
+  auto cmd = boost::make_shared<geometry_msgs::Twist>();
+  cmd->linear.x = action(0);
+  cmd->angular.z = action(1);
+  cmd_pub_.publish(cmd);
+  plan->planning_time_ms = static_cast<float>(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  plan_pub_.publish(plan);
+}
+
+}  // namespace badgr_planner

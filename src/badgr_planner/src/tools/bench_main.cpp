@@ -1,0 +1,71 @@
+// Latency of full planning steps (sampling + model + reward + update) with the learned model.
+// Usage: badgr_planner_bench --model model.pt [--iters 200] [--warmup 20] [--samples 4096] [--threads 2]
+//        [--profiling 0]. Prints one JSON object.
+#include "badgr_planner/mppi_planner.hpp"
+#include "badgr_planner/torch_model.hpp"
+#include "badgr_planner/tool_args.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace bp = badgr_planner;
+
+namespace {
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const bp::ToolArgs args(argc, argv);
+    bp::TorchModelSettings ts;
+    ts.model_path = args.str("model");
+    ts.num_threads = static_cast<int>(args.num("threads", 2));
+    ts.profiling_executor = args.num("profiling", 0) != 0;
+    ts.optimize_for_inference = args.num("optimize", 1) != 0;
+    bp::OptimizerSettings os;
+    os.num_samples = static_cast<int>(args.num("samples", 4096));
+    ts.warmup_samples = os.num_samples;
+    const int iters = static_cast<int>(args.num("iters", 200));
+    const int warmup = static_cast<int>(args.num("warmup", 20));
+    bp::ModelExpectation want;
+    auto model = std::make_unique<bp::TorchModel>(ts, want);
+    bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
+    planner.optimizer().seed(3);
+    std::mt19937 rng(5);
+    std::vector<std::uint8_t> image(96 * 128 * 3);
+    for (auto& b : image) b = static_cast<std::uint8_t>(rng() & 0xff);
+    bp::Observation obs;
+    obs.image = image.data();
+    obs.image_height = 96;
+    obs.image_width = 128;
+    std::vector<double> total, model_ms, rest;
+    for (int i = 0; i < warmup + iters; ++i) {
+      const auto r = planner.step(obs, Eigen::Vector2f(20.0f, 5.0f));
+      if (i < warmup) continue;
+      total.push_back(r.total_ms);
+      model_ms.push_back(r.model_ms);
+      rest.push_back(r.total_ms - r.model_ms);
+    }
+    std::printf(
+        "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
+        "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"iters\": %d, \"threads\": %d, \"profiling\": %d, "
+        "\"optimize_for_inference\": %d}\n",
+        percentile(total, 0.5), percentile(total, 0.99),
+        std::accumulate(total.begin(), total.end(), 0.0) / total.size(), percentile(model_ms, 0.5),
+        percentile(rest, 0.5), os.num_samples, iters, ts.num_threads, ts.profiling_executor ? 1 : 0,
+        ts.optimize_for_inference ? 1 : 0);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,129 @@
+"""The Python reference planner: hand arithmetic, and the same action as the C++ core from the same noise."""
+import math
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import pytest
+import torch
+
+from badgr_planner.reference import ReferencePlanner
+
+
+def _find_tool(name):
+    """The C++ tool built by this workspace (devel or install space on CMAKE_PREFIX_PATH)."""
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
+        path = os.path.join(prefix, 'lib', 'badgr_planner', name)
+        if prefix and os.access(path, os.X_OK):
+            return path
+    raise AssertionError('%s not found under CMAKE_PREFIX_PATH: build the workspace and source its setup' % name)
+
+
+def _const_model(coll=0.0, bump=0.0):
+    """Positions from unicycle kinematics; constant event probabilities."""
+    def model(image, actions):
+        n, h, _ = actions.shape
+        yaw = torch.cumsum(actions[..., 1] * 0.25, dim=1)
+        mid = yaw - 0.5 * actions[..., 1] * 0.25
+        x = torch.cumsum(actions[..., 0] * 0.25 * torch.cos(mid), dim=1)
+        y = torch.cumsum(actions[..., 0] * 0.25 * torch.sin(mid), dim=1)
+        return torch.full((n, h), coll), torch.full((n, h), bump), torch.stack([x, y], -1)
+    return model
+
+
+def test_filter_hand_arithmetic():
+    p = ReferencePlanner(_const_model(), num_samples=1, horizon=3)
+    p.mean = torch.tensor([[0.8, 0.0], [0.8, 0.5], [0.8, -0.5]])
+    eps = torch.zeros(1, 3, 2)
+    eps[0, :, 1] = torch.tensor([0.1, -0.2, 0.3])
+    a = p.sample(eps)
+    # 0.6 (0.5 + 0.1) = 0.36; 0.6 (-0.7) + 0.4 * 0.36 = -0.276; 0.6 (-0.2) + 0.4 (-0.276) = -0.2304
+    assert a[0, :, 1].tolist() == pytest.approx([0.36, -0.276, -0.2304], abs=1e-6)
+    assert a[0, :, 0].tolist() == pytest.approx([0.8] * 3)
+
+
+def test_reward_collision_dominates():
+    p = ReferencePlanner(_const_model(), num_samples=2, horizon=1, alpha_pos=2.0, alpha_bumpy=3.0)
+    coll = torch.tensor([[1.0], [0.0]])
+    bump = torch.tensor([[0.0], [1.0]])
+    pos = torch.tensor([[[1.0, 0.0]], [[-1.0, 0.0]]])
+    r = p.reward(coll, bump, pos, torch.zeros(2, 1, 2), (5.0, 0.0))
+    # collided: -(1 + 2 + 3) = -6; worst free: -(0 + 2 * 1 + 3 * 1) = -5
+    assert r.tolist() == pytest.approx([-6.0, -5.0])
+
+
+def test_turns_towards_the_goal():
+    # Goal 90 deg to the left, nothing to avoid: a few steps must command a left turn (> 0.5 rad/s).
+    p = ReferencePlanner(_const_model(), num_samples=512, seed=3)
+    img = torch.zeros(1, 96, 128, 3, dtype=torch.uint8)
+    for _ in range(3):
+        a = p.step(img, (0.0, 10.0))
+    assert float(a[1]) > 0.5
+    assert float(a[0]) == pytest.approx(0.8)
+
+
+def test_rejects_bad_settings():
+    with pytest.raises(ValueError):
+        ReferencePlanner(_const_model(), beta=1.5)
+    with pytest.raises(ValueError):
+        ReferencePlanner(_const_model(), planned=(False, False))
+
+
+def _export(out_dir, seed):
+    import importlib.util
+    here = os.path.dirname(os.path.abspath(__file__))
+    spec = importlib.util.spec_from_file_location(
+        'export_model', os.path.join(here, '..', '..', 'scripts', 'export_model.py'))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.export(out_dir, seed=seed)
+    return os.path.join(out_dir, 'model.pt')
+
+
+@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma', [
+    ((8.0, 3.0), 'zero', 0, 50.0),
+    ((-2.0, -6.0), 'previous', 1, 5.0),
+])
+def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma):
+    tool = _find_tool('badgr_planner_replay')
+    N, H = 1024, 8
+    with tempfile.TemporaryDirectory() as d:
+        model_path = _export(d, seed=11)
+        rng = np.random.default_rng(5)
+        img = rng.integers(0, 256, (96, 128, 3), dtype=np.uint8)
+        eps = rng.standard_normal((N, H, 2)).astype(np.float32)
+        if not plan_linear:
+            eps[..., 0] = 0.0
+        mean = np.stack([np.full(H, 0.8 if not plan_linear else 1.1), np.linspace(-0.5, 0.7, H)], 1)
+        mean = mean.astype(np.float32)
+        img.tofile(os.path.join(d, 'img.u8'))
+        eps.tofile(os.path.join(d, 'eps.f32'))
+        mean.tofile(os.path.join(d, 'mean.f32'))
+        out = os.path.join(d, 'out.f32')
+        args = [tool, '--model', model_path, '--image', os.path.join(d, 'img.u8'),
+                '--eps', os.path.join(d, 'eps.f32'), '--mean', os.path.join(d, 'mean.f32'), '--out', out,
+                '--samples', str(N), '--horizon', str(H), '--goal_x', str(goal[0]), '--goal_y', str(goal[1]),
+                '--filter_init', filter_init, '--plan_linear', str(plan_linear), '--gamma', str(gamma),
+                '--alpha_pos', '1.5', '--alpha_bumpy', '0.7']
+        res = subprocess.run(args, capture_output=True, text=True, timeout=120)
+        assert res.returncode == 0, res.stderr
+        raw = np.fromfile(out, dtype=np.float32)
+        cpp_mean = raw[:2 * H].reshape(H, 2)
+        cpp_rewards = raw[2 * H:2 * H + N]
+        cpp_actions = raw[2 * H + N:].reshape(N, H, 2)
+
+        model = torch.jit.load(model_path)
+        model = torch.jit.optimize_for_inference(model)
+        p = ReferencePlanner(model, num_samples=N, horizon=H, gamma=gamma, filter_init=filter_init,
+                             planned=(bool(plan_linear), True), alpha_pos=1.5, alpha_bumpy=0.7)
+        p.mean = torch.from_numpy(mean.copy())
+        a = p.step(torch.from_numpy(img[None].copy()), goal, eps=torch.from_numpy(eps))
+        np.testing.assert_allclose(cpp_actions, p.actions.numpy(), atol=1e-6)
+        np.testing.assert_allclose(cpp_rewards, p.rewards.numpy(), atol=1e-4)
+        np.testing.assert_allclose(cpp_mean, p.mean.numpy(), atol=1e-4)
+        assert abs(float(a[1]) - cpp_mean[0, 1]) < 1e-4
+        # Not a degenerate case: the weights are spread (more than one sample counts) and the update moved
+        # the first action away from where the shifted mean put it.
+        assert float((p.weights > 1e-3).sum()) >= 2
+        assert not math.isclose(float(a[1]), float(mean[1, 1]), abs_tol=1e-3)

@@ -1,0 +1,97 @@
+// LIDAR baseline model: unicycle kinematics and footprint collision; the naive policy.
+#include "badgr_planner/lidar_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace bp = badgr_planner;
+
+TEST(LidarModel, StraightRollout) {
+  bp::ActionBatch a(1, 4);
+  a << 0.8f, 0.0f, 1.0f, 0.0f;
+  bp::RowMatrixXf p, yaw;
+  bp::LidarModel::rollout(a, 0.25, p, yaw);
+  // x_0 = 0.8 * 0.25 = 0.2; x_1 = 0.2 + 1.0 * 0.25 = 0.45
+  EXPECT_NEAR(p(0, 0), 0.2f, 1e-6);
+  EXPECT_NEAR(p(0, 2), 0.45f, 1e-6);
+  EXPECT_NEAR(p(0, 3), 0.0f, 1e-6);
+}
+
+TEST(LidarModel, TurningRolloutFollowsTheArc) {
+  // v = 1 m/s, w = 1 rad/s for 8 steps of 0.25 s = 2 rad of a circle of radius 1 about (0, 1):
+  // the exact arc ends at (sin 2, 1 - cos 2) = (0.909, 1.416). The midpoint rule moves v dt = 0.25 m along
+  // each chord's direction, while the chord is 2 sin(0.125) = 0.24935 m: every step, and so the end point,
+  // is 0.25 / 0.24935 = 1.0026 times the arc's: (0.9117, 1.4199).
+  bp::ActionBatch a(1, 16);
+  for (int h = 0; h < 8; ++h) {
+    a(0, 2 * h) = 1.0f;
+    a(0, 2 * h + 1) = 1.0f;
+  }
+  bp::RowMatrixXf p, yaw;
+  bp::LidarModel::rollout(a, 0.25, p, yaw);
+  EXPECT_NEAR(p(0, 14), std::sin(2.0f) * 1.0026f, 5e-4);
+  EXPECT_NEAR(p(0, 15), (1.0f - std::cos(2.0f)) * 1.0026f, 5e-4);
+  EXPECT_NEAR(yaw(0, 7), 2.0f, 1e-5);
+}
+
+TEST(LidarModel, WallAheadCollidesAndStaysCollided) {
+  bp::LidarModelSettings s;  // footprint 0.51 x 0.43 + 0.1 margin: half length 0.355 m
+  bp::LidarModel m(s);
+  bp::Observation obs;
+  // A wall across the path at x = 1.0 m.
+  for (float y = -2.0f; y <= 2.0f; y += 0.05f) obs.scan_points.emplace_back(1.0f, y);
+  bp::ActionBatch a(2, 8 * 2);
+  for (int h = 0; h < 8; ++h) {
+    a(0, 2 * h) = 0.8f;  // straight: x = 0.2 (h + 1)
+    a(0, 2 * h + 1) = 0.0f;
+    a(1, 2 * h) = 0.8f;  // hard turn: stays within a circle of radius 0.8 m about (0, 0.8)
+    a(1, 2 * h + 1) = 1.0f;
+  }
+  bp::Predictions out;
+  m.predict(obs, a, out);
+  // Straight: front edge x + 0.355 reaches 1.0 at x >= 0.645: steps x = 0.2, 0.4, 0.6 clear, 0.8 hits (h =
+  // 3).
+  EXPECT_EQ(out.collision(0, 2), 0.0f);
+  EXPECT_EQ(out.collision(0, 3), 1.0f);
+  for (int h = 3; h < 8; ++h) EXPECT_EQ(out.collision(0, h), 1.0f);
+  // Bumpiness is never predicted.
+  EXPECT_EQ(out.bumpy.cwiseAbs().maxCoeff(), 0.0f);
+  // The turning sequence's first step (x 0.2) is clear.
+  EXPECT_EQ(out.collision(1, 0), 0.0f);
+}
+
+TEST(LidarModel, SideClearance) {
+  bp::LidarModelSettings s;
+  bp::LidarModel m(s);
+  // half width 0.215 + 0.1 = 0.315 m: a point at y = 0.30 is inside, at y = 0.33 outside.
+  std::vector<Eigen::Vector2f> in{{0.0f, 0.30f}}, out{{0.0f, 0.33f}};
+  EXPECT_TRUE(m.footprintHits(0, 0, 0, in));
+  EXPECT_FALSE(m.footprintHits(0, 0, 0, out));
+  // Rotated 90 deg the long side faces y: half length 0.355 -> y = 0.33 is inside.
+  EXPECT_TRUE(m.footprintHits(0, 0, static_cast<float>(M_PI / 2), out));
+}
+
+TEST(LidarModel, EmptyScanNeverCollides) {
+  bp::LidarModel m(bp::LidarModelSettings{});
+  bp::Observation obs;
+  bp::ActionBatch a = bp::ActionBatch::Constant(3, 16, 0.8f);
+  bp::Predictions out;
+  m.predict(obs, a, out);
+  EXPECT_EQ(out.collision.maxCoeff(), 0.0f);
+}
+
+TEST(NaivePolicy, ProportionalAndClipped) {
+  bp::NaivePolicy p;  // gain 1/s, 0.8 m/s, clip 1 rad/s
+  EXPECT_NEAR(p.action({10, 0})(1), 0.0f, 1e-6);
+  // bearing atan2(1, 2) = 0.4636 rad -> 0.4636 rad/s
+  EXPECT_NEAR(p.action({2, 1})(1), 0.4636f, 1e-4);
+  EXPECT_NEAR(p.action({-1, -0.1f})(1), -1.0f, 1e-6);  // behind, slightly right: clipped at -1
+  EXPECT_FLOAT_EQ(p.action({1, 0})(0), 0.8f);
+}
+
+TEST(LidarModelSettings, Rejects) {
+  bp::LidarModelSettings s;
+  s.footprint_width_m = 0;
+  EXPECT_THROW(bp::LidarModel{s}, std::invalid_argument);
+}

@@ -1,0 +1,230 @@
+// Optimizer of BADGR's Algorithm 2: sampling filter, clipping, warm-start shift, weighted update.
+#include "badgr_planner/optimizer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace bp = badgr_planner;
+
+namespace {
+bp::OptimizerSettings small(int n, int h) {
+  bp::OptimizerSettings s;
+  s.num_samples = n;
+  s.horizon = h;
+  return s;
+}
+}  // namespace
+
+TEST(OptimizerSettings, DefaultsArePapers) {
+  bp::OptimizerSettings s;
+  EXPECT_EQ(s.num_samples, 4096);
+  EXPECT_EQ(s.horizon, 8);
+  EXPECT_DOUBLE_EQ(s.sigma, 1.0);
+  EXPECT_DOUBLE_EQ(s.beta, 0.6);
+  EXPECT_DOUBLE_EQ(s.gamma, 50.0);
+  EXPECT_FALSE(s.planned[bp::kLinear]);
+  EXPECT_TRUE(s.planned[bp::kAngular]);
+  EXPECT_DOUBLE_EQ(s.fixed_action[bp::kLinear], 0.8);
+  EXPECT_NO_THROW(s.validate());
+}
+
+TEST(OptimizerSettings, RejectsBadValues) {
+  auto s = small(4, 3);
+  s.beta = 1.5;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = small(4, 3);
+  s.gamma = 0.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = small(0, 3);
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = small(4, 3);
+  s.fixed_action[bp::kLinear] = 2.0;  // outside [0.75, 1.25]
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = small(4, 3);
+  s.planned = {{false, false}};
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = small(4, 3);
+  s.sigma = std::nan("");
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(bp::filterInitFromString("zeros"), std::invalid_argument);
+}
+
+TEST(Optimizer, FilterMatchesHandArithmetic) {
+  // N = 1, H = 3, angular planned, half range 1 so eps is in rad/s; beta 0.6; a~_{-1} = 0.
+  auto s = small(1, 3);
+  bp::Optimizer opt(s);
+  bp::ActionSequence mean(3, 2);
+  mean << 0.8, 0.0, 0.8, 0.5, 0.8, -0.5;  // a^_0 = 0, a^_1 = 0.5, a^_2 = -0.5 (angular)
+  opt.setMean(mean);
+  bp::RowMatrixXf eps = bp::RowMatrixXf::Zero(1, 6);
+  eps(0, 1) = 0.1;   // eps_0
+  eps(0, 3) = -0.2;  // eps_1
+  eps(0, 5) = 0.3;   // eps_2
+  bp::ActionBatch a;
+  opt.sample(eps, a);
+  // shifted mean m = (a^_1, a^_2, a^_2) = (0.5, -0.5, -0.5)
+  // a~_0 = 0.6 (0.5 + 0.1) + 0.4 * 0          = 0.36
+  // a~_1 = 0.6 (-0.5 - 0.2) + 0.4 * 0.36      = -0.42 + 0.144 = -0.276
+  // a~_2 = 0.6 (-0.5 + 0.3) + 0.4 * (-0.276)  = -0.12 - 0.1104 = -0.2304
+  EXPECT_NEAR(a(0, 1), 0.36f, 1e-6);
+  EXPECT_NEAR(a(0, 3), -0.276f, 1e-6);
+  EXPECT_NEAR(a(0, 5), -0.2304f, 1e-6);
+  // linear not planned: fixed 0.8 m/s everywhere, whatever eps says
+  for (int h = 0; h < 3; ++h) EXPECT_FLOAT_EQ(a(0, 2 * h), 0.8f);
+}
+
+TEST(Optimizer, FilterInitPreviousUsesRunningFirstAction) {
+  auto s = small(1, 2);
+  s.filter_init = bp::FilterInit::kPrevious;
+  bp::Optimizer opt(s);
+  bp::ActionSequence mean(2, 2);
+  mean << 0.8, 0.5, 0.8, 0.2;
+  opt.setMean(mean);
+  bp::RowMatrixXf eps = bp::RowMatrixXf::Zero(1, 4);
+  bp::ActionBatch a;
+  opt.sample(eps, a);
+  // a~_0 = 0.6 * 0.2 + 0.4 * 0.5 (a^_0 before the shift) = 0.32
+  EXPECT_NEAR(a(0, 1), 0.32f, 1e-6);
+}
+
+TEST(Optimizer, SigmaScalesWithHalfRange) {
+  // Plan linear too: half range (1.25 - 0.75) / 2 = 0.25 m/s. beta 1 removes the filter.
+  auto s = small(1, 1);
+  s.planned = {{true, true}};
+  s.beta = 1.0;
+  s.sigma = 2.0;
+  bp::Optimizer opt(s);  // mean reset to the range centres (1.0 m/s, 0 rad/s)
+  bp::RowMatrixXf eps(1, 2);
+  eps << 0.1, 0.2;
+  bp::ActionBatch a;
+  opt.sample(eps, a);
+  EXPECT_NEAR(a(0, 0), 1.0f + 2.0f * 0.25f * 0.1f, 1e-6);  // 1.05 m/s
+  EXPECT_NEAR(a(0, 1), 2.0f * 1.0f * 0.2f, 1e-6);          // 0.4 rad/s
+}
+
+TEST(Optimizer, ClipsToLimits) {
+  auto s = small(2, 2);
+  s.beta = 1.0;
+  bp::Optimizer opt(s);
+  bp::RowMatrixXf eps = bp::RowMatrixXf::Zero(2, 4);
+  eps(0, 1) = 5.0f;   // +5 rad/s -> clipped to 1
+  eps(1, 3) = -7.0f;  // -7 rad/s -> clipped to -1
+  bp::ActionBatch a;
+  opt.sample(eps, a);
+  EXPECT_FLOAT_EQ(a(0, 1), 1.0f);
+  EXPECT_FLOAT_EQ(a(1, 3), -1.0f);
+  EXPECT_FLOAT_EQ(a(0, 3), 0.0f);
+}
+
+TEST(Optimizer, FilterRecursesOnUnclippedSample) {
+  // The paper writes the filter before clipping: a~_1 uses the unclipped a~_0.
+  auto s = small(1, 2);
+  bp::Optimizer opt(s);  // mean 0
+  bp::RowMatrixXf eps = bp::RowMatrixXf::Zero(1, 4);
+  eps(0, 1) = 5.0f;
+  bp::ActionBatch a;
+  opt.sample(eps, a);
+  // a~_0 = 0.6 * 5 = 3 -> clipped 1; a~_1 = 0.6 * 0 + 0.4 * 3 = 1.2 -> clipped 1 (from 0.4 * 1 = 0.4 if
+  // clipped first)
+  EXPECT_FLOAT_EQ(a(0, 1), 1.0f);
+  EXPECT_FLOAT_EQ(a(0, 3), 1.0f);
+}
+
+TEST(Optimizer, WarmStartShift) {
+  auto s = small(1, 4);
+  bp::Optimizer opt(s);
+  bp::ActionSequence mean(4, 2);
+  mean << 0.8, 0.1, 0.8, 0.2, 0.8, 0.3, 0.8, 0.4;
+  opt.setMean(mean);
+  const bp::ActionSequence m = opt.shiftedMean();
+  // (a^_1, a^_2, a^_3, a^_3)
+  EXPECT_FLOAT_EQ(m(0, 1), 0.2f);
+  EXPECT_FLOAT_EQ(m(1, 1), 0.3f);
+  EXPECT_FLOAT_EQ(m(2, 1), 0.4f);
+  EXPECT_FLOAT_EQ(m(3, 1), 0.4f);
+  // beta = 1, eps = 0: the samples are the shifted mean itself.
+  auto s1 = s;
+  s1.beta = 1.0;
+  bp::Optimizer opt1(s1);
+  opt1.setMean(mean);
+  bp::ActionBatch a;
+  opt1.sample(bp::RowMatrixXf::Zero(1, 8), a);
+  EXPECT_FLOAT_EQ(a(0, 1), 0.2f);
+  EXPECT_FLOAT_EQ(a(0, 7), 0.4f);
+}
+
+TEST(Optimizer, RewardWeightedUpdate) {
+  auto s = small(2, 1);
+  s.gamma = 1.0;
+  bp::Optimizer opt(s);
+  bp::ActionBatch a(2, 2);
+  a << 0.8, 1.0, 0.8, -1.0;
+  Eigen::VectorXf r(2);
+  r << std::log(3.0f), 0.0f;  // weights exp(ln 3) : exp(0) = 3 : 1 -> 0.75, 0.25
+  const int best = opt.update(a, r);
+  EXPECT_EQ(best, 0);
+  EXPECT_NEAR(opt.weights()(0), 0.75f, 1e-6);
+  // a^ = 0.75 * 1 + 0.25 * (-1) = 0.5
+  EXPECT_NEAR(opt.mean()(0, 1), 0.5f, 1e-6);
+  EXPECT_NEAR(opt.mean()(0, 0), 0.8f, 1e-6);
+}
+
+TEST(Optimizer, UpdateIsStableForHugeRewards) {
+  // Without subtracting max R, exp(50 * 1000) overflows to inf and the mean is NaN.
+  auto s = small(2, 1);
+  bp::Optimizer opt(s);
+  bp::ActionBatch a(2, 2);
+  a << 0.8, 1.0, 0.8, -1.0;
+  Eigen::VectorXf r(2);
+  r << 1000.0f, 1000.0f;
+  opt.update(a, r);
+  EXPECT_NEAR(opt.mean()(0, 1), 0.0f, 1e-6);  // equal weights
+  r << -1000.0f, -1000.1f;                    // weights 1 : exp(-5) = 1 : 0.0067
+  opt.update(a, r);
+  // (1 - e^-5) / (1 + e^-5) = 0.98661; float spacing at 1000 is 6e-5, so the gap is 0.09998, not 0.1.
+  EXPECT_NEAR(opt.mean()(0, 1), (1.0f - std::exp(-5.0f)) / (1.0f + std::exp(-5.0f)), 1e-4);
+  r << std::nanf(""), 0.0f;
+  EXPECT_THROW(opt.update(a, r), std::invalid_argument);
+}
+
+TEST(Optimizer, NoiseHasUnitVarianceOnPlannedDimsOnly) {
+  auto s = small(4096, 8);
+  bp::Optimizer opt(s);
+  opt.seed(7);
+  bp::RowMatrixXf eps;
+  opt.drawNoise(eps);
+  double sum = 0.0, sq = 0.0;
+  for (int n = 0; n < 4096; ++n)
+    for (int h = 0; h < 8; ++h) {
+      EXPECT_EQ(eps(n, 2 * h), 0.0f);
+      sum += eps(n, 2 * h + 1);
+      sq += eps(n, 2 * h + 1) * eps(n, 2 * h + 1);
+    }
+  const double m = sum / 32768.0, var = sq / 32768.0 - m * m;
+  // std error of the mean 1/sqrt(32768) = 0.0055; of the variance ~ sqrt(2/32768) = 0.0078
+  EXPECT_NEAR(m, 0.0, 0.03);
+  EXPECT_NEAR(var, 1.0, 0.04);
+}
+
+TEST(Optimizer, ConvergesOnAQuadraticReward) {
+  // R = -sum_h (a_h - 0.3)^2: repeated steps must move the running estimate to 0.3 rad/s.
+  auto s = small(512, 4);
+  s.sigma = 0.3;
+  bp::Optimizer opt(s);
+  opt.seed(1);
+  bp::RowMatrixXf eps;
+  bp::ActionBatch a;
+  Eigen::VectorXf r(512);
+  for (int it = 0; it < 40; ++it) {
+    opt.drawNoise(eps);
+    opt.sample(eps, a);
+    for (int n = 0; n < 512; ++n) {
+      r(n) = 0.0f;
+      for (int h = 0; h < 4; ++h) r(n) -= (a(n, 2 * h + 1) - 0.3f) * (a(n, 2 * h + 1) - 0.3f);
+    }
+    opt.update(a, r);
+  }
+  EXPECT_NEAR(opt.mean()(0, 1), 0.3f, 0.05f);
+}
