@@ -7,7 +7,9 @@
        SIGINT (Ctrl-C, or the launch ending) closes the open split cleanly. A killed recorder (kill -9,
        power loss) leaves <name>.bag.active without its index: `rosbag reindex <name>.bag.active` restores
        every chunk written (at most the last chunk in memory, chunksize KB, is lost); then rename it to
-       .bag and delete the <name>.bag.orig.active backup reindex leaves. -->
+       .bag and delete the <name>.bag.orig.active backup reindex leaves.
+       Latched topics (tf_static, camera_info if latched) are repeated at the start of every split
+       (the repeat-latched option), so each split is usable on its own. -->
   <arg name="data_dir" default="$(env HOME)/badgr_data" doc="directory the bags are written into (created)"/>
   <arg name="prefix" default="badgr" doc="bag name prefix; the date, the recorder's pid and the split index follow"/>
   <arg name="split_duration" default="300" doc="seconds (ROS time: sim time in sim) per bag split"/>
@@ -24,6 +26,6 @@
        the recorder itself (so SIGINT from roslaunch reaches rosbag directly). Backticks, not $(...):
        roslaunch would read $(...) as a substitution. -->
   <node pkg="rosbag" type="record" name="recorder" output="$(arg output)" required="false"
-        args="--lz4 --split --duration=$(arg split_duration) --chunksize=$(arg chunksize) $(arg base_topics) $(arg gt_topics) $(arg extra_topics)"
+        args="--lz4 --split --duration=$(arg split_duration) --chunksize=$(arg chunksize) --repeat-latched $(arg base_topics) $(arg gt_topics) $(arg extra_topics)"
         launch-prefix="bash -c 'd=&quot;$(arg data_dir)&quot;; mkdir -p &quot;$d&quot; || exit 1; n=&quot;$d/$(arg prefix)_`date -u +%Y-%m-%d-%H-%M-%S`_$$&quot;; if compgen -G &quot;$n*&quot; &gt;/dev/null; then echo &quot;record: $n* exists, refusing to overwrite&quot; &gt;&amp;2; exit 1; fi; exec &quot;$0&quot; &quot;$@&quot; -O &quot;$n.bag&quot;'"/>
 </launch>

@@ -1,0 +1,70 @@
+<launch>
+  <!-- BADGR autonomous data collection (Algorithm 1, lines 1-10): the robot (simulated Jackal, or a real
+       Jackal's adapters), the event detectors, the random-walk collector and rosbag record.
+         roslaunch badgr collect.launch world:=urban duration:=3600 rtf:=0 data_dir:=/data/collect_urban
+       The collector is required: when `duration` (sim / robot time) is reached it exits and the whole
+       launch ends; the recorder closes its open split on the way out (Ctrl-C does the same). -->
+  <arg name="robot" default="sim" doc="sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal)"/>
+  <arg name="world" default="urban" doc="sim world: urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML"/>
+  <arg name="seed" default="0" doc="seed of the world, the sensor noise and the collector's random walk"/>
+  <arg name="detector" default="lidar" doc="collision detector: lidar (the paper's choice in urban areas) | imu (off-road) | both"/>
+  <arg name="duration" default="0" doc="collection time [s of sim / robot time]; 0 = until stopped"/>
+  <arg name="data_dir" default="$(env HOME)/badgr_data" doc="directory the bags are written into (created; nothing is overwritten)"/>
+  <arg name="record" default="true" doc="record bags (false: drive only)"/>
+  <arg name="prefix" default="$(arg robot)" doc="bag name prefix"/>
+  <arg name="split_duration" default="300" doc="seconds of sim / robot time per bag split"/>
+  <arg name="rtf" default="1.0" doc="sim: cap on the real-time factor; 0 = as fast as possible"/>
+  <arg name="control_rate" default="10.0" doc="collector control loop and cmd_vel rate [Hz]"/>
+  <arg name="status_rate" default="1.0" doc="collector/status rate [Hz]"/>
+  <arg name="log_period" default="30.0" doc="one-line progress summary every this many wall-clock seconds"/>
+  <arg name="camera_rate" default="10.0" doc="sim camera rate [Hz]"/>
+  <arg name="lidar_rate" default="10.0" doc="sim LIDAR rate [Hz]"/>
+  <arg name="imu_rate" default="100.0" doc="sim IMU rate [Hz]"/>
+  <arg name="odom_rate" default="50.0" doc="sim odometry/filtered rate [Hz]"/>
+  <arg name="config" default="$(find badgr_learning)/config/collector.yaml" doc="collector parameters (YAML)"/>
+  <arg name="override" default="" doc="optional YAML loaded after config (e.g. a gentler reset for one robot)"/>
+  <arg name="output" default="screen" doc="screen | log: where the collector and recorder print"/>
+
+  <arg name="_check_robot" value="$(eval robot in ('sim', 'jackal') or ERROR_robot_must_be_sim_or_jackal)"/>
+  <arg name="_sim" value="$(eval robot == 'sim')"/>
+
+  <group if="$(arg _sim)">
+    <include file="$(find badgr_sim)/launch/sim.launch">
+      <arg name="world" value="$(arg world)"/>
+      <arg name="seed" value="$(arg seed)"/>
+      <arg name="rtf" value="$(arg rtf)"/>
+      <arg name="camera_rate" value="$(arg camera_rate)"/>
+      <arg name="lidar_rate" value="$(arg lidar_rate)"/>
+      <arg name="imu_rate" value="$(arg imu_rate)"/>
+      <arg name="odom_rate" value="$(arg odom_rate)"/>
+    </include>
+    <include file="$(find badgr_drivers)/launch/detectors.launch">
+      <arg name="robot" value="sim"/>
+      <arg name="detector" value="$(arg detector)"/>
+    </include>
+  </group>
+  <!-- A real Jackal: its drivers run on the robot; the adapters map its topics onto ours and start the
+       detectors on its topic names. -->
+  <include unless="$(arg _sim)" file="$(find badgr_drivers)/launch/jackal_adapter.launch">
+    <arg name="detector" value="$(arg detector)"/>
+  </include>
+
+  <node pkg="badgr_learning" type="collector" name="collector" output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(eval override != '')" command="load" file="$(arg override)"/>
+    <param name="robot" value="$(arg robot)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="duration_s" value="$(arg duration)" type="double"/>
+    <param name="rate_hz" value="$(arg control_rate)" type="double"/>
+    <param name="status_rate_hz" value="$(arg status_rate)" type="double"/>
+    <param name="log_period_s" value="$(arg log_period)" type="double"/>
+  </node>
+
+  <include if="$(arg record)" file="$(find badgr)/launch/record.launch">
+    <arg name="data_dir" value="$(arg data_dir)"/>
+    <arg name="prefix" value="$(arg prefix)"/>
+    <arg name="split_duration" value="$(arg split_duration)"/>
+    <arg name="ground_truth" value="$(arg _sim)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+</launch>

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""End-to-end check of `roslaunch badgr collect.launch` in the small `wall` sim world.
+
+Runs the launch file exactly as a user would (own master, rtf 0, a bounded duration) and checks that
+* the launch ends by itself when the duration is reached (the collector is required) with every split
+  closed (no .bag.active left);
+* every split holds every expected topic (tf_static in each one) at its expected rate;
+* a collision is followed by a completed reset (back up, turn) and resumed random-walk driving;
+* the commands are the collector's: reversing at backup_speed during the back-up, in the random-walk
+  limits while driving.
+The random-walk statistics themselves are checked with many samples by test_collector_random_walk.py.
+"""
+import shutil
+import tempfile
+import unittest
+
+import rosbag
+import rospy
+import rostest
+from badgr_msgs.msg import CollectorStatus as S
+
+from collect_util import CollectLaunch, bags, split_index
+
+DURATION_S = 45.0
+SPLIT_S = 20.0
+# Expected rates [Hz of sim time]: the launch args below, the simulator's and detectors' defaults.
+RATES = {
+    "camera/image_raw": 10.0, "camera/camera_info": 10.0, "scan": 10.0, "imu/data": 100.0,
+    "odometry/filtered": 50.0, "navsat/fix": 5.0, "compass/heading": 10.0, "cmd_vel": 10.0,
+    "events/collision": 10.0,     # LIDAR detector: one per scan
+    "events/bumpiness": 20.0,     # bumpiness labeller publish_rate_hz
+    "tf": 50.0,                   # odom -> base_link at the odometry rate
+    "sim/ground_truth/state": 50.0,
+}
+RATE_TOL = 0.2                    # +-20 %: the simulator may drop a few messages under load
+STATUS_HZ = (1.0, 4.0)            # 1 Hz plus one per state change
+
+
+class TestCollectSim(unittest.TestCase):
+    def test_collect_launch_in_the_wall_world(self):
+        data_dir = tempfile.mkdtemp(prefix="collect_sim_bags_")
+        run = CollectLaunch(data_dir, world="wall", seed=3, duration=DURATION_S, rtf=0, detector="lidar",
+                            split_duration=SPLIT_S, camera_rate=10.0, lidar_rate=10.0, imu_rate=100.0,
+                            odom_rate=50.0, control_rate=10.0, status_rate=1.0, output="screen")
+        rc = run.wait(timeout_s=400.0)
+        if rc is None:
+            run.stop()
+        out = run.output()
+        self.assertIsNotNone(rc, "collect.launch did not end by itself:\n" + out[-3000:])
+        run.stop()
+        # The collector ended the launch: it reached its duration and, being required, took the rest down.
+        self.assertIn("duration reached; exiting", out)
+        self.assertIn("REQUIRED process [collector", out)
+        closed, active = bags(data_dir)
+        self.assertEqual(active, [], "open splits left after a clean shutdown")
+        # 45 s (+ the shutdown grace) in 20 s splits: 3 splits (0..20, 20..40, 40..end).
+        self.assertGreaterEqual(len(closed), 3, closed)
+        closed.sort(key=split_index)
+        self.assertEqual([split_index(b) for b in closed], list(range(len(closed))))
+
+        status, cmds, collisions, odom = [], [], [], []
+        for path in closed:
+            with rosbag.Bag(path) as bag:
+                info = bag.get_type_and_topic_info().topics
+                for topic in list(RATES) + ["collector/status", "tf_static"]:
+                    self.assertIn(topic, info, "%s missing in %s" % (topic, path))
+                span = bag.get_end_time() - bag.get_start_time()
+                if span >= 0.9 * SPLIT_S:
+                    for topic, hz in RATES.items():
+                        rate = info[topic].message_count / span
+                        self.assertLess(abs(rate - hz), RATE_TOL * hz,
+                                        "%s: %.1f Hz, expected %.1f Hz (%s)" % (topic, rate, hz, path))
+                    st_rate = info["collector/status"].message_count / span
+                    self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
+                for topic, msg, t in bag.read_messages(
+                        topics=["collector/status", "cmd_vel", "events/collision", "odometry/filtered"]):
+                    ts = t.to_sec()
+                    if topic == "collector/status":
+                        status.append((ts, msg))
+                    elif topic == "cmd_vel":
+                        cmds.append((ts, msg.linear.x, msg.angular.z))
+                    elif topic == "events/collision":
+                        collisions.append((ts, msg.collision))
+                    else:
+                        odom.append((ts, msg.pose.pose.position.x, msg.pose.pose.position.y))
+
+        # Collision -> BACKING_UP -> TURNING -> DRIVING, in this order.
+        states = [(t, m.state) for t, m in status]
+        t_back = next(t for t, s in states if s == S.STATE_BACKING_UP)
+        t_turn = next(t for t, s in states if s == S.STATE_TURNING and t > t_back)
+        t_drive = next(t for t, s in states if s == S.STATE_DRIVING and t > t_turn)
+        # The detector reported the collision just before the back-up began (status at the next 10 Hz tick).
+        self.assertTrue(any(c and t_back - 1.0 <= t <= t_back for t, c in collisions))
+        # Back-up: reversing at backup_speed_mps (0.5), straight.
+        back = [(v, w) for t, v, w in cmds if t_back + 0.15 < t < t_turn - 0.15]
+        self.assertTrue(back and all(v == -0.5 and w == 0.0 for v, w in back), back)
+        turn = [(v, w) for t, v, w in cmds if t_turn + 0.15 < t < t_drive - 0.15]
+        self.assertTrue(turn and all(v == 0.0 and abs(w) == 1.0 for v, w in turn), turn)
+        # Resumed driving: random-walk commands within the limits and the robot moves again.
+        t_next = next((t for t, s in states if t > t_drive and s != S.STATE_DRIVING), t_drive + 5.0)
+        drive = [(v, w) for t, v, w in cmds if t_drive + 0.15 < t < t_next - 0.15]
+        self.assertTrue(drive and all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for v, w in drive), drive)
+        p = [(x, y) for t, x, y in odom if t_drive <= t <= t_next]
+        moved = sum(((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5 for a, b in zip(p, p[1:]))
+        # At >= 0.75 m/s, allowing 1 s to accelerate; at least 0.2 m even for a short drive.
+        self.assertGreater(moved, max(0.2, 0.75 * (t_next - t_drive - 1.0) * 0.8), (moved, t_drive, t_next))
+        last = status[-1][1]
+        self.assertEqual(last.state, S.STATE_DONE)
+        self.assertGreaterEqual(last.collisions, 1)
+        self.assertGreaterEqual(last.resets, 1)
+        self.assertEqual(last.flips, 0)
+        self.assertGreater(last.distance_m, 3.0)
+        rospy.loginfo("collect_sim: %d splits, %d collisions, %d resets, %.1f m in %.0f s",
+                      len(closed), last.collisions, last.resets, last.distance_m, last.time_collected_s)
+        shutil.rmtree(data_dir, ignore_errors=True)
+        shutil.rmtree(run.ros_home, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    rospy.init_node("collect_sim_check")
+    rostest.rosrun("badgr_learning", "collect_sim", TestCollectSim)

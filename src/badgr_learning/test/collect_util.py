@@ -1,0 +1,97 @@
+"""Helpers of the collect_*.test checkers: run `roslaunch badgr collect.launch` as a user would, on its
+own ROS master, and inspect the bags it leaves. (Imported by the checkers, which rostest runs from this
+directory.)"""
+import glob
+import os
+import random
+import signal
+import socket
+import subprocess
+import tempfile
+import time
+import xmlrpc.client
+
+
+def free_port():
+    """A free TCP port in 11400-11999 for the launch's own master."""
+    for _ in range(200):
+        port = random.randint(11400, 11999)
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    raise RuntimeError("no free port in 11400-11999")
+
+
+def wait_for(pred, limit_s, period_s=0.2, what="condition"):
+    end = time.monotonic() + limit_s
+    while time.monotonic() < end:
+        v = pred()
+        if v:
+            return v
+        time.sleep(period_s)
+    raise AssertionError("%s not met within %.0f s" % (what, limit_s))
+
+
+class CollectLaunch:
+    """`roslaunch badgr collect.launch <args>` in a subprocess with its own master and ROS_HOME."""
+
+    def __init__(self, data_dir, **args):
+        self.port = free_port()
+        self.data_dir = data_dir
+        self.ros_home = tempfile.mkdtemp(prefix="collect_test_ros_home_")
+        self.env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % self.port, ROS_HOME=self.ros_home)
+        self.log_path = os.path.join(self.ros_home, "roslaunch.out")
+        cmd = ["roslaunch", "-p", str(self.port), "badgr", "collect.launch", "data_dir:=" + data_dir]
+        cmd += ["%s:=%s" % (k, v) for k, v in sorted(args.items())]
+        self.cmd = cmd
+        self.log = open(self.log_path, "w")
+        self.proc = subprocess.Popen(cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT,
+                                     start_new_session=True)
+
+    @property
+    def master(self):
+        return xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"])
+
+    def node_pid(self, name):
+        code, _, uri = self.master.lookupNode("/collect_test", name)
+        if code != 1:
+            return None
+        code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/collect_test")
+        return pid if code == 1 else None
+
+    def wait(self, timeout_s):
+        try:
+            return self.proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            return None
+
+    def stop(self, timeout_s=60.0):
+        """Ctrl-C the launch (SIGINT to roslaunch), as a user would; kill it if it hangs."""
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+            if self.wait(timeout_s) is None:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait()
+        self.log.close()
+        return self.proc.returncode
+
+    def output(self):
+        if not self.log.closed:
+            self.log.flush()
+        with open(self.log_path) as f:
+            return f.read()
+
+
+def bags(data_dir):
+    closed = sorted(glob.glob(os.path.join(data_dir, "*.bag")))
+    active = sorted(glob.glob(os.path.join(data_dir, "*.bag.active")))
+    return closed, active
+
+
+def split_index(path):
+    """Split index N of <name>_N.bag / <name>_N.bag.active."""
+    base = os.path.basename(path).split(".bag")[0]
+    return int(base.rsplit("_", 1)[1])
