@@ -1,4 +1,90 @@
 cmake_minimum_required(VERSION 3.10)
 project(badgr_drivers)
-find_package(catkin REQUIRED)
-catkin_package()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  badgr_msgs
+  geometry_msgs
+  nav_msgs
+  nodelet
+  pluginlib
+  roscpp
+  sensor_msgs
+)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES badgr_drivers_core
+  CATKIN_DEPENDS badgr_msgs geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core: Eigen and the standard library only.
+add_library(badgr_drivers_core
+  src/core/bumpiness.cpp
+  src/core/imu_collision.cpp
+  src/core/lidar_collision.cpp
+  src/core/stamp_guard.cpp
+)
+target_include_directories(badgr_drivers_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+
+# Thin ROS shells, shared by the nodelets and the nodes.
+add_library(badgr_drivers_ros
+  src/ros/bumpiness_labeller.cpp
+  src/ros/imu_collision_detector.cpp
+  src/ros/lidar_collision_detector.cpp
+)
+target_link_libraries(badgr_drivers_ros badgr_drivers_core ${catkin_LIBRARIES})
+add_dependencies(badgr_drivers_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(badgr_drivers_nodelets src/ros/nodelets.cpp)
+target_link_libraries(badgr_drivers_nodelets badgr_drivers_ros ${catkin_LIBRARIES})
+
+add_executable(lidar_collision_detector src/ros/lidar_collision_detector_node.cpp)
+target_link_libraries(lidar_collision_detector badgr_drivers_ros ${catkin_LIBRARIES})
+add_executable(imu_collision_detector src/ros/imu_collision_detector_node.cpp)
+target_link_libraries(imu_collision_detector badgr_drivers_ros ${catkin_LIBRARIES})
+add_executable(bumpiness_labeller src/ros/bumpiness_labeller_node.cpp)
+target_link_libraries(bumpiness_labeller badgr_drivers_ros ${catkin_LIBRARIES})
+
+# Core throughput benchmark (run by bench/detectors.py).
+add_executable(detectors_bench bench/detectors_bench.cpp)
+target_link_libraries(detectors_bench badgr_drivers_core)
+
+install(TARGETS badgr_drivers_core badgr_drivers_ros badgr_drivers_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS lidar_collision_detector imu_collision_detector bumpiness_labeller detectors_bench
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_${PROJECT_NAME}_core
+    test/gtest/main.cpp
+    test/gtest/test_lidar_collision.cpp
+    test/gtest/test_imu_collision.cpp
+    test/gtest/test_bumpiness.cpp
+    test/gtest/test_stamp_guard.cpp
+  )
+  target_link_libraries(test_${PROJECT_NAME}_core badgr_drivers_core)
+
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+  add_rostest(test/synthetic_nodelet.test)
+  add_rostest(test/synthetic_node.test)
+  add_rostest(test/bad_config.test)
+endif()

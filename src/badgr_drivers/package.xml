@@ -5,5 +5,24 @@
   <description>C++ self-supervised event detectors (LIDAR collision, IMU collision/stuck/flip, IMU bumpiness) as nodelets, and adapters for a real Clearpath Jackal.</description>
   <maintainer email="dev@badgr.invalid">BADGR developers</maintainer>
   <license>MIT</license>
+
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>badgr_msgs</depend>
+  <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>topic_tools</exec_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rostest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

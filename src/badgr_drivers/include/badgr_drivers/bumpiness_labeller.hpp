@@ -1,0 +1,45 @@
+/**
+ * @file bumpiness_labeller.hpp
+ * @brief ROS shell of the bumpiness labeller: imu/data -> events/bumpiness at publish_rate_hz.
+ */
+#ifndef BADGR_DRIVERS_BUMPINESS_LABELLER_HPP
+#define BADGR_DRIVERS_BUMPINESS_LABELLER_HPP
+
+#include <mutex>
+#include <string>
+
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+
+#include "badgr_drivers/core/bumpiness.hpp"
+#include "badgr_drivers/ros_util.hpp"
+
+namespace badgr_drivers
+{
+
+/** @brief Publishes badgr_msgs/Bumpiness at publish_rate_hz from a sliding window of IMU samples. */
+class BumpinessLabeller
+{
+public:
+  /** @throws std::invalid_argument on invalid parameters (the caller refuses to start). */
+  BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+  /** @brief Read and validate the parameters of pnh; publish_rate_hz goes to *rate_hz. */
+  static BumpinessConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
+
+private:
+  void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
+  void timerCallback(const ros::TimerEvent&);
+
+  std::mutex mutex_;
+  Bumpiness core_;
+  WarnOnce warn_;
+  std::string frame_id_;
+  ros::Publisher pub_;
+  ros::Subscriber sub_;
+  ros::Timer timer_;
+};
+
+}  // namespace badgr_drivers
+
+#endif  // BADGR_DRIVERS_BUMPINESS_LABELLER_HPP

@@ -1,0 +1,73 @@
+/**
+ * @file bumpiness.hpp
+ * @brief ROS-free bumpiness labeller: mean roll/pitch-rate magnitude over a sliding time window.
+ */
+#ifndef BADGR_DRIVERS_CORE_BUMPINESS_HPP
+#define BADGR_DRIVERS_CORE_BUMPINESS_HPP
+
+#include <cstddef>
+#include <deque>
+#include <string>
+
+#include "badgr_drivers/core/stamp_guard.hpp"
+
+namespace badgr_drivers
+{
+
+/** @brief Parameters of the bumpiness labeller (units in the names). */
+struct BumpinessConfig
+{
+  double window_s = 0.25;          ///< sliding window length (one label step of the dataset)
+  double threshold_radps = 0.2;    ///< bumpy when the window mean of |(wx, wy)| exceeds this
+  int min_samples = 5;             ///< fewer samples in the window: not labelled bumpy (stale / starting)
+  double jump_back_s = 1.0;        ///< a stamp this much older than the newest resets the window
+
+  std::string validate() const;
+};
+
+/** @brief One bumpiness figure. */
+struct BumpinessResult
+{
+  bool bumpy = false;              ///< angular_speed_radps > threshold and enough samples
+  double angular_speed_radps = 0;  ///< mean |(wx, wy)| over the window (0 when empty)
+  std::size_t samples = 0;         ///< samples in the window
+  double newest_stamp_s = 0;       ///< stamp of the newest sample (0 if none yet)
+};
+
+/** @brief Sliding-window bumpiness labeller. */
+class Bumpiness
+{
+public:
+  /** @throws std::invalid_argument on an invalid config. */
+  explicit Bumpiness(const BumpinessConfig& config);
+
+  /**
+   * @brief Add one IMU angular velocity sample [rad/s] stamped t [s].
+   * @return the stamp verdict; OUT_OF_ORDER / NOT_FINITE samples are dropped, JUMP_BACK clears the window
+   *         first. Non-finite rates are dropped too (reported as NOT_FINITE).
+   */
+  StampVerdict addSample(double t_s, double wx_radps, double wy_radps);
+
+  /** @brief Label of the window ending at the newest sample. */
+  BumpinessResult result() const;
+
+  const BumpinessConfig& config() const { return config_; }
+  /** @brief Replace the config (validated; throws std::invalid_argument). */
+  void setConfig(const BumpinessConfig& config);
+
+private:
+  struct Sample
+  {
+    double t_s;
+    double rate_radps;
+  };
+  void evict();
+
+  BumpinessConfig config_;
+  StampGuard guard_;
+  std::deque<Sample> window_;
+};
+
+}  // namespace badgr_drivers
+
+#endif  // BADGR_DRIVERS_CORE_BUMPINESS_HPP

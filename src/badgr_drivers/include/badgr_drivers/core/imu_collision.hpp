@@ -1,0 +1,127 @@
+/**
+ * @file imu_collision.hpp
+ * @brief ROS-free IMU collision detector: impact, stuck (commanded to move but the body does not) and flip.
+ */
+#ifndef BADGR_DRIVERS_CORE_IMU_COLLISION_HPP
+#define BADGR_DRIVERS_CORE_IMU_COLLISION_HPP
+
+#include <cstdint>
+#include <deque>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "badgr_drivers/core/stamp_guard.hpp"
+
+namespace badgr_drivers
+{
+
+/** @brief Parameters of the IMU collision detector (units in the names). */
+struct ImuCollisionConfig
+{
+  // Flip: gravity (mean specific force over tilt_window_s) far from the robot's +z axis.
+  double flip_tilt_rad = 1.0471975511965976;  ///< 60 deg, the simulator's "flipped" definition
+  double tilt_window_s = 0.5;                 ///< gravity estimate window
+  // "Commanded to move".
+  double min_cmd_speed_mps = 0.2;  ///< |commanded linear speed| at least this counts as moving
+  double cmd_timeout_s = 0.5;      ///< a command older than this counts as zero
+  // Impact: sudden deceleration along the commanded direction.
+  double impact_accel_mps2 = 8.0;  ///< gravity-free deceleration along x that counts as an impact
+  double impact_hold_s = 1.0;      ///< impact reported this long, or while stuck, whichever is longer
+  // Stuck from the IMU: commanded to move, but angular velocity and linear acceleration have dropped.
+  double quiet_window_s = 0.5;       ///< window over which the IMU must stay quiet
+  double quiet_gyro_radps = 0.05;    ///< mean |w| below this is quiet (0 disables the rule)
+  double quiet_accel_mps2 = 0.3;     ///< mean gravity-free |a| below this is quiet
+  double moving_gyro_radps = 0.15;   ///< the "drop": mean |w| over the window before was above this
+  // Stuck from odometry: commanded to move but the measured speed stays far below it.
+  double stall_speed_ratio = 0.3;  ///< |odometry speed| below ratio * |command| is stalled (0 disables)
+  double stall_time_s = 0.7;       ///< stalled this long before reporting
+  double odom_timeout_s = 0.5;     ///< older odometry disables the stall rule
+  double jump_back_s = 1.0;        ///< an IMU stamp this much older than the newest resets the state
+
+  std::string validate() const;
+};
+
+/** @brief Kind of event (same numbering as badgr_msgs/Collision KIND_*). */
+enum class ImuEventKind : std::uint8_t
+{
+  NONE = 0,
+  IMPACT = 2,
+  STUCK = 3,
+  FLIP = 4,
+};
+
+/** @brief State of the detector after the newest IMU sample. */
+struct ImuCollisionResult
+{
+  bool valid = false;            ///< false until the first IMU sample
+  bool collision = false;
+  ImuEventKind kind = ImuEventKind::NONE;
+  double stamp_s = 0.0;          ///< stamp of the newest IMU sample
+  double linear_accel_mps2 = 0;  ///< gravity-free |a|: impact peak while an impact is held, else window mean
+  double angular_speed_radps = 0;  ///< mean |w| over the quiet window
+  double body_speed_mps = 0;     ///< newest odometry forward speed (NaN if stale / none)
+  double commanded_speed_mps = 0;  ///< commanded forward speed in force (0 if timed out)
+  double tilt_rad = 0;           ///< angle between the gravity estimate and +z
+  bool impact = false;           ///< the impact rule holds
+  bool stuck_quiet = false;      ///< the IMU-quiet stuck rule holds
+  bool stalled = false;          ///< the odometry stall rule holds
+  bool flipped = false;          ///< the flip rule holds
+};
+
+/** @brief Stateful IMU collision detector; feed it samples in stamp order. */
+class ImuCollision
+{
+public:
+  /** @throws std::invalid_argument on an invalid config. */
+  explicit ImuCollision(const ImuCollisionConfig& config);
+
+  /**
+   * @brief Add an IMU sample: specific force [m/s^2] and angular velocity [rad/s] in the IMU frame
+   *        (x forward, z up). Evaluates every rule at its stamp.
+   * @return stamp verdict; OUT_OF_ORDER / NOT_FINITE (stamp or values) samples are dropped; JUMP_BACK resets
+   *         every state first (commands and odometry too).
+   */
+  StampVerdict addImu(double t_s, const Eigen::Vector3d& accel_mps2, const Eigen::Vector3d& gyro_radps);
+  /** @brief Commanded forward speed [m/s] received at t [s]. Non-finite values are dropped (false). */
+  bool addCommand(double t_s, double linear_mps);
+  /** @brief Measured forward speed [m/s] stamped t [s]. Non-finite values are dropped (false). */
+  bool addOdometry(double t_s, double linear_mps);
+
+  const ImuCollisionResult& result() const { return result_; }
+  const ImuCollisionConfig& config() const { return config_; }
+  /** @brief Replace the config (validated; throws std::invalid_argument); state is kept. */
+  void setConfig(const ImuCollisionConfig& config);
+  /** @brief Forget every sample, command and latch. */
+  void reset();
+
+private:
+  struct Sample
+  {
+    double t_s;
+    Eigen::Vector3d accel;
+    double gyro_norm;
+    double dyn_accel_norm;  // |accel - gravity estimate| at arrival
+  };
+  void evaluate(double t_s, double dyn_x);
+
+  ImuCollisionConfig config_;
+  StampGuard guard_;
+  std::deque<Sample> samples_;
+  ImuCollisionResult result_;
+  bool has_cmd_ = false;
+  double cmd_t_s_ = 0, cmd_mps_ = 0;
+  bool has_odom_ = false;
+  double odom_t_s_ = 0, odom_mps_ = 0;
+  int active_dir_ = 0;          // sign of the active command, 0 if none
+  double active_since_s_ = 0;   // when the current command direction became active
+  bool stall_running_ = false;
+  double stall_since_s_ = 0;
+  double impact_until_s_ = -1e300;
+  double impact_peak_mps2_ = 0;
+  int impact_dir_ = 0;
+};
+
+}  // namespace badgr_drivers
+
+#endif  // BADGR_DRIVERS_CORE_IMU_COLLISION_HPP

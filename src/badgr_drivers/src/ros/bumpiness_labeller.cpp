@@ -1,0 +1,80 @@
+#include "badgr_drivers/bumpiness_labeller.hpp"
+
+#include <cmath>
+
+#include <badgr_msgs/Bumpiness.h>
+#include <boost/make_shared.hpp>
+
+namespace badgr_drivers
+{
+
+BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh, double* rate_hz)
+{
+  BumpinessConfig c;
+  loadParam(pnh, "window_s", &c.window_s);
+  loadParam(pnh, "threshold_radps", &c.threshold_radps);
+  loadParam(pnh, "min_samples", &c.min_samples);
+  loadParam(pnh, "jump_back_s", &c.jump_back_s);
+  std::string err = c.validate();
+  double rate = 20.0;
+  loadParam(pnh, "publish_rate_hz", &rate);
+  if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
+    err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
+  if (!err.empty())
+    throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  *rate_hz = rate;
+  return c;
+}
+
+BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : core_(BumpinessConfig()), warn_(pnh.getNamespace())
+{
+  double rate_hz = 20.0;
+  core_.setConfig(readConfig(pnh, &rate_hz));
+  ROS_INFO("[%s] bumpiness at %.1f Hz: mean |(wx, wy)| over %.3f s > %.3f rad/s (>= %d samples)",
+           pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
+           core_.config().min_samples);
+  pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 10);
+  sub_ = nh.subscribe("imu/data", 50, &BumpinessLabeller::imuCallback, this, ros::TransportHints().tcpNoDelay());
+  timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &BumpinessLabeller::timerCallback, this);
+}
+
+void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  switch (core_.addSample(msg->header.stamp.toSec(), msg->angular_velocity.x, msg->angular_velocity.y))
+  {
+    case StampVerdict::ACCEPT:
+      frame_id_ = msg->header.frame_id;
+      break;
+    case StampVerdict::OUT_OF_ORDER:
+      warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
+      break;
+    case StampVerdict::JUMP_BACK:
+      warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): window cleared");
+      frame_id_ = msg->header.frame_id;
+      break;
+    case StampVerdict::NOT_FINITE:
+      warn_.warn("imu_nan", "IMU sample with NaN/inf angular velocity or stamp: dropped");
+      break;
+  }
+}
+
+void BumpinessLabeller::timerCallback(const ros::TimerEvent&)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const BumpinessResult r = core_.result();
+  if (r.samples == 0)
+    return;  // no IMU yet
+  badgr_msgs::BumpinessPtr msg = boost::make_shared<badgr_msgs::Bumpiness>();
+  msg->header.stamp.fromSec(r.newest_stamp_s);  // stops advancing when the IMU stops: staleness is visible
+  msg->header.frame_id = frame_id_;
+  msg->angular_speed_radps = static_cast<float>(r.angular_speed_radps);
+  msg->threshold_radps = static_cast<float>(core_.config().threshold_radps);
+  msg->bumpy = r.bumpy;
+  msg->window_s = static_cast<float>(core_.config().window_s);
+  msg->samples = static_cast<uint32_t>(r.samples);
+  pub_.publish(msg);
+}
+
+}  // namespace badgr_drivers

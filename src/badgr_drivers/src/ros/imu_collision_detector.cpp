@@ -1,0 +1,121 @@
+#include "badgr_drivers/imu_collision_detector.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <badgr_msgs/Collision.h>
+#include <boost/make_shared.hpp>
+
+namespace badgr_drivers
+{
+
+ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, double* rate_hz)
+{
+  ImuCollisionConfig c;
+  loadParam(pnh, "flip_tilt_rad", &c.flip_tilt_rad);
+  loadParam(pnh, "tilt_window_s", &c.tilt_window_s);
+  loadParam(pnh, "min_cmd_speed_mps", &c.min_cmd_speed_mps);
+  loadParam(pnh, "cmd_timeout_s", &c.cmd_timeout_s);
+  loadParam(pnh, "impact_accel_mps2", &c.impact_accel_mps2);
+  loadParam(pnh, "impact_hold_s", &c.impact_hold_s);
+  loadParam(pnh, "quiet_window_s", &c.quiet_window_s);
+  loadParam(pnh, "quiet_gyro_radps", &c.quiet_gyro_radps);
+  loadParam(pnh, "quiet_accel_mps2", &c.quiet_accel_mps2);
+  loadParam(pnh, "moving_gyro_radps", &c.moving_gyro_radps);
+  loadParam(pnh, "stall_speed_ratio", &c.stall_speed_ratio);
+  loadParam(pnh, "stall_time_s", &c.stall_time_s);
+  loadParam(pnh, "odom_timeout_s", &c.odom_timeout_s);
+  loadParam(pnh, "jump_back_s", &c.jump_back_s);
+  std::string err = c.validate();
+  double rate = 20.0;
+  loadParam(pnh, "publish_rate_hz", &rate);
+  if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
+    err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
+  if (!err.empty())
+    throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  *rate_hz = rate;
+  return c;
+}
+
+ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : core_(ImuCollisionConfig()), warn_(pnh.getNamespace())
+{
+  double rate_hz = 20.0;
+  core_.setConfig(readConfig(pnh, &rate_hz));
+  const ImuCollisionConfig& c = core_.config();
+  ROS_INFO("[%s] IMU collision at %.1f Hz: impact > %.2f m/s^2, quiet |w| < %.3f rad/s & |a| < %.2f m/s^2 "
+           "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
+           pnh.getNamespace().c_str(), rate_hz, c.impact_accel_mps2, c.quiet_gyro_radps, c.quiet_accel_mps2,
+           c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
+  pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 10);
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  imu_sub_ = nh.subscribe("imu/data", 50, &ImuCollisionDetector::imuCallback, this, hints);
+  odom_sub_ = nh.subscribe("odometry/filtered", 10, &ImuCollisionDetector::odomCallback, this, hints);
+  cmd_sub_ = nh.subscribe("cmd_vel", 10, &ImuCollisionDetector::cmdCallback, this, hints);
+  timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &ImuCollisionDetector::timerCallback, this);
+}
+
+void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Eigen::Vector3d a(msg->linear_acceleration.x, msg->linear_acceleration.y, msg->linear_acceleration.z);
+  const Eigen::Vector3d w(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
+  switch (core_.addImu(msg->header.stamp.toSec(), a, w))
+  {
+    case StampVerdict::ACCEPT:
+      frame_id_ = msg->header.frame_id;
+      break;
+    case StampVerdict::OUT_OF_ORDER:
+      warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
+      break;
+    case StampVerdict::JUMP_BACK:
+      warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): detector state reset");
+      frame_id_ = msg->header.frame_id;
+      break;
+    case StampVerdict::NOT_FINITE:
+      warn_.warn("imu_nan", "IMU sample with NaN/inf values or stamp: dropped");
+      break;
+  }
+}
+
+void ImuCollisionDetector::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!core_.addOdometry(msg->header.stamp.toSec(), msg->twist.twist.linear.x))
+    warn_.warn("odom_nan", "odometry with NaN/inf forward speed: dropped");
+}
+
+void ImuCollisionDetector::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Twist has no stamp: the receive time (sim time under use_sim_time) dates the command.
+  if (!core_.addCommand(ros::Time::now().toSec(), msg->linear.x))
+    warn_.warn("cmd_nan", "cmd_vel with NaN/inf linear.x: dropped");
+}
+
+void ImuCollisionDetector::timerCallback(const ros::TimerEvent&)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ImuCollisionResult& r = core_.result();
+  if (!r.valid)
+    return;  // no IMU sample yet: nothing to say; consumers see no events (stale) and wait
+  badgr_msgs::CollisionPtr msg = boost::make_shared<badgr_msgs::Collision>();
+  // The stamp is that of the newest IMU sample: when the IMU stops, the stamp stops (staleness is visible).
+  msg->header.stamp.fromSec(r.stamp_s);
+  msg->header.frame_id = frame_id_;
+  msg->collision = r.collision;
+  msg->source = badgr_msgs::Collision::SOURCE_IMU;
+  msg->kind = static_cast<uint8_t>(r.kind);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  msg->nearest_range_m = nan;
+  msg->nearest_bearing_rad = nan;
+  msg->footprint_clearance_m = nan;
+  msg->linear_accel_mps2 = static_cast<float>(r.linear_accel_mps2);
+  msg->angular_speed_radps = static_cast<float>(r.angular_speed_radps);
+  msg->body_speed_mps = static_cast<float>(r.body_speed_mps);
+  msg->commanded_speed_mps = static_cast<float>(r.commanded_speed_mps);
+  msg->tilt_rad = static_cast<float>(r.tilt_rad);
+  pub_.publish(msg);
+}
+
+}  // namespace badgr_drivers

@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "badgr_drivers/core/bumpiness.hpp"
+
+using badgr_drivers::Bumpiness;
+using badgr_drivers::BumpinessConfig;
+using badgr_drivers::StampVerdict;
+
+namespace
+{
+const double kDt = 1.0 / 64.0;  // exact binary stamps: a 0.25 s window holds exactly 16 samples
+}
+
+TEST(Bumpiness, MeanOfRollPitchRateMagnitude)
+{
+  Bumpiness b{BumpinessConfig()};
+  for (int k = 1; k <= 64; ++k) b.addSample(k * kDt, 0.3, -0.4);  // |(0.3, -0.4)| = 0.5
+  const auto r = b.result();
+  EXPECT_EQ(r.samples, 16u);  // t in (1 - 0.25, 1]: 16 samples at 64 Hz
+  EXPECT_NEAR(r.angular_speed_radps, 0.5, 1e-12);
+  EXPECT_TRUE(r.bumpy);  // 0.5 > 0.2
+  EXPECT_DOUBLE_EQ(r.newest_stamp_s, 1.0);
+}
+
+TEST(Bumpiness, WindowSlides)
+{
+  Bumpiness b{BumpinessConfig()};
+  int k = 0;
+  for (int i = 0; i < 16; ++i) b.addSample(++k * kDt, 0.1, 0.0);
+  EXPECT_NEAR(b.result().angular_speed_radps, 0.1, 1e-12);
+  EXPECT_FALSE(b.result().bumpy);
+  for (int i = 0; i < 6; ++i) b.addSample(++k * kDt, 0.5, 0.0);
+  // 10 samples of 0.1 and 6 of 0.5 in the window: (1.0 + 3.0) / 16 = 0.25 > 0.2
+  EXPECT_NEAR(b.result().angular_speed_radps, 0.25, 1e-12);
+  EXPECT_TRUE(b.result().bumpy);
+}
+
+TEST(Bumpiness, YawRateIsIgnored)
+{
+  Bumpiness b{BumpinessConfig()};
+  // Turning in place on flat ground: large yaw rate, no roll/pitch: the core only takes wx, wy.
+  for (int k = 1; k <= 32; ++k) b.addSample(k * kDt, 0.0, 0.0);
+  EXPECT_FALSE(b.result().bumpy);
+  EXPECT_DOUBLE_EQ(b.result().angular_speed_radps, 0.0);
+}
+
+TEST(Bumpiness, TooFewSamplesAreNotBumpy)
+{
+  Bumpiness b{BumpinessConfig()};
+  for (int k = 1; k <= 4; ++k) b.addSample(k * kDt, 1.0, 0.0);  // 4 < min_samples 5
+  EXPECT_EQ(b.result().samples, 4u);
+  EXPECT_FALSE(b.result().bumpy);
+  b.addSample(5 * kDt, 1.0, 0.0);
+  EXPECT_TRUE(b.result().bumpy);
+}
+
+TEST(Bumpiness, GapEmptiesTheWindow)
+{
+  Bumpiness b{BumpinessConfig()};
+  for (int k = 1; k <= 16; ++k) b.addSample(k * kDt, 1.0, 0.0);
+  b.addSample(10.0, 0.0, 0.0);  // 9.75 s later: the old samples left the window
+  EXPECT_EQ(b.result().samples, 1u);
+  EXPECT_FALSE(b.result().bumpy);
+}
+
+TEST(Bumpiness, BadSamples)
+{
+  Bumpiness b{BumpinessConfig()};
+  EXPECT_EQ(b.result().samples, 0u);
+  EXPECT_FALSE(b.result().bumpy);
+  for (int k = 1; k <= 16; ++k) b.addSample(k * kDt + 5.0, 1.0, 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(b.addSample(6.0, nan, 0.0), StampVerdict::NOT_FINITE);
+  EXPECT_EQ(b.addSample(nan, 0.0, 0.0), StampVerdict::NOT_FINITE);
+  EXPECT_EQ(b.addSample(5.1, 0.0, 0.0), StampVerdict::OUT_OF_ORDER);  // older than 5.25, by < 1 s
+  EXPECT_EQ(b.result().samples, 16u);
+  EXPECT_TRUE(b.result().bumpy);
+  // Clock jumped back by 5 s (sim reset): window cleared, the new sample is the only one.
+  EXPECT_EQ(b.addSample(0.25, 0.0, 0.0), StampVerdict::JUMP_BACK);
+  EXPECT_EQ(b.result().samples, 1u);
+  EXPECT_FALSE(b.result().bumpy);
+  EXPECT_EQ(b.addSample(0.25 + kDt, 0.0, 0.0), StampVerdict::ACCEPT);
+}
+
+TEST(BumpinessConfig, InvalidIsRejected)
+{
+  BumpinessConfig c;
+  EXPECT_TRUE(c.validate().empty());
+  c.window_s = 0.0;
+  EXPECT_THROW(Bumpiness{c}, std::invalid_argument);
+  c = BumpinessConfig();
+  c.threshold_radps = -0.1;
+  EXPECT_THROW(Bumpiness{c}, std::invalid_argument);
+  c = BumpinessConfig();
+  c.min_samples = 0;
+  EXPECT_THROW(Bumpiness{c}, std::invalid_argument);
+  c = BumpinessConfig();
+  c.window_s = std::nan("");
+  EXPECT_THROW(Bumpiness{c}, std::invalid_argument);
+}

@@ -1,0 +1,237 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "badgr_drivers/core/imu_collision.hpp"
+
+using badgr_drivers::ImuCollision;
+using badgr_drivers::ImuCollisionConfig;
+using badgr_drivers::ImuEventKind;
+using badgr_drivers::StampVerdict;
+using Eigen::Vector3d;
+
+namespace
+{
+// 64 Hz: stamps k / 64 are exact in binary, so window boundaries are exact too.
+const double kDt = 1.0 / 64.0;
+const double kG = 9.81;
+
+struct Feed
+{
+  ImuCollision det;
+  double t = 0.0;
+  explicit Feed(const ImuCollisionConfig& c = ImuCollisionConfig()) : det(c) {}
+  // n samples with the given specific force and angular velocity; gyro alternates sign (vibration).
+  void imu(int n, const Vector3d& a, double gyro_radps)
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      t += kDt;
+      const double s = (k % 2 == 0) ? 1.0 : -1.0;
+      det.addImu(t, a, Vector3d(s * gyro_radps, 0.0, 0.0));
+    }
+  }
+  // Driving at a constant command and odometry speed, refreshing both every sample.
+  void drive(int n, double cmd_mps, double odom_mps, double gyro_radps, const Vector3d& a = Vector3d(0, 0, kG))
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      det.addCommand(t, cmd_mps);
+      det.addOdometry(t, odom_mps);
+      imu(1, a, gyro_radps);
+    }
+  }
+};
+}  // namespace
+
+TEST(ImuCollision, LevelDrivingIsClear)
+{
+  Feed f;
+  f.drive(128, 1.0, 1.0, 0.02);  // 2 s at 1 m/s on smooth ground
+  const auto& r = f.det.result();
+  EXPECT_TRUE(r.valid);
+  EXPECT_FALSE(r.collision);
+  EXPECT_EQ(r.kind, ImuEventKind::NONE);
+  EXPECT_NEAR(r.tilt_rad, 0.0, 1e-9);
+  EXPECT_NEAR(r.angular_speed_radps, 0.02, 1e-12);  // |w| = 0.02 on every sample
+  EXPECT_DOUBLE_EQ(r.commanded_speed_mps, 1.0);
+  EXPECT_DOUBLE_EQ(r.body_speed_mps, 1.0);
+  EXPECT_NEAR(r.linear_accel_mps2, 0.0, 1e-9);  // constant specific force minus its mean
+}
+
+TEST(ImuCollision, FlipOnItsSide)
+{
+  Feed f;
+  f.imu(64, Vector3d(0, 0, kG), 0.0);
+  EXPECT_FALSE(f.det.result().flipped);
+  // Gravity along +y: the robot lies on its side, tilt 90 deg > 60 deg. The 0.5 s mean crosses 60 deg once
+  // most of the window is on the side; after a full window it is exactly 90 deg.
+  f.imu(64, Vector3d(0, kG, 0), 0.0);
+  const auto& r = f.det.result();
+  EXPECT_TRUE(r.flipped);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.kind, ImuEventKind::FLIP);
+  EXPECT_NEAR(r.tilt_rad, M_PI / 2.0, 1e-9);
+}
+
+TEST(ImuCollision, FortyFiveDegreeSlopeIsNotAFlip)
+{
+  Feed f;
+  f.imu(64, Vector3d(0, kG * std::sin(M_PI / 4), kG * std::cos(M_PI / 4)), 0.0);
+  EXPECT_NEAR(f.det.result().tilt_rad, M_PI / 4, 1e-9);  // acos(cos 45 deg)
+  EXPECT_FALSE(f.det.result().flipped);
+}
+
+TEST(ImuCollision, ImpactWhileDrivingForward)
+{
+  Feed f;
+  f.drive(64, 1.0, 1.0, 0.02);
+  // One sample of -20 m/s^2 along x: the mean over the window before is 0, so the gravity-free
+  // deceleration is 20 > 8 m/s^2.
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-20.0, 0, kG));
+  const double t_impact = f.t;
+  auto r = f.det.result();
+  EXPECT_TRUE(r.impact);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.kind, ImuEventKind::IMPACT);
+  EXPECT_NEAR(r.linear_accel_mps2, 20.0, 1e-9);
+  // Held for impact_hold_s = 1 s: 63 samples later (0.984 s) still on, 65 samples (1.016 s) later off.
+  f.drive(63, 1.0, 1.0, 0.02);
+  EXPECT_TRUE(f.det.result().impact);
+  EXPECT_NEAR(f.t - t_impact, 63.0 / 64.0, 1e-12);
+  f.drive(2, 1.0, 1.0, 0.02);
+  EXPECT_FALSE(f.det.result().impact);
+  EXPECT_FALSE(f.det.result().collision);
+}
+
+TEST(ImuCollision, ImpactEndsWhenTheCommandReverses)
+{
+  Feed f;
+  f.drive(64, 1.0, 1.0, 0.02);
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-20.0, 0, kG));
+  EXPECT_TRUE(f.det.result().impact);
+  f.drive(1, -0.5, 0.0, 0.02);  // the reset manoeuvre backs up
+  EXPECT_FALSE(f.det.result().impact);
+  f.drive(1, 1.0, 1.0, 0.02);  // and driving on does not bring the old impact back
+  EXPECT_FALSE(f.det.result().impact);
+}
+
+TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating)
+{
+  Feed f;
+  f.drive(64, 0.0, 0.0, 0.0);
+  f.drive(1, 0.0, 0.0, 0.0, Vector3d(-20.0, 0, kG));  // pushed while parked: not "commanded to move"
+  EXPECT_FALSE(f.det.result().impact);
+  f.drive(64, 1.0, 1.0, 0.02);
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(+20.0, 0, kG));  // a forward jolt is not a deceleration
+  EXPECT_FALSE(f.det.result().impact);
+  f.drive(64, -1.0, -1.0, 0.02);
+  f.drive(1, -1.0, -1.0, 0.02, Vector3d(+20.0, 0, kG));  // reversing into something: +x deceleration
+  EXPECT_TRUE(f.det.result().impact);
+}
+
+TEST(ImuCollision, QuietAfterMovingIsStuck)
+{
+  Feed f;
+  f.drive(64, 1.0, 1.0, 0.5);  // grass: |w| = 0.5 rad/s
+  // Stuck against a tree: wheels spin (odometry 1 m/s) but the IMU goes quiet.
+  f.drive(19, 1.0, 1.0, 0.0);
+  // quiet window 0.5 s = 32 samples: 13 grass samples left, mean |w| = 13 * 0.5 / 32 = 0.203 > 0.05
+  EXPECT_FALSE(f.det.result().stuck_quiet);
+  EXPECT_NEAR(f.det.result().angular_speed_radps, 13 * 0.5 / 32, 1e-12);
+  f.drive(13, 1.0, 1.0, 0.0);
+  // 32 quiet samples: mean 0; the window before averaged 0.5 > moving 0.15
+  EXPECT_TRUE(f.det.result().stuck_quiet);
+  EXPECT_TRUE(f.det.result().collision);
+  EXPECT_EQ(f.det.result().kind, ImuEventKind::STUCK);
+  f.drive(128, 1.0, 1.0, 0.0);  // stays stuck while quiet and commanded
+  EXPECT_TRUE(f.det.result().stuck_quiet);
+  f.drive(1, 0.0, 0.0, 0.0);  // command stops: no longer "commanded to move"
+  EXPECT_FALSE(f.det.result().stuck_quiet);
+}
+
+TEST(ImuCollision, SmoothGroundWithoutADropIsNotStuck)
+{
+  Feed f;
+  f.drive(256, 1.0, 1.0, 0.02);  // quiet all along, but never "moving" before: no drop
+  EXPECT_FALSE(f.det.result().stuck_quiet);
+  EXPECT_FALSE(f.det.result().collision);
+}
+
+TEST(ImuCollision, QuietRuleCanBeDisabled)
+{
+  ImuCollisionConfig c;
+  c.quiet_gyro_radps = 0.0;
+  Feed f(c);
+  f.drive(64, 1.0, 1.0, 0.5);
+  f.drive(64, 1.0, 1.0, 0.0);
+  EXPECT_FALSE(f.det.result().stuck_quiet);
+}
+
+TEST(ImuCollision, OdometryStall)
+{
+  Feed f;
+  // Commanded 1 m/s, odometry 0.1 m/s < 0.3 x 1.0: stalled once it lasts 0.7 s.
+  f.drive(1, 1.0, 0.1, 0.02);
+  const double t0 = f.t;
+  f.drive(43, 1.0, 0.1, 0.02);  // 43 / 64 = 0.672 s < 0.7
+  EXPECT_FALSE(f.det.result().stalled);
+  f.drive(2, 1.0, 0.1, 0.02);  // 45 / 64 = 0.703 s
+  EXPECT_NEAR(f.t - t0, 45.0 / 64.0, 1e-12);
+  EXPECT_TRUE(f.det.result().stalled);
+  EXPECT_EQ(f.det.result().kind, ImuEventKind::STUCK);
+  f.drive(1, 1.0, 0.5, 0.02);  // 0.5 >= 0.3: moving again
+  EXPECT_FALSE(f.det.result().stalled);
+}
+
+TEST(ImuCollision, StaleOdometryOrCommandDisablesStall)
+{
+  Feed f;
+  f.det.addOdometry(0.0, 0.0);
+  f.det.addCommand(0.0, 1.0);
+  f.imu(64, Vector3d(0, 0, kG), 0.0);  // 1 s later both are older than their 0.5 s timeouts
+  EXPECT_FALSE(f.det.result().stalled);
+  EXPECT_TRUE(std::isnan(f.det.result().body_speed_mps));
+  EXPECT_DOUBLE_EQ(f.det.result().commanded_speed_mps, 0.0);
+}
+
+TEST(ImuCollision, BadSamplesAreDroppedAndJumpBackResets)
+{
+  Feed f;
+  f.imu(128, Vector3d(0, kG, 0), 0.0);  // on its side, until t = 2 s
+  EXPECT_TRUE(f.det.result().flipped);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(f.det.addImu(f.t + kDt, Vector3d(nan, 0, 0), Vector3d::Zero()), StampVerdict::NOT_FINITE);
+  EXPECT_EQ(f.det.addImu(nan, Vector3d(0, 0, kG), Vector3d::Zero()), StampVerdict::NOT_FINITE);
+  EXPECT_EQ(f.det.addImu(f.t - 0.1, Vector3d(0, 0, kG), Vector3d::Zero()), StampVerdict::OUT_OF_ORDER);
+  EXPECT_TRUE(f.det.result().flipped);  // dropped samples changed nothing
+  EXPECT_FALSE(f.det.addCommand(f.t, nan));
+  EXPECT_FALSE(f.det.addOdometry(f.t, std::numeric_limits<double>::infinity()));
+  // The sim was reset: time restarts at 0.5 s (1.5 s back >= 1 s), robot upright. The old "on its side" window is gone at once.
+  EXPECT_EQ(f.det.addImu(0.5, Vector3d(0, 0, kG), Vector3d::Zero()), StampVerdict::JUMP_BACK);
+  EXPECT_FALSE(f.det.result().flipped);
+  EXPECT_NEAR(f.det.result().tilt_rad, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(f.det.result().stamp_s, 0.5);
+}
+
+TEST(ImuCollisionConfig, InvalidIsRejected)
+{
+  ImuCollisionConfig c;
+  EXPECT_TRUE(c.validate().empty());
+  c.quiet_window_s = 0.0;
+  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
+  c = ImuCollisionConfig();
+  c.moving_gyro_radps = 0.01;  // below quiet 0.05: a "drop" upwards makes no sense
+  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
+  c = ImuCollisionConfig();
+  c.stall_speed_ratio = 1.5;
+  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
+  c = ImuCollisionConfig();
+  c.flip_tilt_rad = std::nan("");
+  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
+  c = ImuCollisionConfig();
+  c.impact_accel_mps2 = -1.0;
+  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
+}
