@@ -2,4 +2,6 @@
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=['badgr_learning', 'badgr_learning.collector'], package_dir={'': 'src'}))
+setup(**generate_distutils_setup(
+    packages=['badgr_learning', 'badgr_learning.collector'],
+    package_dir={'': 'src'}))

@@ -380,7 +380,8 @@ def _check_dataset(ds, cfg):
     if abs(dt - cfg['dt']) > 1e-9:
         raise ValueError('dataset dt %.4g s != config dt %.4g s' % (dt, cfg['dt']))
     if tuple(shape) != (cfg['image_height'], cfg['image_width']):
-        raise ValueError('dataset images %s != config %dx%d' % (shape, cfg['image_height'], cfg['image_width']))
+        raise ValueError('dataset images %s != config %dx%d'
+                         % (shape, cfg['image_height'], cfg['image_width']))
 
 
 def plot_curves(csv_path, png_path):
@@ -407,7 +408,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog='train', description='Train the BADGR predictive model.')
     ap.add_argument('--data', required=True, metavar='DIR', help='dataset directory (export output)')
     ap.add_argument('--out', required=True, metavar='RUN_DIR', help='run directory')
-    ap.add_argument('--init', metavar='MODEL', help='fine-tune from a model (run dir, model.pt or checkpoint)')
+    ap.add_argument('--init', metavar='MODEL',
+                    help='fine-tune from a model (run dir, model.pt or checkpoint)')
     ap.add_argument('--config', metavar='YAML', help='overrides of config/train.yaml')
     ap.add_argument('--resume', action='store_true', help='resume from RUN_DIR/checkpoints/last.pt')
     ap.add_argument('--steps', type=int, help='override the number of steps')

@@ -1,0 +1,124 @@
+"""Training: config defaults, metrics, a short run end to end, resume, --init, DDP with 2 gloo processes."""
+
+import csv
+import hashlib
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from badgr_learning import train as T
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PKG = os.path.join(HERE, '..', '..')
+
+
+def test_yaml_defaults_equal_code_defaults():
+    with open(os.path.join(PKG, 'config', 'train.yaml')) as f:
+        assert yaml.safe_load(f) == T.DEFAULTS
+    cfg = T.load_config()
+    assert cfg['lr'] == 1e-4 and cfg['batch_size'] == 32 and cfg['loss_weights']['collision'] == 2.0
+
+
+def test_bad_config_is_an_error(tmp_path):
+    p = tmp_path / 'c.yaml'
+    p.write_text('learning_rate: 0.1\n')
+    with pytest.raises(ValueError, match='learning_rate'):
+        T.load_config(str(p))
+    with pytest.raises(ValueError):
+        T.load_config(overrides={'loss_weights': {'collison': 1.0}})
+    with pytest.raises(ValueError):
+        T.load_config(overrides={'batch_size': 0})
+    assert T.main(['--data', str(tmp_path), '--out', str(tmp_path / 'r'), '--config', str(p)]) == 2
+
+
+def test_auc_and_dead_reckoning_by_hand():
+    # positives 0.35, 0.8 vs negatives 0.1, 0.4: pairs won 0.35>0.1, 0.8>0.1, 0.8>0.4 -> 3 / 4
+    assert T.auc([0.1, 0.4, 0.35, 0.8], [0, 0, 1, 1]) == pytest.approx(0.75)
+    assert T.auc([0.5, 0.5], [0, 1]) == pytest.approx(0.5)       # a tie counts half
+    assert np.isnan(T.auc([0.1, 0.2], [1, 1]))
+    # 1 m/s straight for 2 steps of 0.25 s -> x 0.25, 0.5; then turning 2 rad/s: heading 0.5 rad after
+    # step 2, so step 3 moves 0.25 (cos 0.5, sin 0.5) = (0.2194, 0.1199)
+    p = T.unicycle(np.array([[[1.0, 0.0], [1.0, 2.0], [1.0, 0.0]]]), 0.25)
+    np.testing.assert_allclose(p[0], [[0.25, 0], [0.5, 0], [0.5 + 0.2194, 0.1199]], atol=1e-4)
+
+
+@pytest.fixture(scope='module')
+def data_dir(tmp_path_factory):
+    pytest.importorskip('badgr_msgs.msg')
+    from badgr_learning.export import export
+    from badgr_learning.synthetic import write_synthetic_bag
+    d = tmp_path_factory.mktemp('train')
+    for i in range(2):
+        write_synthetic_bag(str(d / ('bag%d.bag' % i)), duration_s=8.0, collisions=[(3.0, 3.5)],
+                            resets=[(3.6, 4.5)], bumpy=[(5.0, 6.0)])
+    res = export([str(d)], str(d / 'ds'), jobs=1, progress=False)
+    assert not res['failed']
+    return str(d / 'ds')
+
+
+def _cfg(tmp_path, **kw):
+    c = {'steps': 4, 'batch_size': 4, 'eval_every': 2, 'checkpoint_every': 2, 'log_every': 1,
+         'progress': False, 'threads': 1, 'holdout_fraction': 0.5}
+    c.update(kw)
+    p = tmp_path / 'cfg.yaml'
+    p.write_text(yaml.safe_dump(c))
+    return str(p)
+
+
+def test_short_run_writes_everything_and_resumes(tmp_path, data_dir):
+    run = str(tmp_path / 'run')
+    assert T.main(['--data', data_dir, '--out', run, '--config', _cfg(tmp_path)]) == 0
+    for f in ('model.pt', 'model.json', 'model_state.pt', 'metrics.json', 'log.csv', 'learning_curves.png',
+              'config.yaml', 'checkpoints/last.pt'):
+        assert os.path.exists(os.path.join(run, f)), f
+    assert os.listdir(os.path.join(run, 'tensorboard'))
+    meta = json.load(open(os.path.join(run, 'model.json')))
+    sha = hashlib.sha256(open(os.path.join(data_dir, 'manifest.json'), 'rb').read()).hexdigest()
+    assert meta['dataset_manifest_sha256'] == sha
+    assert meta['config']['steps'] == 4
+    m = json.load(open(os.path.join(run, 'metrics.json')))
+    assert m['step'] == 4 and m['split'] == 'holdout'
+    assert len(m['holdout_files']) == 1 and len(m['train_files']) == 1
+    for k in ('accuracy', 'auc', 'constant_accuracy', 'balanced_accuracy'):
+        assert k in m['collision'] and k in m['bumpy']
+    assert m['position']['mean_error_m'] >= 0
+    rows = list(csv.DictReader(open(os.path.join(run, 'log.csv'))))
+    assert [int(r['step']) for r in rows if r['split'] == 'train'] == [1, 2, 3, 4]
+    assert [int(r['step']) for r in rows if r['split'] == 'holdout'] == [2, 4]
+    # resume: continues at step 4 up to 6
+    assert T.main(['--data', data_dir, '--out', run, '--config', _cfg(tmp_path, steps=6), '--resume']) == 0
+    rows = list(csv.DictReader(open(os.path.join(run, 'log.csv'))))
+    assert [int(r['step']) for r in rows if r['split'] == 'train'] == [1, 2, 3, 4, 5, 6]
+    assert json.load(open(os.path.join(run, 'metrics.json')))['step'] == 6
+    # --init with 0 steps: the exported weights are exactly the initial ones
+    run2 = str(tmp_path / 'run2')
+    assert T.main(['--data', data_dir, '--out', run2, '--config', _cfg(tmp_path, steps=0),
+                   '--init', os.path.join(run, 'model.pt')]) == 0
+    a = torch.load(os.path.join(run, 'model_state.pt'), weights_only=True)
+    b = torch.load(os.path.join(run2, 'model_state.pt'), weights_only=True)
+    for k in a:
+        torch.testing.assert_close(a[k], b[k])
+    # a missing --init is a clear error
+    assert T.main(['--data', data_dir, '--out', run2, '--config', _cfg(tmp_path),
+                   '--init', str(tmp_path / 'nope')]) == 2
+
+
+def test_ddp_two_gloo_processes(tmp_path, data_dir):
+    run = str(tmp_path / 'ddp')
+    env = dict(os.environ, OMP_NUM_THREADS='1')
+    node = os.path.join(PKG, 'nodes', 'train')
+    cmd = [sys.executable, '-m', 'torch.distributed.run', '--standalone', '--nproc_per_node=2', node,
+           '--data', data_dir, '--out', run, '--config', _cfg(tmp_path, steps=2, eval_every=2)]
+    r = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=240)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-4000:]
+    m = json.load(open(os.path.join(run, 'metrics.json')))
+    assert m['step'] == 2
+    rows = list(csv.DictReader(open(os.path.join(run, 'log.csv'))))
+    assert [int(x['step']) for x in rows if x['split'] == 'train'] == [1, 2]   # rank 0 logs alone
+    assert os.path.exists(os.path.join(run, 'model.pt'))
