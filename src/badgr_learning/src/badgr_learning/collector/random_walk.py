@@ -64,6 +64,15 @@ def _default_angular():
     return AxisConfig(lo=-1.0, hi=1.0, std=0.5, tau_s=1.0)
 
 
+# Flat parameter names (ROS parameters, YAML) -> (axis, field).
+_PARAM_KEYS = {
+    "linear_min_mps": ("linear", "lo"), "linear_max_mps": ("linear", "hi"),
+    "linear_std_mps": ("linear", "std"), "linear_tau_s": ("linear", "tau_s"),
+    "angular_min_radps": ("angular", "lo"), "angular_max_radps": ("angular", "hi"),
+    "angular_std_radps": ("angular", "std"), "angular_tau_s": ("angular", "tau_s"),
+}
+
+
 @dataclass
 class RandomWalkConfig:
     """Configuration of the two-dimensional (linear, angular) random walk."""
@@ -78,6 +87,17 @@ class RandomWalkConfig:
         return RandomWalkConfig(self.linear.validated("linear"), self.angular.validated("angular"),
                                 float(self.dt_s))
 
+    @staticmethod
+    def param_names():
+        """The flat parameter names :meth:`from_dict` accepts."""
+        return sorted(list(_PARAM_KEYS) + ["dt_s"])
+
+    def to_dict(self):
+        """The flat parameters of this configuration (inverse of :meth:`from_dict`)."""
+        out = {k: getattr(getattr(self, axis), attr) for k, (axis, attr) in _PARAM_KEYS.items()}
+        out["dt_s"] = self.dt_s
+        return out
+
     @classmethod
     def from_dict(cls, d):
         """Build from a flat dict (ROS parameters), e.g. {'linear_min_mps': 0.75, 'angular_tau_s': 1.0}.
@@ -88,12 +108,7 @@ class RandomWalkConfig:
         """
         d = dict(d)
         base = cls()
-        keys = {
-            "linear_min_mps": ("linear", "lo"), "linear_max_mps": ("linear", "hi"),
-            "linear_std_mps": ("linear", "std"), "linear_tau_s": ("linear", "tau_s"),
-            "angular_min_radps": ("angular", "lo"), "angular_max_radps": ("angular", "hi"),
-            "angular_std_radps": ("angular", "std"), "angular_tau_s": ("angular", "tau_s"),
-        }
+        keys = _PARAM_KEYS
         unknown = sorted(set(d) - set(keys) - {"dt_s"})
         if unknown:
             raise ValueError("unknown random walk parameter(s): %s (known: %s)"
