@@ -88,9 +88,11 @@ def node_rtf(world_name, seconds):
     try:
         time.sleep(3.0)
         procs.append(subprocess.Popen(["roslaunch", "--wait", "badgr", "sim.launch", "world:=" + world_name,
-                                       "rtf:=0"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-        probe = ("import rospy,time,sys\nfrom rosgraph_msgs.msg import Clock\nrospy.init_node('bench',anonymous=True)\n"
-                 "c=[]\nrospy.Subscriber('/clock',Clock,lambda m:c.append((time.monotonic(),m.clock.to_sec())))\n"
+                                       "rtf:=0"], env=env, stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.DEVNULL))
+        probe = ("import rospy,time,sys\nfrom rosgraph_msgs.msg import Clock\n"
+                 "rospy.init_node('bench',anonymous=True)\nc=[]\n"
+                 "rospy.Subscriber('/clock',Clock,lambda m:c.append((time.monotonic(),m.clock.to_sec())))\n"
                  "t=time.monotonic()\nwhile not c and time.monotonic()-t<60: time.sleep(0.1)\n"
                  "time.sleep(2.0); a=c[-1]; time.sleep(%f); b=c[-1]\n"
                  "print((b[1]-a[1])/(b[0]-a[0]))\n" % seconds)
@@ -116,7 +118,8 @@ def main():
     rtf = library_rtf(world, args.seconds)
     offroad = library_rtf(W.generate("offroad", 0), args.seconds)
     physics, camera, lidar = component_rates(world)
-    result = {"world": args.world, "real_time_factor": round(rtf, 2), "real_time_factor_offroad": round(offroad, 2),
+    result = {"world": args.world, "real_time_factor": round(rtf, 2),
+              "real_time_factor_offroad": round(offroad, 2),
               "physics_steps_per_s": round(physics), "physics_real_time_factor": round(physics * 0.005, 1),
               "camera_fps": round(camera, 1), "lidar_scans_per_s": round(lidar, 1),
               "camera": "160x120", "lidar_beams": 360, "sim_seconds": args.seconds,

@@ -7,11 +7,11 @@ catkin_package()
 
 catkin_install_python(PROGRAMS nodes/sim_node nodes/render_world
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch config worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/sim.launch USE_TEST_DEPENDENCIES)
-  # add_rostest(test/sim_topics.test)  (next commit)
+  add_rostest(test/sim_topics.test)
 endif()

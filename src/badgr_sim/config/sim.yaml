@@ -10,6 +10,7 @@ cmd_timeout_s: 0.5             # stop when the newest cmd_vel is older than this
 track_multiplier: 3.6          # skid-steer effective track / geometric track (calibrated, see README) [-]
 wheel_torque_nm: 6.0           # motor torque limit per wheel [N m]
 thick_grass_torque_nm: 9.0     # resistance per wheel pushing into fresh thick grass [N m]
+thick_grass_ramp_m: 0.4        # resistance ramps from 0 at a patch edge to full this deep [m]
 thick_grass_recovery_s: 120.0  # trampled thick grass recovers after this [s]
 lidar_beams: 360               # beams over 360 deg [-]
 lidar_range_min_m: 0.1         # [m]

@@ -348,20 +348,20 @@ tall_grass:
 - shape: circle
   center: [3.9705449890364193, -4.002799824940817]
   radius: 2.7943790231485
-  spacing_m: 0.45
+  spacing_m: 0.6
   height_m: 0.8988839743156845
 - shape: circle
   center: [6.137108884964359, 4.976690121068522]
   radius: 3.46167067755246
-  spacing_m: 0.45
+  spacing_m: 0.6
   height_m: 0.7753786922283761
 - shape: circle
   center: [-12.933754166644242, 7.85050234452882]
   radius: 2.2778428479582074
-  spacing_m: 0.45
+  spacing_m: 0.6
   height_m: 0.7101417289902904
 - shape: circle
   center: [-0.5065138638532218, 13.92770812596969]
   radius: 2.120483751117911
-  spacing_m: 0.45
+  spacing_m: 0.6
   height_m: 0.8736174063825

@@ -16,7 +16,8 @@ class LocalTangentPlane:
 
     def __init__(self, latitude_deg, longitude_deg, altitude_m=0.0):
         if not (-90.0 < latitude_deg < 90.0) or not (-180.0 <= longitude_deg <= 180.0):
-            raise ValueError("GPS origin (%r, %r) is not a valid latitude/longitude" % (latitude_deg, longitude_deg))
+            raise ValueError("GPS origin (%r, %r) is not a valid latitude/longitude"
+                             % (latitude_deg, longitude_deg))
         self.lat0, self.lon0, self.alt0 = float(latitude_deg), float(longitude_deg), float(altitude_m)
         phi = math.radians(self.lat0)
         s = math.sin(phi)

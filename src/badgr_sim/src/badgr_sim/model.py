@@ -104,8 +104,11 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
     p('  <option timestep="%g" integrator="implicitfast" cone="pyramidal"/>\n' % timestep)
     p('  <size memory="64M"/>\n')
     p('  <statistic extent="10" center="0 0 0"/>\n')
-    p('  <visual><global offwidth="640" offheight="480"/><quality shadowsize="0" numslices="10" numstacks="4" numquads="1" offsamples="0"/>'
-      '<map znear="0.01" zfar="10"/><headlight ambient="0.45 0.45 0.45" diffuse="0.6 0.6 0.6" specular="0 0 0"/>'
+    # coarse tessellation and no shadows/multisampling: llvmpipe renders this at hundreds of frames/s
+    p('  <visual><global offwidth="640" offheight="480"/>'
+      '<quality shadowsize="0" numslices="10" numstacks="4" numquads="1" offsamples="0"/>'
+      '<map znear="0.01" zfar="10"/>'
+      '<headlight ambient="0.45 0.45 0.45" diffuse="0.6 0.6 0.6" specular="0 0 0"/>'
       '<rgba haze="0.7 0.8 0.9 1"/></visual>\n')
     p('  <asset>\n')
     p('    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.9 0.93 0.97" '
@@ -113,22 +116,25 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
     p('    <texture name="ground" type="2d" file="ground.png"/>\n')
     p('    <material name="ground" texture="ground" texrepeat="1 1" texuniform="false" specular="0" '
       'shininess="0"/>\n')
-    p('    <hfield name="terrain" nrow="%d" ncol="%d" size="%g %g %g 0.1"/>\n' % (ny, nx, sx / 2, sy / 2, zmax))
+    p('    <hfield name="terrain" nrow="%d" ncol="%d" size="%g %g %g 0.1"/>\n'
+      % (ny, nx, sx / 2, sy / 2, zmax))
     p('  </asset>\n')
     p('  <default>\n')
     p('    <geom solref="0.01 1" solimp="0.9 0.95 0.001"/>\n')
-    p('    <default class="obstacle"><geom group="%d" friction="0.3 0.005 0.0001" condim="3"/></default>\n'
-      % GROUP_OBSTACLE)
+    # obstacles: low friction (no wall climbing) and a compliant contact (like a bumper)
+    p('    <default class="obstacle"><geom group="%d" friction="0.3 0.005 0.0001" condim="3" '
+      'solref="0.03 1"/></default>\n' % GROUP_OBSTACLE)
     p('    <default class="grass"><geom group="%d" contype="0" conaffinity="0" rgba="0.55 0.62 0.25 1"/>'
       '</default>\n' % GROUP_TALL_GRASS)
     p('  </default>\n')
     p('  <worldbody>\n')
-    p('    <light directional="true" pos="0 0 20" dir="0.3 0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>\n')
+    p('    <light directional="true" pos="0 0 20" dir="0.3 0.2 -1" diffuse="0.5 0.5 0.5" '
+      'castshadow="false"/>\n')
     p('    <geom name="ground_physics" type="hfield" hfield="terrain" group="%d" friction="1.0 0.005 0.0001" '
       'rgba="0.5 0.5 0.5 1"/>\n' % GROUP_PHYSICS_GROUND)
-    p('    <geom name="ground_visual" type="plane" size="%g %g 0.1" pos="0 0 0.004" material="ground" '
+    p('    <geom name="ground_visual" type="plane" size="%g %g 5" pos="0 0 0.004" material="ground" '
       'contype="0" conaffinity="0" group="%d"/>\n' % (sx / 2, sy / 2, GROUP_VISUAL_GROUND))
-    p('    <geom name="outside_visual" type="plane" size="%g %g 1" pos="0 0 -0.01" rgba="0.45 0.43 0.38 1" '
+    p('    <geom name="outside_visual" type="plane" size="%g %g 10" pos="0 0 -0.01" rgba="0.45 0.43 0.38 1" '
       'contype="0" conaffinity="0" group="%d"/>\n' % (sx, sy, GROUP_VISUAL_GROUND))
     for o in world["obstacles"]:
         size = o["size"]
@@ -146,13 +152,15 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
     # The robot. base_link = chassis body frame at axle height.
     chassis_h = (CHASSIS_TOP - GROUND_CLEARANCE) / 2
     chassis_zc = GROUND_CLEARANCE + chassis_h - WHEEL_R
-    p('    <body name="base_link" pos="%s" quat="%s">\n' % (_f((st["x"], st["y"], z0)), _f(_yaw_quat(st["yaw"]))))
+    p('    <body name="base_link" pos="%s" quat="%s">\n'
+      % (_f((st["x"], st["y"], z0)), _f(_yaw_quat(st["yaw"]))))
     p('      <freejoint name="root"/>\n')
     p('      <geom name="chassis" type="box" size="%g %g %g" pos="0 0 %g" mass="%g" rgba="0.95 0.75 0.1 1" '
+      'solref="0.03 1" '
       'group="%d" friction="0.3 0.005 0.0001"/>\n'
       % (CHASSIS_L / 2, CHASSIS_W / 2, chassis_h, chassis_zc, MASS_CHASSIS, GROUP_ROBOT))
-    p('      <geom name="top_plate" type="box" size="%g %g 0.005" pos="0 0 %g" rgba="0.1 0.1 0.1 1" contype="0" '
-      'conaffinity="0" mass="0" group="%d"/>\n'
+    p('      <geom name="top_plate" type="box" size="%g %g 0.005" pos="0 0 %g" rgba="0.1 0.1 0.1 1" '
+      'contype="0" conaffinity="0" mass="0" group="%d"/>\n'
       % (CHASSIS_L / 2 - 0.02, CHASSIS_W / 2 - 0.02, chassis_zc + chassis_h, GROUP_ROBOT))
     p('      <site name="imu" pos="%s"/>\n' % _f(IMU_POS))
     p('      <site name="laser" pos="%s"/>\n' % _f(LASER_POS))
@@ -160,17 +168,16 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
         # MuJoCo cameras look along their -z with +y up: rotate so it looks along +x, pitched down.
         pitch = math.radians(CAMERA_PITCH_DEG)
         # camera axes in the body frame: x_cam = -y_body, y_cam = up tilted, z_cam = -forward tilted
-        fwd = (math.cos(pitch), 0.0, -math.sin(pitch))
         up = (math.sin(pitch), 0.0, math.cos(pitch))
         p('      <camera name="front" pos="%s" xyaxes="0 -1 0 %s" fovy="%g"/>\n'
           % (_f(CAMERA_POS), _f(up), camera_fovy_deg))
-        del fwd
     for name, x, y in (("front_left", WHEELBASE / 2, TRACK / 2), ("front_right", WHEELBASE / 2, -TRACK / 2),
                        ("rear_left", -WHEELBASE / 2, TRACK / 2), ("rear_right", -WHEELBASE / 2, -TRACK / 2)):
         p('      <body name="wheel_%s" pos="%g %g 0">\n' % (name, x, y))
-        p('        <joint name="wheel_%s" type="hinge" axis="0 1 0" damping="0.02" armature="0.01"/>\n' % name)
-        p('        <geom name="wheel_%s" type="cylinder" size="%g %g" quat="0.7071068 0.7071068 0 0" mass="%g" '
-          'rgba="0.1 0.1 0.1 1" group="%d" friction="1.0 0.005 0.0001" condim="3"/>\n'
+        p('        <joint name="wheel_%s" type="hinge" axis="0 1 0" damping="0.02" armature="0.01"/>\n'
+          % name)
+        p('        <geom name="wheel_%s" type="cylinder" size="%g %g" quat="0.7071068 0.7071068 0 0" '
+          'mass="%g" rgba="0.1 0.1 0.1 1" group="%d" friction="1.0 0.005 0.0001" condim="3"/>\n'
           % (name, WHEEL_R, WHEEL_HALF_W, MASS_WHEEL, GROUP_ROBOT))
         p('      </body>\n')
     p('    </body>\n')

@@ -8,8 +8,8 @@ from . import world as W
 
 MAP_COLORS = {W.CONCRETE: (170, 168, 160), W.GRASS: (70, 140, 50), W.TALL_GRASS: (190, 200, 80),
               W.THICK_GRASS: (30, 80, 25), W.DIRT: (140, 110, 75)}
-OBSTACLE_COLORS = {"building": (150, 70, 60), "wall": (90, 90, 95), "bush": (20, 110, 40), "pole": (20, 20, 20),
-                   "tree": (100, 60, 20), "rock": (120, 120, 130)}
+OBSTACLE_COLORS = {"building": (150, 70, 60), "wall": (90, 90, 95), "bush": (20, 110, 40),
+                   "pole": (20, 20, 20), "tree": (100, 60, 20), "rock": (120, 120, 130)}
 
 
 def top_down_map(world, px_per_m=12, terrain=None):
@@ -39,7 +39,8 @@ def top_down_map(world, px_per_m=12, terrain=None):
         if o["shape"] == "box":
             c, s = math.cos(o["yaw"]), math.sin(o["yaw"])
             hx, hy = o["size"][0], o["size"][1]
-            pts = [px(x + c * a - s * b, y + s * a + c * b) for a, b in ((hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy))]
+            corners = ((hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy))
+            pts = [px(x + c * a - s * b, y + s * a + c * b) for a, b in corners]
             cv2.fillPoly(img, [np.array(pts, np.int32)], color)
         elif o["shape"] == "cylinder":
             cv2.circle(img, px(x, y), max(1, int(round(o["size"][0] * px_per_m))), color, -1)

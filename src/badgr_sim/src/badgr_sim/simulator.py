@@ -7,7 +7,7 @@ config and seed, a sequence of ``step`` calls is deterministic.
 import math
 import os
 from dataclasses import dataclass, field, fields
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 
@@ -39,6 +39,7 @@ class SimConfig:
     wheel_torque_nm: float = 6.0         # motor torque limit per wheel [N m]
     # thick grass: resistance torque per wheel while the leading edge pushes into fresh thick grass [N m]
     thick_grass_torque_nm: float = 9.0
+    thick_grass_ramp_m: float = 0.4      # resistance grows from 0 at a patch's edge to full this deep [m]
     thick_grass_recovery_s: float = 120.0  # trampled thick grass stands up again after this [s]
     # camera
     camera_enabled: bool = True
@@ -102,8 +103,8 @@ class SimConfig:
         if not (0 <= self.lidar_range_min_m < self.lidar_range_max_m):
             raise ConfigError("need 0 <= lidar_range_min_m < lidar_range_max_m")
         for name in ("gyro_noise_radps", "gyro_bias_radps", "accel_noise_mps2", "orientation_noise_rad",
-                     "wheel_scale_error", "wheel_speed_noise", "gps_noise_m", "gps_bias_m", "compass_noise_rad",
-                     "compass_bias_rad", "lidar_noise_m", "thick_grass_torque_nm"):
+                     "wheel_scale_error", "wheel_speed_noise", "gps_noise_m", "gps_bias_m",
+                     "compass_noise_rad", "compass_bias_rad", "lidar_noise_m", "thick_grass_torque_nm"):
             if getattr(self, name) < 0:
                 raise ConfigError("%s must be >= 0" % name)
         geo.LocalTangentPlane(self.gps_origin_lat_deg, self.gps_origin_lon_deg)
@@ -214,7 +215,7 @@ class _Schedule:
 
     def __init__(self, rate_hz, t0, eps):
         self.period = 1.0 / rate_hz
-        self.next = t0
+        self.next = t0 + self.period
         self.eps = eps
 
     def due(self, t):
@@ -257,7 +258,8 @@ class Simulator:
         robot_bodies = {self._body} | {m.body("wheel_" + n).id for n in self.WHEELS}
         self._is_robot_geom = np.array([m.geom_bodyid[g] in robot_bodies for g in range(m.ngeom)])
         self._is_obstacle_geom = np.array([m.geom(g).name.startswith("obs_") for g in range(m.ngeom)])
-        self._obstacle_names = [m.geom(g).name[4:] if self._is_obstacle_geom[g] else "" for g in range(m.ngeom)]
+        self._obstacle_names = [m.geom(g).name[4:] if self._is_obstacle_geom[g] else ""
+                                for g in range(m.ngeom)]
         # LIDAR rays in the laser (= base_link orientation) frame: angle_min = -pi, increment 2 pi / beams
         n = c.lidar_beams
         self.lidar_angle_min = -math.pi
@@ -271,13 +273,31 @@ class Simulator:
         self._ray_group[M.GROUP_OBSTACLE] = 1
         self._ray_group[M.GROUP_TALL_GRASS] = 1
         # thick grass bookkeeping
-        self._has_thick = bool((self.terrain == W.THICK_GRASS).any())
+        thick = self.terrain == W.THICK_GRASS
+        self._has_thick = bool(thick.any())
+        # cells within 0.8 m of thick grass (the footprint's half-diagonal plus the look-ahead), where the
+        # per-period thick-grass bookkeeping runs; elsewhere it is skipped
+        near = thick.copy()
+        for _ in range(int(np.ceil(0.8 / world["resolution_m"]))):
+            near[1:, :] |= near[:-1, :].copy()
+            near[:-1, :] |= near[1:, :].copy()
+            near[:, 1:] |= near[:, :-1].copy()
+            near[:, :-1] |= near[:, 1:].copy()
+        self._near_thick = near
+        import cv2
+        depth = cv2.distanceTransform(thick.astype(np.uint8), cv2.DIST_L2, 5) * world["resolution_m"]
+        self._thick_density = np.clip(depth / max(c.thick_grass_ramp_m, 1e-3), 0.0, 1.0)
         self._trampled = np.full(self.terrain.shape, -np.inf)
-        fx, fy = np.meshgrid(np.linspace(-M.CHASSIS_L / 2, M.CHASSIS_L / 2, 7),
+        # trampled area: the footprint less 0.1 m at each end, so the cells just ahead of the chassis (where
+        # the leading-edge samples lie) are never trampled by the robot's own front
+        fx, fy = np.meshgrid(np.linspace(-M.CHASSIS_L / 2 + 0.1, M.CHASSIS_L / 2 - 0.1, 5),
                              np.linspace(-M.CHASSIS_W / 2, M.CHASSIS_W / 2, 5))
         self._footprint = np.stack([fx.ravel(), fy.ravel()], 1)
         self._edge_y = np.linspace(-M.CHASSIS_W / 2 + 0.02, M.CHASSIS_W / 2 - 0.02, 5)
         self.thick_grass_resistance = 0.0
+        # stiff wheel-joint friction constraints: with MuJoCo's default softness a stalled wheel creeps
+        self.model.dof_solref[self._wheel_dof] = (2 * c.timestep_s, 1.0)
+        self.model.dof_solimp[self._wheel_dof, :3] = (0.99, 0.999, 0.001)
         self.renderer = None
         self._scene_option = None
         self._rgb = None
@@ -323,6 +343,8 @@ class Simulator:
         self._cmd = (0.0, 0.0)
         self._cmd_time = -np.inf
         self._trampled[:] = -np.inf
+        self.model.dof_frictionloss[self._wheel_dof] = 0.0
+        self.thick_grass_resistance = 0.0
         mujoco.mj_forward(self.model, d)
 
     def random_free_pose(self, clearance=W.ROBOT_RADIUS_M + 0.3, tries=2000):
@@ -382,14 +404,16 @@ class Simulator:
         c = self.config
         m, d = self.model, self.data
         out = Readings(time=self.time)
-        target = np.array(self._cmd if self.cmd_active else (0.0, 0.0))
+        tv, tw = self._cmd if self.cmd_active else (0.0, 0.0)
         dt = self.control_period_s
-        lim = np.array([c.accel_linear_mps2, c.accel_angular_radps2]) * dt
-        self.setpoint += np.clip(target - self.setpoint, -lim, lim)
-        v, w = self.setpoint
+        lv, lw = c.accel_linear_mps2 * dt, c.accel_angular_radps2 * dt
+        v = self.setpoint[0] + min(max(tv - self.setpoint[0], -lv), lv)
+        w = self.setpoint[1] + min(max(tw - self.setpoint[1], -lw), lw)
+        self.setpoint[0], self.setpoint[1] = v, w
         half_track = 0.5 * M.TRACK * c.track_multiplier
         left, right = (v - w * half_track) / M.WHEEL_R, (v + w * half_track) / M.WHEEL_R
-        d.ctrl[:] = np.where(self._wheel_left > 0, left, right)
+        d.ctrl[0] = d.ctrl[2] = left
+        d.ctrl[1] = d.ctrl[3] = right
         if self._has_thick:
             self._thick_grass(v)
         for _ in range(self._steps_per_control):
@@ -419,6 +443,10 @@ class Simulator:
         sx, sy = self.world["size_m"]
         res = self.world["resolution_m"]
         ny, nx = self.terrain.shape
+        if np.ndim(xy) == 1:
+            j = min(max(int(round((xy[0] + sx / 2) / res)), 0), nx - 1)
+            i = min(max(int(round((xy[1] + sy / 2) / res)), 0), ny - 1)
+            return i, j
         j = np.clip(np.rint((xy[..., 0] + sx / 2) / res).astype(int), 0, nx - 1)
         i = np.clip(np.rint((xy[..., 1] + sy / 2) / res).astype(int), 0, ny - 1)
         return i, j
@@ -430,6 +458,12 @@ class Simulator:
         c = self.config
         d = self.data
         pos = d.xpos[self._body]
+        i, j = self._cell(pos[:2])
+        if not self._near_thick[i, j]:
+            if self.thick_grass_resistance:
+                self.model.dof_frictionloss[self._wheel_dof] = 0.0
+                self.thick_grass_resistance = 0.0
+            return
         R = d.xmat[self._body].reshape(3, 3)
         rot = R[:2, :2]
         fp = pos[:2] + self._footprint @ rot.T
@@ -438,15 +472,17 @@ class Simulator:
         frac = 0.0
         if abs(v_set) > 0.05:
             sgn = 1.0 if v_set > 0 else -1.0
-            edge = np.stack([np.full(self._edge_y.size, sgn * (M.CHASSIS_L / 2 + 0.06)), self._edge_y], 1)
+            ahead = M.CHASSIS_L / 2 + 0.02
+            edge = np.stack([np.full(self._edge_y.size, sgn * ahead), self._edge_y], 1)
             ep = pos[:2] + edge @ rot.T
             i, j = self._cell(ep)
-            fresh = (self.terrain[i, j] == W.THICK_GRASS) & (self.time - self._trampled[i, j] >
-                                                            c.thick_grass_recovery_s)
-            frac = float(fresh.mean())
+            fresh = self.time - self._trampled[i, j] > c.thick_grass_recovery_s
+            # the grass gets denser with depth: full resistance thick_grass_ramp_m inside the patch edge
+            frac = float((fresh * self._thick_density[i, j]).mean())
         self.thick_grass_resistance = frac
-        wq = d.qvel[self._wheel_dof]
-        d.qfrc_applied[self._wheel_dof] = -frac * c.thick_grass_torque_nm * np.tanh(wq / 0.5)
+        # dry friction in the wheel joints, solved implicitly by MuJoCo's constraint solver (an explicit
+        # torque updated once per control period would chatter)
+        self.model.dof_frictionloss[self._wheel_dof] = frac * c.thick_grass_torque_nm
 
     # ------------------------------------------------------------------------------------------ sensors
     def _sensors(self, out):
@@ -527,8 +563,7 @@ class Simulator:
         wheel = float(d.qvel[self._wheel_dof].mean()) * M.WHEEL_R
         return GroundTruth(self.time if t is None else t, d.qpos[q:q + 3].copy(), d.qpos[q + 3:q + 7].copy(),
                            R.T @ v_world, d.qvel[dof + 3:dof + 6].copy(), contact, name, force,
-                           int(self.terrain[i, j]), bool(R[2, 2] < math.cos(math.radians(self.config.flip_angle_deg))),
-                           wheel)
+                           int(self.terrain[i, j]), self.flipped, wheel)
 
     @property
     def flipped(self):
@@ -536,13 +571,13 @@ class Simulator:
         return bool(R[2, 2] < math.cos(math.radians(self.config.flip_angle_deg)))
 
     def scan(self):
-        """One LIDAR sweep: ranges [beams] (float32), +inf where no return; noise added, clipped to range_min."""
+        """One LIDAR sweep: ranges [beams] (float32), +inf where no return; noisy, clipped to range_min."""
         c = self.config
         d = self.data
         R = d.site_xmat[self._laser_site].reshape(3, 3)
         np.matmul(self._ray_local, R.T, out=self._ray_vec.reshape(-1, 3))
-        mujoco.mj_multiRay(self.model, d, d.site_xpos[self._laser_site], self._ray_vec, self._ray_group, 1, -1,
-                           self._ray_geom, self._ray_dist, None, c.lidar_beams, c.lidar_range_max_m)
+        mujoco.mj_multiRay(self.model, d, d.site_xpos[self._laser_site], self._ray_vec, self._ray_group,
+                           1, -1, self._ray_geom, self._ray_dist, None, c.lidar_beams, c.lidar_range_max_m)
         r = self._ray_dist.copy()
         miss = self._ray_geom < 0
         if c.lidar_noise_m > 0:

@@ -48,7 +48,8 @@ class WorldError(ValueError):
 
 
 def _box(name, kind, x, y, hx, hy, hz, yaw=0.0, rgba=None, z=None):
-    return {"name": name, "kind": kind, "shape": "box", "pos": [float(x), float(y), float(hz if z is None else z)],
+    return {"name": name, "kind": kind, "shape": "box",
+            "pos": [float(x), float(y), float(hz if z is None else z)],
             "size": [float(hx), float(hy), float(hz)], "yaw": float(yaw), "rgba": list(rgba or WALL_RGBA)}
 
 
@@ -195,10 +196,13 @@ def _urban(seed):
             x, y = rng.uniform(-half + hx + 1, half - hx - 1), rng.uniform(-half + hy + 1, half - hy - 1)
             color = [float(c) for c in rng.uniform([0.55, 0.35, 0.3], [0.85, 0.6, 0.5])] + [1.0]
             return _box("building_%d" % i, "building", x, y, hx, hy, float(rng.uniform(2.5, 5.0)), 0.0, color)
-        place(make, 50, lambda o: clear_of_start(o, 0.5) and not any(
-            on_path(o["pos"][0] + dx * o["size"][0], o["pos"][1] + dy * o["size"][1], 0.3)
-            for dx in (-1, 0, 1) for dy in (-1, 0, 1)) and _free_of(obstacles[4:], o["pos"][0], o["pos"][1],
-                                                                     max(o["size"][:2]) + 1.5))
+
+        def building_ok(o):
+            x, y, hx, hy = o["pos"][0], o["pos"][1], o["size"][0], o["size"][1]
+            corners = [(x + dx * hx, y + dy * hy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)]
+            return (clear_of_start(o, 0.5) and not any(on_path(cx, cy, 0.3) for cx, cy in corners)
+                    and _free_of(obstacles[4:], x, y, max(hx, hy) + 1.5))
+        place(make, 50, building_ok)
     # Walls: thin long boxes, some across grass, some bordering paths.
     for i in range(int(rng.integers(4, 8))):
         def make(i=i):
@@ -207,18 +211,19 @@ def _urban(seed):
             x, y = rng.uniform(-half + 2, half - 2, 2)
             return _box("wall_%d" % i, "wall", x, y, length / 2, 0.1, float(rng.uniform(0.4, 1.2)), yaw,
                         [0.7, 0.68, 0.65, 1.0])
-        place(make, 50, lambda o: clear_of_start(o, 0.5) and _free_of(obstacles[4:], o["pos"][0], o["pos"][1],
-                                                                       o["size"][0] + 0.8))
+        place(make, 50, lambda o: (clear_of_start(o, 0.5)
+                                   and _free_of(obstacles[4:], o["pos"][0], o["pos"][1], o["size"][0] + 0.8)))
     # Bushes beside paths and poles along paths' edges.
     for i in range(int(rng.integers(10, 18))):
         def make(i=i):
             r = rng.uniform(0.35, 0.8)
             x, y = rng.uniform(-half + 1, half - 1, 2)
-            green = [float(rng.uniform(0.1, 0.2)), float(rng.uniform(0.3, 0.45)), float(rng.uniform(0.08, 0.15)),
-                     1.0]
-            return _ell("bush_%d" % i, "bush", x, y, r, r * rng.uniform(0.8, 1.2), r * 0.8, r * 0.5, 0.0, green)
-        place(make, 50, lambda o: clear_of_start(o, 0.3) and _free_of(obstacles, o["pos"][0], o["pos"][1],
-                                                                       o["size"][0] + 0.4))
+            green = [float(rng.uniform(0.1, 0.2)), float(rng.uniform(0.3, 0.45)),
+                     float(rng.uniform(0.08, 0.15)), 1.0]
+            return _ell("bush_%d" % i, "bush", x, y, r, r * rng.uniform(0.8, 1.2), r * 0.8, r * 0.5, 0.0,
+                        green)
+        place(make, 50, lambda o: (clear_of_start(o, 0.3)
+                                   and _free_of(obstacles, o["pos"][0], o["pos"][1], o["size"][0] + 0.4)))
     for i in range(int(rng.integers(8, 14))):
         def make(i=i):
             p, width = (ys + xs)[int(rng.integers(0, len(ys) + len(xs)))]
@@ -230,7 +235,8 @@ def _urban(seed):
                 x, y = p + side, along
             return _cyl("pole_%d" % i, "pole", x, y, float(rng.uniform(0.05, 0.12)), 1.5,
                         [0.3, 0.3, 0.32, 1.0])
-        place(make, 50, lambda o: clear_of_start(o, 0.3) and _free_of(obstacles, o["pos"][0], o["pos"][1], 0.6))
+        place(make, 50, lambda o: (clear_of_start(o, 0.3)
+                                   and _free_of(obstacles, o["pos"][0], o["pos"][1], 0.6)))
     return w
 
 
@@ -264,11 +270,12 @@ def _offroad(seed):
     for _ in range(int(rng.integers(3, 5))):
         p = rand_patch(1.5, 3.0)
         if p:
-            regions.append({"class": "thick_grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
+            regions.append({"class": "thick_grass", "shape": "circle", "center": [p[0], p[1]],
+                            "radius": p[2]})
     for _ in range(int(rng.integers(4, 7))):
         p = rand_patch(1.5, 3.5)
         if p:
-            patch = {"shape": "circle", "center": [p[0], p[1]], "radius": p[2], "spacing_m": 0.45,
+            patch = {"shape": "circle", "center": [p[0], p[1]], "radius": p[2], "spacing_m": 0.6,
                      "height_m": float(rng.uniform(0.5, 0.9))}
             w["tall_grass"].append(patch)
             regions.append({"class": "tall_grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
@@ -296,8 +303,9 @@ def _offroad(seed):
             if ok(x, y, max(rx, ry)):
                 grey = float(rng.uniform(0.4, 0.6))
                 rz = float(rng.uniform(0.25, 0.6))
-                obstacles.append(_ell("rock_%d" % i, "rock", x, y, rx, ry, rz, rz * 0.4,
-                                      float(rng.uniform(-math.pi, math.pi)), [grey, grey * 0.95, grey * 0.9, 1.0]))
+                yaw = float(rng.uniform(-math.pi, math.pi))
+                obstacles.append(_ell("rock_%d" % i, "rock", x, y, rx, ry, rz, rz * 0.4, yaw,
+                                      [grey, grey * 0.95, grey * 0.9, 1.0]))
                 break
     return w
 
@@ -379,7 +387,8 @@ def grid_axes(world):
 
 
 def terrain_map(world):
-    """uint8 array [ny, nx] of TERRAIN_* ids; row i is y = -sy/2 + i * res, column j is x = -sx/2 + j * res."""
+    """uint8 array [ny, nx] of TERRAIN_* ids;
+    row i is y = -sy/2 + i * res, column j is x = -sx/2 + j * res."""
     xs, ys = grid_axes(world)
     X, Y = np.meshgrid(xs, ys)
     out = np.full(X.shape, TERRAIN_IDS[world["terrain"]["base"]], np.uint8)
@@ -432,7 +441,7 @@ def tall_grass_tufts(world):
             keep = (X - cx) ** 2 + (Y - cy) ** 2 <= patch["radius"] ** 2
         else:
             keep = np.ones(X.shape, bool)
-        radii = rng.uniform(0.03, 0.06, X.size)
+        radii = rng.uniform(0.04, 0.08, X.size)
         heights = height * rng.uniform(0.7, 1.15, X.size)
         for x, y, r, h in zip(X[keep], Y[keep], radii[keep], heights[keep]):
             tufts.append((float(x), float(y), float(r), float(h)))
