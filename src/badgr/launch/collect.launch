@@ -14,7 +14,7 @@
   <arg name="prefix" default="$(arg robot)" doc="bag name prefix"/>
   <arg name="split_duration" default="300" doc="seconds of sim / robot time per bag split"/>
   <arg name="rtf" default="1.0" doc="sim: cap on the real-time factor; 0 = as fast as possible"/>
-  <arg name="control_rate" default="10.0" doc="collector control loop and cmd_vel rate [Hz]"/>
+  <arg name="control_rate" default="20.0" doc="collector control loop and cmd_vel rate [Hz]; a multiple of 1/dt_s (4 Hz)"/>
   <arg name="status_rate" default="1.0" doc="collector/status rate [Hz]"/>
   <arg name="log_period" default="30.0" doc="one-line progress summary every this many wall-clock seconds"/>
   <arg name="camera_rate" default="10.0" doc="sim camera rate [Hz]"/>

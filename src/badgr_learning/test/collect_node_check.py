@@ -139,6 +139,11 @@ class TestCollectorNode(unittest.TestCase):
         drive = p.cmds_since(t0)
         self.assertGreater(len(drive), 5)
         self.assertTrue(all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for _, v, w in drive), drive)
+        # 20 Hz commands, each random-walk value held dt_s = 0.25 s = 5 ticks: changes >= 0.2 s apart.
+        changes = [t for (t, v, w), (_, v0, w0) in zip(drive[1:], drive) if (v, w) != (v0, w0)]
+        self.assertGreaterEqual(len(changes), 2)
+        self.assertTrue(all(b - a > 0.2 for a, b in zip(changes, changes[1:])), changes)
+        self.assertGreater(len(drive), 15)                  # ~20 in 1 s
 
         # Collision -> back up (reverse at 0.5 m/s) -> turn in place -> drive again.
         with p.lock:
@@ -203,6 +208,11 @@ class TestCollectorNode(unittest.TestCase):
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=30, env=env)
         self.assertEqual(out.returncode, 2, out.stdout)
         self.assertIn("unknown parameter", out.stdout)
+        # 10 Hz cannot hold a command exactly 0.25 s (ticks at 0.0, 0.3, 0.5, ...): refused.
+        out = subprocess.run(["rosrun", "badgr_learning", "collector", "__ns:=/bad_rate", "_rate_hz:=10.0"],
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=30, env=env)
+        self.assertEqual(out.returncode, 2, out.stdout)
+        self.assertIn("multiple of 1/dt_s", out.stdout)
 
 
 if __name__ == "__main__":

@@ -26,7 +26,7 @@ SPLIT_S = 20.0
 # Expected rates [Hz of sim time]: the launch args below, the simulator's and detectors' defaults.
 RATES = {
     "camera/image_raw": 10.0, "camera/camera_info": 10.0, "scan": 10.0, "imu/data": 100.0,
-    "odometry/filtered": 50.0, "navsat/fix": 5.0, "compass/heading": 10.0, "cmd_vel": 10.0,
+    "odometry/filtered": 50.0, "navsat/fix": 5.0, "compass/heading": 10.0, "cmd_vel": 20.0,
     "events/collision": 10.0,     # LIDAR detector: one per scan
     "events/bumpiness": 20.0,     # bumpiness labeller publish_rate_hz
     "tf": 50.0,                   # odom -> base_link at the odometry rate
@@ -41,7 +41,7 @@ class TestCollectSim(unittest.TestCase):
         data_dir = tempfile.mkdtemp(prefix="collect_sim_bags_")
         run = CollectLaunch(data_dir, world="wall", seed=3, duration=DURATION_S, rtf=0, detector="lidar",
                             split_duration=SPLIT_S, camera_rate=10.0, lidar_rate=10.0, imu_rate=100.0,
-                            odom_rate=50.0, control_rate=10.0, status_rate=1.0, output="screen")
+                            odom_rate=50.0, control_rate=20.0, status_rate=1.0, output="screen")
         rc = run.wait(timeout_s=400.0)
         if rc is None:
             run.stop()
@@ -100,6 +100,20 @@ class TestCollectSim(unittest.TestCase):
         t_next = next((t for t, s in states if t > t_drive and s != S.STATE_DRIVING), t_drive + 5.0)
         drive = [(v, w) for t, v, w in cmds if t_drive + 0.15 < t < t_next - 0.15]
         self.assertTrue(drive and all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for v, w in drive), drive)
+        # Each random-walk command is held a whole number of dt_s = 0.25 s steps (sim time; the bag's
+        # receive stamps jitter by a /clock period or two, 10-20 ms).
+        all_drive = []
+        for (ta, sa), (tb, _) in zip(states, states[1:] + [(float("inf"), None)]):
+            if sa == S.STATE_DRIVING:
+                all_drive.append([(t, v, w) for t, v, w in cmds if ta + 0.15 < t < tb - 0.15])
+        gaps = []
+        for seg in all_drive:
+            ch = [t for (t, v, w), (_, v0, w0) in zip(seg[1:], seg) if (v, w) != (v0, w0)]
+            gaps += [b - a for a, b in zip(ch, ch[1:])]
+        self.assertGreater(len(gaps), 20)
+        off = [abs(g / 0.25 - round(g / 0.25)) * 0.25 for g in gaps]
+        self.assertLess(max(off), 0.06, sorted(gaps)[:10])
+        self.assertGreaterEqual(min(gaps), 0.19)
         p = [(x, y) for t, x, y in odom if t_drive <= t <= t_next]
         moved = sum(((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5 for a, b in zip(p, p[1:]))
         # At >= 0.75 m/s, allowing 1 s to accelerate; at least 0.2 m even for a short drive.

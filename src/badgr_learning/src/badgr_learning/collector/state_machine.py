@@ -365,7 +365,7 @@ class CollectorStateMachine:
             if self._stuck(t):
                 self._start_reset(t, "stuck (odometry watchdog)")
             else:
-                if t >= self.next_walk_t:
+                if t >= self.next_walk_t - 1e-6:     # 1e-6 s: float times on the hold grid
                     # One new command per hold period, on a fixed grid; after a pause restart the grid.
                     self._walk_cmd = self.walk.step()
                     self.next_walk_t += self.walk.config.dt_s
