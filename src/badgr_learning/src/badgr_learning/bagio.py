@@ -5,8 +5,10 @@ export actually uses (at most one per 4 Hz step) are deserialised and resized: t
 speed on 10 Hz camera bags.
 """
 
+import bz2
 import math
 import os
+import struct
 
 import cv2
 import numpy as np
@@ -114,24 +116,118 @@ class Streams:
         self.image_bag_t = np.asarray(self.image_bag_t, np.float64)[order]
 
 
+def _iter_messages(bag, topics):
+    """(topic, serialised bytes, message class, record time [s]) of the topics, chunk by chunk.
+
+    Bag format 2.0 chunks are decompressed once and their records parsed here: about 5x less Python work
+    per message than rosbag's indexed read_messages (which also builds genpy times and seeks per
+    message). Order is chunk order (record order for `rosbag record`); Streams.finish() sorts by time.
+    Other bag versions go through rosbag's reader.
+    """
+    chunks = getattr(bag, '_chunks', None)
+    headers = getattr(bag, '_chunk_headers', None)
+    if getattr(bag, 'version', None) != 200 or chunks is None or headers is None:
+        for topic, raw, t in bag.read_messages(topics=topics, raw=True):
+            yield topic, raw[1], raw[4], t.secs + 1e-9 * t.nsecs
+        return
+    from rosbag.bag import _get_message_type  # rosbag's own (cached) class from the recorded definition
+    want = {cid: c.topic for cid, c in bag._connections.items() if c.topic in topics}
+    pytype = {cid: _get_message_type(bag._connections[cid]) for cid in want}
+    unpack_from = struct.unpack_from
+    f = bag._file
+    for ci in chunks:
+        if not any(cid in want for cid in ci.connection_counts):
+            continue
+        ch = headers[ci.pos]
+        f.seek(ch.data_pos)
+        raw = f.read(ch.compressed_size)
+        if len(raw) != ch.compressed_size:
+            raise IOError('chunk at byte %d truncated (%d of %d bytes)'
+                          % (ci.pos, len(raw), ch.compressed_size))
+        raw = bag._encryptor.decrypt_chunk(raw)
+        if ch.compression == 'lz4':
+            import roslz4
+            buf = roslz4.decompress(raw)
+        elif ch.compression == 'bz2':
+            buf = bz2.decompress(raw)
+        elif ch.compression == 'none':
+            buf = raw
+        else:
+            raise IOError('unsupported chunk compression %r' % ch.compression)
+        if len(buf) != ch.uncompressed_size:
+            raise IOError('chunk at byte %d: %d bytes after decompression, header says %d'
+                          % (ci.pos, len(buf), ch.uncompressed_size))
+        pos, n = 0, len(buf)
+        while pos < n:
+            hlen, = unpack_from('<I', buf, pos)
+            p = pos + 4
+            hend = p + hlen
+            op = conn = None
+            secs = nsecs = 0
+            while p < hend:
+                flen, = unpack_from('<I', buf, p)
+                p += 4
+                eq = buf.index(b'=', p, p + flen)
+                name = buf[p:eq]
+                if name == b'op':
+                    op = buf[eq + 1]
+                elif name == b'conn':
+                    conn, = unpack_from('<I', buf, eq + 1)
+                elif name == b'time':
+                    secs, nsecs = unpack_from('<II', buf, eq + 1)
+                p += flen
+            if hend > n:
+                raise IOError('record header runs past the chunk at byte %d' % ci.pos)
+            dlen, = unpack_from('<I', buf, hend)
+            d0 = hend + 4
+            if d0 + dlen > n:
+                raise IOError('record data runs past the chunk at byte %d' % ci.pos)
+            if op == 2 and conn in want:
+                yield want[conn], buf[d0:d0 + dlen], pytype[conn], secs + 1e-9 * nsecs
+            pos = d0 + dlen
+
+
+def _bag_summary(bag):
+    """({topic: type}, {topic: message count}, start [s], end [s]) from the chunk infos (no index)."""
+    topic_info = {c.topic: c.datatype for c in bag._connections.values()}
+    counts = {}
+    chunks = getattr(bag, '_chunks', None)
+    if chunks:
+        for ci in chunks:
+            for cid, n in ci.connection_counts.items():
+                t = bag._connections[cid].topic
+                counts[t] = counts.get(t, 0) + n
+        return (topic_info, counts, min(c.start_time.to_sec() for c in chunks),
+                max(c.end_time.to_sec() for c in chunks))
+    info = bag.get_type_and_topic_info().topics
+    counts = {t: v.message_count for t, v in info.items()}
+    if not sum(counts.values()):
+        return topic_info, counts, 0.0, 0.0
+    return topic_info, counts, bag.get_start_time(), bag.get_end_time()
+
+
 def read_streams(path, topics, required, time_source='bag'):
     """Read one bag into Streams. Raises BagError with the bag and topic named on any problem."""
     import rosbag  # imported here so the rest of the library (model, training) works without ROS
 
     name = os.path.basename(path)
     try:
-        bag = rosbag.Bag(path, 'r', skip_index=False)
+        # The per-message connection index is not needed by the chunk reader: skipping it saves a third
+        # of the time of a small-message-heavy bag. Other bag versions are reopened with their index.
+        bag = rosbag.Bag(path, 'r', skip_index=True)
+        if bag.version != 200:
+            bag.close()
+            bag = rosbag.Bag(path, 'r')
     except rosbag.ROSBagUnindexedException:
         raise BagError('%s: bag is unindexed or its index is damaged (recording interrupted, or a '
                        'truncated / corrupt file); try `rosbag reindex %s`' % (name, name))
     except Exception as e:  # truncated header, not a bag, unreadable
         raise BagError('%s: cannot open bag: %s: %s' % (name, type(e).__name__, e))
     try:
-        info = bag.get_type_and_topic_info().topics
-        topic_info = {t: v.msg_type for t, v in info.items()}
+        topic_info, counts, t_start, t_end = _bag_summary(bag)
         resolved = resolve_topics(name, topic_info, topics, required)
         for stream in required:
-            if info[resolved[stream]].message_count == 0:
+            if counts.get(resolved[stream], 0) == 0:
                 raise BagError('%s: required topic %s has no messages' % (name, resolved[stream]))
         s = Streams()
         s.topics = resolved
@@ -139,23 +235,22 @@ def read_streams(path, topics, required, time_source='bag'):
         by_topic = {t: k for k, t in resolved.items()}
         current = None
         try:
-            for topic, raw, bag_t in bag.read_messages(topics=list(by_topic), raw=True):
+            for topic, data, pytype, tb in _iter_messages(bag, list(by_topic)):
                 current = topic
                 stream = by_topic[topic]
-                tb = bag_t.secs + 1e-9 * bag_t.nsecs
                 if stream == 'image':
-                    s.image_raw.append(raw[1])
-                    s.image_pytype = raw[4]
+                    s.image_raw.append(data)
+                    s.image_pytype = pytype
                     # The image header stamp is read without deserialising the pixels: Header starts with
                     # uint32 seq, then time (uint32 secs, uint32 nsecs), little endian.
-                    hdr = np.frombuffer(raw[1], dtype='<u4', count=3)
-                    th = float(hdr[1]) + 1e-9 * float(hdr[2])
+                    hdr = struct.unpack_from('<3I', data, 0)
+                    th = hdr[1] + 1e-9 * hdr[2]
                     s.image_header_t.append(th)
                     s.image_bag_t.append(tb)
                     s.image_t.append(th if time_source == 'header' else tb)
                     continue
-                msg = raw[4]()
-                msg.deserialize(raw[1])
+                msg = pytype()
+                msg.deserialize(data)
                 t = tb
                 if time_source == 'header' and hasattr(msg, 'header'):
                     t = _stamp(msg)
@@ -190,8 +285,8 @@ def read_streams(path, topics, required, time_source='bag'):
         except Exception as e:  # corrupt chunk, bad compression, truncated data
             raise BagError('%s: corrupt or truncated bag (last good message on %s): %s: %s'
                            % (name, current or 'none', type(e).__name__, e))
-        s.duration_s = bag.get_end_time() - bag.get_start_time() if bag.get_message_count() else 0.0
-        s.message_count = bag.get_message_count()
+        s.duration_s = t_end - t_start
+        s.message_count = sum(counts.values())
     finally:
         bag.close()
     s.finish()

@@ -29,6 +29,22 @@ def test_constants_match_messages(msgs):
     assert bagio.STATE_FLIPPED == msgs.CollectorStatus.STATE_FLIPPED
 
 
+@pytest.mark.parametrize('compression', ['lz4', 'bz2', 'none'])
+def test_chunk_reader_equals_rosbag(tmp_path, msgs, compression):
+    # export's own chunk parser must yield exactly what rosbag's read_messages does
+    import rosbag
+    bag = _bag(tmp_path, duration_s=3.0, compression=compression, chunk_threshold=64 * 1024,
+               collisions=[(1.0, 1.2)])
+    topics = ['/camera/image_raw', '/odometry/filtered', '/events/collision', '/cmd_vel']
+    with rosbag.Bag(bag) as b:
+        ref = sorted((t, raw[1], m.to_nsec()) for t, raw, m in b.read_messages(topics=topics, raw=True))
+        got = sorted((t, d, int(round(s * 1e9))) for t, d, _, s in bagio._iter_messages(b, topics))
+    assert len(ref) == 30 + 150 + 30 + 30
+    assert [(t, d) for t, d, _ in got] == [(t, d) for t, d, _ in ref]
+    # times: float seconds keep ~0.1 us at t ~ 1000 s
+    assert max(abs(a[2] - b[2]) for a, b in zip(got, ref)) < 1000
+
+
 def test_round_trip_labels_by_hand(tmp_path, msgs):
     # 10 s bag; images at t0 + 0.1 i + 0.01, 10 Hz events / cmd / status at t0 + 0.1 i, odometry 50 Hz.
     # Collision messages true at 4.0..4.4 s, reset (BACKING_UP, cmd -0.5) at 4.6..5.9 s, bumpy 2.0..2.9 s.
