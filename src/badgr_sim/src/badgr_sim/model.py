@@ -101,7 +101,7 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
     p = out.write
     p('<mujoco model="badgr_%s">\n' % world["name"])
     p('  <compiler angle="radian" autolimits="true"/>\n')
-    p('  <option timestep="%g" integrator="implicitfast" cone="pyramidal"/>\n' % timestep)
+    p('  <option timestep="%g" integrator="implicitfast" cone="elliptic"/>\n' % timestep)
     p('  <size memory="64M"/>\n')
     p('  <statistic extent="10" center="0 0 0"/>\n')
     # coarse tessellation and no shadows/multisampling: llvmpipe renders this at hundreds of frames/s
@@ -120,7 +120,7 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
       % (ny, nx, sx / 2, sy / 2, zmax))
     p('  </asset>\n')
     p('  <default>\n')
-    p('    <geom solref="0.01 1" solimp="0.9 0.95 0.001"/>\n')
+    p('    <geom solref="0.02 1" solimp="0.9 0.95 0.001"/>\n')
     # obstacles: low friction (no wall climbing) and a compliant contact (like a bumper)
     p('    <default class="obstacle"><geom group="%d" friction="0.3 0.005 0.0001" condim="3" '
       'solref="0.03 1"/></default>\n' % GROUP_OBSTACLE)
@@ -149,6 +149,12 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
     for k, (x, y, r, h) in enumerate(W.tall_grass_tufts(world)):
         p('    <geom name="tall_grass_%d" class="grass" type="box" pos="%s" size="%g %g %g" quat="%s"/>\n'
           % (k, _f((x, y, h / 2)), r, r, h / 2, _f(_yaw_quat(7.0 * k))))
+    for k, (x, y, hs, h) in enumerate(W.thick_grass_clumps(world)):
+        shade = 0.8 + 0.4 * ((k * 7919) % 100) / 100.0
+        rgba = (0.16 * shade, 0.32 * shade, 0.09 * shade, 1.0)
+        p('    <geom name="thick_grass_%d" type="box" pos="%s" size="%g %g %g" quat="%s" rgba="%s" '
+          'contype="0" conaffinity="0" group="%d"/>\n'
+          % (k, _f((x, y, h / 2)), hs, hs, h / 2, _f(_yaw_quat(3.0 * k)), _f(rgba), GROUP_VISUAL_GROUND))
     # The robot. base_link = chassis body frame at axle height.
     chassis_h = (CHASSIS_TOP - GROUND_CLEARANCE) / 2
     chassis_zc = GROUND_CLEARANCE + chassis_h - WHEEL_R

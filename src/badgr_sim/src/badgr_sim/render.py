@@ -65,6 +65,38 @@ def camera_frames(sim, n=3, drive_s=2.0, cmd=(1.0, 0.3)):
     return frames
 
 
+def feature_views(sim, distance_m=1.5):
+    """Camera frames from poses that look at the world's features: the start pose, then (where the world has
+    them) the first tall-grass patch, thick-grass region and bumpy-grass region, each seen from distance_m
+    outside its edge. Returns a list of (label, rgb)."""
+    world = sim.world
+    views = [("start", (world["start"]["x"], world["start"]["y"], world["start"]["yaw"]))]
+    regions = world["terrain"].get("regions", [])
+    for label, cls in (("tall grass", "tall_grass"), ("thick grass", "thick_grass"), ("grass", "grass")):
+        for r in regions:
+            if r["class"] != cls or r["shape"] != "circle":
+                continue
+            cx, cy = r["center"]
+            pose = None
+            for k in range(16):
+                a = 2 * math.pi * k / 16
+                x = cx + (r["radius"] + distance_m) * math.cos(a)
+                y = cy + (r["radius"] + distance_m) * math.sin(a)
+                if W.is_free(world, x, y, terrain=sim.terrain):
+                    pose = (x, y, math.atan2(cy - y, cx - x))
+                    break
+            if pose:
+                views.append((label, pose))
+                break
+    out = []
+    for label, pose in views:
+        sim.reset_pose(*pose)
+        for _ in range(20):
+            sim.step((0.0, 0.0))
+        out.append((label, sim.render()))
+    return out
+
+
 def legend():
     """(name, rgb) pairs of the map colours."""
     items = [(W.TERRAIN_NAMES[k], v) for k, v in MAP_COLORS.items()]
@@ -73,4 +105,4 @@ def legend():
     return items
 
 
-__all__ = ["top_down_map", "camera_frames", "legend", "M"]
+__all__ = ["top_down_map", "camera_frames", "feature_views", "legend", "M"]

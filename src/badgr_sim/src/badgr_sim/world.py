@@ -448,6 +448,38 @@ def tall_grass_tufts(world):
     return tufts
 
 
+def thick_grass_clumps(world, spacing_m=0.45):
+    """(x, y, half_size, height) of the low, dense clumps drawn on thick-grass regions (camera only: neither
+    the LIDAR nor the contacts see them), placed deterministically from the world seed."""
+    clumps = []
+    for i, r in enumerate(world["terrain"].get("regions", [])):
+        if r["class"] != "thick_grass":
+            continue
+        rng = np.random.default_rng([int(world["seed"]), 13, i])
+        if r["shape"] == "circle":
+            hx = hy = r["radius"]
+        else:
+            hx, hy = r["size"][0] / 2, r["size"][1] / 2
+        gx = np.arange(-hx + spacing_m / 2, hx, spacing_m)
+        gy = np.arange(-hy + spacing_m / 2, hy, spacing_m)
+        GX, GY = np.meshgrid(gx, gy)
+        GX = GX.ravel() + rng.uniform(-0.3, 0.3, GX.size) * spacing_m
+        GY = GY.ravel() + rng.uniform(-0.3, 0.3, GY.size) * spacing_m
+        yaw = r.get("yaw", 0.0)
+        c, s = math.cos(yaw), math.sin(yaw)
+        cx, cy = r["center"]
+        X, Y = cx + c * GX - s * GY, cy + s * GX + c * GY
+        if r["shape"] == "circle":
+            keep = (X - cx) ** 2 + (Y - cy) ** 2 <= r["radius"] ** 2
+        else:
+            keep = np.ones(X.size, bool)
+        sizes = rng.uniform(0.14, 0.22, X.size)
+        heights = rng.uniform(0.15, 0.28, X.size)
+        for x, y, h, z in zip(X[keep], Y[keep], sizes[keep], heights[keep]):
+            clumps.append((float(x), float(y), float(h), float(z)))
+    return clumps
+
+
 def is_free(world, x, y, clearance=ROBOT_RADIUS_M, terrain=None):
     """True if a robot at (x, y) clears every obstacle by ``clearance`` and stands on drivable ground."""
     sx, sy = world["size_m"]

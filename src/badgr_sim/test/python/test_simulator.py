@@ -119,8 +119,9 @@ def test_cmd_vel_timeout_stops_the_robot():
 def test_acceleration_and_speed_limits():
     sim = make("empty")
     gt = drive(sim, (5.0, 0.0), 0.2)["ground_truth"]
-    # ramp 3 m/s^2: after 0.2 s the setpoint is 0.6 m/s
-    assert gt[-1].linear_velocity_body[0] < 0.65
+    # ramp 3 m/s^2: after 0.2 s the setpoint is 0.6 m/s (+0.1 for the wheel servo's transient); without the
+    # limit, traction (mu g = 9.8 m/s^2) would allow ~2 m/s by then
+    assert 0.4 < gt[-1].linear_velocity_body[0] < 0.7
     gt = drive(sim, (5.0, 0.0), 2.0)["ground_truth"]
     assert gt[-1].linear_velocity_body[0] == pytest.approx(2.0, abs=0.1)   # clipped to max_linear_mps
 
