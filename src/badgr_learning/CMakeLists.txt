@@ -5,9 +5,9 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-# Every executable under nodes/ (export, train, and the collector's nodes) is installed; a glob, so a new
-# node needs no change here.
-file(GLOB BADGR_LEARNING_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
+# Every executable under nodes/ (export, train, the collector) and scripts/ (helper tools) is installed;
+# a glob, so a new one needs no change here.
+file(GLOB BADGR_LEARNING_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/* ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*)
 if(BADGR_LEARNING_NODES)
   catkin_install_python(PROGRAMS "${BADGR_LEARNING_NODES}"
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -6,12 +6,13 @@ the same settings already exists (by sha256), and reports bad bags without stopp
 
 Step k covers [t_k, t_k + dt) with t_k = t_0 + k dt, t_0 the first time every required stream has a
 message. Per step: the newest image at or before t_k; the command executed over the step (time-weighted
-mean of cmd_vel, up to the first reverse command); collision = a collision event true in effect at t_k or
-received within the step; bumpiness = mean detector figure over the step, bumpy = a bumpy flag in the step
-(or figure > bumpy_threshold_radps when that is set, for relabelling); pose from odometry/filtered
-interpolated at t_k; newest GPS fix and compass heading. Steps are dropped (and episodes broken) when the
-collector is not DRIVING at t_k, the command at t_k reverses, an input is older than its gap limit, or the
-robot is still in the collision the previous step ended with. A collision step is the last of its episode.
+mean of cmd_vel, up to the first command that is not forward); collision = a collision event true in
+effect at t_k or received within the step; bumpiness = mean detector figure over the step, bumpy = a bumpy
+flag in the step (or figure > bumpy_threshold_radps when that is set, for relabelling); pose from
+odometry/filtered interpolated at t_k; newest GPS fix and compass heading. Steps are dropped (and
+episodes broken) when the collector is not DRIVING at t_k, the command at t_k does not drive forward
+(reverse, stop, in-place turn), an input is older than its gap limit, or the robot is still in the
+collision the previous step ended with. A collision step is the last of its episode.
 """
 
 import argparse
@@ -45,6 +46,7 @@ class ExportSettings:
     odometry_gap_s: float = 0.5                # newest odometry older than this: step dropped [s]
     cmd_gap_s: float = 1.0                     # newest cmd_vel older than this: step dropped [s]
     gps_max_age_s: float = 2.0                 # older GPS fix / heading: stored as NaN [s]
+    min_linear_mps: float = 0.01               # cmd_vel linear below: not driving (reverse, stop, turn) [m/s]
     bumpy_threshold_radps: float = -1.0        # < 0: the detector's bumpy flag; else figure > this [rad/s]
     topics: dict = dataclasses.field(default_factory=lambda: {
         'image': 'camera/image_raw', 'cmd_vel': 'cmd_vel', 'odometry': 'odometry/filtered',
@@ -129,7 +131,7 @@ def label_streams(s, settings):
     ends = [req_t[k][-1] for k in settings.required if len(req_t[k])]
     t_first, t_last = max(starts), min(ends)
     n = int(np.floor((t_last - t_first) / dt + 1e-9))  # whole steps only: [t_k, t_k + dt] inside the bag
-    stats = {'grid_steps': max(n, 0), 'dropped_gap': 0, 'dropped_not_driving': 0, 'dropped_reverse': 0,
+    stats = {'grid_steps': max(n, 0), 'dropped_gap': 0, 'dropped_not_driving': 0, 'dropped_not_forward': 0,
              'dropped_in_collision': 0, 'collisions': 0, 'flips': 0, 'episodes': 0, 'steps': 0, 'bumpy': 0}
     if n <= 0:
         return None, stats
@@ -156,9 +158,11 @@ def label_streams(s, settings):
     else:
         not_driving = np.zeros(n, bool)
         flipped_state = np.zeros(n, bool)
-    reverse = s.cmd[np.maximum(i_cmd, 0), 0] < 0.0
+    min_lin = settings.min_linear_mps
+    not_forward = s.cmd[np.maximum(i_cmd, 0), 0] < min_lin
 
-    # executed command: time-weighted mean over [t_k, t_k + dt), cut at the first reverse command
+    # executed command: time-weighted mean over [t_k, t_k + dt), cut at the first command that does not
+    # drive forward (the reset manoeuvre after a collision starts inside the collision step)
     commands = np.zeros((n, 2), np.float64)
     for j in range(n):
         a, b = t0[j], t0[j] + dt
@@ -169,7 +173,7 @@ def label_streams(s, settings):
         while True:
             nxt = s.cmd_t[i + 1] if i + 1 < len(s.cmd_t) else np.inf
             seg_end = min(nxt, b)
-            if s.cmd[i, 0] < 0.0 and tot > 0.0:
+            if s.cmd[i, 0] < min_lin and tot > 0.0:
                 break
             acc += s.cmd[i] * (seg_end - cur_t)
             tot += seg_end - cur_t
@@ -226,8 +230,8 @@ def label_streams(s, settings):
             stats['dropped_gap'] += 1
         elif not_driving[j] or flipped_state[j]:
             stats['dropped_not_driving'] += 1
-        elif reverse[j]:
-            stats['dropped_reverse'] += 1
+        elif not_forward[j]:
+            stats['dropped_not_forward'] += 1
         elif collision[j] and j > 0 and collision[j - 1]:
             # still in the collision that an earlier step already recorded
             stats['dropped_in_collision'] += 1
