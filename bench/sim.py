@@ -2,6 +2,11 @@
 """Benchmark of the simulated Jackal (badgr_sim): real-time factor with every sensor at its default rate,
 plus physics, camera and LIDAR rates on their own. Prints one JSON object as its last line.
 
+The library loop drives a collector-like random walk (new command every 0.25 s) with the camera
+(160x120 at 10 Hz), LIDAR (360 beams at 10 Hz), IMU (100 Hz), odometry and ground truth (50 Hz), GPS and
+compass. real_time_factor is sim seconds per wall second; cpu_real_time_factor per CPU second of this
+process (what an idle core gives: on a shared machine the wall figure drops with the load average).
+
     python bench/sim.py [--world urban] [--seconds 30] [--node]
 
 --node also measures the ROS node (roscore + sim_node at rtf 0, no subscribers) from /clock.
@@ -34,6 +39,7 @@ def drive(sim, seconds):
     steps = int(round(seconds / sim.control_period_s))
     per_cmd = int(round(0.25 / sim.control_period_s))
     cmd = (1.0, 0.0)
+    c0 = time.process_time()
     t0 = time.perf_counter()
     for k in range(steps):
         if k % per_cmd == 0:
@@ -42,15 +48,15 @@ def drive(sim, seconds):
         for g in r.ground_truth:
             if g.flipped:
                 sim.reset_pose(*sim.random_free_pose())
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
 def library_rtf(world, seconds, **cfg):
     sim = Simulator(world, SimConfig(**cfg))
     sim.step((0.0, 0.0))
-    wall = drive(sim, seconds)
+    wall, cpu = drive(sim, seconds)
     sim.close()
-    return seconds / wall
+    return seconds / wall, seconds / cpu
 
 
 def component_rates(world):
@@ -115,11 +121,15 @@ def main():
     ap.add_argument("--node", action="store_true", help="also measure the ROS node")
     args = ap.parse_args()
     world = W.generate(args.world, 0)
-    rtf = library_rtf(world, args.seconds)
-    offroad = library_rtf(W.generate("offroad", 0), args.seconds)
+    rtf, rtf_cpu = library_rtf(world, args.seconds)
+    offroad, offroad_cpu = library_rtf(W.generate("offroad", 0), args.seconds)
     physics, camera, lidar = component_rates(world)
     result = {"world": args.world, "real_time_factor": round(rtf, 2),
               "real_time_factor_offroad": round(offroad, 2),
+              # sim seconds per CPU second of this process: the wall-clock factor on an otherwise idle core
+              "cpu_real_time_factor": round(rtf_cpu, 2),
+              "cpu_real_time_factor_offroad": round(offroad_cpu, 2),
+              "load_average_1min": round(os.getloadavg()[0], 2),
               "physics_steps_per_s": round(physics), "physics_real_time_factor": round(physics * 0.005, 1),
               "camera_fps": round(camera, 1), "lidar_scans_per_s": round(lidar, 1),
               "camera": "160x120", "lidar_beams": 360, "sim_seconds": args.seconds,

@@ -232,3 +232,17 @@ def test_bad_config_is_a_clear_error():
         SimConfig(lidar_range_min_m=20.0).validate()
     with pytest.raises(ValueError):
         SimConfig(gps_origin_lat_deg=120.0).validate()
+
+
+def test_flip_is_detected_and_reset_recovers():
+    sim = make("empty")
+    q = sim._root_qpos
+    sim.data.qpos[q + 2] = 0.5
+    sim.data.qpos[q + 3:q + 7] = (0.0, 1.0, 0.0, 0.0)     # rolled 180 deg about x: upside down
+    gt = drive(sim, (0.0, 0.0), 1.0)["ground_truth"]
+    assert gt[-1].flipped and sim.flipped
+    sim.reset_pose(*sim.random_free_pose())
+    gt = drive(sim, (0.0, 0.0), 0.5)["ground_truth"]
+    assert not gt[-1].flipped
+    # rests on its wheels: base_link (axle height) at the wheel radius above the flat ground
+    assert gt[-1].position[2] == pytest.approx(0.098, abs=0.005)
