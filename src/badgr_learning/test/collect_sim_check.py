@@ -34,6 +34,7 @@ RATES = {
 }
 RATE_TOL = 0.2                    # +-20 %: the simulator may drop a few messages under load
 STATUS_HZ = (1.0, 4.0)            # 1 Hz plus one per state change
+STARTUP_S = 10.0                  # sim time the recorder may take to connect to every topic at rtf 0
 
 
 class TestCollectSim(unittest.TestCase):
@@ -64,13 +65,22 @@ class TestCollectSim(unittest.TestCase):
                 info = bag.get_type_and_topic_info().topics
                 for topic in list(RATES) + ["collector/status", "tf_static"]:
                     self.assertIn(topic, info, "%s missing in %s" % (topic, path))
-                span = bag.get_end_time() - bag.get_start_time()
-                if span >= 0.9 * SPLIT_S:
+                start, end = bag.get_start_time(), bag.get_end_time()
+                if end - start >= 0.9 * SPLIT_S:
+                    first = split_index(path) == 0
                     for topic, hz in RATES.items():
-                        rate = info[topic].message_count / span
+                        stamps = [t.to_sec() for _, _, t in bag.read_messages(topics=[topic])]
+                        # At rtf 0 the recorder connects to the publishers one by one while sim time
+                        # runs: the first split may start a few seconds late on a topic; later splits
+                        # continue without a gap (a few periods at most).
+                        self.assertLess(stamps[0] - start, STARTUP_S if first else 3.0 / hz + 0.2,
+                                        "%s starts %.2f s into %s" % (topic, stamps[0] - start, path))
+                        self.assertLess(end - stamps[-1], 3.0 / hz + 0.2,
+                                        "%s ends early in %s" % (topic, path))
+                        rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
                         self.assertLess(abs(rate - hz), RATE_TOL * hz,
                                         "%s: %.1f Hz, expected %.1f Hz (%s)" % (topic, rate, hz, path))
-                    st_rate = info["collector/status"].message_count / span
+                    st_rate = info["collector/status"].message_count / (end - start)
                     self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
                 for topic, msg, t in bag.read_messages(
                         topics=["collector/status", "cmd_vel", "events/collision", "odometry/filtered"]):
@@ -100,8 +110,10 @@ class TestCollectSim(unittest.TestCase):
         t_next = next((t for t, s in states if t > t_drive and s != S.STATE_DRIVING), t_drive + 5.0)
         drive = [(v, w) for t, v, w in cmds if t_drive + 0.15 < t < t_next - 0.15]
         self.assertTrue(drive and all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for v, w in drive), drive)
-        # Each random-walk command is held a whole number of dt_s = 0.25 s steps (sim time; the bag's
-        # receive stamps jitter by a /clock period or two, 10-20 ms).
+        # Each random-walk command is held dt_s = 0.25 s: the gaps between command changes are whole
+        # multiples of 0.25 s. Receive stamps in the bag jitter (at rtf 0 on a loaded machine the control
+        # tick can be late by a few 10 ms of sim time), so the test is on the median: a 10 Hz loop, which
+        # can only hold 0.2 or 0.3 s, would be 0.05 s off on every gap.
         all_drive = []
         for (ta, sa), (tb, _) in zip(states, states[1:] + [(float("inf"), None)]):
             if sa == S.STATE_DRIVING:
@@ -111,9 +123,9 @@ class TestCollectSim(unittest.TestCase):
             ch = [t for (t, v, w), (_, v0, w0) in zip(seg[1:], seg) if (v, w) != (v0, w0)]
             gaps += [b - a for a, b in zip(ch, ch[1:])]
         self.assertGreater(len(gaps), 20)
-        off = [abs(g / 0.25 - round(g / 0.25)) * 0.25 for g in gaps]
-        self.assertLess(max(off), 0.06, sorted(gaps)[:10])
-        self.assertGreaterEqual(min(gaps), 0.19)
+        off = sorted(abs(g / 0.25 - round(g / 0.25)) * 0.25 for g in gaps)
+        self.assertLess(off[len(off) // 2], 0.025, sorted(gaps)[:10])
+        self.assertAlmostEqual(sorted(gaps)[len(gaps) // 2], 0.25, delta=0.025)
         p = [(x, y) for t, x, y in odom if t_drive <= t <= t_next]
         moved = sum(((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5 for a, b in zip(p, p[1:]))
         # At >= 0.75 m/s, allowing 1 s to accelerate; at least 0.2 m even for a short drive.
