@@ -237,7 +237,7 @@ def test_bad_config_is_a_clear_error():
 def test_flip_is_detected_and_reset_recovers():
     sim = make("empty")
     q = sim._root_qpos
-    sim.data.qpos[q + 2] = 0.5
+    sim.data.qpos[q + 2] = 0.16                          # chassis top (0.152 m above base_link) on the ground
     sim.data.qpos[q + 3:q + 7] = (0.0, 1.0, 0.0, 0.0)     # rolled 180 deg about x: upside down
     gt = drive(sim, (0.0, 0.0), 1.0)["ground_truth"]
     assert gt[-1].flipped and sim.flipped
