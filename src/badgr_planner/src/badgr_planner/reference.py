@@ -60,7 +60,8 @@ class ReferencePlanner:
             raise ValueError('eps must be [%d, %d, 2]' % (self.N, self.H))
         scale = self.sigma * 0.5 * (self.high - self.low)
         m = self.shifted_mean()
-        prev = (0.5 * (self.low + self.high) if self.filter_init == 'zero' else self.mean[0]).expand(self.N, 2)
+        init = 0.5 * (self.low + self.high) if self.filter_init == 'zero' else self.mean[0]
+        prev = init.expand(self.N, 2)
         out = []
         for h in range(self.H):
             cur = self.beta * (m[h] + scale * eps[:, h]) + (1.0 - self.beta) * prev

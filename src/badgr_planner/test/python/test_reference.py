@@ -17,7 +17,7 @@ def _find_tool(name):
         path = os.path.join(prefix, 'lib', 'badgr_planner', name)
         if prefix and os.access(path, os.X_OK):
             return path
-    raise AssertionError('%s not found under CMAKE_PREFIX_PATH: build the workspace and source its setup' % name)
+    raise AssertionError('%s not found under CMAKE_PREFIX_PATH: build the workspace, source its setup' % name)
 
 
 def _const_model(coll=0.0, bump=0.0):

@@ -1,0 +1,57 @@
+<launch>
+  <!-- BADGR deployment (Algorithm 2): the robot (simulated Jackal, or a real Jackal's adapters), the event
+       detectors (for evaluation: they do not steer) and the planner driving to one GPS goal.
+         roslaunch badgr navigate.launch goal:=37.91502,-122.33439 policy:=badgr world:=urban
+       The planner stops within 2 m of the goal and publishes planner/plan with goal_reached = true. -->
+  <arg name="goal" default="" doc="GPS goal 'lat,lon' [deg] (give it); empty: the planner waits for planner/set_goal"/>
+  <arg name="policy" default="badgr" doc="badgr (learned model) | lidar (LIDAR baseline) | naive (straight at the goal)"/>
+  <arg name="model" default="$(find badgr_planner)/models/default/model.pt" doc="model.pt of policy badgr (model.json beside it)"/>
+  <arg name="robot" default="sim" doc="sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal)"/>
+  <arg name="world" default="urban" doc="sim world: urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML"/>
+  <arg name="seed" default="0" doc="seed of the sim world and sensor noise, and of the planner's sampling"/>
+  <arg name="start" default="" doc="sim start pose 'x,y,yaw' in the world frame [m, m, rad]; empty = the world's start"/>
+  <arg name="alpha_pos" default="1.0" doc="weight of the goal-direction reward term"/>
+  <arg name="alpha_bumpy" default="1.0" doc="weight of the bumpiness reward term"/>
+  <arg name="rate" default="4.0" doc="planner control rate [Hz]"/>
+  <arg name="rtf" default="1.0" doc="sim: cap on the real-time factor; 0 = as fast as possible"/>
+  <arg name="detector" default="lidar" doc="collision detector for evaluation: lidar | imu | both"/>
+  <arg name="detectors" default="true" doc="start the event detectors"/>
+  <arg name="planner_config" default="$(find badgr_planner)/config/planner.yaml" doc="planner parameters (YAML)"/>
+  <arg name="planner_override" default="" doc="optional YAML loaded after planner_config"/>
+  <arg name="output" default="screen" doc="screen | log: where the planner prints"/>
+
+  <arg name="_check_robot" value="$(eval robot in ('sim', 'jackal') or ERROR_robot_must_be_sim_or_jackal)"/>
+  <arg name="_sim" value="$(eval robot == 'sim')"/>
+
+  <group if="$(arg _sim)">
+    <include file="$(find badgr_sim)/launch/sim.launch">
+      <arg name="world" value="$(arg world)"/>
+      <arg name="seed" value="$(arg seed)"/>
+      <arg name="rtf" value="$(arg rtf)"/>
+      <arg name="start_x" value="$(eval start.split(',')[0].strip() if start else '')"/>
+      <arg name="start_y" value="$(eval start.split(',')[1].strip() if start else '')"/>
+      <arg name="start_yaw" value="$(eval start.split(',')[2].strip() if start else '')"/>
+    </include>
+    <include if="$(arg detectors)" file="$(find badgr_drivers)/launch/detectors.launch">
+      <arg name="robot" value="sim"/>
+      <arg name="detector" value="$(arg detector)"/>
+    </include>
+  </group>
+  <include unless="$(arg _sim)" file="$(find badgr_drivers)/launch/jackal_adapter.launch">
+    <arg name="detectors" value="$(arg detectors)"/>
+    <arg name="detector" value="$(arg detector)"/>
+  </include>
+
+  <include file="$(find badgr_planner)/launch/planner.launch">
+    <arg name="policy" value="$(arg policy)"/>
+    <arg name="model" value="$(arg model)"/>
+    <arg name="goal" value="$(arg goal)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="alpha_pos" value="$(arg alpha_pos)"/>
+    <arg name="alpha_bumpy" value="$(arg alpha_bumpy)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="config" value="$(arg planner_config)"/>
+    <arg name="override" value="$(arg planner_override)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+</launch>

@@ -1,0 +1,49 @@
+# Planner parameters (private namespace of the planner nodelet / node). Defaults of the paper and its
+# released code (see README); launch args override policy, model, goal, rate, seed, alpha_pos, alpha_bumpy.
+rate: 4.0                     # control rate [Hz]; 10 Hz supported (the learned model plans in ~20 ms)
+goal_radius_m: 2.0            # goal reached within this distance: stop and report [m]
+max_goal_distance_m: 10000.0  # goals farther from the robot's fix are refused [m]
+# Optimizer (Algorithm 2): N sequences of H steps, one iteration per control step.
+num_samples: 4096             # N [-]
+horizon: 8                    # H [-]; must equal the model's
+dt: 0.25                      # model step [s]; must equal the model's
+sigma: 1.0                    # noise std in units of half the action range [-]
+beta: 0.6                     # time correlation of the samples [-]
+gamma: 50.0                   # sharpness of the reward-weighted update [-]
+filter_init: zero             # a~_{-1}: zero (the paper; centre of the range) | previous (released code: a^_0)
+linear_min_mps: 0.75          # action limits; must equal the model's [m/s]
+linear_max_mps: 1.25
+angular_min_radps: -1.0       # [rad/s]
+angular_max_radps: 1.0
+plan_linear: false            # the released code fixed the linear velocity and planned only the yaw rate
+plan_angular: true
+fixed_linear_mps: 0.8         # linear velocity when plan_linear is false [m/s]
+fixed_angular_radps: 0.0      # angular velocity when plan_angular is false [rad/s]
+# Reward R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum] (+ optional terms, 0 = off); live via
+# dynamic_reconfigure under the same names.
+alpha_pos: 1.0
+alpha_bumpy: 1.0
+action_magnitude_weight: 0.0
+action_smoothness_weight: 0.0
+# Input watchdog: the robot stops while any input the policy uses is older than this [s].
+max_age_camera_s: 0.5
+max_age_scan_s: 0.5
+max_age_odom_s: 0.5
+max_age_gps_s: 1.5
+max_age_heading_s: 1.0
+# Learned model (policy badgr)
+image_height: 96              # [px]; images of another size are resized (area interpolation)
+image_width: 128
+num_threads: 2                # LibTorch intra-op threads
+profiling_executor: false     # TorchScript profiling executor (false measured faster and steadier)
+# LIDAR model (policy lidar): unicycle rollout, collision when the inflated footprint holds a scan point.
+footprint_length_m: 0.51      # Jackal 0.508 m [m]
+footprint_width_m: 0.43       # Jackal 0.430 m [m]
+footprint_margin_m: 0.1       # inflation on every side [m]
+laser_x_m: 0.12               # laser position in base_link (sim Jackal: 0.12, 0, 0.20) [m]
+laser_y_m: 0.0
+laser_yaw_rad: 0.0
+# Naive policy: angular = clip(naive_gain * goal bearing), linear = fixed_linear_mps.
+naive_gain: 1.0               # [1/s]
+marker_candidates: 64         # sampled trajectories drawn in planner/candidates (0 = none)
+seed: -1                      # noise seed; -1 = random

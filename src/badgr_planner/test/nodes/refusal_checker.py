@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""rostest checker: planner_node refuses to start on a missing model, on a mismatching model.json and on
+bad parameters: it exits with status 1 after a FATAL naming the cause, and never publishes cmd_vel.
+
+The checker starts each planner itself (FATAL messages on /rosout are not latched, so a subscriber could
+miss them); parameters are given as private _name:=value arguments.
+"""
+import os
+import subprocess
+import sys
+import unittest
+
+import rospkg
+import rospy
+import rostest
+from geometry_msgs.msg import Twist
+
+PKG = rospkg.RosPack().get_path('badgr_planner')
+
+
+def planner_exe():
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
+        path = os.path.join(prefix, 'lib', 'badgr_planner', 'planner_node')
+        if prefix and os.access(path, os.X_OK):
+            return path
+    raise AssertionError('planner_node not found under CMAKE_PREFIX_PATH')
+
+
+class PlannerRefuses(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('planner_refusal_checker')
+        cls.cmds = []
+        rospy.Subscriber('refused/cmd_vel', Twist, cls.cmds.append)
+
+    runs = 0
+
+    def run_planner(self, *params):
+        # A fresh node name per run: private parameters given as _name:=value stay on the server.
+        PlannerRefuses.runs += 1
+        args = [planner_exe(), '__name:=planner_%d' % self.runs, '__ns:=/refused'] + list(params)
+        res = subprocess.run(args, capture_output=True, text=True, timeout=60)
+        return res.returncode, res.stdout + res.stderr
+
+    def test_missing_model(self):
+        rc, out = self.run_planner('_policy:=badgr', '_model:=%s/test/models/no_such_model/model.pt' % PKG)
+        self.assertEqual(rc, 1, out)
+        self.assertIn('refuses to start', out)
+        self.assertIn('does not exist', out)
+
+    def test_mismatching_model_json(self):
+        rc, out = self.run_planner('_policy:=badgr', '_model:=%s/test/models/mismatch/model.pt' % PKG)
+        self.assertEqual(rc, 1, out)
+        self.assertIn('does not match', out)
+        self.assertIn('horizon 10', out)
+
+    def test_bad_parameters(self):
+        rc, out = self.run_planner('_policy:=lidar', '_beta:=1.5')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('beta must be in [0, 1]', out)
+        rc, out = self.run_planner('_policy:=fast')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('policy must be badgr, lidar or naive', out)
+        rc, out = self.run_planner('_policy:=lidar', '_goal:=91,0')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('latitude outside', out)
+
+    def test_zz_no_command_was_published(self):
+        self.assertEqual(self.cmds, [])
+
+
+if __name__ == '__main__':
+    rostest.rosrun('badgr_planner', 'planner_refuses', PlannerRefuses, sys.argv)
