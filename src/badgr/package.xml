@@ -8,10 +8,15 @@
   <license>MIT</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>badgr_drivers</exec_depend>
+  <exec_depend>badgr_learning</exec_depend>
   <exec_depend>badgr_msgs</exec_depend>
-  <exec_depend>roslaunch</exec_depend>
-  <exec_depend>rosbag</exec_depend>
+  <exec_depend>badgr_planner</exec_depend>
+  <exec_depend>badgr_sim</exec_depend>
   <exec_depend>nodelet</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
