@@ -16,7 +16,6 @@
   <exec_depend>nodelet</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
-  <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
