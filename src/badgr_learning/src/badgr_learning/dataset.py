@@ -22,10 +22,20 @@ PER_STEP_KEYS = ('commands', 'collision', 'bumpy', 'position', 'yaw', 'episode',
 
 
 def dataset_files(data_dir):
+    """The dataset files of data_dir that hold at least one step (export writes empty ones for bags
+    without a usable step, so that they are skipped next time)."""
+    import h5py
     files = sorted(glob.glob(os.path.join(data_dir, '*.h5')))
     if not files:
         raise FileNotFoundError('no dataset files (*.h5) in %s' % data_dir)
-    return files
+    keep = []
+    for f in files:
+        with h5py.File(f, 'r') as h:
+            if h['stamp'].shape[0] > 0:
+                keep.append(f)
+    if not keep:
+        raise ValueError('every dataset file in %s is empty' % data_dir)
+    return keep
 
 
 def split_by_bag(files, holdout_fraction=0.1, holdout_bags=(), seed=0):
@@ -86,8 +96,8 @@ class WindowDataset(Dataset):
                     self.images.append(f['image'][:])
                 file_of.append(np.full(n, fi, np.int32))
                 local.append(np.arange(n, dtype=np.int64))
-        if not file_of:
-            raise ValueError('no dataset files given')
+        if not file_of or not sum(len(x) for x in file_of):
+            raise ValueError('no steps in the dataset files %s' % [os.path.basename(f) for f in self.files])
         for k in PER_STEP_KEYS:
             setattr(self, k, np.concatenate(cols[k]))
         self.file_of = np.concatenate(file_of)

@@ -289,9 +289,16 @@ def export_bag(bag_path, out_path, settings, sha256=None):
                            'recorded on another clock (use_sim_time not set?); export with time_source '
                            'header' % (name, span_hdr, span_bag))
     arrays, stats = label_streams(s, settings)
-    if arrays is None:
-        raise BagError('%s: no usable steps (%s)' % (name, json.dumps(stats, sort_keys=True)))
     h, w = settings.image_height, settings.image_width
+    if arrays is None:
+        # no usable step (e.g. the last split, after the collector is DONE): an empty file, so the bag is
+        # skipped next time and listed in the manifest with 0 steps
+        arrays = {'image_index': np.zeros(0, np.int64), 'commands': np.zeros((0, 2), np.float32),
+                  'collision': np.zeros(0, bool), 'bumpy': np.zeros(0, bool),
+                  'bumpiness': np.zeros(0, np.float32), 'position': np.zeros((0, 2)), 'yaw': np.zeros(0),
+                  'gps': np.zeros((0, 3)), 'heading': np.zeros(0), 'stamp': np.zeros(0),
+                  'image_stamp': np.zeros(0), 'step_index': np.zeros(0, np.int32),
+                  'episode': np.zeros(0, np.int32), 'done': np.zeros(0, bool)}
     n = len(arrays['stamp'])
     images = np.empty((n, h, w, 3), np.uint8)
     for j, i in enumerate(arrays.pop('image_index')):
@@ -301,7 +308,8 @@ def export_bag(bag_path, out_path, settings, sha256=None):
     comp = None if settings.compression == 'none' else settings.compression
     try:
         with h5py.File(tmp, 'w', track_order=True) as f:
-            f.create_dataset('image', data=images, chunks=(1, h, w, 3), compression=comp)
+            f.create_dataset('image', data=images, chunks=(1, h, w, 3) if n else None,
+                             compression=comp if n else None)
             for key, val in arrays.items():
                 f.create_dataset(key, data=val)
             f.attrs['format'] = DATASET_FORMAT
@@ -457,7 +465,11 @@ def main(argv=None):
         return 2
     for r in res['failed']:
         print('FAILED: %s' % r['error'], file=sys.stderr)
-    print('export: %d exported, %d skipped (already exported), %d failed; %d steps in %s'
-          % (len(res['exported']), len(res['skipped']), len(res['failed']),
+    empty = [r for r in res['exported'] if r['stats']['steps'] == 0]
+    for r in empty:
+        print('EMPTY: %s: no usable steps (%s)' % (os.path.basename(r['bag']),
+                                                   json.dumps(r['stats'], sort_keys=True)), file=sys.stderr)
+    print('export: %d exported (%d empty), %d skipped (already exported), %d failed; %d steps in %s'
+          % (len(res['exported']), len(empty), len(res['skipped']), len(res['failed']),
              res['manifest']['total_steps'], args.out))
     return 1 if res['failed'] else 0

@@ -134,6 +134,21 @@ def test_second_run_skips_and_settings_change_reexports(tmp_path, msgs):
         assert f['bumpy'][:].all()  # every figure (0.05) is above the 0.01 relabel threshold
 
 
+def test_bag_without_driving_gives_an_empty_file_and_is_skipped(tmp_path, msgs):
+    # the collector never drives (BACKING_UP for the whole bag): no step is usable
+    bag = _bag(tmp_path, duration_s=3.0, resets=[(0.0, 10.0)])
+    out = str(tmp_path / 'ds')
+    res = export([bag], out, jobs=1, progress=False)
+    assert not res['failed'] and res['exported'][0]['stats']['steps'] == 0
+    assert res['exported'][0]['stats']['dropped_not_driving'] == res['exported'][0]['stats']['grid_steps']
+    with h5py.File(os.path.join(out, 'a.h5'), 'r') as f:
+        assert f['image'].shape == (0, 96, 128, 3) and f['commands'].shape == (0, 2)
+    assert len(export([bag], out, jobs=1, progress=False)['skipped']) == 1
+    from badgr_learning.dataset import dataset_files
+    with pytest.raises(ValueError, match='empty'):
+        dataset_files(out)
+
+
 def _expect_fail(res, bag_name, *words):
     assert len(res['failed']) == 1, res
     msg = res['failed'][0]['error']
