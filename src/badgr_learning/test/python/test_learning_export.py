@@ -269,3 +269,24 @@ def test_bad_settings_are_errors():
         ExportSettings(time_source='wall').validate()
     with pytest.raises(ValueError):
         ExportSettings.from_dict({'rate': 4})
+
+
+def test_cli_exit_codes(tmp_path, msgs):
+    import subprocess
+    import sys
+    node = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nodes', 'export')
+    bag = _bag(tmp_path, duration_s=3.0)
+    out = str(tmp_path / 'ds')
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    r = subprocess.run([sys.executable, node, bag, '--out', out, '--no-progress'], capture_output=True,
+                       text=True, env=env, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert '1 exported' in r.stdout and os.path.exists(os.path.join(out, 'a.h5'))
+    (tmp_path / 'bags' / 'junk.bag').write_bytes(b'junk')
+    r = subprocess.run([sys.executable, node, str(tmp_path / 'bags'), '--out', out, '--no-progress'],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 1
+    assert 'FAILED: junk.bag' in r.stderr and '1 skipped' in r.stdout
+    r = subprocess.run([sys.executable, node, str(tmp_path / 'nope'), '--out', out], capture_output=True,
+                       text=True, env=env, timeout=120)
+    assert r.returncode == 2 and 'no such bag' in r.stderr
