@@ -1,6 +1,7 @@
 """Helpers of the collect_*.test checkers: run `roslaunch badgr collect.launch` as a user would, on its
 own ROS master, and inspect the bags it leaves. (Imported by the checkers, which rostest runs from this
 directory.)"""
+import atexit
 import glob
 import os
 import random
@@ -50,6 +51,27 @@ class CollectLaunch:
         self.log = open(self.log_path, "w")
         self.proc = subprocess.Popen(cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT,
                                      start_new_session=True)
+        # The launch runs in its own session (a Ctrl-C of the checker must not reach it unasked): make sure
+        # it never outlives the checker, however the checker ends (rostest time limit: SIGINT, then more).
+        atexit.register(self.kill)
+        try:
+            import rospy
+            rospy.on_shutdown(self.kill)
+        except ImportError:
+            pass
+
+    def kill(self):
+        """Stop the launch however the checker ends: roslaunch must take its nodes down itself (they run
+        in their own process groups), so SIGINT first, SIGKILL only if it hangs."""
+        for sig, wait_s in ((signal.SIGINT, 20.0), (signal.SIGTERM, 10.0), (signal.SIGKILL, None)):
+            if self.proc.poll() is not None:
+                return
+            try:
+                os.killpg(self.proc.pid, sig)
+            except ProcessLookupError:
+                return
+            if self.wait(wait_s) is not None:
+                return
 
     @property
     def master(self):
@@ -73,8 +95,7 @@ class CollectLaunch:
         if self.proc.poll() is None:
             self.proc.send_signal(signal.SIGINT)
             if self.wait(timeout_s) is None:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-                self.proc.wait()
+                self.kill()
         self.log.close()
         return self.proc.returncode
 
