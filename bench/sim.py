@@ -96,15 +96,23 @@ def node_rtf(world_name, seconds):
         procs.append(subprocess.Popen(["roslaunch", "--wait", "badgr", "sim.launch", "world:=" + world_name,
                                        "rtf:=0"], env=env, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL))
-        probe = ("import rospy,time,sys\nfrom rosgraph_msgs.msg import Clock\n"
+        # the node's CPU time from /proc (utime + stime), found by its unique log directory
+        probe = ("import rospy,time,sys,os,subprocess\nfrom rosgraph_msgs.msg import Clock\n"
+                 "def cpu():\n"
+                 # [_] keeps this probe's own command line from matching the pattern
+                 "  pid = subprocess.run(['pgrep','-f','[_]_name:=sim __log:=%s'],"
+                 "stdout=subprocess.PIPE,text=True).stdout.split()[0]\n"
+                 "  f = open('/proc/%%s/stat' %% pid).read().rsplit(')',1)[1].split()\n"
+                 "  return (int(f[11]) + int(f[12])) / os.sysconf('SC_CLK_TCK')\n"
                  "rospy.init_node('bench',anonymous=True)\nc=[]\n"
                  "rospy.Subscriber('/clock',Clock,lambda m:c.append((time.monotonic(),m.clock.to_sec())))\n"
                  "t=time.monotonic()\nwhile not c and time.monotonic()-t<60: time.sleep(0.1)\n"
-                 "time.sleep(2.0); a=c[-1]; time.sleep(%f); b=c[-1]\n"
-                 "print((b[1]-a[1])/(b[0]-a[0]))\n" % seconds)
+                 "time.sleep(2.0); a=c[-1]; ca=cpu(); time.sleep(%f); b=c[-1]; cb=cpu()\n"
+                 "print((b[1]-a[1])/(b[0]-a[0]), (b[1]-a[1])/(cb-ca))\n" % (env["ROS_HOME"], seconds))
         out = subprocess.run([sys.executable, "-c", probe], env=env, stdout=subprocess.PIPE, text=True,
                              timeout=seconds + 90)
-        return float(out.stdout.strip().splitlines()[-1])
+        wall, cpu = out.stdout.strip().splitlines()[-1].split()
+        return float(wall), float(cpu)
     finally:
         for p in reversed(procs):
             p.send_signal(2)
@@ -135,7 +143,9 @@ def main():
               "camera": "160x120", "lidar_beams": 360, "sim_seconds": args.seconds,
               "machine": "%s %s, %d cores" % (platform.machine(), platform.system(), os.cpu_count())}
     if args.node:
-        result["node_real_time_factor"] = round(node_rtf(args.world, min(args.seconds, 20.0)), 2)
+        wall, cpu = node_rtf(args.world, min(args.seconds, 20.0))
+        result["node_real_time_factor"] = round(wall, 2)
+        result["node_cpu_real_time_factor"] = round(cpu, 2)
     print(json.dumps(result))
 
 
