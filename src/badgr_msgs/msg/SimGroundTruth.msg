@@ -5,7 +5,7 @@ uint8 TERRAIN_TALL_GRASS = 2     # traversable tall grass (LIDAR sees it, no con
 uint8 TERRAIN_THICK_GRASS = 3    # thick grass: high rolling resistance, robot gets stuck
 uint8 TERRAIN_DIRT = 4           # off-road ground
 
-Header header                    # sim time; frame odom
+Header header                    # sim time; frame world (x east, y north, origin at the GPS origin)
 geometry_msgs/Pose pose          # true pose of base_link in the world frame [m, quaternion]
 geometry_msgs/Twist twist        # true body-frame velocity of base_link [m/s, rad/s]
 bool in_contact                  # chassis or wheels touch a solid obstacle (not ground) [-]
