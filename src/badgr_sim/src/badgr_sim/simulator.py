@@ -332,8 +332,11 @@ class Simulator:
             raise ValueError("pose (%g, %g, %g) is outside the world (%g x %g m)" % (x, y, yaw, sx, sy))
         d = self.data
         q = self._root_qpos
-        ground = float(self.heights.max()) if self.heights.size else 0.0
-        d.qpos[q:q + 3] = (x, y, M.WHEEL_R + 0.005 + ground)
+        # rest the wheels on the highest ground under the footprint (a drop would show as an IMU impact)
+        i, j = self._cell(np.array([x, y]))
+        k = int(math.ceil(0.35 / self.world["resolution_m"]))
+        ground = float(self.heights[max(i - k, 0):i + k + 1, max(j - k, 0):j + k + 1].max())
+        d.qpos[q:q + 3] = (x, y, M.WHEEL_R + 0.001 + ground)
         d.qpos[q + 3:q + 7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
         d.qvel[:] = 0.0
         d.qacc_warmstart[:] = 0.0
@@ -345,6 +348,13 @@ class Simulator:
         self._trampled[:] = -np.inf
         self.model.dof_frictionloss[self._wheel_dof] = 0.0
         self.thick_grass_resistance = 0.0
+        # let it settle onto the (soft) contacts for 0.3 s before any sensor sees it: the teleport itself is
+        # instantaneous in sim time, and no IMU impact marks it
+        t_mj = d.time
+        for _ in range(int(round(0.3 / self.config.timestep_s))):
+            mujoco.mj_step(self.model, d)
+        d.time = t_mj
+        d.qvel[:] = 0.0
         mujoco.mj_forward(self.model, d)
 
     def random_free_pose(self, clearance=W.ROBOT_RADIUS_M + 0.3, tries=2000):

@@ -217,7 +217,7 @@ def test_reset_and_random_free_pose():
         assert W.is_free(sim.world, x, y, terrain=sim.terrain)
         sim.reset_pose(x, y, yaw)
         g = sim.ground_truth()
-        assert g.position[:2] == pytest.approx((x, y))
+        assert g.position[:2] == pytest.approx((x, y), abs=0.01)     # settled onto its wheels
         assert not g.flipped
     with pytest.raises(ValueError):
         sim.reset_pose(100.0, 0.0, 0.0)
