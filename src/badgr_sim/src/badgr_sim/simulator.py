@@ -309,6 +309,7 @@ class Simulator:
         self.rng = np.random.default_rng([int(c.seed), 1])
         self.pose_rng = np.random.default_rng([int(c.seed), 2])
         self.time = 0.0
+        self._nstep = 0                    # physics steps taken; time = _nstep * timestep (no float drift)
         self._cmd = (0.0, 0.0)
         self._cmd_time = -np.inf
         self.setpoint = np.zeros(2)        # ramped (v, w) actually sent to the wheels
@@ -428,7 +429,8 @@ class Simulator:
             self._thick_grass(v)
         for _ in range(self._steps_per_control):
             mujoco.mj_step(m, d)
-            self.time += c.timestep_s
+            self._nstep += 1
+            self.time = self._nstep * c.timestep_s
             if d.ncon:
                 self._check_contacts()
             self._sensors(out)
