@@ -111,3 +111,13 @@ def test_local_tangent_plane():
     with pytest.raises(ValueError):
         geo.LocalTangentPlane(95.0, 0.0)
     assert math.isfinite(ltp.r_meridian)
+
+
+@pytest.mark.parametrize("name", ["urban_0", "offroad_0"])
+def test_shipped_world_files_match_the_generator(name):
+    # worlds/<type>_<seed>.yaml were written by world.save(generate(type, seed)): a change to the generator
+    # that alters existing seeds shows up here (regenerate the files if it is intended)
+    import os
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "worlds", name + ".yaml")
+    kind, seed = name.rsplit("_", 1)
+    assert W.load(path) == W.generate(kind, int(seed))
