@@ -70,6 +70,9 @@ install(TARGETS lidar_collision_detector imu_collision_detector bumpiness_labell
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/record_test_bags.py scripts/test_bag_driver.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_core
@@ -87,4 +90,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/synthetic_nodelet.test)
   add_rostest(test/synthetic_node.test)
   add_rostest(test/bad_config.test)
+  # Simulator bags replayed on sim time (test/bags, recorded by scripts/record_test_bags.py).
+  foreach(t wall_nodelet wall_node wall_jackal urban_nodelet grass_nodelet tall_nodelet thick_nodelet)
+    add_rostest(test/bag_${t}.test)
+  endforeach()
 endif()

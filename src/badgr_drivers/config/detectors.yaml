@@ -3,10 +3,10 @@
 lidar_collision_detector:
   footprint_length_m: 0.508   # Jackal length [m]
   footprint_width_m: 0.430    # Jackal width [m]
-  laser_offset_x_m: 0.0       # laser origin in base_link [m]
+  laser_offset_x_m: 0.12      # laser origin in base_link [m] (sim LASER_POS; Jackal front mount)
   laser_offset_y_m: 0.0
   laser_yaw_rad: 0.0
-  trip_distance_m: 0.25       # return closer than this to the footprint is a hit [m]
+  trip_distance_m: 0.2        # return closer than this to the footprint is a hit [m]
   min_cluster_beams: 3        # hits in one cluster to report a collision [-]
   max_gap_beams: 1            # non-hit beams bridged inside a cluster [-]
 imu_collision_detector:
@@ -15,10 +15,11 @@ imu_collision_detector:
   tilt_window_s: 0.5
   min_cmd_speed_mps: 0.2
   cmd_timeout_s: 0.5
-  impact_accel_mps2: 8.0
+  impact_window_s: 0.1
+  impact_speed_drop_mps: 0.5
   impact_hold_s: 1.0
   quiet_window_s: 0.5
-  quiet_gyro_radps: 0.05
+  quiet_gyro_radps: 0.0
   quiet_accel_mps2: 0.3
   moving_gyro_radps: 0.15
   stall_speed_ratio: 0.3
@@ -27,7 +28,7 @@ imu_collision_detector:
   jump_back_s: 1.0
 bumpiness_labeller:
   publish_rate_hz: 20.0
-  window_s: 0.25
-  threshold_radps: 0.2
+  window_s: 0.5
+  threshold_radps: 0.1
   min_samples: 5
   jump_back_s: 1.0

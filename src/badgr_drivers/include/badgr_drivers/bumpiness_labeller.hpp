@@ -17,7 +17,10 @@
 namespace badgr_drivers
 {
 
-/** @brief Publishes badgr_msgs/Bumpiness at publish_rate_hz from a sliding window of IMU samples. */
+/**
+ * @brief Publishes badgr_msgs/Bumpiness at publish_rate_hz of IMU time from a sliding window of samples
+ *        (driven by the IMU stamps, like ImuCollisionDetector: deterministic on bag replay).
+ */
 class BumpinessLabeller
 {
 public:
@@ -29,7 +32,7 @@ public:
 
 private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
-  void timerCallback(const ros::TimerEvent&);
+  void publish();
 
   std::mutex mutex_;
   Bumpiness core_;
@@ -37,7 +40,9 @@ private:
   std::string frame_id_;
   ros::Publisher pub_;
   ros::Subscriber sub_;
-  ros::Timer timer_;
+  double period_s_ = 0.05;
+  double next_pub_s_ = 0.0;
+  bool has_next_ = false;
 };
 
 }  // namespace badgr_drivers

@@ -19,7 +19,13 @@
 namespace badgr_drivers
 {
 
-/** @brief Publishes badgr_msgs/Collision (SOURCE_IMU) at publish_rate_hz, collision true or false. */
+/**
+ * @brief Publishes badgr_msgs/Collision (SOURCE_IMU) at publish_rate_hz of IMU time, collision true or false.
+ *
+ * Publishing is driven by the IMU stamps (one message each time the stamp crosses the next 1/rate
+ * boundary), so a bag replay gives the same messages however loaded the machine is, and an event that
+ * starts and ends between two messages is still reported (the most severe state since the last message).
+ */
 class ImuCollisionDetector
 {
 public:
@@ -33,7 +39,7 @@ private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
-  void timerCallback(const ros::TimerEvent&);
+  void publish(const ImuCollisionResult& r);
 
   std::mutex mutex_;
   ImuCollision core_;
@@ -41,7 +47,11 @@ private:
   std::string frame_id_;
   ros::Publisher pub_;
   ros::Subscriber imu_sub_, odom_sub_, cmd_sub_;
-  ros::Timer timer_;
+  double period_s_ = 0.05;
+  double next_pub_s_ = 0.0;       // IMU stamp at or after which the next message goes out
+  bool has_next_ = false;
+  ImuCollisionResult pending_;   // most severe state since the last message
+  bool has_pending_ = false;
 };
 
 }  // namespace badgr_drivers

@@ -28,8 +28,10 @@ std::string ImuCollisionConfig::validate() const
     err << "min_cmd_speed_mps must be in [0.01, 10], got " << min_cmd_speed_mps;
   else if (!inRange(cmd_timeout_s, 0.01, 10.0))
     err << "cmd_timeout_s must be in [0.01, 10], got " << cmd_timeout_s;
-  else if (!inRange(impact_accel_mps2, 0.0, 1000.0))
-    err << "impact_accel_mps2 must be in [0, 1000] (0 disables the impact rule), got " << impact_accel_mps2;
+  else if (!inRange(impact_window_s, 0.01, 2.0))
+    err << "impact_window_s must be in [0.01, 2], got " << impact_window_s;
+  else if (!inRange(impact_speed_drop_mps, 0.0, 20.0))
+    err << "impact_speed_drop_mps must be in [0, 20] (0 disables the impact rule), got " << impact_speed_drop_mps;
   else if (!inRange(impact_hold_s, 0.0, 10.0))
     err << "impact_hold_s must be in [0, 10], got " << impact_hold_s;
   else if (!inRange(quiet_window_s, 0.05, 10.0))
@@ -84,6 +86,7 @@ void ImuCollision::reset()
   stall_running_ = false;
   impact_until_s_ = -std::numeric_limits<double>::infinity();
   impact_peak_mps2_ = 0.0;
+  impact_drop_mps_ = 0.0;
   impact_dir_ = 0;
 }
 
@@ -130,14 +133,16 @@ StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
   }
   g = n > 0 ? Eigen::Vector3d(g / n) : accel_mps2;
   const Eigen::Vector3d dyn = accel_mps2 - g;
-  samples_.push_back({t_s, accel_mps2, gyro_radps.norm(), dyn.norm()});
-  const double keep_s = std::max(config_.tilt_window_s, 2.0 * config_.quiet_window_s);
+  // Integration step: time since the previous sample, capped so that a gap does not become a jolt.
+  const double dt = samples_.empty() ? 0.0 : std::min(t_s - samples_.back().t_s, 0.05);
+  samples_.push_back({t_s, accel_mps2, gyro_radps.norm(), dyn.norm(), dyn.x() * dt});
+  const double keep_s = std::max({config_.tilt_window_s, 2.0 * config_.quiet_window_s, config_.impact_window_s});
   while (!samples_.empty() && samples_.front().t_s <= t_s - keep_s) samples_.pop_front();
-  evaluate(t_s, dyn.x());
+  evaluate(t_s, dyn.norm());
   return v;
 }
 
-void ImuCollision::evaluate(double t_s, double dyn_x)
+void ImuCollision::evaluate(double t_s, double dyn_norm)
 {
   ImuCollisionResult& r = result_;
   r.valid = true;
@@ -160,10 +165,11 @@ void ImuCollision::evaluate(double t_s, double dyn_x)
   // Window statistics (sample lists are short: 100 Hz x 1 s).
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   int ng = 0, nq = 0, np = 0;
-  double gyro_q = 0, acc_q = 0, gyro_p = 0;
+  double gyro_q = 0, acc_q = 0, gyro_p = 0, dv_x = 0;
   for (const Sample& s : samples_)
   {
     const double age = t_s - s.t_s;
+    if (age < config_.impact_window_s) dv_x += s.dv_x;
     if (age < config_.tilt_window_s)
     {
       g += s.accel;
@@ -218,16 +224,22 @@ void ImuCollision::evaluate(double t_s, double dyn_x)
   }
   r.stuck_quiet = quiet;
 
-  // Impact: deceleration along the commanded direction; held for impact_hold_s or while stuck.
-  if (config_.impact_accel_mps2 > 0.0 && dir != 0 && -dir * dyn_x > config_.impact_accel_mps2)
+  // Impact: speed lost along the commanded direction within the impact window (integrated gravity-free
+  // acceleration); held for impact_hold_s or while stuck.
+  const double drop = -dir * dv_x;
+  if (config_.impact_speed_drop_mps > 0.0 && dir != 0 && drop > config_.impact_speed_drop_mps)
   {
     if (!(r.impact && impact_dir_ == dir))
+    {
       impact_peak_mps2_ = 0.0;
+      impact_drop_mps_ = 0.0;
+    }
     impact_until_s_ = t_s + config_.impact_hold_s;
-    impact_peak_mps2_ = std::max(impact_peak_mps2_, -dir * dyn_x);
+    impact_drop_mps_ = std::max(impact_drop_mps_, drop);
     impact_dir_ = dir;
   }
   r.impact = dir != 0 && dir == impact_dir_ && (t_s <= impact_until_s_ || (r.impact && (r.stalled || quiet)));
+  if (r.impact) impact_peak_mps2_ = std::max(impact_peak_mps2_, dyn_norm);
   if (!r.impact)
   {
     // Once it ends (hold over and not stuck, or the command changed) an impact never comes back by itself.
@@ -236,6 +248,7 @@ void ImuCollision::evaluate(double t_s, double dyn_x)
   }
 
   r.linear_accel_mps2 = r.impact ? impact_peak_mps2_ : acc_q;
+  r.speed_drop_mps = r.impact ? impact_drop_mps_ : std::max(drop, 0.0);
   r.collision = r.flipped || r.impact || r.stuck_quiet || r.stalled;
   if (r.flipped)
     r.kind = ImuEventKind::FLIP;

@@ -35,8 +35,8 @@ BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
            pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
            core_.config().min_samples);
   pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 10);
-  sub_ = nh.subscribe("imu/data", 50, &BumpinessLabeller::imuCallback, this, ros::TransportHints().tcpNoDelay());
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &BumpinessLabeller::timerCallback, this);
+  sub_ = nh.subscribe("imu/data", 500, &BumpinessLabeller::imuCallback, this, ros::TransportHints().tcpNoDelay());
+  period_s_ = 1.0 / rate_hz;
 }
 
 void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
@@ -49,25 +49,32 @@ void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
       break;
     case StampVerdict::OUT_OF_ORDER:
       warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
-      break;
+      return;
     case StampVerdict::JUMP_BACK:
       warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): window cleared");
       frame_id_ = msg->header.frame_id;
+      has_next_ = false;
       break;
     case StampVerdict::NOT_FINITE:
       warn_.warn("imu_nan", "IMU sample with NaN/inf angular velocity or stamp: dropped");
-      break;
+      return;
+  }
+  const double t = msg->header.stamp.toSec();
+  if (!has_next_ || t >= next_pub_s_)
+  {
+    publish();
+    next_pub_s_ = (std::floor(t / period_s_) + 1.0) * period_s_;
+    has_next_ = true;
   }
 }
 
-void BumpinessLabeller::timerCallback(const ros::TimerEvent&)
+void BumpinessLabeller::publish()
 {
-  std::lock_guard<std::mutex> lock(mutex_);
   const BumpinessResult r = core_.result();
   if (r.samples == 0)
     return;  // no IMU yet
   badgr_msgs::BumpinessPtr msg = boost::make_shared<badgr_msgs::Bumpiness>();
-  msg->header.stamp.fromSec(r.newest_stamp_s);  // stops advancing when the IMU stops: staleness is visible
+  msg->header.stamp.fromSec(r.newest_stamp_s);  // when the IMU stops, these messages stop (staleness)
   msg->header.frame_id = frame_id_;
   msg->angular_speed_radps = static_cast<float>(r.angular_speed_radps);
   msg->threshold_radps = static_cast<float>(core_.config().threshold_radps);

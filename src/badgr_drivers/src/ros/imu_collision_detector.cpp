@@ -16,7 +16,8 @@ ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, 
   loadParam(pnh, "tilt_window_s", &c.tilt_window_s);
   loadParam(pnh, "min_cmd_speed_mps", &c.min_cmd_speed_mps);
   loadParam(pnh, "cmd_timeout_s", &c.cmd_timeout_s);
-  loadParam(pnh, "impact_accel_mps2", &c.impact_accel_mps2);
+  loadParam(pnh, "impact_window_s", &c.impact_window_s);
+  loadParam(pnh, "impact_speed_drop_mps", &c.impact_speed_drop_mps);
   loadParam(pnh, "impact_hold_s", &c.impact_hold_s);
   loadParam(pnh, "quiet_window_s", &c.quiet_window_s);
   loadParam(pnh, "quiet_gyro_radps", &c.quiet_gyro_radps);
@@ -43,16 +44,17 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
   const ImuCollisionConfig& c = core_.config();
-  ROS_INFO("[%s] IMU collision at %.1f Hz: impact > %.2f m/s^2, quiet |w| < %.3f rad/s & |a| < %.2f m/s^2 "
+  ROS_INFO("[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, quiet |w| < %.3f rad/s & |a| < %.2f m/s^2 "
            "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
-           pnh.getNamespace().c_str(), rate_hz, c.impact_accel_mps2, c.quiet_gyro_radps, c.quiet_accel_mps2,
+           pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps, c.quiet_accel_mps2,
            c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 10);
+  // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  imu_sub_ = nh.subscribe("imu/data", 50, &ImuCollisionDetector::imuCallback, this, hints);
-  odom_sub_ = nh.subscribe("odometry/filtered", 10, &ImuCollisionDetector::odomCallback, this, hints);
-  cmd_sub_ = nh.subscribe("cmd_vel", 10, &ImuCollisionDetector::cmdCallback, this, hints);
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &ImuCollisionDetector::timerCallback, this);
+  imu_sub_ = nh.subscribe("imu/data", 500, &ImuCollisionDetector::imuCallback, this, hints);
+  odom_sub_ = nh.subscribe("odometry/filtered", 100, &ImuCollisionDetector::odomCallback, this, hints);
+  cmd_sub_ = nh.subscribe("cmd_vel", 100, &ImuCollisionDetector::cmdCallback, this, hints);
+  period_s_ = 1.0 / rate_hz;
 }
 
 void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
@@ -60,21 +62,41 @@ void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(mutex_);
   const Eigen::Vector3d a(msg->linear_acceleration.x, msg->linear_acceleration.y, msg->linear_acceleration.z);
   const Eigen::Vector3d w(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
-  switch (core_.addImu(msg->header.stamp.toSec(), a, w))
+  const StampVerdict v = core_.addImu(msg->header.stamp.toSec(), a, w);
+  switch (v)
   {
     case StampVerdict::ACCEPT:
       frame_id_ = msg->header.frame_id;
       break;
     case StampVerdict::OUT_OF_ORDER:
       warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
-      break;
+      return;
     case StampVerdict::JUMP_BACK:
       warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): detector state reset");
       frame_id_ = msg->header.frame_id;
+      has_next_ = false;
+      has_pending_ = false;
       break;
     case StampVerdict::NOT_FINITE:
       warn_.warn("imu_nan", "IMU sample with NaN/inf values or stamp: dropped");
-      break;
+      return;
+  }
+  const ImuCollisionResult& r = core_.result();
+  if (!has_pending_ || (r.collision && !pending_.collision) ||
+      (r.collision && static_cast<int>(r.kind) > static_cast<int>(pending_.kind)))
+  {
+    pending_ = r;
+    has_pending_ = true;
+  }
+  if (!has_next_ || r.stamp_s >= next_pub_s_)
+  {
+    ImuCollisionResult out = pending_.collision ? pending_ : r;
+    out.stamp_s = r.stamp_s;  // the newest sample dates the message
+    publish(out);
+    has_pending_ = false;
+    // Next boundary on the rate grid: 20 Hz -> stamps ..., 12.35, 12.40, ...
+    next_pub_s_ = (std::floor(r.stamp_s / period_s_) + 1.0) * period_s_;
+    has_next_ = true;
   }
 }
 
@@ -93,14 +115,10 @@ void ImuCollisionDetector::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg
     warn_.warn("cmd_nan", "cmd_vel with NaN/inf linear.x: dropped");
 }
 
-void ImuCollisionDetector::timerCallback(const ros::TimerEvent&)
+void ImuCollisionDetector::publish(const ImuCollisionResult& r)
 {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const ImuCollisionResult& r = core_.result();
-  if (!r.valid)
-    return;  // no IMU sample yet: nothing to say; consumers see no events (stale) and wait
   badgr_msgs::CollisionPtr msg = boost::make_shared<badgr_msgs::Collision>();
-  // The stamp is that of the newest IMU sample: when the IMU stops, the stamp stops (staleness is visible).
+  // Stamped with the newest IMU sample; when the IMU stops, these messages stop (consumers see staleness).
   msg->header.stamp.fromSec(r.stamp_s);
   msg->header.frame_id = frame_id_;
   msg->collision = r.collision;

@@ -34,7 +34,7 @@ LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHand
            pnh.getNamespace().c_str(), c.footprint_length_m, c.footprint_width_m, c.laser_offset_x_m,
            c.laser_offset_y_m, c.laser_yaw_rad, c.trip_distance_m, c.min_cluster_beams, c.max_gap_beams);
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 10);
-  sub_ = nh.subscribe("scan", 5, &LidarCollisionDetector::scanCallback, this, ros::TransportHints().tcpNoDelay());
+  sub_ = nh.subscribe("scan", 50, &LidarCollisionDetector::scanCallback, this, ros::TransportHints().tcpNoDelay());
 }
 
 void LidarCollisionDetector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)

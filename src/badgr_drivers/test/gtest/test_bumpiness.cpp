@@ -13,11 +13,34 @@ using badgr_drivers::StampVerdict;
 namespace
 {
 const double kDt = 1.0 / 64.0;  // exact binary stamps: a 0.25 s window holds exactly 16 samples
+
+// The arithmetic below uses a 0.25 s window and a 0.2 rad/s threshold.
+BumpinessConfig testConfig()
+{
+  BumpinessConfig c;
+  c.window_s = 0.25;
+  c.threshold_radps = 0.2;
+  return c;
+}
+}  // namespace
+
+TEST(BumpinessConfig, DefaultsAreTheDocumentedOnes)
+{
+  const BumpinessConfig c;
+  EXPECT_DOUBLE_EQ(c.window_s, 0.5);
+  EXPECT_DOUBLE_EQ(c.threshold_radps, 0.1);
+  Bumpiness b{c};
+  for (int k = 1; k <= 64; ++k) b.addSample(k * kDt, 0.054, 0.072);  // |(0.054, 0.072)| = 0.09 < 0.1
+  EXPECT_EQ(b.result().samples, 32u);  // t in (0.5, 1]: 32 samples
+  EXPECT_FALSE(b.result().bumpy);
+  b.addSample(65 * kDt, 0.6, 0.8);  // one sample of 1.0: mean (31 * 0.09 + 1.0) / 32 = 0.1184 > 0.1
+  EXPECT_NEAR(b.result().angular_speed_radps, (31 * 0.09 + 1.0) / 32, 1e-12);
+  EXPECT_TRUE(b.result().bumpy);
 }
 
 TEST(Bumpiness, MeanOfRollPitchRateMagnitude)
 {
-  Bumpiness b{BumpinessConfig()};
+  Bumpiness b{testConfig()};
   for (int k = 1; k <= 64; ++k) b.addSample(k * kDt, 0.3, -0.4);  // |(0.3, -0.4)| = 0.5
   const auto r = b.result();
   EXPECT_EQ(r.samples, 16u);  // t in (1 - 0.25, 1]: 16 samples at 64 Hz
@@ -28,7 +51,7 @@ TEST(Bumpiness, MeanOfRollPitchRateMagnitude)
 
 TEST(Bumpiness, WindowSlides)
 {
-  Bumpiness b{BumpinessConfig()};
+  Bumpiness b{testConfig()};
   int k = 0;
   for (int i = 0; i < 16; ++i) b.addSample(++k * kDt, 0.1, 0.0);
   EXPECT_NEAR(b.result().angular_speed_radps, 0.1, 1e-12);
@@ -41,7 +64,7 @@ TEST(Bumpiness, WindowSlides)
 
 TEST(Bumpiness, YawRateIsIgnored)
 {
-  Bumpiness b{BumpinessConfig()};
+  Bumpiness b{testConfig()};
   // Turning in place on flat ground: large yaw rate, no roll/pitch: the core only takes wx, wy.
   for (int k = 1; k <= 32; ++k) b.addSample(k * kDt, 0.0, 0.0);
   EXPECT_FALSE(b.result().bumpy);
@@ -50,7 +73,7 @@ TEST(Bumpiness, YawRateIsIgnored)
 
 TEST(Bumpiness, TooFewSamplesAreNotBumpy)
 {
-  Bumpiness b{BumpinessConfig()};
+  Bumpiness b{testConfig()};
   for (int k = 1; k <= 4; ++k) b.addSample(k * kDt, 1.0, 0.0);  // 4 < min_samples 5
   EXPECT_EQ(b.result().samples, 4u);
   EXPECT_FALSE(b.result().bumpy);
@@ -60,7 +83,7 @@ TEST(Bumpiness, TooFewSamplesAreNotBumpy)
 
 TEST(Bumpiness, GapEmptiesTheWindow)
 {
-  Bumpiness b{BumpinessConfig()};
+  Bumpiness b{testConfig()};
   for (int k = 1; k <= 16; ++k) b.addSample(k * kDt, 1.0, 0.0);
   b.addSample(10.0, 0.0, 0.0);  // 9.75 s later: the old samples left the window
   EXPECT_EQ(b.result().samples, 1u);
@@ -69,7 +92,7 @@ TEST(Bumpiness, GapEmptiesTheWindow)
 
 TEST(Bumpiness, BadSamples)
 {
-  Bumpiness b{BumpinessConfig()};
+  Bumpiness b{testConfig()};
   EXPECT_EQ(b.result().samples, 0u);
   EXPECT_FALSE(b.result().bumpy);
   for (int k = 1; k <= 16; ++k) b.addSample(k * kDt + 5.0, 1.0, 0.0);

@@ -88,19 +88,29 @@ TEST(ImuCollision, ImpactWhileDrivingForward)
 {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
-  // One sample of -20 m/s^2 along x: the mean over the window before is 0, so the gravity-free
-  // deceleration is 20 > 8 m/s^2.
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-20.0, 0, kG));
+  // One sample of -25 m/s^2 along x: speed lost = 25 / 64 = 0.39 m/s < 0.5 within the 0.1 s window.
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-25.0, 0, kG));
+  EXPECT_FALSE(f.det.result().impact);
+  EXPECT_NEAR(f.det.result().speed_drop_mps, 25.0 / 64.0, 1e-9);
+  f.drive(64, 1.0, 1.0, 0.02);
+  // One sample of -40 m/s^2 (the gravity estimate before it is exactly g, so the gravity-free x is -40):
+  // 40 / 64 = 0.625 m/s lost > 0.5.
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-40.0, 0, kG));
   const double t_impact = f.t;
   auto r = f.det.result();
   EXPECT_TRUE(r.impact);
   EXPECT_TRUE(r.collision);
   EXPECT_EQ(r.kind, ImuEventKind::IMPACT);
-  EXPECT_NEAR(r.linear_accel_mps2, 20.0, 1e-9);
-  // Held for impact_hold_s = 1 s: 63 samples later (0.984 s) still on, 65 samples (1.016 s) later off.
-  f.drive(63, 1.0, 1.0, 0.02);
+  EXPECT_NEAR(r.speed_drop_mps, 0.625, 1e-9);
+  EXPECT_NEAR(r.linear_accel_mps2, 40.0, 1e-9);  // peak gravity-free |a|
+  // The drop stays above 0.5 while the spike is inside the 0.1 s window: the gravity estimate now holds
+  // -40/31, so each later sample adds +40/31/64 = 0.0202 m/s back: 0.625, 0.605, ..., 0.504 at 6/64 s; at
+  // 7/64 s the spike has left the window. Held impact_hold_s = 1 s after the last of them: on at
+  // 69/64 = 1.078 s <= 6/64 + 1 = 1.094 s, off at 71/64 = 1.109 s.
+  f.drive(69, 1.0, 1.0, 0.02);
   EXPECT_TRUE(f.det.result().impact);
-  EXPECT_NEAR(f.t - t_impact, 63.0 / 64.0, 1e-12);
+  EXPECT_NEAR(f.det.result().linear_accel_mps2, 40.0, 1e-9);
+  EXPECT_NEAR(f.t - t_impact, 69.0 / 64.0, 1e-12);
   f.drive(2, 1.0, 1.0, 0.02);
   EXPECT_FALSE(f.det.result().impact);
   EXPECT_FALSE(f.det.result().collision);
@@ -110,10 +120,11 @@ TEST(ImuCollision, ImpactEndsWhenTheCommandReverses)
 {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-20.0, 0, kG));
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-40.0, 0, kG));
   EXPECT_TRUE(f.det.result().impact);
   f.drive(1, -0.5, 0.0, 0.02);  // the reset manoeuvre backs up
   EXPECT_FALSE(f.det.result().impact);
+  f.drive(8, -0.5, -0.5, 0.02);  // 8 / 64 s: the spike has left the 0.1 s window
   f.drive(1, 1.0, 1.0, 0.02);  // and driving on does not bring the old impact back
   EXPECT_FALSE(f.det.result().impact);
 }
@@ -122,19 +133,36 @@ TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating)
 {
   Feed f;
   f.drive(64, 0.0, 0.0, 0.0);
-  f.drive(1, 0.0, 0.0, 0.0, Vector3d(-20.0, 0, kG));  // pushed while parked: not "commanded to move"
+  f.drive(1, 0.0, 0.0, 0.0, Vector3d(-40.0, 0, kG));  // pushed while parked: not "commanded to move"
   EXPECT_FALSE(f.det.result().impact);
+  f.drive(8, 0.0, 0.0, 0.0);  // the jolt leaves the 0.1 s window before the robot is commanded
   f.drive(64, 1.0, 1.0, 0.02);
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(+20.0, 0, kG));  // a forward jolt is not a deceleration
+  EXPECT_FALSE(f.det.result().impact);
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(+40.0, 0, kG));  // a forward jolt is not a speed drop
   EXPECT_FALSE(f.det.result().impact);
   f.drive(64, -1.0, -1.0, 0.02);
-  f.drive(1, -1.0, -1.0, 0.02, Vector3d(+20.0, 0, kG));  // reversing into something: +x deceleration
+  f.drive(1, -1.0, -1.0, 0.02, Vector3d(+40.0, 0, kG));  // reversing into something: +x deceleration
   EXPECT_TRUE(f.det.result().impact);
+}
+
+TEST(ImuCollision, ImpactIntegratesOverTheWindow)
+{
+  Feed f;
+  f.drive(64, 1.0, 1.0, 0.02);
+  // Four samples of -10 m/s^2 in a row. The gravity estimate (mean of the 31 samples of the 0.5 s before)
+  // follows them: gravity-free x = -10, -10 + 10/31, -10 + 20/31, -10 + 30/31; summed times 1/64 s:
+  // (10 + 9.677 + 9.355 + 9.032) / 64 = 0.595 m/s > 0.5 (after three samples only 0.453).
+  f.drive(4, 1.0, 1.0, 0.02, Vector3d(-10.0, 0, kG));
+  EXPECT_TRUE(f.det.result().impact);
+  EXPECT_GT(f.det.result().speed_drop_mps, 0.59);
+  EXPECT_LT(f.det.result().speed_drop_mps, 0.60);
 }
 
 TEST(ImuCollision, QuietAfterMovingIsStuck)
 {
-  Feed f;
+  ImuCollisionConfig c;
+  c.quiet_gyro_radps = 0.05;  // the rule is off by default (see README)
+  Feed f(c);
   f.drive(64, 1.0, 1.0, 0.5);  // grass: |w| = 0.5 rad/s
   // Stuck against a tree: wheels spin (odometry 1 m/s) but the IMU goes quiet.
   f.drive(19, 1.0, 1.0, 0.0);
@@ -154,17 +182,17 @@ TEST(ImuCollision, QuietAfterMovingIsStuck)
 
 TEST(ImuCollision, SmoothGroundWithoutADropIsNotStuck)
 {
-  Feed f;
+  ImuCollisionConfig c;
+  c.quiet_gyro_radps = 0.05;
+  Feed f(c);
   f.drive(256, 1.0, 1.0, 0.02);  // quiet all along, but never "moving" before: no drop
   EXPECT_FALSE(f.det.result().stuck_quiet);
   EXPECT_FALSE(f.det.result().collision);
 }
 
-TEST(ImuCollision, QuietRuleCanBeDisabled)
+TEST(ImuCollision, QuietRuleIsOffByDefault)
 {
-  ImuCollisionConfig c;
-  c.quiet_gyro_radps = 0.0;
-  Feed f(c);
+  Feed f;
   f.drive(64, 1.0, 1.0, 0.5);
   f.drive(64, 1.0, 1.0, 0.0);
   EXPECT_FALSE(f.det.result().stuck_quiet);
@@ -223,6 +251,7 @@ TEST(ImuCollisionConfig, InvalidIsRejected)
   c.quiet_window_s = 0.0;
   EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
   c = ImuCollisionConfig();
+  c.quiet_gyro_radps = 0.05;
   c.moving_gyro_radps = 0.01;  // below quiet 0.05: a "drop" upwards makes no sense
   EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
   c = ImuCollisionConfig();
@@ -232,6 +261,6 @@ TEST(ImuCollisionConfig, InvalidIsRejected)
   c.flip_tilt_rad = std::nan("");
   EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
   c = ImuCollisionConfig();
-  c.impact_accel_mps2 = -1.0;
+  c.impact_speed_drop_mps = -1.0;
   EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
 }

@@ -39,7 +39,16 @@ struct Scan
   }
 };
 
-LidarCollisionResult run(const Scan& s, const LidarCollisionConfig& c = LidarCollisionConfig())
+// The arithmetic below assumes the laser at the footprint centre and a 0.25 m trip distance.
+LidarCollisionConfig testConfig()
+{
+  LidarCollisionConfig c;
+  c.laser_offset_x_m = 0.0;
+  c.trip_distance_m = 0.25;
+  return c;
+}
+
+LidarCollisionResult run(const Scan& s, const LidarCollisionConfig& c = testConfig())
 {
   return LidarCollision(c).process(s.view());
 }
@@ -114,7 +123,7 @@ TEST(LidarCollision, GapBridging)
   s.ranges[181] = 0.3f;
   s.ranges[182] = kNan;  // a dropped beam inside a wall
   s.ranges[183] = 0.3f;
-  LidarCollisionConfig c;
+  LidarCollisionConfig c = testConfig();
   EXPECT_EQ(run(s, c).largest_cluster_beams, 3);  // 2 + 1 bridged over one gap
   EXPECT_TRUE(run(s, c).collision);
   c.max_gap_beams = 0;
@@ -150,7 +159,7 @@ TEST(LidarCollision, PartialScanDoesNotWrap)
 TEST(LidarCollision, LaserOffsetAndYaw)
 {
   Scan s;
-  LidarCollisionConfig c;
+  LidarCollisionConfig c = testConfig();
   c.laser_offset_x_m = 0.2;  // laser 0.2 m ahead of the footprint centre
   for (int i = 179; i <= 181; ++i) s.ranges[i] = 0.2f;
   // point x = 0.2 + 0.2 = 0.4: clearance 0.146 -> hit
@@ -254,6 +263,22 @@ TEST(LidarCollision, NegativeIncrementScan)
   s.increment = -2.0 * M_PI / 360.0;  // clockwise scan: still a ring
   for (int i : {359, 0, 1}) s.ranges[i] = 0.4f;  // behind
   EXPECT_TRUE(run(s).collision);
+}
+
+TEST(LidarCollisionConfig, DefaultsAreTheDocumentedOnes)
+{
+  const LidarCollisionConfig c;
+  EXPECT_DOUBLE_EQ(c.laser_offset_x_m, 0.12);
+  EXPECT_DOUBLE_EQ(c.trip_distance_m, 0.2);
+  // Default geometry: a wall 0.30 m ahead of the laser is 0.42 m ahead of base_link: clearance 0.166 < 0.2.
+  Scan s;
+  for (int i = 178; i <= 182; ++i) s.ranges[i] = static_cast<float>(0.30 / std::cos((i - 180) * s.increment));
+  const LidarCollisionResult r = LidarCollision(c).process(s.view());
+  EXPECT_TRUE(r.collision);
+  EXPECT_NEAR(r.footprint_clearance_m, 0.166, 1e-5);
+  // 0.35 m ahead of the laser: clearance 0.216 > 0.2.
+  for (int i = 178; i <= 182; ++i) s.ranges[i] = static_cast<float>(0.35 / std::cos((i - 180) * s.increment));
+  EXPECT_FALSE(LidarCollision(c).process(s.view()).collision);
 }
 
 TEST(LidarCollisionConfig, InvalidIsRejected)

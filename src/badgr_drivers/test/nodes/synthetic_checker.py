@@ -156,14 +156,15 @@ class SyntheticTest(unittest.TestCase):
         self.assertEqual(r.source, Collision.SOURCE_LIDAR)
         self.assertEqual(r.header.frame_id, 'laser')
         self.assertTrue(math.isnan(r.nearest_range_m))
-        # A wall 0.40 m ahead over +-10 beams (beam 180 looks along +x): clearance 0.40 - 0.254 = 0.146 m.
+        # A wall 0.30 m ahead of the laser over +-10 beams (beam 180 looks along +x); the laser sits 0.12 m
+        # ahead of base_link (default), so the wall is at x = 0.42: clearance 0.42 - 0.254 = 0.166 < 0.2 m.
         ranges = [inf] * 360
         for i in range(170, 191):
-            ranges[i] = 0.4 / math.cos(math.radians(i - 180))
+            ranges[i] = 0.3 / math.cos(math.radians(i - 180))
         r = self.scan_result(ranges)
         self.assertTrue(r.collision)
         self.assertEqual(r.kind, Collision.KIND_CLOSE)
-        self.assertAlmostEqual(r.footprint_clearance_m, 0.146, places=4)
+        self.assertAlmostEqual(r.footprint_clearance_m, 0.166, places=4)
         self.assertLess(abs(r.nearest_bearing_rad), math.radians(10.5))
         # One noisy beam at 0.3 m does not trip (min_cluster_beams 3).
         ranges = [inf] * 360

@@ -17,8 +17,8 @@ namespace badgr_drivers
 /** @brief Parameters of the bumpiness labeller (units in the names). */
 struct BumpinessConfig
 {
-  double window_s = 0.25;          ///< sliding window length (one label step of the dataset)
-  double threshold_radps = 0.2;    ///< bumpy when the window mean of |(wx, wy)| exceeds this
+  double window_s = 0.5;           ///< sliding window length (two label steps of the dataset)
+  double threshold_radps = 0.1;    ///< bumpy when the window mean of |(wx, wy)| exceeds this
   int min_samples = 5;             ///< fewer samples in the window: not labelled bumpy (stale / starting)
   double jump_back_s = 1.0;        ///< a stamp this much older than the newest resets the window
 

@@ -25,12 +25,13 @@ struct ImuCollisionConfig
   // "Commanded to move".
   double min_cmd_speed_mps = 0.2;  ///< |commanded linear speed| at least this counts as moving
   double cmd_timeout_s = 0.5;      ///< a command older than this counts as zero
-  // Impact: sudden deceleration along the commanded direction.
-  double impact_accel_mps2 = 8.0;  ///< gravity-free deceleration along x that counts as an impact
-  double impact_hold_s = 1.0;      ///< impact reported this long, or while stuck, whichever is longer
+  // Impact: a sudden drop of the body's speed along the commanded direction, from the accelerometer.
+  double impact_window_s = 0.1;         ///< window over which the gravity-free x acceleration is integrated
+  double impact_speed_drop_mps = 0.5;   ///< speed lost within the window that counts as an impact (0: off)
+  double impact_hold_s = 1.0;           ///< impact reported this long, or while stuck, whichever is longer
   // Stuck from the IMU: commanded to move, but angular velocity and linear acceleration have dropped.
   double quiet_window_s = 0.5;       ///< window over which the IMU must stay quiet
-  double quiet_gyro_radps = 0.05;    ///< mean |w| below this is quiet (0 disables the rule)
+  double quiet_gyro_radps = 0.0;     ///< mean |w| below this is quiet (0, the default, disables the rule)
   double quiet_accel_mps2 = 0.3;     ///< mean gravity-free |a| below this is quiet
   double moving_gyro_radps = 0.15;   ///< the "drop": mean |w| over the window before was above this
   // Stuck from odometry: commanded to move but the measured speed stays far below it.
@@ -58,7 +59,8 @@ struct ImuCollisionResult
   bool collision = false;
   ImuEventKind kind = ImuEventKind::NONE;
   double stamp_s = 0.0;          ///< stamp of the newest IMU sample
-  double linear_accel_mps2 = 0;  ///< gravity-free |a|: impact peak while an impact is held, else window mean
+  double linear_accel_mps2 = 0;  ///< gravity-free |a|: peak while an impact is held, else quiet-window mean
+  double speed_drop_mps = 0;     ///< speed lost along the command over the impact window (largest while held)
   double angular_speed_radps = 0;  ///< mean |w| over the quiet window
   double body_speed_mps = 0;     ///< newest odometry forward speed (NaN if stale / none)
   double commanded_speed_mps = 0;  ///< commanded forward speed in force (0 if timed out)
@@ -102,8 +104,9 @@ private:
     Eigen::Vector3d accel;
     double gyro_norm;
     double dyn_accel_norm;  // |accel - gravity estimate| at arrival
+    double dv_x;            // (accel - gravity estimate).x * (time since the previous sample) [m/s]
   };
-  void evaluate(double t_s, double dyn_x);
+  void evaluate(double t_s, double dyn_norm);
 
   ImuCollisionConfig config_;
   StampGuard guard_;
@@ -119,6 +122,7 @@ private:
   double stall_since_s_ = 0;
   double impact_until_s_ = -1e300;
   double impact_peak_mps2_ = 0;
+  double impact_drop_mps_ = 0;
   int impact_dir_ = 0;
 };
 
