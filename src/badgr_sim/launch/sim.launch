@@ -12,7 +12,7 @@
   <arg name="camera_rate" default="10.0" doc="camera frame rate [Hz]"/>
   <arg name="camera_width" default="160" doc="image width [px]"/>
   <arg name="camera_height" default="120" doc="image height [px]"/>
-  <arg name="camera_fovy" default="75.0" doc="vertical field of view [deg]"/>
+  <arg name="camera_fovy" default="90.0" doc="vertical field of view [deg] (106 deg horizontal at 4:3)"/>
   <arg name="lidar_rate" default="10.0" doc="LIDAR scan rate [Hz]"/>
   <arg name="imu_rate" default="100.0" doc="IMU rate [Hz]"/>
   <arg name="odom_rate" default="50.0" doc="odometry/filtered and odom->base_link TF rate [Hz]"/>

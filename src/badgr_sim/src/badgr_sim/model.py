@@ -85,7 +85,7 @@ def _yaw_quat(yaw):
     return (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
 
 
-def build_mjcf(world, timestep=0.005, camera_fovy_deg=75.0, with_camera=True):
+def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True):
     """Return (xml string, assets dict, terrain map, height array) for ``world``."""
     W.validate(world)
     terrain = W.terrain_map(world)

@@ -46,7 +46,7 @@ class SimConfig:
     camera_rate_hz: float = 10.0
     camera_width: int = 160
     camera_height: int = 120
-    camera_fovy_deg: float = 75.0
+    camera_fovy_deg: float = 90.0       # vertical; 106 deg horizontal at 4:3
     # LIDAR
     lidar_enabled: bool = True
     lidar_rate_hz: float = 10.0
