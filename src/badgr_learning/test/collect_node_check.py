@@ -139,11 +139,19 @@ class TestCollectorNode(unittest.TestCase):
         drive = p.cmds_since(t0)
         self.assertGreater(len(drive), 5)
         self.assertTrue(all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for _, v, w in drive), drive)
-        # 20 Hz commands, each random-walk value held dt_s = 0.25 s = 5 ticks: changes >= 0.2 s apart.
+        # 20 Hz commands, each random-walk value held dt_s = 0.25 s = 5 ticks. Receipt times here jitter
+        # by tens of ms on a loaded machine, so: no change within 3 ticks (0.15 s) of the last, and the
+        # median gap 0.25 s (a sample-and-hold bug changes every tick; the hold itself is exact in the
+        # state-machine pytest).
+        t0 = time.monotonic()
+        time.sleep(2.0)
+        drive = [c for c in p.cmds_since(t0) if c[1] > 0.0]
         changes = [t for (t, v, w), (_, v0, w0) in zip(drive[1:], drive) if (v, w) != (v0, w0)]
-        self.assertGreaterEqual(len(changes), 2)
-        self.assertTrue(all(b - a > 0.2 for a, b in zip(changes, changes[1:])), changes)
-        self.assertGreater(len(drive), 15)                  # ~20 in 1 s
+        gaps = sorted(b - a for a, b in zip(changes, changes[1:]))
+        self.assertGreaterEqual(len(gaps), 4, changes)
+        self.assertGreater(gaps[0], 0.15, gaps)
+        self.assertAlmostEqual(gaps[len(gaps) // 2], 0.25, delta=0.03)
+        self.assertGreater(len(drive), 30)                  # ~40 in 2 s at 20 Hz
 
         # Collision -> back up (reverse at 0.5 m/s) -> turn in place -> drive again.
         with p.lock:
