@@ -2,7 +2,8 @@
 # test_train.py checks they agree). Override any subset with --config YAML.
 seed: 0                      # seeds python, numpy and torch (per DDP rank: seed + rank)
 device: auto                 # auto (cuda if present) | cpu | cuda
-threads: 0                   # torch intra-op threads; 0 = torch's default
+threads: 1                   # torch intra-op threads per process: 1 = one CPU (on a shared 2-core VM 6x
+                             # faster than 2 threads, see README); 0 = torch's default (all cores)
 horizon: 8                   # H: actions / predicted steps per window
 dt: 0.25                     # seconds per step; must match the dataset's rate [s]
 image_height: 96             # model input height; must match the dataset [px]

@@ -25,7 +25,7 @@ from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, los
 DEFAULTS = {
     'seed': 0,                      # seeds python, numpy and torch (per rank: seed + rank)
     'device': 'auto',               # auto (cuda if present) | cpu | cuda
-    'threads': 0,                   # torch intra-op threads; 0 = torch's default
+    'threads': 1,                   # torch intra-op threads per process (1: one CPU); 0 = torch's default
     'horizon': 8,                   # H: actions / predicted steps per window
     'dt': 0.25,                     # seconds per step (must match the dataset's rate)
     'image_height': 96,             # model input [px] (must match the dataset)
