@@ -20,7 +20,7 @@ find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES badgr_drivers_core
+  LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS badgr_msgs geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs
   DEPENDS EIGEN3
 )
@@ -28,43 +28,42 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core: Eigen and the standard library only.
-add_library(badgr_drivers_core
+add_library(${PROJECT_NAME}_core
   src/core/bumpiness.cpp
   src/core/imu_collision.cpp
   src/core/lidar_collision.cpp
   src/core/stamp_guard.cpp
 )
-target_include_directories(badgr_drivers_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # Thin ROS shells, shared by the nodelets and the nodes.
-add_library(badgr_drivers_ros
+add_library(${PROJECT_NAME}_ros
   src/ros/bumpiness_labeller.cpp
   src/ros/imu_collision_detector.cpp
   src/ros/lidar_collision_detector.cpp
 )
-target_link_libraries(badgr_drivers_ros badgr_drivers_core ${catkin_LIBRARIES})
-add_dependencies(badgr_drivers_ros ${catkin_EXPORTED_TARGETS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(badgr_drivers_nodelets src/ros/nodelets.cpp)
-target_link_libraries(badgr_drivers_nodelets badgr_drivers_ros ${catkin_LIBRARIES})
+add_library(${PROJECT_NAME}_nodelets src/ros/nodelets.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 add_executable(lidar_collision_detector src/ros/lidar_collision_detector_node.cpp)
-target_link_libraries(lidar_collision_detector badgr_drivers_ros ${catkin_LIBRARIES})
+target_link_libraries(lidar_collision_detector ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(imu_collision_detector src/ros/imu_collision_detector_node.cpp)
-target_link_libraries(imu_collision_detector badgr_drivers_ros ${catkin_LIBRARIES})
+target_link_libraries(imu_collision_detector ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(bumpiness_labeller src/ros/bumpiness_labeller_node.cpp)
-target_link_libraries(bumpiness_labeller badgr_drivers_ros ${catkin_LIBRARIES})
+target_link_libraries(bumpiness_labeller ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 # Core throughput benchmark (run by bench/detectors.py).
 add_executable(detectors_bench bench/detectors_bench.cpp)
-target_link_libraries(detectors_bench badgr_drivers_core)
+target_link_libraries(detectors_bench ${PROJECT_NAME}_core)
 
-install(TARGETS badgr_drivers_core badgr_drivers_ros badgr_drivers_nodelets
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lidar_collision_detector imu_collision_detector bumpiness_labeller detectors_bench
+install(TARGETS bumpiness_labeller detectors_bench imu_collision_detector lidar_collision_detector
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -77,12 +76,12 @@ catkin_install_python(PROGRAMS scripts/record_test_bags.py scripts/test_bag_driv
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_core
     test/gtest/main.cpp
-    test/gtest/test_lidar_collision.cpp
-    test/gtest/test_imu_collision.cpp
     test/gtest/test_bumpiness.cpp
+    test/gtest/test_imu_collision.cpp
+    test/gtest/test_lidar_collision.cpp
     test/gtest/test_stamp_guard.cpp
   )
-  target_link_libraries(test_${PROJECT_NAME}_core badgr_drivers_core)
+  target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)

@@ -18,9 +18,13 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>topic_tools</exec_depend>
+  <!-- badgr_sim only records the test bags (scripts/record_test_bags.py, launch/record_test_bag.launch). -->
+  <test_depend>badgr_sim</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>std_srvs</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

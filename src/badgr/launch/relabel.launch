@@ -5,8 +5,8 @@
          roslaunch badgr relabel.launch bag:=in.bag out:=relabelled.bag detector:=imu
        The launch ends when playback ends (the player is required). The old events are replayed under
        old_events/* (not recorded), so they cannot mix with the fresh ones. -->
-  <arg name="bag" doc="input bag (absolute path, or relative to ROS_HOME)"/>
-  <arg name="out" doc="output bag (absolute path, or relative to ROS_HOME)"/>
+  <arg name="bag" default="" doc="input bag (absolute path, or relative to ROS_HOME); required: rosbag play stops the launch with an error if it is empty"/>
+  <arg name="out" default="relabelled.bag" doc="output bag (absolute path, or relative to ROS_HOME)"/>
   <arg name="detector" default="lidar" doc="collision detector: lidar | imu | both"/>
   <arg name="robot" default="sim" doc="sim | jackal: topic names inside the bag"/>
   <arg name="config" default="$(find badgr_drivers)/config/detectors.yaml" doc="detector parameters (YAML)"/>

@@ -1,7 +1,9 @@
 // Core throughput of the three detectors (no ROS): prints one JSON object.
 //   usage: detectors_bench [scans] [imu_samples]
 #include <chrono>
+#include <cinttypes>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -11,18 +13,15 @@
 #include "badgr_drivers/core/imu_collision.hpp"
 #include "badgr_drivers/core/lidar_collision.hpp"
 
-namespace
-{
-double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
-{
+namespace {
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  const long scans = argc > 1 ? std::atol(argv[1]) : 200000;
-  const long imu_n = argc > 2 ? std::atol(argv[2]) : 2000000;
+int main(int argc, char** argv) {
+  const int64_t scans = argc > 1 ? std::atol(argv[1]) : 200000;
+  const int64_t imu_n = argc > 2 ? std::atol(argv[2]) : 2000000;
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> range(0.2f, 14.0f);  // some beyond 12 m max: "no return"
   std::normal_distribution<double> noise(0.0, 0.3);
@@ -38,10 +37,9 @@ int main(int argc, char** argv)
   v.range_min_m = 0.05;
   v.range_max_m = 12.0;
   v.size = 360;
-  long hits = 0;
+  int64_t hits = 0;
   auto t0 = std::chrono::steady_clock::now();
-  for (long i = 0; i < scans; ++i)
-  {
+  for (int64_t i = 0; i < scans; ++i) {
     v.ranges = pool[i % pool.size()].data();
     hits += lidar.process(v).collision ? 1 : 0;
   }
@@ -52,18 +50,15 @@ int main(int argc, char** argv)
   badgr_drivers::ImuCollision imu{badgr_drivers::ImuCollisionConfig()};
   badgr_drivers::Bumpiness bump{badgr_drivers::BumpinessConfig()};
   std::vector<Eigen::Vector3d> acc(1024), gyr(1024);
-  for (int i = 0; i < 1024; ++i)
-  {
+  for (int i = 0; i < 1024; ++i) {
     acc[i] = Eigen::Vector3d(noise(rng), noise(rng), 9.81 + noise(rng));
     gyr[i] = Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
   }
-  long events = 0;
+  int64_t events = 0;
   t0 = std::chrono::steady_clock::now();
-  for (long i = 0; i < imu_n; ++i)
-  {
+  for (int64_t i = 0; i < imu_n; ++i) {
     const double t = i * 0.01;
-    if (i % 10 == 0)
-    {
+    if (i % 10 == 0) {
       imu.addCommand(t, 1.0);
       imu.addOdometry(t, 1.0);
     }
@@ -74,17 +69,17 @@ int main(int argc, char** argv)
   const double imu_rate = imu_n / seconds(t0, t1);
 
   t0 = std::chrono::steady_clock::now();
-  long bumpy = 0;
-  for (long i = 0; i < imu_n; ++i)
-  {
+  int64_t bumpy = 0;
+  for (int64_t i = 0; i < imu_n; ++i) {
     bump.addSample(i * 0.01, gyr[i & 1023].x(), gyr[i & 1023].y());
     if (i % 5 == 0) bumpy += bump.result().bumpy ? 1 : 0;  // 20 Hz publishing of 100 Hz IMU
   }
   t1 = std::chrono::steady_clock::now();
   const double bump_rate = imu_n / seconds(t0, t1);
 
-  std::printf("{\"lidar_scans_per_s\": %.1f, \"imu_msgs_per_s\": %.1f, \"bumpiness_msgs_per_s\": %.1f, "
-              "\"scans\": %ld, \"imu_samples\": %ld, \"checksum\": %ld}\n",
-              lidar_rate, imu_rate, bump_rate, scans, imu_n, hits + events + bumpy);
+  std::printf(
+      "{\"lidar_scans_per_s\": %.1f, \"imu_msgs_per_s\": %.1f, \"bumpiness_msgs_per_s\": %.1f, "
+      "\"scans\": %" PRId64 ", \"imu_samples\": %" PRId64 ", \"checksum\": %" PRId64 "}\n",
+      lidar_rate, imu_rate, bump_rate, scans, imu_n, hits + events + bumpy);
   return 0;
 }

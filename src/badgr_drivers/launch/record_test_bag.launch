@@ -2,9 +2,9 @@
   <!-- Records one detector test bag from the simulator: sim (no useful camera), a scripted driver, and
        rosbag record of scan, imu/data, odometry/filtered, cmd_vel, sim/ground_truth/state (bz2).
        Used by scripts/record_test_bags.py; ends when the driver is done. -->
-  <arg name="world" doc="badgr_sim world (wall, urban, grass_concrete, tall_grass, thick_grass, ...)"/>
-  <arg name="pattern" doc="driving pattern of scripts/test_bag_driver.py (wall, urban, grass, tall, thick)"/>
-  <arg name="out" doc="bag file to write (.bag)"/>
+  <arg name="world" default="wall" doc="badgr_sim world (wall, urban, grass_concrete, tall_grass, thick_grass, ...)"/>
+  <arg name="pattern" default="wall" doc="driving pattern of scripts/test_bag_driver.py (wall, urban, grass, tall, thick)"/>
+  <arg name="out" default="detector_test.bag" doc="bag file to write (.bag; relative paths land in ROS_HOME)"/>
   <arg name="seed" default="0" doc="world and noise seed, and the driver's"/>
   <arg name="cycles" default="5" doc="push / reset cycles (wall, thick)"/>
   <arg name="duration_s" default="60" doc="duration of the urban pattern [s of sim time]"/>

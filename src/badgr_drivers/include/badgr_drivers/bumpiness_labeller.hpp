@@ -2,35 +2,33 @@
  * @file bumpiness_labeller.hpp
  * @brief ROS shell of the bumpiness labeller: imu/data -> events/bumpiness at publish_rate_hz.
  */
-#ifndef BADGR_DRIVERS_BUMPINESS_LABELLER_HPP
-#define BADGR_DRIVERS_BUMPINESS_LABELLER_HPP
-
-#include <mutex>
-#include <string>
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_BUMPINESS_LABELLER_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_BUMPINESS_LABELLER_HPP_
 
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
+#include <mutex>
+#include <string>
+
 #include "badgr_drivers/core/bumpiness.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /**
  * @brief Publishes badgr_msgs/Bumpiness at publish_rate_hz of IMU time from a sliding window of samples
  *        (driven by the IMU stamps, like ImuCollisionDetector: deterministic on bag replay).
  */
-class BumpinessLabeller
-{
-public:
+class BumpinessLabeller {
+ public:
   /** @throws std::invalid_argument on invalid parameters (the caller refuses to start). */
   BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh);
 
   /** @brief Read and validate the parameters of pnh; publish_rate_hz goes to *rate_hz. */
   static BumpinessConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
 
-private:
+ private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
   void publish();
 
@@ -47,4 +45,4 @@ private:
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_BUMPINESS_LABELLER_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_BUMPINESS_LABELLER_HPP_

@@ -2,22 +2,21 @@
  * @file imu_collision_detector.hpp
  * @brief ROS shell of the IMU collision detector: imu/data, odometry/filtered, cmd_vel -> events/collision.
  */
-#ifndef BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP
-#define BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP
-
-#include <mutex>
-#include <string>
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP_
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
+#include <mutex>
+#include <string>
+
 #include "badgr_drivers/core/imu_collision.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /**
  * @brief Publishes badgr_msgs/Collision (SOURCE_IMU) at publish_rate_hz of IMU time, collision true or false.
@@ -26,16 +25,15 @@ namespace badgr_drivers
  * boundary), so a bag replay gives the same messages however loaded the machine is, and an event that
  * starts and ends between two messages is still reported (the most severe state since the last message).
  */
-class ImuCollisionDetector
-{
-public:
+class ImuCollisionDetector {
+ public:
   /** @throws std::invalid_argument on invalid parameters (the caller refuses to start). */
   ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh);
 
   /** @brief Read and validate the parameters of pnh; publish_rate_hz goes to *rate_hz. */
   static ImuCollisionConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
 
-private:
+ private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
@@ -48,12 +46,12 @@ private:
   ros::Publisher pub_;
   ros::Subscriber imu_sub_, odom_sub_, cmd_sub_;
   double period_s_ = 0.05;
-  double next_pub_s_ = 0.0;       // IMU stamp at or after which the next message goes out
+  double next_pub_s_ = 0.0;  // IMU stamp at or after which the next message goes out
   bool has_next_ = false;
-  ImuCollisionResult pending_;   // most severe state since the last message
+  ImuCollisionResult pending_;  // most severe state since the last message
   bool has_pending_ = false;
 };
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP_

@@ -2,32 +2,30 @@
  * @file lidar_collision_detector.hpp
  * @brief ROS shell of the LIDAR collision detector: scan -> events/collision, one Collision per scan.
  */
-#ifndef BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP
-#define BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP
-
-#include <mutex>
-#include <string>
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP_
 
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include <mutex>
+#include <string>
+
 #include "badgr_drivers/core/lidar_collision.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /** @brief Subscribes `scan`, publishes `events/collision` (badgr_msgs/Collision, SOURCE_LIDAR). */
-class LidarCollisionDetector
-{
-public:
+class LidarCollisionDetector {
+ public:
   /** @throws std::invalid_argument on invalid parameters (the caller refuses to start). */
   LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh);
 
   /** @brief Read and validate the parameters of pnh (defaults where unset). */
   static LidarCollisionConfig readConfig(const ros::NodeHandle& pnh);
 
-private:
+ private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
 
   std::mutex mutex_;
@@ -39,4 +37,4 @@ private:
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP_

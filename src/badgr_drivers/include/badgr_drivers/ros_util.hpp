@@ -2,40 +2,36 @@
  * @file ros_util.hpp
  * @brief Shared helpers of the ROS shells: once-per-cause warnings and typed parameter loading.
  */
-#ifndef BADGR_DRIVERS_ROS_UTIL_HPP
-#define BADGR_DRIVERS_ROS_UTIL_HPP
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_ROS_UTIL_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_ROS_UTIL_HPP_
+
+#include <ros/ros.h>
 
 #include <map>
 #include <stdexcept>
 #include <string>
 
-#include <ros/ros.h>
-
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /** @brief Logs a warning the first time each cause occurs (per instance) and counts the rest silently. */
-class WarnOnce
-{
-public:
+class WarnOnce {
+ public:
   explicit WarnOnce(std::string name) : name_(std::move(name)) {}
 
   /** @brief Warn about cause (a short key) unless it has been warned about before. */
-  void warn(const std::string& cause, const std::string& text)
-  {
+  void warn(const std::string& cause, const std::string& text) {
     std::size_t& n = counts_[cause];
     if (n++ == 0)
       ROS_WARN("[%s] %s (logged once; later occurrences of '%s' are counted silently)", name_.c_str(),
                text.c_str(), cause.c_str());
   }
   /** @brief How often cause occurred. */
-  std::size_t count(const std::string& cause) const
-  {
+  std::size_t count(const std::string& cause) const {
     const auto it = counts_.find(cause);
     return it == counts_.end() ? 0 : it->second;
   }
 
-private:
+ private:
   std::string name_;
   std::map<std::string, std::size_t> counts_;
 };
@@ -45,10 +41,8 @@ private:
  * @throws std::invalid_argument if it is set with a type that does not convert to T.
  */
 template <typename T>
-void loadParam(const ros::NodeHandle& pnh, const std::string& name, T* value)
-{
-  if (!pnh.hasParam(name))
-    return;
+void loadParam(const ros::NodeHandle& pnh, const std::string& name, T* value) {
+  if (!pnh.hasParam(name)) return;
   T v;
   if (!pnh.getParam(name, v))
     throw std::invalid_argument("parameter " + pnh.resolveName(name) + " has the wrong type");
@@ -57,10 +51,8 @@ void loadParam(const ros::NodeHandle& pnh, const std::string& name, T* value)
 
 /** @brief double parameters may be given as integers in YAML ("1" instead of "1.0"). */
 template <>
-inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& name, double* value)
-{
-  if (!pnh.hasParam(name))
-    return;
+inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& name, double* value) {
+  if (!pnh.hasParam(name)) return;
   double d;
   int i;
   if (pnh.getParam(name, d))
@@ -73,4 +65,4 @@ inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& nam
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_ROS_UTIL_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_ROS_UTIL_HPP_

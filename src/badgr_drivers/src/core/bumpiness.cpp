@@ -4,11 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
-std::string BumpinessConfig::validate() const
-{
+std::string BumpinessConfig::validate() const {
   std::ostringstream err;
   if (!std::isfinite(window_s) || window_s <= 0.0 || window_s > 60.0)
     err << "window_s must be in (0, 60], got " << window_s;
@@ -21,20 +19,16 @@ std::string BumpinessConfig::validate() const
   return err.str();
 }
 
-Bumpiness::Bumpiness(const BumpinessConfig& config) : guard_(config.jump_back_s)
-{
+Bumpiness::Bumpiness(const BumpinessConfig& config) : guard_(config.jump_back_s) {
   setConfig(config);
 }
 
-void Bumpiness::setConfig(const BumpinessConfig& config)
-{
+void Bumpiness::setConfig(const BumpinessConfig& config) {
   const std::string err = config.validate();
-  if (!err.empty())
-    throw std::invalid_argument("BumpinessConfig: " + err);
+  if (!err.empty()) throw std::invalid_argument("BumpinessConfig: " + err);
   const bool new_jump = config.jump_back_s != config_.jump_back_s;
   config_ = config;
-  if (new_jump)
-  {
+  if (new_jump) {
     const bool had = guard_.hasStamp();
     const double newest = guard_.newest();
     guard_ = StampGuard(config_.jump_back_s);
@@ -43,15 +37,11 @@ void Bumpiness::setConfig(const BumpinessConfig& config)
   evict();
 }
 
-StampVerdict Bumpiness::addSample(double t_s, double wx_radps, double wy_radps)
-{
-  if (!std::isfinite(wx_radps) || !std::isfinite(wy_radps))
-    return StampVerdict::NOT_FINITE;
+StampVerdict Bumpiness::addSample(double t_s, double wx_radps, double wy_radps) {
+  if (!std::isfinite(wx_radps) || !std::isfinite(wy_radps)) return StampVerdict::NOT_FINITE;
   const StampVerdict v = guard_.check(t_s);
-  if (v == StampVerdict::OUT_OF_ORDER || v == StampVerdict::NOT_FINITE)
-    return v;
-  if (v == StampVerdict::JUMP_BACK)
-  {
+  if (v == StampVerdict::OUT_OF_ORDER || v == StampVerdict::NOT_FINITE) return v;
+  if (v == StampVerdict::JUMP_BACK) {
     window_.clear();
   }
   const double rate = std::hypot(wx_radps, wy_radps);
@@ -60,28 +50,24 @@ StampVerdict Bumpiness::addSample(double t_s, double wx_radps, double wy_radps)
   return v;
 }
 
-void Bumpiness::evict()
-{
-  if (window_.empty())
-    return;
+void Bumpiness::evict() {
+  if (window_.empty()) return;
   // Keep samples with t > newest - window: a 0.25 s window at 100 Hz holds 25 samples.
   const double cutoff = window_.back().t_s - config_.window_s;
-  while (!window_.empty() && window_.front().t_s <= cutoff)
-    window_.pop_front();
+  while (!window_.empty() && window_.front().t_s <= cutoff) window_.pop_front();
 }
 
-BumpinessResult Bumpiness::result() const
-{
+BumpinessResult Bumpiness::result() const {
   BumpinessResult r;
   r.samples = window_.size();
-  if (r.samples == 0)
-    return r;
+  if (r.samples == 0) return r;
   // Summed afresh on every call (25 samples at 100 Hz / 0.25 s): no running sum to drift.
   double sum = 0.0;
   for (const Sample& s : window_) sum += s.rate_radps;
   r.angular_speed_radps = sum / static_cast<double>(r.samples);
   r.newest_stamp_s = window_.back().t_s;
-  r.bumpy = static_cast<int>(r.samples) >= config_.min_samples && r.angular_speed_radps > config_.threshold_radps;
+  r.bumpy =
+      static_cast<int>(r.samples) >= config_.min_samples && r.angular_speed_radps > config_.threshold_radps;
   return r;
 }
 

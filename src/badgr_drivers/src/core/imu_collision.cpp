@@ -6,19 +6,15 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
-namespace
-{
-bool inRange(double v, double lo, double hi)
-{
+namespace {
+bool inRange(double v, double lo, double hi) {
   return std::isfinite(v) && v >= lo && v <= hi;
 }
 }  // namespace
 
-std::string ImuCollisionConfig::validate() const
-{
+std::string ImuCollisionConfig::validate() const {
   std::ostringstream err;
   if (!inRange(flip_tilt_rad, 0.1, M_PI))
     err << "flip_tilt_rad must be in [0.1, pi], got " << flip_tilt_rad;
@@ -31,7 +27,8 @@ std::string ImuCollisionConfig::validate() const
   else if (!inRange(impact_window_s, 0.01, 2.0))
     err << "impact_window_s must be in [0.01, 2], got " << impact_window_s;
   else if (!inRange(impact_speed_drop_mps, 0.0, 20.0))
-    err << "impact_speed_drop_mps must be in [0, 20] (0 disables the impact rule), got " << impact_speed_drop_mps;
+    err << "impact_speed_drop_mps must be in [0, 20] (0 disables the impact rule), got "
+        << impact_speed_drop_mps;
   else if (!inRange(impact_hold_s, 0.0, 10.0))
     err << "impact_hold_s must be in [0, 10], got " << impact_hold_s;
   else if (!inRange(quiet_window_s, 0.05, 10.0))
@@ -56,18 +53,14 @@ std::string ImuCollisionConfig::validate() const
   return err.str();
 }
 
-ImuCollision::ImuCollision(const ImuCollisionConfig& config) : guard_(config.jump_back_s)
-{
+ImuCollision::ImuCollision(const ImuCollisionConfig& config) : guard_(config.jump_back_s) {
   setConfig(config);
 }
 
-void ImuCollision::setConfig(const ImuCollisionConfig& config)
-{
+void ImuCollision::setConfig(const ImuCollisionConfig& config) {
   const std::string err = config.validate();
-  if (!err.empty())
-    throw std::invalid_argument("ImuCollisionConfig: " + err);
-  if (config.jump_back_s != config_.jump_back_s)
-  {
+  if (!err.empty()) throw std::invalid_argument("ImuCollisionConfig: " + err);
+  if (config.jump_back_s != config_.jump_back_s) {
     const bool had = guard_.hasStamp();
     const double newest = guard_.newest();
     guard_ = StampGuard(config.jump_back_s);
@@ -76,8 +69,7 @@ void ImuCollision::setConfig(const ImuCollisionConfig& config)
   config_ = config;
 }
 
-void ImuCollision::reset()
-{
+void ImuCollision::reset() {
   guard_.reset();
   samples_.clear();
   result_ = ImuCollisionResult();
@@ -90,35 +82,28 @@ void ImuCollision::reset()
   impact_dir_ = 0;
 }
 
-bool ImuCollision::addCommand(double t_s, double linear_mps)
-{
-  if (!std::isfinite(t_s) || !std::isfinite(linear_mps))
-    return false;
+bool ImuCollision::addCommand(double t_s, double linear_mps) {
+  if (!std::isfinite(t_s) || !std::isfinite(linear_mps)) return false;
   has_cmd_ = true;
   cmd_t_s_ = t_s;
   cmd_mps_ = linear_mps;
   return true;
 }
 
-bool ImuCollision::addOdometry(double t_s, double linear_mps)
-{
-  if (!std::isfinite(t_s) || !std::isfinite(linear_mps))
-    return false;
+bool ImuCollision::addOdometry(double t_s, double linear_mps) {
+  if (!std::isfinite(t_s) || !std::isfinite(linear_mps)) return false;
   has_odom_ = true;
   odom_t_s_ = t_s;
   odom_mps_ = linear_mps;
   return true;
 }
 
-StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2, const Eigen::Vector3d& gyro_radps)
-{
-  if (!accel_mps2.allFinite() || !gyro_radps.allFinite())
-    return StampVerdict::NOT_FINITE;
+StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
+                                  const Eigen::Vector3d& gyro_radps) {
+  if (!accel_mps2.allFinite() || !gyro_radps.allFinite()) return StampVerdict::NOT_FINITE;
   const StampVerdict v = guard_.check(t_s);
-  if (v == StampVerdict::OUT_OF_ORDER || v == StampVerdict::NOT_FINITE)
-    return v;
-  if (v == StampVerdict::JUMP_BACK)
-  {
+  if (v == StampVerdict::OUT_OF_ORDER || v == StampVerdict::NOT_FINITE) return v;
+  if (v == StampVerdict::JUMP_BACK) {
     // A clock jump back (sim reset, bag restart): nothing from before the jump is comparable any more.
     reset();
     guard_.check(t_s);
@@ -126,8 +111,7 @@ StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
   // Gravity estimate: mean specific force over the tilt window before this sample.
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   int n = 0;
-  for (auto it = samples_.rbegin(); it != samples_.rend() && it->t_s > t_s - config_.tilt_window_s; ++it)
-  {
+  for (auto it = samples_.rbegin(); it != samples_.rend() && it->t_s > t_s - config_.tilt_window_s; ++it) {
     g += it->accel;
     ++n;
   }
@@ -136,14 +120,14 @@ StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
   // Integration step: time since the previous sample, capped so that a gap does not become a jolt.
   const double dt = samples_.empty() ? 0.0 : std::min(t_s - samples_.back().t_s, 0.05);
   samples_.push_back({t_s, accel_mps2, gyro_radps.norm(), dyn.norm(), dyn.x() * dt});
-  const double keep_s = std::max({config_.tilt_window_s, 2.0 * config_.quiet_window_s, config_.impact_window_s});
+  const double keep_s =
+      std::max({config_.tilt_window_s, 2.0 * config_.quiet_window_s, config_.impact_window_s});
   while (!samples_.empty() && samples_.front().t_s <= t_s - keep_s) samples_.pop_front();
   evaluate(t_s, dyn.norm());
   return v;
 }
 
-void ImuCollision::evaluate(double t_s, double dyn_norm)
-{
+void ImuCollision::evaluate(double t_s, double dyn_norm) {
   ImuCollisionResult& r = result_;
   r.valid = true;
   r.stamp_s = t_s;
@@ -152,8 +136,7 @@ void ImuCollision::evaluate(double t_s, double dyn_norm)
   const bool cmd_fresh = has_cmd_ && t_s - cmd_t_s_ <= config_.cmd_timeout_s;
   const double cmd = cmd_fresh ? cmd_mps_ : 0.0;
   const int dir = std::fabs(cmd) >= config_.min_cmd_speed_mps ? (cmd > 0 ? 1 : -1) : 0;
-  if (dir != active_dir_)
-  {
+  if (dir != active_dir_) {
     active_dir_ = dir;
     active_since_s_ = t_s;
     stall_running_ = false;
@@ -166,29 +149,23 @@ void ImuCollision::evaluate(double t_s, double dyn_norm)
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   int ng = 0, nq = 0, np = 0;
   double gyro_q = 0, acc_q = 0, gyro_p = 0, dv_x = 0;
-  for (const Sample& s : samples_)
-  {
+  for (const Sample& s : samples_) {
     const double age = t_s - s.t_s;
     if (age < config_.impact_window_s) dv_x += s.dv_x;
-    if (age < config_.tilt_window_s)
-    {
+    if (age < config_.tilt_window_s) {
       g += s.accel;
       ++ng;
     }
-    if (age < config_.quiet_window_s)
-    {
+    if (age < config_.quiet_window_s) {
       gyro_q += s.gyro_norm;
       acc_q += s.dyn_accel_norm;
       ++nq;
-    }
-    else if (age < 2.0 * config_.quiet_window_s)
-    {
+    } else if (age < 2.0 * config_.quiet_window_s) {
       gyro_p += s.gyro_norm;
       ++np;
     }
   }
-  if (nq > 0)
-  {
+  if (nq > 0) {
     gyro_q /= nq;
     acc_q /= nq;
   }
@@ -198,16 +175,14 @@ void ImuCollision::evaluate(double t_s, double dyn_norm)
   // Flip: tilt of the gravity estimate; kept from before while the estimate is near zero (free fall).
   g /= std::max(ng, 1);
   const double gn = g.norm();
-  if (gn > 1.0)
-    r.tilt_rad = std::acos(std::max(-1.0, std::min(1.0, g.z() / gn)));
+  if (gn > 1.0) r.tilt_rad = std::acos(std::max(-1.0, std::min(1.0, g.z() / gn)));
   r.flipped = r.tilt_rad > config_.flip_tilt_rad;
 
   // Stall (odometry): commanded to move, measured speed far below the command, for stall_time_s.
   bool stall_now = false;
   if (config_.stall_speed_ratio > 0.0 && dir != 0 && odom_fresh)
     stall_now = dir * odom_mps_ < config_.stall_speed_ratio * std::fabs(cmd);
-  if (stall_now && !stall_running_)
-  {
+  if (stall_now && !stall_running_) {
     stall_running_ = true;
     stall_since_s_ = t_s;
   }
@@ -217,8 +192,8 @@ void ImuCollision::evaluate(double t_s, double dyn_norm)
   // Stuck (IMU quiet): commanded for a whole window, IMU quiet over it after moving over the one before
   // (the "sudden drop"); once reported it holds while the IMU stays quiet and the command stays.
   bool quiet = false;
-  if (config_.quiet_gyro_radps > 0.0 && dir != 0 && t_s - active_since_s_ >= config_.quiet_window_s && nq >= 3)
-  {
+  if (config_.quiet_gyro_radps > 0.0 && dir != 0 && t_s - active_since_s_ >= config_.quiet_window_s &&
+      nq >= 3) {
     const bool still = gyro_q < config_.quiet_gyro_radps && acc_q < config_.quiet_accel_mps2;
     quiet = still && (r.stuck_quiet || (np >= 3 && gyro_p > config_.moving_gyro_radps));
   }
@@ -227,10 +202,8 @@ void ImuCollision::evaluate(double t_s, double dyn_norm)
   // Impact: speed lost along the commanded direction within the impact window (integrated gravity-free
   // acceleration); held for impact_hold_s or while stuck.
   const double drop = -dir * dv_x;
-  if (config_.impact_speed_drop_mps > 0.0 && dir != 0 && drop > config_.impact_speed_drop_mps)
-  {
-    if (!(r.impact && impact_dir_ == dir))
-    {
+  if (config_.impact_speed_drop_mps > 0.0 && dir != 0 && drop > config_.impact_speed_drop_mps) {
+    if (!(r.impact && impact_dir_ == dir)) {
       impact_peak_mps2_ = 0.0;
       impact_drop_mps_ = 0.0;
     }
@@ -240,8 +213,7 @@ void ImuCollision::evaluate(double t_s, double dyn_norm)
   }
   r.impact = dir != 0 && dir == impact_dir_ && (t_s <= impact_until_s_ || (r.impact && (r.stalled || quiet)));
   if (r.impact) impact_peak_mps2_ = std::max(impact_peak_mps2_, dyn_norm);
-  if (!r.impact)
-  {
+  if (!r.impact) {
     // Once it ends (hold over and not stuck, or the command changed) an impact never comes back by itself.
     impact_until_s_ = -std::numeric_limits<double>::infinity();
     impact_dir_ = 0;

@@ -2,21 +2,16 @@
 
 #include <cmath>
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
-StampVerdict StampGuard::check(double t_s)
-{
-  if (!std::isfinite(t_s))
-    return StampVerdict::NOT_FINITE;
-  if (!has_ || t_s >= newest_s_)
-  {
+StampVerdict StampGuard::check(double t_s) {
+  if (!std::isfinite(t_s)) return StampVerdict::NOT_FINITE;
+  if (!has_ || t_s >= newest_s_) {
     has_ = true;
     newest_s_ = t_s;
     return StampVerdict::ACCEPT;
   }
-  if (newest_s_ - t_s >= jump_back_s_)
-  {
+  if (newest_s_ - t_s >= jump_back_s_) {
     newest_s_ = t_s;
     return StampVerdict::JUMP_BACK;
   }

@@ -1,15 +1,13 @@
 #include "badgr_drivers/bumpiness_labeller.hpp"
 
+#include <badgr_msgs/Bumpiness.h>
+
+#include <boost/make_shared.hpp>
 #include <cmath>
 
-#include <badgr_msgs/Bumpiness.h>
-#include <boost/make_shared.hpp>
+namespace badgr_drivers {
 
-namespace badgr_drivers
-{
-
-BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh, double* rate_hz)
-{
+BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh, double* rate_hz) {
   BumpinessConfig c;
   loadParam(pnh, "window_s", &c.window_s);
   loadParam(pnh, "threshold_radps", &c.threshold_radps);
@@ -20,30 +18,27 @@ BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh, double
   loadParam(pnh, "publish_rate_hz", &rate);
   if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
     err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
-  if (!err.empty())
-    throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
   *rate_hz = rate;
   return c;
 }
 
 BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : core_(BumpinessConfig()), warn_(pnh.getNamespace())
-{
+    : core_(BumpinessConfig()), warn_(pnh.getNamespace()) {
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
   ROS_INFO("[%s] bumpiness at %.1f Hz: mean |(wx, wy)| over %.3f s > %.3f rad/s (>= %d samples)",
            pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
            core_.config().min_samples);
-  pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 10);
-  sub_ = nh.subscribe("imu/data", 500, &BumpinessLabeller::imuCallback, this, ros::TransportHints().tcpNoDelay());
+  pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 100);
+  sub_ = nh.subscribe("imu/data", 500, &BumpinessLabeller::imuCallback, this,
+                      ros::TransportHints().tcpNoDelay());
   period_s_ = 1.0 / rate_hz;
 }
 
-void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
-{
+void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  switch (core_.addSample(msg->header.stamp.toSec(), msg->angular_velocity.x, msg->angular_velocity.y))
-  {
+  switch (core_.addSample(msg->header.stamp.toSec(), msg->angular_velocity.x, msg->angular_velocity.y)) {
     case StampVerdict::ACCEPT:
       frame_id_ = msg->header.frame_id;
       break;
@@ -60,19 +55,16 @@ void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
       return;
   }
   const double t = msg->header.stamp.toSec();
-  if (!has_next_ || t >= next_pub_s_)
-  {
+  if (!has_next_ || t >= next_pub_s_) {
     publish();
     next_pub_s_ = (std::floor(t / period_s_) + 1.0) * period_s_;
     has_next_ = true;
   }
 }
 
-void BumpinessLabeller::publish()
-{
+void BumpinessLabeller::publish() {
   const BumpinessResult r = core_.result();
-  if (r.samples == 0)
-    return;  // no IMU yet
+  if (r.samples == 0) return;  // no IMU yet
   badgr_msgs::BumpinessPtr msg = boost::make_shared<badgr_msgs::Bumpiness>();
   msg->header.stamp.fromSec(r.newest_stamp_s);  // when the IMU stops, these messages stop (staleness)
   msg->header.frame_id = frame_id_;

@@ -1,16 +1,14 @@
 #include "badgr_drivers/imu_collision_detector.hpp"
 
+#include <badgr_msgs/Collision.h>
+
+#include <boost/make_shared.hpp>
 #include <cmath>
 #include <limits>
 
-#include <badgr_msgs/Collision.h>
-#include <boost/make_shared.hpp>
+namespace badgr_drivers {
 
-namespace badgr_drivers
-{
-
-ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, double* rate_hz)
-{
+ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, double* rate_hz) {
   ImuCollisionConfig c;
   loadParam(pnh, "flip_tilt_rad", &c.flip_tilt_rad);
   loadParam(pnh, "tilt_window_s", &c.tilt_window_s);
@@ -32,23 +30,23 @@ ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, 
   loadParam(pnh, "publish_rate_hz", &rate);
   if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
     err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
-  if (!err.empty())
-    throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
   *rate_hz = rate;
   return c;
 }
 
 ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : core_(ImuCollisionConfig()), warn_(pnh.getNamespace())
-{
+    : core_(ImuCollisionConfig()), warn_(pnh.getNamespace()) {
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
   const ImuCollisionConfig& c = core_.config();
-  ROS_INFO("[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, quiet |w| < %.3f rad/s & |a| < %.2f m/s^2 "
-           "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
-           pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps, c.quiet_accel_mps2,
-           c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
-  pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 10);
+  ROS_INFO(
+      "[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, quiet |w| < %.3f rad/s & |a| "
+      "< %.2f m/s^2 "
+      "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
+      pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps,
+      c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
+  pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
   // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   imu_sub_ = nh.subscribe("imu/data", 500, &ImuCollisionDetector::imuCallback, this, hints);
@@ -57,14 +55,12 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   period_s_ = 1.0 / rate_hz;
 }
 
-void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
-{
+void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const Eigen::Vector3d a(msg->linear_acceleration.x, msg->linear_acceleration.y, msg->linear_acceleration.z);
   const Eigen::Vector3d w(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
   const StampVerdict v = core_.addImu(msg->header.stamp.toSec(), a, w);
-  switch (v)
-  {
+  switch (v) {
     case StampVerdict::ACCEPT:
       frame_id_ = msg->header.frame_id;
       break;
@@ -83,13 +79,11 @@ void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
   }
   const ImuCollisionResult& r = core_.result();
   if (!has_pending_ || (r.collision && !pending_.collision) ||
-      (r.collision && static_cast<int>(r.kind) > static_cast<int>(pending_.kind)))
-  {
+      (r.collision && static_cast<int>(r.kind) > static_cast<int>(pending_.kind))) {
     pending_ = r;
     has_pending_ = true;
   }
-  if (!has_next_ || r.stamp_s >= next_pub_s_)
-  {
+  if (!has_next_ || r.stamp_s >= next_pub_s_) {
     ImuCollisionResult out = pending_.collision ? pending_ : r;
     out.stamp_s = r.stamp_s;  // the newest sample dates the message
     publish(out);
@@ -100,23 +94,20 @@ void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
   }
 }
 
-void ImuCollisionDetector::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
-{
+void ImuCollisionDetector::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!core_.addOdometry(msg->header.stamp.toSec(), msg->twist.twist.linear.x))
     warn_.warn("odom_nan", "odometry with NaN/inf forward speed: dropped");
 }
 
-void ImuCollisionDetector::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
-{
+void ImuCollisionDetector::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   // Twist has no stamp: the receive time (sim time under use_sim_time) dates the command.
   if (!core_.addCommand(ros::Time::now().toSec(), msg->linear.x))
     warn_.warn("cmd_nan", "cmd_vel with NaN/inf linear.x: dropped");
 }
 
-void ImuCollisionDetector::publish(const ImuCollisionResult& r)
-{
+void ImuCollisionDetector::publish(const ImuCollisionResult& r) {
   badgr_msgs::CollisionPtr msg = boost::make_shared<badgr_msgs::Collision>();
   // Stamped with the newest IMU sample; when the IMU stops, these messages stop (consumers see staleness).
   msg->header.stamp.fromSec(r.stamp_s);

@@ -1,21 +1,17 @@
 // Standalone node: constructs the ROS class; bad parameters exit with status 1.
+#include <ros/ros.h>
+
 #include <exception>
 #include <iostream>
 
-#include <ros/ros.h>
-
 #include "badgr_drivers/imu_collision_detector.hpp"
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ros::init(argc, argv, "imu_collision_detector");
-  try
-  {
+  try {
     badgr_drivers::ImuCollisionDetector node(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
-  }
-  catch (const std::exception& e)
-  {
+  } catch (const std::exception& e) {
     ROS_FATAL("refusing to start: %s", e.what());
     // Debian's rosconsole (log4cxx) writes asynchronously and may lose the line at exit: say it directly too.
     std::cerr << "refusing to start: " << e.what() << std::endl;

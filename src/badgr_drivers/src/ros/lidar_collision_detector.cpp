@@ -1,15 +1,13 @@
 #include "badgr_drivers/lidar_collision_detector.hpp"
 
+#include <badgr_msgs/Collision.h>
+
+#include <boost/make_shared.hpp>
 #include <limits>
 
-#include <badgr_msgs/Collision.h>
-#include <boost/make_shared.hpp>
+namespace badgr_drivers {
 
-namespace badgr_drivers
-{
-
-LidarCollisionConfig LidarCollisionDetector::readConfig(const ros::NodeHandle& pnh)
-{
+LidarCollisionConfig LidarCollisionDetector::readConfig(const ros::NodeHandle& pnh) {
   LidarCollisionConfig c;
   loadParam(pnh, "footprint_length_m", &c.footprint_length_m);
   loadParam(pnh, "footprint_width_m", &c.footprint_width_m);
@@ -20,25 +18,24 @@ LidarCollisionConfig LidarCollisionDetector::readConfig(const ros::NodeHandle& p
   loadParam(pnh, "min_cluster_beams", &c.min_cluster_beams);
   loadParam(pnh, "max_gap_beams", &c.max_gap_beams);
   const std::string err = c.validate();
-  if (!err.empty())
-    throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
   return c;
 }
 
 LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : core_(readConfig(pnh)), warn_(pnh.getNamespace())
-{
+    : core_(readConfig(pnh)), warn_(pnh.getNamespace()) {
   const LidarCollisionConfig& c = core_.config();
-  ROS_INFO("[%s] LIDAR collision: footprint %.3f x %.3f m, laser at (%.3f, %.3f) yaw %.3f, trip %.3f m, "
-           "cluster >= %d beams (gaps <= %d)",
-           pnh.getNamespace().c_str(), c.footprint_length_m, c.footprint_width_m, c.laser_offset_x_m,
-           c.laser_offset_y_m, c.laser_yaw_rad, c.trip_distance_m, c.min_cluster_beams, c.max_gap_beams);
-  pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 10);
-  sub_ = nh.subscribe("scan", 50, &LidarCollisionDetector::scanCallback, this, ros::TransportHints().tcpNoDelay());
+  ROS_INFO(
+      "[%s] LIDAR collision: footprint %.3f x %.3f m, laser at (%.3f, %.3f) yaw %.3f, trip %.3f m, "
+      "cluster >= %d beams (gaps <= %d)",
+      pnh.getNamespace().c_str(), c.footprint_length_m, c.footprint_width_m, c.laser_offset_x_m,
+      c.laser_offset_y_m, c.laser_yaw_rad, c.trip_distance_m, c.min_cluster_beams, c.max_gap_beams);
+  pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
+  sub_ = nh.subscribe("scan", 50, &LidarCollisionDetector::scanCallback, this,
+                      ros::TransportHints().tcpNoDelay());
 }
 
-void LidarCollisionDetector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
-{
+void LidarCollisionDetector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {
   std::lock_guard<std::mutex> lock(mutex_);
   LidarScanView view;
   view.angle_min_rad = scan->angle_min;
@@ -57,12 +54,12 @@ void LidarCollisionDetector::scanCallback(const sensor_msgs::LaserScan::ConstPtr
     warn_.warn("no_valid", "scan without a single valid beam (all NaN/-inf/zero/below range_min): not used");
   if (r.issues & LIDAR_ISSUE_NAN) warn_.warn("nan", "NaN ranges in a scan: those beams are ignored");
   if (r.issues & LIDAR_ISSUE_NEG_INF) warn_.warn("neg_inf", "-inf ranges in a scan: those beams are ignored");
-  if (r.issues & LIDAR_ISSUE_ZERO) warn_.warn("zero", "zero/negative ranges in a scan: those beams are ignored");
+  if (r.issues & LIDAR_ISSUE_ZERO)
+    warn_.warn("zero", "zero/negative ranges in a scan: those beams are ignored");
   if (r.issues & LIDAR_ISSUE_BELOW_MIN)
     warn_.warn("below_min", "ranges below range_min in a scan: those beams are ignored");
   // An unusable scan publishes nothing: consumers see the events stream go stale and stop (safe stop).
-  if (!r.usable)
-    return;
+  if (!r.usable) return;
 
   badgr_msgs::CollisionPtr msg = boost::make_shared<badgr_msgs::Collision>();
   msg->header = scan->header;

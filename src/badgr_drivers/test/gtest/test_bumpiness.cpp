@@ -10,13 +10,11 @@ using badgr_drivers::Bumpiness;
 using badgr_drivers::BumpinessConfig;
 using badgr_drivers::StampVerdict;
 
-namespace
-{
+namespace {
 const double kDt = 1.0 / 64.0;  // exact binary stamps: a 0.25 s window holds exactly 16 samples
 
 // The arithmetic below uses a 0.25 s window and a 0.2 rad/s threshold.
-BumpinessConfig testConfig()
-{
+BumpinessConfig testConfig() {
   BumpinessConfig c;
   c.window_s = 0.25;
   c.threshold_radps = 0.2;
@@ -24,22 +22,20 @@ BumpinessConfig testConfig()
 }
 }  // namespace
 
-TEST(BumpinessConfig, DefaultsAreTheDocumentedOnes)
-{
+TEST(BumpinessConfig, DefaultsAreTheDocumentedOnes) {
   const BumpinessConfig c;
   EXPECT_DOUBLE_EQ(c.window_s, 0.5);
   EXPECT_DOUBLE_EQ(c.threshold_radps, 0.1);
   Bumpiness b{c};
   for (int k = 1; k <= 64; ++k) b.addSample(k * kDt, 0.054, 0.072);  // |(0.054, 0.072)| = 0.09 < 0.1
-  EXPECT_EQ(b.result().samples, 32u);  // t in (0.5, 1]: 32 samples
+  EXPECT_EQ(b.result().samples, 32u);                                // t in (0.5, 1]: 32 samples
   EXPECT_FALSE(b.result().bumpy);
   b.addSample(65 * kDt, 0.6, 0.8);  // one sample of 1.0: mean (31 * 0.09 + 1.0) / 32 = 0.1184 > 0.1
   EXPECT_NEAR(b.result().angular_speed_radps, (31 * 0.09 + 1.0) / 32, 1e-12);
   EXPECT_TRUE(b.result().bumpy);
 }
 
-TEST(Bumpiness, MeanOfRollPitchRateMagnitude)
-{
+TEST(Bumpiness, MeanOfRollPitchRateMagnitude) {
   Bumpiness b{testConfig()};
   for (int k = 1; k <= 64; ++k) b.addSample(k * kDt, 0.3, -0.4);  // |(0.3, -0.4)| = 0.5
   const auto r = b.result();
@@ -49,8 +45,7 @@ TEST(Bumpiness, MeanOfRollPitchRateMagnitude)
   EXPECT_DOUBLE_EQ(r.newest_stamp_s, 1.0);
 }
 
-TEST(Bumpiness, WindowSlides)
-{
+TEST(Bumpiness, WindowSlides) {
   Bumpiness b{testConfig()};
   int k = 0;
   for (int i = 0; i < 16; ++i) b.addSample(++k * kDt, 0.1, 0.0);
@@ -62,8 +57,7 @@ TEST(Bumpiness, WindowSlides)
   EXPECT_TRUE(b.result().bumpy);
 }
 
-TEST(Bumpiness, YawRateIsIgnored)
-{
+TEST(Bumpiness, YawRateIsIgnored) {
   Bumpiness b{testConfig()};
   // Turning in place on flat ground: large yaw rate, no roll/pitch: the core only takes wx, wy.
   for (int k = 1; k <= 32; ++k) b.addSample(k * kDt, 0.0, 0.0);
@@ -71,8 +65,7 @@ TEST(Bumpiness, YawRateIsIgnored)
   EXPECT_DOUBLE_EQ(b.result().angular_speed_radps, 0.0);
 }
 
-TEST(Bumpiness, TooFewSamplesAreNotBumpy)
-{
+TEST(Bumpiness, TooFewSamplesAreNotBumpy) {
   Bumpiness b{testConfig()};
   for (int k = 1; k <= 4; ++k) b.addSample(k * kDt, 1.0, 0.0);  // 4 < min_samples 5
   EXPECT_EQ(b.result().samples, 4u);
@@ -81,8 +74,7 @@ TEST(Bumpiness, TooFewSamplesAreNotBumpy)
   EXPECT_TRUE(b.result().bumpy);
 }
 
-TEST(Bumpiness, GapEmptiesTheWindow)
-{
+TEST(Bumpiness, GapEmptiesTheWindow) {
   Bumpiness b{testConfig()};
   for (int k = 1; k <= 16; ++k) b.addSample(k * kDt, 1.0, 0.0);
   b.addSample(10.0, 0.0, 0.0);  // 9.75 s later: the old samples left the window
@@ -90,8 +82,7 @@ TEST(Bumpiness, GapEmptiesTheWindow)
   EXPECT_FALSE(b.result().bumpy);
 }
 
-TEST(Bumpiness, BadSamples)
-{
+TEST(Bumpiness, BadSamples) {
   Bumpiness b{testConfig()};
   EXPECT_EQ(b.result().samples, 0u);
   EXPECT_FALSE(b.result().bumpy);
@@ -109,8 +100,7 @@ TEST(Bumpiness, BadSamples)
   EXPECT_EQ(b.addSample(0.25 + kDt, 0.0, 0.0), StampVerdict::ACCEPT);
 }
 
-TEST(BumpinessConfig, InvalidIsRejected)
-{
+TEST(BumpinessConfig, InvalidIsRejected) {
   BumpinessConfig c;
   EXPECT_TRUE(c.validate().empty());
   c.window_s = 0.0;

@@ -12,32 +12,27 @@ using badgr_drivers::ImuEventKind;
 using badgr_drivers::StampVerdict;
 using Eigen::Vector3d;
 
-namespace
-{
+namespace {
 // 64 Hz: stamps k / 64 are exact in binary, so window boundaries are exact too.
 const double kDt = 1.0 / 64.0;
 const double kG = 9.81;
 
-struct Feed
-{
+struct Feed {
   ImuCollision det;
   double t = 0.0;
   explicit Feed(const ImuCollisionConfig& c = ImuCollisionConfig()) : det(c) {}
   // n samples with the given specific force and angular velocity; gyro alternates sign (vibration).
-  void imu(int n, const Vector3d& a, double gyro_radps)
-  {
-    for (int k = 0; k < n; ++k)
-    {
+  void imu(int n, const Vector3d& a, double gyro_radps) {
+    for (int k = 0; k < n; ++k) {
       t += kDt;
       const double s = (k % 2 == 0) ? 1.0 : -1.0;
       det.addImu(t, a, Vector3d(s * gyro_radps, 0.0, 0.0));
     }
   }
   // Driving at a constant command and odometry speed, refreshing both every sample.
-  void drive(int n, double cmd_mps, double odom_mps, double gyro_radps, const Vector3d& a = Vector3d(0, 0, kG))
-  {
-    for (int k = 0; k < n; ++k)
-    {
+  void drive(int n, double cmd_mps, double odom_mps, double gyro_radps,
+             const Vector3d& a = Vector3d(0, 0, kG)) {
+    for (int k = 0; k < n; ++k) {
       det.addCommand(t, cmd_mps);
       det.addOdometry(t, odom_mps);
       imu(1, a, gyro_radps);
@@ -46,8 +41,7 @@ struct Feed
 };
 }  // namespace
 
-TEST(ImuCollision, LevelDrivingIsClear)
-{
+TEST(ImuCollision, LevelDrivingIsClear) {
   Feed f;
   f.drive(128, 1.0, 1.0, 0.02);  // 2 s at 1 m/s on smooth ground
   const auto& r = f.det.result();
@@ -61,8 +55,7 @@ TEST(ImuCollision, LevelDrivingIsClear)
   EXPECT_NEAR(r.linear_accel_mps2, 0.0, 1e-9);  // constant specific force minus its mean
 }
 
-TEST(ImuCollision, FlipOnItsSide)
-{
+TEST(ImuCollision, FlipOnItsSide) {
   Feed f;
   f.imu(64, Vector3d(0, 0, kG), 0.0);
   EXPECT_FALSE(f.det.result().flipped);
@@ -76,16 +69,14 @@ TEST(ImuCollision, FlipOnItsSide)
   EXPECT_NEAR(r.tilt_rad, M_PI / 2.0, 1e-9);
 }
 
-TEST(ImuCollision, FortyFiveDegreeSlopeIsNotAFlip)
-{
+TEST(ImuCollision, FortyFiveDegreeSlopeIsNotAFlip) {
   Feed f;
   f.imu(64, Vector3d(0, kG * std::sin(M_PI / 4), kG * std::cos(M_PI / 4)), 0.0);
   EXPECT_NEAR(f.det.result().tilt_rad, M_PI / 4, 1e-9);  // acos(cos 45 deg)
   EXPECT_FALSE(f.det.result().flipped);
 }
 
-TEST(ImuCollision, ImpactWhileDrivingForward)
-{
+TEST(ImuCollision, ImpactWhileDrivingForward) {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
   // One sample of -25 m/s^2 along x: speed lost = 25 / 64 = 0.39 m/s < 0.5 within the 0.1 s window.
@@ -116,8 +107,7 @@ TEST(ImuCollision, ImpactWhileDrivingForward)
   EXPECT_FALSE(f.det.result().collision);
 }
 
-TEST(ImuCollision, ImpactEndsWhenTheCommandReverses)
-{
+TEST(ImuCollision, ImpactEndsWhenTheCommandReverses) {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
   f.drive(1, 1.0, 1.0, 0.02, Vector3d(-40.0, 0, kG));
@@ -125,12 +115,11 @@ TEST(ImuCollision, ImpactEndsWhenTheCommandReverses)
   f.drive(1, -0.5, 0.0, 0.02);  // the reset manoeuvre backs up
   EXPECT_FALSE(f.det.result().impact);
   f.drive(8, -0.5, -0.5, 0.02);  // 8 / 64 s: the spike has left the 0.1 s window
-  f.drive(1, 1.0, 1.0, 0.02);  // and driving on does not bring the old impact back
+  f.drive(1, 1.0, 1.0, 0.02);    // and driving on does not bring the old impact back
   EXPECT_FALSE(f.det.result().impact);
 }
 
-TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating)
-{
+TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating) {
   Feed f;
   f.drive(64, 0.0, 0.0, 0.0);
   f.drive(1, 0.0, 0.0, 0.0, Vector3d(-40.0, 0, kG));  // pushed while parked: not "commanded to move"
@@ -145,8 +134,7 @@ TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating)
   EXPECT_TRUE(f.det.result().impact);
 }
 
-TEST(ImuCollision, ImpactIntegratesOverTheWindow)
-{
+TEST(ImuCollision, ImpactIntegratesOverTheWindow) {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
   // Four samples of -10 m/s^2 in a row. The gravity estimate (mean of the 31 samples of the 0.5 s before)
@@ -158,8 +146,7 @@ TEST(ImuCollision, ImpactIntegratesOverTheWindow)
   EXPECT_LT(f.det.result().speed_drop_mps, 0.60);
 }
 
-TEST(ImuCollision, QuietAfterMovingIsStuck)
-{
+TEST(ImuCollision, QuietAfterMovingIsStuck) {
   ImuCollisionConfig c;
   c.quiet_gyro_radps = 0.05;  // the rule is off by default (see README)
   Feed f(c);
@@ -180,8 +167,7 @@ TEST(ImuCollision, QuietAfterMovingIsStuck)
   EXPECT_FALSE(f.det.result().stuck_quiet);
 }
 
-TEST(ImuCollision, SmoothGroundWithoutADropIsNotStuck)
-{
+TEST(ImuCollision, SmoothGroundWithoutADropIsNotStuck) {
   ImuCollisionConfig c;
   c.quiet_gyro_radps = 0.05;
   Feed f(c);
@@ -190,16 +176,14 @@ TEST(ImuCollision, SmoothGroundWithoutADropIsNotStuck)
   EXPECT_FALSE(f.det.result().collision);
 }
 
-TEST(ImuCollision, QuietRuleIsOffByDefault)
-{
+TEST(ImuCollision, QuietRuleIsOffByDefault) {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.5);
   f.drive(64, 1.0, 1.0, 0.0);
   EXPECT_FALSE(f.det.result().stuck_quiet);
 }
 
-TEST(ImuCollision, OdometryStall)
-{
+TEST(ImuCollision, OdometryStall) {
   Feed f;
   // Commanded 1 m/s, odometry 0.1 m/s < 0.3 x 1.0: stalled once it lasts 0.7 s.
   f.drive(1, 1.0, 0.1, 0.02);
@@ -214,8 +198,7 @@ TEST(ImuCollision, OdometryStall)
   EXPECT_FALSE(f.det.result().stalled);
 }
 
-TEST(ImuCollision, StaleOdometryOrCommandDisablesStall)
-{
+TEST(ImuCollision, StaleOdometryOrCommandDisablesStall) {
   Feed f;
   f.det.addOdometry(0.0, 0.0);
   f.det.addCommand(0.0, 1.0);
@@ -225,8 +208,7 @@ TEST(ImuCollision, StaleOdometryOrCommandDisablesStall)
   EXPECT_DOUBLE_EQ(f.det.result().commanded_speed_mps, 0.0);
 }
 
-TEST(ImuCollision, BadSamplesAreDroppedAndJumpBackResets)
-{
+TEST(ImuCollision, BadSamplesAreDroppedAndJumpBackResets) {
   Feed f;
   f.imu(128, Vector3d(0, kG, 0), 0.0);  // on its side, until t = 2 s
   EXPECT_TRUE(f.det.result().flipped);
@@ -237,15 +219,15 @@ TEST(ImuCollision, BadSamplesAreDroppedAndJumpBackResets)
   EXPECT_TRUE(f.det.result().flipped);  // dropped samples changed nothing
   EXPECT_FALSE(f.det.addCommand(f.t, nan));
   EXPECT_FALSE(f.det.addOdometry(f.t, std::numeric_limits<double>::infinity()));
-  // The sim was reset: time restarts at 0.5 s (1.5 s back >= 1 s), robot upright. The old "on its side" window is gone at once.
+  // The sim was reset: time restarts at 0.5 s (1.5 s back >= 1 s), robot upright. The old "on its side"
+  // window is gone at once.
   EXPECT_EQ(f.det.addImu(0.5, Vector3d(0, 0, kG), Vector3d::Zero()), StampVerdict::JUMP_BACK);
   EXPECT_FALSE(f.det.result().flipped);
   EXPECT_NEAR(f.det.result().tilt_rad, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(f.det.result().stamp_s, 0.5);
 }
 
-TEST(ImuCollisionConfig, InvalidIsRejected)
-{
+TEST(ImuCollisionConfig, InvalidIsRejected) {
   ImuCollisionConfig c;
   EXPECT_TRUE(c.validate().empty());
   c.quiet_window_s = 0.0;

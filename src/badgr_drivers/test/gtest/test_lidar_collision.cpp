@@ -13,21 +13,19 @@ using badgr_drivers::LidarCollisionConfig;
 using badgr_drivers::LidarCollisionResult;
 using badgr_drivers::LidarScanView;
 
-namespace
-{
+namespace {
 const float kInf = std::numeric_limits<float>::infinity();
 const float kNan = std::numeric_limits<float>::quiet_NaN();
 
-// A 360-beam full-circle scan like the simulator's: angle_min -pi, 1 deg steps, beam 180 looks straight ahead.
-struct Scan
-{
+// A 360-beam full-circle scan like the simulator's: angle_min -pi, 1 deg steps, beam 180 looks straight
+// ahead.
+struct Scan {
   std::vector<float> ranges = std::vector<float>(360, kInf);
   double angle_min = -M_PI;
   double increment = 2.0 * M_PI / 360.0;
   double range_min = 0.05;
   double range_max = 12.0;
-  LidarScanView view() const
-  {
+  LidarScanView view() const {
     LidarScanView v;
     v.angle_min_rad = angle_min;
     v.angle_increment_rad = increment;
@@ -40,36 +38,32 @@ struct Scan
 };
 
 // The arithmetic below assumes the laser at the footprint centre and a 0.25 m trip distance.
-LidarCollisionConfig testConfig()
-{
+LidarCollisionConfig testConfig() {
   LidarCollisionConfig c;
   c.laser_offset_x_m = 0.0;
   c.trip_distance_m = 0.25;
   return c;
 }
 
-LidarCollisionResult run(const Scan& s, const LidarCollisionConfig& c = testConfig())
-{
+LidarCollisionResult run(const Scan& s, const LidarCollisionConfig& c = testConfig()) {
   return LidarCollision(c).process(s.view());
 }
 }  // namespace
 
-TEST(FootprintClearance, OutsideInsideAndCorner)
-{
+TEST(FootprintClearance, OutsideInsideAndCorner) {
   // Jackal 0.508 x 0.430: half extents 0.254 x 0.215.
-  EXPECT_NEAR(footprintClearance(1.0, 0.0, 0.508, 0.430), 0.746, 1e-12);    // 1.0 - 0.254
-  EXPECT_NEAR(footprintClearance(0.0, -0.5, 0.508, 0.430), 0.285, 1e-12);   // 0.5 - 0.215
-  EXPECT_NEAR(footprintClearance(0.354, 0.315, 0.508, 0.430), std::sqrt(0.02), 1e-12);  // corner: hypot(0.1, 0.1)
-  EXPECT_NEAR(footprintClearance(0.0, 0.0, 0.508, 0.430), -0.215, 1e-12);   // centre: nearest edge is the side
-  EXPECT_NEAR(footprintClearance(0.2, 0.0, 0.508, 0.430), -0.054, 1e-12);   // 0.2 - 0.254
+  EXPECT_NEAR(footprintClearance(1.0, 0.0, 0.508, 0.430), 0.746, 1e-12);   // 1.0 - 0.254
+  EXPECT_NEAR(footprintClearance(0.0, -0.5, 0.508, 0.430), 0.285, 1e-12);  // 0.5 - 0.215
+  EXPECT_NEAR(footprintClearance(0.354, 0.315, 0.508, 0.430), std::sqrt(0.02),
+              1e-12);                                                      // corner: hypot(0.1, 0.1)
+  EXPECT_NEAR(footprintClearance(0.0, 0.0, 0.508, 0.430), -0.215, 1e-12);  // centre: nearest edge is the side
+  EXPECT_NEAR(footprintClearance(0.2, 0.0, 0.508, 0.430), -0.054, 1e-12);  // 0.2 - 0.254
 }
 
-TEST(LidarCollision, WallAheadTrips)
-{
+TEST(LidarCollision, WallAheadTrips) {
   Scan s;
   // A wall 0.40 m ahead of the laser (at base_link origin), seen over +-10 beams: range = 0.4 / cos(bearing).
-  for (int i = 170; i <= 190; ++i)
-    s.ranges[i] = static_cast<float>(0.4 / std::cos((i - 180) * s.increment));
+  for (int i = 170; i <= 190; ++i) s.ranges[i] = static_cast<float>(0.4 / std::cos((i - 180) * s.increment));
   const LidarCollisionResult r = run(s);
   ASSERT_TRUE(r.usable);
   EXPECT_TRUE(r.collision);
@@ -82,8 +76,7 @@ TEST(LidarCollision, WallAheadTrips)
   EXPECT_LE(std::fabs(r.nearest_bearing_rad), 10.5 * s.increment);
 }
 
-TEST(LidarCollision, WallBeyondTripDistanceDoesNotTrip)
-{
+TEST(LidarCollision, WallBeyondTripDistanceDoesNotTrip) {
   Scan s;
   // 0.55 m ahead: clearance 0.55 - 0.254 = 0.296 > 0.25.
   for (int i = 170; i <= 190; ++i) s.ranges[i] = static_cast<float>(0.55 / std::cos((i - 180) * s.increment));
@@ -94,8 +87,7 @@ TEST(LidarCollision, WallBeyondTripDistanceDoesNotTrip)
   EXPECT_NEAR(r.footprint_clearance_m, 0.296, 1e-5);
 }
 
-TEST(LidarCollision, OneNoisyBeamDoesNotTrip)
-{
+TEST(LidarCollision, OneNoisyBeamDoesNotTrip) {
   Scan s;
   s.ranges[100] = 0.3f;  // a single return inside the inflated footprint
   const LidarCollisionResult r = run(s);
@@ -106,8 +98,7 @@ TEST(LidarCollision, OneNoisyBeamDoesNotTrip)
   EXPECT_FLOAT_EQ(r.nearest_range_m, 0.3f);  // evidence is still reported
 }
 
-TEST(LidarCollision, TwoSeparateBeamsDoNotFormACluster)
-{
+TEST(LidarCollision, TwoSeparateBeamsDoNotFormACluster) {
   Scan s;
   s.ranges[100] = 0.3f;
   s.ranges[103] = 0.3f;  // two non-hits in between > max_gap 1
@@ -116,8 +107,7 @@ TEST(LidarCollision, TwoSeparateBeamsDoNotFormACluster)
   EXPECT_EQ(run(s).largest_cluster_beams, 1);
 }
 
-TEST(LidarCollision, GapBridging)
-{
+TEST(LidarCollision, GapBridging) {
   Scan s;
   s.ranges[180] = 0.3f;
   s.ranges[181] = 0.3f;
@@ -131,8 +121,7 @@ TEST(LidarCollision, GapBridging)
   EXPECT_FALSE(run(s, c).collision);
 }
 
-TEST(LidarCollision, ClusterWrapsAroundFullCircle)
-{
+TEST(LidarCollision, ClusterWrapsAroundFullCircle) {
   Scan s;
   // Beams 358, 359, 0, 1 all look straight back (bearing ~ +-pi): 0.4 m behind, clearance 0.146.
   for (int i : {358, 359, 0, 1}) s.ranges[i] = 0.4f;
@@ -142,8 +131,7 @@ TEST(LidarCollision, ClusterWrapsAroundFullCircle)
   EXPECT_TRUE(r.collision);
 }
 
-TEST(LidarCollision, PartialScanDoesNotWrap)
-{
+TEST(LidarCollision, PartialScanDoesNotWrap) {
   Scan s;
   s.ranges.assign(181, kInf);  // 180 deg front scan from -pi/2 to +pi/2
   s.angle_min = -M_PI / 2.0;
@@ -156,8 +144,7 @@ TEST(LidarCollision, PartialScanDoesNotWrap)
   EXPECT_FALSE(r.collision);
 }
 
-TEST(LidarCollision, LaserOffsetAndYaw)
-{
+TEST(LidarCollision, LaserOffsetAndYaw) {
   Scan s;
   LidarCollisionConfig c = testConfig();
   c.laser_offset_x_m = 0.2;  // laser 0.2 m ahead of the footprint centre
@@ -176,8 +163,7 @@ TEST(LidarCollision, LaserOffsetAndYaw)
   EXPECT_NEAR(r.footprint_clearance_m, 0.146, 2e-3);  // |x| = 0.4 cos(<=1 deg) - 0.254
 }
 
-TEST(LidarCollision, ReturnInsideFootprintIsAHit)
-{
+TEST(LidarCollision, ReturnInsideFootprintIsAHit) {
   Scan s;
   for (int i = 179; i <= 181; ++i) s.ranges[i] = 0.1f;
   const LidarCollisionResult r = run(s);
@@ -186,8 +172,7 @@ TEST(LidarCollision, ReturnInsideFootprintIsAHit)
   EXPECT_NEAR(r.footprint_clearance_m, -0.154, 1e-3);
 }
 
-TEST(LidarCollision, SpecialValuesAreIgnoredAndFlagged)
-{
+TEST(LidarCollision, SpecialValuesAreIgnoredAndFlagged) {
   Scan s;
   s.ranges[10] = kNan;
   s.ranges[11] = -kInf;
@@ -216,8 +201,7 @@ TEST(LidarCollision, SpecialValuesAreIgnoredAndFlagged)
   EXPECT_TRUE(std::isnan(r.footprint_clearance_m));
 }
 
-TEST(LidarCollision, OpenSpaceIsUsableAndClear)
-{
+TEST(LidarCollision, OpenSpaceIsUsableAndClear) {
   const LidarCollisionResult r = run(Scan());
   EXPECT_TRUE(r.usable);
   EXPECT_FALSE(r.collision);
@@ -225,8 +209,7 @@ TEST(LidarCollision, OpenSpaceIsUsableAndClear)
   EXPECT_EQ(r.no_return_beams, 360);
 }
 
-TEST(LidarCollision, UnusableScans)
-{
+TEST(LidarCollision, UnusableScans) {
   using namespace badgr_drivers;  // NOLINT(build/namespaces)
   Scan empty;
   empty.ranges.clear();
@@ -256,17 +239,15 @@ TEST(LidarCollision, UnusableScans)
   EXPECT_TRUE(r.issues & LIDAR_ISSUE_NO_VALID_BEAM);
 }
 
-TEST(LidarCollision, NegativeIncrementScan)
-{
+TEST(LidarCollision, NegativeIncrementScan) {
   Scan s;
   s.angle_min = M_PI;
-  s.increment = -2.0 * M_PI / 360.0;  // clockwise scan: still a ring
+  s.increment = -2.0 * M_PI / 360.0;             // clockwise scan: still a ring
   for (int i : {359, 0, 1}) s.ranges[i] = 0.4f;  // behind
   EXPECT_TRUE(run(s).collision);
 }
 
-TEST(LidarCollisionConfig, DefaultsAreTheDocumentedOnes)
-{
+TEST(LidarCollisionConfig, DefaultsAreTheDocumentedOnes) {
   const LidarCollisionConfig c;
   EXPECT_DOUBLE_EQ(c.laser_offset_x_m, 0.12);
   EXPECT_DOUBLE_EQ(c.trip_distance_m, 0.2);
@@ -281,8 +262,7 @@ TEST(LidarCollisionConfig, DefaultsAreTheDocumentedOnes)
   EXPECT_FALSE(LidarCollision(c).process(s.view()).collision);
 }
 
-TEST(LidarCollisionConfig, InvalidIsRejected)
-{
+TEST(LidarCollisionConfig, InvalidIsRejected) {
   LidarCollisionConfig c;
   EXPECT_TRUE(c.validate().empty());
   c.trip_distance_m = -0.1;

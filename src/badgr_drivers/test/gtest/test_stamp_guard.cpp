@@ -7,17 +7,16 @@
 using badgr_drivers::StampGuard;
 using badgr_drivers::StampVerdict;
 
-TEST(StampGuard, Classifies)
-{
+TEST(StampGuard, Classifies) {
   StampGuard g(1.0);
   EXPECT_FALSE(g.hasStamp());
   EXPECT_EQ(g.check(10.0), StampVerdict::ACCEPT);
   EXPECT_EQ(g.check(10.0), StampVerdict::ACCEPT);       // equal stamps are fine (two sensors, one tick)
   EXPECT_EQ(g.check(9.5), StampVerdict::OUT_OF_ORDER);  // 0.5 s back < 1 s
   EXPECT_DOUBLE_EQ(g.newest(), 10.0);
-  EXPECT_EQ(g.check(9.0), StampVerdict::JUMP_BACK);     // 1.0 s back >= 1 s
+  EXPECT_EQ(g.check(9.0), StampVerdict::JUMP_BACK);  // 1.0 s back >= 1 s
   EXPECT_DOUBLE_EQ(g.newest(), 9.0);
   EXPECT_EQ(g.check(std::numeric_limits<double>::quiet_NaN()), StampVerdict::NOT_FINITE);
   EXPECT_EQ(g.check(std::numeric_limits<double>::infinity()), StampVerdict::NOT_FINITE);
-  EXPECT_EQ(g.check(100.0), StampVerdict::ACCEPT);      // a jump forward is accepted
+  EXPECT_EQ(g.check(100.0), StampVerdict::ACCEPT);  // a jump forward is accepted
 }

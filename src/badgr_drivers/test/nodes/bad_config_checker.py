@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks that detectors with invalid parameters refuse to start with a clear message (see bad_config.test)."""
+"""Checks that detectors with invalid parameters refuse to start with a clear message (bad_config.test)."""
 import os
 import subprocess
 import threading
@@ -32,7 +32,8 @@ class BadConfigTest(unittest.TestCase):
 
     def fatal(self, text):
         with self.lock:
-            return any(m.level == Log.FATAL and 'refusing to start' in m.msg and text in m.msg for m in self.logs)
+            return any(m.level == Log.FATAL and 'refusing to start' in m.msg and text in m.msg
+                       for m in self.logs)
 
     def wait(self, cond, timeout_s, what):
         deadline = rospy.get_time() + timeout_s

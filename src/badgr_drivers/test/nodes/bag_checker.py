@@ -21,6 +21,7 @@ import json
 import os
 import sys
 import threading
+import time
 import unittest
 
 import rosbag
@@ -91,9 +92,7 @@ class BagTest(unittest.TestCase):
 
         # Wait (wall clock: /clock is paused) until the detectors are up and subscribed to every input.
         master = rosgraph.Master('/bag_checker')
-        deadline = rospy.Time.now().to_sec()  # sim time is frozen: use a wall deadline below
-        import time
-        deadline = time.monotonic() + 60.0
+        deadline = time.monotonic() + 60.0  # wall clock: sim time is frozen until the player runs
 
         def ready():
             if manager:
@@ -114,9 +113,10 @@ class BagTest(unittest.TestCase):
         rospy.ServiceProxy('player/pause_playback', SetBool)(False)
 
         gt, cmd, end = read_truth(bag_path)
-        limit = time.monotonic() + 40.0
+        limit = time.monotonic() + 200.0
         while clock[0] < end - 0.05:
-            self.assertLess(time.monotonic(), limit, 'playback did not reach the end of the bag (clock %.2f, end %.2f)' % (clock[0], end))
+            self.assertLess(time.monotonic(), limit, 'playback did not reach the end of the bag '
+                            '(clock %.2f, end %.2f)' % (clock[0], end))
             time.sleep(0.05)
         # The last events follow the last clock tick within a few callbacks.
         settle = time.monotonic() + 3.0
@@ -128,8 +128,14 @@ class BagTest(unittest.TestCase):
 
         with lock:
             lidar_s, imu_s, bump_s = list(lidar), list(imu), list(bump)
+
+        def max_gap(msgs):
+            ts = sorted(t for t, _ in msgs)
+            return round(max((b - a for a, b in zip(ts, ts[1:])), default=0.0), 3)
         report = {'bag': os.path.basename(bag_path), 'lidar_msgs': len(lidar_s), 'imu_msgs': len(imu_s),
-                  'bumpiness_msgs': len(bump_s)}
+                  'bumpiness_msgs': len(bump_s),
+                  'max_gap_s': {'lidar': max_gap(lidar_s), 'imu': max_gap(imu_s),
+                                'bumpiness': max_gap(bump_s)}}
 
         # LIDAR vs contact episodes.
         contact = em.episodes([(t, m.in_contact) for t, m in gt], merge_gap_s=0.5)

@@ -26,7 +26,8 @@ def wait_for(cond, timeout_s, what):
         if cond():
             return
         rospy.sleep(0.01)
-    raise AssertionError('timed out after %.1f s waiting for %s' % (timeout_s, what() if callable(what) else what))
+    raise AssertionError('timed out after %.1f s waiting for %s'
+                         % (timeout_s, what() if callable(what) else what))
 
 
 def make_scan(stamp, ranges):
@@ -106,7 +107,8 @@ class SyntheticTest(unittest.TestCase):
         cls.imu = []
         cls.bump = []
         cls.logs = []
-        rospy.Subscriber('lidar/events/collision', Collision, lambda m: cls._add(cls.lidar, m), queue_size=100)
+        rospy.Subscriber('lidar/events/collision', Collision, lambda m: cls._add(cls.lidar, m),
+                         queue_size=100)
         rospy.Subscriber('imu/events/collision', Collision, lambda m: cls._add(cls.imu, m), queue_size=100)
         rospy.Subscriber('events/bumpiness', Bumpiness, lambda m: cls._add(cls.bump, m), queue_size=100)
         rospy.Subscriber('/rosout', Log, lambda m: cls._add(cls.logs, m), queue_size=1000)
@@ -201,7 +203,8 @@ class SyntheticTest(unittest.TestCase):
 
     def test_3_imu_stall_and_rate(self):
         self.feeder.set(accel=(0.0, 0.0, G), gyro=(0.02, 0.0, 0.0), cmd=1.0, odom=1.0)
-        wait_for(lambda: self.latest(self.imu) is not None and self.latest(self.imu).commanded_speed_mps > 0.9,
+        wait_for(lambda: self.latest(self.imu) is not None and
+                 self.latest(self.imu).commanded_speed_mps > 0.9,
                  5.0, 'IMU detector to see the command')
         self.assertFalse(self.latest(self.imu).collision)
         # Publish rate: count messages over >= 2 s of wall time: 20 Hz expected.
@@ -246,7 +249,8 @@ class SyntheticTest(unittest.TestCase):
         self.assertEqual(b.header.frame_id, 'imu_link')
         self.assertGreaterEqual(b.samples, 5)
         self.feeder.set(gyro=(0.0, 0.0, 1.0))  # turning in place: yaw rate only, not bumpy
-        wait_for(lambda: not self.latest(self.bump).bumpy and self.latest(self.bump).angular_speed_radps < 1e-6,
+        wait_for(lambda: not self.latest(self.bump).bumpy and
+                 self.latest(self.bump).angular_speed_radps < 1e-6,
                  5.0, 'not bumpy')
 
     def test_6_bad_imu_stamps(self):
@@ -260,16 +264,19 @@ class SyntheticTest(unittest.TestCase):
             self.feeder.publish_imu(now, (float('nan'), 0, G), (float('nan'), 0, 0))
         self.feeder.set(stamp_offset=-10.0, paused=False)
         back = now - rospy.Duration(9.0)
-        wait_for(lambda: self.latest(self.imu).header.stamp < back and self.latest(self.bump).header.stamp < back,
+        wait_for(lambda: self.latest(self.imu).header.stamp < back and
+                 self.latest(self.bump).header.stamp < back,
                  5.0, 'both detectors to follow the jumped clock')
         for node in ('imu_collision', 'bumpiness'):
-            wait_for(lambda: self.count_logs('[/%s] IMU stamps jumped back' % node) >= 1, 10.0, 'jump warning')
+            wait_for(lambda: self.count_logs('[/%s] IMU stamps jumped back' % node) >= 1, 10.0,
+                     'jump warning')
             self.assertEqual(self.count_logs('[/%s] IMU stamps not monotonic' % node), 1)
             self.assertEqual(self.count_logs('[/%s] IMU sample with NaN/inf' % node), 1)
             self.assertEqual(self.count_logs('[/%s] IMU stamps jumped back' % node), 1)
         # Jump forward again: accepted as is, and the detectors keep publishing fresh stamps.
         self.feeder.set(stamp_offset=0.0)
-        wait_for(lambda: self.latest(self.imu).header.stamp > now and self.latest(self.bump).header.stamp > now,
+        wait_for(lambda: self.latest(self.imu).header.stamp > now and
+                 self.latest(self.bump).header.stamp > now,
                  5.0, 'fresh stamps after the jump forward')
 
 

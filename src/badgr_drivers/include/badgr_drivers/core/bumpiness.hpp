@@ -2,8 +2,8 @@
  * @file bumpiness.hpp
  * @brief ROS-free bumpiness labeller: mean roll/pitch-rate magnitude over a sliding time window.
  */
-#ifndef BADGR_DRIVERS_CORE_BUMPINESS_HPP
-#define BADGR_DRIVERS_CORE_BUMPINESS_HPP
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_BUMPINESS_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_BUMPINESS_HPP_
 
 #include <cstddef>
 #include <deque>
@@ -11,23 +11,20 @@
 
 #include "badgr_drivers/core/stamp_guard.hpp"
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /** @brief Parameters of the bumpiness labeller (units in the names). */
-struct BumpinessConfig
-{
-  double window_s = 0.5;           ///< sliding window length (two label steps of the dataset)
-  double threshold_radps = 0.1;    ///< bumpy when the window mean of |(wx, wy)| exceeds this
-  int min_samples = 5;             ///< fewer samples in the window: not labelled bumpy (stale / starting)
-  double jump_back_s = 1.0;        ///< a stamp this much older than the newest resets the window
+struct BumpinessConfig {
+  double window_s = 0.5;         ///< sliding window length (two label steps of the dataset)
+  double threshold_radps = 0.1;  ///< bumpy when the window mean of |(wx, wy)| exceeds this
+  int min_samples = 5;           ///< fewer samples in the window: not labelled bumpy (stale / starting)
+  double jump_back_s = 1.0;      ///< a stamp this much older than the newest resets the window
 
   std::string validate() const;
 };
 
 /** @brief One bumpiness figure. */
-struct BumpinessResult
-{
+struct BumpinessResult {
   bool bumpy = false;              ///< angular_speed_radps > threshold and enough samples
   double angular_speed_radps = 0;  ///< mean |(wx, wy)| over the window (0 when empty)
   std::size_t samples = 0;         ///< samples in the window
@@ -35,9 +32,8 @@ struct BumpinessResult
 };
 
 /** @brief Sliding-window bumpiness labeller. */
-class Bumpiness
-{
-public:
+class Bumpiness {
+ public:
   /** @throws std::invalid_argument on an invalid config. */
   explicit Bumpiness(const BumpinessConfig& config);
 
@@ -55,9 +51,8 @@ public:
   /** @brief Replace the config (validated; throws std::invalid_argument). */
   void setConfig(const BumpinessConfig& config);
 
-private:
-  struct Sample
-  {
+ private:
+  struct Sample {
     double t_s;
     double rate_radps;
   };
@@ -70,4 +65,4 @@ private:
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_CORE_BUMPINESS_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_BUMPINESS_HPP_

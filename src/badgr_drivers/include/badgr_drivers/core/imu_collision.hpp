@@ -2,23 +2,20 @@
  * @file imu_collision.hpp
  * @brief ROS-free IMU collision detector: impact, stuck (commanded to move but the body does not) and flip.
  */
-#ifndef BADGR_DRIVERS_CORE_IMU_COLLISION_HPP
-#define BADGR_DRIVERS_CORE_IMU_COLLISION_HPP
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_IMU_COLLISION_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_IMU_COLLISION_HPP_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <deque>
 #include <string>
 
-#include <Eigen/Core>
-
 #include "badgr_drivers/core/stamp_guard.hpp"
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /** @brief Parameters of the IMU collision detector (units in the names). */
-struct ImuCollisionConfig
-{
+struct ImuCollisionConfig {
   // Flip: gravity (mean specific force over tilt_window_s) far from the robot's +z axis.
   double flip_tilt_rad = 1.0471975511965976;  ///< 60 deg, the simulator's "flipped" definition
   double tilt_window_s = 0.5;                 ///< gravity estimate window
@@ -26,14 +23,14 @@ struct ImuCollisionConfig
   double min_cmd_speed_mps = 0.2;  ///< |commanded linear speed| at least this counts as moving
   double cmd_timeout_s = 0.5;      ///< a command older than this counts as zero
   // Impact: a sudden drop of the body's speed along the commanded direction, from the accelerometer.
-  double impact_window_s = 0.1;         ///< window over which the gravity-free x acceleration is integrated
-  double impact_speed_drop_mps = 0.5;   ///< speed lost within the window that counts as an impact (0: off)
-  double impact_hold_s = 1.0;           ///< impact reported this long, or while stuck, whichever is longer
+  double impact_window_s = 0.1;        ///< window over which the gravity-free x acceleration is integrated
+  double impact_speed_drop_mps = 0.5;  ///< speed lost within the window that counts as an impact (0: off)
+  double impact_hold_s = 1.0;          ///< impact reported this long, or while stuck, whichever is longer
   // Stuck from the IMU: commanded to move, but angular velocity and linear acceleration have dropped.
-  double quiet_window_s = 0.5;       ///< window over which the IMU must stay quiet
-  double quiet_gyro_radps = 0.0;     ///< mean |w| below this is quiet (0, the default, disables the rule)
-  double quiet_accel_mps2 = 0.3;     ///< mean gravity-free |a| below this is quiet
-  double moving_gyro_radps = 0.15;   ///< the "drop": mean |w| over the window before was above this
+  double quiet_window_s = 0.5;      ///< window over which the IMU must stay quiet
+  double quiet_gyro_radps = 0.0;    ///< mean |w| below this is quiet (0, the default, disables the rule)
+  double quiet_accel_mps2 = 0.3;    ///< mean gravity-free |a| below this is quiet
+  double moving_gyro_radps = 0.15;  ///< the "drop": mean |w| over the window before was above this
   // Stuck from odometry: commanded to move but the measured speed stays far below it.
   double stall_speed_ratio = 0.3;  ///< |odometry speed| below ratio * |command| is stalled (0 disables)
   double stall_time_s = 0.7;       ///< stalled this long before reporting
@@ -44,8 +41,7 @@ struct ImuCollisionConfig
 };
 
 /** @brief Kind of event (same numbering as badgr_msgs/Collision KIND_*). */
-enum class ImuEventKind : std::uint8_t
-{
+enum class ImuEventKind : std::uint8_t {
   NONE = 0,
   IMPACT = 2,
   STUCK = 3,
@@ -53,28 +49,26 @@ enum class ImuEventKind : std::uint8_t
 };
 
 /** @brief State of the detector after the newest IMU sample. */
-struct ImuCollisionResult
-{
-  bool valid = false;            ///< false until the first IMU sample
+struct ImuCollisionResult {
+  bool valid = false;  ///< false until the first IMU sample
   bool collision = false;
   ImuEventKind kind = ImuEventKind::NONE;
   double stamp_s = 0.0;          ///< stamp of the newest IMU sample
   double linear_accel_mps2 = 0;  ///< gravity-free |a|: peak while an impact is held, else quiet-window mean
   double speed_drop_mps = 0;     ///< speed lost along the command over the impact window (largest while held)
   double angular_speed_radps = 0;  ///< mean |w| over the quiet window
-  double body_speed_mps = 0;     ///< newest odometry forward speed (NaN if stale / none)
+  double body_speed_mps = 0;       ///< newest odometry forward speed (NaN if stale / none)
   double commanded_speed_mps = 0;  ///< commanded forward speed in force (0 if timed out)
-  double tilt_rad = 0;           ///< angle between the gravity estimate and +z
-  bool impact = false;           ///< the impact rule holds
-  bool stuck_quiet = false;      ///< the IMU-quiet stuck rule holds
-  bool stalled = false;          ///< the odometry stall rule holds
-  bool flipped = false;          ///< the flip rule holds
+  double tilt_rad = 0;             ///< angle between the gravity estimate and +z
+  bool impact = false;             ///< the impact rule holds
+  bool stuck_quiet = false;        ///< the IMU-quiet stuck rule holds
+  bool stalled = false;            ///< the odometry stall rule holds
+  bool flipped = false;            ///< the flip rule holds
 };
 
 /** @brief Stateful IMU collision detector; feed it samples in stamp order. */
-class ImuCollision
-{
-public:
+class ImuCollision {
+ public:
   /** @throws std::invalid_argument on an invalid config. */
   explicit ImuCollision(const ImuCollisionConfig& config);
 
@@ -97,9 +91,8 @@ public:
   /** @brief Forget every sample, command and latch. */
   void reset();
 
-private:
-  struct Sample
-  {
+ private:
+  struct Sample {
     double t_s;
     Eigen::Vector3d accel;
     double gyro_norm;
@@ -116,8 +109,8 @@ private:
   double cmd_t_s_ = 0, cmd_mps_ = 0;
   bool has_odom_ = false;
   double odom_t_s_ = 0, odom_mps_ = 0;
-  int active_dir_ = 0;          // sign of the active command, 0 if none
-  double active_since_s_ = 0;   // when the current command direction became active
+  int active_dir_ = 0;         // sign of the active command, 0 if none
+  double active_since_s_ = 0;  // when the current command direction became active
   bool stall_running_ = false;
   double stall_since_s_ = 0;
   double impact_until_s_ = -1e300;
@@ -128,4 +121,4 @@ private:
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_CORE_IMU_COLLISION_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_IMU_COLLISION_HPP_

@@ -2,35 +2,33 @@
  * @file lidar_collision.hpp
  * @brief ROS-free LIDAR collision detector: a return inside the robot footprint inflated by a trip distance.
  */
-#ifndef BADGR_DRIVERS_CORE_LIDAR_COLLISION_HPP
-#define BADGR_DRIVERS_CORE_LIDAR_COLLISION_HPP
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_LIDAR_COLLISION_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_LIDAR_COLLISION_HPP_
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /** @brief Parameters of the LIDAR collision detector (units in the names). */
-struct LidarCollisionConfig
-{
+struct LidarCollisionConfig {
   double footprint_length_m = 0.508;  ///< robot length along base_link x (Jackal: 508 mm)
   double footprint_width_m = 0.430;   ///< robot width along base_link y (Jackal: 430 mm)
-  double laser_offset_x_m = 0.12;     ///< laser origin in base_link (footprint centre), x (sim and Jackal front mount)
-  double laser_offset_y_m = 0.0;      ///< laser origin in base_link, y
-  double laser_yaw_rad = 0.0;         ///< laser frame yaw relative to base_link
-  double trip_distance_m = 0.2;       ///< a return closer than this to the footprint is a hit
-  int min_cluster_beams = 3;          ///< hits in one cluster needed to report a collision
-  int max_gap_beams = 1;              ///< non-hit beams bridged inside one cluster
+  double laser_offset_x_m =
+      0.12;  ///< laser origin in base_link (footprint centre), x (sim and Jackal front mount)
+  double laser_offset_y_m = 0.0;  ///< laser origin in base_link, y
+  double laser_yaw_rad = 0.0;     ///< laser frame yaw relative to base_link
+  double trip_distance_m = 0.2;   ///< a return closer than this to the footprint is a hit
+  int min_cluster_beams = 3;      ///< hits in one cluster needed to report a collision
+  int max_gap_beams = 1;          ///< non-hit beams bridged inside one cluster
 
   /** @brief Empty string when valid, else a description of the first problem. */
   std::string validate() const;
 };
 
 /** @brief A view of one scan (REP 117 semantics for the special values). */
-struct LidarScanView
-{
+struct LidarScanView {
   double angle_min_rad = 0.0;
   double angle_increment_rad = 0.0;
   double range_min_m = 0.0;
@@ -40,8 +38,7 @@ struct LidarScanView
 };
 
 /** @brief Bit flags of the input problems met in one scan (for throttled logging). */
-enum LidarIssue : std::uint32_t
-{
+enum LidarIssue : std::uint32_t {
   LIDAR_ISSUE_NONE = 0,
   LIDAR_ISSUE_EMPTY = 1u << 0,          ///< no beams: the scan is not used
   LIDAR_ISSUE_BAD_GEOMETRY = 1u << 1,   ///< angle_increment 0/NaN, range limits NaN or inverted: not used
@@ -53,10 +50,9 @@ enum LidarIssue : std::uint32_t
 };
 
 /** @brief Outcome of one scan. */
-struct LidarCollisionResult
-{
-  bool usable = false;       ///< false: the scan could not be evaluated (see issues)
-  bool collision = false;    ///< largest hit cluster >= min_cluster_beams
+struct LidarCollisionResult {
+  bool usable = false;     ///< false: the scan could not be evaluated (see issues)
+  bool collision = false;  ///< largest hit cluster >= min_cluster_beams
   std::uint32_t issues = LIDAR_ISSUE_NONE;
   float nearest_range_m;          ///< range of the valid return nearest the footprint (NaN if none)
   float nearest_bearing_rad;      ///< its bearing in the laser frame (NaN if none)
@@ -74,9 +70,8 @@ struct LidarCollisionResult
 double footprintClearance(double x_m, double y_m, double length_m, double width_m);
 
 /** @brief Stateless LIDAR collision detector. */
-class LidarCollision
-{
-public:
+class LidarCollision {
+ public:
   /** @throws std::invalid_argument when config.validate() reports a problem. */
   explicit LidarCollision(const LidarCollisionConfig& config);
 
@@ -88,10 +83,10 @@ public:
   /** @brief Replace the thresholds (validated; throws std::invalid_argument). */
   void setConfig(const LidarCollisionConfig& config);
 
-private:
+ private:
   LidarCollisionConfig config_;
 };
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_CORE_LIDAR_COLLISION_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_LIDAR_COLLISION_HPP_

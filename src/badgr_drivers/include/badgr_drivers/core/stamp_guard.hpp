@@ -2,15 +2,13 @@
  * @file stamp_guard.hpp
  * @brief ROS-free check of message stamps: accept, drop out-of-order samples, or reset on a clock jump back.
  */
-#ifndef BADGR_DRIVERS_CORE_STAMP_GUARD_HPP
-#define BADGR_DRIVERS_CORE_STAMP_GUARD_HPP
+#ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_STAMP_GUARD_HPP_
+#define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_STAMP_GUARD_HPP_
 
-namespace badgr_drivers
-{
+namespace badgr_drivers {
 
 /** @brief What to do with a sample given its stamp. */
-enum class StampVerdict
-{
+enum class StampVerdict {
   ACCEPT,        ///< newer than (or equal to) the last accepted stamp
   OUT_OF_ORDER,  ///< older than the last stamp by less than the jump threshold: drop it
   JUMP_BACK,     ///< older by at least the jump threshold (sim reset, bag loop): reset state, then accept
@@ -18,9 +16,8 @@ enum class StampVerdict
 };
 
 /** @brief Tracks the newest accepted stamp of one stream. */
-class StampGuard
-{
-public:
+class StampGuard {
+ public:
   explicit StampGuard(double jump_back_s = 1.0) : jump_back_s_(jump_back_s) {}
 
   /** @brief Classify stamp t [s]; ACCEPT and JUMP_BACK make t the newest stamp. */
@@ -30,7 +27,7 @@ public:
   double newest() const { return newest_s_; }
   void reset() { has_ = false; }
 
-private:
+ private:
   double jump_back_s_;
   bool has_ = false;
   double newest_s_ = 0.0;
@@ -38,4 +35,4 @@ private:
 
 }  // namespace badgr_drivers
 
-#endif  // BADGR_DRIVERS_CORE_STAMP_GUARD_HPP
+#endif  // SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_STAMP_GUARD_HPP_
