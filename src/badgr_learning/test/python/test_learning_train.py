@@ -111,7 +111,7 @@ def test_short_run_writes_everything_and_resumes(tmp_path, data_dir):
 
 def test_ddp_two_gloo_processes(tmp_path, data_dir):
     run = str(tmp_path / 'ddp')
-    env = dict(os.environ, OMP_NUM_THREADS='1')
+    env = dict(os.environ, OMP_NUM_THREADS='1', PYTHONPATH=os.pathsep.join(sys.path))
     node = os.path.join(PKG, 'nodes', 'train')
     cmd = [sys.executable, '-m', 'torch.distributed.run', '--standalone', '--nproc_per_node=2', node,
            '--data', data_dir, '--out', run, '--config', _cfg(tmp_path, steps=2, eval_every=2)]
