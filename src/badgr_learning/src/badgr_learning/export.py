@@ -307,11 +307,14 @@ def export_bag(bag_path, out_path, settings, sha256=None):
                        '.%s.tmp-%d' % (os.path.basename(out_path), os.getpid()))
     comp = None if settings.compression == 'none' else settings.compression
     try:
-        with h5py.File(tmp, 'w', track_order=True) as f:
+        # no object times (root group included), so the same bag and settings give the same bytes
+        fcpl = h5py.h5p.create(h5py.h5p.FILE_CREATE)
+        fcpl.set_obj_track_times(False)
+        with h5py.File(h5py.h5f.create(tmp.encode(), h5py.h5f.ACC_TRUNC, fcpl=fcpl)) as f:
             f.create_dataset('image', data=images, chunks=(1, h, w, 3) if n else None,
-                             compression=comp if n else None)
+                             compression=comp if n else None, track_times=False)
             for key, val in arrays.items():
-                f.create_dataset(key, data=val)
+                f.create_dataset(key, data=val, track_times=False)
             f.attrs['format'] = DATASET_FORMAT
             f.attrs['version'] = DATASET_VERSION
             f.attrs['source_bag'] = name

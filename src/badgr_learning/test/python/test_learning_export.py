@@ -117,6 +117,18 @@ def test_round_trip_labels_by_hand(tmp_path, msgs):
     assert man['total_steps'] == 32 and man['files'][0]['file'] == 'a.h5'
 
 
+def test_same_bag_same_bytes(tmp_path, msgs):
+    # export is a pure function: HDF5 object times are off, so a later export is byte-identical
+    import time
+    from badgr_learning.export import sha256_file
+    bag = _bag(tmp_path, duration_s=3.0)
+    export([bag], str(tmp_path / 'd1'), jobs=1, progress=False)
+    time.sleep(1.1)  # HDF5 stores times in whole seconds: make sure the clock has moved on
+    export([bag], str(tmp_path / 'd2'), jobs=1, progress=False)
+    for f in ('a.h5', 'manifest.json'):
+        assert sha256_file(str(tmp_path / 'd1' / f)) == sha256_file(str(tmp_path / 'd2' / f))
+
+
 def test_second_run_skips_and_settings_change_reexports(tmp_path, msgs):
     bag = _bag(tmp_path, duration_s=4.0)
     out = str(tmp_path / 'ds')
