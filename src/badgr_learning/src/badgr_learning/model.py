@@ -12,6 +12,7 @@ One multi-head network: collision is balanced by the 50/50 window sampler, bumpy
 import datetime
 import json
 import os
+import warnings
 
 import torch
 import torch.nn as nn
@@ -146,7 +147,9 @@ def load_for_inference(path):
     undefined", torch 2.13), so every consumer optimises after loading (C++:
     torch::jit::optimize_for_inference(module), torch/csrc/jit/api/module.h).
     """
-    return torch.jit.optimize_for_inference(torch.jit.load(path, map_location='cpu'))
+    with warnings.catch_warnings():
+        warnings.filterwarnings('ignore', category=DeprecationWarning, module=r'torch\.jit.*')
+        return torch.jit.optimize_for_inference(torch.jit.load(path, map_location='cpu'))
 
 
 def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.25, trace_n=64,
@@ -166,7 +169,11 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
         return model.action_mid - model.action_half + 2 * model.action_half * r
     os.makedirs(out_dir, exist_ok=True)
     tmp_pt = os.path.join(out_dir, '.model.pt.tmp')
-    with torch.no_grad():
+    with torch.no_grad(), warnings.catch_warnings():
+        # the LSTM's Python-side shape checks and torch.jit's deprecation notices are expected here; the
+        # traced module is checked against eager below instead
+        warnings.filterwarnings('ignore', category=torch.jit.TracerWarning)
+        warnings.filterwarnings('ignore', category=DeprecationWarning, module=r'torch\.jit.*')
         traced = torch.jit.trace(shipped, (img, acts(trace_n)), check_trace=False)
         frozen = torch.jit.freeze(traced.eval())
         torch.jit.save(frozen, tmp_pt)
