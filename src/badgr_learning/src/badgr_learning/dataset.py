@@ -185,12 +185,15 @@ class BalancedCollisionSampler(Sampler):
         self.num_samples = int(num_samples)
         self.seed, self.rank, self.epoch = int(seed), int(rank), 0
         self.positive_fraction = positive_fraction
+        self.start = 0
 
-    def set_epoch(self, epoch):
+    def set_epoch(self, epoch, start=0):
+        """Draws of `epoch`, from draw `start` on (a resumed run continues mid-epoch)."""
         self.epoch = int(epoch)
+        self.start = int(start)
 
     def __len__(self):
-        return self.num_samples
+        return self.num_samples - self.start
 
     def __iter__(self):
         rng = np.random.default_rng([self.seed, self.epoch, self.rank])
@@ -206,4 +209,4 @@ class BalancedCollisionSampler(Sampler):
             out[take_pos] = self.pos[rng.integers(0, len(self.pos), npos)]
         if self.num_samples - npos:
             out[~take_pos] = self.neg[rng.integers(0, len(self.neg), self.num_samples - npos)]
-        return iter(out.tolist())
+        return iter(out[self.start:].tolist())

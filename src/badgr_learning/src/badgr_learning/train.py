@@ -301,8 +301,10 @@ def train(data_dir, out_dir, cfg, init=None, resume=False):
     t_log = time.time()
     samples = 0
     model.train()
+    start = (step % steps_per_epoch) * cfg['batch_size']  # a resumed run continues its epoch's draws
     while step < cfg['steps']:
-        sampler.set_epoch(epoch)
+        sampler.set_epoch(epoch, start)
+        start = 0
         for batch in loader:
             if step >= cfg['steps']:
                 break

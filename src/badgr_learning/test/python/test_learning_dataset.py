@@ -85,6 +85,10 @@ def test_balanced_sampler_is_50_50():
     assert list(s)[:50] != idx[:50].tolist()   # a new epoch draws anew
     s.set_epoch(0)
     assert list(s) == idx.tolist()             # and the same epoch repeats exactly
+    # a resumed epoch continues where it stopped
+    s.set_epoch(0, start=5000)
+    assert len(s) == 15000 and list(s) == idx[5000:].tolist()
+    s.set_epoch(0)
     # one class empty: draws all come from the other
     assert set(BalancedCollisionSampler(np.zeros(5, bool), 100)) <= set(range(5))
     # distinct ranks draw different streams
