@@ -115,3 +115,14 @@ def test_windows_across_files_keep_episodes_apart(tmp_path):
     w = d.window(1, rand_actions=np.zeros((3, 2)))
     np.testing.assert_array_equal(w['done'], [0, 1, 1])          # file a's episode ends at its step 1
     np.testing.assert_array_equal(w['collision_mask'], [1, 0, 0])  # ... without a collision
+
+
+def test_lazy_images_match_preloaded_in_worker_processes(tmp_path):
+    p = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0] * 6 + [1]}], image_fill=lambda i: 7 * i + 3)
+    lazy = WindowDataset([p], horizon=4, preload_images=False)
+    eager = WindowDataset([p], horizon=4)
+    loader = torch.utils.data.DataLoader(lazy, batch_size=7, num_workers=2)
+    batch = next(iter(loader))
+    # image of step i is filled with 7 i + 3 (fork-safe: each worker opens its own HDF5 handle)
+    assert batch['image'][:, 0, 0, 0].tolist() == [7 * i + 3 for i in range(7)]
+    np.testing.assert_array_equal(batch['image'][3].numpy(), eager[3]['image'].numpy())
