@@ -199,6 +199,14 @@ def _manifest_sha(data_dir):
 
 def train(data_dir, out_dir, cfg, init=None, resume=False):
     """Train; returns the final holdout metrics (rank 0) or None (other ranks)."""
+    threads = torch.get_num_threads()
+    try:
+        return _train(data_dir, out_dir, cfg, init, resume)
+    finally:
+        torch.set_num_threads(threads)  # a caller in the same process keeps its own setting
+
+
+def _train(data_dir, out_dir, cfg, init, resume):
     import torch.distributed as dist
     world, rank, local_rank = _ddp_env()
     use_cuda = cfg['device'] == 'cuda' or (cfg['device'] == 'auto' and torch.cuda.is_available())
