@@ -11,6 +11,7 @@ sigma: 1.0                    # noise std in units of half the action range [-]
 beta: 0.6                     # time correlation of the samples [-]
 gamma: 50.0                   # sharpness of the reward-weighted update [-]
 filter_init: zero             # a~_{-1}: zero (the paper; centre of the range) | previous (released code: a^_0)
+use_best_sample: false        # false: the paper's reward-weighted mean; true: execute the best sample (see README)
 linear_min_mps: 0.75          # action limits; must equal the model's [m/s]
 linear_max_mps: 1.25
 angular_min_radps: -1.0       # [rad/s]

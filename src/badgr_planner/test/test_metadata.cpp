@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -17,7 +19,8 @@ const char* kGood = R"({"format": "badgr-model", "version": 1, "image_height": 9
  "dataset_manifest_sha256": null, "torch_version": "2.13.0", "created": "x", "config": {"lr": 1e-4}})";
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  // Unique per process: /tmp is shared with other test runs.
+  const std::string path = ::testing::TempDir() + "badgr_planner_" + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }

@@ -228,3 +228,17 @@ TEST(Optimizer, ConvergesOnAQuadraticReward) {
   }
   EXPECT_NEAR(opt.mean()(0, 1), 0.3f, 0.05f);
 }
+
+TEST(Optimizer, UseBestSampleTakesTheArgmax) {
+  // Same data as RewardWeightedUpdate: the weighted mean is 0.5, the best sample's action 1.0.
+  auto s = small(2, 1);
+  s.gamma = 1.0;
+  s.use_best_sample = true;
+  bp::Optimizer opt(s);
+  bp::ActionBatch a(2, 2);
+  a << 0.8, 1.0, 0.8, -1.0;
+  Eigen::VectorXf r(2);
+  r << std::log(3.0f), 0.0f;
+  EXPECT_EQ(opt.update(a, r), 0);
+  EXPECT_FLOAT_EQ(opt.mean()(0, 1), 1.0f);
+}

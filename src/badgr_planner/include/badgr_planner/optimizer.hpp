@@ -39,6 +39,10 @@ struct OptimizerSettings {
   std::array<bool, kActionDim> planned{{false, true}};
   std::array<double, kActionDim> fixed_action{{0.8, 0.0}};  ///< value of unplanned dims (m/s, rad/s)
   FilterInit filter_init = FilterInit::kZero;
+  /// false (the paper): the running estimate is the reward-weighted mean. true (not in the paper): it is
+  /// the single best sample; the weighted mean of collision-free samples that pass an obstacle on both
+  /// sides can itself collide (see README), the best sample cannot (under the model).
+  bool use_best_sample = false;
 
   /// Throws std::invalid_argument with a message naming the bad setting.
   void validate() const;

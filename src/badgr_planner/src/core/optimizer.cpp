@@ -126,7 +126,9 @@ int Optimizer::update(const ActionBatch& actions, const Eigen::VectorXf& rewards
   // exp(gamma (R - max R)) is in (0, 1] with at least one 1: no overflow, the sum is >= 1.
   weights_ = ((rewards.array() - rmax) * static_cast<float>(settings_.gamma)).exp().matrix();
   weights_ /= weights_.sum();
-  const Eigen::RowVectorXf avg = weights_.transpose() * actions;  // 1 x 2H
+  const Eigen::RowVectorXf avg = settings_.use_best_sample
+                                     ? Eigen::RowVectorXf(actions.row(best))
+                                     : Eigen::RowVectorXf(weights_.transpose() * actions);
   for (int h = 0; h < H; ++h)
     for (int d = 0; d < kActionDim; ++d) mean_(h, d) = avg(kActionDim * h + d);
   return static_cast<int>(best);

@@ -66,6 +66,7 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   o.fixed_action[kLinear] = param(pnh, "fixed_linear_mps", o.fixed_action[kLinear]);
   o.fixed_action[kAngular] = param(pnh, "fixed_angular_radps", o.fixed_action[kAngular]);
   o.filter_init = filterInitFromString(param<std::string>(pnh, "filter_init", "zero"));
+  o.use_best_sample = param(pnh, "use_best_sample", o.use_best_sample);
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {

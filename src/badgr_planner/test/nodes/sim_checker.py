@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""rostest checker of closed-loop navigation in the simulator (ground truth from sim/ground_truth/state).
+
+~expect: 'reach'   the planner reports goal_reached within ~timeout_s of sim time, the robot never
+                   touches a solid obstacle, and its true position is then within ~true_radius_m of the goal;
+         'collide' the robot touches an obstacle and does not reach the goal within ~timeout_s.
+~goal_x, ~goal_y: the goal in the world frame [m] (the same point the launch file gives as lat,lon).
+"""
+import math
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from badgr_msgs.msg import Plan, SimGroundTruth
+
+
+class SimNavigation(unittest.TestCase):
+    def test_navigation(self):
+        rospy.init_node('sim_checker')
+        expect = rospy.get_param('~expect')
+        gx, gy = rospy.get_param('~goal_x'), rospy.get_param('~goal_y')
+        timeout = rospy.get_param('~timeout_s', 90.0)
+        true_radius = rospy.get_param('~true_radius_m', 3.0)
+        st = {'contact': None, 'reached': None, 'pose': None, 'min_dist': float('inf'), 'plans': 0}
+
+        def gt(m):
+            st['pose'] = (m.pose.position.x, m.pose.position.y, m.header.stamp.to_sec())
+            st['min_dist'] = min(st['min_dist'], math.hypot(m.pose.position.x - gx, m.pose.position.y - gy))
+            if m.in_contact and st['contact'] is None:
+                st['contact'] = (m.contact_geom, m.pose.position.x, m.pose.position.y)
+
+        def plan(m):
+            st['plans'] += 1
+            if m.goal_reached and st['reached'] is None:
+                st['reached'] = st['pose']
+
+        rospy.Subscriber('sim/ground_truth/state', SimGroundTruth, gt)
+        rospy.Subscriber('planner/plan', Plan, plan)
+        wall_end = time.time() + 6 * timeout + 120  # wall-clock guard; the condition is in sim time
+        while time.time() < wall_end and not rospy.is_shutdown():
+            now = st['pose'][2] if st['pose'] else 0.0
+            if st['reached'] or now > timeout or (expect == 'collide' and st['contact']):
+                break
+            time.sleep(0.1)
+        rospy.loginfo('sim_checker: %r', st)
+        self.assertGreater(st['plans'], 0, 'the planner never planned')
+        if expect == 'reach':
+            self.assertIsNotNone(st['reached'], 'goal not reached in %.0f s of sim time (closest %.2f m)'
+                                 % (timeout, st['min_dist']))
+            self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],))
+            x, y, _ = st['reached']
+            self.assertLess(math.hypot(x - gx, y - gy), true_radius)
+        else:
+            self.assertIsNotNone(st['contact'], 'expected a collision (closest %.2f m)' % st['min_dist'])
+            self.assertIsNone(st['reached'])
+
+
+if __name__ == '__main__':
+    rostest.rosrun('badgr_planner', 'sim_navigation', SimNavigation, sys.argv)
