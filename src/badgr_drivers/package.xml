@@ -18,7 +18,8 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>topic_tools</exec_depend>
-  <!-- badgr_sim only records the test bags (scripts/record_test_bags.py, launch/record_test_bag.launch). -->
+  <!-- badgr: relabel.launch under test; badgr_sim only records the test bags (scripts/record_test_bags.py). -->
+  <test_depend>badgr</test_depend>
   <test_depend>badgr_sim</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
