@@ -25,6 +25,8 @@ holdout_bags: []             # or named bags (file stems); wins over the fractio
 eval_every: 1000             # steps between holdout evaluations
 eval_max_windows: 4096       # holdout windows evaluated (evenly spaced subset beyond this)
 checkpoint_every: 1000       # steps between checkpoints (checkpoints/last.pt)
+keep_best: false             # export the weights of the lowest holdout loss (checkpoints/best.pt,
+                             # written at every evaluation that improves it); metrics.json: best_step
 log_every: 50                # steps between CSV / TensorBoard rows
 num_workers: 0               # DataLoader workers per process
 preload_images: true         # load all images into memory (false: read from HDF5 per item)

@@ -44,6 +44,7 @@ DEFAULTS = {
     'eval_every': 1000,             # steps between holdout evaluations
     'eval_max_windows': 4096,       # holdout windows evaluated (evenly spaced subset beyond this)
     'checkpoint_every': 1000,       # steps between checkpoints (last.pt)
+    'keep_best': False,             # export the weights of the lowest holdout loss (checkpoints/best.pt)
     'log_every': 50,                # steps between CSV / TensorBoard rows
     'num_workers': 0,               # DataLoader workers per process
     'preload_images': True,         # load all images into memory (else read from HDF5 per item)
@@ -286,12 +287,23 @@ def _train(data_dir, out_dir, cfg, init, resume):
         os.replace(tmp, os.path.join(ckpt_dir, 'last.pt'))
 
     last_eval = {}
+    best_path = os.path.join(ckpt_dir, 'best.pt')
+    best = {'loss': math.inf, 'step': None}
+    if resume and os.path.exists(best_path):
+        b = torch.load(best_path, map_location='cpu', weights_only=True)
+        best.update(loss=float(b['holdout_loss']), step=int(b['step']))
 
     def log_eval():
         if last_eval.get('step') == step:
             return last_eval['metrics']
         m = evaluate(model, hold, cfg, device)
         last_eval.update(step=step, metrics=m)
+        if m['loss'] < best['loss']:
+            # best.pt holds only tensors and numbers: loadable with weights_only (and by --init)
+            best.update(loss=m['loss'], step=step)
+            tmp = os.path.join(ckpt_dir, '.best.pt.tmp')
+            torch.save({'model': model.state_dict(), 'step': step, 'holdout_loss': m['loss']}, tmp)
+            os.replace(tmp, best_path)
         csv_w.writerow([step, 'holdout', m['loss'], m['loss_parts']['collision'], m['loss_parts']['bumpy'],
                         m['loss_parts']['position'], ''])
         writer.add_scalar('holdout/loss', m['loss'], step)
@@ -360,10 +372,17 @@ def _train(data_dir, out_dir, cfg, init, resume):
         if hold is not None:
             final = log_eval()
             final['split'] = 'holdout'
+            final['last_step'] = step
+            final['last_step_loss'] = final['loss']
+            if cfg['keep_best'] and best['step'] is not None and best['step'] != step:
+                model.load_state_dict(torch.load(best_path, map_location=device, weights_only=True)['model'])
+                final = evaluate(model, hold, cfg, device)
+                final.update(split='holdout', last_step=step, last_step_loss=last_eval['metrics']['loss'])
+            final['best_step'] = best['step']
         else:
             final = evaluate(model, ds, cfg, device)
             final['split'] = 'train (no holdout bag: a single dataset file)'
-        final['step'] = step
+        final['step'] = best['step'] if cfg['keep_best'] and best['step'] is not None else step
         final['train_files'] = [os.path.basename(f) for f in train_files]
         final['holdout_files'] = [os.path.basename(f) for f in hold_files]
         with open(os.path.join(out_dir, 'metrics.json'), 'w') as f:

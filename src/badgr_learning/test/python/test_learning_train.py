@@ -122,3 +122,32 @@ def test_ddp_two_gloo_processes(tmp_path, data_dir):
     rows = list(csv.DictReader(open(os.path.join(run, 'log.csv'))))
     assert [int(x['step']) for x in rows if x['split'] == 'train'] == [1, 2]   # rank 0 logs alone
     assert os.path.exists(os.path.join(run, 'model.pt'))
+
+
+def test_keep_best_exports_the_lowest_holdout_loss(tmp_path, data_dir):
+    # eval every step: best.pt follows the minimum of the holdout loss column of log.csv, and with
+    # keep_best the exported weights are those of that step, not of the last one
+    run = str(tmp_path / 'run')
+    cfg = _cfg(tmp_path, steps=6, eval_every=1, checkpoint_every=3, keep_best=True, lr=3e-3)
+    assert T.main(['--data', data_dir, '--out', run, '--config', cfg]) == 0
+    rows = [r for r in csv.DictReader(open(os.path.join(run, 'log.csv'))) if r['split'] == 'holdout']
+    losses = {int(r['step']): float(r['loss']) for r in rows}
+    assert sorted(losses) == [1, 2, 3, 4, 5, 6]
+    best_step = min(losses, key=losses.get)
+    best = torch.load(os.path.join(run, 'checkpoints', 'best.pt'), weights_only=True)
+    assert best['step'] == best_step
+    assert best['holdout_loss'] == pytest.approx(losses[best_step])
+    m = json.load(open(os.path.join(run, 'metrics.json')))
+    assert m['best_step'] == best_step and m['step'] == best_step and m['last_step'] == 6
+    assert m['loss'] == pytest.approx(losses[best_step], rel=1e-5)
+    assert m['last_step_loss'] == pytest.approx(losses[6], rel=1e-5)
+    exported = torch.load(os.path.join(run, 'model_state.pt'), weights_only=True)
+    for k in exported:
+        torch.testing.assert_close(exported[k], best['model'][k])
+    # without keep_best the last weights are exported (best.pt is still written)
+    run2 = str(tmp_path / 'run2')
+    assert T.main(['--data', data_dir, '--out', run2, '--config',
+                   _cfg(tmp_path, steps=6, eval_every=1, lr=3e-3)]) == 0
+    m2 = json.load(open(os.path.join(run2, 'metrics.json')))
+    assert m2['step'] == 6 and m2['last_step'] == 6
+    assert os.path.exists(os.path.join(run2, 'checkpoints', 'best.pt'))
