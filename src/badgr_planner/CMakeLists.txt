@@ -102,6 +102,8 @@ catkin_install_python(PROGRAMS scripts/demo.py scripts/export_model.py DESTINATI
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/planner.launch USE_TEST_DEPENDENCIES)
   catkin_add_gtest(test_planner_core
     test/test_optimizer.cpp
     test/test_critics.cpp
