@@ -9,6 +9,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   badgr_msgs
+  dynamic_reconfigure
   geometry_msgs
   nav_msgs
   nodelet
@@ -18,10 +19,17 @@ find_package(catkin REQUIRED COMPONENTS
 )
 find_package(Eigen3 REQUIRED)
 
+# Live thresholds (same names as the YAML parameters).
+generate_dynamic_reconfigure_options(
+  cfg/BumpinessLive.cfg
+  cfg/ImuCollisionLive.cfg
+  cfg/LidarCollisionLive.cfg
+)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS badgr_msgs geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs
+  CATKIN_DEPENDS badgr_msgs dynamic_reconfigure geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs
   DEPENDS EIGEN3
 )
 
@@ -42,7 +50,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/lidar_collision_detector.cpp
 )
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 add_library(${PROJECT_NAME}_nodelets src/ros/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros ${catkin_LIBRARIES})

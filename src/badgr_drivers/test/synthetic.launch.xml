@@ -15,7 +15,9 @@
       <remap from="events/collision" to="imu/events/collision"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="bumpiness" args="load badgr_drivers/BumpinessLabeller manager"
-          output="screen"/>
+          output="screen">
+      <param name="threshold_radps" value="0.15"/>  <!-- a non-default: dynamic_reconfigure must keep it -->
+    </node>
   </group>
   <group unless="$(arg nodelet)">
     <node pkg="badgr_drivers" type="lidar_collision_detector" name="lidar_collision" output="screen">
@@ -24,7 +26,9 @@
     <node pkg="badgr_drivers" type="imu_collision_detector" name="imu_collision" output="screen">
       <remap from="events/collision" to="imu/events/collision"/>
     </node>
-    <node pkg="badgr_drivers" type="bumpiness_labeller" name="bumpiness" output="screen"/>
+    <node pkg="badgr_drivers" type="bumpiness_labeller" name="bumpiness" output="screen">
+      <param name="threshold_radps" value="0.15"/>
+    </node>
   </group>
   <test test-name="synthetic_$(arg variant)" pkg="badgr_drivers" type="synthetic_checker.py" time-limit="90.0"/>
 </launch>

@@ -5,9 +5,12 @@
 #ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_BUMPINESS_LABELLER_HPP_
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_BUMPINESS_LABELLER_HPP_
 
+#include <badgr_drivers/BumpinessLiveConfig.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -31,6 +34,7 @@ class BumpinessLabeller {
  private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
   void publish();
+  void reconfigure(BumpinessLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   Bumpiness core_;
@@ -41,6 +45,9 @@ class BumpinessLabeller {
   double period_s_ = 0.05;
   double next_pub_s_ = 0.0;
   bool has_next_ = false;
+  std::string ns_;
+  boost::recursive_mutex reconf_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<BumpinessLiveConfig>> reconf_;
 };
 
 }  // namespace badgr_drivers

@@ -5,11 +5,14 @@
 #ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP_
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP_
 
+#include <badgr_drivers/ImuCollisionLiveConfig.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -38,6 +41,7 @@ class ImuCollisionDetector {
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void publish(const ImuCollisionResult& r);
+  void reconfigure(ImuCollisionLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   ImuCollision core_;
@@ -50,6 +54,9 @@ class ImuCollisionDetector {
   bool has_next_ = false;
   ImuCollisionResult pending_;  // most severe state since the last message
   bool has_pending_ = false;
+  std::string ns_;
+  boost::recursive_mutex reconf_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ImuCollisionLiveConfig>> reconf_;
 };
 
 }  // namespace badgr_drivers

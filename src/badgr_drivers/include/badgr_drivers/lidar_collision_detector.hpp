@@ -5,9 +5,12 @@
 #ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP_
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP_
 
+#include <badgr_drivers/LidarCollisionLiveConfig.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -27,12 +30,16 @@ class LidarCollisionDetector {
 
  private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
+  void reconfigure(LidarCollisionLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   LidarCollision core_;
   WarnOnce warn_;
+  std::string ns_;
   ros::Publisher pub_;
   ros::Subscriber sub_;
+  boost::recursive_mutex reconf_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<LidarCollisionLiveConfig>> reconf_;
 };
 
 }  // namespace badgr_drivers

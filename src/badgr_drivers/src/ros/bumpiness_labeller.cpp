@@ -30,10 +30,28 @@ BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
   ROS_INFO("[%s] bumpiness at %.1f Hz: mean |(wx, wy)| over %.3f s > %.3f rad/s (>= %d samples)",
            pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
            core_.config().min_samples);
+  ns_ = pnh.getNamespace();
+  // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
+  reconf_ = std::make_unique<dynamic_reconfigure::Server<BumpinessLiveConfig>>(reconf_mutex_, pnh);
+  reconf_->setCallback([this](BumpinessLiveConfig& live, uint32_t level) { reconfigure(live, level); });
   pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 100);
   sub_ = nh.subscribe("imu/data", 500, &BumpinessLabeller::imuCallback, this,
                       ros::TransportHints().tcpNoDelay());
   period_s_ = 1.0 / rate_hz;
+}
+
+void BumpinessLabeller::reconfigure(BumpinessLiveConfig& live, uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  BumpinessConfig c = core_.config();
+  c.threshold_radps = live.threshold_radps;
+  c.window_s = live.window_s;
+  try {
+    core_.setConfig(c);
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR("[%s] reconfigure rejected, keeping the previous thresholds: %s", ns_.c_str(), e.what());
+    live.threshold_radps = core_.config().threshold_radps;
+    live.window_s = core_.config().window_s;
+  }
 }
 
 void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {

@@ -46,6 +46,10 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
       "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
       pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps,
       c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
+  ns_ = pnh.getNamespace();
+  // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
+  reconf_ = std::make_unique<dynamic_reconfigure::Server<ImuCollisionLiveConfig>>(reconf_mutex_, pnh);
+  reconf_->setCallback([this](ImuCollisionLiveConfig& live, uint32_t level) { reconfigure(live, level); });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
   // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
@@ -53,6 +57,31 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   odom_sub_ = nh.subscribe("odometry/filtered", 100, &ImuCollisionDetector::odomCallback, this, hints);
   cmd_sub_ = nh.subscribe("cmd_vel", 100, &ImuCollisionDetector::cmdCallback, this, hints);
   period_s_ = 1.0 / rate_hz;
+}
+
+void ImuCollisionDetector::reconfigure(ImuCollisionLiveConfig& live, uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ImuCollisionConfig c = core_.config();
+  c.impact_speed_drop_mps = live.impact_speed_drop_mps;
+  c.impact_window_s = live.impact_window_s;
+  c.impact_hold_s = live.impact_hold_s;
+  c.min_cmd_speed_mps = live.min_cmd_speed_mps;
+  c.stall_speed_ratio = live.stall_speed_ratio;
+  c.stall_time_s = live.stall_time_s;
+  c.flip_tilt_rad = live.flip_tilt_rad;
+  try {
+    core_.setConfig(c);
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR("[%s] reconfigure rejected, keeping the previous thresholds: %s", ns_.c_str(), e.what());
+    const ImuCollisionConfig& k = core_.config();
+    live.impact_speed_drop_mps = k.impact_speed_drop_mps;
+    live.impact_window_s = k.impact_window_s;
+    live.impact_hold_s = k.impact_hold_s;
+    live.min_cmd_speed_mps = k.min_cmd_speed_mps;
+    live.stall_speed_ratio = k.stall_speed_ratio;
+    live.stall_time_s = k.stall_time_s;
+    live.flip_tilt_rad = k.flip_tilt_rad;
+  }
 }
 
 void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {

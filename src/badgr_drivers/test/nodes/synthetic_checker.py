@@ -8,6 +8,7 @@ import math
 import threading
 import unittest
 
+import dynamic_reconfigure.client
 import rospy
 import rostest
 from badgr_msgs.msg import Bumpiness, Collision
@@ -246,6 +247,8 @@ class SyntheticTest(unittest.TestCase):
                  abs(self.latest(self.bump).angular_speed_radps - 0.5) < 1e-4, 5.0, 'bumpy, 0.5 rad/s')
         b = self.latest(self.bump)
         self.assertAlmostEqual(b.angular_speed_radps, 0.5, places=4)
+        # The launch file's 0.15 survives the dynamic_reconfigure server's start (same parameter name).
+        self.assertAlmostEqual(b.threshold_radps, 0.15, places=6)
         self.assertEqual(b.header.frame_id, 'imu_link')
         self.assertGreaterEqual(b.samples, 5)
         self.feeder.set(gyro=(0.0, 0.0, 1.0))  # turning in place: yaw rate only, not bumpy
@@ -278,6 +281,29 @@ class SyntheticTest(unittest.TestCase):
         wait_for(lambda: self.latest(self.imu).header.stamp > now and
                  self.latest(self.bump).header.stamp > now,
                  5.0, 'fresh stamps after the jump forward')
+
+    def test_7_dynamic_reconfigure(self):
+        inf = float('inf')
+        # A wall 0.45 m ahead of the laser: x = 0.57 m, clearance 0.316 m: clear at trip 0.2 m ...
+        ranges = [inf] * 360
+        for i in range(175, 186):
+            ranges[i] = 0.45 / math.cos(math.radians(i - 180))
+        self.assertFalse(self.scan_result(ranges).collision)
+        lidar = dynamic_reconfigure.client.Client('/lidar_collision', timeout=10)
+        lidar.update_configuration({'trip_distance_m': 0.5})
+        # ... a collision at trip 0.5 m
+        self.assertTrue(self.scan_result(ranges).collision)
+        lidar.update_configuration({'trip_distance_m': 0.2})
+        self.assertFalse(self.scan_result(ranges).collision)
+        # Bumpiness threshold raised above the 0.5 rad/s being fed: not bumpy, and the message says 1.0.
+        self.feeder.set(accel=(0.0, 0.0, G), gyro=(0.3, 0.4, 0.0), cmd=0.0, odom=0.0, paused=False,
+                        stamp_offset=0.0)
+        bump = dynamic_reconfigure.client.Client('/bumpiness', timeout=10)
+        bump.update_configuration({'threshold_radps': 1.0})
+        wait_for(lambda: abs(self.latest(self.bump).threshold_radps - 1.0) < 1e-6 and
+                 not self.latest(self.bump).bumpy, 5.0, 'threshold 1.0 in force')
+        bump.update_configuration({'threshold_radps': 0.15})
+        wait_for(lambda: self.latest(self.bump).bumpy, 5.0, 'bumpy again at 0.15')
 
 
 if __name__ == '__main__':
