@@ -27,6 +27,9 @@
 
   <arg name="_check_robot" value="$(eval robot in ('sim', 'jackal') or ERROR_robot_must_be_sim_or_jackal)"/>
   <arg name="_sim" value="$(eval robot == 'sim')"/>
+  <!-- Recording in sim: the simulator starts paused and the collector un-pauses it once the recorder is
+       connected to every publisher (at rtf 0 the first split would otherwise miss seconds of some topics). -->
+  <arg name="_gate" value="$(eval robot == 'sim' and record)"/>
 
   <group if="$(arg _sim)">
     <include file="$(find badgr_sim)/launch/sim.launch">
@@ -37,6 +40,7 @@
       <arg name="lidar_rate" value="$(arg lidar_rate)"/>
       <arg name="imu_rate" value="$(arg imu_rate)"/>
       <arg name="odom_rate" value="$(arg odom_rate)"/>
+      <arg name="start_paused" value="$(arg _gate)"/>
     </include>
     <include file="$(find badgr_drivers)/launch/detectors.launch">
       <arg name="robot" value="sim"/>
@@ -58,6 +62,7 @@
     <param name="rate_hz" value="$(arg control_rate)" type="double"/>
     <param name="status_rate_hz" value="$(arg status_rate)" type="double"/>
     <param name="log_period_s" value="$(arg log_period)" type="double"/>
+    <param if="$(arg _gate)" name="start_gate_node" value="/recorder"/>
   </node>
 
   <include if="$(arg record)" file="$(find badgr)/launch/record.launch">

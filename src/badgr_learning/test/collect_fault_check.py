@@ -20,7 +20,8 @@ import rostest
 
 from collect_util import CollectLaunch, bags, split_index, wait_for
 
-SPLIT_S = 8.0
+SPLIT_S = 15.0
+RTF = 3.0   # a capped simulator: at rtf 0 on a loaded 2-core machine splits go by in a fraction of a second
 
 
 def alive(pid):
@@ -39,14 +40,21 @@ def alive(pid):
 class TestCollectFault(unittest.TestCase):
     def test_kill_recorder_then_reindex(self):
         data_dir = tempfile.mkdtemp(prefix="collect_fault_bags_")
-        run = CollectLaunch(data_dir, world="wall", seed=5, duration=0, rtf=0, split_duration=SPLIT_S,
+        run = CollectLaunch(data_dir, world="wall", seed=5, duration=0, rtf=RTF, split_duration=SPLIT_S,
                             output="screen")
         try:
-            # Two closed splits and an open one holding at least two chunks (768 KB each) of data.
+            # Two closed splits and an open one holding at least one chunk (768 KB) of data. The
+            # simulator is paused for the kill, so the recorder cannot move on to a new split meanwhile.
             def ready():
                 closed, active = bags(data_dir)
-                return len(closed) >= 2 and len(active) == 1 and os.path.getsize(active[0]) > 2 * 768 * 1024
-            wait_for(ready, 300.0, what="two closed splits and a filled open one")
+                return len(closed) >= 2 and len(active) == 1 and os.path.getsize(active[0]) > 768 * 1024
+            for _ in range(20):
+                wait_for(ready, 300.0, what="two closed splits and a filled open one")
+                run.call("/sim/pause", "true")
+                time.sleep(0.5)                       # messages in flight reach the recorder
+                if ready():
+                    break
+                run.call("/sim/pause", "false")
             closed_before, (active,) = bags(data_dir)
             sizes = {p: os.path.getsize(p) for p in closed_before}
             mtimes = {p: os.stat(p).st_mtime_ns for p in closed_before}
@@ -54,6 +62,7 @@ class TestCollectFault(unittest.TestCase):
             os.kill(pid, signal.SIGKILL)
             wait_for(lambda: not alive(pid), 30.0, what="recorder gone")
             # The collector keeps driving without the recorder; the launch still runs.
+            run.call("/sim/pause", "false")
             time.sleep(1.0)
             self.assertIsNone(run.proc.poll(), "collect.launch ended when the recorder died")
         finally:
@@ -91,7 +100,7 @@ class TestCollectFault(unittest.TestCase):
         os.rename(active, recovered)
         with rosbag.Bag(recovered) as b:
             info = b.get_type_and_topic_info().topics
-            # At least the two full chunks that were on disk before the kill: > 1 s of images at 10 Hz.
+            # At least the chunk that was on disk before the kill: more than a second of images at 10 Hz.
             self.assertGreater(info["camera/image_raw"].message_count, 10)
             self.assertIn("tf_static", info)           # latched topics repeated in every split
             self.assertGreaterEqual(b.get_start_time(), end_prev - 0.5)

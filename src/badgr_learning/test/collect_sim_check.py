@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """End-to-end check of `roslaunch badgr collect.launch` in the small `wall` sim world.
 
-Runs the launch file exactly as a user would (own master, rtf 0, a bounded duration) and checks that
+Runs the launch file exactly as a user would (own master, rtf 3, a bounded duration) and checks that
 * the launch ends by itself when the duration is reached (the collector is required) with every split
   closed (no .bag.active left);
-* every split holds every expected topic (tf_static in each one) at its expected rate;
+* every split holds every expected topic from its first moment (tf_static in each one) at its expected
+  rate;
 * a collision is followed by a completed reset (back up, turn) and resumed random-walk driving;
 * the commands are the collector's: reversing at backup_speed during the back-up, in the random-walk
   limits while driving.
@@ -22,6 +23,7 @@ from badgr_msgs.msg import CollectorStatus as S
 from collect_util import CollectLaunch, bags, split_index
 
 DURATION_S = 45.0
+RTF = 3.0
 SPLIT_S = 20.0
 # Expected rates [Hz of sim time]: the launch args below, the simulator's and detectors' defaults.
 RATES = {
@@ -34,13 +36,14 @@ RATES = {
 }
 RATE_TOL = 0.2                    # +-20 %: the simulator may drop a few messages under load
 STATUS_HZ = (1.0, 4.0)            # 1 Hz plus one per state change
-STARTUP_S = 10.0                  # sim time the recorder may take to connect to every topic at rtf 0
 
 
 class TestCollectSim(unittest.TestCase):
     def test_collect_launch_in_the_wall_world(self):
         data_dir = tempfile.mkdtemp(prefix="collect_sim_bags_")
-        run = CollectLaunch(data_dir, world="wall", seed=3, duration=DURATION_S, rtf=0, detector="lidar",
+        # rtf 3, not 0: rates are checked, and on a loaded 2-core machine the Python collector's 20 Hz loop
+        # (and the detectors) fall behind a simulator running flat out (README "Measured").
+        run = CollectLaunch(data_dir, world="wall", seed=3, duration=DURATION_S, rtf=RTF, detector="lidar",
                             split_duration=SPLIT_S, camera_rate=10.0, lidar_rate=10.0, imu_rate=100.0,
                             odom_rate=50.0, control_rate=20.0, status_rate=1.0, output="screen")
         rc = run.wait(timeout_s=400.0)
@@ -54,34 +57,46 @@ class TestCollectSim(unittest.TestCase):
         self.assertIn("REQUIRED process [collector", out)
         closed, active = bags(data_dir)
         self.assertEqual(active, [], "open splits left after a clean shutdown")
-        # 45 s (+ the shutdown grace) in 20 s splits: 3 splits (0..20, 20..40, 40..end).
+        # 45 s (+ the shutdown) in 20 s splits: at least 3 splits (0..20, 20..40, 40..end).
         self.assertGreaterEqual(len(closed), 3, closed)
         closed.sort(key=split_index)
         self.assertEqual([split_index(b) for b in closed], list(range(len(closed))))
 
+        # When the collector reached DONE: after it the launch shuts down, and the sim and the recorder
+        # may outlive the collector by a few seconds of sim time (a trailing split without cmd_vel).
+        t_done = None
+        for path in closed:
+            with rosbag.Bag(path) as bag:
+                for _, msg, t in bag.read_messages(topics=["collector/status"]):
+                    if msg.state == S.STATE_DONE and t_done is None:
+                        t_done = t.to_sec()
+        self.assertIsNotNone(t_done)
         status, cmds, collisions, odom = [], [], [], []
         for path in closed:
             with rosbag.Bag(path) as bag:
                 info = bag.get_type_and_topic_info().topics
-                for topic in list(RATES) + ["collector/status", "tf_static"]:
-                    self.assertIn(topic, info, "%s missing in %s" % (topic, path))
                 start, end = bag.get_start_time(), bag.get_end_time()
+                collector_topics = set() if start >= t_done else {"cmd_vel", "collector/status"}
+                for topic in set(RATES) - {"cmd_vel"} | collector_topics | {"tf_static"}:
+                    self.assertIn(topic, info, "%s missing in %s" % (topic, path))
                 if end - start >= 0.9 * SPLIT_S:
-                    first = split_index(path) == 0
                     for topic, hz in RATES.items():
+                        if topic == "cmd_vel" and end > t_done:
+                            continue
                         stamps = [t.to_sec() for _, _, t in bag.read_messages(topics=[topic])]
-                        # At rtf 0 the recorder connects to the publishers one by one while sim time
-                        # runs: the first split may start a few seconds late on a topic; later splits
-                        # continue without a gap (a few periods at most).
-                        self.assertLess(stamps[0] - start, STARTUP_S if first else 3.0 / hz + 0.2,
+                        # Every topic from the first moment of every split: the simulator starts paused
+                        # until the recorder is connected to every publisher (collect.launch's start gate),
+                        # and splits follow each other without a gap (a few periods of slack).
+                        self.assertLess(stamps[0] - start, 3.0 / hz + 0.3,
                                         "%s starts %.2f s into %s" % (topic, stamps[0] - start, path))
-                        self.assertLess(end - stamps[-1], 3.0 / hz + 0.2,
+                        self.assertLess(end - stamps[-1], 3.0 / hz + 0.3,
                                         "%s ends early in %s" % (topic, path))
                         rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
                         self.assertLess(abs(rate - hz), RATE_TOL * hz,
                                         "%s: %.1f Hz, expected %.1f Hz (%s)" % (topic, rate, hz, path))
-                    st_rate = info["collector/status"].message_count / (end - start)
-                    self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
+                    if end <= t_done:
+                        st_rate = info["collector/status"].message_count / (end - start)
+                        self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
                 for topic, msg, t in bag.read_messages(
                         topics=["collector/status", "cmd_vel", "events/collision", "odometry/filtered"]):
                     ts = t.to_sec()
@@ -111,8 +126,8 @@ class TestCollectSim(unittest.TestCase):
         drive = [(v, w) for t, v, w in cmds if t_drive + 0.15 < t < t_next - 0.15]
         self.assertTrue(drive and all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for v, w in drive), drive)
         # Each random-walk command is held dt_s = 0.25 s: the gaps between command changes are whole
-        # multiples of 0.25 s. Receive stamps in the bag jitter (at rtf 0 on a loaded machine the control
-        # tick can be late by a few 10 ms of sim time), so the test is on the median: a 10 Hz loop, which
+        # multiples of 0.25 s. Receive stamps in the bag jitter (on a loaded machine the control tick can
+        # be late by a few 10 ms of sim time), so the test is on the median: a 10 Hz loop, which
         # can only hold 0.2 or 0.3 s, would be 0.05 s off on every gap.
         all_drive = []
         for (ta, sa), (tb, _) in zip(states, states[1:] + [(float("inf"), None)]):

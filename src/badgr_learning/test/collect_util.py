@@ -26,9 +26,19 @@ def free_port():
     raise RuntimeError("no free port in 11400-11999")
 
 
+def _shutting_down():
+    try:
+        import rospy
+        return rospy.is_shutdown()
+    except ImportError:
+        return False
+
+
 def wait_for(pred, limit_s, period_s=0.2, what="condition"):
     end = time.monotonic() + limit_s
     while time.monotonic() < end:
+        if _shutting_down():
+            raise AssertionError("shut down while waiting for %s" % what)
         v = pred()
         if v:
             return v
@@ -83,6 +93,14 @@ class CollectLaunch:
             return None
         code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/collect_test")
         return pid if code == 1 else None
+
+    def call(self, service, *args):
+        """`rosservice call` on the launch's master."""
+        out = subprocess.run(["rosservice", "call", service] + list(args), env=self.env, timeout=60,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if out.returncode != 0:
+            raise AssertionError("rosservice call %s failed: %s" % (service, out.stdout))
+        return out.stdout
 
     def wait(self, timeout_s):
         try:
