@@ -14,7 +14,7 @@ imu_collision_detector:
   flip_tilt_rad: 1.0471975511965976
   tilt_window_s: 0.5
   min_cmd_speed_mps: 0.2
-  cmd_timeout_s: 0.5
+  cmd_timeout_s: 1.0
   impact_window_s: 0.1
   impact_speed_drop_mps: 0.5
   impact_hold_s: 1.0

@@ -2,6 +2,7 @@
 
 #include <badgr_msgs/Collision.h>
 
+#include <algorithm>
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <limits>
@@ -131,8 +132,12 @@ void ImuCollisionDetector::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
 
 void ImuCollisionDetector::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  // Twist has no stamp: the receive time (sim time under use_sim_time) dates the command.
-  if (!core_.addCommand(ros::Time::now().toSec(), msg->linear.x))
+  // Twist has no stamp: the receive time dates the command, on the IMU's time line. ROS time alone is not
+  // enough: on a loaded machine /clock (sim time) can trail the IMU stamps by more than the command
+  // timeout, which made fresh commands look stale in bag replays; a command is at least as new as the
+  // newest IMU sample seen when it arrives.
+  const double newest_imu = core_.result().valid ? core_.result().stamp_s : 0.0;
+  if (!core_.addCommand(std::max(ros::Time::now().toSec(), newest_imu), msg->linear.x))
     warn_.warn("cmd_nan", "cmd_vel with NaN/inf linear.x: dropped");
 }
 

@@ -202,7 +202,7 @@ TEST(ImuCollision, StaleOdometryOrCommandDisablesStall) {
   Feed f;
   f.det.addOdometry(0.0, 0.0);
   f.det.addCommand(0.0, 1.0);
-  f.imu(64, Vector3d(0, 0, kG), 0.0);  // 1 s later both are older than their 0.5 s timeouts
+  f.imu(96, Vector3d(0, 0, kG), 0.0);  // 1.5 s later: older than the 0.5 s odometry and 1 s command timeouts
   EXPECT_FALSE(f.det.result().stalled);
   EXPECT_TRUE(std::isnan(f.det.result().body_speed_mps));
   EXPECT_DOUBLE_EQ(f.det.result().commanded_speed_mps, 0.0);

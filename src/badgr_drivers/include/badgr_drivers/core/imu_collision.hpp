@@ -21,7 +21,7 @@ struct ImuCollisionConfig {
   double tilt_window_s = 0.5;                 ///< gravity estimate window
   // "Commanded to move".
   double min_cmd_speed_mps = 0.2;  ///< |commanded linear speed| at least this counts as moving
-  double cmd_timeout_s = 0.5;      ///< a command older than this counts as zero
+  double cmd_timeout_s = 1.0;      ///< a command older than this counts as zero (cmd_vel has no stamp)
   // Impact: a sudden drop of the body's speed along the commanded direction, from the accelerometer.
   double impact_window_s = 0.1;        ///< window over which the gravity-free x acceleration is integrated
   double impact_speed_drop_mps = 0.5;  ///< speed lost within the window that counts as an impact (0: off)
