@@ -98,6 +98,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/synthetic_node.test)
   add_rostest(test/bad_config.test)
   add_rostest(test/relabel.test)
+  add_rostest(test/clock_jump.test)
   # Simulator bags replayed on sim time (test/bags, recorded by scripts/record_test_bags.py).
   foreach(t wall_nodelet wall_node wall_jackal urban_nodelet grass_nodelet tall_nodelet thick_nodelet)
     add_rostest(test/bag_${t}.test)
