@@ -41,6 +41,7 @@ profiling_executor: false     # TorchScript profiling executor (false measured f
 footprint_length_m: 0.51      # Jackal 0.508 m [m]
 footprint_width_m: 0.43       # Jackal 0.430 m [m]
 footprint_margin_m: 0.1       # inflation on every side [m]
+lidar_rotate_in_place: true   # no sampled path free: rotate in place (the paper's LIDAR policy); full turn -> trapped
 laser_x_m: 0.12               # laser position in base_link (sim Jackal: 0.12, 0, 0.20) [m]
 laser_y_m: 0.0
 laser_yaw_rad: 0.0

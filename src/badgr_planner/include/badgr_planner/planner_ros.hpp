@@ -8,6 +8,7 @@
 #include "badgr_planner/conversions.hpp"
 #include "badgr_planner/geodesy.hpp"
 #include "badgr_planner/lidar_model.hpp"
+#include "badgr_planner/recovery.hpp"
 #include "badgr_planner/mppi_planner.hpp"
 #include "badgr_planner/watchdog.hpp"
 
@@ -54,6 +55,7 @@ struct PlannerRosSettings {
   int num_threads = 2;  ///< LibTorch intra-op threads
   bool profiling_executor = false;
   LidarModelSettings lidar;
+  bool lidar_rotate_in_place = true;  ///< LIDAR policy: rotate in place while no sampled path is free
   LaserPose laser;
   NaivePolicy naive;
   int marker_candidates = 64;  ///< candidates drawn in planner/candidates (0 = none)
@@ -83,6 +85,7 @@ class PlannerRos {
   ros::NodeHandle nh_, pnh_;
   PlannerRosSettings settings_;
   std::unique_ptr<MppiPlanner> planner_;  ///< null for the naive policy
+  std::optional<RotateInPlaceRecovery> recovery_;  ///< LIDAR policy only
   Watchdog watchdog_;
 
   ros::Subscriber image_sub_, scan_sub_, odom_sub_, fix_sub_, heading_sub_;

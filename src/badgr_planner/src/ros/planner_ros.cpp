@@ -88,6 +88,7 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   s.lidar.footprint_length_m = param(pnh, "footprint_length_m", s.lidar.footprint_length_m);
   s.lidar.footprint_width_m = param(pnh, "footprint_width_m", s.lidar.footprint_width_m);
   s.lidar.footprint_margin_m = param(pnh, "footprint_margin_m", s.lidar.footprint_margin_m);
+  s.lidar_rotate_in_place = param(pnh, "lidar_rotate_in_place", s.lidar_rotate_in_place);
   try {
     s.lidar.validate();
   } catch (const std::invalid_argument& e) {
@@ -138,6 +139,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       model = std::move(tm);
     } else {
       model = std::make_unique<LidarModel>(s.lidar);
+      if (s.lidar_rotate_in_place)
+        recovery_.emplace(std::max(std::fabs(s.optimizer.action_low[kAngular]),
+                                   std::fabs(s.optimizer.action_high[kAngular])));
     }
     const double angular_max =
         std::max(std::fabs(s.optimizer.action_low[kAngular]), std::fabs(s.optimizer.action_high[kAngular]));
@@ -368,6 +372,25 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
         plan->position_y_m.push_back(p.position(r.best_index, 2 * h + 1));
       }
       plan->reward = r.best_reward;
+      if (recovery_) {
+        // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one; after a full
+        // turn without one the robot is trapped and stops. The running plan restarts once a path is free.
+        const bool free = p.collision.row(r.best_index).maxCoeff() < 0.5f;
+        const RecoveryState before = recovery_->state();
+        const double rotated = recovery_->rotated_rad();
+        if (recovery_->update(free, g.bearing_rad, 1.0 / settings_.rate_hz)) {
+          action = recovery_->action();
+          planner_->optimizer().reset();
+          if (recovery_->state() != before) {
+            if (recovery_->state() == RecoveryState::kTrapped)
+              ROS_ERROR("planner: trapped: no collision-free path after a full rotation; stopped");
+            else
+              ROS_WARN("planner: no collision-free path; rotating in place");
+          }
+        } else if (before != RecoveryState::kNone) {
+          ROS_INFO("planner: collision-free path found after rotating %.2f rad", rotated);
+        }
+      }
       plan->num_samples = static_cast<uint32_t>(settings_.optimizer.num_samples);
       if (settings_.marker_candidates > 0 && markers_pub_.getNumSubscribers() > 0)
         markers_pub_.publish(Conversions::candidatesToMarkers(p, r.best_index, settings_.marker_candidates,
