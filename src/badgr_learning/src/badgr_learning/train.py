@@ -201,10 +201,15 @@ def _manifest_sha(data_dir):
 def train(data_dir, out_dir, cfg, init=None, resume=False):
     """Train; returns the final holdout metrics (rank 0) or None (other ranks)."""
     threads = torch.get_num_threads()
+    # Flush denormal floats to zero on CPU: after ~2000 steps on real data some weights / Adam moments
+    # become denormal and a CPU step got 7x slower (0.23 -> 1.67 s, batch 32, 1 thread; 0.32 s flushed).
+    flushed = torch.set_flush_denormal(True)
     try:
         return _train(data_dir, out_dir, cfg, init, resume)
     finally:
         torch.set_num_threads(threads)  # a caller in the same process keeps its own setting
+        if flushed:
+            torch.set_flush_denormal(False)  # torch's default
 
 
 def _train(data_dir, out_dir, cfg, init, resume):

@@ -151,3 +151,17 @@ def test_keep_best_exports_the_lowest_holdout_loss(tmp_path, data_dir):
     m2 = json.load(open(os.path.join(run2, 'metrics.json')))
     assert m2['step'] == 6 and m2['last_step'] == 6
     assert os.path.exists(os.path.join(run2, 'checkpoints', 'best.pt'))
+
+
+def test_training_flushes_denormals_and_restores(monkeypatch):
+    # 1e-39 is a float32 denormal (smallest normal 1.18e-38): flushed to 0 inside training only
+    def tiny():
+        return float(torch.tensor([1e-39], dtype=torch.float32) * 1.0)
+
+    if not torch.set_flush_denormal(True):
+        pytest.skip('this CPU cannot flush denormals')
+    torch.set_flush_denormal(False)
+    assert tiny() > 0
+    monkeypatch.setattr(T, '_train', lambda *a: tiny())
+    assert T.train('data', 'out', {}) == 0.0
+    assert tiny() > 0
