@@ -3,7 +3,7 @@
 lidar_collision_detector:
   footprint_length_m: 0.508   # Jackal length [m]
   footprint_width_m: 0.430    # Jackal width [m]
-  laser_offset_x_m: 0.12      # laser origin in base_link [m] (sim LASER_POS; Jackal front mount)
+  laser_offset_x_m: 0.12      # laser origin in base_link [m] (sim LASER_POS; a real robot: from its URDF)
   laser_offset_y_m: 0.0
   laser_yaw_rad: 0.0
   trip_distance_m: 0.2        # return closer than this to the footprint is a hit [m]

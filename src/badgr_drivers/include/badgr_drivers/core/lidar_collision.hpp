@@ -16,7 +16,7 @@ struct LidarCollisionConfig {
   double footprint_length_m = 0.508;  ///< robot length along base_link x (Jackal: 508 mm)
   double footprint_width_m = 0.430;   ///< robot width along base_link y (Jackal: 430 mm)
   double laser_offset_x_m =
-      0.12;  ///< laser origin in base_link (footprint centre), x (sim and Jackal front mount)
+      0.12;  ///< laser origin in base_link (footprint centre), x (the simulator's laser)
   double laser_offset_y_m = 0.0;  ///< laser origin in base_link, y
   double laser_yaw_rad = 0.0;     ///< laser frame yaw relative to base_link
   double trip_distance_m = 0.2;   ///< a return closer than this to the footprint is a hit
