@@ -3,8 +3,14 @@
 
 ~expect: 'reach'   the planner reports goal_reached within ~timeout_s of sim time, the robot never
                    touches a solid obstacle, and its true position is then within ~true_radius_m of the goal;
-         'collide' the robot touches an obstacle and does not reach the goal within ~timeout_s.
+         'collide' the robot touches an obstacle and does not reach the goal within ~timeout_s;
+         'avoid'   until the goal is reached or ~timeout_s, the robot never touches a solid obstacle (use
+                   with ~avoid_terrain).
 ~goal_x, ~goal_y: the goal in the world frame [m] (the same point the launch file gives as lat,lon).
+~require_terrain: with 'reach', a SimGroundTruth TERRAIN_* class the robot must have driven over on the
+                  way (e.g. 2 = tall grass: the learned policy drives through it); -1 (default) = none.
+~avoid_terrain:   a terrain class the robot must never enter (e.g. 2: the LIDAR policy treats tall grass
+                  as an obstacle); -1 (default) = none.
 """
 import math
 import sys
@@ -23,10 +29,15 @@ class SimNavigation(unittest.TestCase):
         gx, gy = rospy.get_param('~goal_x'), rospy.get_param('~goal_y')
         timeout = rospy.get_param('~timeout_s', 90.0)
         true_radius = rospy.get_param('~true_radius_m', 3.0)
-        st = {'contact': None, 'reached': None, 'pose': None, 'min_dist': float('inf'), 'plans': 0}
+        require_terrain = rospy.get_param('~require_terrain', -1)
+        avoid_terrain = rospy.get_param('~avoid_terrain', -1)
+        st = {'contact': None, 'reached': None, 'pose': None, 'min_dist': float('inf'), 'plans': 0,
+              'terrains': set()}
 
         def gt(m):
             st['pose'] = (m.pose.position.x, m.pose.position.y, m.header.stamp.to_sec())
+            if st['reached'] is None:
+                st['terrains'].add(m.terrain)
             st['min_dist'] = min(st['min_dist'], math.hypot(m.pose.position.x - gx, m.pose.position.y - gy))
             if m.in_contact and st['contact'] is None:
                 st['contact'] = (m.contact_geom, m.pose.position.x, m.pose.position.y)
@@ -52,9 +63,16 @@ class SimNavigation(unittest.TestCase):
             self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],))
             x, y, _ = st['reached']
             self.assertLess(math.hypot(x - gx, y - gy), true_radius)
+            if require_terrain >= 0:
+                self.assertIn(require_terrain, st['terrains'],
+                              'never drove over terrain %d' % require_terrain)
+        elif expect == 'avoid':
+            self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],))
         else:
             self.assertIsNotNone(st['contact'], 'expected a collision (closest %.2f m)' % st['min_dist'])
             self.assertIsNone(st['reached'])
+        if avoid_terrain >= 0:
+            self.assertNotIn(avoid_terrain, st['terrains'], 'drove over terrain %d' % avoid_terrain)
 
 
 if __name__ == '__main__':
