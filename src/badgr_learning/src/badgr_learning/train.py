@@ -203,7 +203,8 @@ def train(data_dir, out_dir, cfg, init=None, resume=False):
     threads = torch.get_num_threads()
     # Flush denormal floats to zero on CPU: after ~2000 steps on real data some weights / Adam moments
     # become denormal and a CPU step got 7x slower (0.23 -> 1.67 s, batch 32, 1 thread; 0.32 s flushed).
-    flushed = torch.set_flush_denormal(True)
+    np.finfo(np.float32), np.finfo(np.float64)  # cached before flushing (else numpy warns "smallest
+    flushed = torch.set_flush_denormal(True)    # subnormal ... is zero" on its first finfo call)
     try:
         return _train(data_dir, out_dir, cfg, init, resume)
     finally:

@@ -162,6 +162,11 @@ def test_training_flushes_denormals_and_restores(monkeypatch):
         pytest.skip('this CPU cannot flush denormals')
     torch.set_flush_denormal(False)
     assert tiny() > 0
-    monkeypatch.setattr(T, '_train', lambda *a: tiny())
-    assert T.train('data', 'out', {}) == 0.0
+    monkeypatch.setattr(T, '_train', lambda *a: (np.finfo(np.float32).smallest_subnormal, tiny())[1])
+    import warnings
+    if isinstance(getattr(np.finfo, '_finfo_cache', None), dict):
+        monkeypatch.setattr(np.finfo, '_finfo_cache', {})  # as in a fresh process (numpy 1.24)
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')  # numpy's limits were cached before flushing: no warning
+        assert T.train('data', 'out', {}) == 0.0
     assert tiny() > 0
