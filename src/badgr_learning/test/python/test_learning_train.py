@@ -128,12 +128,14 @@ def test_keep_best_exports_the_lowest_holdout_loss(tmp_path, data_dir):
     # eval every step: best.pt follows the minimum of the holdout loss column of log.csv, and with
     # keep_best the exported weights are those of that step, not of the last one
     run = str(tmp_path / 'run')
-    cfg = _cfg(tmp_path, steps=6, eval_every=1, checkpoint_every=3, keep_best=True, lr=3e-3)
+    cfg = _cfg(tmp_path, steps=6, eval_every=1, checkpoint_every=3, keep_best=True, lr=3e-2)
     assert T.main(['--data', data_dir, '--out', run, '--config', cfg]) == 0
     rows = [r for r in csv.DictReader(open(os.path.join(run, 'log.csv'))) if r['split'] == 'holdout']
     losses = {int(r['step']): float(r['loss']) for r in rows}
     assert sorted(losses) == [1, 2, 3, 4, 5, 6]
     best_step = min(losses, key=losses.get)
+    # lr 3e-2 overshoots on this tiny data (seed 0: minimum at step 4, then up), so best != last
+    assert best_step < 6, losses
     best = torch.load(os.path.join(run, 'checkpoints', 'best.pt'), weights_only=True)
     assert best['step'] == best_step
     assert best['holdout_loss'] == pytest.approx(losses[best_step])
@@ -144,6 +146,9 @@ def test_keep_best_exports_the_lowest_holdout_loss(tmp_path, data_dir):
     exported = torch.load(os.path.join(run, 'model_state.pt'), weights_only=True)
     for k in exported:
         torch.testing.assert_close(exported[k], best['model'][k])
+    last = torch.load(os.path.join(run, 'checkpoints', 'last.pt'), weights_only=False)
+    assert last['step'] == 6
+    assert any(not torch.equal(exported[k], last['model'][k]) for k in exported)
     # without keep_best the last weights are exported (best.pt is still written)
     run2 = str(tmp_path / 'run2')
     assert T.main(['--data', data_dir, '--out', run2, '--config',
