@@ -7,6 +7,7 @@
 
 #include <ros/ros.h>
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,20 @@ inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& nam
     *value = i;
   else
     throw std::invalid_argument("parameter " + pnh.resolveName(name) + " is not a number");
+}
+
+/**
+ * @brief Reads ~publish_rate_hz (default 20 Hz) and finishes validation: throws std::invalid_argument
+ * naming the node when config_error is not empty or the rate is outside [0.1, 1000] Hz.
+ */
+inline double readPublishRate(const ros::NodeHandle& pnh, const std::string& config_error) {
+  double rate = 20.0;
+  loadParam(pnh, "publish_rate_hz", &rate);
+  std::string err = config_error;
+  if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
+    err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  return rate;
 }
 
 }  // namespace badgr_drivers

@@ -26,13 +26,7 @@ ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, 
   loadParam(pnh, "stall_time_s", &c.stall_time_s);
   loadParam(pnh, "odom_timeout_s", &c.odom_timeout_s);
   loadParam(pnh, "jump_back_s", &c.jump_back_s);
-  std::string err = c.validate();
-  double rate = 20.0;
-  loadParam(pnh, "publish_rate_hz", &rate);
-  if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
-    err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
-  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
-  *rate_hz = rate;
+  *rate_hz = readPublishRate(pnh, c.validate());
   return c;
 }
 
