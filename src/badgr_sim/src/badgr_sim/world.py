@@ -416,31 +416,37 @@ def heightfield(world, terrain=None):
     return h
 
 
+def _jittered_grid(patch, spacing_m, jitter, rng):
+    """Points of a grid of pitch spacing_m over a box or circle patch (centre, size or radius, yaw), each
+    moved by up to jitter * spacing_m, in the world frame: (X, Y, keep) with keep = inside the patch.
+    Draws two uniform arrays of X.size from rng (x then y jitter); callers draw more after it."""
+    if patch["shape"] == "circle":
+        hx = hy = patch["radius"]
+    else:
+        hx, hy = patch["size"][0] / 2, patch["size"][1] / 2
+    gx = np.arange(-hx + spacing_m / 2, hx, spacing_m)
+    gy = np.arange(-hy + spacing_m / 2, hy, spacing_m)
+    GX, GY = np.meshgrid(gx, gy)
+    GX = GX.ravel() + rng.uniform(-jitter, jitter, GX.size) * spacing_m
+    GY = GY.ravel() + rng.uniform(-jitter, jitter, GY.size) * spacing_m
+    yaw = patch.get("yaw", 0.0)
+    c, s = math.cos(yaw), math.sin(yaw)
+    cx, cy = patch["center"]
+    X, Y = cx + c * GX - s * GY, cy + s * GX + c * GY
+    if patch["shape"] == "circle":
+        keep = (X - cx) ** 2 + (Y - cy) ** 2 <= patch["radius"] ** 2
+    else:
+        keep = np.ones(X.size, bool)
+    return X, Y, keep
+
+
 def tall_grass_tufts(world):
     """List of (x, y, radius, height) of tall-grass tufts, placed deterministically from the world seed."""
     tufts = []
     for i, patch in enumerate(world.get("tall_grass", [])):
         rng = np.random.default_rng([int(world["seed"]), 11, i])
-        spacing = float(patch.get("spacing_m", 0.4))
         height = float(patch.get("height_m", 0.7))
-        cx, cy = patch["center"]
-        if patch["shape"] == "circle":
-            ext = patch["radius"]
-            hx = hy = ext
-        else:
-            hx, hy = patch["size"][0] / 2, patch["size"][1] / 2
-        gx = np.arange(-hx + spacing / 2, hx, spacing)
-        gy = np.arange(-hy + spacing / 2, hy, spacing)
-        GX, GY = np.meshgrid(gx, gy)
-        GX = GX.ravel() + rng.uniform(-0.35, 0.35, GX.size) * spacing
-        GY = GY.ravel() + rng.uniform(-0.35, 0.35, GY.size) * spacing
-        yaw = patch.get("yaw", 0.0)
-        c, s = math.cos(yaw), math.sin(yaw)
-        X, Y = cx + c * GX - s * GY, cy + s * GX + c * GY
-        if patch["shape"] == "circle":
-            keep = (X - cx) ** 2 + (Y - cy) ** 2 <= patch["radius"] ** 2
-        else:
-            keep = np.ones(X.shape, bool)
+        X, Y, keep = _jittered_grid(patch, float(patch.get("spacing_m", 0.4)), 0.35, rng)
         radii = rng.uniform(0.04, 0.08, X.size)
         heights = height * rng.uniform(0.7, 1.15, X.size)
         for x, y, r, h in zip(X[keep], Y[keep], radii[keep], heights[keep]):
@@ -456,23 +462,7 @@ def thick_grass_clumps(world, spacing_m=0.45):
         if r["class"] != "thick_grass":
             continue
         rng = np.random.default_rng([int(world["seed"]), 13, i])
-        if r["shape"] == "circle":
-            hx = hy = r["radius"]
-        else:
-            hx, hy = r["size"][0] / 2, r["size"][1] / 2
-        gx = np.arange(-hx + spacing_m / 2, hx, spacing_m)
-        gy = np.arange(-hy + spacing_m / 2, hy, spacing_m)
-        GX, GY = np.meshgrid(gx, gy)
-        GX = GX.ravel() + rng.uniform(-0.3, 0.3, GX.size) * spacing_m
-        GY = GY.ravel() + rng.uniform(-0.3, 0.3, GY.size) * spacing_m
-        yaw = r.get("yaw", 0.0)
-        c, s = math.cos(yaw), math.sin(yaw)
-        cx, cy = r["center"]
-        X, Y = cx + c * GX - s * GY, cy + s * GX + c * GY
-        if r["shape"] == "circle":
-            keep = (X - cx) ** 2 + (Y - cy) ** 2 <= r["radius"] ** 2
-        else:
-            keep = np.ones(X.size, bool)
+        X, Y, keep = _jittered_grid(r, spacing_m, 0.3, rng)
         sizes = rng.uniform(0.14, 0.22, X.size)
         heights = rng.uniform(0.15, 0.28, X.size)
         for x, y, h, z in zip(X[keep], Y[keep], sizes[keep], heights[keep]):
