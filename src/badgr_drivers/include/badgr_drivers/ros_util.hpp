@@ -8,6 +8,8 @@
 #include <ros/ros.h>
 
 #include <cmath>
+#include <exception>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -76,6 +78,25 @@ inline double readPublishRate(const ros::NodeHandle& pnh, const std::string& con
     err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
   if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
   return rate;
+}
+
+/**
+ * @brief main() of a standalone node: constructs Node(nh, private nh) and spins; a constructor that throws
+ * (bad parameters) logs the reason and returns exit status 1.
+ */
+template <typename Node>
+int runNode(int argc, char** argv, const std::string& name) {
+  ros::init(argc, argv, name);
+  try {
+    Node node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("refusing to start: %s", e.what());
+    // Debian's rosconsole (log4cxx) writes asynchronously and may lose the line at exit: say it directly too.
+    std::cerr << "refusing to start: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace badgr_drivers
