@@ -40,7 +40,8 @@ profiling_executor: false     # TorchScript profiling executor (false measured f
 # LIDAR model (policy lidar): unicycle rollout, collision when the inflated footprint holds a scan point.
 footprint_length_m: 0.51      # Jackal 0.508 m [m]
 footprint_width_m: 0.43       # Jackal 0.430 m [m]
-footprint_margin_m: 0.1       # inflation on every side [m]
+footprint_margin_m: 0.2       # inflation on every side [m]; = the LIDAR detector's trip_distance_m, so the
+                              # policy keeps out of what the collector calls a collision
 lidar_rotate_in_place: true   # no sampled path free: rotate in place (the paper's LIDAR policy); full turn -> trapped
 laser_x_m: 0.12               # laser position in base_link (sim Jackal: 0.12, 0, 0.20) [m]
 laser_y_m: 0.0
