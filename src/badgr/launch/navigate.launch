@@ -8,7 +8,10 @@
   <arg name="model" default="$(find badgr_planner)/models/default/model.pt" doc="model.pt of policy badgr (model.json beside it)"/>
   <arg name="robot" default="sim" doc="sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal)"/>
   <arg name="world" default="urban" doc="sim world: urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML"/>
-  <arg name="seed" default="0" doc="seed of the sim world and sensor noise, and of the planner's sampling"/>
+  <arg name="seed" default="0" doc="default of world_seed, noise_seed and planner_seed"/>
+  <arg name="world_seed" default="$(arg seed)" doc="sim: seed of a generated world"/>
+  <arg name="noise_seed" default="$(arg seed)" doc="sim: seed of the sensor noise"/>
+  <arg name="planner_seed" default="$(arg seed)" doc="seed of the planner's sampling (-1: random)"/>
   <arg name="start" default="" doc="sim start pose 'x,y,yaw' in the world frame [m, m, rad]; empty = the world's start"/>
   <arg name="alpha_pos" default="1.0" doc="weight of the goal-direction reward term"/>
   <arg name="alpha_bumpy" default="1.0" doc="weight of the bumpiness reward term"/>
@@ -26,7 +29,8 @@
   <group if="$(arg _sim)">
     <include file="$(find badgr_sim)/launch/sim.launch">
       <arg name="world" value="$(arg world)"/>
-      <arg name="seed" value="$(arg seed)"/>
+      <arg name="world_seed" value="$(arg world_seed)"/>
+      <arg name="noise_seed" value="$(arg noise_seed)"/>
       <arg name="rtf" value="$(arg rtf)"/>
       <arg name="start_x" value="$(eval start.split(',')[0].strip() if start else '')"/>
       <arg name="start_y" value="$(eval start.split(',')[1].strip() if start else '')"/>
@@ -49,7 +53,7 @@
     <arg name="rate" value="$(arg rate)"/>
     <arg name="alpha_pos" value="$(arg alpha_pos)"/>
     <arg name="alpha_bumpy" value="$(arg alpha_bumpy)"/>
-    <arg name="seed" value="$(arg seed)"/>
+    <arg name="seed" value="$(arg planner_seed)"/>
     <arg name="config" value="$(arg planner_config)"/>
     <arg name="override" value="$(arg planner_override)"/>
     <arg name="output" value="$(arg output)"/>

@@ -2,7 +2,9 @@
   <!-- The simulated Jackal, headless by default: `roslaunch badgr sim.launch world:=offroad seed:=3 rtf:=10`.
        Forwards every argument to badgr_sim/launch/sim.launch (see src/badgr_sim/README.md). -->
   <arg name="world" default="urban" doc="urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
-  <arg name="seed" default="0" doc="world seed (generated worlds) and sensor-noise seed"/>
+  <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
+  <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
+  <arg name="noise_seed" default="$(arg seed)" doc="seed of the sensor noise (IMU, GPS, compass, LIDAR, odometry)"/>
   <arg name="rtf" default="1.0" doc="cap on the real-time factor; 0 = as fast as possible"/>
   <arg name="start_x" default="" doc="start x in the world frame [m]; empty = the world's free start pose"/>
   <arg name="start_y" default="" doc="start y in the world frame [m]; empty = the world's start"/>
@@ -28,7 +30,8 @@
 
   <include file="$(find badgr_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
-    <arg name="seed" value="$(arg seed)"/>
+    <arg name="world_seed" value="$(arg world_seed)"/>
+    <arg name="noise_seed" value="$(arg noise_seed)"/>
     <arg name="rtf" value="$(arg rtf)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>

@@ -1,4 +1,10 @@
 # One planning step of the MPPI planner: the chosen action sequence and what the model predicts for it.
+uint8 STATE_PLANNING = 0         # driving on the optimised plan
+uint8 STATE_RECOVERING = 1       # LIDAR policy: rotating in place, no collision-free sample
+uint8 STATE_TRAPPED = 2          # LIDAR policy: a full turn without a free sample; stopped
+uint8 STATE_GOAL_REACHED = 3     # within the goal radius; stopped
+uint8 STATE_STOPPED = 4          # stopped for another reason (stale input, model error, no goal): see stop_reason
+
 Header header                    # stamp of the camera image planned on; frame base_link
 string policy                    # badgr | lidar | naive [-]
 float32 dt_s                     # time between steps of the sequence [s]
@@ -14,3 +20,6 @@ float32 goal_bearing_rad         # bearing of the goal in base_link, counter-clo
 float32 planning_time_ms         # wall time of this planning step [ms]
 uint32 num_samples               # sampled action sequences N [-]
 bool goal_reached                # true once within the goal radius [-]
+uint8 state                      # STATE_* constant [-]
+string stop_reason               # why the planner is stopped (STATE_STOPPED / TRAPPED); empty while driving [-]
+float32 rate_hz                  # achieved control rate over the last second of ROS (sim) time [Hz]

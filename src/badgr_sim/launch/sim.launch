@@ -3,7 +3,9 @@
        odometry/filtered, navsat/fix, compass/heading, tf, tf_static, /clock and sim/ground_truth/state;
        listens to cmd_vel; serves sim/reset, sim/pause, sim/step. Sim time: /use_sim_time is set true. -->
   <arg name="world" default="urban" doc="urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
-  <arg name="seed" default="0" doc="world seed (generated worlds) and sensor-noise seed"/>
+  <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
+  <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
+  <arg name="noise_seed" default="$(arg seed)" doc="seed of the sensor noise (IMU, GPS, compass, LIDAR, odometry)"/>
   <arg name="rtf" default="1.0" doc="cap on the real-time factor; 0 = as fast as possible"/>
   <arg name="start_x" default="" doc="start x in the world frame [m]; empty = the world's free start pose"/>
   <arg name="start_y" default="" doc="start y in the world frame [m]; empty = the world's start"/>
@@ -30,8 +32,8 @@
   <node pkg="badgr_sim" type="sim_node" name="sim" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
     <param name="world" value="$(arg world)"/>
-    <param name="world_seed" value="$(arg seed)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="world_seed" value="$(arg world_seed)"/>
+    <param name="seed" value="$(arg noise_seed)"/>
     <param name="rtf" value="$(arg rtf)"/>
     <param name="start_x" value="$(arg start_x)"/>
     <param name="start_y" value="$(arg start_y)"/>
