@@ -1,0 +1,298 @@
+"""One episode: a fresh ROS master on a verified-free port, `roslaunch badgr navigate.launch`, a monitor
+fed from the ground truth and the planner, a JSON record, and every process ended afterwards.
+
+Run as a worker process, one per episode (rospy allows one node per process and one master per node):
+
+    python -m badgr_eval.episode SPEC.json
+
+SPEC.json is written by badgr_eval.runner (see build_spec there). The worker writes spec["record_path"]
+atomically and exits 0 whatever the episode's outcome; a non-zero exit is a bug in the runner.
+"""
+import atexit
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+from badgr_eval import procs
+from badgr_eval.outcome import EpisodeMonitor
+
+DIED_RE = re.compile(r"\[([^\]]+)\] process has died \[pid (\d+), exit code (-?\d+)")
+
+
+class Interrupted(Exception):
+    pass
+
+
+def write_json_atomic(path, data):
+    tmp = "%s.tmp.%d" % (path, os.getpid())
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=1, sort_keys=False)
+        f.write("\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def launch_command(spec, port):
+    m = spec["method"]
+    cmd = ["roslaunch", "-p", str(port), "badgr", "navigate.launch",
+           "world:=%s" % spec["world_file"],
+           "noise_seed:=%d" % spec["noise_seed"], "planner_seed:=%d" % spec["planner_seed"],
+           "start:=%.4f,%.4f,%.4f" % (spec["start"]["x"], spec["start"]["y"], spec["start"]["yaw"]),
+           "goal:=%.9f,%.9f" % tuple(spec["goal_latlon"]),
+           "policy:=%s" % m["policy"], "rtf:=%g" % spec["rtf"],
+           "detectors:=%s" % ("true" if spec["detectors"] else "false"), "detector:=%s" % spec["detector"],
+           "output:=log"]
+    if m.get("model"):
+        cmd.append("model:=%s" % m["model"])
+    for k, v in sorted(spec.get("launch_args", {}).items()):
+        cmd.append("%s:=%s" % (k, v))
+    if spec.get("override_file"):
+        cmd.append("planner_override:=%s" % spec["override_file"])
+    return cmd
+
+
+class Episode:
+    def __init__(self, spec):
+        self.spec = spec
+        self.token = spec["token"]
+        self.work = spec["work_dir"]
+        self.ros_home = os.path.join(self.work, "ros_home")
+        self.launch_log = os.path.join(self.work, "launch.log")
+        self.launch = None
+        self.cmd = None
+        self.lock = threading.Lock()
+        self.errors = []            # planner / sim ERROR and FATAL lines from /rosout
+        self.stopped = False
+        self.mon = EpisodeMonitor(
+            (spec["goal"]["x"], spec["goal"]["y"]), goal_radius_m=spec["goal_radius_m"],
+            gps_allowance_m=spec["gps_allowance_m"], sim_time_cap_s=spec["sim_time_cap_s"],
+            trapped_window_s=spec["trapped_window_s"], trapped_distance_m=spec["trapped_distance_m"],
+            stale_error_s=spec["stale_error_s"])
+
+    # ---------------------------------------------------------------------------------------- launching
+    def _env(self, port):
+        env = dict(os.environ)
+        env.update({"ROS_MASTER_URI": "http://localhost:%d" % port, "ROS_HOME": self.ros_home,
+                    procs.TOKEN_VAR: self.token, "PYTHONUNBUFFERED": "1"})
+        env.pop("ROS_LOG_DIR", None)
+        return env
+
+    def _start(self):
+        """roslaunch on a port verified free before and owned by this episode's master after."""
+        os.makedirs(self.ros_home, exist_ok=True)
+        import rosgraph
+        last = "no port tried"
+        for attempt in range(5):
+            port = procs.free_port()
+            env = self._env(port)
+            self.cmd = launch_command(self.spec, port)
+            log = open(self.launch_log, "a")
+            log.write("# attempt %d: %s\n" % (attempt, " ".join(self.cmd)))
+            log.flush()
+            self.launch = subprocess.Popen(self.cmd, env=env, stdout=log, stderr=subprocess.STDOUT,
+                                           stdin=subprocess.DEVNULL, start_new_session=True)
+            log.close()
+            os.environ.update({"ROS_MASTER_URI": env["ROS_MASTER_URI"], "ROS_HOME": self.ros_home})
+            master = rosgraph.Master("/badgr_eval_probe", master_uri=env["ROS_MASTER_URI"])
+            deadline = time.monotonic() + 60.0
+            pid = None
+            while time.monotonic() < deadline and self.launch.poll() is None:
+                try:
+                    pid = master.getPid()
+                    break
+                except Exception:   # noqa: B902 (master not up yet: socket errors of several kinds)
+                    time.sleep(0.2)
+            if pid is not None:
+                import psutil
+                try:
+                    ours = procs.has_token(psutil.Process(pid), self.token)
+                except psutil.NoSuchProcess:
+                    ours = False
+                if ours:
+                    return port
+                last = "port %d answered with a master (pid %d) of another process" % (port, pid)
+            else:
+                last = ("roslaunch exited (code %s) before its master answered" % self.launch.poll()
+                        if self.launch.poll() is not None else "master not up after 60 s")
+            procs.stop_launch(self.launch, self.token)
+            self.launch = None
+            if "another process" not in last:
+                break
+        raise RuntimeError("launch failed: %s (see %s)" % (last, self.launch_log))
+
+    # ------------------------------------------------------------------------------------- diagnostics
+    def _died(self):
+        try:
+            with open(self.launch_log) as f:
+                text = f.read()
+        except OSError:
+            return []
+        return DIED_RE.findall(text)
+
+    def _failure_reason(self):
+        code = self.launch.poll()
+        parts = ["launch exited (code %s)" % code]
+        died = self._died()
+        if died:
+            parts.append("died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
+        errs = list(self.errors) or self._log_errors()
+        if errs:
+            parts.append("last error: " + errs[-1])
+        return "; ".join(parts)
+
+    def _log_errors(self):
+        """ERROR / FATAL / exception lines from the node logs of this episode (oldest first)."""
+        lines = []
+        for root, _, files in os.walk(os.path.join(self.ros_home, "log")):
+            for name in sorted(files):
+                if not name.endswith(".log"):
+                    continue
+                try:
+                    with open(os.path.join(root, name), errors="replace") as f:
+                        for line in f:
+                            if re.search(r"\[(ERROR|FATAL)\]|Failed to load nodelet|exception", line):
+                                lines.append(re.sub(r"\x1b\[[0-9;]*m", "", line).strip()[:300])
+                except OSError:
+                    pass
+        return lines[-3:]
+
+    # ------------------------------------------------------------------------------------------ running
+    def run(self):
+        spec = self.spec
+        t0 = time.monotonic()
+        rtf = spec["rtf"] if spec["rtf"] > 0 else 1.0
+        guard_s = spec.get("wall_guard_s") or 60.0 + 4.0 * spec["sim_time_cap_s"] / min(rtf, 1e9)
+        try:
+            self._start()
+        except RuntimeError as e:
+            self.mon.fail(str(e))
+            return self._record(t0, guard_s)
+        import rospy
+        from badgr_msgs.msg import Bumpiness, Collision, Plan, SimGroundTruth
+        from rosgraph_msgs.msg import Log
+        rospy.init_node("badgr_eval_episode", anonymous=True, disable_signals=True)
+        mon = self.mon
+
+        def gt(m):
+            with self.lock:
+                mon.on_ground_truth(m.header.stamp.to_sec(), m.pose.position.x, m.pose.position.y,
+                                    bool(m.in_contact), m.contact_geom, int(m.terrain), bool(m.flipped))
+
+        def plan(m):
+            stamp = m.header.stamp.to_sec()
+            with self.lock:
+                mon.on_plan(stamp if stamp > 0 else mon.t, goal_reached=bool(m.goal_reached),
+                            state=int(getattr(m, "state", 0)), stop_reason=getattr(m, "stop_reason", ""),
+                            rate_hz=float(getattr(m, "rate_hz", 0.0)), goal_distance_m=m.goal_distance_m)
+
+        def bump(m):
+            with self.lock:
+                mon.on_bumpiness(m.header.stamp.to_sec(), m.angular_speed_radps)
+
+        def coll(m):
+            with self.lock:
+                mon.on_collision_event(m.header.stamp.to_sec())
+
+        def log(m):
+            if not m.msg.startswith(("planner:", "sim:")) and m.level < Log.ERROR:
+                return
+            with self.lock:
+                if m.level >= Log.ERROR:
+                    self.errors.append(("%s: %s" % (m.name, m.msg))[:300])
+                mon.on_log(m.header.stamp.to_sec() or mon.t, m.msg)
+
+        subs = [rospy.Subscriber("sim/ground_truth/state", SimGroundTruth, gt, queue_size=200),
+                rospy.Subscriber("planner/plan", Plan, plan, queue_size=50),
+                rospy.Subscriber("events/bumpiness", Bumpiness, bump, queue_size=100),
+                rospy.Subscriber("events/collision", Collision, coll, queue_size=50),
+                rospy.Subscriber("/rosout_agg", Log, log, queue_size=200)]
+        next_died_check = 0.0
+        while True:
+            with self.lock:
+                if mon.outcome is not None:
+                    break
+            now = time.monotonic()
+            if self.launch.poll() is not None:
+                with self.lock:
+                    mon.fail(self._failure_reason())
+                break
+            if now >= next_died_check:
+                died = self._died()
+                if died:
+                    with self.lock:
+                        mon.fail("process died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
+                    break
+                next_died_check = now + 1.0
+            if now - t0 > guard_s:
+                with self.lock:
+                    mon.fail("wall-clock guard: %.0f s of wall time passed (%s)" % (
+                        guard_s, "no plan from the planner" if mon.t_start is None else
+                        "sim time %.1f s of %.0f s" % (mon.sim_time_s(), spec["sim_time_cap_s"])))
+                break
+            time.sleep(0.05)
+        for s in subs:
+            s.unregister()
+        return self._record(t0, guard_s)
+
+    def _record(self, t0, guard_s):
+        spec = self.spec
+        with self.lock:
+            result = self.mon.result()
+        rec = dict(spec["record"])
+        rec.update(result)
+        rec["wall_time_s"] = round(time.monotonic() - t0, 1)
+        rec["wall_guard_s"] = round(guard_s, 1)
+        rec["command"] = " ".join(self.cmd or [])
+        if result["outcome"] == "error":
+            rec["logs"] = self.work
+        return rec
+
+    def stop(self):
+        if self.stopped:
+            return
+        self.stopped = True
+        try:
+            import rospy
+            if rospy.core.is_initialized():
+                rospy.signal_shutdown("episode over")
+        except Exception:   # noqa: B902 (best effort: the processes are ended below in any case)
+            pass
+        procs.stop_launch(self.launch, self.token)
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) != 1:
+        print("usage: python -m badgr_eval.episode SPEC.json", file=sys.stderr)
+        return 2
+    with open(argv[0]) as f:
+        spec = json.load(f)
+    ep = Episode(spec)
+    atexit.register(ep.stop)
+
+    def on_signal(signum, frame):
+        raise Interrupted("signal %d" % signum)
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, on_signal)
+    try:
+        rec = ep.run()
+    except Interrupted:
+        ep.stop()
+        return 130      # no record: a rerun does this episode again
+    ep.stop()
+    ok = rec["outcome"] != "error"
+    write_json_atomic(spec["record_path"], rec)
+    if ok and not spec.get("keep_logs"):
+        shutil.rmtree(ep.work, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

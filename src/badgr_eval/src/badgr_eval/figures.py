@@ -1,0 +1,73 @@
+"""One figure per world like the paper's Figs. 5 and 7: the map from above, every run's path (one colour per
+start/goal pair), a marker per outcome at the path's end, the goal circles; one panel per method."""
+import os
+
+MARKERS = {"goal": ("o", "success"), "collision": ("X", "collision"), "trapped": ("s", "trapped"),
+           "timeout": ("v", "timeout"), "error": ("D", "error")}
+COLOURS = ["#1f77b4", "#d62728", "#9467bd", "#ff7f0e", "#17becf", "#e377c2", "#8c564b", "#bcbd22"]
+
+
+def draw_world(world, records, path, goal_radius_m=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from badgr_sim import render
+    img = render.top_down_map(world, px_per_m=8)
+    sx, sy = world["size_m"]
+    extent = (-sx / 2, sx / 2, -sy / 2, sy / 2)
+    methods = []
+    for r in records:
+        if r["method"] not in methods:
+            methods.append(r["method"])
+    n = len(methods)
+    fig, axes = plt.subplots(1, n, figsize=(4.6 * n, 4.9), squeeze=False)
+    for ax, m in zip(axes[0], methods):
+        ax.imshow(img, extent=extent, origin="upper", interpolation="nearest")
+        recs = [r for r in records if r["method"] == m]
+        ok = sum(1 for r in recs if r["outcome"] == "goal")
+        for r in recs:
+            c = COLOURS[r["pair"] % len(COLOURS)]
+            p = r.get("path") or []
+            if p:
+                xs, ys = zip(*p)
+                ax.plot(xs, ys, "-", color=c, lw=1.3, alpha=0.85)
+                mk = MARKERS.get(r["outcome"], ("D", ""))[0]
+                ax.plot(xs[-1], ys[-1], mk, color=c, mec="k", mew=0.6, ms=6.5)
+        for pair in sorted({r["pair"] for r in recs}):
+            r = next(x for x in recs if x["pair"] == pair)
+            c = COLOURS[pair % len(COLOURS)]
+            rad = goal_radius_m or r.get("goal_radius_m", 2.0)
+            ax.add_patch(plt.Circle((r["goal"]["x"], r["goal"]["y"]), rad, fill=False, color=c, lw=1.6))
+            ax.plot(r["goal"]["x"], r["goal"]["y"], "*", color=c, mec="k", mew=0.5, ms=10)
+            ax.plot(r["start"]["x"], r["start"]["y"], "^", color=c, mec="k", mew=0.5, ms=7)
+        ax.set_title("%s: %d/%d reached" % (m, ok, len(recs)), fontsize=10)
+        ax.set_xlim(extent[0], extent[1])
+        ax.set_ylim(extent[2], extent[3])
+        ax.set_xlabel("x east [m]")
+        ax.set_aspect("equal")
+    axes[0][0].set_ylabel("y north [m]")
+    handles = [Line2D([], [], ls="", marker=mk, color="w", mec="k", label=lab) for mk, lab in MARKERS.values()]
+    handles += [Line2D([], [], ls="", marker="^", color="w", mec="k", label="start"),
+                Line2D([], [], ls="", marker="*", color="w", mec="k", ms=10, label="goal (circle: radius)")]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+    fig.suptitle(records[0]["world"] if records else "", fontsize=11)
+    fig.tight_layout(rect=(0, 0.05, 1, 0.97))
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
+
+
+def draw_all(records, world_files, out_dir):
+    """fig_<world>.png in out_dir for every world of the records whose world YAML is known."""
+    from badgr_sim import world as W
+    out = []
+    for name in sorted({r["world"] for r in records}):
+        if name not in world_files:
+            continue
+        world = W.load(world_files[name])
+        recs = [r for r in records if r["world"] == name]
+        out.append(draw_world(world, recs, os.path.join(out_dir, "fig_%s.png" % name)))
+    return out

@@ -1,0 +1,198 @@
+"""Run an experiment: one worker process per episode (badgr_eval.episode), J side by side, resumable.
+
+Output directory layout:
+    DIR/experiment.yaml          the experiment as given (copied)
+    DIR/worlds/<world>.yaml      every world, saved once, passed to the sim by absolute path
+    DIR/records/<episode>.json   one record per finished episode (written atomically); a rerun skips these
+    DIR/work/<episode>/          launch log, ROS_HOME and planner override while running (kept for errors)
+    DIR/summary.json, DIR/summary.md, DIR/fig_<world>.png   written by summary (run calls it at the end)
+"""
+import atexit
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+import uuid
+
+import yaml
+
+from badgr_eval import experiment as X
+from badgr_eval import procs
+from badgr_eval.episode import write_json_atomic
+
+
+def prepare(exp, out_dir, exp_path=None):
+    """Save worlds and the experiment into out_dir; returns {world name: absolute world YAML path}."""
+    from badgr_sim import world as W
+    os.makedirs(os.path.join(out_dir, "worlds"), exist_ok=True)
+    os.makedirs(os.path.join(out_dir, "records"), exist_ok=True)
+    if exp_path:
+        dst = os.path.join(out_dir, "experiment.yaml")
+        if not os.path.exists(dst) or open(dst).read() != open(exp_path).read():
+            shutil.copyfile(exp_path, dst)
+    files = {}
+    for w in exp["worlds"]:
+        path = os.path.abspath(os.path.join(out_dir, "worlds", "%s.yaml" % w["name"]))
+        if os.path.exists(path):
+            # a resumed run must drive the same world as the records already there
+            if X.world_digest(W.load(path)) != X.world_digest(w["world"]):
+                raise X.ExperimentError("%s differs from world %s of the experiment: use another --out"
+                                        % (path, w["name"]))
+        else:
+            W.save(w["world"], path + ".tmp")
+            os.replace(path + ".tmp", path)
+        files[w["name"]] = path
+    return files
+
+
+def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False):
+    from badgr_sim.geo import LocalTangentPlane
+    method = next(m for m in exp["methods"] if m["name"] == ep["method"])
+    world = next(w for w in exp["worlds"] if w["name"] == ep["world"])
+    work = os.path.abspath(os.path.join(out_dir, "work", ep["id"]))
+    if os.path.isdir(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    launch_args = {k: v for k, v in method["planner"].items() if k in X.PLANNER_LAUNCH_ARGS}
+    override = {k: v for k, v in method["planner"].items() if k not in X.PLANNER_LAUNCH_ARGS}
+    override_file = None
+    if override:
+        override_file = os.path.join(work, "planner_override.yaml")
+        with open(override_file, "w") as f:
+            yaml.safe_dump(override, f)
+    origin = LocalTangentPlane(sim["gps_origin_lat_deg"], sim["gps_origin_lon_deg"])
+    lat, lon, _ = origin.to_geodetic(ep["goal"]["x"], ep["goal"]["y"])
+    target_rate = float(method["planner"].get("rate", exp["planner_rate_hz"]))
+    record = {
+        "schema": 1, "episode": ep["id"], "experiment": exp["name"], "world": ep["world"],
+        "world_file": os.path.join("worlds", "%s.yaml" % ep["world"]), "world_source": world["source"],
+        "world_digest": X.world_digest(world["world"]), "pair": ep["pair"], "run": ep["run"],
+        "start": ep["start"], "goal": ep["goal"], "goal_latlon": [lat, lon], "method": method["name"],
+        "policy": method["policy"], "model": method["model"] or "default", "planner": method["planner"],
+        "noise_seed": ep["noise_seed"], "planner_seed": ep["planner_seed"], "rtf": exp["rtf"],
+        "sim_time_cap_s": exp["sim_time_cap_s"], "goal_radius_m": exp["goal_radius_m"],
+        "gps_allowance_m": exp["gps_allowance_m"], "planner_rate_target_hz": target_rate,
+    }
+    return {
+        "id": ep["id"], "token": "%s:%s" % (run_token, ep["id"]), "work_dir": work,
+        "record_path": os.path.abspath(os.path.join(out_dir, "records", ep["id"] + ".json")),
+        "world_file": world_files[ep["world"]], "start": ep["start"], "goal": ep["goal"],
+        "goal_latlon": [lat, lon], "method": method, "noise_seed": ep["noise_seed"],
+        "planner_seed": ep["planner_seed"], "rtf": exp["rtf"], "sim_time_cap_s": exp["sim_time_cap_s"],
+        "goal_radius_m": exp["goal_radius_m"], "gps_allowance_m": exp["gps_allowance_m"],
+        "trapped_window_s": exp["trapped_window_s"], "trapped_distance_m": exp["trapped_distance_m"],
+        "stale_error_s": exp["stale_error_s"], "detectors": exp["detectors"], "detector": exp["detector"],
+        "launch_args": launch_args, "override_file": override_file, "keep_logs": keep_logs,
+        "record": record,
+    }
+
+
+class Runner:
+    """Runs episodes in worker processes; ends them all on exit or on a signal."""
+
+    def __init__(self, jobs=1):
+        self.jobs = max(1, int(jobs))
+        self.token = "badgr_eval-%d-%s" % (os.getpid(), uuid.uuid4().hex[:8])
+        self.workers = {}
+        self.lock = threading.Lock()
+        self.interrupted = False
+        atexit.register(self.cleanup)
+
+    def install_signals(self):
+        def on_signal(signum, frame):
+            self.interrupted = True
+            self.cleanup()
+            raise SystemExit(128 + signum)
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+            signal.signal(sig, on_signal)
+
+    def cleanup(self):
+        with self.lock:
+            workers = list(self.workers.values())
+        for p in workers:
+            if p.poll() is None:
+                procs.kill_group(p.pid, signal.SIGTERM)   # the worker ends its launch in its finally
+        deadline = time.monotonic() + 40.0
+        for p in workers:
+            while p.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.1)
+            if p.poll() is None:
+                procs.kill_group(p.pid, signal.SIGKILL)
+                p.wait()
+        procs.sweep(self.token, prefix=True)
+
+    def run_one(self, spec):
+        path = os.path.join(spec["work_dir"], "spec.json")
+        with open(path, "w") as f:
+            json.dump(spec, f, indent=1)
+        err_path = os.path.join(spec["work_dir"], "worker.log")
+        env = dict(os.environ, **{procs.TOKEN_VAR: spec["token"]})
+        with open(err_path, "w") as err:
+            p = subprocess.Popen([sys.executable, "-m", "badgr_eval.episode", path], env=env,
+                                 stdout=err, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                 start_new_session=True)
+            with self.lock:
+                self.workers[spec["id"]] = p
+            rc = p.wait()
+            with self.lock:
+                self.workers.pop(spec["id"], None)
+        if self.interrupted:
+            return None
+        if rc != 0 or not os.path.exists(spec["record_path"]):
+            # a crash of the worker itself: recorded as an error so the experiment goes on
+            procs.sweep(spec["token"])
+            try:
+                tail = open(err_path).read().strip().splitlines()[-1][:300]
+            except (OSError, IndexError):
+                tail = ""
+            rec = dict(spec["record"], outcome="error", reason="runner worker exited with code %d: %s"
+                       % (rc, tail), logs=spec["work_dir"])
+            write_json_atomic(spec["record_path"], rec)
+        with open(spec["record_path"]) as f:
+            return json.load(f)
+
+    def run(self, specs, progress=True):
+        from concurrent.futures import ThreadPoolExecutor, as_completed
+        from tqdm import tqdm
+        records = []
+        bar = tqdm(total=len(specs), unit="episode", disable=not progress, dynamic_ncols=True,
+                   file=sys.stderr)
+        with ThreadPoolExecutor(max_workers=self.jobs) as pool:
+            futures = {pool.submit(self.run_one, s): s for s in specs}
+            for fut in as_completed(futures):
+                rec = fut.result()
+                if rec is not None:
+                    records.append(rec)
+                    bar.set_postfix_str("%s: %s" % (rec["episode"], rec["outcome"]), refresh=False)
+                bar.update(1)
+        bar.close()
+        return records
+
+
+def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True):
+    """Run (or resume) the experiment's episodes of this shard; returns (records run now, skipped count)."""
+    sim = X.sim_settings()
+    exp = X.load(exp_path, sim=sim)
+    out_dir = os.path.abspath(out_dir)
+    world_files = prepare(exp, out_dir, exp_path)
+    eps = X.episodes(exp)
+    if shard:
+        eps = X.shard(eps, *shard)
+    todo = [e for e in eps if not os.path.exists(os.path.join(out_dir, "records", e["id"] + ".json"))]
+    skipped = len(eps) - len(todo)
+    print("badgr_eval run: %s: %d episodes%s, %d done before, %d to run, %d jobs, rtf %g -> %s"
+          % (exp["name"], len(eps), " (shard %d/%d)" % shard if shard else "", skipped, len(todo), jobs,
+             exp["rtf"], out_dir), file=sys.stderr)
+    runner = Runner(jobs)
+    runner.install_signals()
+    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs) for e in todo]
+    records = runner.run(specs, progress=progress)
+    runner.cleanup()
+    if summarize:
+        from badgr_eval import summary
+        summary.write([out_dir], out_dir)
+    return records, skipped

@@ -1,0 +1,170 @@
+"""Summary of episode records in the paper's shape: per method counts of each outcome, bumpiness and time
+to goal over the successful runs, success with a Wilson 95 % interval; summary.json, summary.md and one
+figure per world (badgr_eval.figures)."""
+import glob
+import json
+import math
+import os
+import sys
+
+from badgr_eval.outcome import OUTCOMES
+
+Z95 = 1.959963984540054
+
+
+def wilson(k, n, z=Z95):
+    """Wilson score interval (lo, hi) of k successes in n trials; (0, 1) for n = 0."""
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    denom = 1.0 + z * z / n
+    centre = (p + z * z / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def mean_std(values):
+    """(mean, sample std with ddof 1; 0 for one value); (None, None) for none."""
+    vals = [float(v) for v in values if v is not None]
+    if not vals:
+        return None, None
+    m = sum(vals) / len(vals)
+    if len(vals) == 1:
+        return m, 0.0
+    return m, math.sqrt(sum((v - m) ** 2 for v in vals) / (len(vals) - 1))
+
+
+def load_records(dirs):
+    """Records of every DIR/records/*.json (or DIR/*.json); a later duplicate episode id replaces an
+    earlier one only if the earlier is an error. Returns (records sorted by id, {world: world YAML path})."""
+    by_id, worlds = {}, {}
+    for d in dirs:
+        files = sorted(glob.glob(os.path.join(d, "records", "*.json"))) or sorted(glob.glob(os.path.join(d, "*.json")))
+        for path in files:
+            if os.path.basename(path).startswith("summary"):
+                continue
+            with open(path) as f:
+                rec = json.load(f)
+            if "episode" not in rec or "outcome" not in rec:
+                continue
+            old = by_id.get(rec["episode"])
+            if old is None or old["outcome"] == "error":
+                by_id[rec["episode"]] = rec
+            wf = os.path.join(d, rec.get("world_file", ""))
+            if rec.get("world") and os.path.isfile(wf):
+                worlds.setdefault(rec["world"], wf)
+    return [by_id[k] for k in sorted(by_id)], worlds
+
+
+def aggregate(records):
+    """Per-method summary of a list of records (all of one method, or any subset)."""
+    out = {"n": len(records)}
+    for o in OUTCOMES:
+        out[o] = sum(1 for r in records if r["outcome"] == o)
+    out["success"] = out.pop("goal")
+    ok = [r for r in records if r["outcome"] == "goal"]
+    out["success_gt"] = sum(1 for r in ok if r.get("success_gt"))
+    lo, hi = wilson(out["success"], out["n"])
+    out["success_wilson95"] = [round(lo, 4), round(hi, 4)]
+    bm, bs = mean_std(r.get("bumpiness_mean_radps") for r in ok)
+    out["bumpiness_mean"], out["bumpiness_std"] = _r(bm, 4), _r(bs, 4)
+    tm, ts = mean_std(r.get("time_to_goal_s") for r in ok)
+    out["time_to_goal_mean"], out["time_to_goal_std"] = _r(tm, 2), _r(ts, 2)
+    gd, _ = mean_std(r.get("goal_true_distance_m") for r in ok)
+    out["goal_true_distance_mean_m"] = _r(gd, 2)
+    fr = {}
+    for r in ok:
+        for k, v in (r.get("terrain_fraction") or {}).items():
+            fr[k] = fr.get(k, 0.0) + v / len(ok)
+    out["terrain_fraction_success"] = {k: round(v, 3) for k, v in sorted(fr.items())}
+    rates = [r.get("planner_rate_hz") for r in records if r.get("planner_rate_hz")]
+    out["planner_rate_min_hz"] = _r(min(rates), 2) if rates else None
+    targets = [r.get("planner_rate_target_hz") for r in records if r.get("planner_rate_target_hz")]
+    out["planner_rate_target_hz"] = targets[0] if targets else None
+    out["stale_input_stops"] = sum(r.get("stale_input_stops", 0) or 0 for r in records)
+    return out
+
+
+def summarize(records):
+    methods, by_world = {}, {}
+    order = []
+    for r in records:
+        if r["method"] not in order:
+            order.append(r["method"])
+    for m in order:
+        methods[m] = aggregate([r for r in records if r["method"] == m])
+    for w in sorted({r["world"] for r in records}):
+        by_world[w] = {m: aggregate([r for r in records if r["method"] == m and r["world"] == w])
+                       for m in order if any(r["method"] == m and r["world"] == w for r in records)}
+    errors = [{"episode": r["episode"], "reason": r.get("reason", "")} for r in records if r["outcome"] == "error"]
+    return {"experiments": sorted({r.get("experiment", "") for r in records}), "episodes": len(records),
+            "methods": methods, "by_world": by_world, "errors": errors}
+
+
+def _fmt(v, nd=3, pm=None):
+    if v is None:
+        return "-"
+    s = "%.*f" % (nd, v)
+    if pm is not None:
+        s += " +- %.*f" % (nd, pm)
+    return s
+
+
+def _table(rows):
+    head = ("| method | n | success (Wilson 95 %) | success by ground truth | collision | trapped | timeout "
+            "| error | bumpiness, successful [rad/s] | time to goal [s] | planner rate min/target [Hz] |")
+    lines = [head, "|" + "---|" * 11]
+    for name, s in rows.items():
+        lo, hi = s["success_wilson95"]
+        rate = "-" if s["planner_rate_min_hz"] is None else "%.1f / %g" % (s["planner_rate_min_hz"],
+                                                                           s["planner_rate_target_hz"] or 0)
+        lines.append("| %s | %d | %d/%d (%.2f-%.2f) | %d/%d | %d | %d | %d | %d | %s | %s | %s |" % (
+            name, s["n"], s["success"], s["n"], lo, hi, s["success_gt"], s["n"], s["collision"], s["trapped"],
+            s["timeout"], s["error"], _fmt(s["bumpiness_mean"], 3, s["bumpiness_std"]),
+            _fmt(s["time_to_goal_mean"], 1, s["time_to_goal_std"]), rate))
+    return lines
+
+
+def markdown(summ, figures=()):
+    lines = ["# Experiment summary: %s" % ", ".join(summ["experiments"]), "",
+             "%d episodes. success = the planner reported the goal; success by ground truth = also within the "
+             "goal radius + GPS allowance of the true goal (see the record's goal_radius_m, gps_allowance_m). "
+             "Bumpiness: mean over successful runs of each run's mean events/bumpiness angular_speed_radps "
+             "(+- sample std); time to goal likewise." % summ["episodes"], "", "## All worlds", ""]
+    lines += _table(summ["methods"])
+    for w, rows in summ["by_world"].items():
+        lines += ["", "## %s" % w, ""] + _table(rows)
+        for f in figures:
+            if os.path.basename(f) == "fig_%s.png" % w:
+                lines += ["", "![%s](%s)" % (w, os.path.basename(f))]
+    slow = [(m, s) for m, s in summ["methods"].items() if s["planner_rate_min_hz"] and s["planner_rate_target_hz"]
+            and s["planner_rate_min_hz"] < 0.9 * s["planner_rate_target_hz"]]
+    for m, s in slow:
+        lines += ["", "**Warning**: %s's planner fell to %.1f Hz of sim time (target %g Hz): lower rtf."
+                  % (m, s["planner_rate_min_hz"], s["planner_rate_target_hz"])]
+    if summ["errors"]:
+        lines += ["", "## Errors", ""] + ["- %s: %s" % (e["episode"], e["reason"]) for e in summ["errors"]]
+    return "\n".join(lines) + "\n"
+
+
+def write(dirs, out_dir, figures=True):
+    from badgr_eval.episode import write_json_atomic
+    records, worlds = load_records(dirs)
+    os.makedirs(out_dir, exist_ok=True)
+    summ = summarize(records)
+    figs = []
+    if figures and records:
+        from badgr_eval import figures as F
+        figs = F.draw_all(records, worlds, out_dir)
+    write_json_atomic(os.path.join(out_dir, "summary.json"), summ)
+    md = markdown(summ, figs)
+    tmp = os.path.join(out_dir, "summary.md.tmp")
+    with open(tmp, "w") as f:
+        f.write(md)
+    os.replace(tmp, os.path.join(out_dir, "summary.md"))
+    print(md, file=sys.stdout)
+    return summ
+
+
+def _r(v, nd):
+    return None if v is None else round(v, nd)
