@@ -22,7 +22,10 @@ import time
 from badgr_eval import procs
 from badgr_eval.outcome import EpisodeMonitor
 
-DIED_RE = re.compile(r"\[([^\]]+)\] process has died \[pid (\d+), exit code (-?\d+)")
+# roslaunch's lines for a node that died: "[name-N] process has died [pid P, exit code C, ..." and, for a
+# required node, "REQUIRED process [name-N] has died!" followed by "process has died [pid P, exit code C, ..."
+DIED_RE = re.compile(r"(?:\[([^\]]+)\] |REQUIRED process \[([^\]]+)\] has died!\s*)"
+                     r"process has died \[pid (\d+), exit code (-?\d+)")
 
 
 class Interrupted(Exception):
@@ -134,7 +137,7 @@ class Episode:
                 text = f.read()
         except OSError:
             return []
-        return DIED_RE.findall(text)
+        return [(a or b, pid, code) for a, b, pid, code in DIED_RE.findall(text)]
 
     def _failure_reason(self):
         code = self.launch.poll()
@@ -198,7 +201,7 @@ class Episode:
 
         def coll(m):
             with self.lock:
-                mon.on_collision_event(m.header.stamp.to_sec())
+                mon.on_collision_event(m.header.stamp.to_sec(), bool(m.collision))
 
         def log(m):
             if not m.msg.startswith(("planner:", "sim:")) and m.level < Log.ERROR:

@@ -13,7 +13,8 @@ def draw_world(world, records, path, goal_radius_m=None):
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
     from badgr_sim import render
-    img = render.top_down_map(world, px_per_m=8)
+    shown = dict(world, start={"x": 1e6, "y": 1e6, "yaw": 0.0})   # no arrow at the world's own start pose
+    img = render.top_down_map(shown, px_per_m=8)
     sx, sy = world["size_m"]
     extent = (-sx / 2, sx / 2, -sy / 2, sy / 2)
     methods = []
@@ -50,9 +51,9 @@ def draw_world(world, records, path, goal_radius_m=None):
     handles = [Line2D([], [], ls="", marker=mk, color="w", mec="k", label=lab) for mk, lab in MARKERS.values()]
     handles += [Line2D([], [], ls="", marker="^", color="w", mec="k", label="start"),
                 Line2D([], [], ls="", marker="*", color="w", mec="k", ms=10, label="goal (circle: radius)")]
-    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False)
     fig.suptitle(records[0]["world"] if records else "", fontsize=11)
-    fig.tight_layout(rect=(0, 0.05, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.09, 1, 0.97))
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=110)
     plt.close(fig)

@@ -59,6 +59,8 @@ class EpisodeMonitor:
         self.time_to_goal_s = None
         self._window = collections.deque()   # (t, x, y) every 0.25 s of sim time
         self._last_terrain = None
+        self._detector_on = False
+        self._slot = 0
 
     # ------------------------------------------------------------------------------------------ inputs
     def on_ground_truth(self, t, x, y, in_contact=False, contact_geom="", terrain=0, flipped=False):
@@ -79,7 +81,9 @@ class EpisodeMonitor:
             # the segment's length is counted on the terrain under its end point
             self.terrain_m[TERRAIN_NAMES.get(int(terrain), str(terrain))] += d
         self.pose = (x, y)
-        if not self._window or t - self._window[-1][0] >= 0.25:
+        slot = int((t - self.t_start) / 0.25 + 1e-6)   # one sample per 0.25 s slot of sim time
+        if slot != self._slot:
+            self._slot = slot
             self._window.append((t, x, y))
         if in_contact:
             self.collisions.append({"t_s": round(t - self.t_start, 3), "x": round(x, 3), "y": round(y, 3),
@@ -98,6 +102,8 @@ class EpisodeMonitor:
             t = self.t
         if t is None:
             return
+        if self.t is None:
+            self.t = t
         if self.t_start is None:
             self.t_start = t
             if self.pose is not None:
@@ -108,6 +114,7 @@ class EpisodeMonitor:
         if rate_hz and rate_hz > 0:
             self.reported_rates.append(float(rate_hz))
         if goal_reached or state == STATE_GOAL_REACHED:
+            self.t = max(self.t if self.t is not None else t, t)
             self.goal_true_distance_m = self.true_distance()
             self.time_to_goal_s = t - self.t_start
             return self._decide("goal", "planner reported goal reached (GPS %.2f m, true %.2f m)"
@@ -143,9 +150,11 @@ class EpisodeMonitor:
         if self.outcome is None and self.t_start is not None:
             self.bumpiness.append(float(angular_speed_radps))
 
-    def on_collision_event(self, t):
-        if self.outcome is None and self.t_start is not None:
+    def on_collision_event(self, t, collision=True):
+        """events/collision: the detectors' reports; onsets of collision = true are counted."""
+        if self.outcome is None and self.t_start is not None and collision and not self._detector_on:
             self.collision_events += 1
+        self._detector_on = bool(collision)
 
     def fail(self, reason):
         """An error found by the shell (process died, launch failed, wall-clock guard)."""

@@ -1,0 +1,342 @@
+"""badgr_eval's ROS-free core: experiment validation, seeds, sharding, outcome classification from
+synthetic ground truth, summary arithmetic, the pair generator."""
+import math
+
+import pytest
+
+from badgr_eval import experiment as X
+from badgr_eval import pairs as P
+from badgr_eval import summary as S
+from badgr_eval.outcome import (STATE_PLANNING, STATE_RECOVERING, STATE_STOPPED, STATE_TRAPPED,
+                                EpisodeMonitor)
+from badgr_sim import world as W
+
+SIM = {"gps_origin_lat_deg": 37.915021, "gps_origin_lon_deg": -122.334439, "gps_noise_m": 0.5,
+       "gps_bias_m": 1.0}
+PLANNER = {"rate": 4.0, "goal_radius_m": 2.0, "alpha_bumpy": 1.0, "alpha_pos": 1.0, "gamma": 50.0}
+
+
+def minimal(**over):
+    raw = {"worlds": [{"type": "empty", "seed": 0, "pairs": [{"start": [0, 0, 0], "goal": [6, 0]}]}],
+           "methods": [{"name": "naive", "policy": "naive"}]}
+    raw.update(over)
+    return raw
+
+
+def check(raw, **kw):
+    return X.validate(raw, sim=SIM, planner=PLANNER, **kw)
+
+
+# ------------------------------------------------------------------------------------------- validation
+def test_minimal_experiment_gets_documented_defaults():
+    exp = check(minimal())
+    assert exp["runs"] == 1 and exp["sim_time_cap_s"] == 120.0 and exp["rtf"] == 2.0
+    assert exp["goal_radius_m"] == 2.0                     # the planner's goal_radius_m
+    # 95 % radius of the GPS error: hypot(0.5, 1.0) = 1.1180 m per axis, * sqrt(-2 ln 0.05) = 2.4477
+    assert exp["gps_allowance_m"] == pytest.approx(2.737, abs=1e-3)
+    assert exp["worlds"][0]["name"] == "empty_0"
+    assert exp["worlds"][0]["pairs"][0] == {"start": {"x": 0.0, "y": 0.0, "yaw": 0.0},
+                                           "goal": {"x": 6.0, "y": 0.0}, "note": ""}
+
+
+@pytest.mark.parametrize("raw, key", [
+    (minimal(runz=3), "runz"),
+    (minimal(runs=0), "runs"),
+    (minimal(rtf="fast"), "rtf"),
+    (minimal(worlds=[]), "worlds"),
+    (minimal(worlds=[{"type": "moon", "pairs": [{"start": [0, 0], "goal": [6, 0]}]}]), "worlds[0].type"),
+    (minimal(worlds=[{"type": "empty", "world": "a.yaml", "pairs": []}]), "worlds[0]"),
+    (minimal(worlds=[{"type": "empty", "pairs": [{"start": [0, 0, 0], "goal": "far"}]}]),
+     "worlds[0].pairs[0].goal"),
+    (minimal(worlds=[{"type": "empty", "pairs": [{"start": {"x": 0}, "goal": [6, 0]}]}]),
+     "worlds[0].pairs[0].start.y"),
+    (minimal(worlds=[{"type": "wall", "pairs": [{"start": [0, 0, 0], "goal": [3.1, 0]}]}]),
+     "worlds[0].pairs[0].goal"),                              # inside the wall
+    (minimal(worlds=[{"type": "thick_grass", "pairs": [{"start": [4, 0, 0], "goal": [-4, 0]}]}]),
+     "worlds[0].pairs[0].start"),                             # on thick grass
+    (minimal(methods=[{"name": "x", "policy": "teleport"}]), "methods[0].policy"),
+    (minimal(methods=[{"policy": "naive", "planner": {"seed": 3}}]), "methods[0].planner.seed"),
+    (minimal(methods=[{"policy": "naive", "planner": {"gama": 3}}]), "methods[0].planner.gama"),
+    (minimal(methods=[{"policy": "naive"}, {"policy": "naive"}]), "methods[1].name"),
+    (minimal(detector="sonar"), "detector"),
+])
+def test_bad_key_gives_one_line_naming_it(raw, key):
+    with pytest.raises(X.ExperimentError) as e:
+        check(raw)
+    msg = str(e.value)
+    assert "\n" not in msg
+    assert msg.startswith(key + ":") or msg.startswith(key + "."), msg
+
+
+def test_world_yaml_path_is_relative_to_the_experiment_file(tmp_path):
+    (tmp_path / "w").mkdir()
+    W.save(W.generate("wall", 0), str(tmp_path / "w" / "mywall.yaml"))
+    (tmp_path / "e.yaml").write_text(
+        "worlds:\n  - world: w/mywall.yaml\n    pairs: [{start: [0, 0, 0], goal: [-4, 0]}]\n"
+        "methods: [{policy: naive, model: m/model.pt}]\n")
+    exp = X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
+    assert exp["name"] == "e"
+    assert exp["worlds"][0]["name"] == "mywall"
+    assert exp["worlds"][0]["source"]["world"] == str(tmp_path / "w" / "mywall.yaml")
+    assert exp["methods"][0]["model"] == str(tmp_path / "m" / "model.pt")
+
+
+def test_load_prefixes_the_file_name(tmp_path):
+    (tmp_path / "e.yaml").write_text("worlds: 3\nmethods: []\n")
+    with pytest.raises(X.ExperimentError, match=r"e.yaml: worlds: expected a non-empty list"):
+        X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
+
+
+# ---------------------------------------------------------------------------------------- seeds, shards
+def test_seeds_depend_on_the_run_only():
+    exp = check(minimal(runs=3, seed=100, methods=[{"policy": "naive"}, {"policy": "lidar"}],
+                        worlds=[{"type": "empty", "pairs": [{"start": [0, 0, 0], "goal": [6, 0]},
+                                                            {"start": [0, 0, 0], "goal": [-6, 0]}]}]))
+    eps = X.episodes(exp)
+    assert len(eps) == 2 * 3 * 2
+    assert len({e["id"] for e in eps}) == len(eps)
+    for e in eps:
+        assert (e["noise_seed"], e["planner_seed"]) == (101 + e["run"], 10101 + e["run"])
+    # runs differ in both seeds; noise and planner streams never share a seed within an experiment
+    seeds = [X.derive_seeds(0, r) for r in range(50)]
+    assert len({s[0] for s in seeds}) == 50 and not ({s[0] for s in seeds} & {s[1] for s in seeds})
+    assert X.episodes(exp) == eps                              # deterministic
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 7, 30])
+def test_shards_partition_the_episodes(n):
+    items = list(range(25))
+    shards = [X.shard(items, k, n) for k in range(1, n + 1)]
+    assert sorted(sum(shards, [])) == items
+    assert sum(len(s) for s in shards) == len(items)
+    assert max(len(s) for s in shards) - min(len(s) for s in shards) <= 1
+    assert shards == [X.shard(items, k, n) for k in range(1, n + 1)]
+
+
+@pytest.mark.parametrize("text", ["0/3", "4/3", "1", "a/b", "1/0", ""])
+def test_bad_shard(text):
+    with pytest.raises(X.ExperimentError, match="--shard"):
+        X.parse_shard(text)
+
+
+# ----------------------------------------------------------------------------------------------- outcome
+def drive(mon, t0, t1, v=(1.0, 0.0), p0=(0.0, 0.0), hz=50.0, **gt):
+    """Ground truth at hz from t0 to t1 moving at v [m/s] from p0; returns the last position."""
+    n = int(round((t1 - t0) * hz))
+    x, y = p0
+    for i in range(n + 1):
+        t = t0 + i / hz
+        x, y = p0[0] + v[0] * (t - t0), p0[1] + v[1] * (t - t0)
+        mon.on_ground_truth(t, x, y, **gt)
+    return x, y
+
+
+def plans(mon, t0, t1, hz=4.0, **kw):
+    n = int(round((t1 - t0) * hz))
+    for i in range(n):
+        mon.on_plan(t0 + i / hz, **kw)
+
+
+def test_goal_records_true_distance_time_path_and_terrain():
+    mon = EpisodeMonitor((10.0, 0.0), goal_radius_m=2.0, gps_allowance_m=1.0)
+    drive(mon, 0.0, 1.0, v=(0, 0))            # before the planner's first plan: not part of the episode
+    mon.on_plan(1.0)
+    x, _ = drive(mon, 1.0, 3.0, terrain=0)    # 2 m on concrete
+    drive(mon, 3.0, 8.0, p0=(x, 0.0), terrain=1)   # 5 m on grass
+    mon.on_bumpiness(4.0, 0.1)
+    mon.on_bumpiness(5.0, 0.3)
+    mon.on_plan(8.0, goal_reached=True, goal_distance_m=1.9)
+    r = mon.result()
+    assert r["outcome"] == "goal"
+    assert r["goal_true_distance_m"] == pytest.approx(3.0, abs=0.01)   # at x = 7: 10 - 7
+    assert r["success_gt"] is True                                   # 3.0 <= 2.0 + 1.0
+    assert r["time_to_goal_s"] == pytest.approx(7.0)
+    assert r["path_length_m"] == pytest.approx(7.0, abs=0.05)
+    assert r["terrain_fraction"]["concrete"] == pytest.approx(2 / 7, abs=0.02)
+    assert r["terrain_fraction"]["grass"] == pytest.approx(5 / 7, abs=0.02)
+    assert r["bumpiness_mean_radps"] == pytest.approx(0.2)
+    assert r["path"][0] == [0.0, 0.0] and r["path"][-1] == [7.0, 0.0]
+    assert all(0.099 < math.hypot(b[0] - a[0], b[1] - a[1]) < 0.13 for a, b in zip(r["path"], r["path"][1:]))
+    mon.on_ground_truth(9.0, 8.0, 0.0, in_contact=True)                # after the outcome: ignored
+    assert mon.result()["outcome"] == "goal"
+
+
+def test_goal_far_from_the_true_goal_is_not_a_ground_truth_success():
+    mon = EpisodeMonitor((10.0, 0.0), goal_radius_m=2.0, gps_allowance_m=1.0)
+    mon.on_plan(0.0)
+    drive(mon, 0.0, 5.0)
+    mon.on_plan(5.0, state=3)                 # STATE_GOAL_REACHED alone counts too
+    r = mon.result()
+    assert r["outcome"] == "goal" and r["goal_true_distance_m"] == pytest.approx(5.0)
+    assert r["success_gt"] is False           # 5.0 > 2.0 + 1.0
+
+
+def test_first_contact_is_a_collision():
+    mon = EpisodeMonitor((10.0, 0.0))
+    mon.on_plan(0.0)
+    x, _ = drive(mon, 0.0, 2.0)
+    mon.on_ground_truth(2.02, x, 0.0, in_contact=True, contact_geom="wall")
+    r = mon.result()
+    assert r["outcome"] == "collision" and "wall" in r["reason"]
+    assert r["collisions"] == [{"t_s": 2.02, "x": 2.0, "y": 0.0, "geom": "wall"}]
+    assert r["sim_time_s"] == pytest.approx(2.02)
+
+
+def test_flip_is_a_collision():
+    mon = EpisodeMonitor((10.0, 0.0))
+    mon.on_plan(0.0)
+    drive(mon, 0.0, 1.0)
+    mon.on_ground_truth(1.1, 1.0, 0.0, flipped=True)
+    assert mon.outcome == "collision" and "flipped" in mon.reason
+
+
+def test_standing_still_for_the_window_is_trapped_but_slow_progress_is_not():
+    mon = EpisodeMonitor((30.0, 0.0), trapped_window_s=20.0, trapped_distance_m=0.5)
+    mon.on_plan(0.0)
+    x, _ = drive(mon, 0.0, 3.0)                      # 3 m, then stuck at x = 3
+    drive(mon, 3.0, 22.4, v=(0, 0), p0=(x, 0.0))
+    assert mon.outcome is None      # at 22.4 s: at 2.4 s it was at x = 2.4, 0.6 m from x = 3 now
+    drive(mon, 22.4, 23.5, v=(0, 0), p0=(x, 0.0))
+    # first 20-s window with less than 0.5 m: from t = 2.75 s (x = 2.75, sampled every 0.25 s) to 22.75 s
+    assert mon.outcome == "trapped" and "20 s" in mon.reason
+    assert mon.result()["sim_time_s"] == pytest.approx(22.75, abs=0.05)
+
+    slow = EpisodeMonitor((30.0, 0.0), trapped_window_s=20.0, trapped_distance_m=0.5, sim_time_cap_s=100.0)
+    slow.on_plan(0.0)
+    drive(slow, 0.0, 60.0, v=(0.03, 0.0))            # 0.6 m per 20 s > 0.5 m
+    assert slow.outcome is None
+
+
+def test_planner_declared_trapped_by_state_or_log():
+    mon = EpisodeMonitor((30.0, 0.0))
+    mon.on_plan(0.0)
+    drive(mon, 0.0, 1.0)
+    mon.on_plan(1.0, state=STATE_TRAPPED, stop_reason="no free path after a full turn")
+    assert mon.outcome == "trapped" and "full turn" in mon.reason
+    old = EpisodeMonitor((30.0, 0.0))
+    old.on_plan(0.0)
+    drive(old, 0.0, 1.0)
+    old.on_log(1.0, "planner: trapped: no collision-free path after a full rotation; stopped")
+    assert old.outcome == "trapped"
+
+
+def test_recoveries_are_counted_once_per_episode_of_recovery():
+    mon = EpisodeMonitor((30.0, 0.0))
+    for t, s in ((0.0, STATE_PLANNING), (0.25, STATE_RECOVERING), (0.5, STATE_RECOVERING), (0.75, STATE_PLANNING),
+                 (1.0, STATE_RECOVERING)):
+        mon.on_plan(t, state=s)
+    assert mon.result()["recoveries"] == 2
+
+
+def test_timeout_at_the_sim_time_cap():
+    mon = EpisodeMonitor((100.0, 0.0), sim_time_cap_s=30.0)
+    mon.on_plan(5.0)
+    drive(mon, 5.0, 34.9, v=(0.5, 0.0))
+    assert mon.outcome is None
+    drive(mon, 34.9, 35.1, v=(0.5, 0.0), p0=(14.95, 0.0))
+    assert mon.outcome == "timeout" and mon.result()["sim_time_s"] == pytest.approx(30.0, abs=0.05)
+
+
+def test_stale_inputs_for_long_are_an_error_and_short_stops_are_counted():
+    mon = EpisodeMonitor((100.0, 0.0), stale_error_s=10.0)
+    plans(mon, 0.0, 2.0)
+    mon.on_plan(2.0, state=STATE_STOPPED, stop_reason="stale inputs: camera 0.8 s")
+    mon.on_plan(3.0, state=STATE_STOPPED, stop_reason="stale inputs: camera 1.8 s")
+    plans(mon, 3.5, 5.0)                              # fresh again: one stop
+    assert mon.outcome is None and mon.result()["stale_input_stops"] == 1
+    mon.on_plan(5.0, state=STATE_STOPPED, stop_reason="stale inputs: gps 1.6 s")
+    drive(mon, 5.0, 15.1, v=(0.0, 0.0))
+    assert mon.outcome == "error" and "stale inputs for 10.0 s" in mon.reason and "gps" in mon.reason
+    assert mon.result()["stale_input_stops"] == 2
+
+
+def test_stale_inputs_from_the_log_while_plan_state_is_not_filled_in():
+    mon = EpisodeMonitor((100.0, 0.0), stale_error_s=10.0)
+    plans(mon, 0.0, 1.0)
+    for t in (1.0, 3.0, 5.0, 7.0, 9.0, 11.0):        # the planner's warning, throttled to one per 2 s
+        mon.on_log(t, "planner: stopped: stale inputs: camera 2.0 s old (max 0.5 s)")
+    assert mon.outcome == "error" and "camera" in mon.reason
+
+
+def test_planner_rate_from_plan_stamps():
+    mon = EpisodeMonitor((100.0, 0.0))
+    plans(mon, 0.0, 10.0, hz=2.5)                     # 25 plans over 9.6 s: 24 / 9.6 = 2.5 Hz
+    assert mon.planner_rate_hz() == pytest.approx(2.5)
+
+
+# ------------------------------------------------------------------------------------------------ summary
+def test_wilson_interval_by_hand():
+    # k = 5, n = 25, z = 1.96: p = 0.2, z^2 = 3.8416; centre = (0.2 + 3.8416 / 50) / (1 + 3.8416 / 25)
+    # = 0.276832 / 1.153664 = 0.239959; half = 1.96 sqrt(0.2 * 0.8 / 25 + 3.8416 / 2500) / 1.153664
+    # = 1.96 * sqrt(0.0064 + 0.00153664) / 1.153664 = 1.96 * 0.089089 / 1.153664 = 0.151358
+    lo, hi = S.wilson(5, 25)
+    assert lo == pytest.approx(0.0886, abs=5e-4) and hi == pytest.approx(0.3913, abs=5e-4)
+    # k = n = 25: centre = (1 + 0.076832) / 1.153664 = 0.933403, half = 1.96 * sqrt(0.00153664) / 1.153664
+    # = 0.066597: (0.8668, 1)
+    lo, hi = S.wilson(25, 25)
+    assert lo == pytest.approx(0.8668, abs=5e-4) and hi == pytest.approx(1.0)
+    assert S.wilson(0, 0) == (0.0, 1.0)
+
+
+def rec(method, outcome, bump=None, ttg=None, gt=True, world="w"):
+    return {"episode": "%s_%s_%s" % (method, outcome, bump), "method": method, "world": world, "outcome": outcome,
+            "bumpiness_mean_radps": bump, "time_to_goal_s": ttg, "success_gt": gt, "experiment": "e"}
+
+
+def test_summary_counts_and_means_over_successful_runs():
+    recs = [rec("a", "goal", 0.1, 10.0), rec("a", "goal", 0.3, 20.0, gt=False), rec("a", "collision", 0.9),
+            rec("a", "trapped"), rec("a", "timeout"), rec("a", "error"), rec("b", "goal", 0.2, 5.0)]
+    s = S.summarize(recs)
+    a = s["methods"]["a"]
+    assert {k: a[k] for k in ("n", "success", "collision", "trapped", "timeout", "error", "success_gt")} == \
+        {"n": 6, "success": 2, "collision": 1, "trapped": 1, "timeout": 1, "error": 1, "success_gt": 1}
+    # bumpiness over the two successes: mean 0.2, sample std sqrt(((0.1-0.2)^2 + (0.3-0.2)^2) / 1) = 0.1414
+    assert a["bumpiness_mean"] == pytest.approx(0.2) and a["bumpiness_std"] == pytest.approx(0.1414, abs=1e-4)
+    assert a["time_to_goal_mean"] == pytest.approx(15.0)
+    assert s["methods"]["b"]["bumpiness_std"] == 0.0 and s["methods"]["b"]["n"] == 1
+    assert list(s["methods"]) == ["a", "b"] and s["errors"][0]["episode"].startswith("a_error")
+    md = S.markdown(s)
+    assert "| a | 6 | 2/6 (0.10-0.70) | 1/6 | 1 | 1 | 1 | 1 | 0.200 +- 0.141 | 15.0 +- 7.1 |" in md
+
+
+# -------------------------------------------------------------------------------------------------- pairs
+@pytest.fixture(scope="module")
+def offroad():
+    w = W.generate("offroad", 3)
+    return w, P.propose(w, n=4, seed=3)
+
+
+def test_offroad_pairs_are_hard_and_valid(offroad):
+    world, pairs = offroad
+    assert len(pairs) == 4
+    terrain = W.terrain_map(world)
+    for p in pairs:
+        (sx, sy, syaw), (gx, gy) = p["start"], p["goal"]
+        d = math.hypot(gx - sx, gy - sy)
+        assert 20.0 - 0.3 <= d <= 35.0 + 0.3
+        assert W.is_free(world, sx, sy, terrain=terrain) and W.is_free(world, gx, gy, terrain=terrain)
+        assert syaw == pytest.approx(math.atan2(gy - sy, gx - sx), abs=1e-3)    # facing the goal
+        prof = P.line_profile(world, terrain, (sx, sy), (gx, gy))
+        assert prof["obstacles"] or prof["terrain"].get("thick_grass", 0) >= 0.04
+        assert p["free_route_m"] >= d - 0.5                                     # a route exists
+    starts = [p["start"] for p in pairs]
+    assert all(math.hypot(a[0] - b[0], a[1] - b[1]) >= 4.0 for i, a in enumerate(starts) for b in starts[:i])
+
+
+def test_pairs_are_deterministic_per_seed(offroad):
+    world, pairs = offroad
+    assert P.propose(world, n=4, seed=3) == pairs
+    assert P.propose(world, n=4, seed=4) != pairs
+
+
+def test_urban_pairs_have_a_paved_and_a_grass_route():
+    world = W.generate("urban", 11)
+    pairs = P.propose(world, n=3, seed=11)
+    assert len(pairs) == 3
+    terrain = W.terrain_map(world)
+    for p in pairs:
+        (sx, sy, _), (gx, gy) = p["start"], p["goal"]
+        for x, y in ((sx, sy), (gx, gy)):
+            assert P.terrain_at(world, terrain, x, y) == W.CONCRETE
+        assert P.line_profile(world, terrain, (sx, sy), (gx, gy))["terrain"]["grass"] >= 0.2
+        assert p["paved_route_m"] >= math.hypot(gx - sx, gy - sy) - 0.5
