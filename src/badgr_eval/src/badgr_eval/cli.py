@@ -88,10 +88,10 @@ def pairs_main(argv=None):
         return 2
     found = P.propose(world, n=args.n, seed=args.seed, min_m=args.min_m, max_m=args.max_m)
     if args.world.endswith((".yaml", ".yml")):
-        head = {"world": args.world}
+        lines = ["- world: %s" % yaml.safe_dump(args.world).splitlines()[0]]
     else:
-        head = {"type": args.world, "seed": args.seed}
-    lines = ["- " + yaml.safe_dump(head, default_flow_style=True).strip().strip("{}"), "  pairs:"]
+        lines = ["- type: %s" % args.world, "  seed: %d" % args.seed]
+    lines.append("  pairs:")
     for p in found:
         lines.append("    - {start: [%g, %g, %g], goal: [%g, %g]}  # %s" % (tuple(p["start"]) + tuple(p["goal"])
                                                                           + (P.note(p),)))

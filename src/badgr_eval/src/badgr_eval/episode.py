@@ -139,12 +139,12 @@ class Episode:
             return []
         return [(a or b, pid, code) for a, b, pid, code in DIED_RE.findall(text)]
 
-    def _failure_reason(self):
+    def _failure_reason(self, died=None):
         code = self.launch.poll()
-        parts = ["launch exited (code %s)" % code]
-        died = self._died()
+        parts = ["launch exited (code %s)" % code] if code is not None else []
+        died = died or self._died()
         if died:
-            parts.append("died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
+            parts.append("process died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
         errs = list(self.errors) or self._log_errors()
         if errs:
             parts.append("last error: " + errs[-1])
@@ -229,8 +229,9 @@ class Episode:
             if now >= next_died_check:
                 died = self._died()
                 if died:
+                    time.sleep(0.5)     # the dying node's last /rosout lines
                     with self.lock:
-                        mon.fail("process died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
+                        mon.fail(self._failure_reason(died))
                     break
                 next_died_check = now + 1.0
             if now - t0 > guard_s:
