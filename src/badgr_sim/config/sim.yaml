@@ -1,13 +1,14 @@
 # Simulator parameters not exposed as launch args (names = badgr_sim.simulator.SimConfig fields, units in
 # the names). Launch args override camera/LIDAR/IMU/odometry/GPS/compass rates, camera size and GPS origin.
 timestep_s: 0.005              # physics step [s]
+wheel_friction_timeconst_s: 0.5  # wheel-ground friction reference time constant (see README) [s]
 control_rate_hz: 100.0         # stepping loop and /clock rate [Hz]
 max_linear_mps: 2.0            # |cmd_vel.linear.x| is clipped to this [m/s]
 max_angular_radps: 4.0         # |cmd_vel.angular.z| is clipped to this [rad/s]
 accel_linear_mps2: 3.0         # ramp limit of the linear setpoint [m/s^2]
 accel_angular_radps2: 6.0      # ramp limit of the angular setpoint [rad/s^2]
 cmd_timeout_s: 0.5             # stop when the newest cmd_vel is older than this [s]
-track_multiplier: 3.6          # skid-steer effective track / geometric track (calibrated, see README) [-]
+track_multiplier: 2.2          # skid-steer effective track / geometric track (calibrated, see README) [-]
 wheel_torque_nm: 6.0           # motor torque limit per wheel [N m]
 thick_grass_torque_nm: 9.0     # resistance per wheel pushing into fresh thick grass [N m]
 thick_grass_ramp_m: 0.4        # resistance ramps from 0 at a patch edge to full this deep [m]

@@ -6,9 +6,11 @@
 * the head-on wall collision at 1 m/s: time of first contact, peak deceleration, body speed and wheel
   (odometry) speed after the impact, gyro magnitude before/after;
 * the thick-grass stall: final speed, odometry speed and how far into the patch the robot got;
-* achieved yaw rate for commanded yaw rates (skid-steer calibration).
+* achieved yaw rate for commanded yaw rates (skid-steer calibration);
+* turning: the bumpiness labeller's figure (mean |(wx, wy)|) and the achieved yaw rate for straight, arc and
+  in-place commands on concrete and on grass (grass_concrete world, ground-truth terrain checked).
 
-    python src/badgr_sim/scripts/measure_signals.py [--seeds 3]
+    python src/badgr_sim/scripts/measure_signals.py [--seeds 3] [--only turning]
 Prints one JSON object as its last line.
 """
 import argparse
@@ -110,13 +112,41 @@ def yaw_stats():
     return out
 
 
+def turning_stats(seeds):
+    """{terrain: {"v0.8_w1.0": [figure rad/s, achieved yaw rate rad/s], ...}}, 5 s per drive (first 1 s
+    dropped), means over noise seeds, from (-6, 0) on concrete and (6, 0) on grass of grass_concrete."""
+    out = {}
+    for name, cid, start in (("concrete", W.CONCRETE, (-6.0, 0.0)), ("grass", W.GRASS, (6.0, 0.0))):
+        out[name] = {}
+        for cmd in ((0.8, 0.0), (0.8, 0.5), (0.8, 1.0), (0.0, 1.0)):
+            figs, yaws = [], []
+            for seed in range(seeds):
+                sim = Simulator(W.generate("grass_concrete", 0),
+                                SimConfig(seed=seed, camera_enabled=False, lidar_enabled=False))
+                sim.reset_pose(start[0], start[1], 0.0)
+                r = run(sim, cmd, 5.0)
+                gt = [g for g in r["ground_truth"] if g.stamp > 1.0]
+                if not all(g.terrain == cid for g in gt):
+                    raise RuntimeError("drive %s left the %s" % (cmd, name))
+                figs.append(np.mean([math.hypot(s.angular_velocity[0], s.angular_velocity[1])
+                                     for s in r["imu"] if s.stamp > 1.0]))
+                yaws.append(np.mean([g.angular_velocity_body[2] for g in gt]))
+            out[name]["v%.1f_w%.1f" % cmd] = [round(float(np.mean(figs)), 3), round(float(np.mean(yaws)), 3)]
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--only", choices=("turning",), help="measure only this group")
     args = ap.parse_args()
+    if args.only == "turning":
+        print(json.dumps({"turning": turning_stats(args.seeds)}))
+        return
     result = {"gyro_roll_pitch_at_1mps": terrain_stats(args.seeds),
               "wall_collision_at_1mps": collision_stats(),
-              "thick_grass_at_1mps": thick_stats(), "achieved_yaw_rate_radps": yaw_stats()}
+              "thick_grass_at_1mps": thick_stats(), "achieved_yaw_rate_radps": yaw_stats(),
+              "turning": turning_stats(args.seeds)}
     print(json.dumps(result))
 
 

@@ -23,6 +23,7 @@ GROUND_CLEARANCE = 0.065
 WHEEL_R, WHEEL_HALF_W = 0.098, 0.02
 TRACK, WHEELBASE = 0.37, 0.262
 MASS_CHASSIS, MASS_WHEEL = 15.0, 0.5
+WHEEL_ARMATURE = 0.04      # motor + gearbox inertia reflected to a wheel joint [kg m^2]
 # Sensor mounts relative to base_link (chassis centre at axle height) [m]
 IMU_POS = (0.0, 0.0, 0.02)
 LASER_POS = (0.12, 0.0, 0.20)
@@ -85,7 +86,19 @@ def _yaw_quat(yaw):
     return (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
 
 
-def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True):
+#: Wheel-ground friction. MuJoCo's friction reference is a damper, a_ref = -b v_slip with
+#: b = 2 / (dmax * timeconst), and its convex (Anitescu-type) contact model adds a normal acceleration of
+#: about mu * b * |v_slip| to a sliding contact: a wheel that slips is pushed off the ground. A skid-steer
+#: turn slips every wheel by tenths of a m/s, and with the default timeconst (0.02 s, b ~ 100 1/s) the
+#: chassis hopped from wheel pair to wheel pair at 20-30 Hz (roll/pitch rate 0.26-0.30 rad/s turning at
+#: 1 rad/s on flat concrete, more than driving straight on grass). 0.5 s (b ~ 4 1/s) brings that to
+#: ~0.03 rad/s. Static friction still holds (the constraint still cancels the applied tangential
+#: acceleration; only an existing slip decays more slowly).
+WHEEL_FRICTION_TIMECONST_S = 0.5
+
+
+def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True,
+               wheel_friction_timeconst_s=WHEEL_FRICTION_TIMECONST_S):
     """Return (xml string, assets dict, terrain map, height array) for ``world``."""
     W.validate(world)
     terrain = W.terrain_map(world)
@@ -101,7 +114,12 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True):
     p = out.write
     p('<mujoco model="badgr_%s">\n' % world["name"])
     p('  <compiler angle="radian" autolimits="true"/>\n')
-    p('  <option timestep="%g" integrator="implicitfast" cone="elliptic"/>\n' % timestep)
+    # Euler (semi-implicit), not implicitfast: implicitfast integrates the wheel servos' damping (kv) with
+    # an effective wheel inertia I + h kv that the constraint solver does not see, so every step left a slip
+    # that only the friction reference removed: the body outran its wheels (1.5 m/s on 1.0 m/s wheels after
+    # a step command) and the servos fell short in turns. The servos are explicit here; WHEEL_ARMATURE keeps
+    # them stable (h kv / I = 0.005 * 8 / 0.052 = 0.77 < 1 with the wheel in the air).
+    p('  <option timestep="%g" integrator="Euler" cone="elliptic"/>\n' % timestep)
     p('  <size memory="64M"/>\n')
     p('  <statistic extent="10" center="0 0 0"/>\n')
     # coarse tessellation and no shadows/multisampling: llvmpipe renders this at hundreds of frames/s
@@ -180,14 +198,21 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True):
     for name, x, y in (("front_left", WHEELBASE / 2, TRACK / 2), ("front_right", WHEELBASE / 2, -TRACK / 2),
                        ("rear_left", -WHEELBASE / 2, TRACK / 2), ("rear_right", -WHEELBASE / 2, -TRACK / 2)):
         p('      <body name="wheel_%s" pos="%g %g 0">\n' % (name, x, y))
-        p('        <joint name="wheel_%s" type="hinge" axis="0 1 0" damping="0.02" armature="0.01"/>\n'
-          % name)
+        p('        <joint name="wheel_%s" type="hinge" axis="0 1 0" damping="0.02" armature="%g"/>\n'
+          % (name, WHEEL_ARMATURE))
         p('        <geom name="wheel_%s" type="cylinder" size="%g %g" quat="0.7071068 0.7071068 0 0" '
           'mass="%g" rgba="0.1 0.1 0.1 1" group="%d" friction="1.0 0.005 0.0001" condim="3"/>\n'
           % (name, WHEEL_R, WHEEL_HALF_W, MASS_WHEEL, GROUP_ROBOT))
         p('      </body>\n')
     p('    </body>\n')
     p('  </worldbody>\n')
+    # Explicit wheel-ground pairs (they replace the dynamic ones) for their own friction reference; see
+    # WHEEL_FRICTION_TIMECONST_S. Friction: 1.0 both tangential directions, spin/roll as the geoms.
+    p('  <contact>\n')
+    for name in ("front_left", "front_right", "rear_left", "rear_right"):
+        p('    <pair geom1="wheel_%s" geom2="ground_physics" condim="3" friction="1 1 0.005 0.0001 0.0001" '
+          'solreffriction="%g 1"/>\n' % (name, wheel_friction_timeconst_s))
+    p('  </contact>\n')
     p('  <actuator>\n')
     for name in ("front_left", "front_right", "rear_left", "rear_right"):
         p('    <velocity name="%s" joint="wheel_%s" kv="8" forcerange="-6 6"/>\n' % (name, name))

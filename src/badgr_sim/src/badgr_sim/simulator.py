@@ -28,6 +28,8 @@ class SimConfig:
     """Simulator settings; names carry their units. Defaults are close to a real Jackal."""
     seed: int = 0                        # noise / random-pose seed [-]
     timestep_s: float = 0.005            # physics step [s]
+    # wheel-ground friction reference time constant (model.WHEEL_FRICTION_TIMECONST_S explains it) [s]
+    wheel_friction_timeconst_s: float = M.WHEEL_FRICTION_TIMECONST_S
     control_rate_hz: float = 100.0       # one step() call = one control period; /clock ticks at this rate
     # drive (Jackal: 2.0 m/s, ~4 rad/s; base stops when cmd_vel is older than 0.5 s)
     max_linear_mps: float = 2.0
@@ -35,7 +37,7 @@ class SimConfig:
     accel_linear_mps2: float = 3.0
     accel_angular_radps2: float = 6.0
     cmd_timeout_s: float = 0.5
-    track_multiplier: float = 3.6        # skid-steer effective track / geometric track [-]
+    track_multiplier: float = 2.2        # skid-steer effective track / geometric track [-]
     wheel_torque_nm: float = 6.0         # motor torque limit per wheel [N m]
     # thick grass: resistance torque per wheel while the leading edge pushes into fresh thick grass [N m]
     thick_grass_torque_nm: float = 9.0
@@ -90,7 +92,8 @@ class SimConfig:
             if not (v > 0.0 and v <= 1.0 / self.timestep_s + 1e-9):
                 raise ConfigError("%s = %g must be in (0, 1/timestep_s = %g]" % (r, v, 1.0 / self.timestep_s))
         for name in ("max_linear_mps", "max_angular_radps", "accel_linear_mps2", "accel_angular_radps2",
-                     "cmd_timeout_s", "track_multiplier", "wheel_torque_nm", "lidar_range_max_m"):
+                     "cmd_timeout_s", "track_multiplier", "wheel_torque_nm", "lidar_range_max_m",
+                     "wheel_friction_timeconst_s"):
             if not getattr(self, name) > 0:
                 raise ConfigError("%s must be > 0" % name)
         if not (8 <= self.camera_width <= 1920 and 8 <= self.camera_height <= 1080):
@@ -237,7 +240,8 @@ class Simulator:
         c = self.config
         self.world = world
         self.model, self.terrain, self.heights = M.compile_model(
-            world, timestep=c.timestep_s, camera_fovy_deg=c.camera_fovy_deg)
+            world, timestep=c.timestep_s, camera_fovy_deg=c.camera_fovy_deg,
+            wheel_friction_timeconst_s=c.wheel_friction_timeconst_s)
         m = self.model
         m.actuator_forcerange[:, 0] = -c.wheel_torque_nm
         m.actuator_forcerange[:, 1] = c.wheel_torque_nm
