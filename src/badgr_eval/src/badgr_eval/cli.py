@@ -16,7 +16,8 @@ def run_main(argv=None):
     ap.add_argument("--out", required=True, help="output directory (a rerun skips finished episodes)")
     ap.add_argument("--jobs", type=int, default=1, help="episodes side by side (each its own master port "
                     "and ROS_HOME; on this 2-core machine keep 1)")
-    ap.add_argument("--shard", default=None, help="K/N: run only the K-th of N deterministic shares (1-based)")
+    ap.add_argument("--shard", default=None, help="K/N: run only the K-th of N deterministic "
+                    "shares (1-based)")
     ap.add_argument("--keep-logs", action="store_true", help="keep every episode's ROS logs (default: only "
                     "those of episodes ending in error)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -93,8 +94,8 @@ def pairs_main(argv=None):
         lines = ["- type: %s" % args.world, "  seed: %d" % args.seed]
     lines.append("  pairs:")
     for p in found:
-        lines.append("    - {start: [%g, %g, %g], goal: [%g, %g]}  # %s" % (tuple(p["start"]) + tuple(p["goal"])
-                                                                          + (P.note(p),)))
+        vals = tuple(p["start"]) + tuple(p["goal"]) + (P.note(p),)
+        lines.append("    - {start: [%g, %g, %g], goal: [%g, %g]}  # %s" % vals)
     print("\n".join(lines))
     if len(found) < args.n:
         print("badgr_eval pairs: found only %d of %d pairs" % (len(found), args.n), file=sys.stderr)

@@ -51,7 +51,8 @@ def _err(where, what):
 
 
 def _number(where, v, lo=None, hi=None, integer=False, lo_open=False):
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or (isinstance(v, float) and not math.isfinite(v)):
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or \
+            (isinstance(v, float) and not math.isfinite(v)):
         _err(where, "expected a number, got %r" % (v,))
     if integer and int(v) != v:
         _err(where, "expected an integer, got %r" % (v,))
@@ -101,7 +102,8 @@ def sim_settings():
     args = {a.get("name"): a.get("default") for a in launch.iter("arg")}
     with open(os.path.join(root, "config", "sim.yaml")) as f:
         cfg = yaml.safe_load(f)
-    return {"gps_origin_lat_deg": float(args["gps_origin_lat"]), "gps_origin_lon_deg": float(args["gps_origin_lon"]),
+    return {"gps_origin_lat_deg": float(args["gps_origin_lat"]),
+            "gps_origin_lon_deg": float(args["gps_origin_lon"]),
             "gps_noise_m": float(cfg["gps_noise_m"]), "gps_bias_m": float(cfg["gps_bias_m"])}
 
 
@@ -187,7 +189,8 @@ def validate(raw, base_dir=".", default_name="experiment", sim=None, planner=Non
                  % ("both" if "type" in w else "neither"))
         if "type" in w:
             if w["type"] not in W.WORLD_TYPES:
-                _err(where + ".type", "unknown world type %r (known: %s)" % (w["type"], ", ".join(W.WORLD_TYPES)))
+                _err(where + ".type", "unknown world type %r (known: %s)"
+                     % (w["type"], ", ".join(W.WORLD_TYPES)))
             seed = _number(where + ".seed", w.get("seed", 0), lo=0, integer=True)
             world = W.generate(w["type"], seed)
             name = str(w.get("name", "%s_%d" % (w["type"], seed)))
@@ -228,8 +231,8 @@ def validate(raw, base_dir=".", default_name="experiment", sim=None, planner=Non
             if check_free:
                 for k, (x, y) in (("start", (sx, sy)), ("goal", (gx, gy))):
                     if not W.is_free(world, x, y, terrain=terrain):
-                        _err("%s.%s" % (pw, k), "(%.2f, %.2f) is not free in world %s (outside, within %.2f m of "
-                             "an obstacle, or on thick grass)" % (x, y, name, W.ROBOT_RADIUS_M))
+                        _err("%s.%s" % (pw, k), "(%.2f, %.2f) is not free in world %s (outside, within "
+                             "%.2f m of an obstacle, or on thick grass)" % (x, y, name, W.ROBOT_RADIUS_M))
             pairs.append({"start": {"x": sx, "y": sy, "yaw": syaw}, "goal": {"x": gx, "y": gy},
                           "note": str(p.get("note", ""))})
         worlds.append({"name": name, "source": source, "world": world, "pairs": pairs})
@@ -275,7 +278,8 @@ def validate(raw, base_dir=".", default_name="experiment", sim=None, planner=Non
 
 def derive_seeds(base, run):
     """(noise_seed, planner_seed) of run index `run`: the same for every method, world and pair, so methods
-    meet the same sensor noise and sampling streams (common random numbers) and runs differ from each other."""
+    meet the same sensor noise and sampling streams (common random numbers) and runs differ from each
+    other."""
     return base + 1 + run, base + 10001 + run
 
 

@@ -48,12 +48,13 @@ def draw_world(world, records, path, goal_radius_m=None):
         ax.set_xlabel("x east [m]")
         ax.set_aspect("equal")
     axes[0][0].set_ylabel("y north [m]")
-    handles = [Line2D([], [], ls="", marker=mk, color="w", mec="k", label=lab) for mk, lab in MARKERS.values()]
+    handles = [Line2D([], [], ls="", marker=mk, color="w", mec="k", label=lab)
+               for mk, lab in MARKERS.values()]
     handles += [Line2D([], [], ls="", marker="^", color="w", mec="k", label="start"),
                 Line2D([], [], ls="", marker="*", color="w", mec="k", ms=10, label="goal (circle: radius)")]
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False)
     fig.suptitle(records[0]["world"] if records else "", fontsize=11)
-    fig.tight_layout(rect=(0, 0.09, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.12, 1, 0.97))
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=110)
     plt.close(fig)

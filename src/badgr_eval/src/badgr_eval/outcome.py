@@ -120,7 +120,8 @@ class EpisodeMonitor:
             return self._decide("goal", "planner reported goal reached (GPS %.2f m, true %.2f m)"
                                 % (self.planner_goal_distance_m or float("nan"), self.goal_true_distance_m))
         if state == STATE_TRAPPED:
-            return self._decide("trapped", "planner declared trapped%s" % (": " + stop_reason if stop_reason else ""))
+            return self._decide("trapped", "planner declared trapped%s"
+                                % (": " + stop_reason if stop_reason else ""))
         if state == STATE_STOPPED:
             if "stale" in stop_reason:
                 self._stale(t, stop_reason)
@@ -238,9 +239,11 @@ class EpisodeMonitor:
             "path_length_m": round(self.path_length_m, 3),
             "collisions": self.collisions,
             "collision_events": self.collision_events,
-            "bumpiness_mean_radps": _r(sum(self.bumpiness) / len(self.bumpiness) if self.bumpiness else None, 5),
+            "bumpiness_mean_radps": _r(sum(self.bumpiness) / len(self.bumpiness)
+                                       if self.bumpiness else None, 5),
             "bumpiness_samples": len(self.bumpiness),
-            "terrain_fraction": {k: round(v / total, 4) for k, v in sorted(self.terrain_m.items())} if total else {},
+            "terrain_fraction": ({k: round(v / total, 4) for k, v in sorted(self.terrain_m.items())}
+                                 if total else {}),
             "planner_rate_hz": _r(self.planner_rate_hz()),
             "planner_rate_reported_hz": _r(rates[len(rates) // 2] if rates else None),
             "planning_steps": len(self.plan_times),

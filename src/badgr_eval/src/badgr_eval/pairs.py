@@ -168,7 +168,8 @@ def propose(world, n=5, seed=0, min_m=20.0, max_m=35.0, candidates=4000, min_sep
         if route is None:
             continue
         yaw = math.atan2(b[1] - a[1], b[0] - a[0])
-        out.append({"start": [round(a[0], 2), round(a[1], 2), round(yaw, 3)], "goal": [round(b[0], 2), round(b[1], 2)],
+        out.append({"start": [round(a[0], 2), round(a[1], 2), round(yaw, 3)],
+                    "goal": [round(b[0], 2), round(b[1], 2)],
                     "distance_m": round(prof["length_m"], 2), "score": round(score, 3),
                     "line_terrain": {k: round(v, 3) for k, v in sorted(prof["terrain"].items())},
                     "line_obstacles": prof["obstacles"],

@@ -39,7 +39,8 @@ def load_records(dirs):
     earlier one only if the earlier is an error. Returns (records sorted by id, {world: world YAML path})."""
     by_id, worlds = {}, {}
     for d in dirs:
-        files = sorted(glob.glob(os.path.join(d, "records", "*.json"))) or sorted(glob.glob(os.path.join(d, "*.json")))
+        files = (sorted(glob.glob(os.path.join(d, "records", "*.json")))
+                 or sorted(glob.glob(os.path.join(d, "*.json"))))
         for path in files:
             if os.path.basename(path).startswith("summary"):
                 continue
@@ -96,7 +97,8 @@ def summarize(records):
     for w in sorted({r["world"] for r in records}):
         by_world[w] = {m: aggregate([r for r in records if r["method"] == m and r["world"] == w])
                        for m in order if any(r["method"] == m and r["world"] == w for r in records)}
-    errors = [{"episode": r["episode"], "reason": r.get("reason", "")} for r in records if r["outcome"] == "error"]
+    errors = [{"episode": r["episode"], "reason": r.get("reason", "")}
+              for r in records if r["outcome"] == "error"]
     return {"experiments": sorted({r.get("experiment", "") for r in records}), "episodes": len(records),
             "methods": methods, "by_world": by_world, "errors": errors}
 
@@ -127,8 +129,8 @@ def _table(rows):
 
 def markdown(summ, figures=()):
     lines = ["# Experiment summary: %s" % ", ".join(summ["experiments"]), "",
-             "%d episodes. success = the planner reported the goal; success by ground truth = also within the "
-             "goal radius + GPS allowance of the true goal (see the record's goal_radius_m, gps_allowance_m). "
+             "%d episodes. success = the planner reported the goal; success by ground truth = also within "
+             "the goal radius + GPS allowance of the true goal (records: goal_radius_m, gps_allowance_m). "
              "Bumpiness: mean over successful runs of each run's mean events/bumpiness angular_speed_radps "
              "(+- sample std); time to goal likewise." % summ["episodes"], "", "## All worlds", ""]
     lines += _table(summ["methods"])
@@ -137,7 +139,8 @@ def markdown(summ, figures=()):
         for f in figures:
             if os.path.basename(f) == "fig_%s.png" % w:
                 lines += ["", "![%s](%s)" % (w, os.path.basename(f))]
-    slow = [(m, s) for m, s in summ["methods"].items() if s["planner_rate_min_hz"] and s["planner_rate_target_hz"]
+    slow = [(m, s) for m, s in summ["methods"].items()
+            if s["planner_rate_min_hz"] and s["planner_rate_target_hz"]
             and s["planner_rate_min_hz"] < 0.9 * s["planner_rate_target_hz"]]
     for m, s in slow:
         lines += ["", "**Warning**: %s's planner fell to %.1f Hz of sim time (target %g Hz): lower rtf."

@@ -35,8 +35,8 @@ def test_minimal_experiment_gets_documented_defaults():
     # 95 % radius of the GPS error: hypot(0.5, 1.0) = 1.1180 m per axis, * sqrt(-2 ln 0.05) = 2.4477
     assert exp["gps_allowance_m"] == pytest.approx(2.737, abs=1e-3)
     assert exp["worlds"][0]["name"] == "empty_0"
-    assert exp["worlds"][0]["pairs"][0] == {"start": {"x": 0.0, "y": 0.0, "yaw": 0.0},
-                                           "goal": {"x": 6.0, "y": 0.0}, "note": ""}
+    assert exp["worlds"][0]["pairs"][0] == {
+        "start": {"x": 0.0, "y": 0.0, "yaw": 0.0}, "goal": {"x": 6.0, "y": 0.0}, "note": ""}
 
 
 @pytest.mark.parametrize("raw, key", [
@@ -222,8 +222,8 @@ def test_planner_declared_trapped_by_state_or_log():
 
 def test_recoveries_are_counted_once_per_episode_of_recovery():
     mon = EpisodeMonitor((30.0, 0.0))
-    for t, s in ((0.0, STATE_PLANNING), (0.25, STATE_RECOVERING), (0.5, STATE_RECOVERING), (0.75, STATE_PLANNING),
-                 (1.0, STATE_RECOVERING)):
+    for t, s in ((0.0, STATE_PLANNING), (0.25, STATE_RECOVERING), (0.5, STATE_RECOVERING),
+                 (0.75, STATE_PLANNING), (1.0, STATE_RECOVERING)):
         mon.on_plan(t, state=s)
     assert mon.result()["recoveries"] == 2
 
@@ -279,8 +279,9 @@ def test_wilson_interval_by_hand():
 
 
 def rec(method, outcome, bump=None, ttg=None, gt=True, world="w"):
-    return {"episode": "%s_%s_%s" % (method, outcome, bump), "method": method, "world": world, "outcome": outcome,
-            "bumpiness_mean_radps": bump, "time_to_goal_s": ttg, "success_gt": gt, "experiment": "e"}
+    return {"episode": "%s_%s_%s" % (method, outcome, bump), "method": method, "world": world,
+            "outcome": outcome, "bumpiness_mean_radps": bump, "time_to_goal_s": ttg,
+            "success_gt": gt, "experiment": "e"}
 
 
 def test_summary_counts_and_means_over_successful_runs():

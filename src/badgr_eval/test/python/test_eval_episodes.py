@@ -85,7 +85,8 @@ def test_goal_episode(runs):
     assert r == load_record(d)
     assert r["outcome"] == "goal", r["reason"]
     assert r["success_gt"] and r["goal_true_distance_m"] <= r["goal_radius_m"] + r["gps_allowance_m"]
-    assert r["world"] == "empty_0" and r["method"] == "naive" and (r["noise_seed"], r["planner_seed"]) == (1, 10001)
+    assert r["world"] == "empty_0" and r["method"] == "naive"
+    assert (r["noise_seed"], r["planner_seed"]) == (1, 10001)
     # 6 m ahead, stopped within 2 m (GPS) of it: at least 6 - 2 - 2.74 m driven, east, on concrete
     assert 1.2 < r["path_length_m"] < 8.0 and r["path"][-1][0] > 1.2
     assert r["terrain_fraction"] == {"concrete": 1.0}
