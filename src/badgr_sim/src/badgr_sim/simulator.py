@@ -19,6 +19,10 @@ from . import model as M  # noqa: E402
 from . import world as W  # noqa: E402
 
 
+#: the noise seed's streams, spawned in this order (append new ones at the end to keep the others)
+NOISE_STREAMS = ("imu", "odom", "lidar", "gps", "compass", "pose")
+
+
 class ConfigError(ValueError):
     """An impossible simulator configuration."""
 
@@ -26,7 +30,7 @@ class ConfigError(ValueError):
 @dataclass
 class SimConfig:
     """Simulator settings; names carry their units. Defaults are close to a real Jackal."""
-    seed: int = 0                        # noise / random-pose seed [-]
+    seed: int = 0                        # noise seed: sensor noise and random poses (never the world) [-]
     timestep_s: float = 0.005            # physics step [s]
     # wheel-ground friction reference time constant (model.WHEEL_FRICTION_TIMECONST_S explains it) [s]
     wheel_friction_timeconst_s: float = M.WHEEL_FRICTION_TIMECONST_S
@@ -310,8 +314,13 @@ class Simulator:
     # ------------------------------------------------------------------------------------------- set-up
     def _init_state(self):
         c = self.config
-        self.rng = np.random.default_rng([int(c.seed), 1])
-        self.pose_rng = np.random.default_rng([int(c.seed), 2])
+        # One generator per sensor (and one for random poses), spawned from the noise seed in a fixed order:
+        # a sensor that is off, or drawn more or less often, never shifts another's noise. The world (terrain,
+        # heights, tufts, textures) comes from the world's own seed only.
+        streams = np.random.SeedSequence(int(c.seed)).spawn(len(NOISE_STREAMS))
+        self.noise_rng = {name: np.random.default_rng(ss) for name, ss in zip(NOISE_STREAMS, streams)}
+        self.pose_rng = self.noise_rng["pose"]
+        rng = self.noise_rng
         self.time = 0.0
         self._nstep = 0                    # physics steps taken; time = _nstep * timestep (no float drift)
         self._cmd = (0.0, 0.0)
@@ -320,10 +329,10 @@ class Simulator:
         eps = 0.5 * c.timestep_s
         self._sched = {k: _Schedule(getattr(c, k + "_rate_hz"), 0.0, eps)
                        for k in ("imu", "odom", "lidar", "camera", "gps", "compass", "ground_truth")}
-        self.gyro_bias = self.rng.normal(0.0, c.gyro_bias_radps, 3)
-        self.wheel_scale = 1.0 + self.rng.normal(0.0, c.wheel_scale_error)
-        self.compass_bias = self.rng.normal(0.0, c.compass_bias_rad)
-        self.gps_bias = self.rng.normal(0.0, c.gps_bias_m, 2)
+        self.gyro_bias = rng["imu"].normal(0.0, c.gyro_bias_radps, 3)
+        self.wheel_scale = 1.0 + rng["odom"].normal(0.0, c.wheel_scale_error)
+        self.compass_bias = rng["compass"].normal(0.0, c.compass_bias_rad)
+        self.gps_bias = rng["gps"].normal(0.0, c.gps_bias_m, 2)
         self.odom = np.zeros(3)            # x, y, yaw in the odom frame
         self._last_gyro = np.zeros(3)
         self._contact_latch = (False, "", 0.0)
@@ -525,11 +534,12 @@ class Simulator:
         a0, _ = self._sens["accel"]
         g0, _ = self._sens["gyro"]
         q0, _ = self._sens["quat"]
-        gyro = sd[g0:g0 + 3] + self.gyro_bias + self.rng.normal(0.0, c.gyro_noise_radps, 3)
-        accel = sd[a0:a0 + 3] + self.rng.normal(0.0, c.accel_noise_mps2, 3)
+        rng = self.noise_rng["imu"]
+        gyro = sd[g0:g0 + 3] + self.gyro_bias + rng.normal(0.0, c.gyro_noise_radps, 3)
+        accel = sd[a0:a0 + 3] + rng.normal(0.0, c.accel_noise_mps2, 3)
         q = sd[q0:q0 + 4].copy()
         if c.orientation_noise_rad > 0:
-            e = self.rng.normal(0.0, c.orientation_noise_rad, 3) * 0.5
+            e = rng.normal(0.0, c.orientation_noise_rad, 3) * 0.5
             dq = np.array([1.0, e[0], e[1], e[2]])
             q = _quat_mul(q, dq / np.linalg.norm(dq))
         self._last_gyro = gyro
@@ -540,7 +550,7 @@ class Simulator:
         c = self.config
         wq = self.data.qvel[self._wheel_dof]
         v = M.WHEEL_R * self.wheel_scale * float(wq.mean())
-        v *= 1.0 + self.rng.normal(0.0, c.wheel_speed_noise)
+        v *= 1.0 + self.noise_rng["odom"].normal(0.0, c.wheel_speed_noise)
         w = float(self._last_gyro[2])
         dt = self._sched["odom"].period
         x, y, yaw = self.odom
@@ -551,20 +561,21 @@ class Simulator:
 
     def _gps(self, t):
         c = self.config
+        rng = self.noise_rng["gps"]
         dt = self._sched["gps"].period
         if c.gps_bias_tau_s > 0:
             a = math.exp(-dt / c.gps_bias_tau_s)
-            self.gps_bias = a * self.gps_bias + math.sqrt(1 - a * a) * self.rng.normal(0.0, c.gps_bias_m, 2)
+            self.gps_bias = a * self.gps_bias + math.sqrt(1 - a * a) * rng.normal(0.0, c.gps_bias_m, 2)
         p = self.data.xpos[self._body]
-        e = p[0] + self.gps_bias[0] + self.rng.normal(0.0, c.gps_noise_m)
-        n = p[1] + self.gps_bias[1] + self.rng.normal(0.0, c.gps_noise_m)
-        lat, lon, alt = self.ltp.to_geodetic(e, n, p[2] + self.rng.normal(0.0, 2 * c.gps_noise_m))
+        e = p[0] + self.gps_bias[0] + rng.normal(0.0, c.gps_noise_m)
+        n = p[1] + self.gps_bias[1] + rng.normal(0.0, c.gps_noise_m)
+        lat, lon, alt = self.ltp.to_geodetic(e, n, p[2] + rng.normal(0.0, 2 * c.gps_noise_m))
         return GpsSample(t, lat, lon, alt, c.gps_noise_m ** 2 + c.gps_bias_m ** 2)
 
     def _compass(self, t):
         c = self.config
         yaw = quat_yaw(self.data.xquat[self._body])
-        h = wrap_angle(yaw + self.compass_bias + self.rng.normal(0.0, c.compass_noise_rad))
+        h = wrap_angle(yaw + self.compass_bias + self.noise_rng["compass"].normal(0.0, c.compass_noise_rad))
         return CompassSample(t, h, c.compass_noise_rad ** 2 + c.compass_bias_rad ** 2)
 
     def ground_truth(self, t=None):
@@ -597,7 +608,7 @@ class Simulator:
         r = self._ray_dist.copy()
         miss = self._ray_geom < 0
         if c.lidar_noise_m > 0:
-            r += self.rng.normal(0.0, c.lidar_noise_m, r.size)
+            r += self.noise_rng["lidar"].normal(0.0, c.lidar_noise_m, r.size)
         r = np.clip(r, c.lidar_range_min_m, c.lidar_range_max_m)
         r[miss] = np.inf
         return r.astype(np.float32)
