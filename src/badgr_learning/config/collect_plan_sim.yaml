@@ -1,4 +1,5 @@
-# Collection plan of the sim model (src/badgr_planner/models/default): 12 worlds, 10 min of sim time each (2 h in all).
+# Collection plan of the sim model (src/badgr_planner/models/default): 12 worlds, 5 min of sim time each
+# (1 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
 #   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
 #       --data-dir DATA/collect --jobs 2
 # Training world seeds are 1-6 of each type; the experiments (src/badgr_eval/experiments) use seeds >= 100.
@@ -6,15 +7,15 @@
 # detector would label tall grass as an obstacle).
 rtf: 4
 runs:
-  - {name: urban_s1, world: urban, seed: 1, detector: lidar, duration: 600}
-  - {name: offroad_s1, world: offroad, seed: 1, detector: imu, duration: 600}
-  - {name: urban_s2, world: urban, seed: 2, detector: lidar, duration: 600}
-  - {name: offroad_s2, world: offroad, seed: 2, detector: imu, duration: 600}
-  - {name: urban_s3, world: urban, seed: 3, detector: lidar, duration: 600}
-  - {name: offroad_s3, world: offroad, seed: 3, detector: imu, duration: 600}
-  - {name: urban_s4, world: urban, seed: 4, detector: lidar, duration: 600}
-  - {name: offroad_s4, world: offroad, seed: 4, detector: imu, duration: 600}
-  - {name: urban_s5, world: urban, seed: 5, detector: lidar, duration: 600}
-  - {name: offroad_s5, world: offroad, seed: 5, detector: imu, duration: 600}
-  - {name: urban_s6, world: urban, seed: 6, detector: lidar, duration: 600}
-  - {name: offroad_s6, world: offroad, seed: 6, detector: imu, duration: 600}
+  - {name: urban_s1, world: urban, seed: 1, detector: lidar, duration: 300}
+  - {name: offroad_s1, world: offroad, seed: 1, detector: imu, duration: 300}
+  - {name: urban_s2, world: urban, seed: 2, detector: lidar, duration: 300}
+  - {name: offroad_s2, world: offroad, seed: 2, detector: imu, duration: 300}
+  - {name: urban_s3, world: urban, seed: 3, detector: lidar, duration: 300}
+  - {name: offroad_s3, world: offroad, seed: 3, detector: imu, duration: 300}
+  - {name: urban_s4, world: urban, seed: 4, detector: lidar, duration: 300}
+  - {name: offroad_s4, world: offroad, seed: 4, detector: imu, duration: 300}
+  - {name: urban_s5, world: urban, seed: 5, detector: lidar, duration: 300}
+  - {name: offroad_s5, world: offroad, seed: 5, detector: imu, duration: 300}
+  - {name: urban_s6, world: urban, seed: 6, detector: lidar, duration: 300}
+  - {name: offroad_s6, world: offroad, seed: 6, detector: imu, duration: 300}
