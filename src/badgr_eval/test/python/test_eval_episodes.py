@@ -70,7 +70,8 @@ def runs(tmp_path_factory):
     yield out
     import psutil
     from badgr_eval import procs
-    assert not [p for p in psutil.process_iter() if procs.has_token(p, "badgr_eval-", prefix=True)
+    mine = "badgr_eval-%d-" % os.getpid()          # the runner's token prefix in this process
+    assert not [p for p in psutil.process_iter() if procs.has_token(p, mine, prefix=True)
                 and p.pid != os.getpid()], "processes of an episode outlived it"
 
 
