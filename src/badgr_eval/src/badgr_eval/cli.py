@@ -60,7 +60,11 @@ def summary_main(argv=None):
         if not os.path.isdir(d):
             print("badgr_eval summary: error: %s is not a directory" % d, file=sys.stderr)
             return 2
-    s = summary.write(args.dirs, args.out or args.dirs[0], figures=not args.no_figures)
+    try:
+        s = summary.write(args.dirs, args.out or args.dirs[0], figures=not args.no_figures)
+    except ValueError as e:
+        print("badgr_eval summary: error: %s" % e, file=sys.stderr)
+        return 2
     if not s["episodes"]:
         print("badgr_eval summary: error: no records in %s" % " ".join(args.dirs), file=sys.stderr)
         return 1

@@ -37,7 +37,7 @@ def mean_std(values):
 def load_records(dirs):
     """Records of every DIR/records/*.json (or DIR/*.json); a later duplicate episode id replaces an
     earlier one only if the earlier is an error. Returns (records sorted by id, {world: world YAML path})."""
-    by_id, worlds = {}, {}
+    by_id, worlds, digests = {}, {}, {}
     for d in dirs:
         files = (sorted(glob.glob(os.path.join(d, "records", "*.json")))
                  or sorted(glob.glob(os.path.join(d, "*.json"))))
@@ -48,6 +48,11 @@ def load_records(dirs):
                 rec = json.load(f)
             if "episode" not in rec or "outcome" not in rec:
                 continue
+            dg = rec.get("world_digest")
+            if dg and digests.setdefault(rec.get("world"), dg) != dg:
+                raise ValueError("%s: world %s differs from the same-named world of other records (digest "
+                                 "%s, not %s): do not merge these directories"
+                                 % (path, rec["world"], dg, digests[rec["world"]]))
             old = by_id.get(rec["episode"])
             if old is None or old["outcome"] == "error":
                 by_id[rec["episode"]] = rec

@@ -341,3 +341,24 @@ def test_urban_pairs_have_a_paved_and_a_grass_route():
             assert P.terrain_at(world, terrain, x, y) == W.CONCRETE
         assert P.line_profile(world, terrain, (sx, sy), (gx, gy))["terrain"]["grass"] >= 0.2
         assert p["paved_route_m"] >= math.hypot(gx - sx, gy - sy) - 0.5
+
+
+def test_merging_records_of_different_worlds_under_one_name_is_refused(tmp_path):
+    import json
+    for name, digest in (("a", "111"), ("b", "222")):
+        (tmp_path / name).mkdir()
+        r = dict(rec("m", "goal", 0.1, 1.0), episode="e_" + name, world_digest=digest)
+        (tmp_path / name / "e.json").write_text(json.dumps(r))
+    assert len(S.load_records([str(tmp_path / "a")])[0]) == 1
+    with pytest.raises(ValueError, match="world w differs"):
+        S.load_records([str(tmp_path / "a"), str(tmp_path / "b")])
+
+
+def test_a_resumed_run_refuses_a_changed_world(tmp_path):
+    from badgr_eval import runner
+    exp = check(minimal())
+    files = runner.prepare(exp, str(tmp_path))
+    assert runner.prepare(exp, str(tmp_path)) == files            # same world: fine
+    exp["worlds"][0]["world"]["obstacles"].append(W.generate("wall", 0)["obstacles"][-1])
+    with pytest.raises(X.ExperimentError, match="differs from world empty_0"):
+        runner.prepare(exp, str(tmp_path))
