@@ -362,3 +362,24 @@ def test_a_resumed_run_refuses_a_changed_world(tmp_path):
     exp["worlds"][0]["world"]["obstacles"].append(W.generate("wall", 0)["obstacles"][-1])
     with pytest.raises(X.ExperimentError, match="differs from world empty_0"):
         runner.prepare(exp, str(tmp_path))
+
+
+def test_launch_args_and_override_file_of_a_method(tmp_path):
+    import yaml
+    from badgr_eval import runner
+    from badgr_eval.episode import launch_command
+    exp = check(minimal(methods=[{"name": "nb", "policy": "badgr", "model": "/m/model.pt",
+                                  "planner": {"alpha_bumpy": 0.0, "gamma": 7.0}}]))
+    files = runner.prepare(exp, str(tmp_path))
+    (ep,) = X.episodes(exp)
+    spec = runner.build_spec(exp, ep, str(tmp_path), files, "tok", SIM)
+    cmd = launch_command(spec, 23456)
+    assert cmd[:5] == ["roslaunch", "-p", "23456", "badgr", "navigate.launch"]
+    # navigate.launch sets alpha_bumpy as a <param> after loading the override YAML: it must be a launch arg
+    assert "alpha_bumpy:=0.0" in cmd and "policy:=badgr" in cmd and "model:=/m/model.pt" in cmd
+    assert "world:=%s" % files["empty_0"] in cmd and files["empty_0"].startswith("/")
+    assert "start:=0.0000,0.0000,0.0000" in cmd and "noise_seed:=1" in cmd and "planner_seed:=10001" in cmd
+    # the goal 6 m east of the GPS origin: lon0 + 6 / (R_normal cos(lat0) pi / 180) = -122.33437077
+    assert "goal:=37.915021000,-122.334370767" in cmd
+    over = [c for c in cmd if c.startswith("planner_override:=")][0].split(":=", 1)[1]
+    assert yaml.safe_load(open(over)) == {"gamma": 7.0}
