@@ -27,6 +27,7 @@
   <arg name="save_world" default="" doc="if set, write the world description (YAML) to this path"/>
   <arg name="config" default="$(find badgr_sim)/config/sim.yaml" doc="YAML with the remaining simulator parameters"/>
   <arg name="output" default="log" doc="screen | log"/>
+  <arg name="caller_dir" default="$(optenv PWD)" doc="directory that relative world and save_world paths are taken against (default: where roslaunch was run)"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="badgr_sim" type="sim_node" name="sim" output="$(arg output)" required="true">
@@ -53,5 +54,6 @@
     <param name="gps_origin_lon_deg" value="$(arg gps_origin_lon)"/>
     <param name="auto_reset_on_flip" value="$(arg auto_reset_on_flip)"/>
     <param name="save_world" value="$(arg save_world)"/>
+    <param name="caller_dir" value="$(arg caller_dir)"/>
   </node>
 </launch>

@@ -20,6 +20,7 @@ Terrain classes match badgr_msgs/SimGroundTruth TERRAIN_*.
 """
 import copy
 import math
+import os
 
 import numpy as np
 import yaml
@@ -135,6 +136,38 @@ def _obstacle_distance(o, x, y):
     return math.hypot(x - ox, y - oy) - o["size"][0]
 
 
+def footprint_cells(world, o, margin_m=0.0, grid=None, axes=None):
+    """The cells of the terrain grid whose centres lie within ``margin_m`` of obstacle ``o``'s footprint
+    (for an axis-aligned box: within the box grown by ``margin_m``, square corners):
+    ``grid[mask]`` for an array on that grid (default: a boolean mask over the whole grid). ``axes`` =
+    grid_axes(world), if the caller has them."""
+    xs, ys = grid_axes(world) if axes is None else axes
+    if grid is None:
+        grid = np.ones((ys.size, xs.size), bool)
+    ox, oy = o["pos"][0], o["pos"][1]
+    yaw = o.get("yaw", 0.0) if o["shape"] != "cylinder" else 0.0
+    if o["shape"] == "box" and yaw == 0.0:
+        # axis-aligned box: a slice of the grid (with a margin: the box grown by it, square corners)
+        hx, hy = o["size"][0] + margin_m, o["size"][1] + margin_m
+        j0, j1 = np.searchsorted(xs, ox - hx, "left"), np.searchsorted(xs, ox + hx, "right")
+        i0, i1 = np.searchsorted(ys, oy - hy, "left"), np.searchsorted(ys, oy + hy, "right")
+        return grid[i0:i1, j0:j1].ravel()
+    hx = o["size"][0]
+    hy = o["size"][1] if o["shape"] != "cylinder" else o["size"][0]
+    reach = math.hypot(hx, hy) + margin_m
+    j0, j1 = np.searchsorted(xs, [ox - reach, ox + reach])
+    i0, i1 = np.searchsorted(ys, [oy - reach, oy + reach])
+    X, Y = np.meshgrid(xs[j0:j1], ys[i0:i1])
+    if o["shape"] == "cylinder":
+        inside = np.hypot(X - ox, Y - oy) <= o["size"][0] + margin_m
+    else:
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx = np.abs(c * (X - ox) + s * (Y - oy)) - hx
+        ly = np.abs(-s * (X - ox) + c * (Y - oy)) - hy
+        inside = np.hypot(np.maximum(lx, 0.0), np.maximum(ly, 0.0)) <= margin_m
+    return grid[i0:i1, j0:j1][inside]
+
+
 def _urban(seed):
     rng = np.random.default_rng(seed)
     sx = sy = 40.0
@@ -177,6 +210,9 @@ def _urban(seed):
 
     obstacles = w["obstacles"]
     keep_clear = [(start["x"], start["y"], 3.0)]
+    # every paved region (paths, the diagonal, the plaza) is painted by now
+    paved = terrain_map(w) == CONCRETE
+    axes = grid_axes(w)
 
     def place(make, tries, ok):
         for _ in range(tries):
@@ -199,8 +235,8 @@ def _urban(seed):
 
         def building_ok(o):
             x, y, hx, hy = o["pos"][0], o["pos"][1], o["size"][0], o["size"][1]
-            corners = [(x + dx * hx, y + dy * hy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)]
-            return (clear_of_start(o, 0.5) and not any(on_path(cx, cy, 0.3) for cx, cy in corners)
+            # no paved cell (any path, the diagonal, the plaza) under the footprint or within 0.3 m of it
+            return (clear_of_start(o, 0.5) and not footprint_cells(w, o, 0.3, paved, axes).any()
                     and _free_of(obstacles[4:], x, y, max(hx, hy) + 1.5))
         place(make, 50, building_ok)
     # Walls: thin long boxes, some across grass, some bordering paths.
@@ -333,10 +369,32 @@ def load(path):
     return world
 
 
-def from_spec(spec, seed=0):
-    """A world from a launch-style spec: a type name (urban, offroad, wall, ...) or a path to a YAML file."""
-    if spec.endswith(".yaml") or spec.endswith(".yml"):
-        return load(spec)
+def is_file_spec(spec):
+    """True if a launch-style world spec names a YAML file rather than a world type."""
+    return spec.endswith(".yaml") or spec.endswith(".yml")
+
+
+def resolve_path(path, caller_dir=""):
+    """An absolute path for ``path``: a relative one is taken against ``caller_dir`` (the directory the user
+    ran roslaunch from; roslaunch starts nodes in ROS_HOME, not there), or the current directory when
+    ``caller_dir`` is empty. ``~`` is expanded."""
+    path = os.path.expanduser(path)
+    if not os.path.isabs(path):
+        path = os.path.join(os.path.expanduser(caller_dir) if caller_dir else os.getcwd(), path)
+    return os.path.normpath(path)
+
+
+def from_spec(spec, seed=0, caller_dir=""):
+    """A world from a launch-style spec: a type name (urban, offroad, wall, ...) or a path to a YAML file
+    (relative paths against ``caller_dir``, see resolve_path). A missing file is a WorldError naming the
+    absolute path tried."""
+    if is_file_spec(spec):
+        path = resolve_path(spec, caller_dir)
+        if not os.path.isfile(path):
+            raise WorldError("world file %r not found: tried %s%s" % (
+                spec, path, "" if os.path.isabs(os.path.expanduser(spec)) else
+                " (relative to %s)" % (caller_dir or "the current directory %s" % os.getcwd())))
+        return load(path)
     return generate(spec, seed)
 
 
@@ -390,10 +448,15 @@ def terrain_map(world):
     """uint8 array [ny, nx] of TERRAIN_* ids;
     row i is y = -sy/2 + i * res, column j is x = -sx/2 + j * res."""
     xs, ys = grid_axes(world)
-    X, Y = np.meshgrid(xs, ys)
-    out = np.full(X.shape, TERRAIN_IDS[world["terrain"]["base"]], np.uint8)
+    out = np.full((ys.size, xs.size), TERRAIN_IDS[world["terrain"]["base"]], np.uint8)
     for region in world["terrain"].get("regions", []):
-        out[_region_mask(region, X, Y)] = TERRAIN_IDS[region["class"]]
+        # evaluate the mask only on the region's bounding square (same cells, a fraction of the work)
+        cx, cy = region["center"]
+        reach = region["radius"] if region["shape"] == "circle" else 0.5 * math.hypot(*region["size"])
+        j0, j1 = np.searchsorted(xs, [cx - reach - 1.0, cx + reach + 1.0])
+        i0, i1 = np.searchsorted(ys, [cy - reach - 1.0, cy + reach + 1.0])
+        X, Y = np.meshgrid(xs[j0:j1], ys[i0:i1])
+        out[i0:i1, j0:j1][_region_mask(region, X, Y)] = TERRAIN_IDS[region["class"]]
     return out
 
 
