@@ -10,6 +10,7 @@ dt: 0.25                      # model step [s]; must equal the model's
 sigma: 1.0                    # noise std in units of half the action range [-]
 beta: 0.6                     # time correlation of the samples [-]
 gamma: 50.0                   # sharpness of the reward-weighted update [-]
+horizon_reduction: mean       # cost over the horizon: mean (released code, with gamma 50) | sum (the paper's eq.)
 filter_init: zero             # a~_{-1}: zero (the paper; centre of the range) | previous (released code: a^_0)
 use_best_sample: false        # false: the paper's reward-weighted mean; true: execute the best sample (see README)
 linear_min_mps: 0.75          # action limits; must equal the model's [m/s]

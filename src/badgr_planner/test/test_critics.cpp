@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace bp = badgr_planner;
 
@@ -75,12 +76,37 @@ TEST(Critics, SumsOverTheHorizon) {
   p.position.setConstant(1.0f);  // 45 deg off a goal straight ahead
   bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
   Eigen::VectorXf r;
-  bp::RewardFunction::paper(0.0, 0.0).evaluate(p, a, Eigen::Vector2f(5, 0), r);
+  auto sum00 = bp::RewardFunction::paper(0.0, 0.0);
+  sum00.setHorizonReduction(bp::HorizonReduction::kSum);
+  sum00.evaluate(p, a, Eigen::Vector2f(5, 0), r);
   EXPECT_NEAR(r(0), -0.6f, 1e-6);  // -(0.1 + 0.2 + 0.3)
   EXPECT_NEAR(r(1), -1.0f, 1e-6);
-  bp::RewardFunction::paper(1.0, 0.0).evaluate(p, a, Eigen::Vector2f(5, 0), r);
+  auto sum10 = bp::RewardFunction::paper(1.0, 0.0);
+  sum10.setHorizonReduction(bp::HorizonReduction::kSum);
+  sum10.evaluate(p, a, Eigen::Vector2f(5, 0), r);
   // sequence 1: coll (0, 0, 1) + pos (0.25, 0.25, 1) = 2.5
   EXPECT_NEAR(r(1), -2.5f, 1e-6);
+}
+
+TEST(Critics, MeanReductionAveragesOverTheHorizon) {
+  // The released code's reduction (the default): the same costs as SumsOverTheHorizon divided by H = 3.
+  bp::Predictions p;
+  p.resize(2, 3);
+  p.collision << 0.1f, 0.2f, 0.3f, 0.0f, 0.0f, 1.0f;
+  p.bumpy.setZero();
+  p.position.setConstant(1.0f);
+  bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
+  Eigen::VectorXf r;
+  auto reward = bp::RewardFunction::paper(1.0, 0.0);
+  EXPECT_EQ(reward.horizonReduction(), bp::HorizonReduction::kMean);
+  reward.evaluate(p, a, Eigen::Vector2f(5, 0), r);
+  // sequence 0: coll 0.6 + pos ((0.9 * 0.25 + 0.1) + (0.8 * 0.25 + 0.2) + (0.7 * 0.25 + 0.3)) = 0.6 + 1.2 = 1.8;
+  // / 3 = 0.6. sequence 1: 2.5 / 3 = 0.8333.
+  EXPECT_NEAR(r(0), -0.6f, 1e-6);
+  EXPECT_NEAR(r(1), -2.5f / 3.0f, 1e-6);
+  EXPECT_EQ(bp::horizonReductionFromString("sum"), bp::HorizonReduction::kSum);
+  EXPECT_EQ(bp::horizonReductionFromString("mean"), bp::HorizonReduction::kMean);
+  EXPECT_THROW(bp::horizonReductionFromString("average"), std::invalid_argument);
 }
 
 TEST(Critics, OptionalActionTermsOffByDefaultAndHandArithmetic) {
@@ -94,9 +120,15 @@ TEST(Critics, OptionalActionTermsOffByDefaultAndHandArithmetic) {
   Eigen::VectorXf r;
   bp::RewardFunction::paper(1.0, 1.0).evaluate(p, a, Eigen::Vector2f(5, 0), r);
   EXPECT_NEAR(r(0), 0.0f, 1e-6);
-  // magnitude: (0.5^2 + 0.5^2) = 0.5; smoothness: ((-0.5 - 0.5) / 2)^2 = 0.25 (range 2 rad/s)
-  bp::RewardFunction::paper(1.0, 1.0, 2.0, 4.0).evaluate(p, a, Eigen::Vector2f(5, 0), r);
+  // magnitude: (0.5^2 + 0.5^2) = 0.5; smoothness: ((-0.5 - 0.5) / 2)^2 = 0.25 (range 2 rad/s); summed
+  auto with_terms = bp::RewardFunction::paper(1.0, 1.0, 2.0, 4.0);
+  with_terms.setHorizonReduction(bp::HorizonReduction::kSum);
+  with_terms.evaluate(p, a, Eigen::Vector2f(5, 0), r);
   EXPECT_NEAR(r(0), -(2.0f * 0.5f + 4.0f * 0.25f), 1e-6);
+  // averaged over H = 2: -(1 + 1) / 2 = -1
+  with_terms.setHorizonReduction(bp::HorizonReduction::kMean);
+  with_terms.evaluate(p, a, Eigen::Vector2f(5, 0), r);
+  EXPECT_NEAR(r(0), -1.0f, 1e-6);
 }
 
 TEST(Critics, RejectsMismatchedSizes) {

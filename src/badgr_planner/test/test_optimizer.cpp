@@ -169,6 +169,25 @@ TEST(Optimizer, RewardWeightedUpdate) {
   // a^ = 0.75 * 1 + 0.25 * (-1) = 0.5
   EXPECT_NEAR(opt.mean()(0, 1), 0.5f, 1e-6);
   EXPECT_NEAR(opt.mean()(0, 0), 0.8f, 1e-6);
+  // ESS = (sum w)^2 / sum w^2 = 1 / (0.75^2 + 0.25^2) = 1 / 0.625 = 1.6
+  EXPECT_NEAR(opt.effectiveSampleSize(), 1.6, 1e-5);
+}
+
+TEST(Optimizer, MeanReductionSoftensTheWeightsByH) {
+  // Two sequences whose summed costs over H = 8 differ by 0.08 (rewards -0.00 and -0.08): gamma 50 on the
+  // sum gives weights 1 : exp(-4) = 1 : 0.0183, ESS = (1.0183)^2 / (1 + 0.000335) = 1.0366; on the mean
+  // (costs / 8: -0 and -0.01) 1 : exp(-0.5) = 1 : 0.6065, ESS = 1.6065^2 / (1 + 0.3679) = 1.8868.
+  auto s = small(2, 1);
+  bp::Optimizer opt(s);
+  bp::ActionBatch a(2, 2);
+  a << 0.8, 1.0, 0.8, -1.0;
+  Eigen::VectorXf r(2);
+  r << 0.0f, -0.08f;
+  opt.update(a, r);
+  EXPECT_NEAR(opt.effectiveSampleSize(), 1.0366, 1e-3);
+  r << 0.0f, -0.01f;
+  opt.update(a, r);
+  EXPECT_NEAR(opt.effectiveSampleSize(), 1.8868, 1e-3);
 }
 
 TEST(Optimizer, UpdateIsStableForHugeRewards) {

@@ -1,6 +1,7 @@
 /**
  * @brief Reward terms of BADGR as critics (nav2_mppi_controller style): each critic adds its weighted,
- * horizon-summed cost into a shared array; the reward of sequence n is R_n = -cost_n.
+ * horizon-summed cost into a shared array; the reward of sequence n is R_n = -cost_n, or -cost_n / H with
+ * the horizon reduction kMean (the authors' released code, the default).
  *
  * The paper: R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum] with
  *   R_coll = p_coll,  R_pos = (1 - p_coll) angle(p_pos, p_goal) / pi + p_coll,
@@ -18,6 +19,15 @@
 #include <vector>
 
 namespace badgr_planner {
+
+/// How the per-step costs of a sequence are reduced over the horizon into its cost.
+enum class HorizonReduction {
+  kMean,  ///< the authors' released code: cost averaged over the H steps (with gamma 50)
+  kSum,   ///< the paper's equation: cost summed over the H steps (H times sharper weights at one gamma)
+};
+
+/// Parses "mean" / "sum"; throws std::invalid_argument otherwise.
+HorizonReduction horizonReductionFromString(const std::string& name);
 
 /// Everything a critic may read, and the cost array it adds into.
 struct CriticData {
@@ -95,14 +105,16 @@ class ActionSmoothnessCritic : public Critic {
   double angular_range_;
 };
 
-/// The critics in order; computes rewards R_n = -sum_critics weight * sum_t term.
+/// The critics in order; computes rewards R_n = -sum_critics weight * sum_t term (/ H for kMean).
 class RewardFunction {
  public:
+  void setHorizonReduction(HorizonReduction r) { reduction_ = r; }
+  HorizonReduction horizonReduction() const { return reduction_; }
   void add(std::unique_ptr<Critic> critic) { critics_.push_back(std::move(critic)); }
   /// Returns the critic of that name or nullptr.
   Critic* find(const std::string& name);
   const std::vector<std::unique_ptr<Critic>>& critics() const { return critics_; }
-  /// rewards: N (resized). Critics with weight 0 are skipped.
+  /// rewards: N (resized). Critics with weight 0 are skipped. kMean divides the summed cost by H.
   void evaluate(const Predictions& predictions, const ActionBatch& actions, const Eigen::Vector2f& goal,
                 Eigen::VectorXf& rewards) const;
 
@@ -114,6 +126,7 @@ class RewardFunction {
 
  private:
   std::vector<std::unique_ptr<Critic>> critics_;
+  HorizonReduction reduction_ = HorizonReduction::kMean;
   mutable Eigen::VectorXf costs_;
 };
 

@@ -17,6 +17,7 @@ struct PlanResult {
   ActionSequence plan;       ///< the updated running estimate, H x 2
   int best_index = 0;        ///< sample with the highest reward
   float best_reward = 0.0f;  ///< its reward
+  double ess = 0.0;          ///< effective sample size of the update, (sum w)^2 / sum w^2 [-]
   double sample_ms = 0.0;    ///< wall time of sampling [ms]
   double model_ms = 0.0;     ///< wall time of the model [ms]
   double reward_ms = 0.0;    ///< wall time of reward + update [ms]

@@ -92,11 +92,14 @@ class Optimizer {
   void setSampling(double sigma, double beta, double gamma);
   /// Normalised weights of the last update (N).
   const Eigen::VectorXf& weights() const { return weights_; }
+  /// Effective sample size of the last update, (sum w)^2 / sum w^2 in [1, N] (0 before the first update).
+  double effectiveSampleSize() const { return ess_; }
 
  private:
   OptimizerSettings settings_;
   ActionSequence mean_;
   Eigen::VectorXf weights_;
+  double ess_ = 0.0;
   std::mt19937_64 rng_;
 };
 

@@ -49,6 +49,7 @@ struct PlannerRosSettings {
   OptimizerSettings optimizer;
   double alpha_pos = 1.0;
   double alpha_bumpy = 1.0;
+  HorizonReduction horizon_reduction = HorizonReduction::kMean;  ///< mean (released code) | sum (paper)
   double action_magnitude_weight = 0.0;
   double action_smoothness_weight = 0.0;
   int seed = -1;        ///< -1: random seed

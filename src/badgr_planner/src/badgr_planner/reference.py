@@ -6,7 +6,8 @@ The optimizer is BADGR's (Kahn et al.), after Nagabandi et al. 2019:
     m_h = a^_{h+1} (h < H-1), m_{H-1} = a^_{H-1}                     (warm start: shifted estimate)
     a~_h = beta (m_h + eps_h) + (1 - beta) a~_{h-1},  a~_{-1} = 0 (normalised) or a^_0
     eps_h ~ N(0, (sigma * half range)^2), then a~ clipped to the limits
-    R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum (+ optional action terms)]
+    R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum (+ optional action terms)]   (horizon_reduction sum)
+    R = -(1/H) sum_t [...]                                      (horizon_reduction mean, the released code)
     a^ = sum_n exp(gamma (R_n - max R)) a~_n / sum_n exp(gamma (R_n - max R))
 """
 
@@ -21,13 +22,15 @@ class ReferencePlanner:
     def __init__(self, model, num_samples=4096, horizon=8, sigma=1.0, beta=0.6, gamma=50.0,
                  action_low=(0.75, -1.0), action_high=(1.25, 1.0), planned=(False, True),
                  fixed_action=(0.8, 0.0), filter_init='zero', alpha_pos=1.0, alpha_bumpy=1.0,
-                 action_magnitude_weight=0.0, action_smoothness_weight=0.0, seed=0):
+                 action_magnitude_weight=0.0, action_smoothness_weight=0.0, horizon_reduction='mean', seed=0):
         if not 0.0 <= beta <= 1.0:
             raise ValueError('beta must be in [0, 1]')
         if not gamma > 0.0:
             raise ValueError('gamma must be > 0')
         if filter_init not in ('zero', 'previous'):
             raise ValueError("filter_init must be 'zero' or 'previous'")
+        if horizon_reduction not in ('mean', 'sum'):
+            raise ValueError("horizon_reduction must be 'mean' or 'sum'")
         if not any(planned):
             raise ValueError('at least one action dimension must be planned')
         self.model = model
@@ -38,6 +41,7 @@ class ReferencePlanner:
         self.planned = torch.tensor(planned, dtype=torch.bool)
         self.fixed = torch.tensor(fixed_action, dtype=torch.float32)
         self.filter_init = filter_init
+        self.horizon_reduction = horizon_reduction
         self.alpha_pos, self.alpha_bumpy = float(alpha_pos), float(alpha_bumpy)
         self.w_mag, self.w_smooth = float(action_magnitude_weight), float(action_smoothness_weight)
         self.generator = torch.Generator().manual_seed(int(seed))
@@ -86,6 +90,8 @@ class ReferencePlanner:
         if self.w_smooth:
             rng = float(self.high[1] - self.low[1])
             cost = cost + self.w_smooth * (((actions[:, 1:, 1] - actions[:, :-1, 1]) / rng) ** 2).sum(1)
+        if self.horizon_reduction == 'mean':
+            cost = cost / coll.shape[1]
         return -cost
 
     def update(self, actions, rewards):
@@ -96,6 +102,7 @@ class ReferencePlanner:
         w = w / w.sum()
         self.mean = (w[:, None, None] * actions).sum(0)
         self.weights = w
+        self.ess = float(1.0 / (w.double() ** 2).sum())  # (sum w)^2 / sum w^2 with sum w = 1
         return best
 
     @torch.no_grad()

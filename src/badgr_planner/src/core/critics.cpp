@@ -87,6 +87,12 @@ void ActionSmoothnessCritic::score(CriticData& data) const {
   addWeighted(terms(data), weight_, data.costs);
 }
 
+HorizonReduction horizonReductionFromString(const std::string& name) {
+  if (name == "mean") return HorizonReduction::kMean;
+  if (name == "sum") return HorizonReduction::kSum;
+  throw std::invalid_argument("horizon_reduction must be 'mean' or 'sum' (got '" + name + "')");
+}
+
 Critic* RewardFunction::find(const std::string& name) {
   for (auto& c : critics_)
     if (c->name() == name) return c.get();
@@ -105,7 +111,10 @@ void RewardFunction::evaluate(const Predictions& predictions, const ActionBatch&
   CriticData data{predictions, actions, goal, costs_};
   for (const auto& c : critics_)
     if (c->weight() != 0.0) c->score(data);
-  rewards = -costs_;
+  if (reduction_ == HorizonReduction::kMean)
+    rewards = costs_ * (-1.0f / static_cast<float>(predictions.horizon()));
+  else
+    rewards = -costs_;
 }
 
 RewardFunction RewardFunction::paper(double alpha_pos, double alpha_bumpy, double action_magnitude_weight,

@@ -46,6 +46,7 @@ void Optimizer::reset() {
     mean_.col(d).setConstant(static_cast<float>(settings_.planned[d] ? centre : settings_.fixed_action[d]));
   }
   weights_.resize(0);
+  ess_ = 0.0;
 }
 
 void Optimizer::setSampling(double sigma, double beta, double gamma) {
@@ -126,6 +127,7 @@ int Optimizer::update(const ActionBatch& actions, const Eigen::VectorXf& rewards
   // exp(gamma (R - max R)) is in (0, 1] with at least one 1: no overflow, the sum is >= 1.
   weights_ = ((rewards.array() - rmax) * static_cast<float>(settings_.gamma)).exp().matrix();
   weights_ /= weights_.sum();
+  ess_ = 1.0 / weights_.cast<double>().squaredNorm();  // normalised: (sum w)^2 = 1
   const Eigen::RowVectorXf avg = settings_.use_best_sample
                                      ? Eigen::RowVectorXf(actions.row(best))
                                      : Eigen::RowVectorXf(weights_.transpose() * actions);

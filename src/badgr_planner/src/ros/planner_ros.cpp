@@ -65,10 +65,19 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   o.planned[kAngular] = param(pnh, "plan_angular", static_cast<bool>(o.planned[kAngular]));
   o.fixed_action[kLinear] = param(pnh, "fixed_linear_mps", o.fixed_action[kLinear]);
   o.fixed_action[kAngular] = param(pnh, "fixed_angular_radps", o.fixed_action[kAngular]);
-  o.filter_init = filterInitFromString(param<std::string>(pnh, "filter_init", "zero"));
+  try {
+    o.filter_init = filterInitFromString(param<std::string>(pnh, "filter_init", "zero"));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("bad parameter: ") + e.what());
+  }
   o.use_best_sample = param(pnh, "use_best_sample", o.use_best_sample);
   try {
     o.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("bad parameter: ") + e.what());
+  }
+  try {
+    s.horizon_reduction = horizonReductionFromString(param<std::string>(pnh, "horizon_reduction", "mean"));
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("bad parameter: ") + e.what());
   }
@@ -150,6 +159,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
         RewardFunction::paper(s.alpha_pos, s.alpha_bumpy, s.action_magnitude_weight,
                               s.action_smoothness_weight, angular_max,
                               s.optimizer.action_high[kAngular] - s.optimizer.action_low[kAngular]));
+    planner_->reward().setHorizonReduction(s.horizon_reduction);
     std::random_device entropy;
     planner_->optimizer().seed(s.seed >= 0 ? static_cast<std::uint64_t>(s.seed) : entropy());
   }
@@ -182,8 +192,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
         [this](badgr_planner::PlannerConfig& c, uint32_t level) { reconfigure(c, level); });
   }
   timer_ = nh_.createTimer(ros::Duration(1.0 / s.rate_hz), &PlannerRos::control, this);
-  ROS_INFO("planner: policy %s, %d samples x %d steps, %.1f Hz, goal %s", s.policy.c_str(),
-           s.optimizer.num_samples, s.optimizer.horizon, s.rate_hz,
+  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz, goal %s",
+           s.policy.c_str(), s.optimizer.num_samples, s.optimizer.horizon,
+           s.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma, s.rate_hz,
            s.goal.empty() ? "none (call planner/set_goal)" : s.goal.c_str());
 }
 
@@ -372,6 +383,8 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
         plan->position_y_m.push_back(p.position(r.best_index, 2 * h + 1));
       }
       plan->reward = r.best_reward;
+      ROS_DEBUG_THROTTLE(1.0, "planner: effective sample size %.1f of %d (best reward %.4f)", r.ess,
+                         settings_.optimizer.num_samples, r.best_reward);
       if (recovery_) {
         // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one; after a full
         // turn without one the robot is trapped and stops. The running plan restarts once a path is free.

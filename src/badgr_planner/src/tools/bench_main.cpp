@@ -1,6 +1,8 @@
 // Latency of full planning steps (sampling + model + reward + update) with the learned model.
 // Usage: badgr_planner_bench --model model.pt [--iters 200] [--warmup 20] [--samples 4096] [--threads 2]
-//        [--profiling 0]. Prints one JSON object.
+//        [--profiling 0] [--image img.u8 (uint8 [96, 128, 3]; default random pixels)] [--goal_x 20]
+//        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum]. Prints one JSON object, with the
+//        effective sample size (sum w)^2 / sum w^2 of the updates (p50, min, max).
 #include "badgr_planner/mppi_planner.hpp"
 #include "badgr_planner/torch_model.hpp"
 #include "badgr_planner/tool_args.hpp"
@@ -33,24 +35,35 @@ int main(int argc, char** argv) {
     ts.optimize_for_inference = args.num("optimize", 1) != 0;
     bp::OptimizerSettings os;
     os.num_samples = static_cast<int>(args.num("samples", 4096));
+    os.gamma = args.num("gamma", os.gamma);
     ts.warmup_samples = os.num_samples;
     const int iters = static_cast<int>(args.num("iters", 200));
     const int warmup = static_cast<int>(args.num("warmup", 20));
     bp::ModelExpectation want;
     auto model = std::make_unique<bp::TorchModel>(ts, want);
     bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
+    const std::string reduction = args.str("horizon_reduction", "mean");
+    planner.reward().setHorizonReduction(bp::horizonReductionFromString(reduction));
     planner.optimizer().seed(3);
-    std::mt19937 rng(5);
     std::vector<std::uint8_t> image(96 * 128 * 3);
-    for (auto& b : image) b = static_cast<std::uint8_t>(rng() & 0xff);
+    const std::string image_path = args.str("image", "-");
+    if (image_path != "-") {
+      image = bp::readBinary<std::uint8_t>(image_path, image.size());
+    } else {
+      std::mt19937 rng(5);
+      for (auto& b : image) b = static_cast<std::uint8_t>(rng() & 0xff);
+    }
+    const Eigen::Vector2f goal(static_cast<float>(args.num("goal_x", 20.0)),
+                               static_cast<float>(args.num("goal_y", 5.0)));
     bp::Observation obs;
     obs.image = image.data();
     obs.image_height = 96;
     obs.image_width = 128;
-    std::vector<double> total, model_ms, rest;
+    std::vector<double> total, model_ms, rest, ess;
     for (int i = 0; i < warmup + iters; ++i) {
-      const auto r = planner.step(obs, Eigen::Vector2f(20.0f, 5.0f));
+      const auto r = planner.step(obs, goal);
       if (i < warmup) continue;
+      ess.push_back(r.ess);
       total.push_back(r.total_ms);
       model_ms.push_back(r.model_ms);
       rest.push_back(r.total_ms - r.model_ms);
@@ -58,11 +71,13 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
         "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"iters\": %d, \"threads\": %d, \"profiling\": %d, "
-        "\"optimize_for_inference\": %d}\n",
+        "\"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, \"ess_p50\": %.2f, "
+        "\"ess_min\": %.2f, \"ess_max\": %.2f}\n",
         percentile(total, 0.5), percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), percentile(model_ms, 0.5),
         percentile(rest, 0.5), os.num_samples, iters, ts.num_threads, ts.profiling_executor ? 1 : 0,
-        ts.optimize_for_inference ? 1 : 0);
+        ts.optimize_for_inference ? 1 : 0, reduction.c_str(), os.gamma, percentile(ess, 0.5),
+        *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());

@@ -43,6 +43,23 @@ def test_filter_hand_arithmetic():
     assert a[0, :, 0].tolist() == pytest.approx([0.8] * 3)
 
 
+def test_mean_reduction_averages_over_the_horizon():
+    # H = 2, alpha 0: costs (0.2 + 0.4) and (0 + 1); summed -0.6, -1.0; averaged -0.3, -0.5.
+    coll = torch.tensor([[0.2, 0.4], [0.0, 1.0]])
+    pos = torch.ones(2, 2, 2)
+    args = (coll, torch.zeros(2, 2), pos, torch.zeros(2, 2, 2), (5.0, 0.0))
+    p = ReferencePlanner(_const_model(), num_samples=2, horizon=2, alpha_pos=0.0, alpha_bumpy=0.0)
+    assert p.horizon_reduction == 'mean'
+    assert p.reward(*args).tolist() == pytest.approx([-0.3, -0.5])
+    p = ReferencePlanner(_const_model(), num_samples=2, horizon=2, alpha_pos=0.0, alpha_bumpy=0.0,
+                         horizon_reduction='sum')
+    assert p.reward(*args).tolist() == pytest.approx([-0.6, -1.0])
+    # ESS of weights 3 : 1 (gamma 1, rewards ln 3 and 0): 1 / (0.75^2 + 0.25^2) = 1.6
+    p = ReferencePlanner(_const_model(), num_samples=2, horizon=1, gamma=1.0)
+    p.update(torch.tensor([[[0.8, 1.0]], [[0.8, -1.0]]]), torch.tensor([math.log(3.0), 0.0]))
+    assert p.ess == pytest.approx(1.6)
+
+
 def test_reward_collision_dominates():
     p = ReferencePlanner(_const_model(), num_samples=2, horizon=1, alpha_pos=2.0, alpha_bumpy=3.0)
     coll = torch.tensor([[1.0], [0.0]])
@@ -68,6 +85,8 @@ def test_rejects_bad_settings():
         ReferencePlanner(_const_model(), beta=1.5)
     with pytest.raises(ValueError):
         ReferencePlanner(_const_model(), planned=(False, False))
+    with pytest.raises(ValueError):
+        ReferencePlanner(_const_model(), horizon_reduction='average')
 
 
 def _export(out_dir, seed):
@@ -81,11 +100,12 @@ def _export(out_dir, seed):
     return os.path.join(out_dir, 'model.pt')
 
 
-@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma', [
-    ((8.0, 3.0), 'zero', 0, 50.0),
-    ((-2.0, -6.0), 'previous', 1, 5.0),
+@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction', [
+    ((8.0, 3.0), 'zero', 0, 50.0, 'mean'),
+    ((8.0, 3.0), 'zero', 0, 50.0, 'sum'),
+    ((-2.0, -6.0), 'previous', 1, 5.0, 'mean'),
 ])
-def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma):
+def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction):
     tool = _find_tool('badgr_planner_replay')
     N, H = 1024, 8
     with tempfile.TemporaryDirectory() as d:
@@ -105,7 +125,7 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
                 '--eps', os.path.join(d, 'eps.f32'), '--mean', os.path.join(d, 'mean.f32'), '--out', out,
                 '--samples', str(N), '--horizon', str(H), '--goal_x', str(goal[0]), '--goal_y', str(goal[1]),
                 '--filter_init', filter_init, '--plan_linear', str(plan_linear), '--gamma', str(gamma),
-                '--alpha_pos', '1.5', '--alpha_bumpy', '0.7']
+                '--alpha_pos', '1.5', '--alpha_bumpy', '0.7', '--horizon_reduction', reduction]
         res = subprocess.run(args, capture_output=True, text=True, timeout=120)
         assert res.returncode == 0, res.stderr
         raw = np.fromfile(out, dtype=np.float32)
@@ -116,7 +136,8 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
         model = torch.jit.load(model_path)
         model = torch.jit.optimize_for_inference(model)
         p = ReferencePlanner(model, num_samples=N, horizon=H, gamma=gamma, filter_init=filter_init,
-                             planned=(bool(plan_linear), True), alpha_pos=1.5, alpha_bumpy=0.7)
+                             planned=(bool(plan_linear), True), alpha_pos=1.5, alpha_bumpy=0.7,
+                             horizon_reduction=reduction)
         p.mean = torch.from_numpy(mean.copy())
         a = p.step(torch.from_numpy(img[None].copy()), goal, eps=torch.from_numpy(eps))
         np.testing.assert_allclose(cpp_actions, p.actions.numpy(), atol=1e-6)
