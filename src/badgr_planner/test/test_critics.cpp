@@ -38,7 +38,20 @@ TEST(GoalAngleCritic, AngleRange) {
   EXPECT_NEAR(bp::GoalAngleCritic::angle(1, 0, -5, 0), kPi, 1e-6);      // opposite: pi
   EXPECT_NEAR(bp::GoalAngleCritic::angle(1, 0, 0, -2), kPi / 2, 1e-6);  // right angle, unsigned
   EXPECT_NEAR(bp::GoalAngleCritic::angle(1, 1, 0, 3), kPi / 4, 1e-6);   // 45 deg
-  EXPECT_NEAR(bp::GoalAngleCritic::angle(0, 0, 0, 3), 0.0f, 1e-6);      // zero vector: 0, not NaN
+  // A zero vector (predicted position exactly (0, 0)) has no direction: pi / 2, not 0 ("aimed") nor NaN.
+  EXPECT_NEAR(bp::GoalAngleCritic::angle(0, 0, 0, 3), kPi / 2, 1e-6);
+  EXPECT_NEAR(bp::GoalAngleCritic::angle(0, 0, -3, 0), kPi / 2, 1e-6);
+  EXPECT_NEAR(bp::GoalAngleCritic::angle(1, 0, 0, 0), kPi / 2, 1e-6);  // goal at the robot: the same
+  // The smallest non-zero position still has its direction.
+  EXPECT_NEAR(bp::GoalAngleCritic::angle(1e-30f, 0, 3, 0), 0.0f, 1e-6);
+}
+
+TEST(Critics, StandingStillScoresHalfThePositionTerm) {
+  // p_coll 0, position (0, 0), alpha_pos 1: R_pos = 0.5 (pi / 2 / pi), so R = -0.5; a step 0.2 m straight at
+  // the goal scores 0, one straight away -1: standing still ranks between them.
+  EXPECT_NEAR(reward(OneStep(0.0f, 0.0f, 0, 0), 1.0, 0.0), -0.5f, 1e-6);
+  EXPECT_GT(reward(OneStep(0.0f, 0.0f, 0.2f, 0), 1.0, 0.0), reward(OneStep(0.0f, 0.0f, 0, 0), 1.0, 0.0));
+  EXPECT_LT(reward(OneStep(0.0f, 0.0f, -0.2f, 0), 1.0, 0.0), reward(OneStep(0.0f, 0.0f, 0, 0), 1.0, 0.0));
 }
 
 TEST(Critics, CollisionTerm) {

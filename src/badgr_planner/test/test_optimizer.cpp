@@ -37,6 +37,15 @@ TEST(OptimizerSettings, RejectsBadValues) {
   s = small(4, 3);
   s.gamma = 0.0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
+  // gamma that overflows float32 (or anything non-finite) is refused at validation.
+  for (double g : {1e39, HUGE_VAL, std::nan(""), -1.0, 1e6 * 1.0000001}) {
+    s = small(4, 3);
+    s.gamma = g;
+    EXPECT_THROW(s.validate(), std::invalid_argument) << g;
+  }
+  s = small(4, 3);
+  s.gamma = 1e6;  // the largest accepted
+  EXPECT_NO_THROW(s.validate());
   s = small(0, 3);
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s = small(4, 3);
@@ -206,6 +215,41 @@ TEST(Optimizer, UpdateIsStableForHugeRewards) {
   EXPECT_NEAR(opt.mean()(0, 1), (1.0f - std::exp(-5.0f)) / (1.0f + std::exp(-5.0f)), 1e-4);
   r << std::nanf(""), 0.0f;
   EXPECT_THROW(opt.update(a, r), std::invalid_argument);
+}
+
+TEST(Optimizer, LargestGammaGivesAFinitePlan) {
+  // gamma 1e6 (the largest accepted) with reward gaps of 1e-4: exp(-100) = 3.7e-44 underflows float but
+  // not double; the plan is the best sample's within 1e-40 and finite, no fallback needed.
+  auto s = small(3, 1);
+  s.gamma = 1e6;
+  bp::Optimizer opt(s);
+  bp::ActionBatch a(3, 2);
+  a << 0.8, 0.3, 0.8, -1.0, 0.8, 1.0;
+  Eigen::VectorXf r(3);
+  r << -2.0f, -2.0001f, -2.5f;
+  EXPECT_EQ(opt.update(a, r), 0);
+  EXPECT_FALSE(opt.weightsFellBack());
+  EXPECT_TRUE(opt.mean().allFinite());
+  EXPECT_NEAR(opt.mean()(0, 1), 0.3f, 1e-6);
+  EXPECT_NEAR(opt.effectiveSampleSize(), 1.0, 1e-9);
+}
+
+TEST(Optimizer, UnusableWeightsFallBackToTheBestSample) {
+  // gamma = inf (refused by validate(), so called directly): inf * 0 = NaN for the best sample, every weight
+  // NaN: the weights fall back to one-hot on the best sample.
+  Eigen::VectorXf r(3);
+  r << -1.0f, -0.5f, -3.0f;
+  Eigen::VectorXd w;
+  Eigen::Index best = -1;
+  EXPECT_FALSE(bp::rewardWeights(r, HUGE_VAL, w, &best));
+  EXPECT_EQ(best, 1);
+  EXPECT_DOUBLE_EQ(w(0), 0.0);
+  EXPECT_DOUBLE_EQ(w(1), 1.0);
+  EXPECT_DOUBLE_EQ(w(2), 0.0);
+  // A finite gamma: weights 1 / (1 + e^-0.5 + e^-2.5) for the best = 1 / 1.6886 = 0.5922.
+  EXPECT_TRUE(bp::rewardWeights(r, 1.0, w, &best));
+  EXPECT_NEAR(w(1), 1.0 / (1.0 + std::exp(-0.5) + std::exp(-2.5)), 1e-12);
+  EXPECT_NEAR(w.sum(), 1.0, 1e-12);
 }
 
 TEST(Optimizer, NoiseHasUnitVarianceOnPlannedDimsOnly) {

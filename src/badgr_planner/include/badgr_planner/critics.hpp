@@ -69,7 +69,11 @@ class GoalAngleCritic : public Critic {
   explicit GoalAngleCritic(double weight) : Critic("goal_angle", weight) {}
   void score(CriticData& data) const override;
   RowMatrixXf terms(const CriticData& data) const override;
-  /// Unsigned angle between two vectors in [0, pi]; 0 when either is the zero vector.
+  /**
+   * @brief Unsigned angle between two vectors in [0, pi]. When either is exactly the zero vector (a
+   * predicted position of (0, 0): the robot has not moved) the angle is undefined and scores pi / 2 (0.5
+   * after / pi): neither towards nor away from the goal, so standing still is never "perfectly aimed".
+   */
   static float angle(float ax, float ay, float bx, float by);
 };
 

@@ -18,6 +18,7 @@ struct PlanResult {
   int best_index = 0;        ///< sample with the highest reward
   float best_reward = 0.0f;  ///< its reward
   double ess = 0.0;          ///< effective sample size of the update, (sum w)^2 / sum w^2 [-]
+  bool weights_fell_back = false;  ///< the weights were unusable: the plan is the best sample
   double sample_ms = 0.0;    ///< wall time of sampling [ms]
   double model_ms = 0.0;     ///< wall time of the model [ms]
   double reward_ms = 0.0;    ///< wall time of reward + update [ms]

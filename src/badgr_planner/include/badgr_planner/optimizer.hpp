@@ -17,6 +17,19 @@
 
 namespace badgr_planner {
 
+/// Largest accepted gamma: far above any useful value (dynamic_reconfigure allows up to 1000); for the
+/// argmax use use_best_sample. Non-finite gammas (and so any that overflow) are rejected too.
+constexpr double kMaxGamma = 1e6;
+
+/**
+ * @brief The update's normalised weights w_n = exp(gamma (R_n - max R)) / sum, computed in double.
+ * @param best set to the index of the highest reward
+ * @return false when the weights were unusable (non-finite, or all zero: only possible for a gamma that
+ * validation rejects): weights is then one-hot on the best sample, so no NaN plan can come out.
+ * Rewards must be finite (the caller checks).
+ */
+bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights, Eigen::Index* best);
+
 /// How the filter's a~_{-1} is chosen.
 enum class FilterInit {
   kZero,      ///< the paper: a~_{h<0} = 0 in normalised action units, i.e. the centre of the range
@@ -31,7 +44,7 @@ struct OptimizerSettings {
   int horizon = 8;         ///< H, steps per sequence [-]
   double sigma = 1.0;      ///< noise std in units of half the action range [-]
   double beta = 0.6;       ///< time correlation of the samples, in [0, 1] [-]
-  double gamma = 50.0;     ///< reward sharpness of the update, > 0 [-]
+  double gamma = 50.0;     ///< reward sharpness of the update, in (0, kMaxGamma] [-]
   std::array<double, kActionDim> action_low{{0.75, -1.0}};  ///< lower limits (m/s, rad/s)
   std::array<double, kActionDim> action_high{{1.25, 1.0}};  ///< upper limits (m/s, rad/s)
   /// Which dimensions are planned; the others are held at fixed_action (the released code planned
@@ -78,9 +91,12 @@ class Optimizer {
   /**
    * @brief Reward-weighted update of the running estimate from the sampled actions and their rewards.
    * @return index of the highest reward.
-   * Throws std::invalid_argument on a size mismatch or a non-finite reward.
+   * Throws std::invalid_argument on a size mismatch or a non-finite reward. Weights that cannot be
+   * normalised fall back to the best sample (weightsFellBack() is then true).
    */
   int update(const ActionBatch& actions, const Eigen::VectorXf& rewards);
+  /// True if the last update had to fall back to the best sample (see rewardWeights()).
+  bool weightsFellBack() const { return fell_back_; }
 
   /// The running estimate a^ (H x 2); after update() row 0 is the action to execute.
   const ActionSequence& mean() const { return mean_; }
@@ -100,6 +116,8 @@ class Optimizer {
   ActionSequence mean_;
   Eigen::VectorXf weights_;
   double ess_ = 0.0;
+  bool fell_back_ = false;
+  Eigen::VectorXd weights_d_;
   std::mt19937_64 rng_;
 };
 

@@ -15,6 +15,8 @@ import math
 
 import torch
 
+MAX_GAMMA = 1e6  # as the C++ core's kMaxGamma
+
 
 class ReferencePlanner:
     """One MPPI iteration per call of step(); model(image, actions) -> (p_coll, p_bum, position)."""
@@ -25,8 +27,8 @@ class ReferencePlanner:
                  action_magnitude_weight=0.0, action_smoothness_weight=0.0, horizon_reduction='mean', seed=0):
         if not 0.0 <= beta <= 1.0:
             raise ValueError('beta must be in [0, 1]')
-        if not gamma > 0.0:
-            raise ValueError('gamma must be > 0')
+        if not (math.isfinite(gamma) and 0.0 < gamma <= MAX_GAMMA):
+            raise ValueError('gamma must be finite and in (0, %g]' % MAX_GAMMA)
         if filter_init not in ('zero', 'previous'):
             raise ValueError("filter_init must be 'zero' or 'previous'")
         if horizon_reduction not in ('mean', 'sum'):
@@ -80,6 +82,9 @@ class ReferencePlanner:
         gx, gy = float(goal[0]), float(goal[1])
         px, py = pos[..., 0], pos[..., 1]
         angle = torch.atan2((px * gy - py * gx).abs(), px * gx + py * gy) / math.pi
+        # A zero vector (position exactly (0, 0), or the goal at the robot) has no direction: 0.5 (pi / 2).
+        undefined = ((px == 0) & (py == 0)) | (gx == 0.0 and gy == 0.0)
+        angle = torch.where(undefined, torch.full_like(angle, 0.5), angle)
         r_coll = coll
         r_pos = (1.0 - coll) * angle + coll
         r_bum = (1.0 - coll) * bump + coll
@@ -98,9 +103,17 @@ class ReferencePlanner:
         if not torch.isfinite(rewards).all():
             raise ValueError('a reward is not finite')
         best = int(torch.argmax(rewards))
-        w = torch.exp(self.gamma * (rewards - rewards.max()))
-        w = w / w.sum()
-        self.mean = (w[:, None, None] * actions).sum(0)
+        # In float64, as the C++ core: exp(gamma (R - max R)) is in [0, 1] with 1 at the best sample.
+        r = rewards.double()
+        w = torch.exp(self.gamma * (r - r.max()))
+        total = w.sum()
+        self.fell_back = not (bool(torch.isfinite(w).all()) and math.isfinite(float(total)) and float(total) > 0)
+        if self.fell_back:  # unusable weights: the best sample, never a NaN plan
+            w = torch.zeros_like(w)
+            w[best] = 1.0
+        else:
+            w = w / total
+        self.mean = (w[:, None, None] * actions.double()).sum(0).float()
         self.weights = w
         self.ess = float(1.0 / (w.double() ** 2).sum())  # (sum w)^2 / sum w^2 with sum w = 1
         return best

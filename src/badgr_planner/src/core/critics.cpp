@@ -21,6 +21,7 @@ void CollisionCritic::score(CriticData& data) const {
 }
 
 float GoalAngleCritic::angle(float ax, float ay, float bx, float by) {
+  if ((ax == 0.0f && ay == 0.0f) || (bx == 0.0f && by == 0.0f)) return 0.5f * kPi;
   // atan2(|a x b|, a . b) is accurate at 0 and pi, unlike acos of the normalised dot product.
   return std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
 }

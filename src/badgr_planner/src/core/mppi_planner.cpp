@@ -40,6 +40,7 @@ PlanResult MppiPlanner::stepWithNoise(const Observation& obs, const Eigen::Vecto
   r.best_index = optimizer_.update(actions_, rewards_);
   r.best_reward = rewards_(r.best_index);
   r.ess = optimizer_.effectiveSampleSize();
+  r.weights_fell_back = optimizer_.weightsFellBack();
   r.reward_ms = msSince(t2);
   r.plan = optimizer_.mean();
   r.action = r.plan.row(0).transpose();

@@ -14,7 +14,8 @@ void OptimizerSettings::validate() const {
   if (!(sigma >= 0.0) || !std::isfinite(sigma))
     err << "sigma must be finite and >= 0 (got " << sigma << "); ";
   if (!(beta >= 0.0 && beta <= 1.0)) err << "beta must be in [0, 1] (got " << beta << "); ";
-  if (!(gamma > 0.0) || !std::isfinite(gamma)) err << "gamma must be finite and > 0 (got " << gamma << "); ";
+  if (!(gamma > 0.0 && gamma <= kMaxGamma))
+    err << "gamma must be finite and in (0, " << kMaxGamma << "] (got " << gamma << "); ";
   for (int d = 0; d < kActionDim; ++d) {
     if (!std::isfinite(action_low[d]) || !std::isfinite(action_high[d]) || !(action_low[d] <= action_high[d]))
       err << "action limits of dim " << d << " must be finite with low <= high (got " << action_low[d] << ", "
@@ -26,6 +27,23 @@ void OptimizerSettings::validate() const {
   if (!planned[0] && !planned[1]) err << "at least one action dimension must be planned; ";
   const std::string msg = err.str();
   if (!msg.empty()) throw std::invalid_argument("invalid optimizer settings: " + msg);
+}
+
+bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights, Eigen::Index* best) {
+  Eigen::Index b = 0;
+  const double rmax = rewards.size() > 0 ? static_cast<double>(rewards.maxCoeff(&b)) : 0.0;
+  if (best) *best = b;
+  // exp(gamma (R - max R)) is in [0, 1] with 1 at the best for any finite gamma: the sum is >= 1. In double
+  // so that neither gamma nor gamma * (R - max R) can overflow float.
+  weights = ((rewards.cast<double>().array() - rmax) * gamma).exp().matrix();
+  const double sum = weights.sum();
+  if (std::isfinite(sum) && sum > 0.0 && weights.allFinite()) {
+    weights /= sum;
+    return true;
+  }
+  weights.setZero(rewards.size());
+  if (rewards.size() > 0) weights(b) = 1.0;
+  return false;
 }
 
 FilterInit filterInitFromString(const std::string& name) {
@@ -47,6 +65,7 @@ void Optimizer::reset() {
   }
   weights_.resize(0);
   ess_ = 0.0;
+  fell_back_ = false;
 }
 
 void Optimizer::setSampling(double sigma, double beta, double gamma) {
@@ -123,14 +142,13 @@ int Optimizer::update(const ActionBatch& actions, const Eigen::VectorXf& rewards
   if (!rewards.allFinite())
     throw std::invalid_argument("update: a reward is not finite (NaN/inf model output?)");
   Eigen::Index best = 0;
-  const float rmax = rewards.maxCoeff(&best);
-  // exp(gamma (R - max R)) is in (0, 1] with at least one 1: no overflow, the sum is >= 1.
-  weights_ = ((rewards.array() - rmax) * static_cast<float>(settings_.gamma)).exp().matrix();
-  weights_ /= weights_.sum();
-  ess_ = 1.0 / weights_.cast<double>().squaredNorm();  // normalised: (sum w)^2 = 1
-  const Eigen::RowVectorXf avg = settings_.use_best_sample
-                                     ? Eigen::RowVectorXf(actions.row(best))
-                                     : Eigen::RowVectorXf(weights_.transpose() * actions);
+  fell_back_ = !rewardWeights(rewards, settings_.gamma, weights_d_, &best);
+  weights_ = weights_d_.cast<float>();
+  ess_ = 1.0 / weights_d_.squaredNorm();  // normalised: (sum w)^2 = 1
+  const Eigen::RowVectorXf avg =
+      settings_.use_best_sample || fell_back_
+          ? Eigen::RowVectorXf(actions.row(best))
+          : Eigen::RowVectorXf((weights_d_.transpose() * actions.cast<double>()).cast<float>());
   for (int h = 0; h < H; ++h)
     for (int d = 0; d < kActionDim; ++d) mean_(h, d) = avg(kActionDim * h + d);
   return static_cast<int>(best);

@@ -383,6 +383,9 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
         plan->position_y_m.push_back(p.position(r.best_index, 2 * h + 1));
       }
       plan->reward = r.best_reward;
+      if (r.weights_fell_back)
+        ROS_WARN_THROTTLE(2.0, "planner: update weights unusable (gamma %g, best reward %g): executing the best "
+                          "sample", settings_.optimizer.gamma, r.best_reward);
       ROS_DEBUG_THROTTLE(1.0, "planner: effective sample size %.1f of %d (best reward %.4f)", r.ess,
                          settings_.optimizer.num_samples, r.best_reward);
       if (recovery_) {

@@ -60,6 +60,27 @@ def test_mean_reduction_averages_over_the_horizon():
     assert p.ess == pytest.approx(1.6)
 
 
+def test_standing_still_scores_half_the_position_term():
+    # position exactly (0, 0): angle undefined, scored 0.5; alpha_pos 1, nothing else: R = -0.5 (H = 1)
+    p = ReferencePlanner(_const_model(), num_samples=3, horizon=1, alpha_pos=1.0, alpha_bumpy=0.0)
+    pos = torch.tensor([[[0.0, 0.0]], [[0.2, 0.0]], [[-0.2, 0.0]]])
+    r = p.reward(torch.zeros(3, 1), torch.zeros(3, 1), pos, torch.zeros(3, 1, 2), (5.0, 0.0))
+    assert r.tolist() == pytest.approx([-0.5, 0.0, -1.0])
+
+
+def test_gamma_is_validated_and_weights_never_nan():
+    for g in (0.0, -1.0, float('inf'), float('nan'), 1e39):
+        with pytest.raises(ValueError):
+            ReferencePlanner(_const_model(), gamma=g)
+    p = ReferencePlanner(_const_model(), num_samples=3, horizon=1, gamma=1e6)
+    a = torch.tensor([[[0.8, 0.3]], [[0.8, -1.0]], [[0.8, 1.0]]])
+    assert p.update(a, torch.tensor([-2.0, -2.0001, -2.5])) == 0
+    assert not p.fell_back and float(p.mean[0, 1]) == pytest.approx(0.3)
+    p.gamma = float('inf')  # bypassing validation: every weight NaN -> the best sample
+    assert p.update(a, torch.tensor([-1.0, -0.5, -3.0])) == 1
+    assert p.fell_back and float(p.mean[0, 1]) == pytest.approx(-1.0)
+
+
 def test_reward_collision_dominates():
     p = ReferencePlanner(_const_model(), num_samples=2, horizon=1, alpha_pos=2.0, alpha_bumpy=3.0)
     coll = torch.tensor([[1.0], [0.0]])
