@@ -56,7 +56,8 @@ add_compile_options(-Wall -Wextra)
 include_directories(include ${catkin_INCLUDE_DIRS})
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${GEOGRAPHICLIB_INCLUDE_DIR})
 
-# ROS-free core: optimizer, critics, LIDAR model + recovery, naive policy, geodesy, watchdog, model metadata.
+# ROS-free core: optimizer, critics, LIDAR model + recovery, naive policy, geodesy, watchdog, rate monitor,
+# model metadata.
 add_library(${PROJECT_NAME}_core
   src/core/critics.cpp
   src/core/geodesy.cpp
@@ -64,6 +65,7 @@ add_library(${PROJECT_NAME}_core
   src/core/model_metadata.cpp
   src/core/mppi_planner.cpp
   src/core/optimizer.cpp
+  src/core/rate_monitor.cpp
   src/core/recovery.cpp
   src/core/watchdog.cpp
 )
@@ -113,6 +115,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_lidar_model.cpp
     test/test_metadata.cpp
     test/test_recovery.cpp
+    test/test_rate_monitor.cpp
   )
   target_link_libraries(test_planner_core ${PROJECT_NAME}_core gtest_main)
   file(GLOB BADGR_PLANNER_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.test)

@@ -1,6 +1,7 @@
 # Planner parameters (private namespace of the planner nodelet / node). Defaults of the paper and its
 # released code (see README); launch args override policy, model, goal, rate, seed, alpha_pos, alpha_bumpy.
-rate: 4.0                     # control rate [Hz]; 10 Hz supported (the learned model plans in ~20 ms)
+rate: 4.0                     # control rate [Hz]; 10 Hz supported (the warm start shifts by the elapsed time);
+                              # a throttled warning when the achieved rate (ROS time) is below 0.9 x this
 goal_radius_m: 2.0            # goal reached within this distance: stop and report [m]
 max_goal_distance_m: 10000.0  # goals farther from the robot's fix are refused [m]
 # Optimizer (Algorithm 2): N sequences of H steps, one iteration per control step.
@@ -9,7 +10,7 @@ horizon: 8                    # H [-]; must equal the model's
 dt: 0.25                      # model step [s]; must equal the model's
 sigma: 1.0                    # noise std in units of half the action range [-]
 beta: 0.6                     # time correlation of the samples [-]
-gamma: 50.0                   # sharpness of the reward-weighted update [-]
+gamma: 50.0                   # sharpness of the reward-weighted update, (0, 1e6] [-]
 horizon_reduction: mean       # cost over the horizon: mean (released code, with gamma 50) | sum (the paper's eq.)
 filter_init: zero             # a~_{-1}: zero (the paper; centre of the range) | previous (released code: a^_0)
 use_best_sample: false        # false: the paper's reward-weighted mean; true: execute the best sample (see README)
@@ -43,7 +44,9 @@ footprint_length_m: 0.51      # Jackal 0.508 m [m]
 footprint_width_m: 0.43       # Jackal 0.430 m [m]
 footprint_margin_m: 0.2       # inflation on every side [m]; = the LIDAR detector's trip_distance_m, so the
                               # policy keeps out of what the collector calls a collision
-lidar_rotate_in_place: true   # no sampled path free: rotate in place (the paper's LIDAR policy); full turn -> trapped
+lidar_rotate_in_place: true   # no sampled path free: rotate in place (the paper's LIDAR policy); full turn -> trapped;
+                              # the swept footprint is checked first: blocked -> the other way; both -> trapped
+recovery_sweep_s: 0.5         # the swept check covers max(control period, this) of rotation at the angular limit [s]
 laser_x_m: 0.12               # laser position in base_link (sim Jackal: 0.12, 0, 0.20) [m]
 laser_y_m: 0.0
 laser_yaw_rad: 0.0

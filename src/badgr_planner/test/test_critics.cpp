@@ -113,8 +113,8 @@ TEST(Critics, MeanReductionAveragesOverTheHorizon) {
   auto reward = bp::RewardFunction::paper(1.0, 0.0);
   EXPECT_EQ(reward.horizonReduction(), bp::HorizonReduction::kMean);
   reward.evaluate(p, a, Eigen::Vector2f(5, 0), r);
-  // sequence 0: coll 0.6 + pos ((0.9 * 0.25 + 0.1) + (0.8 * 0.25 + 0.2) + (0.7 * 0.25 + 0.3)) = 0.6 + 1.2 = 1.8;
-  // / 3 = 0.6. sequence 1: 2.5 / 3 = 0.8333.
+  // sequence 0: coll 0.6 + pos ((0.9 * 0.25 + 0.1) + (0.8 * 0.25 + 0.2) + (0.7 * 0.25 + 0.3))
+  // = 0.6 + 1.2 = 1.8; / 3 = 0.6. sequence 1: 2.5 / 3 = 0.8333.
   EXPECT_NEAR(r(0), -0.6f, 1e-6);
   EXPECT_NEAR(r(1), -2.5f / 3.0f, 1e-6);
   EXPECT_EQ(bp::horizonReductionFromString("sum"), bp::HorizonReduction::kSum);

@@ -37,6 +37,7 @@ TEST(LidarModel, TurningRolloutFollowsTheArc) {
 
 TEST(LidarModel, WallAheadCollidesAndStaysCollided) {
   bp::LidarModelSettings s;  // footprint 0.51 x 0.43 + 0.1 margin: half length 0.355 m
+  s.footprint_margin_m = 0.1;
   bp::LidarModel m(s);
   bp::Observation obs;
   // A wall across the path at x = 1.0 m.
@@ -63,6 +64,8 @@ TEST(LidarModel, WallAheadCollidesAndStaysCollided) {
 
 TEST(LidarModel, SideClearance) {
   bp::LidarModelSettings s;
+  EXPECT_DOUBLE_EQ(s.footprint_margin_m, 0.2);  // the default = planner.yaml = the detector's trip distance
+  s.footprint_margin_m = 0.1;
   bp::LidarModel m(s);
   // half width 0.215 + 0.1 = 0.315 m: a point at y = 0.30 is inside, at y = 0.33 outside.
   std::vector<Eigen::Vector2f> in{{0.0f, 0.30f}}, out{{0.0f, 0.33f}};

@@ -57,6 +57,9 @@ TEST(OptimizerSettings, RejectsBadValues) {
   s = small(4, 3);
   s.sigma = std::nan("");
   EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = small(4, 3);
+  s.dt_s = 0.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
   EXPECT_THROW(bp::filterInitFromString("zeros"), std::invalid_argument);
 }
 
@@ -162,6 +165,71 @@ TEST(Optimizer, WarmStartShift) {
   opt1.sample(bp::RowMatrixXf::Zero(1, 8), a);
   EXPECT_FLOAT_EQ(a(0, 1), 0.2f);
   EXPECT_FLOAT_EQ(a(0, 7), 0.4f);
+}
+
+TEST(Optimizer, WarmStartShiftsByTheElapsedTime) {
+  auto s = small(1, 4);  // dt 0.25 s
+  bp::Optimizer opt(s);
+  bp::ActionSequence mean(4, 2);
+  mean << 0.8, 0.1, 0.8, 0.2, 0.8, 0.3, 0.8, 0.4;
+  opt.setMean(mean);
+  EXPECT_DOUBLE_EQ(opt.shiftSteps(), 1.0);  // default: one step, as at 4 Hz
+  // 4 Hz: 0.25 s / 0.25 s = 1 step, exactly the one-step shift (a^_1, a^_2, a^_3, a^_3).
+  opt.setElapsed(0.25);
+  bp::ActionSequence m = opt.shiftedMean();
+  EXPECT_EQ(m(0, 1), 0.2f);
+  EXPECT_EQ(m(1, 1), 0.3f);
+  EXPECT_EQ(m(2, 1), 0.4f);
+  EXPECT_EQ(m(3, 1), 0.4f);
+  // 10 Hz: 0.1 s / 0.25 s = 0.4 steps: m_h = 0.6 a^_h + 0.4 a^_{h+1}, the last held:
+  // m_0 = 0.6 * 0.1 + 0.4 * 0.2 = 0.14; m_1 = 0.24; m_2 = 0.34; m_3 = a^_3 = 0.4.
+  opt.setElapsed(0.1);
+  EXPECT_NEAR(opt.shiftSteps(), 0.4, 1e-12);
+  m = opt.shiftedMean();
+  EXPECT_NEAR(m(0, 1), 0.14f, 1e-6);
+  EXPECT_NEAR(m(1, 1), 0.24f, 1e-6);
+  EXPECT_NEAR(m(2, 1), 0.34f, 1e-6);
+  EXPECT_NEAR(m(3, 1), 0.4f, 1e-6);
+  EXPECT_NEAR(m(0, 0), 0.8f, 1e-6);  // unplanned linear velocity stays 0.8
+  // Ten 10 Hz steps cover 1 s = 4 model steps, as four 4 Hz steps do: the plan runs at the speed of time.
+  // 2.5 steps (a late call, 0.625 s): m_0 = 0.5 a^_2 + 0.5 a^_3 = 0.35, then held at 0.4.
+  opt.setElapsed(0.625);
+  m = opt.shiftedMean();
+  EXPECT_NEAR(m(0, 1), 0.35f, 1e-6);
+  EXPECT_NEAR(m(1, 1), 0.4f, 1e-6);
+  // No time passed: no shift. Longer than the horizon: everything holds the last value.
+  opt.setElapsed(0.0);
+  EXPECT_EQ(opt.shiftedMean()(0, 1), 0.1f);
+  opt.setElapsed(10.0);
+  EXPECT_DOUBLE_EQ(opt.shiftSteps(), 4.0);
+  EXPECT_EQ(opt.shiftedMean()(0, 1), 0.4f);
+  EXPECT_THROW(opt.setElapsed(-0.1), std::invalid_argument);
+  EXPECT_THROW(opt.setElapsed(std::nan("")), std::invalid_argument);
+}
+
+TEST(Optimizer, TenHertzPlanAdvancesWithTime) {
+  // A running plan that ramps 0.1 rad/s per model step (a^_h = 0.1 h), beta 1 and no noise so the samples
+  // are the shifted mean: after 5 steps at 10 Hz (0.5 s = 2 model steps) the first action is a^(2) = 0.2,
+  // where the old one-step-per-call shift would have reached a^(5) = 0.5 (2.5x faster than time).
+  auto s = small(1, 8);
+  s.beta = 1.0;
+  bp::Optimizer opt(s);
+  bp::ActionSequence mean(8, 2);
+  for (int h = 0; h < 8; ++h) mean.row(h) << 0.8f, 0.1f * h;
+  opt.setMean(mean);
+  bp::ActionBatch a;
+  Eigen::VectorXf r = Eigen::VectorXf::Zero(1);
+  for (int k = 0; k < 5; ++k) {
+    opt.setElapsed(0.1);
+    opt.sample(bp::RowMatrixXf::Zero(1, 16), a);
+    opt.update(a, r);  // one sample: the running estimate is that sample
+  }
+  EXPECT_NEAR(opt.mean()(0, 1), 0.2f, 1e-5);
+  // Steps h whose shifted times stayed inside the ramp are a^(h + 2) = 0.1 (h + 2): 0.3, 0.4; the tail
+  // blends with the held last value 0.7 (step 7 stays 0.7).
+  EXPECT_NEAR(opt.mean()(1, 1), 0.3f, 1e-5);
+  EXPECT_NEAR(opt.mean()(2, 1), 0.4f, 1e-5);
+  EXPECT_NEAR(opt.mean()(7, 1), 0.7f, 1e-5);
 }
 
 TEST(Optimizer, RewardWeightedUpdate) {

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 using badgr_planner::RecoveryState;
 using badgr_planner::RotateInPlaceRecovery;
@@ -53,4 +56,116 @@ TEST(Recovery, FreePathResetsTheCount) {
 TEST(Recovery, RejectsBadSettings) {
   EXPECT_THROW(RotateInPlaceRecovery(0.0), std::invalid_argument);
   EXPECT_THROW(RotateInPlaceRecovery(1.0, -1.0), std::invalid_argument);
+}
+
+namespace {
+using badgr_planner::LidarModelSettings;
+using badgr_planner::RotationSweep;
+using Points = std::vector<Eigen::Vector2f>;
+
+/// A wall across the path at x [m], points every 2 cm for |y| <= 1 m.
+Points wallAhead(float x) {
+  Points p;
+  for (int i = -50; i <= 50; ++i) p.emplace_back(x, 0.02f * i);
+  return p;
+}
+}  // namespace
+
+TEST(RotationSweep, SignedDistanceToTheBareFootprint) {
+  // Default footprint 0.51 x 0.43 m (half 0.255 x 0.215), margin 0.2 m, centred on base_link.
+  RotationSweep s{LidarModelSettings()};
+  EXPECT_NEAR(s.signedDistance({0.5f, 0.0f}, 0.0), 0.245, 1e-6);          // 0.5 - 0.255
+  EXPECT_NEAR(s.signedDistance({0.5f, 0.0f}, M_PI / 2), 0.285, 1e-6);     // turned: 0.5 - 0.215
+  EXPECT_NEAR(s.signedDistance({0.1f, 0.0f}, 0.0), -0.155, 1e-6);         // inside: 0.1 - 0.255
+  EXPECT_NEAR(s.signedDistance({0.555f, 0.515f}, 0.0), std::hypot(0.3, 0.3), 1e-6);  // off the corner
+  EXPECT_THROW(RotationSweep(LidarModelSettings(), 0.2), std::invalid_argument);   // > 10 deg steps
+}
+
+TEST(RotationSweep, CornerSwingsIntoAWallAhead) {
+  // Wall at x = 0.5: the front is 0.245 m from it (> margin 0.2). Turning 0.5 rad swings the front corner to
+  // x = 0.255 cos 0.5 + 0.215 sin 0.5 = 0.2238 + 0.1031 = 0.3269: 0.173 m from the wall, inside the margin
+  // and closer than now, so blocked both ways (symmetric). A wall at x = 0.6: 0.273 m at worst, free.
+  RotationSweep s{LidarModelSettings()};
+  std::string why;
+  EXPECT_TRUE(s.blocked(0.5, wallAhead(0.5f), &why));
+  EXPECT_NE(why.find("margin 0.20"), std::string::npos) << why;
+  EXPECT_TRUE(s.blocked(-0.5, wallAhead(0.5f)));
+  EXPECT_FALSE(s.blocked(0.5, wallAhead(0.6f)));
+  EXPECT_FALSE(s.blocked(-0.5, wallAhead(0.6f)));
+  // A 1.4 rad turn passes the corner's worst yaw, atan(0.215 / 0.255) = 0.70 rad, where the corner reaches
+  // x = the half-diagonal 0.3335: a wall at 0.6 stays 0.6 - 0.3335 = 0.2665 > 0.2 away (free, 0.2675 at
+  // the nearest 10-deg step), one at 0.52 comes within 0.1865 (blocked).
+  EXPECT_FALSE(s.blocked(1.4, wallAhead(0.6f)));
+  EXPECT_TRUE(s.blocked(1.4, wallAhead(0.52f)));
+}
+
+TEST(RotationSweep, APointAlreadyWithinTheMarginBlocksOnlyIfTheTurnComesCloser) {
+  // A post at (0.2, 0.4), front-left: 0.4 - 0.215 = 0.185 m from the side, already inside the 0.2 margin.
+  // Turning left 0.5 rad swings the front-left corner towards it (0.117 m at 0.33 rad): blocked. Turning
+  // right moves the side away (0.213, 0.228, 0.232 m at the 3 steps): free.
+  RotationSweep s{LidarModelSettings()};
+  const Points post{{0.2f, 0.4f}};
+  EXPECT_NEAR(s.signedDistance(post[0], 0.0), 0.185, 1e-6);
+  EXPECT_TRUE(s.blocked(0.5, post));
+  EXPECT_FALSE(s.blocked(-0.5, post));
+  // Far points and non-finite returns are ignored.
+  EXPECT_FALSE(s.blocked(0.5, Points{{2.0f, 0.0f}, {NAN, 0.1f}}));
+}
+
+TEST(Recovery, BlockedTowardsTheGoalTurnsTheOtherWay) {
+  // Goal on the left, the post of the previous test at the front-left: the left turn is blocked, the
+  // recovery turns right instead (one reversal), at the full rate.
+  RotateInPlaceRecovery r(1.0);
+  const Points post{{0.2f, 0.4f}};
+  ASSERT_TRUE(r.update(false, 0.5, 0.25, post));
+  EXPECT_EQ(r.state(), RecoveryState::kRotating);
+  EXPECT_FLOAT_EQ(r.action()(1), -1.0f);
+  EXPECT_EQ(r.reversals(), 1);
+  EXPECT_NE(r.reason().find("turning right instead"), std::string::npos) << r.reason();
+  // Still free to the right: keeps turning right.
+  ASSERT_TRUE(r.update(false, 0.5, 0.25, post));
+  EXPECT_FLOAT_EQ(r.action()(1), -1.0f);
+  EXPECT_NEAR(r.rotated_rad(), 0.5, 1e-12);
+  // Now the mirrored post at (0.2, -0.4) blocks the right turn too: both ways tried, trapped, stopped.
+  ASSERT_TRUE(r.update(false, 0.5, 0.25, Points{{0.2f, -0.4f}}));
+  EXPECT_EQ(r.state(), RecoveryState::kTrapped);
+  EXPECT_FLOAT_EQ(r.action()(1), 0.0f);
+  EXPECT_NE(r.reason().find("blocked both ways"), std::string::npos) << r.reason();
+  // A free path ends it.
+  EXPECT_FALSE(r.update(true, 0.5, 0.25, Points{}));
+  EXPECT_EQ(r.state(), RecoveryState::kNone);
+  EXPECT_TRUE(r.reason().empty());
+}
+
+TEST(Recovery, BlockedBothWaysAtOnceIsTrappedWithoutMoving) {
+  // Wall 0.5 m ahead (see CornerSwingsIntoAWallAhead): neither turn is safe, so the robot never rotates.
+  RotateInPlaceRecovery r(1.0);
+  ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.5f)));
+  EXPECT_EQ(r.state(), RecoveryState::kTrapped);
+  EXPECT_FLOAT_EQ(r.action()(0), 0.0f);
+  EXPECT_FLOAT_EQ(r.action()(1), 0.0f);
+  EXPECT_DOUBLE_EQ(r.rotated_rad(), 0.0);
+  EXPECT_NE(r.reason().find("right: "), std::string::npos) << r.reason();  // the goal side, tried first
+  EXPECT_NE(r.reason().find("left: "), std::string::npos) << r.reason();
+  // With the wall at 0.6 m the rotation is safe: the robot turns towards the goal (right).
+  RotateInPlaceRecovery r2(1.0);
+  ASSERT_TRUE(r2.update(false, -0.3, 0.25, wallAhead(0.6f)));
+  EXPECT_EQ(r2.state(), RecoveryState::kRotating);
+  EXPECT_FLOAT_EQ(r2.action()(1), -1.0f);
+}
+
+TEST(Recovery, SweepCoversAtLeastSweepTime) {
+  // At 10 Hz the period's rotation is 0.1 rad, but the check covers max(0.1 s, sweep_time 0.5 s) x 1 rad/s
+  // = 0.5 rad: the wall at 0.5 m (blocked within 0.5 rad, clear within 0.1 rad: the corner reaches
+  // 0.255 cos 0.1 + 0.215 sin 0.1 = 0.2752, 0.225 m from the wall) still traps.
+  RotationSweep s{LidarModelSettings()};
+  EXPECT_FALSE(s.blocked(0.1, wallAhead(0.5f)));
+  RotateInPlaceRecovery r(1.0);
+  r.update(false, 0.3, 0.1, wallAhead(0.5f));
+  EXPECT_EQ(r.state(), RecoveryState::kTrapped);
+  // sweep_time 0: only the period's 0.1 rad is checked: it rotates.
+  RotateInPlaceRecovery r0(1.0, 6.283185307179586, LidarModelSettings(), 0.0);
+  r0.update(false, 0.3, 0.1, wallAhead(0.5f));
+  EXPECT_EQ(r0.state(), RecoveryState::kRotating);
+  EXPECT_THROW(RotateInPlaceRecovery(1.0, 6.28, LidarModelSettings(), -1.0), std::invalid_argument);
 }

@@ -13,7 +13,7 @@ struct LidarModelSettings {
   double dt_s = 0.25;                ///< step length [s]
   double footprint_length_m = 0.51;  ///< robot length along x (Jackal 0.508 m) [m]
   double footprint_width_m = 0.43;   ///< robot width along y (Jackal 0.430 m) [m]
-  double footprint_margin_m = 0.1;   ///< inflation added on every side [m]
+  double footprint_margin_m = 0.2;   ///< inflation on every side [m] (= the LIDAR detector's trip distance)
   double base_offset_x_m = 0.0;      ///< footprint centre ahead of base_link [m]
   void validate() const;
 };

@@ -28,7 +28,8 @@ constexpr double kMaxGamma = 1e6;
  * validation rejects): weights is then one-hot on the best sample, so no NaN plan can come out.
  * Rewards must be finite (the caller checks).
  */
-bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights, Eigen::Index* best);
+bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights,
+                   Eigen::Index* best);
 
 /// How the filter's a~_{-1} is chosen.
 enum class FilterInit {
@@ -45,6 +46,7 @@ struct OptimizerSettings {
   double sigma = 1.0;      ///< noise std in units of half the action range [-]
   double beta = 0.6;       ///< time correlation of the samples, in [0, 1] [-]
   double gamma = 50.0;     ///< reward sharpness of the update, in (0, kMaxGamma] [-]
+  double dt_s = 0.25;      ///< time between the steps of a sequence (the model's dt) [s]
   std::array<double, kActionDim> action_low{{0.75, -1.0}};  ///< lower limits (m/s, rad/s)
   std::array<double, kActionDim> action_high{{1.25, 1.0}};  ///< upper limits (m/s, rad/s)
   /// Which dimensions are planned; the others are held at fixed_action (the released code planned
@@ -64,7 +66,9 @@ struct OptimizerSettings {
 /**
  * @brief MPPI-style optimizer of BADGR's Algorithm 2: one iteration per control step.
  *
- * Running estimate a^_{0:H}. sample(): with the shifted estimate m_h = a^_{h+1} (m_{H-1} = a^_{H-1}),
+ * Running estimate a^_{0:H}. Warm start: the estimate is shifted by s = elapsed / dt steps (the time since
+ * the last control step; s = 1 by default, i.e. a control rate of 1 / dt), m_h = a^(h + s) with a^(.)
+ * linearly interpolated between steps and held at a^_{H-1} beyond the end. sample(): with m,
  * a~^n_h = beta (m_h + eps^n_h) + (1 - beta) a~^n_{h-1}, eps ~ N(0, (sigma * half range)^2), then every
  * a~ is clipped to the limits. update(): a^ = sum_n exp(gamma (R_n - max R)) a~^n / sum_n exp(...).
  */
@@ -102,8 +106,17 @@ class Optimizer {
   const ActionSequence& mean() const { return mean_; }
   /// Replaces the running estimate (tests, warm start from elsewhere); must be H x 2.
   void setMean(const ActionSequence& mean);
-  /// The shifted estimate m_h = a^_{h+1}, m_{H-1} = a^_{H-1} the sampler centres on.
+  /// The shifted estimate the sampler centres on: m_h = a^(h + s), interpolated, held at a^_{H-1}; for
+  /// s = 1 that is m_h = a^_{h+1}, m_{H-1} = a^_{H-1}.
   ActionSequence shiftedMean() const;
+  /**
+   * @brief Sets the warm-start shift of the next sample() to elapsed_s / dt_s steps, clamped to [0, H]:
+   * the time since the last control step (so that at 10 Hz the plan advances 0.1 s a step, not one dt).
+   * Throws std::invalid_argument if elapsed_s is negative or not finite.
+   */
+  void setElapsed(double elapsed_s);
+  /// The warm-start shift [steps] (1 until setElapsed() is called).
+  double shiftSteps() const { return shift_steps_; }
   /// Changes sigma, beta and gamma at run time (dynamic_reconfigure); validated like the settings.
   void setSampling(double sigma, double beta, double gamma);
   /// Normalised weights of the last update (N).
@@ -116,6 +129,7 @@ class Optimizer {
   ActionSequence mean_;
   Eigen::VectorXf weights_;
   double ess_ = 0.0;
+  double shift_steps_ = 1.0;
   bool fell_back_ = false;
   Eigen::VectorXd weights_d_;
   std::mt19937_64 rng_;

@@ -8,11 +8,13 @@
 #include "badgr_planner/conversions.hpp"
 #include "badgr_planner/geodesy.hpp"
 #include "badgr_planner/lidar_model.hpp"
-#include "badgr_planner/recovery.hpp"
 #include "badgr_planner/mppi_planner.hpp"
+#include "badgr_planner/rate_monitor.hpp"
+#include "badgr_planner/recovery.hpp"
 #include "badgr_planner/watchdog.hpp"
 
 #include <badgr_msgs/Heading.h>
+#include <badgr_msgs/Plan.h>
 #include <badgr_msgs/SetGoal.h>
 #include <badgr_planner/PlannerConfig.h>
 #include <dynamic_reconfigure/server.h>
@@ -57,6 +59,7 @@ struct PlannerRosSettings {
   bool profiling_executor = false;
   LidarModelSettings lidar;
   bool lidar_rotate_in_place = true;  ///< LIDAR policy: rotate in place while no sampled path is free
+  double recovery_sweep_s = 0.5;      ///< the swept-footprint check covers max(period, this) of rotation [s]
   LaserPose laser;
   NaivePolicy naive;
   int marker_candidates = 64;  ///< candidates drawn in planner/candidates (0 = none)
@@ -79,7 +82,12 @@ class PlannerRos {
   bool setGoal(badgr_msgs::SetGoal::Request& req, badgr_msgs::SetGoal::Response& res);
   void reconfigure(badgr_planner::PlannerConfig& config, uint32_t level);
   void control(const ros::TimerEvent& event);
-  void stop(const std::string& why, bool error);
+  /// Zero cmd_vel and a Plan with the state and reason (default STATE_STOPPED); logs throttled.
+  void stop(const std::string& why, bool error, uint8_t state = badgr_msgs::Plan::STATE_STOPPED);
+  /// A Plan with the common fields (policy, dt, achieved rate, last goal distance and bearing) filled.
+  badgr_msgs::PlanPtr newPlan(const ros::Time& stamp) const;
+  /// Throttled warning when the achieved rate (ROS time) is below 0.9 x the configured rate.
+  void checkRate(double step_wall_ms);
   /// Empty if the goal is acceptable given the latest fix, else the reason.
   std::string checkGoal(const GeoPoint& goal) const;
 
@@ -104,6 +112,11 @@ class PlannerRos {
   std::optional<GeoPoint> goal_;
   bool goal_reached_ = false;
   bool goal_new_ = false;
+  ros::Time last_plan_time_;  ///< ROS time of the last planning step (warm-start shift); zero: none
+  RateMonitor rate_;          ///< control steps in ROS time (rate_hz in Plan, the rate warning)
+  double last_step_wall_ms_ = 0.0;
+  double last_goal_distance_m_ = 0.0;  ///< of the last step with a fix (carried by stopped Plans)
+  double last_goal_bearing_rad_ = 0.0;
   std::vector<std::uint8_t> rgb_;
   Observation obs_;
 };

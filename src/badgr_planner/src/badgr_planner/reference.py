@@ -3,10 +3,11 @@
 Used by the tests (C++ and Python choose the same action from the same noise) and by bench/planner.py.
 The optimizer is BADGR's (Kahn et al.), after Nagabandi et al. 2019:
 
-    m_h = a^_{h+1} (h < H-1), m_{H-1} = a^_{H-1}                     (warm start: shifted estimate)
+    m_h = a^(h + s), s = elapsed / dt, a^(.) linear between steps and held at a^_{H-1} beyond the end
+    (warm start: shifted by the time since the last step; s = 1: m_h = a^_{h+1}, m_{H-1} = a^_{H-1})
     a~_h = beta (m_h + eps_h) + (1 - beta) a~_{h-1},  a~_{-1} = 0 (normalised) or a^_0
     eps_h ~ N(0, (sigma * half range)^2), then a~ clipped to the limits
-    R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum (+ optional action terms)]   (horizon_reduction sum)
+    R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum (+ optional terms)]  (horizon_reduction sum)
     R = -(1/H) sum_t [...]                                      (horizon_reduction mean, the released code)
     a^ = sum_n exp(gamma (R_n - max R)) a~_n / sum_n exp(gamma (R_n - max R))
 """
@@ -24,7 +25,8 @@ class ReferencePlanner:
     def __init__(self, model, num_samples=4096, horizon=8, sigma=1.0, beta=0.6, gamma=50.0,
                  action_low=(0.75, -1.0), action_high=(1.25, 1.0), planned=(False, True),
                  fixed_action=(0.8, 0.0), filter_init='zero', alpha_pos=1.0, alpha_bumpy=1.0,
-                 action_magnitude_weight=0.0, action_smoothness_weight=0.0, horizon_reduction='mean', seed=0):
+                 action_magnitude_weight=0.0, action_smoothness_weight=0.0, horizon_reduction='mean', dt=0.25,
+                 seed=0):
         if not 0.0 <= beta <= 1.0:
             raise ValueError('beta must be in [0, 1]')
         if not (math.isfinite(gamma) and 0.0 < gamma <= MAX_GAMMA):
@@ -35,7 +37,11 @@ class ReferencePlanner:
             raise ValueError("horizon_reduction must be 'mean' or 'sum'")
         if not any(planned):
             raise ValueError('at least one action dimension must be planned')
+        if not (math.isfinite(dt) and dt > 0.0):
+            raise ValueError('dt must be finite and > 0')
         self.model = model
+        self.dt = float(dt)
+        self.shift_steps = 1.0
         self.N, self.H = int(num_samples), int(horizon)
         self.sigma, self.beta, self.gamma = float(sigma), float(beta), float(gamma)
         self.low = torch.tensor(action_low, dtype=torch.float32)
@@ -53,8 +59,26 @@ class ReferencePlanner:
         centre = 0.5 * (self.low + self.high)
         self.mean = torch.where(self.planned, centre, self.fixed).expand(self.H, 2).clone()
 
+    def set_elapsed(self, elapsed_s):
+        """The next sample() shifts the running estimate by elapsed_s / dt steps (clamped to [0, H])."""
+        if not (math.isfinite(elapsed_s) and elapsed_s >= 0.0):
+            raise ValueError('elapsed time must be finite and >= 0')
+        self.shift_steps = min(elapsed_s / self.dt, float(self.H))
+
     def shifted_mean(self):
-        return torch.cat([self.mean[1:], self.mean[-1:]], dim=0)
+        out = []
+        for h in range(self.H):
+            t = h + self.shift_steps
+            i = int(math.floor(t))
+            if i >= self.H - 1:
+                out.append(self.mean[-1])
+                continue
+            f = t - i
+            # float32 blend as the C++ core: (1 - f) a_i + f a_{i+1}; whole steps copy exactly
+            out.append(self.mean[i] if f == 0.0 else
+                       (1.0 - torch.tensor(f, dtype=torch.float32)) * self.mean[i]
+                       + torch.tensor(f, dtype=torch.float32) * self.mean[i + 1])
+        return torch.stack(out, dim=0)
 
     def draw_noise(self):
         eps = torch.randn(self.N, self.H, 2, generator=self.generator)
@@ -107,7 +131,8 @@ class ReferencePlanner:
         r = rewards.double()
         w = torch.exp(self.gamma * (r - r.max()))
         total = w.sum()
-        self.fell_back = not (bool(torch.isfinite(w).all()) and math.isfinite(float(total)) and float(total) > 0)
+        usable = bool(torch.isfinite(w).all()) and math.isfinite(float(total)) and float(total) > 0
+        self.fell_back = not usable
         if self.fell_back:  # unusable weights: the best sample, never a NaN plan
             w = torch.zeros_like(w)
             w[best] = 1.0
@@ -119,8 +144,11 @@ class ReferencePlanner:
         return best
 
     @torch.no_grad()
-    def step(self, image, goal, eps=None):
-        """image uint8 [1, H, W, 3]; returns the first action (linear, angular) as a tensor [2]."""
+    def step(self, image, goal, eps=None, elapsed_s=None):
+        """image uint8 [1, H, W, 3]; returns the first action (linear, angular) as a tensor [2].
+        elapsed_s: time since the last step (default: the last set_elapsed(), initially one dt)."""
+        if elapsed_s is not None:
+            self.set_elapsed(elapsed_s)
         eps = self.draw_noise() if eps is None else eps
         self.actions = self.sample(eps)
         coll, bump, pos = self.model(image, self.actions)

@@ -13,6 +13,7 @@ void OptimizerSettings::validate() const {
   if (horizon < 1) err << "horizon must be >= 1 (got " << horizon << "); ";
   if (!(sigma >= 0.0) || !std::isfinite(sigma))
     err << "sigma must be finite and >= 0 (got " << sigma << "); ";
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) err << "dt_s must be finite and > 0 (got " << dt_s << "); ";
   if (!(beta >= 0.0 && beta <= 1.0)) err << "beta must be in [0, 1] (got " << beta << "); ";
   if (!(gamma > 0.0 && gamma <= kMaxGamma))
     err << "gamma must be finite and in (0, " << kMaxGamma << "] (got " << gamma << "); ";
@@ -29,7 +30,8 @@ void OptimizerSettings::validate() const {
   if (!msg.empty()) throw std::invalid_argument("invalid optimizer settings: " + msg);
 }
 
-bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights, Eigen::Index* best) {
+bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights,
+                   Eigen::Index* best) {
   Eigen::Index b = 0;
   const double rmax = rewards.size() > 0 ? static_cast<double>(rewards.maxCoeff(&b)) : 0.0;
   if (best) *best = b;
@@ -83,11 +85,30 @@ void Optimizer::setMean(const ActionSequence& mean) {
   mean_ = mean;
 }
 
+void Optimizer::setElapsed(double elapsed_s) {
+  if (!(elapsed_s >= 0.0) || !std::isfinite(elapsed_s))
+    throw std::invalid_argument("setElapsed: elapsed time must be finite and >= 0 (got " +
+                                std::to_string(elapsed_s) + ")");
+  shift_steps_ = std::min(elapsed_s / settings_.dt_s, static_cast<double>(settings_.horizon));
+}
+
 ActionSequence Optimizer::shiftedMean() const {
   const int H = settings_.horizon;
   ActionSequence shifted(H, kActionDim);
-  if (H > 1) shifted.topRows(H - 1) = mean_.bottomRows(H - 1);
-  shifted.row(H - 1) = mean_.row(H - 1);
+  for (int h = 0; h < H; ++h) {
+    // a^(t) at t = h + s: linear between steps, the last step held beyond the end.
+    const double t = h + shift_steps_;
+    const int i = static_cast<int>(std::floor(t));
+    if (i >= H - 1) {
+      shifted.row(h) = mean_.row(H - 1);
+      continue;
+    }
+    const float f = static_cast<float>(t - i);
+    if (f == 0.0f)
+      shifted.row(h) = mean_.row(i);  // whole steps copy exactly (4 Hz: m_h = a^_{h+1})
+    else
+      shifted.row(h) = (1.0f - f) * mean_.row(i) + f * mean_.row(i + 1);
+  }
   return shifted;
 }
 

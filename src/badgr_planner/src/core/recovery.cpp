@@ -1,25 +1,92 @@
 #include "badgr_planner/recovery.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace badgr_planner {
 
-RotateInPlaceRecovery::RotateInPlaceRecovery(double angular_radps, double max_rotation_rad)
-    : angular_radps_(angular_radps), max_rotation_rad_(max_rotation_rad) {
+RotationSweep::RotationSweep(const LidarModelSettings& footprint, double max_step_rad)
+    : fp_(footprint), max_step_rad_(max_step_rad) {
+  fp_.validate();
+  if (!(max_step_rad > 0.0 && max_step_rad <= 0.17453292519943295 + 1e-12))
+    throw std::invalid_argument("rotation sweep: max_step_rad must be in (0, 10 deg]");
+}
+
+double RotationSweep::signedDistance(const Eigen::Vector2f& q, double yaw) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double dx = q.x() - c * fp_.base_offset_x_m, dy = q.y() - s * fp_.base_offset_x_m;
+  const double u = std::fabs(c * dx + s * dy) - 0.5 * fp_.footprint_length_m;
+  const double v = std::fabs(-s * dx + c * dy) - 0.5 * fp_.footprint_width_m;
+  if (u <= 0.0 && v <= 0.0) return std::max(u, v);  // inside: minus the depth to the nearest edge
+  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+}
+
+bool RotationSweep::blocked(double rotation_rad, const std::vector<Eigen::Vector2f>& points,
+                            std::string* why) const {
+  const double margin = fp_.footprint_margin_m;
+  // Only points within the circle the footprint sweeps (half-diagonal + offset + margin) can matter.
+  const double reach = std::hypot(0.5 * fp_.footprint_length_m, 0.5 * fp_.footprint_width_m) +
+                       std::fabs(fp_.base_offset_x_m) + margin;
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(rotation_rad) / max_step_rad_ - 1e-9)));
+  for (const auto& q : points) {
+    if (!std::isfinite(q.x()) || !std::isfinite(q.y()) || q.norm() > reach) continue;
+    const double now = signedDistance(q, 0.0);
+    for (int k = 1; k <= steps; ++k) {
+      const double yaw = rotation_rad * k / steps;
+      const double d = signedDistance(q, yaw);
+      if (d < margin && d < now - 1e-3) {
+        if (why) {
+          char buf[160];
+          std::snprintf(buf, sizeof(buf),
+                        "scan point (%.2f, %.2f) m would come %.2f m from the footprint (margin %.2f m) "
+                        "after turning %.0f deg",
+                        q.x(), q.y(), d, margin, yaw * 57.29577951308232);
+          *why = buf;
+        }
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+RotateInPlaceRecovery::RotateInPlaceRecovery(double angular_radps, double max_rotation_rad,
+                                             const LidarModelSettings& footprint, double sweep_time_s)
+    : angular_radps_(angular_radps),
+      max_rotation_rad_(max_rotation_rad),
+      sweep_time_s_(sweep_time_s),
+      sweep_(footprint) {
   if (!(angular_radps > 0.0) || !std::isfinite(angular_radps))
     throw std::invalid_argument("recovery: angular_radps must be finite and > 0");
   if (!(max_rotation_rad > 0.0) || !std::isfinite(max_rotation_rad))
     throw std::invalid_argument("recovery: max_rotation_rad must be finite and > 0");
+  if (!(sweep_time_s >= 0.0) || !std::isfinite(sweep_time_s))
+    throw std::invalid_argument("recovery: sweep_time_s must be finite and >= 0");
 }
 
 void RotateInPlaceRecovery::reset() {
   state_ = RecoveryState::kNone;
   rotated_rad_ = 0.0;
+  reversals_ = 0;
+  reason_.clear();
+  action_.setZero();
+}
+
+void RotateInPlaceRecovery::trap(const std::string& why) {
+  state_ = RecoveryState::kTrapped;
+  reason_ = why;
   action_.setZero();
 }
 
 bool RotateInPlaceRecovery::update(bool path_free, double goal_bearing_rad, double period_s) {
+  static const std::vector<Eigen::Vector2f> kNoPoints;
+  return update(path_free, goal_bearing_rad, period_s, kNoPoints);
+}
+
+bool RotateInPlaceRecovery::update(bool path_free, double goal_bearing_rad, double period_s,
+                                   const std::vector<Eigen::Vector2f>& scan_points) {
   if (path_free) {
     reset();
     return false;
@@ -35,9 +102,30 @@ bool RotateInPlaceRecovery::update(bool path_free, double goal_bearing_rad, doub
     state_ = RecoveryState::kRotating;
   }
   if (rotated_rad_ >= max_rotation_rad_) {
-    state_ = RecoveryState::kTrapped;
-    action_.setZero();
+    trap("no collision-free path after a full rotation");
     return true;
+  }
+  // The rotation of the next period (and of the time the chassis takes to stop) must keep the footprint
+  // clear; blocked this way, turn the other way (once); blocked both ways, trapped.
+  const double sweep = angular_radps_ * std::max(period_s, sweep_time_s_);
+  std::string why;
+  if (sweep_.blocked(direction_ * sweep, scan_points, &why)) {
+    const char* side = direction_ > 0 ? "left" : "right";
+    const char* other_side = direction_ > 0 ? "right" : "left";
+    if (reversals_ > 0) {
+      trap(std::string("rotating in place is blocked both ways (the ") + other_side +
+           " turn was blocked before; now " + side + ": " + why + ")");
+      return true;
+    }
+    std::string other;
+    if (sweep_.blocked(-direction_ * sweep, scan_points, &other)) {
+      trap(std::string("rotating in place is blocked both ways (") + side + ": " + why + "; " + other_side +
+           ": " + other + ")");
+      return true;
+    }
+    direction_ = -direction_;
+    ++reversals_;
+    reason_ = std::string("turning ") + (direction_ > 0 ? "left" : "right") + " instead: " + why;
   }
   rotated_rad_ += angular_radps_ * period_s;
   action_ = Eigen::Vector2f(0.0f, static_cast<float>(direction_ * angular_radps_));

@@ -57,6 +57,7 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   o.sigma = param(pnh, "sigma", o.sigma);
   o.beta = param(pnh, "beta", o.beta);
   o.gamma = param(pnh, "gamma", o.gamma);
+  o.dt_s = s.dt_s;
   o.action_low[kLinear] = param(pnh, "linear_min_mps", o.action_low[kLinear]);
   o.action_high[kLinear] = param(pnh, "linear_max_mps", o.action_high[kLinear]);
   o.action_low[kAngular] = param(pnh, "angular_min_radps", o.action_low[kAngular]);
@@ -98,6 +99,8 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   s.lidar.footprint_width_m = param(pnh, "footprint_width_m", s.lidar.footprint_width_m);
   s.lidar.footprint_margin_m = param(pnh, "footprint_margin_m", s.lidar.footprint_margin_m);
   s.lidar_rotate_in_place = param(pnh, "lidar_rotate_in_place", s.lidar_rotate_in_place);
+  s.recovery_sweep_s = param(pnh, "recovery_sweep_s", s.recovery_sweep_s);
+  require(s.recovery_sweep_s >= 0.0 && std::isfinite(s.recovery_sweep_s), "~recovery_sweep_s must be >= 0");
   try {
     s.lidar.validate();
   } catch (const std::invalid_argument& e) {
@@ -150,7 +153,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       model = std::make_unique<LidarModel>(s.lidar);
       if (s.lidar_rotate_in_place)
         recovery_.emplace(std::max(std::fabs(s.optimizer.action_low[kAngular]),
-                                   std::fabs(s.optimizer.action_high[kAngular])));
+                                   std::fabs(s.optimizer.action_high[kAngular])),
+                          6.283185307179586, s.lidar, s.recovery_sweep_s);
     }
     const double angular_max =
         std::max(std::fabs(s.optimizer.action_low[kAngular]), std::fabs(s.optimizer.action_high[kAngular]));
@@ -192,9 +196,11 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
         [this](badgr_planner::PlannerConfig& c, uint32_t level) { reconfigure(c, level); });
   }
   timer_ = nh_.createTimer(ros::Duration(1.0 / s.rate_hz), &PlannerRos::control, this);
-  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz, goal %s",
+  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz, "
+           "goal %s",
            s.policy.c_str(), s.optimizer.num_samples, s.optimizer.horizon,
-           s.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma, s.rate_hz,
+           s.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma,
+           s.rate_hz,
            s.goal.empty() ? "none (call planner/set_goal)" : s.goal.c_str());
 }
 
@@ -288,16 +294,58 @@ bool PlannerRos::setGoal(badgr_msgs::SetGoal::Request& req, badgr_msgs::SetGoal:
   return true;
 }
 
-void PlannerRos::stop(const std::string& why, bool error) {
+badgr_msgs::PlanPtr PlannerRos::newPlan(const ros::Time& stamp) const {
+  auto plan = boost::make_shared<badgr_msgs::Plan>();
+  plan->header.stamp = stamp;
+  plan->header.frame_id = "base_link";
+  plan->policy = settings_.policy;
+  plan->dt_s = static_cast<float>(settings_.dt_s);
+  plan->rate_hz = static_cast<float>(rate_.rateHz());
+  plan->goal_distance_m = static_cast<float>(last_goal_distance_m_);
+  plan->goal_bearing_rad = static_cast<float>(last_goal_bearing_rad_);
+  plan->state = badgr_msgs::Plan::STATE_PLANNING;
+  return plan;
+}
+
+void PlannerRos::stop(const std::string& why, bool error, uint8_t state) {
   cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+  // A Plan also while stopped: a monitor reads the state and the reason without parsing rosout.
+  auto plan = newPlan(ros::Time::now());
+  plan->state = state;
+  plan->stop_reason = why;
+  plan->goal_reached = state == badgr_msgs::Plan::STATE_GOAL_REACHED;
+  plan_pub_.publish(plan);
+  if (state == badgr_msgs::Plan::STATE_GOAL_REACHED) return;
   if (error)
     ROS_ERROR_THROTTLE(2.0, "planner: stopped: %s", why.c_str());
   else
     ROS_WARN_THROTTLE(2.0, "planner: stopped: %s", why.c_str());
 }
 
+void PlannerRos::checkRate(double step_wall_ms) {
+  // The achieved rate in ROS time (sim time in the sim: at a high real-time factor a slow step costs
+  // rtf times as much sim time), over the last second, against the configured rate.
+  const double achieved = rate_.rateHz();
+  if (rate_.full() && achieved < 0.9 * settings_.rate_hz)
+    ROS_WARN_THROTTLE(5.0,
+                      "planner: control rate %.2f Hz of ROS time over the last second is below 0.9 x "
+                      "%.1f Hz (last interval %.3f s of ROS time; the previous step took %.1f ms of wall "
+                      "time): lower the real-time factor, num_samples or rate",
+                      achieved, settings_.rate_hz, rate_.lastIntervalS(), step_wall_ms);
+}
+
 void PlannerRos::control(const ros::TimerEvent& /*event*/) {
   const auto t0 = std::chrono::steady_clock::now();
+  const ros::Time now = ros::Time::now();
+  rate_.tick(now.toSec());
+  checkRate(last_step_wall_ms_);
+  struct StepTimer {  // records this step's wall time for the next rate check, however it returns
+    std::chrono::steady_clock::time_point t0;
+    double* out;
+    ~StepTimer() {
+      *out = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } step_timer{t0, &last_step_wall_ms_};
   GeoPoint fix, goal;
   double heading = 0.0;
   sensor_msgs::ImageConstPtr image;
@@ -310,13 +358,12 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
       return;
     }
     if (goal_reached_) {
-      cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+      stop("goal reached", false, badgr_msgs::Plan::STATE_GOAL_REACHED);
       return;
     }
-    const double now = ros::Time::now().toSec();
-    const auto stale = watchdog_.stale(now);
+    const auto stale = watchdog_.stale(now.toSec());
     if (!stale.empty()) {
-      stop("stale inputs: " + watchdog_.describe(now), false);
+      stop("stale inputs: " + watchdog_.describe(now.toSec()), false);
       return;
     }
     fix = *fix_;
@@ -333,13 +380,9 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
     }
   }
   const GoalInRobotFrame g = goalInRobotFrame(fix, heading, goal);
-  auto plan = boost::make_shared<badgr_msgs::Plan>();
-  plan->header.stamp = image ? image->header.stamp : (scan ? scan->header.stamp : ros::Time::now());
-  plan->header.frame_id = "base_link";
-  plan->policy = settings_.policy;
-  plan->dt_s = static_cast<float>(settings_.dt_s);
-  plan->goal_distance_m = static_cast<float>(g.distance_m);
-  plan->goal_bearing_rad = static_cast<float>(g.bearing_rad);
+  last_goal_distance_m_ = g.distance_m;
+  last_goal_bearing_rad_ = g.bearing_rad;
+  auto plan = newPlan(image ? image->header.stamp : (scan ? scan->header.stamp : now));
   if (g.distance_m <= settings_.goal_radius_m) {
     {
       std::lock_guard<std::mutex> lock(input_mutex_);
@@ -347,6 +390,8 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
     }
     cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
     plan->goal_reached = true;
+    plan->state = badgr_msgs::Plan::STATE_GOAL_REACHED;
+    plan->stop_reason = "goal reached";
     plan_pub_.publish(plan);
     ROS_INFO("planner: goal reached (%.2f m <= %.2f m); stopped", g.distance_m, settings_.goal_radius_m);
     return;
@@ -361,7 +406,16 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
   } else {
     std::lock_guard<std::mutex> lock(plan_mutex_);
     try {
-      if (reset) planner_->optimizer().reset();
+      if (reset) {
+        planner_->optimizer().reset();
+        if (recovery_) recovery_->reset();
+      }
+      // Warm start: shift the running plan by the ROS (sim) time since the last planning step, so the
+      // plan advances with time at any control rate (one dt at 4 Hz, 0.4 dt at 10 Hz).
+      double elapsed = settings_.dt_s;
+      if (!last_plan_time_.isZero() && now >= last_plan_time_) elapsed = (now - last_plan_time_).toSec();
+      last_plan_time_ = now;
+      planner_->optimizer().setElapsed(elapsed);
       if (settings_.policy == "badgr") {
         Conversions::imageToRgb(*image, settings_.image_height, settings_.image_width, rgb_);
         obs_.image = rgb_.data();
@@ -384,24 +438,36 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
       }
       plan->reward = r.best_reward;
       if (r.weights_fell_back)
-        ROS_WARN_THROTTLE(2.0, "planner: update weights unusable (gamma %g, best reward %g): executing the best "
-                          "sample", settings_.optimizer.gamma, r.best_reward);
+        ROS_WARN_THROTTLE(2.0,
+                          "planner: update weights unusable (gamma %g, best reward %g): executing the "
+                          "best sample",
+                          settings_.optimizer.gamma, r.best_reward);
       ROS_DEBUG_THROTTLE(1.0, "planner: effective sample size %.1f of %d (best reward %.4f)", r.ess,
                          settings_.optimizer.num_samples, r.best_reward);
       if (recovery_) {
-        // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one; after a full
-        // turn without one the robot is trapped and stops. The running plan restarts once a path is free.
+        // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one (the core checks
+        // the swept footprint against the scan and turns the other way, or declares the robot trapped);
+        // after a full turn without one the robot is trapped and stops. The running plan restarts once a
+        // path is free.
         const bool free = p.collision.row(r.best_index).maxCoeff() < 0.5f;
         const RecoveryState before = recovery_->state();
         const double rotated = recovery_->rotated_rad();
-        if (recovery_->update(free, g.bearing_rad, 1.0 / settings_.rate_hz)) {
+        const int reversals = recovery_->reversals();
+        if (recovery_->update(free, g.bearing_rad, 1.0 / settings_.rate_hz, obs_.scan_points)) {
           action = recovery_->action();
           planner_->optimizer().reset();
-          if (recovery_->state() != before) {
-            if (recovery_->state() == RecoveryState::kTrapped)
-              ROS_ERROR("planner: trapped: no collision-free path after a full rotation; stopped");
-            else
-              ROS_WARN("planner: no collision-free path; rotating in place");
+          if (recovery_->state() == RecoveryState::kTrapped) {
+            plan->state = badgr_msgs::Plan::STATE_TRAPPED;
+            plan->stop_reason = "trapped: " + recovery_->reason();
+            if (before != RecoveryState::kTrapped)
+              ROS_ERROR("planner: trapped: %s; stopped", recovery_->reason().c_str());
+          } else {
+            plan->state = badgr_msgs::Plan::STATE_RECOVERING;
+            if (before == RecoveryState::kNone)
+              ROS_WARN("planner: no collision-free path; rotating in place %s",
+                       action(1) > 0.0f ? "left" : "right");
+            if (recovery_->reversals() != reversals)
+              ROS_WARN("planner: recovery: %s", recovery_->reason().c_str());
           }
         } else if (before != RecoveryState::kNone) {
           ROS_INFO("planner: collision-free path found after rotating %.2f rad", rotated);

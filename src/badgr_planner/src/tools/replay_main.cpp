@@ -1,7 +1,9 @@
 // One planning step from files, for checking the Python reference against the C++ core.
 // Usage: badgr_planner_replay --model model.pt --image img.u8 --eps eps.f32 --mean mean.f32 --out out.f32
 //   [--samples N] [--horizon H] [--sigma s] [--beta b] [--gamma g] [--alpha_pos a] [--alpha_bumpy a]
-//   [--goal_x m] [--goal_y m] [--plan_linear 0|1] [--filter_init zero|previous] [--horizon_reduction mean|sum]
+//   [--goal_x m] [--goal_y m] [--plan_linear 0|1] [--filter_init zero|previous]
+//   [--horizon_reduction mean|sum]
+//   [--elapsed s (time since the last step: the warm-start shift is elapsed / 0.25 s steps; default 0.25)]
 // Inputs are raw little-endian arrays: image uint8 [96, 128, 3], eps float32 [N, H, 2] (standard normal),
 // mean float32 [H, 2] (the running estimate before the step). Output float32: the updated mean [H, 2],
 // then the rewards [N], then the sampled actions [N, H, 2].
@@ -39,12 +41,14 @@ int main(int argc, char** argv) {
         bp::RewardFunction::paper(args.num("alpha_pos", 1.0), args.num("alpha_bumpy", 1.0),
                                   args.num("action_magnitude_weight", 0.0),
                                   args.num("action_smoothness_weight", 0.0)));
-    planner.reward().setHorizonReduction(bp::horizonReductionFromString(args.str("horizon_reduction", "mean")));
+    planner.reward().setHorizonReduction(
+        bp::horizonReductionFromString(args.str("horizon_reduction", "mean")));
     const auto image = bp::readBinary<std::uint8_t>(args.str("image"), 96 * 128 * 3);
     const auto eps_v = bp::readBinary<float>(args.str("eps"), static_cast<size_t>(N) * H * 2);
     const auto mean_v = bp::readBinary<float>(args.str("mean"), static_cast<size_t>(H) * 2);
     const bp::RowMatrixXf eps = Eigen::Map<const bp::RowMatrixXf>(eps_v.data(), N, 2 * H);
     planner.optimizer().setMean(Eigen::Map<const bp::ActionSequence>(mean_v.data(), H, 2));
+    planner.optimizer().setElapsed(args.num("elapsed", os.dt_s));
     bp::Observation obs;
     obs.image = image.data();
     obs.image_height = 96;

@@ -81,6 +81,19 @@ def test_gamma_is_validated_and_weights_never_nan():
     assert p.fell_back and float(p.mean[0, 1]) == pytest.approx(-1.0)
 
 
+def test_warm_start_shifts_by_the_elapsed_time():
+    p = ReferencePlanner(_const_model(), num_samples=1, horizon=4)
+    p.mean = torch.tensor([[0.8, 0.1], [0.8, 0.2], [0.8, 0.3], [0.8, 0.4]])
+    # 4 Hz: one step (a^_1, a^_2, a^_3, a^_3), exactly
+    p.set_elapsed(0.25)
+    assert p.shifted_mean()[:, 1].tolist() == p.mean[[1, 2, 3, 3], 1].tolist()
+    # 10 Hz: 0.4 steps, m_h = 0.6 a^_h + 0.4 a^_{h+1}: 0.14, 0.24, 0.34, then the last held 0.4
+    p.set_elapsed(0.1)
+    assert p.shifted_mean()[:, 1].tolist() == pytest.approx([0.14, 0.24, 0.34, 0.4], abs=1e-6)
+    with pytest.raises(ValueError):
+        p.set_elapsed(-1.0)
+
+
 def test_reward_collision_dominates():
     p = ReferencePlanner(_const_model(), num_samples=2, horizon=1, alpha_pos=2.0, alpha_bumpy=3.0)
     coll = torch.tensor([[1.0], [0.0]])
@@ -121,12 +134,12 @@ def _export(out_dir, seed):
     return os.path.join(out_dir, 'model.pt')
 
 
-@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction', [
-    ((8.0, 3.0), 'zero', 0, 50.0, 'mean'),
-    ((8.0, 3.0), 'zero', 0, 50.0, 'sum'),
-    ((-2.0, -6.0), 'previous', 1, 5.0, 'mean'),
+@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction,elapsed', [
+    ((8.0, 3.0), 'zero', 0, 50.0, 'mean', 0.25),
+    ((8.0, 3.0), 'zero', 0, 50.0, 'sum', 0.1),
+    ((-2.0, -6.0), 'previous', 1, 5.0, 'mean', 0.1),
 ])
-def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction):
+def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction, elapsed):
     tool = _find_tool('badgr_planner_replay')
     N, H = 1024, 8
     with tempfile.TemporaryDirectory() as d:
@@ -146,7 +159,8 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
                 '--eps', os.path.join(d, 'eps.f32'), '--mean', os.path.join(d, 'mean.f32'), '--out', out,
                 '--samples', str(N), '--horizon', str(H), '--goal_x', str(goal[0]), '--goal_y', str(goal[1]),
                 '--filter_init', filter_init, '--plan_linear', str(plan_linear), '--gamma', str(gamma),
-                '--alpha_pos', '1.5', '--alpha_bumpy', '0.7', '--horizon_reduction', reduction]
+                '--alpha_pos', '1.5', '--alpha_bumpy', '0.7', '--horizon_reduction', reduction,
+                '--elapsed', str(elapsed)]
         res = subprocess.run(args, capture_output=True, text=True, timeout=120)
         assert res.returncode == 0, res.stderr
         raw = np.fromfile(out, dtype=np.float32)
@@ -160,7 +174,7 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
                              planned=(bool(plan_linear), True), alpha_pos=1.5, alpha_bumpy=0.7,
                              horizon_reduction=reduction)
         p.mean = torch.from_numpy(mean.copy())
-        a = p.step(torch.from_numpy(img[None].copy()), goal, eps=torch.from_numpy(eps))
+        a = p.step(torch.from_numpy(img[None].copy()), goal, eps=torch.from_numpy(eps), elapsed_s=elapsed)
         np.testing.assert_allclose(cpp_actions, p.actions.numpy(), atol=1e-6)
         np.testing.assert_allclose(cpp_rewards, p.rewards.numpy(), atol=1e-4)
         np.testing.assert_allclose(cpp_mean, p.mean.numpy(), atol=1e-4)
