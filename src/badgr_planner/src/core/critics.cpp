@@ -21,6 +21,7 @@ void CollisionCritic::score(CriticData& data) const {
 }
 
 float GoalAngleCritic::angle(float ax, float ay, float bx, float by) {
+  if ((ax == 0.0f && ay == 0.0f) || (bx == 0.0f && by == 0.0f)) return 0.5f * kPi;
   // atan2(|a x b|, a . b) is accurate at 0 and pi, unlike acos of the normalised dot product.
   return std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
 }
@@ -87,6 +88,12 @@ void ActionSmoothnessCritic::score(CriticData& data) const {
   addWeighted(terms(data), weight_, data.costs);
 }
 
+HorizonReduction horizonReductionFromString(const std::string& name) {
+  if (name == "mean") return HorizonReduction::kMean;
+  if (name == "sum") return HorizonReduction::kSum;
+  throw std::invalid_argument("horizon_reduction must be 'mean' or 'sum' (got '" + name + "')");
+}
+
 Critic* RewardFunction::find(const std::string& name) {
   for (auto& c : critics_)
     if (c->name() == name) return c.get();
@@ -105,7 +112,10 @@ void RewardFunction::evaluate(const Predictions& predictions, const ActionBatch&
   CriticData data{predictions, actions, goal, costs_};
   for (const auto& c : critics_)
     if (c->weight() != 0.0) c->score(data);
-  rewards = -costs_;
+  if (reduction_ == HorizonReduction::kMean)
+    rewards = costs_ * (-1.0f / static_cast<float>(predictions.horizon()));
+  else
+    rewards = -costs_;
 }
 
 RewardFunction RewardFunction::paper(double alpha_pos, double alpha_bumpy, double action_magnitude_weight,

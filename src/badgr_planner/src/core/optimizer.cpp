@@ -13,8 +13,10 @@ void OptimizerSettings::validate() const {
   if (horizon < 1) err << "horizon must be >= 1 (got " << horizon << "); ";
   if (!(sigma >= 0.0) || !std::isfinite(sigma))
     err << "sigma must be finite and >= 0 (got " << sigma << "); ";
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) err << "dt_s must be finite and > 0 (got " << dt_s << "); ";
   if (!(beta >= 0.0 && beta <= 1.0)) err << "beta must be in [0, 1] (got " << beta << "); ";
-  if (!(gamma > 0.0) || !std::isfinite(gamma)) err << "gamma must be finite and > 0 (got " << gamma << "); ";
+  if (!(gamma > 0.0 && gamma <= kMaxGamma))
+    err << "gamma must be finite and in (0, " << kMaxGamma << "] (got " << gamma << "); ";
   for (int d = 0; d < kActionDim; ++d) {
     if (!std::isfinite(action_low[d]) || !std::isfinite(action_high[d]) || !(action_low[d] <= action_high[d]))
       err << "action limits of dim " << d << " must be finite with low <= high (got " << action_low[d] << ", "
@@ -26,6 +28,24 @@ void OptimizerSettings::validate() const {
   if (!planned[0] && !planned[1]) err << "at least one action dimension must be planned; ";
   const std::string msg = err.str();
   if (!msg.empty()) throw std::invalid_argument("invalid optimizer settings: " + msg);
+}
+
+bool rewardWeights(const Eigen::VectorXf& rewards, double gamma, Eigen::VectorXd& weights,
+                   Eigen::Index* best) {
+  Eigen::Index b = 0;
+  const double rmax = rewards.size() > 0 ? static_cast<double>(rewards.maxCoeff(&b)) : 0.0;
+  if (best) *best = b;
+  // exp(gamma (R - max R)) is in [0, 1] with 1 at the best for any finite gamma: the sum is >= 1. In double
+  // so that neither gamma nor gamma * (R - max R) can overflow float.
+  weights = ((rewards.cast<double>().array() - rmax) * gamma).exp().matrix();
+  const double sum = weights.sum();
+  if (std::isfinite(sum) && sum > 0.0 && weights.allFinite()) {
+    weights /= sum;
+    return true;
+  }
+  weights.setZero(rewards.size());
+  if (rewards.size() > 0) weights(b) = 1.0;
+  return false;
 }
 
 FilterInit filterInitFromString(const std::string& name) {
@@ -46,6 +66,8 @@ void Optimizer::reset() {
     mean_.col(d).setConstant(static_cast<float>(settings_.planned[d] ? centre : settings_.fixed_action[d]));
   }
   weights_.resize(0);
+  ess_ = 0.0;
+  fell_back_ = false;
 }
 
 void Optimizer::setSampling(double sigma, double beta, double gamma) {
@@ -63,11 +85,30 @@ void Optimizer::setMean(const ActionSequence& mean) {
   mean_ = mean;
 }
 
+void Optimizer::setElapsed(double elapsed_s) {
+  if (!(elapsed_s >= 0.0) || !std::isfinite(elapsed_s))
+    throw std::invalid_argument("setElapsed: elapsed time must be finite and >= 0 (got " +
+                                std::to_string(elapsed_s) + ")");
+  shift_steps_ = std::min(elapsed_s / settings_.dt_s, static_cast<double>(settings_.horizon));
+}
+
 ActionSequence Optimizer::shiftedMean() const {
   const int H = settings_.horizon;
   ActionSequence shifted(H, kActionDim);
-  if (H > 1) shifted.topRows(H - 1) = mean_.bottomRows(H - 1);
-  shifted.row(H - 1) = mean_.row(H - 1);
+  for (int h = 0; h < H; ++h) {
+    // a^(t) at t = h + s: linear between steps, the last step held beyond the end.
+    const double t = h + shift_steps_;
+    const int i = static_cast<int>(std::floor(t));
+    if (i >= H - 1) {
+      shifted.row(h) = mean_.row(H - 1);
+      continue;
+    }
+    const float f = static_cast<float>(t - i);
+    if (f == 0.0f)
+      shifted.row(h) = mean_.row(i);  // whole steps copy exactly (4 Hz: m_h = a^_{h+1})
+    else
+      shifted.row(h) = (1.0f - f) * mean_.row(i) + f * mean_.row(i + 1);
+  }
   return shifted;
 }
 
@@ -122,13 +163,13 @@ int Optimizer::update(const ActionBatch& actions, const Eigen::VectorXf& rewards
   if (!rewards.allFinite())
     throw std::invalid_argument("update: a reward is not finite (NaN/inf model output?)");
   Eigen::Index best = 0;
-  const float rmax = rewards.maxCoeff(&best);
-  // exp(gamma (R - max R)) is in (0, 1] with at least one 1: no overflow, the sum is >= 1.
-  weights_ = ((rewards.array() - rmax) * static_cast<float>(settings_.gamma)).exp().matrix();
-  weights_ /= weights_.sum();
-  const Eigen::RowVectorXf avg = settings_.use_best_sample
-                                     ? Eigen::RowVectorXf(actions.row(best))
-                                     : Eigen::RowVectorXf(weights_.transpose() * actions);
+  fell_back_ = !rewardWeights(rewards, settings_.gamma, weights_d_, &best);
+  weights_ = weights_d_.cast<float>();
+  ess_ = 1.0 / weights_d_.squaredNorm();  // normalised: (sum w)^2 = 1
+  const Eigen::RowVectorXf avg =
+      settings_.use_best_sample || fell_back_
+          ? Eigen::RowVectorXf(actions.row(best))
+          : Eigen::RowVectorXf((weights_d_.transpose() * actions.cast<double>()).cast<float>());
   for (int h = 0; h < H; ++h)
     for (int d = 0; d < kActionDim; ++d) mean_(h, d) = avg(kActionDim * h + d);
   return static_cast<int>(best);
