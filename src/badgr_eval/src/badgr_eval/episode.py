@@ -145,26 +145,33 @@ class Episode:
         died = died or self._died()
         if died:
             parts.append("process died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
-        errs = list(self.errors) or self._log_errors()
-        if errs:
+        # the cause is usually the first FATAL (else ERROR) line; what failed after it comes later
+        errs = list(self.errors) + self._log_errors()
+        first = next((e for e in errs if e.startswith("FATAL")), errs[0] if errs else None)
+        if first:
+            parts.append("first error: " + first)
+        if errs and errs[-1] != first and not errs[-1].endswith(first.split(": ", 1)[-1]):
             parts.append("last error: " + errs[-1])
         return "; ".join(parts)
 
     def _log_errors(self):
-        """ERROR / FATAL / exception lines from the node logs of this episode (oldest first)."""
-        lines = []
+        """'FATAL ...' / 'ERROR ...' lines of roslaunch's output and the nodes' logs (each file in order)."""
+        paths = [self.launch_log]
         for root, _, files in os.walk(os.path.join(self.ros_home, "log")):
-            for name in sorted(files):
-                if not name.endswith(".log"):
-                    continue
-                try:
-                    with open(os.path.join(root, name), errors="replace") as f:
-                        for line in f:
-                            if re.search(r"\[(ERROR|FATAL)\]|Failed to load nodelet|exception", line):
-                                lines.append(re.sub(r"\x1b\[[0-9;]*m", "", line).strip()[:300])
-                except OSError:
-                    pass
-        return lines[-3:]
+            paths += [os.path.join(root, n) for n in sorted(files)
+                      if n.endswith(".log") and n != "rosout.log"]
+        lines = []
+        for path in paths:
+            try:
+                with open(path, errors="replace") as f:
+                    for line in f:
+                        line = re.sub(r"\x1b\[[0-9;]*m", "", line).strip()
+                        m = re.match(r"^\[ *(ERROR|FATAL)\] \[[0-9.]+(?:, [0-9.]+)?\]: (.*)$", line)
+                        if m:
+                            lines.append(("%s %s" % (m.group(1), m.group(2)))[:300])
+            except OSError:
+                pass
+        return lines
 
     # ------------------------------------------------------------------------------------------ running
     def run(self):
@@ -208,7 +215,8 @@ class Episode:
                 return
             with self.lock:
                 if m.level >= Log.ERROR:
-                    self.errors.append(("%s: %s" % (m.name, m.msg))[:300])
+                    level = "FATAL" if m.level >= Log.FATAL else "ERROR"
+                    self.errors.append(("%s %s: %s" % (level, m.name, m.msg))[:300])
                 mon.on_log(m.header.stamp.to_sec() or mon.t, m.msg)
 
         subs = [rospy.Subscriber("sim/ground_truth/state", SimGroundTruth, gt, queue_size=200),

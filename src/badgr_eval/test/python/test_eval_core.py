@@ -383,3 +383,27 @@ def test_launch_args_and_override_file_of_a_method(tmp_path):
     assert "goal:=37.915021000,-122.334370767" in cmd
     over = [c for c in cmd if c.startswith("planner_override:=")][0].split(":=", 1)[1]
     assert yaml.safe_load(open(over)) == {"gamma": 7.0}
+
+
+def test_error_reason_names_the_dead_process_and_the_first_fatal_line(tmp_path):
+    from badgr_eval.episode import Episode
+    spec = {"token": "t", "work_dir": str(tmp_path), "goal": {"x": 1.0, "y": 0.0}, "goal_radius_m": 2.0,
+            "gps_allowance_m": 2.7, "sim_time_cap_s": 10.0, "trapped_window_s": 20.0,
+            "trapped_distance_m": 0.5, "stale_error_s": 10.0}
+    ep = Episode(spec)
+    # roslaunch's output when a required nodelet refuses to start (colour codes included, as written)
+    (tmp_path / "launch.log").write_text(
+        "\x1b[31m[FATAL] [1797410590.113449127]: planner refuses to start: model file /x/model.pt does not "
+        "exist\x1b[0m\n"
+        "\x1b[31m[FATAL] [1797410590.114338985]: Failed to load nodelet '/planner` of type `P`\x1b[0m\n"
+        "\x1b[31m=====REQUIRED process [planner-7] has died!\n"
+        "process has died [pid 7312, exit code 255, cmd /usr/lib/nodelet/nodelet load x].\n")
+
+    class Done:
+        def poll(self):
+            return 0
+    ep.launch = Done()
+    reason = ep._failure_reason()
+    assert reason.startswith("launch exited (code 0); process died: planner-7 (exit 255); first error: "
+                             "FATAL planner refuses to start: model file /x/model.pt does not exist")
+    assert "last error: FATAL Failed to load nodelet" in reason

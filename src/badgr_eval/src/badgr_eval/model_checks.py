@@ -1,0 +1,79 @@
+"""Closed-form checks of a trained model against the simulator's ground truth (evaluation only).
+
+`arc_check` renders the camera frame of a robot driving straight in a world, then, for each constant
+command (v, w) held for the model's horizon, drives the simulator from that same state and compares the
+model's predicted positions, collision and bumpiness with what the robot actually did (ground-truth pose,
+contact, terrain). The simulator is deterministic for a given world, noise seed and command sequence, so each
+arc starts from the identical state.
+"""
+import math
+
+import numpy as np
+
+DT_S = 0.25
+
+
+def _robot_frame(p0, yaw0, p):
+    c, s = math.cos(-yaw0), math.sin(-yaw0)
+    d = np.asarray(p) - p0
+    return np.array([c * d[0] - s * d[1], s * d[0] + c * d[1]])
+
+
+def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
+    """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains).
+
+    The robot starts at rest at ``start`` (x, y, yaw), drives ``warm_cmd`` for ``warm_s`` (so it is moving,
+    as when planning), the frame is rendered, then ``command`` is held for ``horizon`` steps of 0.25 s.
+    """
+    from badgr_sim.simulator import SimConfig, Simulator, quat_yaw
+    cfg = config or SimConfig()
+    cfg.seed = noise_seed
+    sim = Simulator(world, cfg)
+    try:
+        sim.reset_pose(*start)
+        per_s = int(round(1.0 / sim.control_period_s))
+        for _ in range(int(round(warm_s * per_s))):
+            sim.step(warm_cmd)
+        frame = sim.render()
+        g0 = sim.ground_truth()
+        p0, yaw0 = np.asarray(g0.position[:2]), quat_yaw(g0.orientation_wxyz)
+        per_step = int(round(DT_S * per_s))
+        pts, contact, terrains = [], False, []
+        for k in range(horizon * per_step):
+            sim.step(command)
+            g = sim.ground_truth()
+            contact = contact or bool(g.in_contact)
+            if (k + 1) % per_step == 0:
+                pts.append(_robot_frame(p0, yaw0, g.position[:2]))
+                terrains.append(int(g.terrain))
+        return frame, np.array(pts), contact, terrains
+    finally:
+        sim.close()
+
+
+def predict(model, frame, commands, image_hw=(96, 128)):
+    """Model outputs for constant commands [(v, w), ...] on one frame: (collision [K, H], bumpy, position)."""
+    import cv2
+    import torch
+    h, w = image_hw
+    small = cv2.resize(frame, (w, h), interpolation=cv2.INTER_AREA)
+    img = torch.from_numpy(np.ascontiguousarray(small)).unsqueeze(0)
+    horizon = 8
+    acts = torch.tensor([[list(c)] * horizon for c in commands], dtype=torch.float32)
+    with torch.no_grad():
+        coll, bump, pos = model(img, acts)
+    return coll.numpy(), bump.numpy(), pos.numpy()
+
+
+def arc_check(model, world, start, commands, **kw):
+    """Per command: true and predicted end position, collision max, bumpy mean, terrain and contact."""
+    frames, rows = None, []
+    truths = [drive_arc(world, start, c, **kw) for c in commands]
+    frames = truths[0][0]
+    coll, bump, pos = predict(model, frames, commands)
+    for k, c in enumerate(commands):
+        _, true, contact, terrains = truths[k]
+        rows.append({'command': list(c), 'true_end': true[-1].tolist(), 'pred_end': pos[k, -1].tolist(),
+                     'collision_max': float(coll[k].max()), 'bumpy_mean': float(bump[k].mean()),
+                     'contact': contact, 'terrains': terrains})
+    return rows

@@ -1,0 +1,72 @@
+"""The shipped default model against the simulator's ground truth on rendered frames (issue: "the model
+must predict turns"): for constant commands (0.8 m/s, w) held for the 2 s horizon from the same moving
+state, the predicted end point's lateral offset is within 15 % of where the robot really went, turns in
+open space are not predicted as collisions, and bumpiness follows the terrain, not the turn."""
+
+import os
+
+import pytest
+
+torch = pytest.importorskip('torch')
+rospkg = pytest.importorskip('rospkg')
+
+from badgr_eval import model_checks as mc  # noqa: E402
+
+COMMANDS = [(0.8, -1.0), (0.8, -0.5), (0.8, 0.0), (0.8, 0.5), (0.8, 1.0)]
+
+
+@pytest.fixture(scope='module')
+def model():
+    from badgr_learning.model import load_for_inference
+    path = os.path.join(rospkg.RosPack().get_path('badgr_planner'), 'models', 'default', 'model.pt')
+    torch.set_num_threads(1)
+    return load_for_inference(path)
+
+
+@pytest.fixture(scope='module')
+def worlds():
+    from badgr_sim import glsetup
+    glsetup.choose_backend()
+    from badgr_sim import world as W
+    return {'empty': W.from_spec('empty', 0), 'grass_concrete': W.from_spec('grass_concrete', 0)}
+
+
+@pytest.fixture(scope='module')
+def concrete_rows(model, worlds):
+    # empty: 20 x 20 m of concrete, the robot at the origin facing east: 10 m from any wall
+    return mc.arc_check(model, worlds['empty'], (0.0, 0.0, 0.0), COMMANDS)
+
+
+def test_true_arcs_are_open_and_on_concrete(concrete_rows):
+    for r in concrete_rows:
+        assert not r['contact'] and set(r['terrains']) == {0}, r
+
+
+def test_hard_turns_lateral_offset_within_15_percent(concrete_rows):
+    for r in concrete_rows:
+        if abs(r['command'][1]) < 1.0:
+            continue
+        true_y, pred_y = r['true_end'][1], r['pred_end'][1]
+        # a 1 rad/s arc at 0.8 m/s over 2 s: about 0.8 m sideways once the 6 rad/s^2 ramp is counted
+        assert abs(true_y) > 0.6, r
+        assert abs(pred_y - true_y) <= 0.15 * abs(true_y), r
+
+
+def test_turn_direction_is_ordered(concrete_rows):
+    ys = [r['pred_end'][1] for r in concrete_rows]   # w = -1 .. 1: right to left
+    assert ys == sorted(ys), ys
+
+
+def test_no_collision_predicted_for_turns_in_open_space(concrete_rows):
+    for r in concrete_rows:
+        assert r['collision_max'] < 0.2, r
+
+
+def test_bumpiness_follows_terrain_not_turning(model, worlds, concrete_rows):
+    # grass_concrete: grass for x >= 0; starting at x = 4 m heading east keeps every arc on grass
+    grass_rows = mc.arc_check(model, worlds['grass_concrete'], (4.0, 0.0, 0.0), COMMANDS)
+    for r in grass_rows:
+        assert set(r['terrains']) == {1}, r
+    worst_concrete = max(r['bumpy_mean'] for r in concrete_rows)
+    best_grass = min(r['bumpy_mean'] for r in grass_rows)
+    assert worst_concrete < 0.5 < best_grass, (concrete_rows, grass_rows)
