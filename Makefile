@@ -2,11 +2,13 @@
 #   make test      set up, build, run every test tier, print "N passed, N failed"
 #   make demo      set up, build, run the simulated navigation demo headless
 #   make bench     set up, build, run every benchmark in bench/ (B=<name> runs bench/<name>.py alone)
+#   make experiments  set up, build, run the committed experiments (E=<name> runs one; JOBS, SHARD passed on)
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
 B ?=
+E ?=
 
-.PHONY: setup build test bench demo clean lint
+.PHONY: setup build test bench demo clean lint experiments
 
 setup:
 	@scripts/install
@@ -25,6 +27,9 @@ bench: build
 
 demo: build
 	@scripts/demo
+
+experiments: build
+	@. scripts/env.sh && src/badgr_eval/scripts/experiments $(E)
 
 clean:
 	rm -rf build devel install .test_results .ros_home
