@@ -35,7 +35,7 @@ DEFAULT_ROUGHNESS_M = {"concrete": 0.0, "grass": 0.02, "tall_grass": 0.006, "thi
                        "dirt": 0.006}
 
 TEST_WORLDS = ("empty", "wall", "tall_grass", "grass_concrete", "thick_grass")
-GENERATED_WORLDS = ("urban", "offroad")
+GENERATED_WORLDS = ("urban", "offroad", "offroad_dense")
 WORLD_TYPES = GENERATED_WORLDS + TEST_WORLDS
 
 #: half-diagonal of the robot footprint (0.508 x 0.430 m) plus a margin, used for free-pose checks [m]
@@ -276,12 +276,42 @@ def _urban(seed):
     return w
 
 
-def _offroad(seed):
+#: Off-road generator parameters: counts are [low, high) ranges of rng.integers, sizes [low, high) of
+#: rng.uniform [m]. ``offroad`` uses these (its worlds are unchanged by the parameters' introduction);
+#: OFFROAD_DENSE_PARAMS override some of them.
+OFFROAD_PARAMS = {
+    "meadows": (3, 6), "meadow_radius_m": (3.0, 6.0),           # bumpy grass circles
+    "thick_patches": (3, 5), "thick_radius_m": (1.5, 3.0),      # thick grass circles (the robot stalls)
+    "tall_patches": (4, 7), "tall_radius_m": (1.5, 3.5),        # tall grass circles (LIDAR sees, no contact)
+    "tall_spacing_m": 0.6, "tall_height_m": (0.5, 0.9),
+    # tall-grass fields and thick-grass bands: boxes at random headings, sizes ((length), (width)) [m]
+    "tall_fields": (0, 0), "tall_field_size_m": ((10.0, 20.0), (3.0, 6.0)),
+    "thick_bands": (0, 0), "thick_band_size_m": ((6.0, 14.0), (1.5, 3.0)),
+    "trees": (18, 30), "tree_radius_m": (0.12, 0.35),
+    "rocks": (10, 18),
+}
+#: ``offroad_dense``: tasks as hard as the paper's. 60-89 trees (~3x), 6-9 thick-grass patches up to 3.5 m
+#: and 1-2 thick-grass bands across the field, 2-3 tall-grass fields of 10-20 x 3-6 m at random headings (a
+#: LIDAR policy must cross one or go far round) besides the small patches, tufts 0.7 m apart (0.6 in
+#: offroad: fewer geoms for the camera and the broadphase), 15-24 rocks.
+OFFROAD_DENSE_PARAMS = dict(OFFROAD_PARAMS, **{
+    "thick_patches": (6, 10), "thick_radius_m": (1.5, 3.5),
+    "tall_fields": (2, 4), "thick_bands": (1, 3), "tall_spacing_m": 0.7,
+    "trees": (60, 90), "rocks": (15, 25),
+})
+
+
+def _offroad(seed, params=None, kind="offroad"):
+    P = dict(OFFROAD_PARAMS)
+    unknown = sorted(set(params or {}) - set(P))
+    if unknown:
+        raise WorldError("unknown off-road generator parameter(s): %s" % ", ".join(unknown))
+    P.update(params or {})
     rng = np.random.default_rng(seed)
     sx = sy = 40.0
     half = sx / 2.0
-    w = _base_world("offroad", seed, (sx, sy), "dirt")
-    w["type"] = "offroad"
+    w = _base_world(kind, seed, (sx, sy), "dirt")
+    w["type"] = kind
     regions = w["terrain"]["regions"]
     start = {"x": float(rng.uniform(-half + 3, -half + 8)), "y": float(rng.uniform(-5, 5)),
              "yaw": float(rng.uniform(-0.5, 0.5))}
@@ -291,6 +321,10 @@ def _offroad(seed):
     def far_from_start(x, y, r):
         return math.hypot(x - keep[0], y - keep[1]) > r + 3.0
 
+    def count(name):
+        lo, hi = P[name]
+        return int(rng.integers(lo, hi)) if hi > lo else 0
+
     def rand_patch(rmin, rmax):
         for _ in range(100):
             r = rng.uniform(rmin, rmax)
@@ -298,23 +332,46 @@ def _offroad(seed):
             if far_from_start(x, y, r):
                 return float(x), float(y), float(r)
         return None
+
+    def rand_box(size_ranges):
+        """A box region inside the world at a random heading, at least 3 m from the start."""
+        for _ in range(100):
+            length, width = (float(rng.uniform(*r)) for r in size_ranges)
+            yaw = float(rng.uniform(-math.pi, math.pi))
+            x, y = (float(v) for v in rng.uniform(-half + 2, half - 2, 2))
+            box = {"shape": "box", "pos": [x, y, 0.0], "size": [length / 2, width / 2], "yaw": yaw}
+            if _obstacle_distance(box, *keep) > 3.0:
+                return {"shape": "box", "center": [x, y], "size": [length, width], "yaw": yaw}
+        return None
     # Bumpy grass meadows, thick grass patches (stuck) and tall grass patches (LIDAR-visible, traversable).
-    for _ in range(int(rng.integers(3, 6))):
-        p = rand_patch(3.0, 6.0)
+    for _ in range(count("meadows")):
+        p = rand_patch(*P["meadow_radius_m"])
         if p:
             regions.append({"class": "grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
-    for _ in range(int(rng.integers(3, 5))):
-        p = rand_patch(1.5, 3.0)
+    for _ in range(count("thick_patches")):
+        p = rand_patch(*P["thick_radius_m"])
         if p:
             regions.append({"class": "thick_grass", "shape": "circle", "center": [p[0], p[1]],
                             "radius": p[2]})
-    for _ in range(int(rng.integers(4, 7))):
-        p = rand_patch(1.5, 3.5)
+    for _ in range(count("tall_patches")):
+        p = rand_patch(*P["tall_radius_m"])
         if p:
-            patch = {"shape": "circle", "center": [p[0], p[1]], "radius": p[2], "spacing_m": 0.6,
-                     "height_m": float(rng.uniform(0.5, 0.9))}
+            patch = {"shape": "circle", "center": [p[0], p[1]], "radius": p[2],
+                     "spacing_m": P["tall_spacing_m"],
+                     "height_m": float(rng.uniform(*P["tall_height_m"]))}
             w["tall_grass"].append(patch)
             regions.append({"class": "tall_grass", "shape": "circle", "center": [p[0], p[1]], "radius": p[2]})
+    for _ in range(count("thick_bands")):
+        b = rand_box(P["thick_band_size_m"])
+        if b:
+            regions.append(dict(b, **{"class": "thick_grass"}))
+    # tall fields are painted last: where one crosses thick grass, it is tall grass
+    for _ in range(count("tall_fields")):
+        b = rand_box(P["tall_field_size_m"])
+        if b:
+            w["tall_grass"].append(dict(b, spacing_m=P["tall_spacing_m"],
+                                        height_m=float(rng.uniform(*P["tall_height_m"]))))
+            regions.append(dict(b, **{"class": "tall_grass"}))
     obstacles = w["obstacles"]
     terrain = terrain_map(w)
 
@@ -324,15 +381,15 @@ def _offroad(seed):
         cls = terrain[int((y + half) / w["resolution_m"]), int((x + half) / w["resolution_m"])] \
             if abs(x) < half and abs(y) < half else None
         return cls not in (TALL_GRASS, THICK_GRASS)
-    for i in range(int(rng.integers(18, 30))):
+    for i in range(count("trees")):
         for _ in range(50):
-            r = float(rng.uniform(0.12, 0.35))
+            r = float(rng.uniform(*P["tree_radius_m"]))
             x, y = (float(v) for v in rng.uniform(-half + 1, half - 1, 2))
             if ok(x, y, r):
                 bark = [float(rng.uniform(0.3, 0.42)), float(rng.uniform(0.22, 0.3)), 0.15, 1.0]
                 obstacles.append(_cyl("tree_%d" % i, "tree", x, y, r, 2.0, bark))
                 break
-    for i in range(int(rng.integers(10, 18))):
+    for i in range(count("rocks")):
         for _ in range(50):
             rx, ry = (float(v) for v in rng.uniform(0.25, 0.8, 2))
             x, y = (float(v) for v in rng.uniform(-half + 1, half - 1, 2))
@@ -347,11 +404,14 @@ def _offroad(seed):
 
 
 def generate(kind, seed=0):
-    """Build the world description of ``kind`` (urban, offroad or a test world) for ``seed``."""
+    """Build the world description of ``kind`` (urban, offroad, offroad_dense or a test world) for
+    ``seed``."""
     if kind == "urban":
         return _urban(seed)
     if kind in ("offroad", "off-road", "off_road"):
         return _offroad(seed)
+    if kind == "offroad_dense":
+        return _offroad(seed, OFFROAD_DENSE_PARAMS, "offroad_dense")
     if kind in TEST_WORLDS:
         return _test_world(kind, seed)
     raise WorldError("unknown world type %r (known: %s)" % (kind, ", ".join(WORLD_TYPES)))
