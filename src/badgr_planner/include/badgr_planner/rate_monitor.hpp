@@ -24,6 +24,11 @@ class RateMonitor {
   double rateHz() const;
   /// True once the ticks cover a whole window (so rateHz() is not a start-up figure).
   bool full() const;
+  /// True when a whole window is covered and the achieved rate is below fraction x target_hz: the planner
+  /// misses its rate (the ROS shell warns, throttled).
+  bool missed(double target_hz, double fraction = 0.9) const {
+    return full() && rateHz() < fraction * target_hz;
+  }
   /// Seconds between the last two ticks (0 until two ticks).
   double lastIntervalS() const;
   void clear() { stamps_.clear(); }

@@ -326,7 +326,7 @@ void PlannerRos::checkRate(double step_wall_ms) {
   // The achieved rate in ROS time (sim time in the sim: at a high real-time factor a slow step costs
   // rtf times as much sim time), over the last second, against the configured rate.
   const double achieved = rate_.rateHz();
-  if (rate_.full() && achieved < 0.9 * settings_.rate_hz)
+  if (rate_.missed(settings_.rate_hz))
     ROS_WARN_THROTTLE(5.0,
                       "planner: control rate %.2f Hz of ROS time over the last second is below 0.9 x "
                       "%.1f Hz (last interval %.3f s of ROS time; the previous step took %.1f ms of wall "

@@ -131,6 +131,9 @@ class PlannerSynthetic(unittest.TestCase):
         self.assertAlmostEqual(p.goal_bearing_rad, math.pi / 2, delta=0.02)
         self.assertEqual(len(p.angular_radps), 8)
         self.assertEqual(p.num_samples, 4096)
+        self.assertEqual(p.state, Plan.STATE_PLANNING)
+        self.assertEqual(p.stop_reason, '')
+        self.assertGreater(p.rate_hz, 0.0)  # over the last second; no value asserted (wall clock here)
         # Every step of the horizon turning left at up to 1 rad/s still leaves the goal ahead-left: the
         # planner must command a strong left turn.
         self.assertGreater(self.cmds[-1][1].angular.z, 0.5)
@@ -175,6 +178,10 @@ class PlannerSynthetic(unittest.TestCase):
         late = t0 + rospy.Duration(0.5)
         self.wait_for(lambda: self.cmds[-1][0] > late and self.cmds[-1][1].linear.x == 0.0,
                       3.0, 'a zero cmd_vel after odometry stopped')
+        # A Plan is published while stopped too, with the state and the reason (no rosout parsing).
+        self.wait_for(lambda: self.plans[-1].state == Plan.STATE_STOPPED, 3.0, 'a Plan with STATE_STOPPED')
+        self.assertIn('odometry', self.plans[-1].stop_reason)
+        self.assertEqual(len(self.plans[-1].angular_radps), 0)
         with self.robot.lock:
             self.robot.paused.discard('odom')
         self.wait_for(lambda: self.cmds[-1][1].linear.x > 0.5, 5.0, 'driving again once odometry is back')
@@ -183,6 +190,10 @@ class PlannerSynthetic(unittest.TestCase):
         lat, lon = offset(1.0, 1.0)  # 1.41 m away: inside the 2 m goal radius
         self.assertTrue(self.set_goal(lat, lon).accepted)
         self.wait_for(lambda: any(p.goal_reached for p in self.last_plans()), 10.0, 'goal_reached')
+        # Every later Plan says so: GOAL_REACHED with goal_reached true.
+        self.wait_for(lambda: len(self.plans) > 2 and all(
+            p.state == Plan.STATE_GOAL_REACHED and p.goal_reached for p in self.plans[-2:]),
+            5.0, 'GOAL_REACHED Plans')
         t0 = rospy.Time.now()
         self.wait_for(lambda: self.cmds[-1][0] > t0 and self.cmds[-1][1].linear.x == 0.0
                       and self.cmds[-1][1].angular.z == 0.0, 5.0, 'a zero cmd_vel at the goal')
