@@ -1,4 +1,5 @@
-# Collection plan of the sim model (src/badgr_planner/models/default): 12 worlds, 5 min of sim time each
+# Collection plan of the sim model (src/badgr_planner/models/default): 14 worlds (urban, offroad and
+# offroad_dense), 5 min of sim time each
 # (1 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
 #   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
 #       --data-dir DATA/collect --jobs 2
@@ -19,3 +20,5 @@ runs:
   - {name: offroad_s5, world: offroad, seed: 5, detector: imu, duration: 300}
   - {name: urban_s6, world: urban, seed: 6, detector: lidar, duration: 300}
   - {name: offroad_s6, world: offroad, seed: 6, detector: imu, duration: 300}
+  - {name: offroad_dense_s1, world: offroad_dense, seed: 1, detector: imu, duration: 300}
+  - {name: offroad_dense_s2, world: offroad_dense, seed: 2, detector: imu, duration: 300}
