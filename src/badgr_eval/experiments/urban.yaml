@@ -12,11 +12,11 @@ worlds:
   - type: urban
     seed: 101
     pairs:
-      - {start: [-3.1, -4.7, 0.985], goal: [10.3, 15.5]}  # 24.2 m; line: concrete 39%, grass 61%; obstacles on it: building_4, wall_3, pole_2, pole_4; paved route 31.6 m
-      - {start: [-10.1, -3.7, 0.173], goal: [10.5, -0.1]}  # 20.9 m; line: concrete 41%, grass 59%; obstacles on it: wall_2, wall_3, bush_1, pole_4; paved route 24.9 m
-      - {start: [18.3, -3.3, 2.804], goal: [-3.9, 4.5]}  # 23.5 m; line: concrete 49%, grass 51%; obstacles on it: building_4, wall_1, bush_1, pole_7; paved route 32.2 m
-      - {start: [12.5, -2.7, 2.327], goal: [-4.3, 15.1]}  # 24.5 m; line: concrete 50%, grass 50%; obstacles on it: building_0, building_4, bush_1, pole_7; paved route 30.6 m
-      - {start: [-4.7, 16.1, -0.839], goal: [13.1, -3.7]}  # 26.6 m; line: concrete 52%, grass 48%; obstacles on it: building_0, building_4, bush_1, pole_7; paved route 33.0 m
+      - {start: [-2.1, 8.5, -1.101], goal: [10.3, -15.9]}  # 27.4 m; line: concrete 28%, grass 72%; obstacles on it: wall_0, bush_0, bush_8; paved route 35.9 m
+      - {start: [13.1, -15.1, 2.689], goal: [-8.3, -4.7]}  # 23.8 m; line: concrete 40%, grass 60%; obstacles on it: wall_4, bush_0; paved route 29.7 m
+      - {start: [5.5, 1.1, 2.514], goal: [-11.3, 13.3]}  # 20.8 m; line: concrete 41%, grass 59%; obstacles on it: wall_0, wall_3, bush_1; paved route 27.3 m
+      - {start: [-18.5, -2.9, 0.878], goal: [-3.9, 14.7]}  # 22.9 m; line: concrete 28%, grass 72%; obstacles on it: building_3, wall_3; paved route 29.7 m
+      - {start: [13.9, -11.1, 2.285], goal: [-3.1, 8.5]}  # 25.9 m; line: concrete 53%, grass 47%; obstacles on it: wall_0, pole_5, pole_6, pole_9; paved route 32.5 m
 methods:
   - {name: badgr, policy: badgr}
   - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}
