@@ -1,7 +1,7 @@
 <launch>
   <!-- The simulated Jackal, headless by default: `roslaunch badgr sim.launch world:=offroad seed:=3 rtf:=10`.
        Forwards every argument to badgr_sim/launch/sim.launch (see src/badgr_sim/README.md). -->
-  <arg name="world" default="urban" doc="urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
+  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
   <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
   <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
   <arg name="noise_seed" default="$(arg seed)" doc="seed of the sensor noise (IMU, GPS, compass, LIDAR, odometry)"/>
@@ -26,6 +26,7 @@
   <arg name="save_world" default="" doc="if set, write the world description (YAML) to this path"/>
   <arg name="config" default="$(find badgr_sim)/config/sim.yaml" doc="YAML with the remaining simulator parameters"/>
   <arg name="output" default="log" doc="screen | log"/>
+  <arg name="caller_dir" default="$(optenv PWD)" doc="directory a relative world / save_world path is resolved against"/>
   <arg name="gui" default="false" doc="start RViz with badgr.rviz"/>
 
   <include file="$(find badgr_sim)/launch/sim.launch">
@@ -53,6 +54,7 @@
     <arg name="save_world" value="$(arg save_world)"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="caller_dir" value="$(arg caller_dir)"/>
   </include>
   <node if="$(arg gui)" pkg="rviz" type="rviz" name="rviz" args="-d $(find badgr)/rviz/badgr.rviz"/>
 </launch>
