@@ -18,6 +18,8 @@ def run_main(argv=None):
                     "and ROS_HOME; on this 2-core machine keep 1)")
     ap.add_argument("--shard", default=None, help="K/N: run only the K-th of N deterministic "
                     "shares (1-based)")
+    ap.add_argument("--methods", default=None, help="comma-separated method names: run only these (the "
+                    "others' records are kept; the summary covers every record in DIR)")
     ap.add_argument("--keep-logs", action="store_true", help="keep every episode's ROS logs (default: only "
                     "those of episodes ending in error)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -28,9 +30,10 @@ def run_main(argv=None):
         shard = X.parse_shard(args.shard) if args.shard else None
         if args.jobs < 1:
             raise X.ExperimentError("--jobs: must be >= 1, got %d" % args.jobs)
+        methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
         if args.check:
             exp = X.load(args.experiment)
-            eps = X.episodes(exp)
+            eps = X.select_methods(X.episodes(exp), exp, methods)
             if shard:
                 eps = X.shard(eps, *shard)
             for e in eps:
@@ -39,7 +42,8 @@ def run_main(argv=None):
             return 0
         from badgr_eval import runner
         records, skipped = runner.run_experiment(args.experiment, args.out, jobs=args.jobs, shard=shard,
-                                                 progress=not args.no_progress, keep_logs=args.keep_logs,
+                                                 methods=methods, progress=not args.no_progress,
+                                                 keep_logs=args.keep_logs,
                                                  summarize=not args.no_summary)
     except X.ExperimentError as e:
         print("badgr_eval run: error: %s" % e, file=sys.stderr)

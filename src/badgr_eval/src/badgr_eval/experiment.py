@@ -301,6 +301,18 @@ def episodes(exp):
     return out
 
 
+def select_methods(eps, exp, methods):
+    """The episodes of the named methods (None: all); an unknown name is an ExperimentError."""
+    if not methods:
+        return eps
+    known = [m["name"] for m in exp["methods"]]
+    for name in methods:
+        if name not in known:
+            raise ExperimentError("--methods: no method %r in the experiment (it has %s)"
+                                  % (name, ", ".join(known)))
+    return [e for e in eps if e["method"] in methods]
+
+
 def parse_shard(text):
     """'K/N' (1 <= K <= N) -> (K, N)."""
     m = re.match(r"^\s*(\d+)\s*/\s*(\d+)\s*$", text or "")

@@ -173,13 +173,15 @@ class Runner:
         return records
 
 
-def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True):
-    """Run (or resume) the experiment's episodes of this shard; returns (records run now, skipped count)."""
+def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True,
+                   methods=None):
+    """Run (or resume) the experiment's episodes of this shard (and of ``methods``, a list of method names,
+    or all); returns (records run now, skipped count)."""
     sim = X.sim_settings()
     exp = X.load(exp_path, sim=sim)
     out_dir = os.path.abspath(out_dir)
     world_files = prepare(exp, out_dir, exp_path)
-    eps = X.episodes(exp)
+    eps = X.select_methods(X.episodes(exp), exp, methods)
     if shard:
         eps = X.shard(eps, *shard)
     todo = [e for e in eps if not os.path.exists(os.path.join(out_dir, "records", e["id"] + ".json"))]

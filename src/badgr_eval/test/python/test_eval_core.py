@@ -103,6 +103,17 @@ def test_seeds_depend_on_the_run_only():
     assert X.episodes(exp) == eps                              # deterministic
 
 
+def test_select_methods_keeps_only_the_named_ones():
+    exp = check(minimal(runs=2, methods=[{"policy": "naive"}, {"policy": "lidar"}, {"policy": "badgr"}],
+                        worlds=[{"type": "empty", "pairs": [{"start": [0, 0, 0], "goal": [6, 0]}]}]))
+    eps = X.episodes(exp)
+    got = X.select_methods(eps, exp, ["lidar", "naive"])
+    assert [e["method"] for e in got] == ["naive", "lidar"] * 2      # order kept, badgr dropped
+    assert X.select_methods(eps, exp, None) == eps
+    with pytest.raises(X.ExperimentError, match="--methods: no method 'foo'"):
+        X.select_methods(eps, exp, ["foo"])
+
+
 @pytest.mark.parametrize("n", [1, 2, 3, 7, 30])
 def test_shards_partition_the_episodes(n):
     items = list(range(25))
