@@ -47,6 +47,7 @@ footprint_margin_m: 0.2       # inflation on every side [m]; = the LIDAR detecto
 lidar_rotate_in_place: true   # no sampled path free: rotate in place (the paper's LIDAR policy); full turn -> trapped;
                               # the swept footprint is checked first: blocked -> the other way; both -> trapped
 recovery_sweep_s: 0.5         # the swept check covers max(control period, this) of rotation at the angular limit [s]
+recovery_margin_m: 0.1        # clearance the turning footprint keeps from scan points [m] (< footprint_margin_m)
 laser_x_m: 0.12               # laser position in base_link (sim Jackal: 0.12, 0, 0.20) [m]
 laser_y_m: 0.0
 laser_yaw_rad: 0.0

@@ -72,20 +72,21 @@ Points wallAhead(float x) {
 }  // namespace
 
 TEST(RotationSweep, SignedDistanceToTheBareFootprint) {
-  // Default footprint 0.51 x 0.43 m (half 0.255 x 0.215), margin 0.2 m, centred on base_link.
+  // Default footprint 0.51 x 0.43 m (half 0.255 x 0.215), centred on base_link.
   RotationSweep s{LidarModelSettings()};
   EXPECT_NEAR(s.signedDistance({0.5f, 0.0f}, 0.0), 0.245, 1e-6);          // 0.5 - 0.255
   EXPECT_NEAR(s.signedDistance({0.5f, 0.0f}, M_PI / 2), 0.285, 1e-6);     // turned: 0.5 - 0.215
   EXPECT_NEAR(s.signedDistance({0.1f, 0.0f}, 0.0), -0.155, 1e-6);         // inside: 0.1 - 0.255
   EXPECT_NEAR(s.signedDistance({0.555f, 0.515f}, 0.0), std::hypot(0.3, 0.3), 1e-6);  // off the corner
-  EXPECT_THROW(RotationSweep(LidarModelSettings(), 0.2), std::invalid_argument);   // > 10 deg steps
+  EXPECT_THROW(RotationSweep(LidarModelSettings(), 0.1, 0.2), std::invalid_argument);  // > 10 deg steps
+  EXPECT_THROW(RotationSweep(LidarModelSettings(), -0.1), std::invalid_argument);
 }
 
 TEST(RotationSweep, CornerSwingsIntoAWallAhead) {
   // Wall at x = 0.5: the front is 0.245 m from it (> margin 0.2). Turning 0.5 rad swings the front corner to
   // x = 0.255 cos 0.5 + 0.215 sin 0.5 = 0.2238 + 0.1031 = 0.3269: 0.173 m from the wall, inside the margin
   // and closer than now, so blocked both ways (symmetric). A wall at x = 0.6: 0.273 m at worst, free.
-  RotationSweep s{LidarModelSettings()};
+  RotationSweep s(LidarModelSettings(), 0.2);
   std::string why;
   EXPECT_TRUE(s.blocked(0.5, wallAhead(0.5f), &why));
   EXPECT_NE(why.find("margin 0.20"), std::string::npos) << why;
@@ -103,7 +104,7 @@ TEST(RotationSweep, APointAlreadyWithinTheMarginBlocksOnlyIfTheTurnComesCloser) 
   // A post at (0.2, 0.4), front-left: 0.4 - 0.215 = 0.185 m from the side, already inside the 0.2 margin.
   // Turning left 0.5 rad swings the front-left corner towards it (0.117 m at 0.33 rad): blocked. Turning
   // right moves the side away (0.213, 0.228, 0.232 m at the 3 steps): free.
-  RotationSweep s{LidarModelSettings()};
+  RotationSweep s(LidarModelSettings(), 0.2);
   const Points post{{0.2f, 0.4f}};
   EXPECT_NEAR(s.signedDistance(post[0], 0.0), 0.185, 1e-6);
   EXPECT_TRUE(s.blocked(0.5, post));
@@ -112,10 +113,25 @@ TEST(RotationSweep, APointAlreadyWithinTheMarginBlocksOnlyIfTheTurnComesCloser) 
   EXPECT_FALSE(s.blocked(0.5, Points{{2.0f, 0.0f}, {NAN, 0.1f}}));
 }
 
+TEST(RotationSweep, DefaultClearanceIsSmallerThanThePlanningMargin) {
+  // Seen in sim_wall_lidar with the sum reduction: a wall corner at (0.44, -0.28) is hypot(0.185, 0.065) =
+  // 0.196 m from the footprint, and turning left 10 deg brings it to 0.19 m. With a 0.2 m clearance (the
+  // planning margin, which the robot is already inside) that blocks a harmless turn; the default 0.1 m
+  // does not. The wall at 0.5 m ahead (0.173 m at worst) does not block with 0.1 either, one at 0.4 m
+  // (0.4 - 0.3335 = 0.067 m at the worst yaw) does.
+  const Points corner{{0.44f, -0.28f}};
+  EXPECT_TRUE(RotationSweep(LidarModelSettings(), 0.2).blocked(0.5, corner));
+  RotationSweep s{LidarModelSettings()};
+  EXPECT_FALSE(s.blocked(0.5, corner));
+  EXPECT_FALSE(s.blocked(0.5, wallAhead(0.5f)));
+  EXPECT_TRUE(s.blocked(1.0, wallAhead(0.4f)));
+  EXPECT_TRUE(s.blocked(-1.0, wallAhead(0.4f)));
+}
+
 TEST(Recovery, BlockedTowardsTheGoalTurnsTheOtherWay) {
   // Goal on the left, the post of the previous test at the front-left: the left turn is blocked, the
-  // recovery turns right instead (one reversal), at the full rate.
-  RotateInPlaceRecovery r(1.0);
+  // recovery turns right instead (one reversal), at the full rate (clearance 0.2 m as in that test).
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
   const Points post{{0.2f, 0.4f}};
   ASSERT_TRUE(r.update(false, 0.5, 0.25, post));
   EXPECT_EQ(r.state(), RecoveryState::kRotating);
@@ -138,8 +154,9 @@ TEST(Recovery, BlockedTowardsTheGoalTurnsTheOtherWay) {
 }
 
 TEST(Recovery, BlockedBothWaysAtOnceIsTrappedWithoutMoving) {
-  // Wall 0.5 m ahead (see CornerSwingsIntoAWallAhead): neither turn is safe, so the robot never rotates.
-  RotateInPlaceRecovery r(1.0);
+  // Wall 0.5 m ahead, clearance 0.2 m (see CornerSwingsIntoAWallAhead): neither turn is safe, so the robot
+  // never rotates.
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
   ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.5f)));
   EXPECT_EQ(r.state(), RecoveryState::kTrapped);
   EXPECT_FLOAT_EQ(r.action()(0), 0.0f);
@@ -148,7 +165,7 @@ TEST(Recovery, BlockedBothWaysAtOnceIsTrappedWithoutMoving) {
   EXPECT_NE(r.reason().find("right: "), std::string::npos) << r.reason();  // the goal side, tried first
   EXPECT_NE(r.reason().find("left: "), std::string::npos) << r.reason();
   // With the wall at 0.6 m the rotation is safe: the robot turns towards the goal (right).
-  RotateInPlaceRecovery r2(1.0);
+  RotateInPlaceRecovery r2(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
   ASSERT_TRUE(r2.update(false, -0.3, 0.25, wallAhead(0.6f)));
   EXPECT_EQ(r2.state(), RecoveryState::kRotating);
   EXPECT_FLOAT_EQ(r2.action()(1), -1.0f);
@@ -157,14 +174,14 @@ TEST(Recovery, BlockedBothWaysAtOnceIsTrappedWithoutMoving) {
 TEST(Recovery, SweepCoversAtLeastSweepTime) {
   // At 10 Hz the period's rotation is 0.1 rad, but the check covers max(0.1 s, sweep_time 0.5 s) x 1 rad/s
   // = 0.5 rad: the wall at 0.5 m (blocked within 0.5 rad, clear within 0.1 rad: the corner reaches
-  // 0.255 cos 0.1 + 0.215 sin 0.1 = 0.2752, 0.225 m from the wall) still traps.
-  RotationSweep s{LidarModelSettings()};
+  // 0.255 cos 0.1 + 0.215 sin 0.1 = 0.2752, 0.225 m from the wall) still traps (clearance 0.2 m).
+  RotationSweep s(LidarModelSettings(), 0.2);
   EXPECT_FALSE(s.blocked(0.1, wallAhead(0.5f)));
-  RotateInPlaceRecovery r(1.0);
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
   r.update(false, 0.3, 0.1, wallAhead(0.5f));
   EXPECT_EQ(r.state(), RecoveryState::kTrapped);
   // sweep_time 0: only the period's 0.1 rad is checked: it rotates.
-  RotateInPlaceRecovery r0(1.0, 6.283185307179586, LidarModelSettings(), 0.0);
+  RotateInPlaceRecovery r0(1.0, 6.283185307179586, LidarModelSettings(), 0.0, 0.2);
   r0.update(false, 0.3, 0.1, wallAhead(0.5f));
   EXPECT_EQ(r0.state(), RecoveryState::kRotating);
   EXPECT_THROW(RotateInPlaceRecovery(1.0, 6.28, LidarModelSettings(), -1.0), std::invalid_argument);

@@ -60,6 +60,7 @@ struct PlannerRosSettings {
   LidarModelSettings lidar;
   bool lidar_rotate_in_place = true;  ///< LIDAR policy: rotate in place while no sampled path is free
   double recovery_sweep_s = 0.5;      ///< the swept-footprint check covers max(period, this) of rotation [s]
+  double recovery_margin_m = 0.1;     ///< clearance the turning footprint must keep from scan points [m]
   LaserPose laser;
   NaivePolicy naive;
   int marker_candidates = 64;  ///< candidates drawn in planner/candidates (0 = none)

@@ -25,9 +25,11 @@ enum class RecoveryState { kNone, kRotating, kTrapped };
  */
 class RotationSweep {
  public:
-  /// footprint: the LIDAR model's; its margin is the clearance a rotation must keep. max_step_rad: the
-  /// largest yaw step between the checked poses (<= 10 deg).
-  explicit RotationSweep(const LidarModelSettings& footprint, double max_step_rad = 0.17453292519943295);
+  /// footprint: the LIDAR model's (its own margin is not used); margin_m: the clearance a rotation must
+  /// keep from the bare footprint (>= 0) [m]; max_step_rad: the largest yaw step between the checked poses
+  /// (<= 10 deg).
+  explicit RotationSweep(const LidarModelSettings& footprint, double margin_m = 0.1,
+                         double max_step_rad = 0.17453292519943295);
 
   /// Signed distance [m] of q from the bare (un-inflated) footprint at yaw: > 0 outside, < 0 inside (minus
   /// the depth), 0 on the edge.
@@ -45,6 +47,7 @@ class RotationSweep {
 
  private:
   LidarModelSettings fp_;
+  double margin_m_;
   double max_step_rad_;
 };
 
@@ -56,10 +59,12 @@ class RotateInPlaceRecovery {
    * @param footprint the robot's footprint and margin for the swept check (the LIDAR model's)
    * @param sweep_time_s each step checks the rotation of max(control period, sweep_time_s) ahead: the next
    *        period plus the time the chassis takes to stop turning [s]
+   * @param sweep_margin_m clearance the turning footprint must keep from scan points [m]; smaller than the
+   *        planning margin (0.2), which the robot is often already inside when every sample collides
    */
   explicit RotateInPlaceRecovery(double angular_radps = 1.0, double max_rotation_rad = 6.283185307179586,
                                  const LidarModelSettings& footprint = LidarModelSettings(),
-                                 double sweep_time_s = 0.5);
+                                 double sweep_time_s = 0.5, double sweep_margin_m = 0.1);
 
   /**
    * @brief One control period.

@@ -7,9 +7,11 @@
 
 namespace badgr_planner {
 
-RotationSweep::RotationSweep(const LidarModelSettings& footprint, double max_step_rad)
-    : fp_(footprint), max_step_rad_(max_step_rad) {
+RotationSweep::RotationSweep(const LidarModelSettings& footprint, double margin_m, double max_step_rad)
+    : fp_(footprint), margin_m_(margin_m), max_step_rad_(max_step_rad) {
   fp_.validate();
+  if (!(margin_m >= 0.0) || !std::isfinite(margin_m))
+    throw std::invalid_argument("rotation sweep: margin_m must be finite and >= 0");
   if (!(max_step_rad > 0.0 && max_step_rad <= 0.17453292519943295 + 1e-12))
     throw std::invalid_argument("rotation sweep: max_step_rad must be in (0, 10 deg]");
 }
@@ -25,7 +27,7 @@ double RotationSweep::signedDistance(const Eigen::Vector2f& q, double yaw) const
 
 bool RotationSweep::blocked(double rotation_rad, const std::vector<Eigen::Vector2f>& points,
                             std::string* why) const {
-  const double margin = fp_.footprint_margin_m;
+  const double margin = margin_m_;
   // Only points within the circle the footprint sweeps (half-diagonal + offset + margin) can matter.
   const double reach = std::hypot(0.5 * fp_.footprint_length_m, 0.5 * fp_.footprint_width_m) +
                        std::fabs(fp_.base_offset_x_m) + margin;
@@ -53,11 +55,12 @@ bool RotationSweep::blocked(double rotation_rad, const std::vector<Eigen::Vector
 }
 
 RotateInPlaceRecovery::RotateInPlaceRecovery(double angular_radps, double max_rotation_rad,
-                                             const LidarModelSettings& footprint, double sweep_time_s)
+                                             const LidarModelSettings& footprint, double sweep_time_s,
+                                             double sweep_margin_m)
     : angular_radps_(angular_radps),
       max_rotation_rad_(max_rotation_rad),
       sweep_time_s_(sweep_time_s),
-      sweep_(footprint) {
+      sweep_(footprint, sweep_margin_m) {
   if (!(angular_radps > 0.0) || !std::isfinite(angular_radps))
     throw std::invalid_argument("recovery: angular_radps must be finite and > 0");
   if (!(max_rotation_rad > 0.0) || !std::isfinite(max_rotation_rad))

@@ -101,6 +101,8 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   s.lidar_rotate_in_place = param(pnh, "lidar_rotate_in_place", s.lidar_rotate_in_place);
   s.recovery_sweep_s = param(pnh, "recovery_sweep_s", s.recovery_sweep_s);
   require(s.recovery_sweep_s >= 0.0 && std::isfinite(s.recovery_sweep_s), "~recovery_sweep_s must be >= 0");
+  s.recovery_margin_m = param(pnh, "recovery_margin_m", s.recovery_margin_m);
+  require(s.recovery_margin_m >= 0.0 && std::isfinite(s.recovery_margin_m), "~recovery_margin_m must be >= 0");
   try {
     s.lidar.validate();
   } catch (const std::invalid_argument& e) {
@@ -154,7 +156,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       if (s.lidar_rotate_in_place)
         recovery_.emplace(std::max(std::fabs(s.optimizer.action_low[kAngular]),
                                    std::fabs(s.optimizer.action_high[kAngular])),
-                          6.283185307179586, s.lidar, s.recovery_sweep_s);
+                          6.283185307179586, s.lidar, s.recovery_sweep_s, s.recovery_margin_m);
     }
     const double angular_max =
         std::max(std::fabs(s.optimizer.action_low[kAngular]), std::fabs(s.optimizer.action_high[kAngular]));
