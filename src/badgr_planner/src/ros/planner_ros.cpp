@@ -102,7 +102,8 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   s.recovery_sweep_s = param(pnh, "recovery_sweep_s", s.recovery_sweep_s);
   require(s.recovery_sweep_s >= 0.0 && std::isfinite(s.recovery_sweep_s), "~recovery_sweep_s must be >= 0");
   s.recovery_margin_m = param(pnh, "recovery_margin_m", s.recovery_margin_m);
-  require(s.recovery_margin_m >= 0.0 && std::isfinite(s.recovery_margin_m), "~recovery_margin_m must be >= 0");
+  require(s.recovery_margin_m >= 0.0 && std::isfinite(s.recovery_margin_m),
+          "~recovery_margin_m must be >= 0");
   try {
     s.lidar.validate();
   } catch (const std::invalid_argument& e) {
