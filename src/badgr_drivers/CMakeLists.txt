@@ -16,6 +16,7 @@ find_package(catkin REQUIRED COMPONENTS
   pluginlib
   roscpp
   sensor_msgs
+  tf2_ros
 )
 find_package(Eigen3 REQUIRED)
 
@@ -29,7 +30,7 @@ generate_dynamic_reconfigure_options(
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS badgr_msgs dynamic_reconfigure geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs
+  CATKIN_DEPENDS badgr_msgs dynamic_reconfigure geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs tf2_ros
   DEPENDS EIGEN3
 )
 
@@ -39,6 +40,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_core
   src/core/bumpiness.cpp
   src/core/imu_collision.cpp
+  src/core/imu_frame.cpp
   src/core/lidar_collision.cpp
   src/core/stamp_guard.cpp
 )
@@ -86,6 +88,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/main.cpp
     test/gtest/test_bumpiness.cpp
     test/gtest/test_imu_collision.cpp
+    test/gtest/test_imu_frame.cpp
     test/gtest/test_lidar_collision.cpp
     test/gtest/test_stamp_guard.cpp
   )

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "badgr_drivers/core/bumpiness.hpp"
+#include "badgr_drivers/imu_input.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
 namespace badgr_drivers {
@@ -33,12 +34,14 @@ class BumpinessLabeller {
 
  private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
+  void addSample(const ImuSample& s, const std::string& frame_id);
   void publish();
   void reconfigure(BumpinessLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   Bumpiness core_;
   WarnOnce warn_;
+  std::unique_ptr<ImuInput> imu_;
   std::string frame_id_;
   ros::Publisher pub_;
   ros::Subscriber sub_;

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "badgr_drivers/core/imu_collision.hpp"
+#include "badgr_drivers/imu_input.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
 namespace badgr_drivers {
@@ -38,6 +39,7 @@ class ImuCollisionDetector {
 
  private:
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
+  void addSample(const ImuSample& s, const std::string& frame_id);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void publish(const ImuCollisionResult& r);
@@ -46,6 +48,7 @@ class ImuCollisionDetector {
   std::mutex mutex_;
   ImuCollision core_;
   WarnOnce warn_;
+  std::unique_ptr<ImuInput> imu_;
   std::string frame_id_;
   ros::Publisher pub_;
   ros::Subscriber imu_sub_, odom_sub_, cmd_sub_;

@@ -66,6 +66,14 @@ inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& nam
     throw std::invalid_argument("parameter " + pnh.resolveName(name) + " is not a number");
 }
 
+/** @brief Topic name from the private parameter name (the robot profile's topics/*), or the default. */
+inline std::string topicParam(const ros::NodeHandle& pnh, const std::string& name, const std::string& fallback) {
+  std::string t = fallback;
+  loadParam(pnh, name, &t);
+  if (t.empty()) throw std::invalid_argument(pnh.resolveName(name) + " must not be empty");
+  return t;
+}
+
 /**
  * @brief Reads ~publish_rate_hz (default 20 Hz) and finishes validation: throws std::invalid_argument
  * naming the node when config_error is not empty or the rate is outside [0.1, 1000] Hz.

@@ -1,5 +1,6 @@
 #include "badgr_drivers/core/bumpiness.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -43,7 +44,9 @@ StampVerdict Bumpiness::addSample(double t_s, double wx_radps, double wy_radps) 
   if (v == StampVerdict::OUT_OF_ORDER || v == StampVerdict::NOT_FINITE) return v;
   if (v == StampVerdict::JUMP_BACK) {
     window_.clear();
+    rate_.reset();
   }
+  rate_.add(t_s);
   const double rate = std::hypot(wx_radps, wy_radps);
   window_.push_back({t_s, rate});
   evict();
@@ -60,6 +63,19 @@ void Bumpiness::evict() {
 BumpinessResult Bumpiness::result() const {
   BumpinessResult r;
   r.samples = window_.size();
+  r.required_samples = static_cast<std::size_t>(config_.min_samples);
+  r.rate_hz = rate_.rate_hz();
+  const double period = rate_.period_s();
+  if (period > 0.0) {
+    // A window (t_newest - window_s, t_newest] holds floor(window_s / period) samples at this rate (the
+    // 1e-6 absorbs stamp rounding: 0.5 s at 100 Hz is 50). 100 Hz, 0.5 s: 50 >= 5, nothing changes;
+    // 8.3 Hz: 4 < 5, so 4 are required and the label is given.
+    const auto capacity = static_cast<std::size_t>(std::max(1.0, std::floor(config_.window_s / period + 1e-6)));
+    if (capacity < r.required_samples) {
+      r.required_samples = capacity;
+      r.rate_limited = true;
+    }
+  }
   if (r.samples == 0) return r;
   // Summed afresh on every call (25 samples at 100 Hz / 0.25 s): no running sum to drift.
   double sum = 0.0;
@@ -67,7 +83,7 @@ BumpinessResult Bumpiness::result() const {
   r.angular_speed_radps = sum / static_cast<double>(r.samples);
   r.newest_stamp_s = window_.back().t_s;
   r.bumpy =
-      static_cast<int>(r.samples) >= config_.min_samples && r.angular_speed_radps > config_.threshold_radps;
+      r.samples >= r.required_samples && r.angular_speed_radps > config_.threshold_radps;
   return r;
 }
 

@@ -67,10 +67,12 @@ void ImuCollision::setConfig(const ImuCollisionConfig& config) {
     if (had) guard_.check(newest);
   }
   config_ = config;
+  impact_window_s_ = std::max(config_.impact_window_s, 2.0 * rate_.period_s());
 }
 
 void ImuCollision::reset() {
   guard_.reset();
+  rate_.reset();
   samples_.clear();
   result_ = ImuCollisionResult();
   has_cmd_ = has_odom_ = false;
@@ -108,6 +110,10 @@ StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
     reset();
     guard_.check(t_s);
   }
+  rate_.add(t_s);
+  // Windows sized by time: at a slow IMU the integration step and the impact window grow to two sample
+  // periods (100 Hz: 0.02 s, so 0.05 s and impact_window_s stay; 8.3 Hz: 0.24 s).
+  const double two_periods = 2.0 * rate_.period_s();
   // Gravity estimate: mean specific force over the tilt window before this sample.
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   int n = 0;
@@ -118,10 +124,11 @@ StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
   g = n > 0 ? Eigen::Vector3d(g / n) : accel_mps2;
   const Eigen::Vector3d dyn = accel_mps2 - g;
   // Integration step: time since the previous sample, capped so that a gap does not become a jolt.
-  const double dt = samples_.empty() ? 0.0 : std::min(t_s - samples_.back().t_s, 0.05);
+  const double dt = samples_.empty() ? 0.0 : std::min(t_s - samples_.back().t_s, std::max(0.05, two_periods));
+  impact_window_s_ = std::max(config_.impact_window_s, two_periods);
   samples_.push_back({t_s, accel_mps2, gyro_radps.norm(), dyn.norm(), dyn.x() * dt});
   const double keep_s =
-      std::max({config_.tilt_window_s, 2.0 * config_.quiet_window_s, config_.impact_window_s});
+      std::max({config_.tilt_window_s, 2.0 * config_.quiet_window_s, impact_window_s_});
   while (!samples_.empty() && samples_.front().t_s <= t_s - keep_s) samples_.pop_front();
   evaluate(t_s, dyn.norm());
   return v;
@@ -131,6 +138,8 @@ void ImuCollision::evaluate(double t_s, double dyn_norm) {
   ImuCollisionResult& r = result_;
   r.valid = true;
   r.stamp_s = t_s;
+  r.rate_hz = rate_.rate_hz();
+  r.impact_window_s = impact_window_s_;
 
   // Command in force and its direction.
   const bool cmd_fresh = has_cmd_ && t_s - cmd_t_s_ <= config_.cmd_timeout_s;
@@ -151,7 +160,7 @@ void ImuCollision::evaluate(double t_s, double dyn_norm) {
   double gyro_q = 0, acc_q = 0, gyro_p = 0, dv_x = 0;
   for (const Sample& s : samples_) {
     const double age = t_s - s.t_s;
-    if (age < config_.impact_window_s) dv_x += s.dv_x;
+    if (age < impact_window_s_) dv_x += s.dv_x;
     if (age < config_.tilt_window_s) {
       g += s.accel;
       ++ng;

@@ -4,6 +4,7 @@
 
 #include <boost/make_shared.hpp>
 #include <cmath>
+#include <cstdio>
 
 namespace badgr_drivers {
 
@@ -21,15 +22,19 @@ BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
     : core_(BumpinessConfig()), warn_(pnh.getNamespace()) {
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
+  imu_ = std::make_unique<ImuInput>(pnh, &warn_);
+  const std::string imu_topic = topicParam(pnh, "topics/imu", "imu/data");
   ROS_INFO("[%s] bumpiness at %.1f Hz: mean |(wx, wy)| over %.3f s > %.3f rad/s (>= %d samples)",
            pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
            core_.config().min_samples);
+  ROS_INFO("[%s] input %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_topic).c_str(),
+           imu_->describe().c_str());
   ns_ = pnh.getNamespace();
   // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
   reconf_ = std::make_unique<dynamic_reconfigure::Server<BumpinessLiveConfig>>(reconf_mutex_, pnh);
   reconf_->setCallback([this](BumpinessLiveConfig& live, uint32_t level) { reconfigure(live, level); });
   pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 100);
-  sub_ = nh.subscribe("imu/data", 500, &BumpinessLabeller::imuCallback, this,
+  sub_ = nh.subscribe(imu_topic, 500, &BumpinessLabeller::imuCallback, this,
                       ros::TransportHints().tcpNoDelay());
   period_s_ = 1.0 / rate_hz;
 }
@@ -50,23 +55,28 @@ void BumpinessLabeller::reconfigure(BumpinessLiveConfig& live, uint32_t) {
 
 void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  switch (core_.addSample(msg->header.stamp.toSec(), msg->angular_velocity.x, msg->angular_velocity.y)) {
+  // Roll and pitch rates of base_link: the mounting is applied first, after the gravity check.
+  for (const ImuSample& s : imu_->add(*msg)) addSample(s, msg->header.frame_id);
+}
+
+void BumpinessLabeller::addSample(const ImuSample& s, const std::string& frame_id) {
+  switch (core_.addSample(s.t_s, s.gyro_radps.x(), s.gyro_radps.y())) {
     case StampVerdict::ACCEPT:
-      frame_id_ = msg->header.frame_id;
+      frame_id_ = frame_id;
       break;
     case StampVerdict::OUT_OF_ORDER:
       warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
       return;
     case StampVerdict::JUMP_BACK:
       warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): window cleared");
-      frame_id_ = msg->header.frame_id;
+      frame_id_ = frame_id;
       has_next_ = false;
       break;
     case StampVerdict::NOT_FINITE:
       warn_.warn("imu_nan", "IMU sample with NaN/inf angular velocity or stamp: dropped");
       return;
   }
-  const double t = msg->header.stamp.toSec();
+  const double t = s.t_s;
   if (!has_next_ || t >= next_pub_s_) {
     publish();
     next_pub_s_ = (std::floor(t / period_s_) + 1.0) * period_s_;
@@ -77,6 +87,15 @@ void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
 void BumpinessLabeller::publish() {
   const BumpinessResult r = core_.result();
   if (r.samples == 0) return;  // no IMU yet
+  if (r.rate_limited) {
+    char buf[240];
+    std::snprintf(buf, sizeof(buf),
+                  "IMU at %.1f Hz: a %.3f s window holds at most %zu samples, below min_samples %d; windows are "
+                  "sized by time, so %zu samples label a window",
+                  r.rate_hz, core_.config().window_s, r.required_samples, core_.config().min_samples,
+                  r.required_samples);
+    warn_.warn("imu_rate", buf);
+  }
   badgr_msgs::BumpinessPtr msg = boost::make_shared<badgr_msgs::Bumpiness>();
   msg->header.stamp.fromSec(r.newest_stamp_s);  // when the IMU stops, these messages stop (staleness)
   msg->header.frame_id = frame_id_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <boost/make_shared.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace badgr_drivers {
@@ -34,6 +35,11 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
     : core_(ImuCollisionConfig()), warn_(pnh.getNamespace()) {
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
+  imu_ = std::make_unique<ImuInput>(pnh, &warn_);
+  // Inputs: the robot profile's topics (loaded into this namespace), remappable as usual.
+  const std::string imu_topic = topicParam(pnh, "topics/imu", "imu/data");
+  const std::string odom_topic = topicParam(pnh, "topics/odometry", "odometry/filtered");
+  const std::string cmd_topic = topicParam(pnh, "topics/cmd_executed", "cmd_vel");
   const ImuCollisionConfig& c = core_.config();
   ROS_INFO(
       "[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, quiet |w| < %.3f rad/s & |a| "
@@ -41,6 +47,8 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
       "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
       pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps,
       c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
+  ROS_INFO("[%s] inputs %s, %s, %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_topic).c_str(),
+           nh.resolveName(odom_topic).c_str(), nh.resolveName(cmd_topic).c_str(), imu_->describe().c_str());
   ns_ = pnh.getNamespace();
   // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
   reconf_ = std::make_unique<dynamic_reconfigure::Server<ImuCollisionLiveConfig>>(reconf_mutex_, pnh);
@@ -48,9 +56,9 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
   // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  imu_sub_ = nh.subscribe("imu/data", 500, &ImuCollisionDetector::imuCallback, this, hints);
-  odom_sub_ = nh.subscribe("odometry/filtered", 100, &ImuCollisionDetector::odomCallback, this, hints);
-  cmd_sub_ = nh.subscribe("cmd_vel", 100, &ImuCollisionDetector::cmdCallback, this, hints);
+  imu_sub_ = nh.subscribe(imu_topic, 500, &ImuCollisionDetector::imuCallback, this, hints);
+  odom_sub_ = nh.subscribe(odom_topic, 100, &ImuCollisionDetector::odomCallback, this, hints);
+  cmd_sub_ = nh.subscribe(cmd_topic, 100, &ImuCollisionDetector::cmdCallback, this, hints);
   period_s_ = 1.0 / rate_hz;
 }
 
@@ -81,19 +89,22 @@ void ImuCollisionDetector::reconfigure(ImuCollisionLiveConfig& live, uint32_t) {
 
 void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const Eigen::Vector3d a(msg->linear_acceleration.x, msg->linear_acceleration.y, msg->linear_acceleration.z);
-  const Eigen::Vector3d w(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
-  const StampVerdict v = core_.addImu(msg->header.stamp.toSec(), a, w);
+  // Mounting and units first (base_link, m/s^2); nothing reaches the rules before the gravity check passes.
+  for (const ImuSample& s : imu_->add(*msg)) addSample(s, msg->header.frame_id);
+}
+
+void ImuCollisionDetector::addSample(const ImuSample& s, const std::string& frame_id) {
+  const StampVerdict v = core_.addImu(s.t_s, s.accel_mps2, s.gyro_radps);
   switch (v) {
     case StampVerdict::ACCEPT:
-      frame_id_ = msg->header.frame_id;
+      frame_id_ = frame_id;
       break;
     case StampVerdict::OUT_OF_ORDER:
       warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
       return;
     case StampVerdict::JUMP_BACK:
       warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): detector state reset");
-      frame_id_ = msg->header.frame_id;
+      frame_id_ = frame_id;
       has_next_ = false;
       has_pending_ = false;
       break;
@@ -102,6 +113,14 @@ void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
       return;
   }
   const ImuCollisionResult& r = core_.result();
+  if (r.rate_hz > 0.0 && r.impact_window_s > core_.config().impact_window_s + 1e-9) {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf),
+                  "IMU at %.1f Hz: impact_window_s %.3f s holds fewer than two samples; the impact window is "
+                  "sized by time to two sample periods, %.3f s",
+                  r.rate_hz, core_.config().impact_window_s, r.impact_window_s);
+    warn_.warn("imu_rate", buf);
+  }
   if (!has_pending_ || (r.collision && !pending_.collision) ||
       (r.collision && static_cast<int>(r.kind) > static_cast<int>(pending_.kind))) {
     pending_ = r;

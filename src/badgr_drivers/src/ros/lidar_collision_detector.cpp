@@ -11,8 +11,11 @@ LidarCollisionConfig LidarCollisionDetector::readConfig(const ros::NodeHandle& p
   LidarCollisionConfig c;
   loadParam(pnh, "footprint_length_m", &c.footprint_length_m);
   loadParam(pnh, "footprint_width_m", &c.footprint_width_m);
+  // The robot profile's names (the planner's too); laser_offset_{x,y}_m are the old names, still read.
   loadParam(pnh, "laser_offset_x_m", &c.laser_offset_x_m);
   loadParam(pnh, "laser_offset_y_m", &c.laser_offset_y_m);
+  loadParam(pnh, "laser_x_m", &c.laser_offset_x_m);
+  loadParam(pnh, "laser_y_m", &c.laser_offset_y_m);
   loadParam(pnh, "laser_yaw_rad", &c.laser_yaw_rad);
   loadParam(pnh, "trip_distance_m", &c.trip_distance_m);
   loadParam(pnh, "min_cluster_beams", &c.min_cluster_beams);
@@ -34,7 +37,9 @@ LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHand
   reconf_ = std::make_unique<dynamic_reconfigure::Server<LidarCollisionLiveConfig>>(reconf_mutex_, pnh);
   reconf_->setCallback([this](LidarCollisionLiveConfig& live, uint32_t level) { reconfigure(live, level); });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
-  sub_ = nh.subscribe("scan", 50, &LidarCollisionDetector::scanCallback, this,
+  const std::string scan_topic = topicParam(pnh, "topics/scan", "scan");
+  ROS_INFO("[%s] input %s", ns_.c_str(), nh.resolveName(scan_topic).c_str());
+  sub_ = nh.subscribe(scan_topic, 50, &LidarCollisionDetector::scanCallback, this,
                       ros::TransportHints().tcpNoDelay());
 }
 

@@ -9,6 +9,7 @@
 #include <deque>
 #include <string>
 
+#include "badgr_drivers/core/imu_frame.hpp"
 #include "badgr_drivers/core/stamp_guard.hpp"
 
 namespace badgr_drivers {
@@ -17,7 +18,9 @@ namespace badgr_drivers {
 struct BumpinessConfig {
   double window_s = 0.5;         ///< sliding window length (two label steps of the dataset)
   double threshold_radps = 0.1;  ///< bumpy when the window mean of |(wx, wy)| exceeds this
-  int min_samples = 5;           ///< fewer samples in the window: not labelled bumpy (stale / starting)
+  /// Fewer samples in the window: not labelled bumpy (stale / starting). Sized by time: at a measured IMU
+  /// rate whose window cannot hold this many, the window's capacity (window_s x rate) is required instead.
+  int min_samples = 5;
   double jump_back_s = 1.0;      ///< a stamp this much older than the newest resets the window
 
   std::string validate() const;
@@ -28,6 +31,9 @@ struct BumpinessResult {
   bool bumpy = false;              ///< angular_speed_radps > threshold and enough samples
   double angular_speed_radps = 0;  ///< mean |(wx, wy)| over the window (0 when empty)
   std::size_t samples = 0;         ///< samples in the window
+  std::size_t required_samples = 0;  ///< samples needed to label: min(min_samples, window capacity)
+  double rate_hz = 0;              ///< measured IMU rate (0 until known)
+  bool rate_limited = false;       ///< the window cannot hold min_samples at rate_hz (required lowered)
   double newest_stamp_s = 0;       ///< stamp of the newest sample (0 if none yet)
 };
 
@@ -61,6 +67,7 @@ class Bumpiness {
   BumpinessConfig config_;
   StampGuard guard_;
   std::deque<Sample> window_;
+  RateEstimator rate_;
 };
 
 }  // namespace badgr_drivers

@@ -10,6 +10,7 @@
 #include <deque>
 #include <string>
 
+#include "badgr_drivers/core/imu_frame.hpp"
 #include "badgr_drivers/core/stamp_guard.hpp"
 
 namespace badgr_drivers {
@@ -64,6 +65,8 @@ struct ImuCollisionResult {
   bool stuck_quiet = false;        ///< the IMU-quiet stuck rule holds
   bool stalled = false;            ///< the odometry stall rule holds
   bool flipped = false;            ///< the flip rule holds
+  double rate_hz = 0;              ///< measured IMU rate (0 until known)
+  double impact_window_s = 0;      ///< impact window in use: impact_window_s, or two sample periods if longer
 };
 
 /** @brief Stateful IMU collision detector; feed it samples in stamp order. */
@@ -73,8 +76,8 @@ class ImuCollision {
   explicit ImuCollision(const ImuCollisionConfig& config);
 
   /**
-   * @brief Add an IMU sample: specific force [m/s^2] and angular velocity [rad/s] in the IMU frame
-   *        (x forward, z up). Evaluates every rule at its stamp.
+   * @brief Add an IMU sample: specific force [m/s^2] and angular velocity [rad/s] in base_link
+   *        (x forward, z up: apply the ImuMounting first). Evaluates every rule at its stamp.
    * @return stamp verdict; OUT_OF_ORDER / NOT_FINITE (stamp or values) samples are dropped; JUMP_BACK resets
    *         every state first (commands and odometry too).
    */
@@ -103,6 +106,7 @@ class ImuCollision {
 
   ImuCollisionConfig config_;
   StampGuard guard_;
+  RateEstimator rate_;
   std::deque<Sample> samples_;
   ImuCollisionResult result_;
   bool has_cmd_ = false;
@@ -117,6 +121,7 @@ class ImuCollision {
   double impact_peak_mps2_ = 0;
   double impact_drop_mps_ = 0;
   int impact_dir_ = 0;
+  double impact_window_s_ = 0.1;  // impact_window_s, widened to two sample periods at a slow IMU
 };
 
 }  // namespace badgr_drivers
