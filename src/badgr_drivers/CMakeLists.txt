@@ -79,7 +79,7 @@ install(TARGETS bumpiness_labeller detectors_bench imu_collision_detector lidar_
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/record_test_bags.py scripts/test_bag_driver.py
+catkin_install_python(PROGRAMS scripts/record_test_bags.py scripts/relabel scripts/relabel_supervisor.py scripts/test_bag_driver.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

@@ -1,11 +1,8 @@
-# Defaults of the event detectors (same values as the in-class defaults of the core config structs).
-# Why each value: see README.md (chosen from the simulator's measured signals).
+# Thresholds of the event detectors (same values as the in-class defaults of the core config structs).
+# Why each value: see README.md (chosen from the simulator's measured signals). Robot facts (footprint,
+# laser pose, IMU mounting and units, topics) are not here: they come from the robot profile
+# (badgr/config/<robot>.yaml), which detectors.launch loads into each detector's namespace.
 lidar_collision_detector:
-  footprint_length_m: 0.508   # Jackal length [m]
-  footprint_width_m: 0.430    # Jackal width [m]
-  laser_offset_x_m: 0.12      # laser origin in base_link [m] (sim LASER_POS; a real robot: from its URDF)
-  laser_offset_y_m: 0.0
-  laser_yaw_rad: 0.0
   trip_distance_m: 0.2        # return closer than this to the footprint is a hit [m]
   min_cluster_beams: 3        # hits in one cluster to report a collision [-]
   max_gap_beams: 1            # non-hit beams bridged inside a cluster [-]
