@@ -4,7 +4,7 @@
          roslaunch badgr collect.launch world:=urban duration:=3600 rtf:=0 data_dir:=/data/collect_urban
        The collector is required: when `duration` (sim / robot time) is reached it exits and the whole
        launch ends; the recorder closes its open split on the way out (Ctrl-C does the same). -->
-  <arg name="robot" default="sim" doc="sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal)"/>
+  <arg name="robot" default="sim" doc="robot profile: sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal, through its adapter) | generic | the path of a profile YAML (its drivers running)"/>
   <arg name="world" default="urban" doc="sim world: urban | offroad | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML"/>
   <arg name="seed" default="0" doc="seed of the world, the sensor noise and the collector's random walk"/>
   <arg name="detector" default="lidar" doc="collision detector: lidar (the paper's choice in urban areas) | imu (off-road) | both"/>
@@ -24,9 +24,11 @@
   <arg name="config" default="$(find badgr_learning)/config/collector.yaml" doc="collector parameters (YAML)"/>
   <arg name="override" default="" doc="optional YAML loaded after config (e.g. a gentler reset for one robot)"/>
   <arg name="output" default="screen" doc="screen | log: where the collector and recorder print"/>
+  <arg name="extra_topics" default="" doc="space-separated topics recorded besides the stack's (e.g. a robot's own camera topic)"/>
 
-  <arg name="_check_robot" value="$(eval robot in ('sim', 'jackal') or ERROR_robot_must_be_sim_or_jackal)"/>
+  <arg name="_profile" value="$(eval (find('badgr') + '/config/' + robot + '.yaml') if robot in ('sim', 'jackal', 'generic') else robot)"/>
   <arg name="_sim" value="$(eval robot == 'sim')"/>
+  <arg name="_other" value="$(eval robot not in ('sim', 'jackal'))"/>
   <!-- Recording in sim: the simulator starts paused and the collector un-pauses it once the recorder is
        connected to every publisher (at rtf 0 the first split would otherwise miss seconds of some topics). -->
   <arg name="_gate" value="$(eval robot == 'sim' and record)"/>
@@ -49,12 +51,20 @@
   </group>
   <!-- A real Jackal: its drivers run on the robot; the adapters map its topics onto ours and start the
        detectors on its topic names. -->
-  <include unless="$(arg _sim)" file="$(find badgr_drivers)/launch/jackal_adapter.launch">
+  <include if="$(eval robot == 'jackal')" file="$(find badgr_drivers)/launch/jackal_adapter.launch">
+    <arg name="detector" value="$(arg detector)"/>
+  </include>
+  <!-- Any other robot: its drivers run on it; the detectors read the profile's topics. Record the robot's
+       own topic names with extra_topics if they differ from the stack's. -->
+  <include if="$(arg _other)" file="$(find badgr_drivers)/launch/detectors.launch">
+    <arg name="robot" value="$(arg robot)"/>
     <arg name="detector" value="$(arg detector)"/>
   </include>
 
   <node pkg="badgr_learning" type="collector" name="collector" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <!-- the robot profile: action limits, simulated, topics, IMU mounting (flip check) -->
+    <rosparam command="load" file="$(arg _profile)"/>
     <rosparam if="$(eval override != '')" command="load" file="$(arg override)"/>
     <param name="robot" value="$(arg robot)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -70,6 +80,7 @@
     <arg name="prefix" value="$(arg prefix)"/>
     <arg name="split_duration" value="$(arg split_duration)"/>
     <arg name="ground_truth" value="$(arg _sim)"/>
+    <arg name="extra_topics" value="$(arg extra_topics)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 </launch>

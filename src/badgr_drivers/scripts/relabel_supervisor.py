@@ -93,10 +93,9 @@ class Supervisor:
             self.last_event_wall = time.monotonic()
 
     def _on_log(self, m):
-        if m.level >= Log.ERROR and m.name.strip('/') in [n.strip('/') for n in self.nodes + ['detector_manager']]:
-            with self.lock:
-                self.refusals.append('%s: %s' % (m.name, m.msg))
-        elif m.level >= Log.ERROR and 'refusing to label' in m.msg:
+        # The detectors' own errors (a nodelet logs under its manager's name): refusals, bad parameters.
+        names = [n.strip('/') for n in self.nodes + ['detector_manager']]
+        if m.level >= Log.ERROR and (m.name.strip('/') in names or 'refusing to label' in m.msg):
             with self.lock:
                 self.refusals.append('%s: %s' % (m.name, m.msg))
 
@@ -243,7 +242,8 @@ class Supervisor:
             out = self.out if os.path.isabs(self.out) else os.path.join(os.getcwd(), self.out)
             try:
                 with rosbag.Bag(out) as b:
-                    got = {t.lstrip('/'): v.message_count for t, v in b.get_type_and_topic_info().topics.items()}
+                    info = b.get_type_and_topic_info().topics
+                got = {t.lstrip('/'): v.message_count for t, v in info.items()}
                 rospy.loginfo('relabel: wrote %s: %d events/collision (%d collision), %d events/bumpiness, '
                               '%d topics', out, got.get('events/collision', 0), self.collisions,
                               got.get('events/bumpiness', 0), len(got))

@@ -2,12 +2,10 @@
 # Names, units and meaning: README_collect.md ("Collection"); the same values are the in-class defaults of
 # badgr_learning.collector (RandomWalkConfig, CollectorConfig). An unknown name is an error at start-up.
 # Random walk: latent Ornstein-Uhlenbeck process per dimension, clipped into the limits, held dt_s.
-linear_min_mps: 0.75           # BADGR's linear range [m/s]
-linear_max_mps: 1.25
+# The limits (linear_min_mps, linear_max_mps, angular_min_radps, angular_max_radps) are the robot's: they
+# come from the robot profile (badgr/config/<robot>.yaml), which collect.launch loads after this file.
 linear_std_mps: 0.125          # stationary std of the latent process [m/s]
 linear_tau_s: 2.0              # correlation time [s]: autocorrelation exp(-k dt_s / tau)
-angular_min_radps: -1.0        # BADGR's angular range [rad/s]
-angular_max_radps: 1.0
 angular_std_radps: 0.5         # [rad/s]
 angular_tau_s: 1.0             # [s]
 dt_s: 0.25                     # hold period of one command = the dataset / planner step [s]

@@ -249,9 +249,13 @@ class TestCollectorNode(unittest.TestCase):
         self.assertIn("sim/ground_truth/state", out)
         rc, out = roslaunch("--nodes", "badgr", "collect.launch", "record:=false")
         self.assertNotIn("/recorder", out.split())
+        # robot is a profile name (sim, jackal, generic) or a profile file: anything else is a missing file
         rc, out = roslaunch("--nodes", "badgr", "collect.launch", "robot:=husky")
         self.assertNotEqual(rc, 0)
-        self.assertIn("robot_must_be_sim_or_jackal", out)
+        self.assertIn("file does not exist [husky]", out)
+        rc, out = roslaunch("--dump-params", "badgr", "collect.launch", "robot:=generic")
+        self.assertEqual(rc, 0, out)
+        self.assertIn("/collector/simulated: false", out)
 
 
 if __name__ == "__main__":

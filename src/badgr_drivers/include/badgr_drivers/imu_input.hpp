@@ -25,13 +25,14 @@ namespace badgr_drivers {
 class ImuInput {
  public:
   /** @throws std::invalid_argument on a bad parameter (named). */
-  ImuInput(const ros::NodeHandle& pnh, WarnOnce* warn) : conditioner_(readMounting(pnh), readCheck(pnh)), warn_(warn) {
+  ImuInput(const ros::NodeHandle& pnh, WarnOnce* warn)
+      : conditioner_(readMounting(pnh), readCheck(pnh)), warn_(warn) {
     ns_ = pnh.getNamespace();
     loadParam(pnh, "imu/mounting", &source_);
     loadParam(pnh, "base_frame", &base_frame_);
     if (source_ != "rpy" && source_ != "tf")
-      throw std::invalid_argument(pnh.resolveName("imu/mounting") + " must be 'rpy' (imu/mounting_rpy_rad) or 'tf', got '" +
-                                  source_ + "'");
+      throw std::invalid_argument(pnh.resolveName("imu/mounting") +
+                                  " must be 'rpy' (imu/mounting_rpy_rad) or 'tf', got '" + source_ + "'");
     if (source_ == "tf") {
       tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
       tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
@@ -47,7 +48,8 @@ class ImuInput {
     const std::vector<ImuSample>& out = conditioner_.add(msg.header.stamp.toSec(), a, w);
     if (conditioner_.verdict() == GravityCheck::Verdict::FAILED && !refused_) {
       refused_ = true;
-      ROS_ERROR("[%s] refusing to label: IMU gravity check failed: %s. No events are published from this IMU.",
+      ROS_ERROR("[%s] refusing to label: IMU gravity check failed: %s. No events are published from this "
+                "IMU.",
                 ns_.c_str(), conditioner_.message().c_str());
     } else if (conditioner_.verdict() == GravityCheck::Verdict::OK && !passed_) {
       passed_ = true;
@@ -62,8 +64,8 @@ class ImuInput {
     if (source_ == "tf") return "IMU mounting from tf (" + base_frame_ + " <- the IMU's frame)";
     const Eigen::Vector3d rpy = rpy_;
     char buf[160];
-    std::snprintf(buf, sizeof(buf), "IMU mounting rpy [%.4f, %.4f, %.4f] rad, acceleration in %s", rpy.x(), rpy.y(),
-                  rpy.z(), conditioner_.mounting().accel_scale == 1.0 ? "m/s^2" : "g");
+    std::snprintf(buf, sizeof(buf), "IMU mounting rpy [%.4f, %.4f, %.4f] rad, acceleration in %s", rpy.x(),
+                  rpy.y(), rpy.z(), conditioner_.mounting().accel_scale == 1.0 ? "m/s^2" : "g");
     return buf;
   }
 
@@ -73,7 +75,8 @@ class ImuInput {
     loadParam(pnh, "imu/accel_units", &units);
     if (units == "mps2") return 1.0;
     if (units == "g") return kStandardGravity;
-    throw std::invalid_argument(pnh.resolveName("imu/accel_units") + " must be 'mps2' or 'g', got '" + units + "'");
+    throw std::invalid_argument(pnh.resolveName("imu/accel_units") + " must be 'mps2' or 'g', got '" + units +
+                                "'");
   }
   ImuMounting readMounting(const ros::NodeHandle& pnh) {
     std::vector<double> rpy{0.0, 0.0, 0.0};
@@ -81,14 +84,16 @@ class ImuInput {
       XmlRpc::XmlRpcValue v;
       pnh.getParam("imu/mounting_rpy_rad", v);
       if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3)
-        throw std::invalid_argument(pnh.resolveName("imu/mounting_rpy_rad") + " must be a list [roll, pitch, yaw] in rad");
+        throw std::invalid_argument(pnh.resolveName("imu/mounting_rpy_rad") +
+                                    " must be a list [roll, pitch, yaw] in rad");
       for (int i = 0; i < 3; ++i) {
         if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble)
           rpy[i] = static_cast<double>(v[i]);
         else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt)
           rpy[i] = static_cast<int>(v[i]);
         else
-          throw std::invalid_argument(pnh.resolveName("imu/mounting_rpy_rad") + " must hold three numbers [rad]");
+          throw std::invalid_argument(pnh.resolveName("imu/mounting_rpy_rad") +
+                                      " must hold three numbers [rad]");
       }
     }
     rpy_ = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]);
@@ -107,7 +112,8 @@ class ImuInput {
       return false;
     }
     try {
-      const geometry_msgs::TransformStamped tf = tf_buffer_->lookupTransform(base_frame_, frame, ros::Time(0));
+      const geometry_msgs::TransformStamped tf =
+          tf_buffer_->lookupTransform(base_frame_, frame, ros::Time(0));
       const auto& q = tf.transform.rotation;
       ImuMounting m;
       m.rotation = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();

@@ -67,7 +67,8 @@ inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& nam
 }
 
 /** @brief Topic name from the private parameter name (the robot profile's topics/*), or the default. */
-inline std::string topicParam(const ros::NodeHandle& pnh, const std::string& name, const std::string& fallback) {
+inline std::string topicParam(const ros::NodeHandle& pnh, const std::string& name,
+                              const std::string& fallback) {
   std::string t = fallback;
   loadParam(pnh, name, &t);
   if (t.empty()) throw std::invalid_argument(pnh.resolveName(name) + " must not be empty");

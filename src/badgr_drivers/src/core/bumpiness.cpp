@@ -70,7 +70,8 @@ BumpinessResult Bumpiness::result() const {
     // A window (t_newest - window_s, t_newest] holds floor(window_s / period) samples at this rate (the
     // 1e-6 absorbs stamp rounding: 0.5 s at 100 Hz is 50). 100 Hz, 0.5 s: 50 >= 5, nothing changes;
     // 8.3 Hz: 4 < 5, so 4 are required and the label is given.
-    const auto capacity = static_cast<std::size_t>(std::max(1.0, std::floor(config_.window_s / period + 1e-6)));
+    const auto capacity =
+        static_cast<std::size_t>(std::max(1.0, std::floor(config_.window_s / period + 1e-6)));
     if (capacity < r.required_samples) {
       r.required_samples = capacity;
       r.rate_limited = true;

@@ -82,8 +82,8 @@ GravityCheck::Verdict GravityCheck::add(double t_s, const Eigen::Vector3d& raw_a
 }
 
 GravityCheck::Verdict GravityCheck::judge(const GravityCheckConfig& config, const Eigen::Vector3d& base_mean,
-                                          const Eigen::Vector3d& raw_mean, double accel_scale, double window_s,
-                                          std::string* message) {
+                                          const Eigen::Vector3d& raw_mean, double accel_scale,
+                                          double window_s, std::string* message) {
   const double g = kStandardGravity;
   const double mag = base_mean.norm();
   const double raw_mag = raw_mean.norm();

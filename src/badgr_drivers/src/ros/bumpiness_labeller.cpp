@@ -90,8 +90,8 @@ void BumpinessLabeller::publish() {
   if (r.rate_limited) {
     char buf[240];
     std::snprintf(buf, sizeof(buf),
-                  "IMU at %.1f Hz: a %.3f s window holds at most %zu samples, below min_samples %d; windows are "
-                  "sized by time, so %zu samples label a window",
+                  "IMU at %.1f Hz: a %.3f s window holds at most %zu samples, below min_samples %d; windows "
+                  "are sized by time, so %zu samples label a window",
                   r.rate_hz, core_.config().window_s, r.required_samples, core_.config().min_samples,
                   r.required_samples);
     warn_.warn("imu_rate", buf);

@@ -47,9 +47,11 @@ TEST(ImuMounting, RollPitchYawMapAxesOntoBaseLink) {
   EXPECT_TRUE(flipped.accel(Vector3d(1, 2, -kG)).isApprox(Vector3d(1, -2, kG), 1e-9));
   EXPECT_TRUE(flipped.gyro(Vector3d(0.3, 0.4, 0.5)).isApprox(Vector3d(0.3, -0.4, -0.5), 1e-9));
   // pitch -90 deg: the IMU's +x points up
-  EXPECT_TRUE(ImuMounting::fromRpy(0.0, -kHalfPi, 0.0).accel(Vector3d(kG, 0, 0)).isApprox(Vector3d(0, 0, kG), 1e-9));
+  const Vector3d up = ImuMounting::fromRpy(0.0, -kHalfPi, 0.0).accel(Vector3d(kG, 0, 0));
+  EXPECT_TRUE(up.isApprox(Vector3d(0, 0, kG), 1e-9));
   // yaw 90 deg: IMU x = base y
-  EXPECT_TRUE(ImuMounting::fromRpy(0.0, 0.0, kHalfPi).gyro(Vector3d(1, 0, 0)).isApprox(Vector3d(0, 1, 0), 1e-9));
+  const Vector3d left = ImuMounting::fromRpy(0.0, 0.0, kHalfPi).gyro(Vector3d(1, 0, 0));
+  EXPECT_TRUE(left.isApprox(Vector3d(0, 1, 0), 1e-9));
   // units: 1.03 g -> 1.03 * 9.80665 = 10.10 m/s^2
   const ImuMounting g = ImuMounting::fromRpy(0, 0, 0, badgr_drivers::kStandardGravity);
   EXPECT_NEAR(g.accel(Vector3d(0, 0, 1.03)).z(), 10.1008, 1e-4);
@@ -77,7 +79,8 @@ TEST(GravityCheck, GravityOnPlusYIsRefusedWithTheSettingToChange) {
   EXPECT_TRUE(contains(m, "imu/mounting_rpy_rad")) << m;    // which setting
   EXPECT_TRUE(contains(m, "[1.5708, 0, 0]")) << m;          // and to what
   // The suggested mounting passes.
-  EXPECT_EQ(feed(ImuMounting::fromRpy(kHalfPi, 0, 0), Vector3d(0.0, kG, 0.0)).verdict(), GravityCheck::Verdict::OK);
+  EXPECT_EQ(feed(ImuMounting::fromRpy(kHalfPi, 0, 0), Vector3d(0.0, kG, 0.0)).verdict(),
+            GravityCheck::Verdict::OK);
 }
 
 TEST(GravityCheck, UpsideDownIsRefusedUnlessTheMountingSaysSo) {
@@ -85,7 +88,8 @@ TEST(GravityCheck, UpsideDownIsRefusedUnlessTheMountingSaysSo) {
   ASSERT_EQ(c.verdict(), GravityCheck::Verdict::FAILED);
   EXPECT_TRUE(contains(c.message(), "upside down")) << c.message();
   EXPECT_TRUE(contains(c.message(), "[3.14159, 0, 0]")) << c.message();
-  EXPECT_EQ(feed(ImuMounting::fromRpy(M_PI, 0, 0), Vector3d(0.0, 0.0, -kG)).verdict(), GravityCheck::Verdict::OK);
+  EXPECT_EQ(feed(ImuMounting::fromRpy(M_PI, 0, 0), Vector3d(0.0, 0.0, -kG)).verdict(),
+            GravityCheck::Verdict::OK);
 }
 
 TEST(GravityCheck, AccelerationInGIsRefusedUnlessTheUnitsSaySo) {
@@ -94,7 +98,8 @@ TEST(GravityCheck, AccelerationInGIsRefusedUnlessTheUnitsSaySo) {
   EXPECT_TRUE(contains(c.message(), "imu/accel_units: g")) << c.message();
   EXPECT_TRUE(contains(c.message(), "|a| = 1.03")) << c.message();
   const ImuMounting g = ImuMounting::fromRpy(0, 0, 0, badgr_drivers::kStandardGravity);
-  EXPECT_EQ(feed(g, Vector3d(0.0, 0.0, 1.03)).verdict(), GravityCheck::Verdict::OK);  // 10.10 m/s^2: within 20 %
+  // 1.03 g = 10.10 m/s^2: within 20 %
+  EXPECT_EQ(feed(g, Vector3d(0.0, 0.0, 1.03)).verdict(), GravityCheck::Verdict::OK);
   // units g on an IMU that reports m/s^2: 9.81 g = 96 m/s^2
   ImuConditioner wrong = feed(g, Vector3d(0.0, 0.0, kG));
   EXPECT_EQ(wrong.verdict(), GravityCheck::Verdict::FAILED);

@@ -42,31 +42,67 @@ def _match_topic(bag_topics, name):
     return sorted(t for t in bag_topics if t.strip('/') == name or t.endswith('/' + name))
 
 
-def resolve_topics(bag_name, topic_info, topics, required):
+def resolve_topics(bag_name, topic_info, topics, required, counts=None):
     """Map logical streams to the bag's topics.
 
     topic_info: {topic: msg_type} of the bag. topics: {stream: relative topic name}. required: streams that
-    must be present. Returns {stream: bag topic}; absent optional streams are left out.
+    must be present. counts: {topic: message count}, to refuse required streams without messages.
+    Returns {stream: bag topic}; absent optional streams are left out. Every problem is collected and
+    raised at once (one BagError naming each stream), so a user fixes them in one go.
     """
-    resolved = {}
+    resolved, problems = resolve_topics_all(topic_info, topics, required, counts)
+    if problems:
+        raise BagError('%s: %s (the bag has: %s)' % (
+            bag_name, '; '.join(problems), ', '.join(sorted(topic_info)) or 'no topics'))
+    return resolved
+
+
+def resolve_topics_all(topic_info, topics, required, counts=None):
+    """({stream: bag topic}, [problem, ...]): resolve_topics without raising."""
+    resolved, problems = {}, []
     for stream, name in topics.items():
         cands = _match_topic(topic_info, name)
         if stream == 'image' and not cands:
             cands = _match_topic(topic_info, name.rstrip('/') + '/compressed')
         if len(cands) > 1:
-            raise BagError('%s: topic %r matches several topics %s; record one robot per bag or set '
-                           'the full name' % (bag_name, name, cands))
+            problems.append('topic %r (%s) matches several topics %s; record one robot per bag or set the '
+                            'full name' % (name, stream, cands))
+            continue
         if not cands:
             if stream in required:
-                raise BagError('%s: required topic %r (%s) is missing from the bag (it has: %s)'
-                               % (bag_name, name, stream, ', '.join(sorted(topic_info)) or 'no topics'))
+                problems.append('required topic %r (%s) is missing' % (name, stream))
             continue
         t = cands[0]
         if topic_info[t] not in STREAM_TYPES[stream]:
-            raise BagError('%s: topic %s has type %s, expected %s'
-                           % (bag_name, t, topic_info[t], ' or '.join(STREAM_TYPES[stream])))
+            problems.append('topic %s (%s) has type %s, expected %s'
+                            % (t, stream, topic_info[t], ' or '.join(STREAM_TYPES[stream])))
+            continue
+        if counts is not None and stream in required and counts.get(t, 0) == 0:
+            problems.append('required topic %s (%s) has no messages' % (t, stream))
+            continue
         resolved[stream] = t
-    return resolved
+    return resolved, problems
+
+
+# Image encodings export refuses by name: depth and other non-colour data that would pass as a picture.
+DEPTH_ENCODINGS = ('16uc1', '16sc1', '32fc1', '32sc1', '64fc1', 'mono16', 'type_16uc1', 'type_32fc1')
+
+
+def image_encoding_problem(pytype, raw):
+    """None, or why the image message (serialised) is not a colour picture (depth, 16-bit, float)."""
+    msg = pytype()
+    msg.deserialize(raw)
+    # CompressedImage formats: "png", "rgb8; jpeg compressed bgr8", "16UC1; compressedDepth png"
+    if hasattr(msg, 'format'):
+        fmt = msg.format.lower()
+        tokens = fmt.replace(';', ' ').split()
+        if 'compresseddepth' in tokens or any(t in DEPTH_ENCODINGS for t in tokens):
+            return 'compressed image format %r is depth / non-colour, not a camera picture' % msg.format
+        return None
+    enc = msg.encoding.lower()
+    if enc in DEPTH_ENCODINGS or enc.startswith(('16', '32', '64')) or enc.endswith(('16', 'fc1', 'fc3')):
+        return 'image encoding %r is depth / non-colour, not a camera picture' % msg.encoding
+    return None
 
 
 def _yaw(q):
@@ -93,6 +129,8 @@ class Streams:
         self.coll_t, self.coll = [], []            # [collision, flip]
         self.bump_t, self.bump = [], []            # [angular_speed_radps, bumpy]
         self.status_t, self.status = [], []        # [state]
+        self.offsets = {}                          # stream -> [header stamp - record time] [s]
+        self.headerless = set()                    # streams whose messages have no header (Twist cmd_vel)
 
     def finish(self):
         """Lists -> sorted numpy arrays (bag order is by record time; header order may differ)."""
@@ -225,10 +263,7 @@ def read_streams(path, topics, required, time_source='bag'):
         raise BagError('%s: cannot open bag: %s: %s' % (name, type(e).__name__, e))
     try:
         topic_info, counts, t_start, t_end = _bag_summary(bag)
-        resolved = resolve_topics(name, topic_info, topics, required)
-        for stream in required:
-            if counts.get(resolved[stream], 0) == 0:
-                raise BagError('%s: required topic %s has no messages' % (name, resolved[stream]))
+        resolved = resolve_topics(name, topic_info, topics, required, counts)
         s = Streams()
         s.topics = resolved
         s.image_type = topic_info[resolved['image']] if 'image' in resolved else None
@@ -239,6 +274,11 @@ def read_streams(path, topics, required, time_source='bag'):
                 current = topic
                 stream = by_topic[topic]
                 if stream == 'image':
+                    if not s.image_raw:
+                        why = image_encoding_problem(pytype, data)
+                        if why:
+                            raise BagError('%s: %s: %s (depth and non-colour images are refused; set '
+                                           'topics: image: to the colour camera)' % (name, topic, why))
                     s.image_raw.append(data)
                     s.image_pytype = pytype
                     # The image header stamp is read without deserialising the pixels: Header starts with
@@ -248,12 +288,18 @@ def read_streams(path, topics, required, time_source='bag'):
                     s.image_header_t.append(th)
                     s.image_bag_t.append(tb)
                     s.image_t.append(th if time_source == 'header' else tb)
+                    s.offsets.setdefault(stream, []).append(th - tb)
                     continue
                 msg = pytype()
                 msg.deserialize(data)
                 t = tb
-                if time_source == 'header' and hasattr(msg, 'header'):
-                    t = _stamp(msg)
+                if hasattr(msg, 'header'):
+                    th = _stamp(msg)
+                    s.offsets.setdefault(stream, []).append(th - tb)
+                    if time_source == 'header':
+                        t = th
+                else:
+                    s.headerless.add(stream)
                 if stream == 'cmd_vel':
                     tw = msg.twist if hasattr(msg, 'twist') else msg
                     s.cmd_t.append(t)

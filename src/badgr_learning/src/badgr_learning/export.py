@@ -28,7 +28,8 @@ import time
 import numpy as np
 
 from badgr_learning import __version__
-from badgr_learning.bagio import BagError, STATE_DRIVING, STATE_FLIPPED, decode_image, read_streams
+from badgr_learning.bagio import (STATE_DRIVING, STATE_FLIPPED, STREAM_TYPES, BagError, decode_image,
+                                  read_streams)
 
 DATASET_FORMAT = 'badgr-dataset'
 DATASET_VERSION = 1
@@ -55,6 +56,9 @@ class ExportSettings:
     required: list = dataclasses.field(default_factory=lambda: [
         'image', 'cmd_vel', 'odometry', 'collision', 'bumpiness'])
     compression: str = 'lzf'                   # HDF5 filter for images: lzf, gzip or none [-]
+    # time_source header: streams without a header (Twist cmd_vel) are on record time; 'shift' moves them
+    # by the measured header - record offset of the other streams, 'refuse' fails the bag if it is > 0.05 s
+    headerless: str = 'shift'
 
     def validate(self):
         if not (self.rate_hz > 0):
@@ -74,21 +78,71 @@ class ExportSettings:
                 raise ValueError('stream %r cannot be optional' % s)
         if self.compression not in ('lzf', 'gzip', 'none'):
             raise ValueError('compression must be lzf, gzip or none, got %r' % self.compression)
+        if self.headerless not in ('shift', 'refuse'):
+            raise ValueError("headerless must be 'shift' or 'refuse', got %r" % self.headerless)
         return self
 
     def to_dict(self):
         return dataclasses.asdict(self)
 
     def digest(self):
-        return hashlib.sha256(json.dumps(self.to_dict(), sort_keys=True).encode()).hexdigest()
+        d = self.to_dict()
+        # Settings added later are left out at their defaults, so datasets exported before they existed
+        # still match (and are skipped) when nothing changed.
+        for k, v in LATER_DEFAULTS.items():
+            if d.get(k) == v:
+                d.pop(k)
+        return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()
 
     @classmethod
-    def from_dict(cls, d):
-        names = {f.name for f in dataclasses.fields(cls)}
-        bad = set(d) - names
+    def from_dict(cls, d, source='settings'):
+        """Settings from a (partial) mapping over the defaults; `topics:` is merged over the default topics.
+        Any problem is one ValueError line naming the key."""
+        if not isinstance(d, dict):
+            raise ValueError('%s: expected a mapping of settings, got %s' % (source, type(d).__name__))
+        fields = {f.name: f for f in dataclasses.fields(cls)}
+        bad = sorted(set(d) - set(fields))
         if bad:
-            raise ValueError('unknown export settings: %s' % sorted(bad))
-        return cls(**d).validate()
+            raise ValueError('%s: unknown key%s %s (known: %s)' % (
+                source, 's' if len(bad) > 1 else '', ', '.join(bad), ', '.join(sorted(fields))))
+        merged = cls().to_dict()
+        for k, v in d.items():
+            default = merged[k]
+            if k == 'topics':
+                if not isinstance(v, dict):
+                    raise ValueError('%s: topics must be a mapping stream: topic, got %r' % (source, v))
+                for stream, topic in v.items():
+                    if stream not in STREAM_TYPES:
+                        raise ValueError('%s: topics: unknown stream %r (known: %s)'
+                                         % (source, stream, ', '.join(sorted(STREAM_TYPES))))
+                    if not isinstance(topic, str) or not topic.strip('/'):
+                        raise ValueError('%s: topics/%s must be a topic name, got %r'
+                                         % (source, stream, topic))
+                merged['topics'] = dict(default, **v)
+            elif k == 'required':
+                if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
+                    raise ValueError('%s: required must be a list of stream names, got %r' % (source, v))
+                merged[k] = v
+            elif isinstance(default, bool) or isinstance(default, str):
+                if type(v) is not type(default):
+                    raise ValueError('%s: %s must be a %s, got %r' % (source, k, type(default).__name__, v))
+                merged[k] = v
+            elif isinstance(default, int) and not isinstance(default, bool):
+                if isinstance(v, bool) or not isinstance(v, int):
+                    raise ValueError('%s: %s must be an integer, got %r' % (source, k, v))
+                merged[k] = v
+            else:  # float
+                if isinstance(v, bool) or not isinstance(v, (int, float)):
+                    raise ValueError('%s: %s must be a number, got %r' % (source, k, v))
+                merged[k] = float(v)
+        try:
+            return cls(**merged).validate()
+        except ValueError as e:
+            raise ValueError('%s: %s' % (source, e))
+
+
+# Settings added after datasets were first exported, with their defaults (see ExportSettings.digest).
+LATER_DEFAULTS = {'headerless': 'shift'}
 
 
 def sha256_file(path, bufsize=1 << 20):
@@ -132,7 +186,9 @@ def label_streams(s, settings):
     t_first, t_last = max(starts), min(ends)
     n = int(np.floor((t_last - t_first) / dt + 1e-9))  # whole steps only: [t_k, t_k + dt] inside the bag
     stats = {'grid_steps': max(n, 0), 'dropped_gap': 0, 'dropped_not_driving': 0, 'dropped_not_forward': 0,
-             'dropped_in_collision': 0, 'collisions': 0, 'flips': 0, 'episodes': 0, 'steps': 0, 'bumpy': 0}
+             'dropped_in_collision': 0, 'collisions': 0, 'flips': 0, 'episodes': 0, 'steps': 0, 'bumpy': 0,
+             'gap_image': 0, 'gap_odometry': 0, 'gap_cmd_vel': 0,
+             'collision_messages': int((s.coll[:, 0] > 0.5).sum()) if len(s.coll_t) else 0}
     if n <= 0:
         return None, stats
     k = np.arange(n)
@@ -142,12 +198,16 @@ def label_streams(s, settings):
     i_img = _latest(s.image_t, t0)
     i_odo = _latest(s.odom_t, t0)
     i_cmd = _latest(s.cmd_t, t0)
-    gap = ((i_img < 0) | (t0 - s.image_t[np.maximum(i_img, 0)] > settings.image_gap_s)
-           | (i_odo < 0) | (t0 - s.odom_t[np.maximum(i_odo, 0)] > settings.odometry_gap_s)
-           | (i_cmd < 0) | (t0 - s.cmd_t[np.maximum(i_cmd, 0)] > settings.cmd_gap_s))
+    gap_img = (i_img < 0) | (t0 - s.image_t[np.maximum(i_img, 0)] > settings.image_gap_s)
+    gap_odo = (i_odo < 0) | (t0 - s.odom_t[np.maximum(i_odo, 0)] > settings.odometry_gap_s)
+    gap_cmd = (i_cmd < 0) | (t0 - s.cmd_t[np.maximum(i_cmd, 0)] > settings.cmd_gap_s)
     # the next odometry sample must also be close (interpolation across a hole is not a pose)
     i_odo_next = np.minimum(i_odo + 1, len(s.odom_t) - 1)
-    gap |= (s.odom_t[i_odo_next] - t0 > settings.odometry_gap_s)
+    gap_odo |= (s.odom_t[i_odo_next] - t0 > settings.odometry_gap_s)
+    gap = gap_img | gap_odo | gap_cmd
+    # which stream was stale, per gap step (a step can count for several)
+    stats['gap_image'], stats['gap_odometry'], stats['gap_cmd_vel'] = (
+        int(gap_img.sum()), int(gap_odo.sum()), int(gap_cmd.sum()))
 
     # collector state in effect at t_k
     if len(s.status_t):
@@ -272,6 +332,38 @@ def label_streams(s, settings):
     return arrays, stats
 
 
+def header_offsets(s):
+    """{stream: median(header stamp - record time) [s]} of the streams whose messages have a header."""
+    return {k: float(np.median(v)) for k, v in sorted(s.offsets.items()) if len(v)}
+
+
+def apply_time_base(s, settings, name):
+    """With time_source header, put the header-less streams (Twist cmd_vel, on record time) on the header
+    clock: shifted by the measured offset (headerless: shift) or refused (headerless: refuse) when the
+    header stamps are more than 0.05 s from record time. Streams on different clocks are refused.
+    Returns the median header - record offset [s] (None without header streams)."""
+    offs = header_offsets(s)
+    if not offs:
+        return None
+    offset = float(np.median(list(offs.values())))
+    if settings.time_source != 'header':
+        return offset
+    spread = max(offs.values()) - min(offs.values())
+    if spread > 0.5:
+        raise BagError('%s: header stamps are not on one clock (header - record time: %s): export with '
+                       'time_source bag' % (name, ', '.join('%s %+.2f s' % kv for kv in offs.items())))
+    for stream in sorted(s.headerless):
+        if abs(offset) <= 0.05:
+            continue
+        if settings.headerless == 'refuse':
+            raise BagError('%s: %s has no header stamps, and the header stamps run %+.2f s from record time: '
+                           'its messages cannot be paired with the others (set headerless: shift to move '
+                           'them by that offset, or time_source: bag)' % (name, stream, offset))
+        if stream == 'cmd_vel':
+            s.cmd_t = s.cmd_t + offset
+    return offset
+
+
 def export_bag(bag_path, out_path, settings, sha256=None):
     """Export one bag to out_path (written to a temporary name and renamed on success)."""
     import h5py
@@ -281,6 +373,7 @@ def export_bag(bag_path, out_path, settings, sha256=None):
     name = os.path.basename(bag_path)
     sha256 = sha256 or sha256_file(bag_path)
     s = read_streams(bag_path, settings.topics, settings.required, settings.time_source)
+    offset = apply_time_base(s, settings, name)
     if settings.time_source == 'bag' and len(s.image_t) > 10:
         span_bag = s.image_bag_t[-1] - s.image_bag_t[0]
         span_hdr = s.image_header_t[-1] - s.image_header_t[0]
@@ -289,6 +382,7 @@ def export_bag(bag_path, out_path, settings, sha256=None):
                            'recorded on another clock (use_sim_time not set?); export with time_source '
                            'header' % (name, span_hdr, span_bag))
     arrays, stats = label_streams(s, settings)
+    stats['header_offset_s'] = offset
     h, w = settings.image_height, settings.image_width
     if arrays is None:
         # no usable step (e.g. the last split, after the collector is DONE): an empty file, so the bag is
@@ -445,22 +539,210 @@ def export(bag_paths, out_dir, settings=None, jobs=None, progress=True):
             'manifest': manifest}
 
 
+def check_bag(bag_path, settings, profile=None):
+    """What export would find in one bag, without writing: {'bag', 'duration_s', 'streams', 'problems'}.
+
+    streams: {stream: {'topic', 'type', 'count', 'rate_hz', 'start', 'end', 'header_offset_s'}} (offset
+    None for header-less messages). problems: every reason the bag would fail or label badly, all at once.
+    """
+    import struct
+    import rosbag
+    from badgr_learning import bagio
+    name = os.path.basename(bag_path)
+    out = {'bag': bag_path, 'duration_s': 0.0, 'streams': {}, 'problems': [], 'notes': []}
+    try:
+        bag = rosbag.Bag(bag_path, 'r', skip_index=True)
+    except rosbag.ROSBagUnindexedException:
+        out['problems'].append('bag is unindexed or its index is damaged; try `rosbag reindex %s`' % name)
+        return out
+    except Exception as e:
+        out['problems'].append('cannot open bag: %s: %s' % (type(e).__name__, e))
+        return out
+    try:
+        topic_info, counts, t_start, t_end = bagio._bag_summary(bag)
+        out['duration_s'] = t_end - t_start
+        resolved, problems = bagio.resolve_topics_all(topic_info, settings.topics, settings.required, counts)
+        out['problems'] += problems
+        for stream in settings.topics:
+            if stream not in resolved and stream not in settings.required:
+                out['notes'].append('optional %s (%s) not in the bag' % (stream, settings.topics[stream]))
+        by_topic = {t: k for k, t in resolved.items()}
+        rec = {k: [] for k in resolved}
+        hdr = {k: [] for k in resolved}
+        first_image = None
+        try:
+            for topic, data, pytype, tb in bagio._iter_messages(bag, list(by_topic)):
+                k = by_topic[topic]
+                rec[k].append(tb)
+                if getattr(pytype, '_has_header', False) and len(data) >= 12:
+                    h = struct.unpack_from('<3I', data, 0)
+                    hdr[k].append(h[1] + 1e-9 * h[2])
+                if k == 'image' and first_image is None:
+                    first_image = (pytype, data)
+        except Exception as e:
+            out['problems'].append('corrupt or truncated bag: %s: %s' % (type(e).__name__, e))
+    finally:
+        bag.close()
+    offsets = {}
+    for k, t in resolved.items():
+        r = np.sort(np.asarray(rec[k]))
+        info = {'topic': t, 'type': topic_info[t], 'count': len(r), 'rate_hz': None, 'start': None,
+                'end': None, 'header_offset_s': None}
+        if len(r):
+            info['start'], info['end'] = float(r[0] - t_start), float(r[-1] - t_start)
+            if len(r) > 1 and r[-1] > r[0]:
+                info['rate_hz'] = (len(r) - 1) / float(r[-1] - r[0])
+        if len(hdr[k]) == len(rec[k]) and len(hdr[k]):
+            info['header_offset_s'] = float(np.median(np.asarray(hdr[k]) - np.asarray(rec[k])))
+            offsets[k] = info['header_offset_s']
+        nominal = (profile or {}).get('rates_hz', {}).get(k)
+        if nominal and info['rate_hz'] is not None and info['rate_hz'] < 0.5 * nominal:
+            out['problems'].append('%s (%s) runs at %.1f Hz, below half the profile\'s %.1f Hz'
+                                   % (k, t, info['rate_hz'], nominal))
+        out['streams'][k] = info
+    if first_image is not None:
+        why = bagio.image_encoding_problem(*first_image)
+        if why:
+            out['problems'].append('%s: %s' % (resolved['image'], why))
+    if offsets:
+        spread = max(offsets.values()) - min(offsets.values())
+        off = float(np.median(list(offsets.values())))
+        headerless = [k for k in resolved if k not in offsets]
+        if settings.time_source == 'header':
+            if spread > 0.5:
+                per = ', '.join('%s %+.2f s' % kv for kv in sorted(offsets.items()))
+                out['problems'].append('header stamps are not on one clock (header - record time: %s): use '
+                                       'time_source bag' % per)
+            elif abs(off) > 0.05:
+                for k in headerless:
+                    if settings.headerless == 'refuse':
+                        out['problems'].append('%s has no header stamps and the header clock runs %+.2f s '
+                                               'from record time (headerless: refuse)' % (k, off))
+                    else:
+                        out['notes'].append('%s has no header stamps: shifted by the measured offset %+.2f s'
+                                            % (k, off))
+        elif 'image' in offsets and len(rec['image']) > 10:
+            r, h = np.asarray(rec['image']), np.asarray(hdr['image'])
+            span_bag, span_hdr = r.max() - r.min(), h.max() - h.min()
+            if span_bag > 1.0 and abs(span_hdr / span_bag - 1.0) > 0.1:
+                out['problems'].append('image header stamps span %.1f s but record times %.1f s: recorded on '
+                                       'another clock; use time_source header' % (span_hdr, span_bag))
+    return out
+
+
+def format_check(res):
+    """Human-readable report of check_bag()."""
+    name = os.path.basename(res['bag'])
+    lines = ['%s: %.1f s of record time' % (name, res['duration_s'])]
+    for k, i in sorted(res['streams'].items()):
+        rate = '%7.1f Hz' % i['rate_hz'] if i['rate_hz'] is not None else '      - Hz'
+        span = ('%8.2f .. %8.2f s' % (i['start'], i['end'])) if i['start'] is not None else '   no messages'
+        off = 'no header'
+        if i['header_offset_s'] is not None:
+            off = 'header-record %+.3f s' % i['header_offset_s']
+        lines.append('  %-9s %-32s %-28s %7d msgs %s  %s  %s'
+                     % (k, i['topic'], i['type'], i['count'], rate, span, off))
+    for n in res['notes']:
+        lines.append('  note: %s' % n)
+    if res['problems']:
+        lines.append('  %d problem%s:' % (len(res['problems']), 's' if len(res['problems']) > 1 else ''))
+        lines += ['    - %s' % p for p in res['problems']]
+    else:
+        lines.append('  ok')
+    return '\n'.join(lines)
+
+
+def low_yield_warning(name, stats, min_fraction=0.01):
+    """A warning line when under min_fraction of the grid steps are usable, or when the collision detector
+    fired but no kept step holds a collision; None otherwise. The reasons are counted."""
+    grid, steps = stats.get('grid_steps', 0), stats.get('steps', 0)
+    msgs = []
+    if grid > 0 and steps < min_fraction * grid:
+        reasons = []
+        for key, what in (('dropped_gap', 'an input too old'),
+                          ('dropped_not_driving', 'collector not DRIVING'),
+                          ('dropped_not_forward', 'command not forward'),
+                          ('dropped_in_collision', 'still in a collision')):
+            if stats.get(key):
+                reasons.append('%d %s' % (stats[key], what))
+        if stats.get('dropped_gap'):
+            reasons.append('stale per stream: image %d, odometry %d, cmd_vel %d' % (
+                stats.get('gap_image', 0), stats.get('gap_odometry', 0), stats.get('gap_cmd_vel', 0)))
+        msgs.append('%d usable step%s of %d (%.2f %%): %s' % (steps, '' if steps == 1 else 's', grid,
+                                                              100.0 * steps / grid, '; '.join(reasons)))
+    if stats.get('collision_messages', 0) > 0 and steps > 0 and stats.get('collisions', 0) == 0:
+        msgs.append('the collision detector fired in %d messages but no usable step holds a collision '
+                    '(%d dropped still in a collision, %d not driving)' % (
+                        stats['collision_messages'], stats.get('dropped_in_collision', 0),
+                        stats.get('dropped_not_driving', 0)))
+    return ('WARNING: %s: %s' % (name, '; '.join(msgs))) if msgs else None
+
+
+def load_settings(path, robot=None):
+    """ExportSettings from the defaults, the robot profile's topics, then a settings YAML (partial; its
+    topics: merged over). Raises ValueError with one line naming the file and key."""
+    import yaml
+    from badgr_learning.profile import export_topics, load_profile
+    base = {}
+    profile = None
+    if robot:
+        profile = load_profile(robot)
+        base['topics'] = export_topics(profile)
+    d = {}
+    if path:
+        try:
+            with open(path) as f:
+                d = yaml.safe_load(f) or {}
+        except OSError as e:
+            raise ValueError('settings %s: %s' % (path, e.strerror))
+        except yaml.YAMLError as e:
+            raise ValueError('settings %s: not valid YAML: %s' % (path, ' '.join(str(e).split())))
+        if not isinstance(d, dict):
+            raise ValueError('settings %s: expected a mapping of settings, got %s' % (path, type(d).__name__))
+    merged = dict(base)
+    for k, v in d.items():
+        if k == 'topics' and isinstance(v, dict) and 'topics' in merged:
+            merged['topics'] = dict(merged['topics'], **v)
+        else:
+            merged[k] = v
+    return ExportSettings.from_dict(merged, source='settings %s' % path if path else 'settings'), profile
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='export', description='Export rosbags to a BADGR HDF5 dataset.')
     ap.add_argument('bags', nargs='+', metavar='BAG_OR_DIR', help='bag files or directories of bags')
-    ap.add_argument('--out', required=True, metavar='DATASET_DIR', help='output dataset directory')
+    ap.add_argument('--out', metavar='DATASET_DIR', help='output dataset directory (required unless --check)')
+    ap.add_argument('--check', action='store_true',
+                    help='only report, per bag, the streams found (topic, type, rate, span, header-record '
+                         'offset) and every problem; writes nothing; exit 1 if any bag has a problem')
+    ap.add_argument('--robot', metavar='PROFILE',
+                    help='robot profile (sim, jackal, generic or a YAML path): its topic names are the '
+                         'defaults')
     ap.add_argument('--jobs', type=int, default=0, help='parallel processes (default: all cores)')
     ap.add_argument('--settings', metavar='YAML', help='export settings overrides (see README)')
     ap.add_argument('--no-progress', action='store_true', help='no progress bar')
     args = ap.parse_args(argv)
-    settings = ExportSettings()
-    if args.settings:
-        import yaml
-        with open(args.settings) as f:
-            d = yaml.safe_load(f) or {}
-        merged = settings.to_dict()
-        merged.update(d)
-        settings = ExportSettings.from_dict(merged)
+    try:
+        settings, profile = load_settings(args.settings, args.robot)
+    except ValueError as e:
+        print('export: error: %s' % e, file=sys.stderr)
+        return 2
+    if args.check:
+        try:
+            bags = find_bags(args.bags)
+        except (ValueError, FileNotFoundError) as e:
+            print('export: error: %s' % e, file=sys.stderr)
+            return 2
+        bad = 0
+        for b in bags:
+            res = check_bag(b, settings, profile)
+            print(format_check(res))
+            bad += bool(res['problems'])
+        print('export --check: %d bag%s, %d with problems' % (len(bags), '' if len(bags) == 1 else 's', bad))
+        return 1 if bad else 0
+    if not args.out:
+        print('export: error: --out DATASET_DIR is required (or --check)', file=sys.stderr)
+        return 2
     try:
         res = export(args.bags, args.out, settings, jobs=args.jobs or None, progress=not args.no_progress)
     except (ValueError, FileNotFoundError) as e:
@@ -472,6 +754,14 @@ def main(argv=None):
     for r in empty:
         print('EMPTY: %s: no usable steps (%s)' % (os.path.basename(r['bag']),
                                                    json.dumps(r['stats'], sort_keys=True)), file=sys.stderr)
+    for r in res['exported']:
+        if r['stats'].get('header_offset_s') is not None and settings.time_source == 'header':
+            print('%s: header stamps run %+.3f s from record time%s' % (
+                os.path.basename(r['bag']), r['stats']['header_offset_s'],
+                ' (cmd_vel shifted by it)' if abs(r['stats']['header_offset_s']) > 0.05 else ''))
+        w = low_yield_warning(os.path.basename(r['bag']), r['stats']) if r['stats']['steps'] else None
+        if w:
+            print(w, file=sys.stderr)
     print('export: %d exported (%d empty), %d skipped (already exported), %d failed; %d steps in %s'
           % (len(res['exported']), len(empty), len(res['skipped']), len(res['failed']),
              res['manifest']['total_steps'], args.out))

@@ -24,7 +24,8 @@ def _in(t, intervals):
 def write_synthetic_bag(path, duration_s=10.0, t0=1000.0, speed=1.0, width=160, height=120,
                         encoding='rgb8', compressed=False, collisions=(), bumpy=(), resets=(),
                         omit=(), namespace='', sensors=False, textured=False, camera_hz=10.0,
-                        image_offset=0.01, compression='lz4', chunk_threshold=768 * 1024):
+                        image_offset=0.01, compression='lz4', chunk_threshold=768 * 1024, header_offset_s=0.0,
+                        compressed_format='png'):
     """Write a bag; returns its duration in seconds.
 
     collisions / bumpy / resets: lists of (start_s, end_s) relative to t0. During a reset the collector
@@ -45,7 +46,7 @@ def write_synthetic_bag(path, duration_s=10.0, t0=1000.0, speed=1.0, width=160, 
     events = []  # (t, topic, msg)
 
     def stamp(msg, t):
-        msg.header.stamp = genpy.Time.from_sec(t)
+        msg.header.stamp = genpy.Time.from_sec(t + header_offset_s)
 
     def add(t, topic, msg):
         if topic.split('/')[0] not in omit and topic not in omit:
@@ -64,7 +65,7 @@ def write_synthetic_bag(path, duration_s=10.0, t0=1000.0, speed=1.0, width=160, 
             m = CompressedImage(format='jpeg')
             stamp(m, t)
             ok, buf = cv2.imencode('.png', base[:, :, ::-1])
-            m.format = 'png'
+            m.format = compressed_format
             m.data = buf.tobytes()
             add(t, 'camera/image_raw/compressed', m)
             continue

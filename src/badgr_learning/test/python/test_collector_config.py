@@ -1,17 +1,46 @@
-"""config/collector.yaml (loaded by collect.launch) must hold exactly the library's defaults."""
+"""config/collector.yaml plus the robot profile (both loaded by collect.launch) hold exactly the library's
+defaults; the collector node accepts the profile's keys and uses its topics, `simulated` and IMU mounting."""
+import importlib.machinery
+import importlib.util
+import math
 import os
 
+import pytest
 import yaml
 
 from badgr_learning.collector import CollectorConfig, RandomWalkConfig
+from badgr_learning.profile import load_profile
 
-YAML = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config", "collector.yaml")
+HERE = os.path.dirname(os.path.abspath(__file__))
+YAML = os.path.join(HERE, "..", "..", "config", "collector.yaml")
+NODE = os.path.join(HERE, "..", "..", "nodes", "collector")
+LIMITS = ("linear_min_mps", "linear_max_mps", "angular_min_radps", "angular_max_radps")
 
 
-def test_yaml_equals_the_in_class_defaults():
+def _node():
+    loader = importlib.machinery.SourceFileLoader("collector_node", NODE)
+    spec = importlib.util.spec_from_loader("collector_node", loader)
+    mod = importlib.util.module_from_spec(spec)
+    loader.exec_module(mod)
+    return mod
+
+
+def _params(profile="sim", **extra):
     with open(YAML) as f:
         params = yaml.safe_load(f)
+    params.update(load_profile(profile))
+    params.update(extra)
+    return params
+
+
+def test_yaml_and_profile_equal_the_in_class_defaults():
+    with open(YAML) as f:
+        params = yaml.safe_load(f)
+    # The action limits are the robot's: only in the profile, not in collector.yaml.
+    assert not set(LIMITS) & set(params)
+    profile = load_profile("sim")
     walk = {k: v for k, v in params.items() if k in RandomWalkConfig.param_names()}
+    walk.update({k: profile[k] for k in LIMITS})
     machine = {k: v for k, v in params.items() if k not in walk}
     # Every name is known (from_dict raises on an unknown one) and every default is listed.
     assert RandomWalkConfig.from_dict(walk) == RandomWalkConfig().validated()
@@ -25,3 +54,33 @@ def test_yaml_equals_the_in_class_defaults():
 def test_to_dict_round_trip():
     c = RandomWalkConfig.from_dict({"angular_tau_s": 2.5, "linear_std_mps": 0.1})
     assert RandomWalkConfig.from_dict(c.to_dict()) == c
+
+
+def test_node_reads_the_profile():
+    node_mod = _node()
+    node, walk, machine = node_mod.split_params(_params("sim"))
+    assert machine.sim and node["simulated"]
+    assert node["topics"] == {"cmd_vel": "cmd_vel", "odometry": "odometry/filtered", "imu": "imu/data"}
+    assert (walk.linear.lo, walk.linear.hi) == (0.75, 1.25)
+    node, walk, machine = node_mod.split_params(_params("jackal", robot="jackal"))
+    assert not machine.sim  # a flip waits for an operator
+    with pytest.raises(ValueError, match="unknown parameter"):
+        node_mod.split_params(_params("sim", footprint_lenght_m=0.3))
+    with pytest.raises(ValueError, match="imu/accel_units"):
+        node_mod.split_params(_params("sim", imu={"accel_units": "G"}))
+
+
+def test_flip_check_uses_the_profiles_imu_mounting():
+    # An upside-down IMU at rest reads (0, 0, -9.81): raw, a tilt of pi (a flip); through the profile's
+    # mounting [pi, 0, 0] it is level. An IMU in g reads (0, 0, 1.0): level once scaled (|a| >= 1 m/s^2).
+    from sensor_msgs.msg import Imu
+    node_mod = _node()
+    m = Imu()
+    m.linear_acceleration.z = -9.81
+    assert node_mod.tilt_of(m) == pytest.approx(math.pi)
+    node, _, _ = node_mod.split_params(_params("sim", imu={"mounting_rpy_rad": [math.pi, 0.0, 0.0]}))
+    assert node_mod.tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0, abs=1e-9)
+    m.linear_acceleration.z = 0.9
+    assert node_mod.tilt_of(m) is None  # below 1 m/s^2: no direction read
+    node, _, _ = node_mod.split_params(_params("sim", imu={"accel_units": "g"}))
+    assert node_mod.tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0)

@@ -67,7 +67,8 @@ class GravityCheck {
    *        accel_scale tells whether the units are already g. Fills *message.
    */
   static Verdict judge(const GravityCheckConfig& config, const Eigen::Vector3d& base_mean,
-                       const Eigen::Vector3d& raw_mean, double accel_scale, double window_s, std::string* message);
+                       const Eigen::Vector3d& raw_mean, double accel_scale, double window_s,
+                       std::string* message);
 
  private:
   GravityCheckConfig config_;
@@ -120,7 +121,8 @@ class ImuConditioner {
    * @brief Add a raw sample (IMU frame, its units). Returns the samples ready for the detectors: none while
    *        the check is pending or failed, the whole held-back window when it passes, then each sample.
    */
-  const std::vector<ImuSample>& add(double t_s, const Eigen::Vector3d& raw_accel, const Eigen::Vector3d& raw_gyro);
+  const std::vector<ImuSample>& add(double t_s, const Eigen::Vector3d& raw_accel,
+                                    const Eigen::Vector3d& raw_gyro);
   GravityCheck::Verdict verdict() const { return check_.verdict(); }
   const std::string& message() const { return check_.message(); }
   const ImuMounting& mounting() const { return mounting_; }
