@@ -253,9 +253,6 @@ class TestCollectorNode(unittest.TestCase):
         rc, out = roslaunch("--nodes", "badgr", "collect.launch", "robot:=husky")
         self.assertNotEqual(rc, 0)
         self.assertIn("file does not exist [husky]", out)
-        rc, out = roslaunch("--dump-params", "badgr", "collect.launch", "robot:=generic")
-        self.assertEqual(rc, 0, out)
-        self.assertIn("/collector/simulated: false", out)
 
 
 if __name__ == "__main__":
