@@ -8,7 +8,9 @@ on bags made here from thick_grass.bag:
   the three stalls and no flip; without the mounting it refuses (exit 1, the message names the measurement
   and imu/mounting_rpy_rad) and records no event; without imu_topic it warns that /imu/data is not in the
   bag and fails (no fresh events);
-- a truncated bag and an empty one: exit 1 with the reason, nothing left running.
+- a truncated bag and an empty one: exit 1 with the reason, nothing left running;
+- its IMU decimated to 8.3 Hz and reported in g: with imu_accel_units:=g it labels (bumpiness windows sized
+  by time), warning once per detector with the measured rate.
 """
 import os
 import socket
@@ -40,6 +42,13 @@ def relabel(*args):
     return p.returncode, p.stdout
 
 
+def _serialize(m):
+    import io
+    b = io.BytesIO()
+    m.serialize(b)
+    return b.getvalue()
+
+
 def counts(path):
     with rosbag.Bag(path) as bag:
         return {k.lstrip('/'): v.message_count for k, v in bag.get_type_and_topic_info().topics.items()}
@@ -56,11 +65,25 @@ class RelabelTest(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='badgr_relabel_')
         cls.stale = os.path.join(cls.tmp, 'stale.bag')
         cls.flipped = os.path.join(cls.tmp, 'flipped_raw.bag')
+        cls.slow_g = os.path.join(cls.tmp, 'slow_g.bag')
+        n_imu = 0
         # stale: thick grass plus an events/collision stream that always says "collision, LIDAR";
         # flipped_raw: the IMU on imu/data_raw, mounted upside down (roll pi: y and z change sign)
-        with rosbag.Bag(SRC) as ib, rosbag.Bag(cls.stale, 'w') as sb, rosbag.Bag(cls.flipped, 'w') as fb:
+        with rosbag.Bag(SRC) as ib, rosbag.Bag(cls.stale, 'w') as sb, rosbag.Bag(cls.flipped, 'w') as fb, \
+                rosbag.Bag(cls.slow_g, 'w') as gb:
             for topic, m, t in ib.read_messages():
                 sb.write(topic, m, t)
+                if topic != 'imu/data':
+                    gb.write(topic, m, t)
+                else:
+                    # slow_g: every 12th sample of the 100 Hz IMU (8.3 Hz), acceleration in g
+                    if n_imu % 12 == 0:
+                        g = type(m)()
+                        g.deserialize(_serialize(m))
+                        a = g.linear_acceleration
+                        a.x, a.y, a.z = a.x / 9.80665, a.y / 9.80665, a.z / 9.80665
+                        gb.write(topic, g, t)
+                    n_imu += 1
                 if topic == 'scan':
                     c = Collision(header=m.header, collision=True, source=Collision.SOURCE_LIDAR,
                                   kind=Collision.KIND_CLOSE)
@@ -145,6 +168,22 @@ class RelabelTest(unittest.TestCase):
         rc, log = relabel('bag:=' + os.path.join(self.tmp, 'nope.bag'))
         self.assertEqual(rc, 1, log[-3000:])
         self.assertIn('no such bag', log)
+
+    def test_6_slow_imu_in_g_labels_with_its_units_and_a_rate_warning(self):
+        out = os.path.join(self.tmp, 'slow_out.bag')
+        rc, log = relabel('bag:=' + self.slow_g, 'out:=' + out, 'detector:=imu', 'rate:=4',
+                          'imu_accel_units:=g')
+        self.assertEqual(rc, 0, log[-3000:])
+        # bumpiness: a 0.5 s window holds 4 samples at 8.3 Hz (min_samples 5): sized by time, it labels
+        warning = 'a 0.500 s window holds at most 4 samples, below min_samples 5'
+        self.assertEqual(log.count(warning), 1, log[-3000:])  # once per run
+        self.assertIn('IMU at 8.3 Hz', log)
+        self.assertIn('the impact window is sized by time', log)
+        with rosbag.Bag(out) as bag:
+            bumps = [m for _, m, _ in bag.read_messages(topics=['/events/bumpiness', 'events/bumpiness'])]
+        self.assertGreater(len(bumps), 0.9 * 8.3 * self.duration)  # one per IMU sample crossing 1/20 s
+        self.assertTrue(any(m.bumpy for m in bumps))  # thick grass is bumpy in parts (README: 17 %)
+        self.assertFalse([m for m in events(out) if m.kind == Collision.KIND_FLIP])
 
 
 if __name__ == '__main__':
