@@ -17,6 +17,7 @@ import subprocess
 import sys
 import threading
 import time
+import xmlrpc.client
 
 import rosbag
 import rosgraph
@@ -165,6 +166,9 @@ class Supervisor:
         player_node = '/relabel_player'
 
         def connected():
+            """The player has a live connection to the recorder on every topic it plays, and to a
+            detector on every detector input it plays (a subscriber registered at the master is not yet
+            connected: un-pausing then would lose the first messages)."""
             if player.poll() is not None:
                 return True
             pubs, subs = self._state()
@@ -172,8 +176,18 @@ class Supervisor:
                       and t not in ('/clock', '/rosout')]
             if not played:
                 return False
-            rec_ok = all(recorder_node in subs.get(t, ()) for t in played)
-            det_ok = all(subs.get(t, set()) - {recorder_node} for t in inputs if t in played)
+            try:
+                _, _, info = xmlrpc.client.ServerProxy(self.master.lookupNode(player_node)).getBusInfo(
+                    rospy.get_name())
+            except Exception:
+                return False
+            links = {}
+            for c in info:  # [id, peer caller id, direction, transport, topic, (connected), ...]
+                if len(c) > 4 and c[2] == 'o' and (len(c) < 6 or c[5]):
+                    links.setdefault(c[4], set()).add(c[1].rstrip('/'))
+            rec_ok = all(recorder_node in links.get(t, ()) for t in played)
+            me = {recorder_node, rospy.get_name()}
+            det_ok = all(links.get(t, set()) - me for t in inputs if t in played)
             return rec_ok and det_ok
         self._wait(connected, 30.0, 'recorder and detectors connected to the player')
         if player.poll() is None:

@@ -49,6 +49,19 @@ def _serialize(m):
     return b.getvalue()
 
 
+def episodes(stamped_kinds, merge_s=0.3):
+    """[(start, end, kind)] of the runs of one non-NONE kind (gaps up to merge_s joined)."""
+    out = []
+    for t, k in stamped_kinds:
+        if k == Collision.KIND_NONE:
+            continue
+        if out and out[-1][2] == k and t - out[-1][1] <= merge_s:
+            out[-1][1] = t
+        else:
+            out.append([t, t, k])
+    return [tuple(e) for e in out]
+
+
 def counts(path):
     with rosbag.Bag(path) as bag:
         return {k.lstrip('/'): v.message_count for k, v in bag.get_type_and_topic_info().topics.items()}
@@ -125,9 +138,17 @@ class RelabelTest(unittest.TestCase):
         self.assertFalse([m for m in fresh if m.kind == Collision.KIND_FLIP])
         stuck = [m for m in fresh if m.kind == Collision.KIND_STUCK]
         self.assertGreater(len(stuck), 0)
-        # The same labels as the upright IMU on imu/data (test 1), message for message.
+        # The same labels as the upright IMU on imu/data (test 1): the same collision episodes, each within
+        # 0.15 s (cmd_vel has no stamp and is dated on arrival, so a stall onset can move by a message or
+        # two between replays).
         if hasattr(self, 'upright'):
-            self.assertEqual([(m.header.stamp.to_sec(), m.kind) for m in fresh], self.upright)
+            mine = episodes([(m.header.stamp.to_sec(), m.kind) for m in fresh])
+            ref = episodes(self.upright)
+            self.assertEqual(len(mine), len(ref), (mine, ref))
+            for (a0, a1, ak), (b0, b1, bk) in zip(mine, ref):
+                self.assertEqual(ak, bk, (mine, ref))
+                self.assertLess(abs(a0 - b0), 0.15, (mine, ref))
+                self.assertLess(abs(a1 - b1), 0.15, (mine, ref))
 
     def test_3_upside_down_imu_without_mounting_is_refused(self):
         out = os.path.join(self.tmp, 'refused.bag')
