@@ -126,6 +126,8 @@ class Runner:
         procs.sweep(self.token, prefix=True)
 
     def run_one(self, spec):
+        if self.interrupted:       # queued when the signal came: never started
+            return None
         path = os.path.join(spec["work_dir"], "spec.json")
         with open(path, "w") as f:
             json.dump(spec, f, indent=1)
@@ -163,12 +165,21 @@ class Runner:
                    file=sys.stderr)
         with ThreadPoolExecutor(max_workers=self.jobs) as pool:
             futures = {pool.submit(self.run_one, s): s for s in specs}
-            for fut in as_completed(futures):
-                rec = fut.result()
-                if rec is not None:
-                    records.append(rec)
-                    bar.set_postfix_str("%s: %s" % (rec["episode"], rec["outcome"]), refresh=False)
-                bar.update(1)
+            try:
+                done = as_completed(futures)
+                for fut in done:
+                    rec = fut.result()
+                    if rec is not None:
+                        records.append(rec)
+                        bar.set_postfix_str("%s: %s" % (rec["episode"], rec["outcome"]), refresh=False)
+                    bar.update(1)
+            except BaseException:
+                # a signal (SystemExit from the handler): the pool's exit would otherwise start every queued
+                # episode before returning
+                self.interrupted = True
+                for f in futures:
+                    f.cancel()
+                raise
         bar.close()
         return records
 
