@@ -1,11 +1,12 @@
-# Off-road experiment of the paper (Sec. V-B, Fig. 7): 5 start locations x 5 runs for BADGR, the LIDAR policy
-# and the naive policy; BADGR's time to goal against LIDAR's. World offroad_dense seed 101
+# Off-road experiment of the paper (Sec. V-B, Fig. 7): 5 start locations x 3 runs
+# (the paper: 5 x 5; `runs: 5` gives that) for BADGR, the LIDAR policy and the naive
+# policy; BADGR's time to goal against LIDAR's. World offroad_dense seed 101
 # (training worlds: offroad seeds 1-6, offroad_dense seeds 1-2).
 # Pairs from `rosrun badgr_eval pairs --world offroad_dense --seed 101 -n 5` (trees, rocks, thick grass and
 # tall grass across each straight line). Run: rosrun badgr_eval run experiments/offroad.yaml --out DIR
 name: offroad
-runs: 5
-sim_time_cap_s: 150
+runs: 3
+sim_time_cap_s: 120
 rtf: 2
 detectors: true
 detector: imu

@@ -1,10 +1,11 @@
-# Urban experiment of the paper (Sec. V-B, Table I): 5 start locations x 5 runs for BADGR, BADGR without the
-# bumpiness cost, the LIDAR policy and the naive policy. World seed 101 (training worlds use seeds 1-6).
+# Urban experiment of the paper (Sec. V-B, Table I): 5 start locations x 3 runs
+# (the paper: 5 x 5; `runs: 5` gives that) for BADGR, BADGR without the bumpiness cost,
+# the LIDAR policy and the naive policy. World seed 101 (training worlds use seeds 1-6).
 # Pairs from `rosrun badgr_eval pairs --world urban --seed 101 -n 5` (each: a paved route and a shorter
 # straight line across grass). Run: rosrun badgr_eval run experiments/urban.yaml --out DIR
 name: urban
-runs: 5
-sim_time_cap_s: 150
+runs: 3
+sim_time_cap_s: 120
 rtf: 2
 detectors: true
 detector: lidar
