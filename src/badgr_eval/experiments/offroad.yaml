@@ -20,6 +20,6 @@ worlds:
       - {start: [17.5, -17.1, 2.216], goal: [1.1, 4.7]}  # 27.3 m; line: dirt 26%, grass 16%, tall_grass 7%, thick_grass 51%; obstacles on it: tree_26, rock_9, rock_12; free route 30.4 m
       - {start: [-6.1, 18.5, -1.384], goal: [-2.1, -2.7]}  # 21.6 m; line: dirt 47%, tall_grass 23%, thick_grass 30%; obstacles on it: tree_28, tree_39; free route 24.4 m
 methods:
-  - {name: badgr, policy: badgr}
+  - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
   - {name: lidar, policy: lidar}
   - {name: naive, policy: naive}

@@ -19,7 +19,7 @@ worlds:
       - {start: [-18.5, -2.9, 0.878], goal: [-3.9, 14.7]}  # 22.9 m; line: concrete 28%, grass 72%; obstacles on it: building_3, wall_3; paved route 29.7 m
       - {start: [13.9, -11.1, 2.285], goal: [-3.1, 8.5]}  # 25.9 m; line: concrete 53%, grass 47%; obstacles on it: wall_0, pole_5, pole_6, pole_9; paved route 32.5 m
 methods:
-  - {name: badgr, policy: badgr}
-  - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}
+  - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
+  - {name: badgr_no_bumpy, policy: badgr, rtf: 1, planner: {alpha_bumpy: 0.0}}
   - {name: lidar, policy: lidar}
   - {name: naive, policy: naive}

@@ -1,16 +1,23 @@
 # Training config of the shipped default model (src/badgr_planner/models/default/): overrides of
 # config/train.yaml for `rosrun badgr_learning train --data DATASET --out RUN --config THIS_FILE`.
-# Dataset: the 1 h urban (LIDAR detector) and 1 h off-road (IMU detector) sim collections, exported with
-# bumpy_threshold_radps 0.205 (see src/badgr_planner/models/default/README.md).
-threads: 2                   # both cores of the (otherwise idle) 2-core VM: ~750 windows/s
-steps: 6000                  # optimiser steps: 4.5 min of wall time on the idle 2-core VM
-eval_every: 1000             # holdout evaluation (all holdout windows: 1505 < eval_max_windows)
+# Dataset: config/collect_plan_sim.yaml (14 sim worlds, 5 min each: urban seeds 1-6 with the LIDAR
+# detector, offroad seeds 1-6 and offroad_dense seeds 1-2 with the IMU detector), exported with
+# bumpy_threshold_radps 0.12 (see src/badgr_planner/models/default/README.md).
+threads: 1                   # one torch thread: on the shared 2-core VM two threads ran at 56 windows/s,
+                             # one at 120-160 (the experiments ran on the other core)
+steps: 6000                  # optimiser steps (16 epochs of the ~11.5k training windows); holdout loss
+                             # 1.26 / 0.98 / 0.75 / 0.64 / 0.49 at steps 1000-5000
+eval_every: 1000             # holdout evaluation (all holdout windows)
 checkpoint_every: 1000       # checkpoints/last.pt, so a run can be resumed (--resume)
 l2_kernel: 0.0               # no L2: with 1e-2 (the original code's) and Adam, the action path (act1/act2)
                              # decayed to constant features and the model ignored the actions (measured:
                              # predicted y identical for angular -1 and +1 rad/s after 7000 steps)
+loss_weights:                # position x5 (the released code: 1): 0.5 * squared error in metres is ~0.01
+  collision: 2.0             # per step while the event losses are ~0.3, so with weight 1 the position head
+  bumpy: 1.0                 # underfit (1 rad/s arcs predicted 20-30 % short of the true lateral offset)
+  position: 5.0
 keep_best: true              # export the weights of the lowest holdout loss (checkpoints/best.pt)
-holdout_bags:                # whole bags held out: one urban split and one off-road split
-  - sim_2026-12-13-14-56-34_29446_5    # urban, 821 steps, 16 collisions, 463 bumpy
-  - sim_2026-12-13-15-15-56_20541_3    # off-road, 684 steps, 32 collisions, 237 bumpy
+holdout_bags:                # two whole worlds held out (never trained on): urban seed 6, offroad seed 6
+  - offroad_s6_2026-12-16-09-02-34_16695_0
+  - urban_s6_2026-12-16-08-56-59_14511_0
 progress: false              # no tqdm bar in the log

@@ -23,7 +23,7 @@ TOP_KEYS = {"name", "description", "worlds", "methods", "runs", "sim_time_cap_s"
             "stale_error_s"}
 WORLD_KEYS = {"name", "type", "seed", "world", "pairs"}
 PAIR_KEYS = {"start", "goal", "note"}
-METHOD_KEYS = {"name", "policy", "model", "planner"}
+METHOD_KEYS = {"name", "policy", "model", "planner", "rtf"}
 
 DEFAULTS = {
     "runs": 1,
@@ -271,7 +271,10 @@ def validate(raw, base_dir=".", default_name="experiment", sim=None, planner=Non
                 _err("%s.planner.%s" % (where, k), "not a parameter in badgr_planner/config/planner.yaml")
             if isinstance(v, (dict, list)):
                 _err("%s.planner.%s" % (where, k), "expected a scalar, got %r" % (v,))
-        methods.append({"name": name, "policy": m["policy"], "model": model, "planner": dict(over)})
+        # a heavier policy (the learned planner) may need a lower rtf than the baselines to keep its rate
+        rtf = exp["rtf"] if m.get("rtf") is None else _number(where + ".rtf", m["rtf"], lo=0)
+        methods.append({"name": name, "policy": m["policy"], "model": model, "planner": dict(over),
+                        "rtf": rtf})
     exp["methods"] = methods
     return exp
 

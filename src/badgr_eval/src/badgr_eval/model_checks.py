@@ -4,7 +4,10 @@
 command (v, w) held for the model's horizon, drives the simulator from that same state and compares the
 model's predicted positions, collision and bumpiness with what the robot actually did (ground-truth pose,
 contact, terrain). The simulator is deterministic for a given world, noise seed and command sequence, so each
-arc starts from the identical state.
+arc starts from the identical state. Beside the ground truth it reports the robot's own odometry
+(`odometry/filtered`: wheel speed and gyro yaw rate, integrated), which is what the dataset's position labels
+come from: in a skid-steer turn the body slips sideways (about 15 degrees at 1 rad/s in badgr_sim), which
+wheel odometry cannot see, so the two differ most for hard turns.
 """
 import math
 
@@ -20,7 +23,8 @@ def _robot_frame(p0, yaw0, p):
 
 
 def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
-    """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains).
+    """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains,
+    odometry positions [horizon, 2] in the robot frame).
 
     The robot starts at rest at ``start`` (x, y, yaw), drives ``warm_cmd`` for ``warm_s`` (so it is moving,
     as when planning), the frame is rendered, then ``command`` is held for ``horizon`` steps of 0.25 s.
@@ -32,21 +36,26 @@ def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0),
     try:
         sim.reset_pose(*start)
         per_s = int(round(1.0 / sim.control_period_s))
+        odom = None
         for _ in range(int(round(warm_s * per_s))):
-            sim.step(warm_cmd)
+            out = sim.step(warm_cmd)
+            odom = out.odom[-1] if out.odom else odom
         frame = sim.render()
+        o0, oyaw0 = np.array([odom.x, odom.y]), odom.yaw
         g0 = sim.ground_truth()
         p0, yaw0 = np.asarray(g0.position[:2]), quat_yaw(g0.orientation_wxyz)
         per_step = int(round(DT_S * per_s))
-        pts, contact, terrains = [], False, []
+        pts, contact, terrains, opts = [], False, [], []
         for k in range(horizon * per_step):
-            sim.step(command)
+            out = sim.step(command)
+            odom = out.odom[-1] if out.odom else odom
             g = sim.ground_truth()
             contact = contact or bool(g.in_contact)
             if (k + 1) % per_step == 0:
                 pts.append(_robot_frame(p0, yaw0, g.position[:2]))
+                opts.append(_robot_frame(o0, oyaw0, (odom.x, odom.y)))
                 terrains.append(int(g.terrain))
-        return frame, np.array(pts), contact, terrains
+        return frame, np.array(pts), contact, terrains, np.array(opts)
     finally:
         sim.close()
 
@@ -66,14 +75,16 @@ def predict(model, frame, commands, image_hw=(96, 128)):
 
 
 def arc_check(model, world, start, commands, **kw):
-    """Per command: true and predicted end position, collision max, bumpy mean, terrain and contact."""
-    frames, rows = None, []
+    """Per command: true (ground truth), odometry and predicted end position [m, robot frame], collision max,
+    bumpy mean, terrain and contact."""
+    rows = []
     truths = [drive_arc(world, start, c, **kw) for c in commands]
     frames = truths[0][0]
     coll, bump, pos = predict(model, frames, commands)
     for k, c in enumerate(commands):
-        _, true, contact, terrains = truths[k]
-        rows.append({'command': list(c), 'true_end': true[-1].tolist(), 'pred_end': pos[k, -1].tolist(),
+        _, true, contact, terrains, odom = truths[k]
+        rows.append({'command': list(c), 'true_end': true[-1].tolist(), 'odom_end': odom[-1].tolist(),
+                     'pred_end': pos[k, -1].tolist(),
                      'collision_max': float(coll[k].max()), 'bumpy_mean': float(bump[k].mean()),
                      'contact': contact, 'terrains': terrains})
     return rows

@@ -73,7 +73,7 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False):
         "world_digest": X.world_digest(world["world"]), "pair": ep["pair"], "run": ep["run"],
         "start": ep["start"], "goal": ep["goal"], "goal_latlon": [lat, lon], "method": method["name"],
         "policy": method["policy"], "model": method["model"] or "default", "planner": method["planner"],
-        "noise_seed": ep["noise_seed"], "planner_seed": ep["planner_seed"], "rtf": exp["rtf"],
+        "noise_seed": ep["noise_seed"], "planner_seed": ep["planner_seed"], "rtf": method["rtf"],
         "sim_time_cap_s": exp["sim_time_cap_s"], "goal_radius_m": exp["goal_radius_m"],
         "gps_allowance_m": exp["gps_allowance_m"], "planner_rate_target_hz": target_rate,
     }
@@ -82,7 +82,7 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False):
         "record_path": os.path.abspath(os.path.join(out_dir, "records", ep["id"] + ".json")),
         "world_file": world_files[ep["world"]], "start": ep["start"], "goal": ep["goal"],
         "goal_latlon": [lat, lon], "method": method, "noise_seed": ep["noise_seed"],
-        "planner_seed": ep["planner_seed"], "rtf": exp["rtf"], "sim_time_cap_s": exp["sim_time_cap_s"],
+        "planner_seed": ep["planner_seed"], "rtf": method["rtf"], "sim_time_cap_s": exp["sim_time_cap_s"],
         "goal_radius_m": exp["goal_radius_m"], "gps_allowance_m": exp["gps_allowance_m"],
         "trapped_window_s": exp["trapped_window_s"], "trapped_distance_m": exp["trapped_distance_m"],
         "stale_error_s": exp["stale_error_s"], "detectors": exp["detectors"], "detector": exp["detector"],
