@@ -10,7 +10,8 @@
   <arg name="alpha_bumpy" default="1.0" doc="weight of the bumpiness reward term"/>
   <arg name="seed" default="-1" doc="sampling noise seed; -1 = random"/>
   <arg name="config" default="$(find badgr_planner)/config/planner.yaml" doc="planner parameters (YAML)"/>
-  <arg name="override" default="" doc="optional YAML loaded after config"/>
+  <arg name="profile" default="" doc="robot profile YAML (badgr/config/ROBOT.yaml: geometry, laser pose, action limits), loaded after config"/>
+  <arg name="override" default="" doc="optional YAML loaded after config and profile (rate, alpha_pos, alpha_bumpy, seed: use the args)"/>
   <arg name="use_nodelet" default="true" doc="true: nodelet in its own manager; false: planner_node"/>
   <arg name="manager" default="planner_manager" doc="name of the nodelet manager started here"/>
   <arg name="output" default="screen" doc="screen | log"/>
@@ -20,6 +21,7 @@
   <node if="$(arg use_nodelet)" pkg="nodelet" type="nodelet" name="planner" args="load badgr_planner/PlannerNodelet $(arg manager)"
         output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(eval profile != '')" command="load" file="$(arg profile)"/>
     <rosparam if="$(eval override != '')" command="load" file="$(arg override)"/>
     <param name="policy" value="$(arg policy)"/>
     <param name="model" value="$(arg model)"/>
@@ -31,6 +33,7 @@
   </node>
   <node unless="$(arg use_nodelet)" pkg="badgr_planner" type="planner_node" name="planner" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(eval profile != '')" command="load" file="$(arg profile)"/>
     <rosparam if="$(eval override != '')" command="load" file="$(arg override)"/>
     <param name="policy" value="$(arg policy)"/>
     <param name="model" value="$(arg model)"/>
