@@ -23,5 +23,6 @@
   <exec_depend>python3-psutil</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <test_depend>badgr_learning</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>
