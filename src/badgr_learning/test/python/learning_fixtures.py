@@ -1,6 +1,19 @@
-"""Hand-made dataset files for the dataset / model / training tests."""
+"""Hand-made dataset files for the dataset / model / training tests, and loading extension-less
+executables (nodes/, scripts/) as modules."""
+
+import importlib.machinery
+import importlib.util
 
 import numpy as np
+
+
+def load_executable(path, name):
+    """The Python executable at ``path`` (no .py suffix) imported as module ``name``."""
+    loader = importlib.machinery.SourceFileLoader(name, path)
+    spec = importlib.util.spec_from_loader(name, loader)
+    mod = importlib.util.module_from_spec(spec)
+    loader.exec_module(mod)
+    return mod
 
 
 def write_h5(path, episodes, dt=0.25, image_fill=None):

@@ -1,21 +1,16 @@
 """collect_many: plan validation, sim time counted from closed bags, resume skips complete runs."""
 
-import importlib.machinery
-import importlib.util
 import json
 import os
 
 import pytest
+from learning_fixtures import load_executable
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'scripts', 'collect_many')
 
 
 def load_script():
-    loader = importlib.machinery.SourceFileLoader('collect_many', SCRIPT)
-    spec = importlib.util.spec_from_loader('collect_many', loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    return load_executable(SCRIPT, 'collect_many')
 
 
 @pytest.fixture

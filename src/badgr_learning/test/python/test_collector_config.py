@@ -1,7 +1,5 @@
 """config/collector.yaml plus the robot profile (both loaded by collect.launch) hold exactly the library's
 defaults; the collector node accepts the profile's keys and uses its topics, `simulated` and IMU mounting."""
-import importlib.machinery
-import importlib.util
 import math
 import os
 
@@ -10,6 +8,7 @@ import yaml
 
 from badgr_learning.collector import CollectorConfig, RandomWalkConfig
 from badgr_learning.profile import load_profile
+from learning_fixtures import load_executable
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 YAML = os.path.join(HERE, "..", "..", "config", "collector.yaml")
@@ -18,11 +17,7 @@ LIMITS = ("linear_min_mps", "linear_max_mps", "angular_min_radps", "angular_max_
 
 
 def _node():
-    loader = importlib.machinery.SourceFileLoader("collector_node", NODE)
-    spec = importlib.util.spec_from_loader("collector_node", loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    return load_executable(NODE, "collector_node")
 
 
 def _params(profile="sim", **extra):
