@@ -3,7 +3,7 @@
 # policy; BADGR's time to goal against LIDAR's. World offroad_dense seed 101
 # (training worlds: offroad seeds 1-6, offroad_dense seeds 1-2).
 # Pairs from `rosrun badgr_eval pairs --world offroad_dense --seed 101 -n 5` (trees, rocks, thick grass and
-# tall grass across each straight line). Run: rosrun badgr_eval run experiments/offroad.yaml --out DIR
+# tall grass across each straight line, the first 4 m ahead of each start clear). Run: rosrun badgr_eval run experiments/offroad.yaml --out DIR
 name: offroad
 runs: 3
 sim_time_cap_s: 120
@@ -14,11 +14,11 @@ worlds:
   - type: offroad_dense
     seed: 101
     pairs:
-      - {start: [-8.5, 8.5, -0.929], goal: [4.5, -8.9]}  # 21.7 m; line: dirt 45%, thick_grass 55%; obstacles on it: tree_9, rock_6; free route 24.9 m
-      - {start: [11.1, -3.5, 2.855], goal: [-9.9, 2.7]}  # 21.9 m; line: dirt 34%, grass 8%, thick_grass 57%; obstacles on it: rock_8, rock_17; free route 27.7 m
-      - {start: [16.1, 4.5, -2.622], goal: [-7.7, -9.1]}  # 27.4 m; line: dirt 28%, grass 29%, tall_grass 5%, thick_grass 38%; obstacles on it: tree_1, tree_4, tree_33; free route 29.4 m
-      - {start: [17.5, -17.1, 2.216], goal: [1.1, 4.7]}  # 27.3 m; line: dirt 26%, grass 16%, tall_grass 7%, thick_grass 51%; obstacles on it: tree_26, rock_9, rock_12; free route 30.4 m
-      - {start: [-6.1, 18.5, -1.384], goal: [-2.1, -2.7]}  # 21.6 m; line: dirt 47%, tall_grass 23%, thick_grass 30%; obstacles on it: tree_28, tree_39; free route 24.4 m
+      - {start: [8.3, -11.1, 2.338], goal: [-13.7, 11.7]}  # 31.7 m; line: dirt 56%, grass 4%, tall_grass 10%, thick_grass 31%; obstacles on it: tree_54, rock_6, rock_8; free route 35.2 m
+      - {start: [-15.3, -14.7, 0.569], goal: [11.3, 2.3]}  # 31.6 m; line: dirt 53%, grass 9%, tall_grass 8%, thick_grass 30%; obstacles on it: tree_4, tree_33, tree_36; free route 33.6 m
+      - {start: [-7.3, -6.3, 1.445], goal: [-4.7, 14.3]}  # 20.8 m; line: dirt 57%, tall_grass 22%, thick_grass 21%; obstacles on it: tree_24, tree_35, rock_8, rock_17; free route 23.0 m
+      - {start: [-15.1, -0.3, -0.199], goal: [18.7, -7.1]}  # 34.5 m; line: dirt 41%, grass 19%, thick_grass 40%; obstacles on it: tree_24, rock_7, rock_14; free route 39.4 m
+      - {start: [14.9, 14.3, -2.058], goal: [0.5, -12.9]}  # 30.8 m; line: dirt 43%, grass 24%, tall_grass 13%, thick_grass 19%; obstacles on it: tree_9, tree_51, tree_54; free route 33.3 m
 methods:
   - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
   - {name: lidar, policy: lidar}

@@ -84,6 +84,8 @@ def pairs_main(argv=None):
     ap.add_argument("-n", type=int, default=5, help="number of pairs")
     ap.add_argument("--min-m", type=float, default=20.0, help="shortest start-goal distance [m]")
     ap.add_argument("--max-m", type=float, default=35.0, help="longest start-goal distance [m]")
+    ap.add_argument("--clear-ahead-m", type=float, default=4.0, help="the straight line's first metres from "
+                    "the start hold no obstacle and no thick grass [m]")
     args = ap.parse_args(argv)
     from badgr_sim import world as W
     from badgr_eval import pairs as P
@@ -95,7 +97,8 @@ def pairs_main(argv=None):
     if not (0 < args.min_m <= args.max_m) or args.n < 1:
         print("badgr_eval pairs: error: need 0 < --min-m <= --max-m and -n >= 1", file=sys.stderr)
         return 2
-    found = P.propose(world, n=args.n, seed=args.seed, min_m=args.min_m, max_m=args.max_m)
+    found = P.propose(world, n=args.n, seed=args.seed, min_m=args.min_m, max_m=args.max_m,
+                      clear_ahead_m=args.clear_ahead_m)
     if args.world.endswith((".yaml", ".yml")):
         lines = ["- world: %s" % yaml.safe_dump(args.world).splitlines()[0]]
     else:

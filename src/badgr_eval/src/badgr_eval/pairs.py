@@ -103,8 +103,15 @@ def route_length(mask, xs, ys, a, b):
     return None
 
 
-def propose(world, n=5, seed=0, min_m=20.0, max_m=35.0, candidates=4000, min_separation_m=4.0):
-    """n pairs [{start: [x, y, yaw], goal: [x, y], ...why}] for the world, best scored first."""
+def propose(world, n=5, seed=0, min_m=20.0, max_m=35.0, candidates=4000, min_separation_m=4.0,
+            clear_ahead_m=4.0):
+    """n pairs [{start: [x, y, yaw], goal: [x, y], ...why}] for the world, best scored first.
+
+    The first ``clear_ahead_m`` of the straight line from the start hold no obstacle and no thick grass: a
+    robot at a fixed 0.8 m/s with a 2 s horizon (1.6 m) needs room to see and turn before its first obstacle
+    (without it, 4 of 5 off-road starts had a rock, tree or thick grass 1-2.5 m ahead, and every method
+    failed).
+    """
     from badgr_sim import world as W
     terrain = W.terrain_map(world)
     xs, ys, (X, Y) = _grid(world)
@@ -144,6 +151,9 @@ def propose(world, n=5, seed=0, min_m=20.0, max_m=35.0, candidates=4000, min_sep
         lj = np.clip(np.round((a[0] + t * (b[0] - a[0]) - xs[0]) / GRID_M).astype(int), 0, len(xs) - 1)
         lc = cls[li, lj]
         blocked = clear[li, lj] < W.ROBOT_RADIUS_M
+        ahead = t * math.hypot(b[0] - a[0], b[1] - a[1]) < clear_ahead_m
+        if np.any(ahead & (blocked | (lc == W.THICK_GRASS))):
+            continue
         obst = int(np.sum(blocked[1:] & ~blocked[:-1]) + blocked[0])
         thick, tall = float(np.mean(lc == W.THICK_GRASS)), float(np.mean(lc == W.TALL_GRASS))
         grass = float(np.mean(lc == W.GRASS))

@@ -331,6 +331,11 @@ def test_offroad_pairs_are_hard_and_valid(offroad):
         prof = P.line_profile(world, terrain, (sx, sy), (gx, gy))
         assert prof["obstacles"] or prof["terrain"].get("thick_grass", 0) >= 0.04
         assert p["free_route_m"] >= d - 0.5                                     # a route exists
+        # the first 4 m ahead of the start are clear (exact geometry, not the search grid): no obstacle
+        # within the robot's radius of the line, no thick grass
+        u = ((gx - sx) / d, (gy - sy) / d)
+        ahead = P.line_profile(world, terrain, (sx, sy), (sx + 3.9 * u[0], sy + 3.9 * u[1]))
+        assert not ahead["obstacles"] and "thick_grass" not in ahead["terrain"], (p, ahead)
     starts = [p["start"] for p in pairs]
     assert all(math.hypot(a[0] - b[0], a[1] - b[1]) >= 4.0 for i, a in enumerate(starts) for b in starts[:i])
 
