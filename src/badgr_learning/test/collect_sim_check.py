@@ -11,13 +11,16 @@ Runs the launch file exactly as a user would (own master, rtf 3, a bounded durat
   limits while driving.
 The random-walk statistics themselves are checked with many samples by test_collector_random_walk.py.
 """
+import os
 import shutil
 import tempfile
 import unittest
 
 import rosbag
+import rospkg
 import rospy
 import rostest
+import yaml
 from badgr_msgs.msg import CollectorStatus as S
 
 from collect_util import CollectLaunch, bags, split_index
@@ -25,6 +28,9 @@ from collect_util import CollectLaunch, bags, split_index
 DURATION_S = 45.0
 RTF = 3.0
 SPLIT_S = 20.0
+# the sim profile's gravity check at start (badgr/config/sim.yaml imu/gravity_check_s)
+with open(os.path.join(rospkg.RosPack().get_path("badgr"), "config", "sim.yaml")) as _f:
+    GRAVITY_CHECK_S = float(yaml.safe_load(_f)["imu"]["gravity_check_s"])
 # Expected rates [Hz of sim time]: the launch args below, the simulator's and detectors' defaults.
 RATES = {
     "camera/image_raw": 10.0, "camera/camera_info": 10.0, "scan": 10.0, "imu/data": 100.0,
@@ -87,7 +93,12 @@ class TestCollectSim(unittest.TestCase):
                         # Every topic from the first moment of every split: the simulator starts paused
                         # until the recorder is connected to every publisher (collect.launch's start gate),
                         # and splits follow each other without a gap (a few periods of slack).
-                        self.assertLess(stamps[0] - start, 3.0 / hz + 0.3,
+                        # The IMU-fed detectors hold their first events back while they check gravity
+                        # over the profile's imu/gravity_check_s (1 s for the sim), then publish them with
+                        # their original stamps: in the first split they are recorded that much later.
+                        late = GRAVITY_CHECK_S if (topic.startswith("events/") and
+                                                   split_index(path) == 0) else 0.0
+                        self.assertLess(stamps[0] - start, 3.0 / hz + 0.3 + late,
                                         "%s starts %.2f s into %s" % (topic, stamps[0] - start, path))
                         self.assertLess(end - stamps[-1], 3.0 / hz + 0.3,
                                         "%s ends early in %s" % (topic, path))
