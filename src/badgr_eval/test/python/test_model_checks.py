@@ -2,8 +2,8 @@
 turns"): for constant commands (0.8 m/s, w) held for the 2 s horizon from the same moving state, the
 predicted end point's lateral offset is within 20 % (the issue's target: 15 %, see below) of what the
 robot's odometry measured (the source of the position labels; the ground truth differs by the sideslip
-odometry cannot see, about 20 % at 1 rad/s, and is checked more loosely), turns in open space are not predicted as collisions, and bumpiness follows the
-terrain, not the turn."""
+odometry cannot see, about 20 % at 1 rad/s, and is checked more loosely), turns in open space are not
+predicted as collisions, and bumpiness follows the terrain, not the turn."""
 
 import os
 
