@@ -36,8 +36,11 @@ def main(argv=None):
     ap.add_argument('--world', default='urban')
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--policy', default='auto', choices=['auto', 'badgr', 'lidar', 'naive'])
+    ap.add_argument('--start', default='-8,-13.8,0', help='start pose x,y,yaw in the world frame [m, m, rad] '
+                    '(urban seed 0: on the southern road, past the thin wall that crosses it near the '
+                    'world start)')
     ap.add_argument('--goal-x', type=float, default=8.0, help='goal in the world frame [m] (urban seed 0: '
-                    '22 m east of the start along the road)')
+                    '16 m east of the start along the road)')
     ap.add_argument('--goal-y', type=float, default=-14.5)
     ap.add_argument('--timeout', type=float, default=120.0, help='sim time limit [s]')
     ap.add_argument('--rtf', type=float, default=4.0, help='cap on the real-time factor')
@@ -60,7 +63,7 @@ def main(argv=None):
     os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
     cmd = ['roslaunch', '-p', str(port), 'badgr', 'navigate.launch', 'world:=%s' % args.world,
            'seed:=%d' % args.seed, 'policy:=%s' % policy, 'goal:=%.9f,%.9f' % (lat, lon),
-           'rtf:=%g' % args.rtf, 'detectors:=false', 'output:=log']
+           'rtf:=%g' % args.rtf, 'detectors:=false', 'output:=log', 'start:=%s' % args.start]
     print('demo: %s' % ' '.join(cmd))
     launch = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                               start_new_session=True)
