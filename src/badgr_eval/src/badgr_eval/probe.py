@@ -1,0 +1,120 @@
+"""Why did an episode fail? The model's predictions along its path, against what the robot would have done.
+
+`probe` takes an episode record (``records/*.json`` of `run`), goes back along its ground-truth path a given
+distance from where it ended (the path is sampled every 0.1 m of travel, so distance is exact where time is
+not), puts the robot there at rest with the path's heading, and runs `model_checks.arc_check`: the camera
+frame after a short straight warm-up, then, for each constant command, the model's collision probability and
+predicted end point beside the simulator's ground truth (contact, end point) of driving it from the same
+state. A model that gives every command the same collision probability, or none of them a high one before
+an unavoidable contact, shows here.
+
+    rosrun badgr_eval probe DIR/records/urban_101__p03__badgr__r00.json [--model M] [--back-m 1.6,2.4,3.2]
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+from badgr_eval import experiment as X
+from badgr_eval import model_checks
+
+#: constant commands probed: the planner's fixed speed and five yaw rates [m/s, rad/s]
+DEFAULT_COMMANDS = tuple((0.8, w) for w in (-1.0, -0.5, 0.0, 0.5, 1.0))
+
+
+def pose_back(path, back_m, tangent_m=0.3):
+    """(x, y, yaw) at ``back_m`` of travel before the end of ``path`` [[x, y], ...]; yaw along the path
+    over the next ``tangent_m`` (the heading the robot had there)."""
+    p = np.asarray(path, dtype=float)
+    if len(p) < 2:
+        raise ValueError("the path has %d points: nothing to go back along" % len(p))
+    seg = np.hypot(*np.diff(p, axis=0).T)
+    from_end = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])  # travel left to the end at each point
+    k = int(np.argmin(np.abs(from_end - back_m)))
+    k = min(k, len(p) - 2)
+    j = k + 1
+    while j < len(p) - 1 and from_end[k] - from_end[j] < tangent_m:
+        j += 1
+    d = p[j] - p[k]
+    return float(p[k][0]), float(p[k][1]), math.atan2(d[1], d[0]), float(from_end[k])
+
+
+def resolve_model(record, model=None):
+    if model:
+        return model
+    m = record.get("model") or "default"
+    return X.default_model() if m == "default" else m
+
+
+def world_of(record, record_path):
+    from badgr_sim import world as W
+    f = record["world_file"]
+    if not os.path.isabs(f):
+        # records/<episode>.json -> the run directory holds worlds/<world>.yaml
+        f = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(record_path))), f)
+    return W.load(f)
+
+
+def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=DEFAULT_COMMANDS, warm_s=0.5):
+    """Rows per (back_m, command): the model's collision max and end point beside the ground truth."""
+    import torch
+    with open(record_path) as f:
+        rec = json.load(f)
+    net = torch.jit.load(resolve_model(rec, model), map_location="cpu")
+    world = world_of(rec, record_path)
+    out = []
+    for b in back_m:
+        x, y, yaw, actual = pose_back(rec["path"], b)
+        # arc_check warms up for warm_s at 0.8 m/s, so start that much further back
+        x0, y0 = x - 0.8 * warm_s * math.cos(yaw), y - 0.8 * warm_s * math.sin(yaw)
+        rows = model_checks.arc_check(net, world, (x0, y0, yaw), list(commands), warm_s=warm_s)
+        for r in rows:
+            r.update({"episode": rec["episode"], "outcome": rec["outcome"], "reason": rec.get("reason"),
+                      "back_m": round(actual, 2), "pose": [round(x, 2), round(y, 2), round(yaw, 3)]})
+            out.append(r)
+    return out
+
+
+def format_rows(rows):
+    lines = []
+    key = None
+    for r in rows:
+        if (r["episode"], r["back_m"]) != key:
+            key = (r["episode"], r["back_m"])
+            lines.append("%s (%s: %s), %.1f m before the end, pose %s" % (
+                r["episode"], r["outcome"], r["reason"], r["back_m"], r["pose"]))
+            lines.append("  %-14s %-8s %-8s %-16s %-16s %s" % (
+                "command", "contact", "p_coll", "true end [m]", "predicted end", "bumpy"))
+        lines.append("  %-14s %-8s %-8.2f %-16s %-16s %.2f" % (
+            "%.1f, %+.1f" % tuple(r["command"]), "yes" if r["contact"] else "no", r["collision_max"],
+            "%.2f, %+.2f" % tuple(r["true_end"]), "%.2f, %+.2f" % tuple(r["pred_end"]), r["bumpy_mean"]))
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="probe", description=__doc__.split("\n\n")[0])
+    ap.add_argument("records", nargs="+", help="episode records (DIR/records/*.json of `run`)")
+    ap.add_argument("--model", help="TorchScript model (default: the record's model)")
+    ap.add_argument("--back-m", default="1.6,2.4,3.2",
+                    help="distances back along the path from its end [m], comma-separated")
+    ap.add_argument("--json", help="also write the rows to this JSON file")
+    a = ap.parse_args(argv)
+    try:
+        back = [float(v) for v in a.back_m.split(",") if v.strip()]
+    except ValueError:
+        ap.error("--back-m: expected numbers separated by commas, got %r" % a.back_m)
+    rows = []
+    for path in a.records:
+        try:
+            rows += probe(path, a.model, back)
+        except (OSError, KeyError, ValueError) as e:
+            print("probe: %s: %s" % (path, e), file=sys.stderr)
+            return 2
+    print(format_rows(rows))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(rows, f, indent=1)
+    return 0
