@@ -91,13 +91,13 @@ class TestSimTopics(unittest.TestCase):
 
     def test_1b_rtf_cap(self):
         # the launch caps the real-time factor at 5: over >= 2 s of wall time, sim time advances at most 5x
-        # (10 % slack for scheduling) and does advance (>= 0.5x even on a loaded machine)
+        # (10 % slack for scheduling). A lower bound would only measure the machine's load (a starved
+        # simulator runs slower, by design); that the clock advances is the wall_wait condition.
         self.assertTrue(wall_wait(lambda: self.clock, 30.0))
         w0, s0 = time.monotonic(), self.clock[-1]
         self.assertTrue(wall_wait(lambda: time.monotonic() - w0 > 2.0 and self.clock[-1] > s0, 30.0))
         rtf = (self.clock[-1] - s0) / (time.monotonic() - w0)
         self.assertLess(rtf, 5.5)
-        self.assertGreater(rtf, 0.5)
 
     def test_2_static_tf(self):
         self.assertTrue(wall_wait(lambda: self.static, 30.0))

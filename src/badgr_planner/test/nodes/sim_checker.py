@@ -5,12 +5,15 @@
                    touches a solid obstacle, and its true position is then within ~true_radius_m of the goal;
          'collide' the robot touches an obstacle and does not reach the goal within ~timeout_s;
          'avoid'   until the goal is reached or ~timeout_s, the robot never touches a solid obstacle (use
-                   with ~avoid_terrain).
+                   with ~avoid_terrain), and it comes within ~max_closest_m of the goal (so a robot that
+                   never moves fails).
 ~goal_x, ~goal_y: the goal in the world frame [m] (the same point the launch file gives as lat,lon).
 ~require_terrain: with 'reach', a SimGroundTruth TERRAIN_* class the robot must have driven over on the
                   way (e.g. 2 = tall grass: the learned policy drives through it); -1 (default) = none.
 ~avoid_terrain:   a terrain class the robot must never enter (e.g. 2: the LIDAR policy treats tall grass
                   as an obstacle); -1 (default) = none.
+~max_closest_m:   with 'avoid', the closest the robot's true position must come to the goal [m] (required:
+                  'avoid' passes nothing without it).
 """
 import math
 import sys
@@ -31,6 +34,7 @@ class SimNavigation(unittest.TestCase):
         true_radius = rospy.get_param('~true_radius_m', 3.0)
         require_terrain = rospy.get_param('~require_terrain', -1)
         avoid_terrain = rospy.get_param('~avoid_terrain', -1)
+        max_closest = rospy.get_param('~max_closest_m') if expect == 'avoid' else None
         st = {'contact': None, 'reached': None, 'pose': None, 'min_dist': float('inf'), 'plans': 0,
               'terrains': set()}
 
@@ -68,6 +72,8 @@ class SimNavigation(unittest.TestCase):
                               'never drove over terrain %d' % require_terrain)
         elif expect == 'avoid':
             self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],))
+            self.assertLess(st['min_dist'], max_closest, 'came no closer than %.2f m to the goal (required < '
+                            '%.2f m)' % (st['min_dist'], max_closest))
         else:
             self.assertIsNotNone(st['contact'], 'expected a collision (closest %.2f m)' % st['min_dist'])
             self.assertIsNone(st['reached'])
