@@ -56,6 +56,7 @@ class Feeder(threading.Thread):
         self.odom = 0.0
         self.stamp_offset = 0.0  # seconds added to now() for IMU stamps (clock jump tests)
         self.paused = False
+        self.sent = []  # stamps of the IMU messages published [s]
         self.imu_pub = rospy.Publisher('imu/data', Imu, queue_size=50)
         self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
         self.odom_pub = rospy.Publisher('odometry/filtered', Odometry, queue_size=10)
@@ -73,6 +74,8 @@ class Feeder(threading.Thread):
         m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = accel
         m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z = gyro
         self.imu_pub.publish(m)
+        with self.lock:
+            self.sent.append(stamp.to_sec())
 
     def run(self):
         rate = rospy.Rate(100)
@@ -208,20 +211,24 @@ class SyntheticTest(unittest.TestCase):
                  self.latest(self.imu).commanded_speed_mps > 0.9,
                  5.0, 'IMU detector to see the command')
         self.assertFalse(self.latest(self.imu).collision)
-        # Publish rate: count messages over >= 2 s of wall time: 20 Hz expected.
-        with self.lock:
-            n0 = len(self.imu)
-            b0 = len(self.bump)
+        # Publish rate, on the IMU stamps (not the wall clock: a starved feeder sends fewer samples): both
+        # IMU-fed detectors publish once per 20 Hz cell of the stamp grid that holds a sample, never twice.
         t0 = rospy.get_time()
         wait_for(lambda: rospy.get_time() - t0 >= 2.0, 5.0, '2 s to pass')
-        with self.lock:
-            n1 = len(self.imu)
-            b1 = len(self.bump)
-        dt = rospy.get_time() - t0
-        self.assertGreater((n1 - n0) / dt, 15.0)
-        self.assertLess((n1 - n0) / dt, 25.0)
-        self.assertGreater((b1 - b0) / dt, 15.0)
-        self.assertLess((b1 - b0) / dt, 25.0)
+        t1 = rospy.get_time() - 0.2
+        wait_for(lambda: all(self.latest(x).header.stamp.to_sec() > t1 for x in (self.imu, self.bump)), 5.0,
+                 'IMU collision and bumpiness messages past the window')
+        # whole cells only: the message of the cell holding t0 may carry a sample stamped before t0
+        c0, c1 = math.floor(t0 / 0.05) + 1, math.floor(t1 / 0.05) - 1
+        with self.feeder.lock:
+            cells_in = {math.floor(t / 0.05) for t in self.feeder.sent} & set(range(c0, c1 + 1))
+        self.assertGreater(len(cells_in), 10, 'the feeder sent too few IMU samples')
+        for name, lst in (('imu collision', self.imu), ('bumpiness', self.bump)):
+            with self.lock:
+                cells_out = [c for c in (math.floor(m.header.stamp.to_sec() / 0.05) for m in lst)
+                             if c0 <= c <= c1]
+            self.assertEqual(len(cells_out), len(set(cells_out)), '%s: two messages in one 50 ms cell' % name)
+            self.assertEqual(set(cells_out), cells_in, '%s: cells with a sample and no message' % name)
         # Wheels stalled: odometry 0.05 m/s for a 1 m/s command (< 0.3 x) -> STUCK after 0.7 s.
         self.feeder.set(odom=0.05)
         wait_for(lambda: self.latest(self.imu).collision, 5.0, 'stall to be reported')
