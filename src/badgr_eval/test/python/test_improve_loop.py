@@ -117,7 +117,7 @@ def run(tmp_path, raw, fakes, out="out", disk_free=10 ** 12):
     path, cfg = make(tmp_path, raw)
     usage = type("U", (), {"free": disk_free})
     loop = imp.Loop(cfg, str(tmp_path / out), stages=fakes.stages(), loop_path=path, log=lambda m: None,
-                  disk_usage=lambda p: usage)
+                    disk_usage=lambda p: usage)
     return loop.run(), loop
 
 
@@ -256,7 +256,7 @@ def test_decide_by_hand():
     cur = {"eval": ev(2), "label": "x"}
     assert imp.decide(cur, {"eval": ev(2)}, ["a"], "success")[0]                  # a tie is not worse: kept
     assert not imp.decide(cur, {"eval": ev(1)}, ["a"], "success")[0]
-    assert not imp.decide(cur, {"eval": ev(3, err=1)}, ["a"], "success")[0]       # more errors: a broken model
+    assert not imp.decide(cur, {"eval": ev(3, err=1)}, ["a"], "success")[0]  # more errors: broken
     assert not imp.decide(cur, {"eval": ev(0, n=0)}, ["a"], "success")[0]
 
 
