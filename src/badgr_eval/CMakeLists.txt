@@ -5,10 +5,20 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-# The Python command-line tools (run, summary, pairs); a glob, so a new one needs no change.
+# The Python command-line tools (run, summary, pairs, improve) and the plan_image node; a glob, so a new
+# one needs no change.
 file(GLOB BADGR_EVAL_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
 catkin_install_python(PROGRAMS "${BADGR_EVAL_NODES}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # scripts/experiments is bash (catkin_install_python's devel wrapper would run it with Python).
 install(PROGRAMS scripts/experiments DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY experiments DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+  # plan_image against synthetic image, CameraInfo and Plan messages
+  add_rostest(test/plan_image.test)
+endif()
