@@ -252,8 +252,9 @@ def _path(where, v, base_dir, must_exist=True, kind="file"):
     return p
 
 
-def load(path, check_model=True, check_data=True):
-    """Load and validate a loop YAML; raises LoopError naming the key."""
+def load(path, check_model=True, check_data=True, overrides=None):
+    """Load and validate a loop YAML; raises LoopError naming the key. ``overrides``: top-level keys that
+    replace the file's (the command line's --model / --data; relative paths against the working directory)."""
     try:
         with open(path) as f:
             raw = yaml.safe_load(f)
@@ -261,6 +262,8 @@ def load(path, check_model=True, check_data=True):
         raise LoopError("%s: %s" % (path, e.strerror))
     except yaml.YAMLError as e:
         raise LoopError("%s: not valid YAML: %s" % (path, " ".join(str(e).split())))
+    if overrides and isinstance(raw, dict):
+        raw = dict(raw, **{k: os.path.abspath(v) for k, v in overrides.items() if v is not None})
     name = os.path.splitext(os.path.basename(path))[0]
     return validate(raw, os.path.dirname(os.path.abspath(path)), name, check_model, check_data)
 
@@ -888,6 +891,9 @@ def main(argv=None):
                                  "skips finished stages and resumes the one that was interrupted.")
     ap.add_argument("loop", help="loop YAML (schema: the badgr_eval README)")
     ap.add_argument("--out", required=True, help="output directory (a rerun resumes)")
+    ap.add_argument("--data", default=None, help="the starting dataset (an export output directory): "
+                    "replaces the YAML's data")
+    ap.add_argument("--model", default=None, help="the starting model.pt: replaces the YAML's model")
     ap.add_argument("--check", action="store_true", help="validate the loop, list the stages and their "
                     "state, "
                     "exit")
@@ -897,7 +903,7 @@ def main(argv=None):
         raise KeyboardInterrupt    # the running tool gets SIGINT and closes its files (see _run_logged)
     signal.signal(signal.SIGTERM, on_term)
     try:
-        cfg = load(args.loop)
+        cfg = load(args.loop, overrides={"data": args.data, "model": args.model})
         check_experiment(cfg)
     except LoopError as e:
         print("badgr_eval improve: error: %s" % e, file=sys.stderr)

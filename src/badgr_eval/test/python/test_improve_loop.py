@@ -311,3 +311,23 @@ def test_bad_input_is_one_line_naming_the_key_exit_2(setup, edit, needle, capsys
     assert imp.main([str(p), "--out", str(tmp / "o")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("badgr_eval improve: error: ") and needle in err[0]
+
+
+def test_command_line_data_overrides_the_yaml(setup, tmp_path, monkeypatch):
+    tmp, raw = setup
+    shutil.copytree(str(tmp / "data"), str(tmp / "data2"))
+    raw["data"] = "no_such_dir"
+    import yaml
+    p = tmp / "loop.yaml"
+    p.write_text(yaml.safe_dump(raw))
+    monkeypatch.chdir(str(tmp))
+    cfg = imp.load(str(p), overrides={"data": "data2", "model": None})
+    assert cfg["data"] == str(tmp / "data2")
+
+
+def test_shipped_example_loop_is_valid_with_a_dataset(setup):
+    tmp, _ = setup
+    here = os.path.join(HERE, "..", "..", "loops", "offroad.yaml")
+    cfg = imp.load(here, overrides={"data": str(tmp / "data")})
+    assert cfg["collect"]["chunks"] == 4 and cfg["evaluate"]["methods"] == ["badgr"]
+    assert cfg["train_config"]["steps"] == 3000 and cfg["export"]["settings"].endswith("export_settings.yaml")

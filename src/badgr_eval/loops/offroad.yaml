@@ -1,0 +1,31 @@
+# An improve loop (rosrun badgr_eval improve; schema: the badgr_eval README): the shipped default model
+# gathers data in two off-road worlds it was never trained on (offroad_dense seeds 3 and 4; the model saw
+# offroad_dense seeds 1-2), fine-tunes on its training data plus the new data, and is judged on the off-road
+# experiment (offroad_dense seed 101). Give the starting dataset (the export of the default model's
+# collection, badgr_learning config/collect_plan_sim.yaml) on the command line:
+#   rosrun badgr_eval improve $(rospack find badgr_eval)/loops/offroad.yaml --data DATASET_DIR --out DIR
+# One round: 2 x 20 min of sim time (about 10 min of wall time at rtf 4 on 2 cores), 3000 training steps
+# (about 25 min at 2-4 steps/s, one thread), 15 episodes of the learned planner (about 12 min at rtf 1).
+name: offroad_self_improve
+model: ../../badgr_planner/models/default/model.pt
+data: DATASET_DIR                 # replaced by --data
+rounds: 2
+collect:
+  worlds:
+    - {type: offroad_dense, seed: 3, detector: imu}
+    - {type: offroad_dense, seed: 4, detector: imu}
+  sim_time_s: 1200                # per world and round
+  chunk_s: 300                    # 4 chunks per world: one bag each; 2 of the 8 are the round's holdout
+  rtf: 4
+  jobs: 1
+  min_free_gb: 10
+export:
+  settings: export_settings.yaml  # the default model's labels (bumpy_threshold_radps 0.12)
+train:
+  config: ../../badgr_learning/config/default_model.yaml
+  overrides: {steps: 3000}
+  holdout_fraction: 0.25
+evaluate:
+  experiment: ../experiments/offroad.yaml
+  methods: [badgr]
+  metric: success
