@@ -106,3 +106,38 @@ def test_projection_matches_the_simulators_camera():
     # a change between rows i and i + 1 lies at i + 1 in the renderer's pixel coordinates (cx = width / 2:
     # pixel i spans [i, i + 1))
     assert sorted(edges + 1.0) == pytest.approx(sorted(uv[:, 1]), abs=1.0)
+
+
+def test_plan_frames_script_on_a_bag(tmp_path):
+    """nodes/plan_frames on a bag of 5 camera images, their CameraInfo and 5 straight plans (1 s apart):
+    one frame every 2 s -> the plans at 1, 3 and 5 s, each with the path on the centre column."""
+    rosbag = pytest.importorskip("rosbag")
+    msgs = pytest.importorskip("badgr_msgs.msg")
+    import importlib.machinery
+    import importlib.util
+    import os
+    import rospy
+    from sensor_msgs.msg import CameraInfo, Image
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "nodes", "plan_frames")
+    loader = importlib.machinery.SourceFileLoader("plan_frames", path)
+    mod = importlib.util.module_from_spec(importlib.util.spec_from_loader("plan_frames", loader))
+    loader.exec_module(mod)
+    bag = str(tmp_path / "run.bag")
+    with rosbag.Bag(bag, "w") as b:
+        info = CameraInfo(height=120, width=160, K=K.ravel().tolist(), D=[0.0] * 5)
+        b.write("/camera/camera_info", info, rospy.Time(1))
+        for k in range(1, 6):
+            t = rospy.Time(k)
+            im = Image(height=120, width=160, encoding="rgb8", step=480, data=bytes(120 * 160 * 3))
+            im.header.stamp = t
+            b.write("/camera/image_raw", im, t)
+            plan = msgs.Plan(position_x_m=[float(i + 1) for i in range(8)], position_y_m=[0.0] * 8)
+            plan.header.stamp = t
+            b.write("/planner/plan", plan, t + rospy.Duration(0.05))
+    got = mod.frames(bag, every_s=2.0)
+    assert [t for t, _ in got] == [1.0, 3.0, 5.0]
+    v1 = 60 + 60 * math.tan(math.atan(H / 0.75) - TH)          # the first step's dot (see above)
+    assert all(im[int(round(v1)), 80].any() for _, im in got)
+    assert mod.main([bag, "--out", str(tmp_path / "f")]) == 0
+    assert sorted(os.listdir(str(tmp_path / "f"))) == ["frame_0000001.00.png", "frame_0000003.00.png",
+                                                       "frame_0000005.00.png", "montage.png"]
