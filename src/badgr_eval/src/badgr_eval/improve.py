@@ -688,14 +688,47 @@ def summary_md(s):
 # --------------------------------------------------------------------------------------------------------
 # the real stages (each: fn(loop, round, ctx) -> outputs)
 
+def _die_with_parent():
+    """In the child before exec: SIGINT when the loop's process dies, even by kill -9 (Linux prctl
+    PR_SET_PDEATHSIG), so a tool is never left running beside the resumed loop; elsewhere a no-op."""
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGINT), 0, 0, 0)   # 1 = PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _still_running(pid_path):
+    """The pid in pid_path if that process is still alive (a tool of an earlier, killed loop)."""
+    try:
+        with open(pid_path) as f:
+            pid = int(f.read().split()[0])
+        import psutil
+        alive = psutil.pid_exists(pid) and psutil.Process(pid).status() != psutil.STATUS_ZOMBIE
+        return pid if alive else None
+    except (OSError, ValueError, IndexError, ImportError):
+        return None
+    except Exception:   # noqa: BLE001 - psutil.NoSuchProcess etc.: gone
+        return None
+
+
 def _run_logged(cmd, log_path, log, prefix, echo=True, env=None):
     """Run a command, its output to log_path (and, line by line, to log); on an interrupt the child gets
     SIGINT (collect_many and train close their files) and is waited for."""
+    pid_path = log_path + ".pid"
+    old = _still_running(pid_path)
+    if old:
+        raise StageError("%s is still running from an earlier run of the loop (pid %d; log %s): wait for it "
+                         "to end or stop it (kill -INT %d), then rerun"
+                         % (cmd[1] if len(cmd) > 1 else cmd[0], old, log_path, old))
     with open(log_path, "a") as lf:
         lf.write("$ %s\n" % " ".join(cmd))
         lf.flush()
         p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                             env=env, text=True, bufsize=1, start_new_session=True)
+                             env=env, text=True, bufsize=1, start_new_session=True,
+                             preexec_fn=_die_with_parent)
+        with open(pid_path, "w") as f:
+            f.write("%d\n" % p.pid)
         try:
             for line in p.stdout:
                 lf.write(line)
@@ -712,6 +745,9 @@ def _run_logged(cmd, log_path, log, prefix, echo=True, env=None):
                     os.killpg(p.pid, signal.SIGKILL)
                     p.wait()
             raise
+        finally:
+            if p.poll() is not None and os.path.exists(pid_path):
+                os.remove(pid_path)
 
 
 def _bags_of(run_dir):
