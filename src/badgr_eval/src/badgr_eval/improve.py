@@ -934,10 +934,6 @@ def main(argv=None):
                     "state, "
                     "exit")
     args = ap.parse_args(argv)
-
-    def on_term(signum, frame):
-        raise KeyboardInterrupt    # the running tool gets SIGINT and closes its files (see _run_logged)
-    signal.signal(signal.SIGTERM, on_term)
     try:
         cfg = load(args.loop, overrides={"data": args.data, "model": args.model})
         check_experiment(cfg)
@@ -955,6 +951,10 @@ def main(argv=None):
               % (args.loop, cfg["rounds"], cfg["collect"]["chunks"] * len(cfg["collect"]["worlds"]),
                  cfg["collect"]["sim_time_s"] / cfg["collect"]["chunks"]), file=sys.stderr)
         return 0
+
+    def on_term(signum, frame):
+        raise KeyboardInterrupt    # the running tool gets SIGINT and closes its files (see _run_logged)
+    signal.signal(signal.SIGTERM, on_term)
     try:
         Loop(cfg, args.out, loop_path=args.loop).run()
     except Refused as e:
@@ -963,6 +963,9 @@ def main(argv=None):
     except StageError as e:
         print("badgr_eval improve: error: %s" % e, file=sys.stderr)
         return 1
+    except ExperimentError as e:      # the runner refusing the evaluation's experiment
+        print("badgr_eval improve: error: evaluate.experiment: %s" % e, file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("badgr_eval improve: interrupted; rerun the same command to resume", file=sys.stderr)
         return 130
