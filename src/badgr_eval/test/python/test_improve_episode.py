@@ -4,7 +4,7 @@ starting data (one exported synthetic bag) + one new bag, holdout = the other ne
 a 1-pair 1-run experiment (the learned planner on `empty`), keep or reject. Asserted: every stage done with
 its files, the holdout taken from the new place, keep / reject consistent with the episode records, and a
 rerun skipping every stage. Nothing about wall time or the episodes' outcomes (they depend on the load).
-Measured: 4 min 47 s at a load average of 6.7 on the 2-core VM."""
+Measured on the 2-core VM: 82 s at a load average of ~1, 4 min 47 s at 6.7."""
 import json
 import os
 import shutil
