@@ -1,9 +1,9 @@
-# Collection plan of the sim model (src/badgr_planner/models/default): 14 worlds (urban, offroad and
+# Collection plan of the sim model (src/badgr_planner/models/default): 32 worlds (urban, offroad and
 # offroad_dense), 5 min of sim time each
-# (1 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
+# (2.7 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
 #   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
 #       --data-dir DATA/collect --jobs 2
-# Training world seeds are 1-6 of each type; the experiments (src/badgr_eval/experiments) use seeds >= 100.
+# Training world seeds are 1-14 (urban), 1-6 (offroad) and 1-8 (offroad_dense); the experiments (src/badgr_eval/experiments) use seeds >= 100.
 # Urban with the LIDAR collision detector, off-road with the IMU detector (the paper's choices: the LIDAR
 # detector would label tall grass as an obstacle).
 rtf: 4
@@ -22,3 +22,17 @@ runs:
   - {name: offroad_s6, world: offroad, seed: 6, detector: imu, duration: 300}
   - {name: offroad_dense_s1, world: offroad_dense, seed: 1, detector: imu, duration: 300}
   - {name: offroad_dense_s2, world: offroad_dense, seed: 2, detector: imu, duration: 300}
+  - {name: urban_s7, world: urban, seed: 7, detector: lidar, duration: 300}
+  - {name: offroad_dense_s3, world: offroad_dense, seed: 3, detector: imu, duration: 300}
+  - {name: urban_s8, world: urban, seed: 8, detector: lidar, duration: 300}
+  - {name: offroad_dense_s4, world: offroad_dense, seed: 4, detector: imu, duration: 300}
+  - {name: urban_s9, world: urban, seed: 9, detector: lidar, duration: 300}
+  - {name: offroad_dense_s5, world: offroad_dense, seed: 5, detector: imu, duration: 300}
+  - {name: urban_s10, world: urban, seed: 10, detector: lidar, duration: 300}
+  - {name: offroad_dense_s6, world: offroad_dense, seed: 6, detector: imu, duration: 300}
+  - {name: urban_s11, world: urban, seed: 11, detector: lidar, duration: 300}
+  - {name: offroad_dense_s7, world: offroad_dense, seed: 7, detector: imu, duration: 300}
+  - {name: urban_s12, world: urban, seed: 12, detector: lidar, duration: 300}
+  - {name: offroad_dense_s8, world: offroad_dense, seed: 8, detector: imu, duration: 300}
+  - {name: urban_s13, world: urban, seed: 13, detector: lidar, duration: 300}
+  - {name: urban_s14, world: urban, seed: 14, detector: lidar, duration: 300}
