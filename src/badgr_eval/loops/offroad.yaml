@@ -1,6 +1,6 @@
 # An improve loop (rosrun badgr_eval improve; schema: the badgr_eval README): the shipped default model
-# gathers data in two off-road worlds it was never trained on (offroad_dense seeds 3 and 4; the model saw
-# offroad_dense seeds 1-2), fine-tunes on its training data plus the new data, and is judged on the off-road
+# gathers data in two off-road worlds it was never trained on (offroad_dense seeds 9 and 10; the model saw
+# offroad_dense seeds 1-8), fine-tunes on its training data plus the new data, and is judged on the off-road
 # experiment (offroad_dense seed 101). Give the starting dataset (the export of the default model's
 # collection, badgr_learning config/collect_plan_sim.yaml) on the command line:
 #   rosrun badgr_eval improve $(rospack find badgr_eval)/loops/offroad.yaml --data DATASET_DIR --out DIR
@@ -12,8 +12,8 @@ data: DATASET_DIR                 # replaced by --data
 rounds: 2
 collect:
   worlds:
-    - {type: offroad_dense, seed: 3, detector: imu}
-    - {type: offroad_dense, seed: 4, detector: imu}
+    - {type: offroad_dense, seed: 9, detector: imu}
+    - {type: offroad_dense, seed: 10, detector: imu}
   sim_time_s: 1200                # per world and round
   chunk_s: 300                    # 4 chunks per world: one bag each; 2 of the 8 are the round's holdout
   rtf: 4
