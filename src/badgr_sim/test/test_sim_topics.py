@@ -99,6 +99,20 @@ class TestSimTopics(unittest.TestCase):
         rtf = (self.clock[-1] - s0) / (time.monotonic() - w0)
         self.assertLess(rtf, 5.5)
 
+    def test_1c_rtf_is_live(self):
+        # ~rtf is reread every second of wall time: lowered to 1.5, sim time advances at most 1.5x (+10 %)
+        # once the change is in (the next poll, <= 1 s); then back to 5 for the other tests
+        rospy.set_param("/sim/rtf", 1.5)
+        try:
+            t_set = time.monotonic()
+            self.assertTrue(wall_wait(lambda: time.monotonic() - t_set > 1.5, 5.0))
+            w0, s0 = time.monotonic(), self.clock[-1]
+            self.assertTrue(wall_wait(lambda: time.monotonic() - w0 > 2.0 and self.clock[-1] > s0, 30.0))
+            rtf = (self.clock[-1] - s0) / (time.monotonic() - w0)
+            self.assertLess(rtf, 1.65)
+        finally:
+            rospy.set_param("/sim/rtf", 5.0)
+
     def test_2_static_tf(self):
         self.assertTrue(wall_wait(lambda: self.static, 30.0))
         pairs = {(t.header.frame_id, t.child_frame_id) for m in self.static for t in m.transforms}

@@ -21,6 +21,7 @@ import time
 
 from badgr_eval import procs
 from badgr_eval.outcome import EpisodeMonitor
+from badgr_eval.rtf_guard import RtfGuard
 
 # roslaunch's lines for a node that died: "[name-N] process has died [pid P, exit code C, ..." and, for a
 # required node, "REQUIRED process [name-N] has died!" followed by "process has died [pid P, exit code C, ..."
@@ -64,6 +65,7 @@ def launch_command(spec, port):
 class Episode:
     def __init__(self, spec):
         self.spec = spec
+        self.rtf_guard = None
         self.token = spec["token"]
         self.work = spec["work_dir"]
         self.ros_home = os.path.join(self.work, "ros_home")
@@ -178,7 +180,13 @@ class Episode:
         spec = self.spec
         t0 = time.monotonic()
         rtf = spec["rtf"] if spec["rtf"] > 0 else 1.0
-        guard_s = spec.get("wall_guard_s") or 60.0 + 4.0 * spec["sim_time_cap_s"] / min(rtf, 1e9)
+
+        def wall_guard(rtf):
+            return spec.get("wall_guard_s") or 60.0 + 4.0 * spec["sim_time_cap_s"] / min(rtf, 1e9)
+        guard_s = wall_guard(rtf)
+        # rtf 0 (as fast as possible) has no cap to lower; otherwise the cap follows the planner's rate
+        target_hz = spec["record"].get("planner_rate_target_hz")
+        self.rtf_guard = RtfGuard(spec["rtf"], target_hz) if spec["rtf"] > 0 and target_hz else None
         try:
             self._start()
         except RuntimeError as e:
@@ -197,10 +205,14 @@ class Episode:
 
         def plan(m):
             stamp = m.header.stamp.to_sec()
+            rate = float(getattr(m, "rate_hz", 0.0))
             with self.lock:
                 mon.on_plan(stamp if stamp > 0 else mon.t, goal_reached=bool(m.goal_reached),
                             state=int(getattr(m, "state", 0)), stop_reason=getattr(m, "stop_reason", ""),
-                            rate_hz=float(getattr(m, "rate_hz", 0.0)), goal_distance_m=m.goal_distance_m)
+                            rate_hz=rate, goal_distance_m=m.goal_distance_m)
+                new_rtf = self.rtf_guard.on_plan(stamp, rate) if self.rtf_guard else None
+            if new_rtf is not None:
+                rospy.set_param("/sim/rtf", new_rtf)
 
         def bump(m):
             with self.lock:
@@ -242,6 +254,8 @@ class Episode:
                         mon.fail(self._failure_reason(died))
                     break
                 next_died_check = now + 1.0
+            if self.rtf_guard:
+                guard_s = wall_guard(self.rtf_guard.rtf)
             if now - t0 > guard_s:
                 with self.lock:
                     mon.fail("wall-clock guard: %.0f s of wall time passed (%s)" % (
@@ -261,6 +275,10 @@ class Episode:
         rec.update(result)
         rec["wall_time_s"] = round(time.monotonic() - t0, 1)
         rec["wall_guard_s"] = round(guard_s, 1)
+        guard = getattr(self, "rtf_guard", None)
+        # [sim time, new rtf cap, the planner rate that made it] for every time the cap was lowered
+        rec["rtf_changes"] = [list(c) for c in guard.changes] if guard else []
+        rec["rtf_final"] = guard.rtf if guard else spec["rtf"]
         rec["command"] = " ".join(self.cmd or [])
         if result["outcome"] == "error":
             rec["logs"] = self.work

@@ -88,6 +88,9 @@ def aggregate(records):
     targets = [r.get("planner_rate_target_hz") for r in records if r.get("planner_rate_target_hz")]
     out["planner_rate_target_hz"] = targets[0] if targets else None
     out["stale_input_stops"] = sum(r.get("stale_input_stops", 0) or 0 for r in records)
+    lowered = [r.get("rtf_final") for r in records if r.get("rtf_changes")]
+    out["rtf_lowered"] = len(lowered)            # episodes whose rtf cap the guard lowered (rtf_guard)
+    out["rtf_min"] = _r(min(lowered), 3) if lowered else None
     return out
 
 
@@ -150,6 +153,11 @@ def markdown(summ, figures=()):
     for m, s in slow:
         lines += ["", "**Warning**: %s's planner fell to %.1f Hz of sim time (target %g Hz): lower rtf."
                   % (m, s["planner_rate_min_hz"], s["planner_rate_target_hz"])]
+    for m, s in summ["methods"].items():
+        if s.get("rtf_lowered"):
+            lines += ["", "Note: %s's planner fell behind its rate in %d of %d episodes; the runner lowered "
+                      "the simulator's rtf cap there (to %g at least) so that it kept its rate."
+                      % (m, s["rtf_lowered"], s["n"], s["rtf_min"])]
     if summ["errors"]:
         lines += ["", "## Errors", ""] + ["- %s: %s" % (e["episode"], e["reason"]) for e in summ["errors"]]
     return "\n".join(lines) + "\n"
