@@ -1,6 +1,6 @@
 """The shipped default model against the simulator on rendered frames (issue: "the model must predict
 turns"): for constant commands (0.8 m/s, w) held for the 2 s horizon from the same moving state, the
-predicted end point's lateral offset is within 20 % (the issue's target: 15 %, see below) of what the
+predicted end point's lateral offset is within 15 % (the issue's target) of what the
 robot's odometry measured (the source of the position labels; the ground truth differs by the sideslip
 odometry cannot see, about 20 % at 1 rad/s, and is checked more loosely), turns in open space are not
 predicted as collisions, and bumpiness follows the terrain, not the turn."""
@@ -52,9 +52,9 @@ def test_hard_turns_lateral_offset_within_15_percent(concrete_rows):
         # a 1 rad/s arc at 0.8 m/s over 2 s: the unicycle gives 1.13 m sideways, the 6 rad/s^2 ramp takes
         # some off (odometry ~1.0 m), the body's sideslip more (ground truth ~0.8 m)
         assert abs(true_y) > 0.6 and abs(odom_y) > abs(true_y), r
-        # the issue's target is 15 %; the shipped model (6000 steps on 1.1 h of data) predicts +1 rad/s
-        # 19.5 % too far left (1.19 m against 1.00 m; -1 rad/s: within 15 %), so this guards 20 %
-        assert abs(pred_y - odom_y) <= 0.20 * abs(odom_y), r
+        # the issue's target, 15 %; the shipped model (8000 steps on 1.8 h of data) is within 0.7 % (-1 rad/s)
+        # and 1.9 % (+1 rad/s) of odometry
+        assert abs(pred_y - odom_y) <= 0.15 * abs(odom_y), r
         assert abs(pred_y - true_y) <= 0.5 * abs(true_y), r
 
 
