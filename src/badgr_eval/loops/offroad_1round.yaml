@@ -1,0 +1,27 @@
+# The one round that was run (results: ../experiments/results/improve_offroad_round1/): loops/offroad.yaml
+# shortened to 2 x 10 min of collection, 2000 fine-tuning steps, 2 collection runs and 2 episodes side by side.
+#   rosrun badgr_eval improve $(rospack find badgr_eval)/loops/offroad_1round.yaml --data DATASET_DIR --out DIR
+name: offroad_self_improve_1round
+model: ../../badgr_planner/models/default/model.pt
+data: DATASET_DIR                 # replaced by --data
+rounds: 1
+collect:
+  worlds:
+    - {type: offroad_dense, seed: 9, detector: imu}
+    - {type: offroad_dense, seed: 10, detector: imu}
+  sim_time_s: 600                 # per world and round
+  chunk_s: 300                    # 2 chunks per world: one bag each; 1 of the 4 is the round's holdout
+  rtf: 4
+  jobs: 2
+  min_free_gb: 10
+export:
+  settings: export_settings.yaml  # the default model's labels (bumpy_threshold_radps 0.12)
+train:
+  config: ../../badgr_learning/config/default_model.yaml
+  overrides: {steps: 2000}
+  holdout_fraction: 0.25
+evaluate:
+  experiment: ../experiments/offroad.yaml
+  methods: [badgr]
+  metric: success
+  jobs: 2
