@@ -333,6 +333,15 @@ def test_shipped_example_loop_is_valid_with_a_dataset(setup):
     assert cfg["train_config"]["steps"] == 3000 and cfg["export"]["settings"].endswith("export_settings.yaml")
 
 
+def test_shipped_one_round_loop_is_the_one_that_ran(setup):
+    # results/improve_offroad_round1: 2 x 10 min in 5-min chunks, 2000 steps, 2 runs and 2 episodes at a time
+    tmp, _ = setup
+    here = os.path.join(HERE, "..", "..", "loops", "offroad_1round.yaml")
+    cfg = imp.load(here, overrides={"data": str(tmp / "data")})
+    assert cfg["rounds"] == 1 and cfg["collect"]["chunks"] == 2 and cfg["collect"]["jobs"] == 2
+    assert cfg["train_config"]["steps"] == 2000 and cfg["evaluate"]["jobs"] == 2
+
+
 def test_tool_of_a_killed_loop_still_running_is_refused_and_a_killed_parent_stops_its_tool(tmp_path):
     import signal
     import subprocess
