@@ -46,20 +46,22 @@ class ExperimentError(ValueError):
     """An experiment description that cannot be run; str() is one line naming the bad key."""
 
 
-def _err(where, what):
-    raise ExperimentError("%s: %s" % (where, what))
+def _err(where, what, error=ExperimentError):
+    raise error("%s: %s" % (where, what))
 
 
-def _number(where, v, lo=None, hi=None, integer=False, lo_open=False):
+def _number(where, v, lo=None, hi=None, integer=False, lo_open=False, error=ExperimentError):
+    """A finite number (int with integer=True) within [lo, hi] (lo excluded with lo_open), else ``error``
+    (an ExperimentError subclass) naming ``where``. Shared with the improve loop's YAML."""
     if isinstance(v, bool) or not isinstance(v, (int, float)) or \
             (isinstance(v, float) and not math.isfinite(v)):
-        _err(where, "expected a number, got %r" % (v,))
+        _err(where, "expected a number, got %r" % (v,), error)
     if integer and int(v) != v:
-        _err(where, "expected an integer, got %r" % (v,))
+        _err(where, "expected an integer, got %r" % (v,), error)
     if lo is not None and (v < lo or (lo_open and v == lo)):
-        _err(where, "must be %s %g, got %r" % (">" if lo_open else ">=", lo, v))
+        _err(where, "must be %s %g, got %r" % (">" if lo_open else ">=", lo, v), error)
     if hi is not None and v > hi:
-        _err(where, "must be <= %g, got %r" % (hi, v))
+        _err(where, "must be <= %g, got %r" % (hi, v), error)
     return int(v) if integer else float(v)
 
 

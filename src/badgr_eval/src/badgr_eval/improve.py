@@ -45,7 +45,7 @@ import time
 
 import yaml
 
-from badgr_eval.experiment import ExperimentError
+from badgr_eval.experiment import ExperimentError, _number
 
 EXIT_BAD_INPUT = 2
 EXIT_REFUSED = 3
@@ -223,14 +223,7 @@ def _err(where, what):
 
 
 def _num(where, v, lo=None, integer=False, lo_open=False):
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or \
-            (isinstance(v, float) and not math.isfinite(v)):
-        _err(where, "expected a number, got %r" % (v,))
-    if integer and int(v) != v:
-        _err(where, "expected an integer, got %r" % (v,))
-    if lo is not None and (v < lo or (lo_open and v == lo)):
-        _err(where, "must be %s %g, got %r" % (">" if lo_open else ">=", lo, v))
-    return int(v) if integer else float(v)
+    return _number(where, v, lo=lo, integer=integer, lo_open=lo_open, error=LoopError)
 
 
 def _mapping(where, v, allowed):
