@@ -225,6 +225,11 @@ class Supervisor:
         self._wait(lambda: self.last_event_wall is None or time.monotonic() - self.last_event_wall > 1.0,
                    15.0, 'the detectors to go quiet')
         self.stop(recorder)
+        # `rosbag record` (a Python wrapper) can exit on SIGINT before its recorder process has indexed the
+        # bag and renamed OUT.active to OUT: wait for the file (a loaded machine made the read race it).
+        out = self.out if os.path.isabs(self.out) else os.path.join(os.getcwd(), self.out)
+        self._wait(lambda: os.path.exists(out) and not os.path.exists(out + '.active'), 30.0,
+                   'the recorder to close %s' % out)
         return self.finish(None)
 
     def _services(self):
