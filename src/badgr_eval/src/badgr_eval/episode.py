@@ -275,7 +275,7 @@ class Episode:
         rec.update(result)
         rec["wall_time_s"] = round(time.monotonic() - t0, 1)
         rec["wall_guard_s"] = round(guard_s, 1)
-        guard = getattr(self, "rtf_guard", None)
+        guard = self.rtf_guard
         # [sim time, new rtf cap, the planner rate that made it] for every time the cap was lowered
         rec["rtf_changes"] = [list(c) for c in guard.changes] if guard else []
         rec["rtf_final"] = guard.rtf if guard else spec["rtf"]
