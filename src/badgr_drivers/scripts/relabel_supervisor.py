@@ -63,6 +63,7 @@ class Supervisor:
     def __init__(self):
         self.bag = rospy.get_param('~bag', '')
         self.out = rospy.get_param('~out', 'relabelled.bag')
+        self.out_path = self.out if os.path.isabs(self.out) else os.path.join(os.getcwd(), self.out)
         self.compression = rospy.get_param('~compression', '--lz4')
         self.rate = float(rospy.get_param('~rate', 1.0))
         self.no_pub_s = float(rospy.get_param('~no_publisher_timeout_s', 5.0))
@@ -227,7 +228,7 @@ class Supervisor:
         self.stop(recorder)
         # `rosbag record` (a Python wrapper) can exit on SIGINT before its recorder process has indexed the
         # bag and renamed OUT.active to OUT: wait for the file (a loaded machine made the read race it).
-        out = self.out if os.path.isabs(self.out) else os.path.join(os.getcwd(), self.out)
+        out = self.out_path
         self._wait(lambda: os.path.exists(out) and not os.path.exists(out + '.active'), 30.0,
                    'the recorder to close %s' % out)
         return self.finish(None)
@@ -258,7 +259,7 @@ class Supervisor:
             for topic, n in counts.items():
                 if n == 0:
                     self.errors.append('no fresh %s at all: see the warnings above' % topic)
-            out = self.out if os.path.isabs(self.out) else os.path.join(os.getcwd(), self.out)
+            out = self.out_path
             try:
                 with rosbag.Bag(out) as b:
                     info = b.get_type_and_topic_info().topics
