@@ -1,9 +1,9 @@
-# Collection plan of the sim model (src/badgr_planner/models/default): 32 worlds (urban, offroad and
+# Collection plan of the sim model (src/badgr_planner/models/default): 44 worlds (urban, offroad and
 # offroad_dense), 5 min of sim time each
-# (2.7 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
+# (3.7 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
 #   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
 #       --data-dir DATA/collect --jobs 2
-# Training world seeds are 1-14 (urban), 1-6 (offroad) and 1-8 (offroad_dense); the experiments (src/badgr_eval/experiments) use seeds >= 100.
+# Training world seeds are 1-26 (urban), 1-6 (offroad) and 1-8 (offroad_dense); the experiments (src/badgr_eval/experiments) use seeds >= 100.
 # Urban with the LIDAR collision detector, off-road with the IMU detector (the paper's choices: the LIDAR
 # detector would label tall grass as an obstacle).
 rtf: 4
@@ -36,3 +36,15 @@ runs:
   - {name: offroad_dense_s8, world: offroad_dense, seed: 8, detector: imu, duration: 300}
   - {name: urban_s13, world: urban, seed: 13, detector: lidar, duration: 300}
   - {name: urban_s14, world: urban, seed: 14, detector: lidar, duration: 300}
+  - {name: urban_s15, world: urban, seed: 15, detector: lidar, duration: 300}
+  - {name: urban_s16, world: urban, seed: 16, detector: lidar, duration: 300}
+  - {name: urban_s17, world: urban, seed: 17, detector: lidar, duration: 300}
+  - {name: urban_s18, world: urban, seed: 18, detector: lidar, duration: 300}
+  - {name: urban_s19, world: urban, seed: 19, detector: lidar, duration: 300}
+  - {name: urban_s20, world: urban, seed: 20, detector: lidar, duration: 300}
+  - {name: urban_s21, world: urban, seed: 21, detector: lidar, duration: 300}
+  - {name: urban_s22, world: urban, seed: 22, detector: lidar, duration: 300}
+  - {name: urban_s23, world: urban, seed: 23, detector: lidar, duration: 300}
+  - {name: urban_s24, world: urban, seed: 24, detector: lidar, duration: 300}
+  - {name: urban_s25, world: urban, seed: 25, detector: lidar, duration: 300}
+  - {name: urban_s26, world: urban, seed: 26, detector: lidar, duration: 300}
