@@ -10,7 +10,8 @@ precision and recall with event_matching (definitions in README.md, "Evaluation"
   a detection matches within [start - 1.0 s, end + 1.0 s] (the LIDAR fires before contact).
 - IMU: ground truth = "blocked" episodes: commanded |v| >= 0.2 m/s while the true speed is below
   0.1 m/s for >= 0.3 s (gaps <= 0.5 s merged), or flipped; a detection matches within [start - 0.5 s,
-  end + 1.0 s].
+  end + 1.0 s]. Recall is over those episodes; for precision a detection during a true contact
+  episode (any command) also counts as matched.
 - Bumpiness: per message: ground truth bumpy = terrain GRASS; scored only while driving (true speed
   > 0.5 m/s over the window), off contact, and with one terrain class over the last 1 s.
 
@@ -152,7 +153,11 @@ class BagTest(unittest.TestCase):
         flipped = em.episodes([(t, m.flipped) for t, m in gt], merge_gap_s=0.5)
         imu_truth = sorted(blocked + flipped)
         imu_ep = em.episodes([(t, m.collision) for t, m in imu_s], merge_gap_s=0.3)
-        p, r, md, mt = em.match(imu_ep, imu_truth, before_s=0.5, after_s=1.0)
+        _, r, _, mt = em.match(imu_ep, imu_truth, before_s=0.5, after_s=1.0)
+        # Precision: a detection during a true body contact is no false alarm even when the robot was not
+        # commanded to move (a stop sent just before a wall: the detector fires only if the stop reaches
+        # it after the impact, which depends on delivery order under load; neither outcome is wrong).
+        p, _, md, _ = em.match(imu_ep, sorted(imu_truth + contact), before_s=0.5, after_s=1.0)
         report['imu'] = {'precision': p, 'recall': r, 'detected': len(imu_ep), 'truth': len(imu_truth),
                          'matched_detected': md, 'matched_truth': mt,
                          'kinds': sorted({int(m.kind) for _, m in imu_s if m.collision}),
