@@ -1,6 +1,6 @@
 # Urban experiment of the paper (Sec. V-B, Table I): 5 start locations x 3 runs
 # (the paper: 5 x 5; `runs: 5` gives that) for BADGR, BADGR without the bumpiness cost,
-# the LIDAR policy and the naive policy. World seed 101 (training worlds use seeds 1-6).
+# the LIDAR policy and the naive policy. World seed 101 (no training world uses a seed >= 100).
 # Pairs from `rosrun badgr_eval pairs --world urban --seed 101 -n 5` (each: a paved route and a shorter
 # straight line across grass, the first 4 m ahead of each start clear). Run: rosrun badgr_eval run experiments/urban.yaml --out DIR
 name: urban
@@ -22,4 +22,5 @@ methods:
   - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
   - {name: badgr_no_bumpy, policy: badgr, rtf: 1, planner: {alpha_bumpy: 0.0}}
   - {name: lidar, policy: lidar}
+  - {name: lidar_sweep_0.05, policy: lidar, planner: {recovery_margin_m: 0.05}}  # recovery sweep clearance 0.05 m (default 0.1)
   - {name: naive, policy: naive}
