@@ -1,9 +1,9 @@
-# Collection plan of the sim model (src/badgr_planner/models/default): 64 worlds (urban, offroad and
+# Collection plan of the sim model (src/badgr_planner/models/default): 56 worlds (urban, offroad and
 # offroad_dense), 5 min of sim time each
-# (5.3 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
+# (4.7 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
 #   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
 #       --data-dir DATA/collect --jobs 2
-# Training world seeds are 1-44 (urban), 1-6 (offroad) and 1-8, 11-16 (offroad_dense; 9-10 are the
+# Training world seeds are 1-40 (urban), 1-6 (offroad) and 1-8, 11-12 (offroad_dense; 9-10 are the
 # improve loop's target, loops/offroad.yaml); the experiments (src/badgr_eval/experiments) use seeds >= 100.
 # Urban with the LIDAR collision detector, off-road with the IMU detector (the paper's choices: the LIDAR
 # detector would label tall grass as an obstacle).
@@ -58,18 +58,10 @@ runs:
   - {name: urban_s31, world: urban, seed: 31, detector: lidar, duration: 300}
   - {name: urban_s32, world: urban, seed: 32, detector: lidar, duration: 300}
   - {name: urban_s33, world: urban, seed: 33, detector: lidar, duration: 300}
-  - {name: offroad_dense_s13, world: offroad_dense, seed: 13, detector: imu, duration: 300}
   - {name: urban_s34, world: urban, seed: 34, detector: lidar, duration: 300}
   - {name: urban_s35, world: urban, seed: 35, detector: lidar, duration: 300}
   - {name: urban_s36, world: urban, seed: 36, detector: lidar, duration: 300}
-  - {name: offroad_dense_s14, world: offroad_dense, seed: 14, detector: imu, duration: 300}
   - {name: urban_s37, world: urban, seed: 37, detector: lidar, duration: 300}
   - {name: urban_s38, world: urban, seed: 38, detector: lidar, duration: 300}
   - {name: urban_s39, world: urban, seed: 39, detector: lidar, duration: 300}
-  - {name: offroad_dense_s15, world: offroad_dense, seed: 15, detector: imu, duration: 300}
   - {name: urban_s40, world: urban, seed: 40, detector: lidar, duration: 300}
-  - {name: urban_s41, world: urban, seed: 41, detector: lidar, duration: 300}
-  - {name: urban_s42, world: urban, seed: 42, detector: lidar, duration: 300}
-  - {name: offroad_dense_s16, world: offroad_dense, seed: 16, detector: imu, duration: 300}
-  - {name: urban_s43, world: urban, seed: 43, detector: lidar, duration: 300}
-  - {name: urban_s44, world: urban, seed: 44, detector: lidar, duration: 300}
