@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
+  badgr_drivers
   badgr_msgs
   cv_bridge
   dynamic_reconfigure
@@ -45,7 +46,7 @@ generate_dynamic_reconfigure_options(cfg/Planner.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_torch
-  CATKIN_DEPENDS badgr_msgs cv_bridge dynamic_reconfigure geometry_msgs nav_msgs nodelet roscpp sensor_msgs
+  CATKIN_DEPENDS badgr_drivers badgr_msgs cv_bridge dynamic_reconfigure geometry_msgs nav_msgs nodelet roscpp sensor_msgs
     visualization_msgs
   DEPENDS EIGEN3
 )

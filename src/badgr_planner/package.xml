@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <!-- Eigen (libeigen3-dev), GeographicLib (libgeographiclib-dev) and LibTorch (the venv's torch wheel)
        are installed by scripts/install; Debian's rosdep map has no keys for them. -->
+  <depend>badgr_drivers</depend>       <!-- ros_util.hpp: the strict parameter loader both C++ shells use -->
   <depend>badgr_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>dynamic_reconfigure</depend>

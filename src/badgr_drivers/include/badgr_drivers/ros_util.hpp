@@ -66,7 +66,7 @@ inline void loadParam<double>(const ros::NodeHandle& pnh, const std::string& nam
     throw std::invalid_argument("parameter " + pnh.resolveName(name) + " is not a number");
 }
 
-/** @brief Topic name from the private parameter name (the robot profile's topics/*), or the default. */
+/** @brief Topic name from the private parameter name (the robot profile's topics/NAME), or the default. */
 inline std::string topicParam(const ros::NodeHandle& pnh, const std::string& name,
                               const std::string& fallback) {
   std::string t = fallback;

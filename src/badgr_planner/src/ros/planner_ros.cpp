@@ -2,6 +2,7 @@
 
 #include "badgr_planner/torch_model.hpp"
 
+#include <badgr_drivers/ros_util.hpp>
 #include <badgr_msgs/Plan.h>
 #include <boost/make_shared.hpp>
 #include <geometry_msgs/Twist.h>
@@ -15,10 +16,11 @@
 
 namespace badgr_planner {
 namespace {
+// Strict: a parameter set with the wrong type is an error, never silently the default.
 template <typename T>
 T param(const ros::NodeHandle& pnh, const std::string& name, const T& def) {
   T v = def;
-  pnh.param<T>(name, v, def);
+  badgr_drivers::loadParam(pnh, name, &v);
   return v;
 }
 

@@ -64,6 +64,13 @@ class PlannerRefuses(unittest.TestCase):
         rc, out = self.run_planner('_policy:=lidar', '_goal:=91,0')
         self.assertEqual(rc, 1, out)
         self.assertIn('latitude outside', out)
+        # a wrong type is refused, not silently replaced by the default
+        rc, out = self.run_planner('_policy:=lidar', '_gamma:=fifty')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('gamma is not a number', out)
+        rc, out = self.run_planner('_policy:=lidar', '_num_samples:=many')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('num_samples has the wrong type', out)
 
     def test_zz_no_command_was_published(self):
         self.assertEqual(self.cmds, [])
