@@ -22,6 +22,9 @@
   <arg name="planner_config" default="$(find badgr_planner)/config/planner.yaml" doc="planner parameters (YAML)"/>
   <arg name="planner_override" default="" doc="optional YAML loaded after planner_config"/>
   <arg name="output" default="screen" doc="screen | log: where the planner prints"/>
+  <arg name="record" default="" doc="optional bag path: rosbag record record_topics for the whole run (closed on shutdown)"/>
+  <arg name="record_topics" default="camera/image_raw camera/camera_info planner/plan odometry/filtered"
+       doc="topics of record (what badgr_eval plan_frames needs, plus odometry); a real robot's names if remapped"/>
 
   <arg name="_check_robot" value="$(eval robot in ('sim', 'jackal') or ERROR_robot_must_be_sim_or_jackal)"/>
   <arg name="_sim" value="$(eval robot == 'sim')"/>
@@ -59,4 +62,7 @@
     <arg name="profile" value="$(find badgr)/config/$(arg robot).yaml"/>
     <arg name="output" value="$(arg output)"/>
   </include>
+
+  <node if="$(eval record != '')" pkg="rosbag" type="record" name="run_recorder"
+        args="--lz4 -O $(arg record) $(arg record_topics)"/>
 </launch>

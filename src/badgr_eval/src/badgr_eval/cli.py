@@ -22,6 +22,8 @@ def run_main(argv=None):
                     "others' records are kept; the summary covers every record in DIR)")
     ap.add_argument("--keep-logs", action="store_true", help="keep every episode's ROS logs (default: only "
                     "those of episodes ending in error)")
+    ap.add_argument("--bags", action="store_true", help="record each episode's camera, planner/plan and "
+                    "odometry into DIR/bags/<episode>.bag (for `plan_frames`, the paper's Fig. 10)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     ap.add_argument("--no-summary", action="store_true", help="do not write the summary at the end")
     ap.add_argument("--check", action="store_true", help="validate the experiment, list its episodes, exit")
@@ -43,7 +45,7 @@ def run_main(argv=None):
         from badgr_eval import runner
         records, skipped = runner.run_experiment(args.experiment, args.out, jobs=args.jobs, shard=shard,
                                                  methods=methods, progress=not args.no_progress,
-                                                 keep_logs=args.keep_logs,
+                                                 keep_logs=args.keep_logs, bags=args.bags,
                                                  summarize=not args.no_summary)
     except X.ExperimentError as e:
         print("badgr_eval run: error: %s" % e, file=sys.stderr)

@@ -156,6 +156,18 @@ class Episode:
             parts.append("last error: " + errs[-1])
         return "; ".join(parts)
 
+    def _wait_for_error_lines(self, timeout_s=10.0):
+        """After a death: wait until an ERROR/FATAL line has reached /rosout or a log file (a loaded machine
+        writes the dying node's last lines late), at most timeout_s (a node may die without a word)."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            with self.lock:
+                if self.errors:
+                    return
+            if self._log_errors():
+                return
+            time.sleep(0.2)
+
     def _log_errors(self):
         """'FATAL ...' / 'ERROR ...' lines of roslaunch's output and the nodes' logs (each file in order)."""
         paths = [self.launch_log]
@@ -243,13 +255,14 @@ class Episode:
                     break
             now = time.monotonic()
             if self.launch.poll() is not None:
+                self._wait_for_error_lines()
                 with self.lock:
                     mon.fail(self._failure_reason())
                 break
             if now >= next_died_check:
                 died = self._died()
                 if died:
-                    time.sleep(0.5)     # the dying node's last /rosout lines
+                    self._wait_for_error_lines()
                     with self.lock:
                         mon.fail(self._failure_reason(died))
                     break

@@ -49,7 +49,8 @@ def prepare(exp, out_dir, exp_path=None):
     return files
 
 
-def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False):
+def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, bags=False):
+    """The worker's SPEC of one episode; with ``bags`` navigate.launch records DIR/bags/<episode>.bag."""
     from badgr_sim.geo import LocalTangentPlane
     method = next(m for m in exp["methods"] if m["name"] == ep["method"])
     world = next(w for w in exp["worlds"] if w["name"] == ep["world"])
@@ -59,6 +60,10 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False):
     os.makedirs(work)
     launch_args = {k: v for k, v in method["planner"].items() if k in X.PLANNER_LAUNCH_ARGS}
     override = {k: v for k, v in method["planner"].items() if k not in X.PLANNER_LAUNCH_ARGS}
+    if bags:
+        bag_dir = os.path.abspath(os.path.join(out_dir, "bags"))
+        os.makedirs(bag_dir, exist_ok=True)
+        launch_args["record"] = os.path.join(bag_dir, ep["id"] + ".bag")
     override_file = None
     if override:
         override_file = os.path.join(work, "planner_override.yaml")
@@ -185,7 +190,7 @@ class Runner:
 
 
 def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True,
-                   methods=None):
+                   methods=None, bags=False):
     """Run (or resume) the experiment's episodes of this shard (and of ``methods``, a list of method names,
     or all); returns (records run now, skipped count)."""
     sim = X.sim_settings()
@@ -202,7 +207,7 @@ def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_lo
              exp["rtf"], out_dir), file=sys.stderr)
     runner = Runner(jobs)
     runner.install_signals()
-    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs) for e in todo]
+    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags) for e in todo]
     records = runner.run(specs, progress=progress)
     runner.cleanup()
     if summarize:

@@ -399,6 +399,9 @@ def test_launch_args_and_override_file_of_a_method(tmp_path):
     assert "goal:=37.915021000,-122.334370767" in cmd
     over = [c for c in cmd if c.startswith("planner_override:=")][0].split(":=", 1)[1]
     assert yaml.safe_load(open(over)) == {"gamma": 7.0}
+    assert not [c for c in cmd if c.startswith("record:=")]                 # no bag unless asked
+    spec = runner.build_spec(exp, ep, str(tmp_path), files, "tok", SIM, bags=True)
+    assert "record:=%s" % (tmp_path / "bags" / (ep["id"] + ".bag")) in launch_command(spec, 23456)
 
 
 def test_error_reason_names_the_dead_process_and_the_first_fatal_line(tmp_path):

@@ -64,7 +64,8 @@ def runs(tmp_path_factory):
         path = root / ("%s.yaml" % outcome)
         path.write_text(text)
         d = root / ("out_%s" % outcome)
-        records, skipped = runner.run_experiment(str(path), str(d), progress=False)
+        # the goal episode also records its bag (run --bags)
+        records, skipped = runner.run_experiment(str(path), str(d), progress=False, bags=outcome == "goal")
         assert skipped == 0 and len(records) == 1
         out[outcome] = (str(path), str(d), records[0])
     yield out
@@ -106,6 +107,24 @@ def test_goal_episode(runs):
     assert not os.path.exists(os.path.join(d, "work", r["episode"]))    # logs of a clean episode removed
 
 
+def test_goal_episode_bag(runs):
+    """run --bags: navigate.launch's recorder closed DIR/bags/<episode>.bag with the camera, the plans and
+    odometry of the whole run (what plan_frames reads)."""
+    import rosbag
+    _, d, r = runs["goal"]
+    path = os.path.join(d, "bags", r["episode"] + ".bag")
+    assert os.path.isfile(path) and not os.path.exists(path + ".active")
+    with rosbag.Bag(path) as bag:
+        topics = bag.get_type_and_topic_info().topics
+        counts = {t.lstrip("/"): topics[t].message_count for t in topics}
+        start, end = bag.get_start_time(), bag.get_end_time()
+    assert set(counts) == {"camera/image_raw", "camera/camera_info", "planner/plan", "odometry/filtered"}
+    # the whole run: one plan per control step (4 Hz) over the episode's sim time, give or take start-up
+    assert counts["planner/plan"] >= 0.5 * r["planning_steps"]
+    assert end - start >= 0.5 * r["time_to_goal_s"]
+    assert counts["camera/image_raw"] == counts["camera/camera_info"] > 0
+
+
 def test_collision_episode(runs):
     _, d, r = runs["collision"]
     assert r["outcome"] == "collision", r["reason"]
@@ -125,8 +144,8 @@ def test_trapped_episode(runs):
 
 def test_error_episode(runs):
     _, d, r = runs["error"]
-    assert r["outcome"] == "error"
-    assert "no_such_dir/model.pt" in r["reason"] and "planner" in r["reason"]
+    assert r["outcome"] == "error", r
+    assert "no_such_dir/model.pt" in r["reason"] and "planner" in r["reason"], r["reason"]
     assert os.path.isfile(os.path.join(r["logs"], "launch.log"))        # kept for an error
     s = json.load(open(os.path.join(d, "summary.json")))
     assert s["methods"]["broken"]["error"] == 1 and s["errors"][0]["episode"] == r["episode"]
