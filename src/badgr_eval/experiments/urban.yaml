@@ -22,5 +22,4 @@ methods:
   - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
   - {name: badgr_no_bumpy, policy: badgr, rtf: 1, planner: {alpha_bumpy: 0.0}}
   - {name: lidar, policy: lidar}
-  - {name: lidar_sweep_0.05, policy: lidar, planner: {recovery_margin_m: 0.05}}  # recovery sweep clearance 0.05 m (default 0.1)
   - {name: naive, policy: naive}

@@ -75,6 +75,46 @@ TEST(LidarModel, SideClearance) {
   EXPECT_TRUE(m.footprintHits(0, 0, static_cast<float>(M_PI / 2), out));
 }
 
+TEST(LidarModel, InsideTheMarginOnlyComingCloserCollides) {
+  // A wall along the robot's left side at y = 0.315 m (x -1 .. 3): 0.1 m from the bare footprint (half
+  // width 0.215), inside the default 0.2 m margin, so the inflated box holds it at every pose and every
+  // sample would collide. Inside the margin a step collides only if the bare footprint comes closer than
+  // 0.1 - 0.01 (tolerance) = 0.09 m to a point.
+  bp::LidarModel m(bp::LidarModelSettings{});
+  bp::Observation obs;
+  for (int i = 0; i <= 80; ++i) obs.scan_points.emplace_back(-1.0f + 0.05f * i, 0.315f);
+  const float w[4] = {0.0f, 1.0f, -1.0f, -0.2f};
+  bp::ActionBatch a(4, 8 * 2);
+  for (int n = 0; n < 4; ++n)
+    for (int h = 0; h < 8; ++h) {
+      a(n, 2 * h) = 0.8f;
+      a(n, 2 * h + 1) = w[n];
+    }
+  bp::Predictions out;
+  m.predict(obs, a, out);
+  EXPECT_NEAR(m.clearance(), 0.1, 1e-6);
+  // Straight along the wall: the side stays 0.1 m from it (ahead, the wall points are >= 0.1 m from the
+  // front-left corner): free.
+  for (int h = 0; h < 8; ++h) EXPECT_EQ(out.collision(0, h), 0.0f) << h;
+  // Left at 1 rad/s: after step 0 (midpoint heading 0.125: y = 0.2 sin 0.125 = 0.0249, yaw 0.25) the
+  // front-left corner is at y = 0.0249 + 0.255 sin 0.25 + 0.215 cos 0.25 = 0.296: 0.019 m from the wall.
+  EXPECT_EQ(out.collision(1, 0), 1.0f);
+  // Right at 1 rad/s: the rear-left corner swings out: y = -0.0249 + 0.255 sin 0.25 + 0.215 cos 0.25 =
+  // 0.246, 0.069 m from the wall (< 0.09).
+  EXPECT_EQ(out.collision(2, 0), 1.0f);
+  // Gently right (0.2 rad/s): rear-left corner at y = -0.005 + 0.255 sin 0.05 + 0.215 cos 0.05 = 0.222
+  // (0.093 m) after step 0, and the robot drifts away after that: free.
+  for (int h = 0; h < 8; ++h) EXPECT_EQ(out.collision(3, h), 0.0f) << h;
+  // Outside the margin the inflated box rule applies as before (the wall 0.5 m from the side: clear).
+  bp::Observation far;
+  for (int i = 0; i <= 80; ++i) far.scan_points.emplace_back(-1.0f + 0.05f * i, 0.715f);
+  m.predict(far, a, out);
+  EXPECT_NEAR(m.clearance(), 0.5, 1e-6);
+  for (int h = 0; h < 8; ++h) EXPECT_EQ(out.collision(0, h), 0.0f) << h;
+  // left at 1 rad/s reaches the inflated box (side + 0.2 m) of the wall within the horizon
+  EXPECT_EQ(out.collision(1, 7), 1.0f);
+}
+
 TEST(LidarModel, EmptyScanNeverCollides) {
   bp::LidarModel m(bp::LidarModelSettings{});
   bp::Observation obs;

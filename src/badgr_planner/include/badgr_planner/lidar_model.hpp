@@ -1,6 +1,10 @@
 /**
  * @brief The paper's LIDAR baseline as an EventModel: roll out unicycle kinematics with dt, a step
  * collides when the (inflated) robot footprint contains a point of the latest scan; no bumpiness.
+ * A robot already closer than the margin to something (it stopped or was pushed there) would see every
+ * sample collide and could never leave: then a step collides only if it brings the bare footprint closer
+ * to a scan point than the robot's current clearance (driving along or away from a wall is free, turning
+ * into it is not).
  */
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_LIDAR_MODEL_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_LIDAR_MODEL_HPP_
@@ -9,12 +13,22 @@
 
 namespace badgr_planner {
 
+struct LidarModelSettings;
+
+/// Signed distance [m] of point q (base_link frame) from the bare (un-inflated) footprint of a robot at
+/// pose (x, y, yaw): > 0 outside, < 0 inside (minus the depth to the nearest edge), 0 on the edge.
+double footprintSignedDistance(const LidarModelSettings& fp, const Eigen::Vector2f& q, double x, double y,
+                               double yaw);
+
 struct LidarModelSettings {
   double dt_s = 0.25;                ///< step length [s]
   double footprint_length_m = 0.51;  ///< robot length along x (Jackal 0.508 m) [m]
   double footprint_width_m = 0.43;   ///< robot width along y (Jackal 0.430 m) [m]
   double footprint_margin_m = 0.2;   ///< inflation on every side [m] (= the LIDAR detector's trip distance)
   double base_offset_x_m = 0.0;      ///< footprint centre ahead of base_link [m]
+  /// Inside the margin, a step collides if it comes this much closer than the current clearance [m]
+  /// (scan noise tolerance).
+  double closer_tolerance_m = 0.01;
   void validate() const;
 };
 
@@ -35,11 +49,17 @@ class LidarModel : public EventModel {
   static void rollout(const ActionBatch& actions, double dt_s, RowMatrixXf& position, RowMatrixXf& yaw);
   /// True if any point lies inside the inflated footprint at pose (x, y, yaw).
   bool footprintHits(float x, float y, float yaw, const std::vector<Eigen::Vector2f>& points) const;
+  /// The robot's clearance at the last predict(): the least signed distance of a scan point from the bare
+  /// footprint at the current pose (+inf without points) [m].
+  double clearance() const { return clearance_; }
 
  private:
+  bool closerThan(float x, float y, float yaw, double limit_m) const;
+
   LidarModelSettings settings_;
   RowMatrixXf yaw_;
   std::vector<Eigen::Vector2f> near_;
+  double clearance_ = 0.0;
 };
 
 /**

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace badgr_planner {
@@ -14,6 +15,18 @@ void LidarModelSettings::validate() const {
     throw std::invalid_argument("lidar model: footprint_margin_m must be >= 0");
   if (!std::isfinite(base_offset_x_m))
     throw std::invalid_argument("lidar model: base_offset_x_m must be finite");
+  if (!(closer_tolerance_m >= 0.0) || !std::isfinite(closer_tolerance_m))
+    throw std::invalid_argument("lidar model: closer_tolerance_m must be finite and >= 0");
+}
+
+double footprintSignedDistance(const LidarModelSettings& fp, const Eigen::Vector2f& q, double x, double y,
+                               double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double dx = q.x() - x - c * fp.base_offset_x_m, dy = q.y() - y - s * fp.base_offset_x_m;
+  const double u = std::fabs(c * dx + s * dy) - 0.5 * fp.footprint_length_m;
+  const double v = std::fabs(-s * dx + c * dy) - 0.5 * fp.footprint_width_m;
+  if (u <= 0.0 && v <= 0.0) return std::max(u, v);  // inside: minus the depth to the nearest edge
+  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
 }
 
 LidarModel::LidarModel(const LidarModelSettings& settings) : settings_(settings) {
@@ -74,17 +87,31 @@ void LidarModel::predict(const Observation& obs, const ActionBatch& actions, Pre
   const double hw = 0.5 * settings_.footprint_width_m + settings_.footprint_margin_m;
   const float radius = reach + static_cast<float>(std::hypot(hl, hw) + std::fabs(settings_.base_offset_x_m));
   near_.clear();
-  for (const auto& q : obs.scan_points)
-    if (std::isfinite(q.x()) && std::isfinite(q.y()) && q.norm() <= radius) near_.push_back(q);
+  clearance_ = std::numeric_limits<double>::infinity();
+  for (const auto& q : obs.scan_points) {
+    if (!std::isfinite(q.x()) || !std::isfinite(q.y()) || q.norm() > radius) continue;
+    near_.push_back(q);
+    clearance_ = std::min(clearance_, footprintSignedDistance(settings_, q, 0.0, 0.0, 0.0));
+  }
+  // Already inside the margin: a step collides only if it comes closer than the robot is now.
+  const bool inside = clearance_ < settings_.footprint_margin_m;
+  const double limit = clearance_ - settings_.closer_tolerance_m;
   for (int n = 0; n < N; ++n) {
     float collided = 0.0f;
     for (int h = 0; h < H; ++h) {
-      if (collided == 0.0f && !near_.empty() &&
-          footprintHits(out.position(n, 2 * h), out.position(n, 2 * h + 1), yaw_(n, h), near_))
-        collided = 1.0f;
+      if (collided == 0.0f && !near_.empty()) {
+        const float x = out.position(n, 2 * h), y = out.position(n, 2 * h + 1), th = yaw_(n, h);
+        if (inside ? closerThan(x, y, th, limit) : footprintHits(x, y, th, near_)) collided = 1.0f;
+      }
       out.collision(n, h) = collided;
     }
   }
+}
+
+bool LidarModel::closerThan(float x, float y, float yaw, double limit_m) const {
+  for (const auto& q : near_)
+    if (footprintSignedDistance(settings_, q, x, y, yaw) < limit_m) return true;
+  return false;
 }
 
 Eigen::Vector2f NaivePolicy::action(const Eigen::Vector2f& goal) const {

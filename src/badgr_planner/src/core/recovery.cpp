@@ -17,12 +17,7 @@ RotationSweep::RotationSweep(const LidarModelSettings& footprint, double margin_
 }
 
 double RotationSweep::signedDistance(const Eigen::Vector2f& q, double yaw) const {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  const double dx = q.x() - c * fp_.base_offset_x_m, dy = q.y() - s * fp_.base_offset_x_m;
-  const double u = std::fabs(c * dx + s * dy) - 0.5 * fp_.footprint_length_m;
-  const double v = std::fabs(-s * dx + c * dy) - 0.5 * fp_.footprint_width_m;
-  if (u <= 0.0 && v <= 0.0) return std::max(u, v);  // inside: minus the depth to the nearest edge
-  return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+  return footprintSignedDistance(fp_, q, 0.0, 0.0, yaw);
 }
 
 bool RotationSweep::blocked(double rotation_rad, const std::vector<Eigen::Vector2f>& points,
