@@ -7,8 +7,10 @@ import shutil
 
 import pytest
 
-pytestmark = pytest.mark.skipif(shutil.which("roslaunch") is None or not os.environ.get("ROS_PACKAGE_PATH"),
-                                reason="needs the built workspace (source scripts/env.sh)")
+# slow: roslaunch of the whole stack (a ROS master per episode); left out of `make test-fast`.
+pytestmark = [pytest.mark.slow,
+              pytest.mark.skipif(shutil.which("roslaunch") is None or not os.environ.get("ROS_PACKAGE_PATH"),
+                                 reason="needs the built workspace (source scripts/env.sh)")]
 
 EXPERIMENTS = {
     # naive policy, straight 6 m east on empty concrete: the planner reports the goal

@@ -12,8 +12,10 @@ import sys
 
 import pytest
 
-pytestmark = pytest.mark.skipif(shutil.which("roslaunch") is None or not os.environ.get("ROS_PACKAGE_PATH"),
-                                reason="needs the built workspace (source scripts/env.sh)")
+# slow: roslaunch of the whole stack (a ROS master per episode); left out of `make test-fast`.
+pytestmark = [pytest.mark.slow,
+              pytest.mark.skipif(shutil.which("roslaunch") is None or not os.environ.get("ROS_PACKAGE_PATH"),
+                                 reason="needs the built workspace (source scripts/env.sh)")]
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LEARNING_SRC = os.path.join(HERE, "..", "..", "..", "badgr_learning", "src")
