@@ -9,6 +9,9 @@ import os
 
 import pytest
 
+# slow: renders simulator frames and drives arcs in it (about a minute); left out of `make test-fast`.
+pytestmark = pytest.mark.slow
+
 torch = pytest.importorskip('torch')
 rospkg = pytest.importorskip('rospkg')
 
