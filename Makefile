@@ -1,6 +1,6 @@
 # BADGR stack. Every target does its own set-up (idempotent, seconds when already done).
 #   make test      set up, build, run every test tier, print "N passed, N failed"
-#   make test-fast set up, build, then the edit loop's tests: core gtests, pytest (no `slow`), lint (< 2 min)
+#   make test-fast set up, build, then the edit loop's tests: core gtests, pytest (no `slow`), lint (~2-3 min)
 #   make demo      set up, build, run the simulated navigation demo headless
 #   make bench     set up, build, run every benchmark in bench/ (B=<name> runs bench/<name>.py alone)
 #   make experiments  set up, build, run the committed experiments (E=<name> runs one; JOBS, SHARD passed on)
