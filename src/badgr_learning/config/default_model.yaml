@@ -1,11 +1,11 @@
 # Training config of the shipped default model (src/badgr_planner/models/default/): overrides of
 # config/train.yaml for `rosrun badgr_learning train --data DATASET --out RUN --config THIS_FILE`.
-# Dataset: config/collect_plan_sim.yaml (32 sim worlds, 5 min each: urban seeds 1-14 with the LIDAR
-# detector, offroad seeds 1-6 and offroad_dense seeds 1-8 with the IMU detector), exported with
+# Dataset: config/collect_plan_sim.yaml (56 sim worlds, 5 min each: urban seeds 1-40 with the LIDAR
+# detector, offroad seeds 1-6 and offroad_dense seeds 1-8, 11, 12 with the IMU detector), exported with
 # bumpy_threshold_radps 0.12 (see src/badgr_planner/models/default/README.md).
 threads: 1                   # one torch thread: on the shared 2-core VM two threads ran at 56 windows/s,
                              # one at 120-160 (the experiments ran on the other core)
-steps: 8000                  # optimiser steps (about 10 epochs of the training windows)
+steps: 10000                 # optimiser steps (about 7 epochs of the training windows)
 eval_every: 1000             # holdout evaluation (all holdout windows)
 checkpoint_every: 1000       # checkpoints/last.pt, so a run can be resumed (--resume)
 l2_kernel: 0.0               # no L2: with 1e-2 (the original code's) and Adam, the action path (act1/act2)
