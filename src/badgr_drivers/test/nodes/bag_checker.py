@@ -4,7 +4,8 @@
 The bag is played by `rosbag play --clock --pause` (started by the .test file); this checker waits until
 the detectors are up, unpauses the player, collects events/collision and events/bumpiness until the
 clock reaches the end of the bag, then reads the ground truth from the bag file itself and computes
-precision and recall with event_matching (definitions in README.md, "Evaluation"):
+precision and recall with event_matching (definitions in doc/measurements.md, "Detectors on replayed bags
+vs ground truth"):
 
 - LIDAR: ground truth = sim/ground_truth/state in_contact episodes (gaps <= 0.5 s merged);
   a detection matches within [start - 1.0 s, end + 1.0 s] (the LIDAR fires before contact).

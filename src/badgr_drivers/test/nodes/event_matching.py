@@ -1,6 +1,6 @@
 """Event matching for the bag tests: episodes, tolerance windows, precision and recall (no rospy).
 
-Definitions (README "Evaluation"):
+Definitions (doc/measurements.md, "Detectors on replayed bags vs ground truth"):
 - An episode is a maximal run of true samples; runs closer than merge_gap_s are merged.
 - A detector episode [a, b] matches a ground-truth episode [c, d] if they overlap once the ground-truth
   episode is widened to [c - before_s, d + after_s].

@@ -203,7 +203,7 @@ class RelabelTest(unittest.TestCase):
         with rosbag.Bag(out) as bag:
             bumps = [m for _, m, _ in bag.read_messages(topics=['/events/bumpiness', 'events/bumpiness'])]
         self.assertGreater(len(bumps), 0.9 * 8.3 * self.duration)  # one per IMU sample crossing 1/20 s
-        self.assertTrue(any(m.bumpy for m in bumps))  # thick grass is bumpy in parts (README: 17 %)
+        self.assertTrue(any(m.bumpy for m in bumps))  # thick grass is bumpy in parts (0.17: drivers README)
         self.assertFalse([m for m in events(out) if m.kind == Collision.KIND_FLIP])
 
 
