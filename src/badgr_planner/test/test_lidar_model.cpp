@@ -105,6 +105,15 @@ TEST(LidarModel, InsideTheMarginOnlyComingCloserCollides) {
   // Gently right (0.2 rad/s): rear-left corner at y = -0.005 + 0.255 sin 0.05 + 0.215 cos 0.05 = 0.222
   // (0.093 m) after step 0, and the robot drifts away after that: free.
   for (int h = 0; h < 8; ++h) EXPECT_EQ(out.collision(3, h), 0.0f) << h;
+  // A return inside the body (0.1 m deep: noise, or the robot itself) must not make the model blind to the
+  // rest: the limit never goes below contact, so the point itself (still inside the moved footprint: at
+  // step 0 the footprint centre is at x 0.2, the point 0.055 m inside its rear) collides for every sample,
+  // as it did before the rule; the robot stops instead of driving on.
+  bp::Observation ghost;
+  ghost.scan_points.emplace_back(0.0f, 0.115f);
+  m.predict(ghost, a, out);
+  EXPECT_NEAR(m.clearance(), -0.1, 1e-6);
+  for (int n = 0; n < 4; ++n) EXPECT_EQ(out.collision(n, 0), 1.0f) << n;
   // Outside the margin the inflated box rule applies as before (the wall 0.5 m from the side: clear).
   bp::Observation far;
   for (int i = 0; i <= 80; ++i) far.scan_points.emplace_back(-1.0f + 0.05f * i, 0.715f);

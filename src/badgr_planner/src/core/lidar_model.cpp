@@ -93,9 +93,11 @@ void LidarModel::predict(const Observation& obs, const ActionBatch& actions, Pre
     near_.push_back(q);
     clearance_ = std::min(clearance_, footprintSignedDistance(settings_, q, 0.0, 0.0, 0.0));
   }
-  // Already inside the margin: a step collides only if it comes closer than the robot is now.
+  // Already inside the margin: a step collides only if it comes closer than the robot is now, and never
+  // lets the bare footprint reach a point (a return inside the body, noise or the robot itself, must not
+  // make it blind to the rest).
   const bool inside = clearance_ < settings_.footprint_margin_m;
-  const double limit = clearance_ - settings_.closer_tolerance_m;
+  const double limit = std::max(clearance_ - settings_.closer_tolerance_m, 0.0);
   for (int n = 0; n < N; ++n) {
     float collided = 0.0f;
     for (int h = 0; h < H; ++h) {
