@@ -75,6 +75,7 @@ class Episode:
         self.lock = threading.Lock()
         self.errors = []            # planner / sim ERROR and FATAL lines from /rosout
         self.stopped = False
+        self.death = None           # set when a process death (or the launch's exit) ended the episode
         self.mon = EpisodeMonitor(
             (spec["goal"]["x"], spec["goal"]["y"]), goal_radius_m=spec["goal_radius_m"],
             gps_allowance_m=spec["gps_allowance_m"], sim_time_cap_s=spec["sim_time_cap_s"],
@@ -141,15 +142,18 @@ class Episode:
             return []
         return [(a or b, pid, code) for a, b, pid, code in DIED_RE.findall(text)]
 
-    def _failure_reason(self, died=None):
-        code = self.launch.poll()
+    def _failure_reason(self, died=None, exit_code=True):
+        code = self.launch.poll() if exit_code else None
         parts = ["launch exited (code %s)" % code] if code is not None else []
         died = died or self._died()
         if died:
             parts.append("process died: " + ", ".join("%s (exit %s)" % (n, c) for n, _, c in died))
-        # the cause is usually the first FATAL (else ERROR) line; what failed after it comes later
+        # the cause is usually the first FATAL (else ERROR) line; what failed after it comes later. The
+        # nodelet loader's "Failed to load nodelet" is a consequence: the manager's own line says why.
         errs = list(self.errors) + self._log_errors()
-        first = next((e for e in errs if e.startswith("FATAL")), errs[0] if errs else None)
+        fatal = [e for e in errs if e.startswith("FATAL")]
+        first = next((e for e in fatal if "Failed to load nodelet" not in e),
+                     fatal[0] if fatal else (errs[0] if errs else None))
         if first:
             parts.append("first error: " + first)
         if errs and errs[-1] != first and not errs[-1].endswith(first.split(": ", 1)[-1]):
@@ -258,6 +262,7 @@ class Episode:
                 self._wait_for_error_lines()
                 with self.lock:
                     mon.fail(self._failure_reason())
+                self.death = ()
                 break
             if now >= next_died_check:
                 died = self._died()
@@ -265,6 +270,7 @@ class Episode:
                     self._wait_for_error_lines()
                     with self.lock:
                         mon.fail(self._failure_reason(died))
+                    self.death = died
                     break
                 next_died_check = now + 1.0
             if self.rtf_guard:
@@ -330,6 +336,10 @@ def main(argv=None):
         ep.stop()
         return 130      # no record: a rerun does this episode again
     ep.stop()
+    if rec["outcome"] == "error" and ep.death is not None:
+        # every process has ended now, so its log files are complete (a node's stdout log is flushed at
+        # exit; on a loaded machine the line that names the cause can come after the death is seen)
+        rec["reason"] = ep._failure_reason(ep.death or None, exit_code=not ep.death)
     ok = rec["outcome"] != "error"
     write_json_atomic(spec["record_path"], rec)
     if ok and not spec.get("keep_logs"):

@@ -124,7 +124,10 @@ def test_goal_episode_bag(runs):
     # the whole run: one plan per control step (4 Hz) over the episode's sim time, give or take start-up
     assert counts["planner/plan"] >= 0.5 * r["planning_steps"]
     assert end - start >= 0.5 * r["time_to_goal_s"]
-    assert counts["camera/image_raw"] == counts["camera/camera_info"] > 0
+    # image and camera_info are published in pairs; the recorder may stop between the two of a pair or
+    # subscribe to one a moment before the other
+    assert counts["camera/image_raw"] > 0 and counts["camera/camera_info"] > 0
+    assert abs(counts["camera/image_raw"] - counts["camera/camera_info"]) <= 0.05 * counts["camera/image_raw"]
 
 
 def test_collision_episode(runs):
