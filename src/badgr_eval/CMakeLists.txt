@@ -9,8 +9,8 @@ catkin_package()
 # one needs no change.
 file(GLOB BADGR_EVAL_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
 catkin_install_python(PROGRAMS "${BADGR_EVAL_NODES}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# scripts/experiments is bash (catkin_install_python's devel wrapper would run it with Python).
-install(PROGRAMS scripts/experiments DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# scripts/experiments and scripts/self_improvement are bash (catkin_install_python's devel wrapper would run it with Python).
+install(PROGRAMS scripts/experiments scripts/self_improvement DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY experiments DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch loops DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

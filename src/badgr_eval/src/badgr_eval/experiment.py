@@ -261,7 +261,12 @@ def validate(raw, base_dir=".", default_name="experiment", sim=None, planner=Non
         if model is not None:
             if not isinstance(model, str):
                 _err(where + ".model", "expected a path, got %r" % (model,))
-            model = model if os.path.isabs(model) else os.path.normpath(os.path.join(base_dir, model))
+            # $VAR / ${VAR} name models made outside the repository (experiments/self_improvement/)
+            expanded = os.path.expandvars(model)
+            if "$" in expanded:
+                _err(where + ".model", "%r: environment variable not set" % model)
+            model = expanded if os.path.isabs(expanded) else \
+                os.path.normpath(os.path.join(base_dir, expanded))
         over = m.get("planner", {}) or {}
         if not isinstance(over, dict):
             _err(where + ".planner", "expected a mapping of planner parameters, got %r" % (over,))

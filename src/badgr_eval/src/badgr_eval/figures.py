@@ -1,5 +1,7 @@
 """One figure per world like the paper's Figs. 5 and 7: the map from above, every run's path (one colour per
-start/goal pair), a marker per outcome at the path's end, the goal circles; one panel per method."""
+start/goal pair), a marker per outcome at the path's end, the goal circles; one panel per method. And one
+figure of the methods side by side like the paper's self-improvement figure (Fig. 8): success with its
+Wilson interval and the distance travelled."""
 import os
 
 MARKERS = {"goal": ("o", "success"), "collision": ("X", "collision"), "trapped": ("s", "trapped"),
@@ -73,3 +75,35 @@ def draw_all(records, world_files, out_dir):
         recs = [r for r in records if r["world"] == name]
         out.append(draw_world(world, recs, os.path.join(out_dir, "fig_%s.png" % name)))
     return out
+
+
+def draw_methods(methods, path):
+    """fig_methods.png: per method (summary.aggregate's dicts, in order) the success rate with its Wilson
+    95 % interval, and the mean distance travelled over all runs (+- sample std)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = list(methods)
+    xs = range(len(names))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(max(6.0, 1.6 * len(names) + 2.5), 3.6))
+    rate = [methods[m]["success"] / methods[m]["n"] if methods[m]["n"] else 0.0 for m in names]
+    lo = [r - methods[m]["success_wilson95"][0] for r, m in zip(rate, names)]
+    hi = [methods[m]["success_wilson95"][1] - r for r, m in zip(rate, names)]
+    a.bar(xs, rate, yerr=[lo, hi], capsize=4, color=COLOURS[0])
+    for x, m, r in zip(xs, names, rate):
+        a.text(x, r + 0.02, "%d/%d" % (methods[m]["success"], methods[m]["n"]), ha="center", fontsize=8)
+    a.set_ylim(0, 1.05)
+    a.set_ylabel("reached goal (Wilson 95 %)")
+    dist = [methods[m].get("distance_mean_m") or 0.0 for m in names]
+    err = [methods[m].get("distance_std_m") or 0.0 for m in names]
+    b.bar(xs, dist, yerr=err, capsize=4, color=COLOURS[3])
+    b.set_ylabel("distance travelled, all runs [m]")
+    for ax in (a, b):
+        ax.set_xticks(list(xs))
+        ax.set_xticklabels(names, rotation=20, ha="right", fontsize=8)
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path

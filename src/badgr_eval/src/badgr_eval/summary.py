@@ -76,6 +76,10 @@ def aggregate(records):
     out["bumpiness_mean"], out["bumpiness_std"] = _r(bm, 4), _r(bs, 4)
     tm, ts = mean_std(r.get("time_to_goal_s") for r in ok)
     out["time_to_goal_mean"], out["time_to_goal_std"] = _r(tm, 2), _r(ts, 2)
+    # distance travelled (the ground-truth path) in every run, whatever its end: the paper's measure of a
+    # model that fails (Sec. V-C: "travelled farther before colliding")
+    dm, ds = mean_std(r.get("path_length_m") for r in records)
+    out["distance_mean_m"], out["distance_std_m"] = _r(dm, 2), _r(ds, 2)
     gd, _ = mean_std(r.get("goal_true_distance_m") for r in ok)
     out["goal_true_distance_mean_m"] = _r(gd, 2)
     fr = {}
@@ -122,16 +126,18 @@ def _fmt(v, nd=3, pm=None):
 
 def _table(rows):
     head = ("| method | n | success (Wilson 95 %) | success by ground truth | collision | trapped | timeout "
-            "| error | bumpiness, successful [rad/s] | time to goal [s] | planner rate min/target [Hz] |")
-    lines = [head, "|" + "---|" * 11]
+            "| error | bumpiness, successful [rad/s] | time to goal [s] | planner rate min/target [Hz] "
+            "| distance travelled, all runs [m] |")
+    lines = [head, "|" + "---|" * 12]
     for name, s in rows.items():
         lo, hi = s["success_wilson95"]
         rate = "-" if s["planner_rate_min_hz"] is None else "%.1f / %g" % (s["planner_rate_min_hz"],
                                                                            s["planner_rate_target_hz"] or 0)
-        lines.append("| %s | %d | %d/%d (%.2f-%.2f) | %d/%d | %d | %d | %d | %d | %s | %s | %s |" % (
+        lines.append("| %s | %d | %d/%d (%.2f-%.2f) | %d/%d | %d | %d | %d | %d | %s | %s | %s | %s |" % (
             name, s["n"], s["success"], s["n"], lo, hi, s["success_gt"], s["n"], s["collision"], s["trapped"],
             s["timeout"], s["error"], _fmt(s["bumpiness_mean"], 3, s["bumpiness_std"]),
-            _fmt(s["time_to_goal_mean"], 1, s["time_to_goal_std"]), rate))
+            _fmt(s["time_to_goal_mean"], 1, s["time_to_goal_std"]), rate,
+            _fmt(s.get("distance_mean_m"), 1, s.get("distance_std_m"))))
     return lines
 
 
@@ -142,6 +148,8 @@ def markdown(summ, figures=()):
              "Bumpiness: mean over successful runs of each run's mean events/bumpiness angular_speed_radps "
              "(+- sample std); time to goal likewise." % summ["episodes"], "", "## All worlds", ""]
     lines += _table(summ["methods"])
+    if any(os.path.basename(f) == "fig_methods.png" for f in figures):
+        lines += ["", "![methods](fig_methods.png)"]
     for w, rows in summ["by_world"].items():
         lines += ["", "## %s" % w, ""] + _table(rows)
         for f in figures:
@@ -172,6 +180,8 @@ def write(dirs, out_dir, figures=True):
     if figures and records:
         from badgr_eval import figures as F
         figs = F.draw_all(records, worlds, out_dir)
+        if len(summ["methods"]) > 1:
+            figs.append(F.draw_methods(summ["methods"], os.path.join(out_dir, "fig_methods.png")))
     write_json_atomic(os.path.join(out_dir, "summary.json"), summ)
     md = markdown(summ, figs)
     tmp = os.path.join(out_dir, "summary.md.tmp")

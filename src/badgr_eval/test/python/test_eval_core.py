@@ -1,6 +1,7 @@
 """badgr_eval's ROS-free core: experiment validation, seeds, sharding, outcome classification from
 synthetic ground truth, summary arithmetic, the pair generator."""
 import math
+import os
 
 import pytest
 
@@ -79,6 +80,21 @@ def test_world_yaml_path_is_relative_to_the_experiment_file(tmp_path):
     assert exp["worlds"][0]["name"] == "mywall"
     assert exp["worlds"][0]["source"]["world"] == str(tmp_path / "w" / "mywall.yaml")
     assert exp["methods"][0]["model"] == str(tmp_path / "m" / "model.pt")
+
+
+def test_model_paths_expand_environment_variables(tmp_path, monkeypatch):
+    text = "worlds:\n  - type: wall\n    pairs: [{start: [0, 0, 0], goal: [-4, 0]}]\n" \
+           "methods: [{policy: badgr, model: '${SI_MODELS}/a/model.pt'},\n" \
+           "          {name: b, policy: badgr, model: $SI_REL/m.pt}]\n"
+    (tmp_path / "e.yaml").write_text(text)
+    monkeypatch.setenv("SI_MODELS", "/models")
+    monkeypatch.setenv("SI_REL", "rel")
+    exp = X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
+    # absolute after expansion as given; relative ones against the experiment file, as any path
+    assert [m["model"] for m in exp["methods"]] == ["/models/a/model.pt", str(tmp_path / "rel" / "m.pt")]
+    monkeypatch.delenv("SI_MODELS")
+    with pytest.raises(X.ExperimentError, match=r"methods\[0\].model: .*SI_MODELS.*variable not set"):
+        X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
 
 
 def test_load_prefixes_the_file_name(tmp_path):
@@ -289,15 +305,16 @@ def test_wilson_interval_by_hand():
     assert S.wilson(0, 0) == (0.0, 1.0)
 
 
-def rec(method, outcome, bump=None, ttg=None, gt=True, world="w"):
+def rec(method, outcome, bump=None, ttg=None, gt=True, world="w", path_m=None):
     return {"episode": "%s_%s_%s" % (method, outcome, bump), "method": method, "world": world,
             "outcome": outcome, "bumpiness_mean_radps": bump, "time_to_goal_s": ttg,
-            "success_gt": gt, "experiment": "e"}
+            "success_gt": gt, "experiment": "e", "path_length_m": path_m}
 
 
 def test_summary_counts_and_means_over_successful_runs():
-    recs = [rec("a", "goal", 0.1, 10.0), rec("a", "goal", 0.3, 20.0, gt=False), rec("a", "collision", 0.9),
-            rec("a", "trapped"), rec("a", "timeout"), rec("a", "error"), rec("b", "goal", 0.2, 5.0)]
+    recs = [rec("a", "goal", 0.1, 10.0, path_m=20.0), rec("a", "goal", 0.3, 20.0, gt=False, path_m=22.0),
+            rec("a", "collision", 0.9, path_m=6.0), rec("a", "trapped", path_m=4.0), rec("a", "timeout"),
+            rec("a", "error"), rec("b", "goal", 0.2, 5.0, path_m=21.0)]
     s = S.summarize(recs)
     a = s["methods"]["a"]
     assert {k: a[k] for k in ("n", "success", "collision", "trapped", "timeout", "error", "success_gt")} == \
@@ -307,8 +324,22 @@ def test_summary_counts_and_means_over_successful_runs():
     assert a["time_to_goal_mean"] == pytest.approx(15.0)
     assert s["methods"]["b"]["bumpiness_std"] == 0.0 and s["methods"]["b"]["n"] == 1
     assert list(s["methods"]) == ["a", "b"] and s["errors"][0]["episode"].startswith("a_error")
+    # distance travelled over every run with a path, whatever its end: (20 + 22 + 6 + 4) / 4 = 13, sample
+    # std sqrt((49 + 81 + 49 + 81) / 3) = 9.31
+    assert a["distance_mean_m"] == pytest.approx(13.0)
+    assert a["distance_std_m"] == pytest.approx(9.31, abs=0.01)
     md = S.markdown(s)
-    assert "| a | 6 | 2/6 (0.10-0.70) | 1/6 | 1 | 1 | 1 | 1 | 0.200 +- 0.141 | 15.0 +- 7.1 |" in md
+    row = "| a | 6 | 2/6 (0.10-0.70) | 1/6 | 1 | 1 | 1 | 1 | 0.200 +- 0.141 | 15.0 +- 7.1 | - | 13.0 +- 9.3 |"
+    assert row in md
+
+
+def test_methods_figure(tmp_path):
+    recs = [rec("a", "goal", 0.1, 10.0, path_m=20.0), rec("a", "collision", path_m=6.0),
+            rec("b", "trapped", path_m=3.0)]
+    from badgr_eval import figures as F
+    s = S.summarize(recs)
+    p = F.draw_methods(s["methods"], str(tmp_path / "fig_methods.png"))
+    assert os.path.getsize(p) > 5000 and not os.path.exists(p + ".tmp.png")
 
 
 # -------------------------------------------------------------------------------------------------- pairs

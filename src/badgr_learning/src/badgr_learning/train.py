@@ -53,26 +53,31 @@ DEFAULTS = {
 
 
 def load_config(path=None, overrides=None):
+    """The defaults updated by the YAML file(s) at `path` (one path or a list, later files win) and then by
+    `overrides`."""
     cfg = copy.deepcopy(DEFAULTS)
-    upd = {}
-    if path:
+    layers = []
+    paths = [path] if isinstance(path, str) else list(path or [])
+    for p in paths:
         import yaml
-        with open(path) as f:
+        with open(p) as f:
             upd = yaml.safe_load(f) or {}
         if not isinstance(upd, dict):
-            raise ValueError('%s: a config must be a mapping' % path)
-    upd.update(overrides or {})
-    unknown = set(upd) - set(DEFAULTS)
-    if unknown:
-        raise ValueError('unknown config keys: %s' % sorted(unknown))
-    for k, v in upd.items():
-        if k == 'loss_weights':
-            bad = set(v) - set(DEFAULTS['loss_weights'])
-            if bad:
-                raise ValueError('unknown loss weights: %s' % sorted(bad))
-            cfg[k].update(v)
-        else:
-            cfg[k] = v
+            raise ValueError('%s: a config must be a mapping' % p)
+        layers.append(upd)
+    layers.append(overrides or {})
+    for upd in layers:
+        unknown = set(upd) - set(DEFAULTS)
+        if unknown:
+            raise ValueError('unknown config keys: %s' % sorted(unknown))
+        for k, v in upd.items():
+            if k == 'loss_weights':
+                bad = set(v) - set(DEFAULTS['loss_weights'])
+                if bad:
+                    raise ValueError('unknown loss weights: %s' % sorted(bad))
+                cfg[k].update(v)
+            else:
+                cfg[k] = v
     if cfg['batch_size'] < 1 or cfg['steps'] < 0 or cfg['horizon'] < 1 or not cfg['lr'] > 0:
         raise ValueError('batch_size, horizon must be >= 1, steps >= 0, lr > 0')
     if cfg['device'] not in ('auto', 'cpu', 'cuda'):
@@ -445,7 +450,8 @@ def main(argv=None):
     ap.add_argument('--out', required=True, metavar='RUN_DIR', help='run directory')
     ap.add_argument('--init', metavar='MODEL',
                     help='fine-tune from a model (run dir, model.pt or checkpoint)')
-    ap.add_argument('--config', metavar='YAML', help='overrides of config/train.yaml')
+    ap.add_argument('--config', metavar='YAML', action='append',
+                    help='overrides of config/train.yaml (repeatable: later files win)')
     ap.add_argument('--resume', action='store_true', help='resume from RUN_DIR/checkpoints/last.pt')
     ap.add_argument('--steps', type=int, help='override the number of steps')
     args = ap.parse_args(argv)

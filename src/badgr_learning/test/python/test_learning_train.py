@@ -37,6 +37,20 @@ def test_bad_config_is_an_error(tmp_path):
     assert T.main(['--data', str(tmp_path), '--out', str(tmp_path / 'r'), '--config', str(p)]) == 2
 
 
+def test_configs_are_layered_later_files_win(tmp_path):
+    base, top = tmp_path / 'base.yaml', tmp_path / 'top.yaml'
+    base.write_text('steps: 700\nlr: 0.001\nloss_weights: {position: 5.0}\n')
+    top.write_text('steps: 300\nloss_weights: {bumpy: 0.5}\n')
+    cfg = T.load_config([str(base), str(top)], {'batch_size': 8})
+    assert (cfg['steps'], cfg['lr'], cfg['batch_size']) == (300, 0.001, 8)
+    # loss weights merge key by key across layers; the rest keep the code's defaults
+    assert cfg['loss_weights'] == dict(T.DEFAULTS['loss_weights'], position=5.0, bumpy=0.5)
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('stepz: 1\n')
+    with pytest.raises(ValueError, match='stepz'):
+        T.load_config([str(base), str(bad)])
+
+
 def test_auc_and_dead_reckoning_by_hand():
     # positives 0.35, 0.8 vs negatives 0.1, 0.4: pairs won 0.35>0.1, 0.8>0.1, 0.8>0.4 -> 3 / 4
     assert T.auc([0.1, 0.4, 0.35, 0.8], [0, 0, 1, 1]) == pytest.approx(0.75)
