@@ -7,7 +7,6 @@ Rank 0 evaluates, logs (CSV, TensorBoard), checkpoints and exports model.pt + mo
 
 import argparse
 import copy
-import csv
 import json
 import math
 import os
@@ -20,6 +19,7 @@ import torch
 
 from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, dataset_files, split_by_bag
 from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
+from badgr_learning.runlog import Checkpoints, RunLog
 
 # The defaults; config/train.yaml holds the same values (a test checks they agree).
 DEFAULTS = {
@@ -219,6 +219,51 @@ def train(data_dir, out_dir, cfg, init=None, resume=False):
 
 
 def _train(data_dir, out_dir, cfg, init, resume):
+    """The training run: set up, the optimisation loop, and (rank 0) the final metrics and export."""
+    import torch.distributed as dist
+    rt = _runtime(cfg)
+    files = dataset_files(data_dir)
+    train_files, hold_files = split_by_bag(files, cfg['holdout_fraction'], cfg['holdout_bags'], cfg['seed'])
+    kw = dict(horizon=cfg['horizon'], action_low=cfg['action_low'], action_high=cfg['action_high'],
+              preload_images=cfg['preload_images'])
+    ds = WindowDataset(train_files, **kw)
+    _check_dataset(ds, cfg)
+    hold = WindowDataset(hold_files, **kw) if hold_files else None
+    model = BadgrModel(cfg['image_height'], cfg['image_width'], cfg['horizon'], cfg['action_low'],
+                       cfg['action_high'])
+    if init:
+        load_init_weights(model, init)
+    model.to(rt['device'])
+    opt = torch.optim.Adam(model.parameters(), lr=cfg['lr'])
+    ckpt = Checkpoints(out_dir)
+    step = ckpt.restore(model, opt, rt['device']) if resume else 0
+    log = None
+    if rt['main']:
+        os.makedirs(ckpt.dir, exist_ok=True)
+        log = RunLog(out_dir, cfg, step, resume, progress=cfg['progress'])
+    judge = _HoldoutJudge(model, hold, cfg, rt['device'], ckpt, log)
+    step = _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt)
+    result = None
+    if rt['main']:
+        ckpt.save_last(model, opt, step, cfg)
+        result = _final_metrics(model, ds, hold, cfg, rt['device'], step, judge, ckpt)
+        result['train_files'] = [os.path.basename(f) for f in train_files]
+        result['holdout_files'] = [os.path.basename(f) for f in hold_files]
+        with open(os.path.join(out_dir, 'metrics.json'), 'w') as f:
+            json.dump(result, f, indent=1, sort_keys=True, default=float)
+            f.write('\n')
+        log.close()
+        torch.save(model.state_dict(), os.path.join(out_dir, 'model_state.pt'))
+        export_torchscript(copy.deepcopy(model).cpu(), out_dir, config=cfg,
+                           manifest_sha256=_manifest_sha(data_dir), dt=cfg['dt'])
+    if rt['world'] > 1:
+        dist.barrier()
+        dist.destroy_process_group()
+    return result
+
+
+def _runtime(cfg):
+    """The process group (under torchrun), the device, torch's threads and the seeds of this rank."""
     import torch.distributed as dist
     world, rank, local_rank = _ddp_env()
     use_cuda = cfg['device'] == 'cuda' or (cfg['device'] == 'auto' and torch.cuda.is_available())
@@ -234,103 +279,42 @@ def _train(data_dir, out_dir, cfg, init, resume):
     random.seed(seed)
     np.random.seed(seed)
     torch.manual_seed(seed)
-    main = rank == 0
+    return {'world': world, 'rank': rank, 'device': device, 'main': rank == 0}
 
-    files = dataset_files(data_dir)
-    train_files, hold_files = split_by_bag(files, cfg['holdout_fraction'], cfg['holdout_bags'], cfg['seed'])
-    kw = dict(horizon=cfg['horizon'], action_low=cfg['action_low'], action_high=cfg['action_high'],
-              preload_images=cfg['preload_images'])
-    ds = WindowDataset(train_files, **kw)
-    _check_dataset(ds, cfg)
-    hold = WindowDataset(hold_files, **kw) if hold_files else None
-    model = BadgrModel(cfg['image_height'], cfg['image_width'], cfg['horizon'], cfg['action_low'],
-                       cfg['action_high'])
-    if init:
-        load_init_weights(model, init)
-    model.to(device)
-    opt = torch.optim.Adam(model.parameters(), lr=cfg['lr'])
-    ckpt_dir = os.path.join(out_dir, 'checkpoints')
-    step = 0
-    if resume:
-        p = os.path.join(ckpt_dir, 'last.pt')
-        if not os.path.exists(p):
-            raise FileNotFoundError('--resume: no checkpoint at %s' % p)
-        ck = torch.load(p, map_location=device, weights_only=False)
-        model.load_state_dict(ck['model'])
-        opt.load_state_dict(ck['optimizer'])
-        step = int(ck['step'])
-        torch.set_rng_state(ck['torch_rng'])
-        np.random.set_state(ck['numpy_rng'])
+
+class _HoldoutJudge:
+    """Holdout metrics at a step (once per step), offered to the checkpointer's best and logged."""
+
+    def __init__(self, model, hold, cfg, device, ckpt, log):
+        self.model, self.hold, self.cfg, self.device = model, hold, cfg, device
+        self.ckpt, self.log = ckpt, log
+        self.step, self.metrics = None, None
+
+    def __call__(self, step):
+        if self.step != step:
+            m = evaluate(self.model, self.hold, self.cfg, self.device)
+            self.ckpt.offer_best(self.model, step, m['loss'])
+            self.log.holdout(step, m)
+            self.step, self.metrics = step, m
+        return self.metrics
+
+
+def _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt):
+    """Adam steps from `step` to cfg['steps'] over collision-balanced epochs; rank 0 logs a train row every
+    log_every steps, judges the holdout every eval_every and checkpoints every checkpoint_every. Returns
+    the last step."""
+    world = rt['world']
     net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
-
     steps_per_epoch = max(1, min(len(ds), 100000) // cfg['batch_size'])
-    if cfg['balance_collision']:
-        sampler = BalancedCollisionSampler(ds.has_collision, steps_per_epoch * cfg['batch_size'],
-                                           seed=cfg['seed'], rank=rank)
-    else:
-        sampler = BalancedCollisionSampler(np.zeros(len(ds), bool), steps_per_epoch * cfg['batch_size'],
-                                           seed=cfg['seed'], rank=rank)
+    labels = ds.has_collision if cfg['balance_collision'] else np.zeros(len(ds), bool)
+    sampler = BalancedCollisionSampler(labels, steps_per_epoch * cfg['batch_size'], seed=cfg['seed'],
+                                       rank=rt['rank'])
     loader = torch.utils.data.DataLoader(ds, batch_size=cfg['batch_size'], sampler=sampler,
                                          num_workers=cfg['num_workers'], drop_last=True,
                                          persistent_workers=cfg['num_workers'] > 0)
-    writer = csv_f = csv_w = bar = None
-    if main:
-        os.makedirs(ckpt_dir, exist_ok=True)
-        with open(os.path.join(out_dir, 'config.yaml'), 'w') as f:
-            import yaml
-            yaml.safe_dump(cfg, f, sort_keys=True)
-        from torch.utils.tensorboard import SummaryWriter
-        writer = SummaryWriter(os.path.join(out_dir, 'tensorboard'), purge_step=step if resume else None)
-        new = not (resume and os.path.exists(os.path.join(out_dir, 'log.csv')))
-        csv_f = open(os.path.join(out_dir, 'log.csv'), 'w' if new else 'a', newline='')
-        csv_w = csv.writer(csv_f)
-        if new:
-            csv_w.writerow(['step', 'split', 'loss', 'collision', 'bumpy', 'position', 'samples_per_s'])
-        if cfg['progress']:
-            from tqdm import tqdm
-            bar = tqdm(total=cfg['steps'], initial=step, unit='step', desc='train')
-
-    def save_ckpt():
-        tmp = os.path.join(ckpt_dir, '.last.pt.tmp')
-        torch.save({'model': model.state_dict(), 'optimizer': opt.state_dict(), 'step': step,
-                    'config': cfg, 'torch_rng': torch.get_rng_state(), 'numpy_rng': np.random.get_state()},
-                   tmp)
-        os.replace(tmp, os.path.join(ckpt_dir, 'last.pt'))
-
-    last_eval = {}
-    best_path = os.path.join(ckpt_dir, 'best.pt')
-    best = {'loss': math.inf, 'step': None}
-    if resume and os.path.exists(best_path):
-        b = torch.load(best_path, map_location='cpu', weights_only=True)
-        best.update(loss=float(b['holdout_loss']), step=int(b['step']))
-
-    def log_eval():
-        if last_eval.get('step') == step:
-            return last_eval['metrics']
-        m = evaluate(model, hold, cfg, device)
-        last_eval.update(step=step, metrics=m)
-        if m['loss'] < best['loss']:
-            # best.pt holds only tensors and numbers: loadable with weights_only (and by --init)
-            best.update(loss=m['loss'], step=step)
-            tmp = os.path.join(ckpt_dir, '.best.pt.tmp')
-            torch.save({'model': model.state_dict(), 'step': step, 'holdout_loss': m['loss']}, tmp)
-            os.replace(tmp, best_path)
-        csv_w.writerow([step, 'holdout', m['loss'], m['loss_parts']['collision'], m['loss_parts']['bumpy'],
-                        m['loss_parts']['position'], ''])
-        writer.add_scalar('holdout/loss', m['loss'], step)
-        for k, v in m['loss_parts'].items():
-            writer.add_scalar('holdout/%s' % k, v, step)
-        writer.add_scalar('holdout/collision_auc', m['collision']['auc'], step)
-        writer.add_scalar('holdout/bumpy_auc', m['bumpy']['auc'], step)
-        writer.add_scalar('holdout/position_error_m', m['position']['mean_error_m'], step)
-        csv_f.flush()
-        return m
-
     epoch = step // steps_per_epoch
-    acc = {'loss': 0.0, 'collision': 0.0, 'bumpy': 0.0, 'position': 0.0}
-    nacc = 0
-    t_log = time.time()
-    samples = 0
+    heads = ('loss', 'collision', 'bumpy', 'position')
+    acc, nacc, samples, t_log = dict.fromkeys(heads, 0.0), 0, 0, time.time()
     model.train()
     start = (step % steps_per_epoch) * cfg['batch_size']  # a resumed run continues its epoch's draws
     while step < cfg['steps']:
@@ -339,9 +323,9 @@ def _train(data_dir, out_dir, cfg, init, resume):
         for batch in loader:
             if step >= cfg['steps']:
                 break
-            batch = {k: v.to(device, non_blocking=True) for k, v in batch.items()}
-            out = net(batch['image'], batch['actions'])
-            loss, parts = losses(out, batch, cfg['loss_weights'], cfg['bumpy_pos_weight'])
+            batch = {k: v.to(rt['device'], non_blocking=True) for k, v in batch.items()}
+            loss, parts = losses(net(batch['image'], batch['actions']), batch, cfg['loss_weights'],
+                                 cfg['bumpy_pos_weight'])
             total = loss + cfg['l2_kernel'] * l2_kernels(model) if cfg['l2_kernel'] else loss
             opt.zero_grad(set_to_none=True)
             total.backward()
@@ -352,64 +336,38 @@ def _train(data_dir, out_dir, cfg, init, resume):
             for k, v in parts.items():
                 acc[k] += float(v)
             nacc += 1
-            if not main:
+            if not rt['main']:
                 continue
-            if bar is not None:
-                bar.update(1)
+            log.tick()
             if step % cfg['log_every'] == 0 or step == cfg['steps']:
                 now = time.time()
-                sps = samples / max(now - t_log, 1e-9)
-                row = {k: v / nacc for k, v in acc.items()}
-                csv_w.writerow([step, 'train', row['loss'], row['collision'], row['bumpy'], row['position'],
-                                '%.1f' % sps])
-                for k, v in row.items():
-                    writer.add_scalar('train/%s' % k, v, step)
-                writer.add_scalar('train/samples_per_s', sps, step)
-                csv_f.flush()
-                if bar is not None:
-                    bar.set_postfix(loss='%.4f' % row['loss'])
-                acc = {k: 0.0 for k in acc}
-                nacc, samples, t_log = 0, 0, now
-            if hold is not None and step % cfg['eval_every'] == 0:
-                log_eval()
+                log.train(step, {k: v / nacc for k, v in acc.items()}, samples / max(now - t_log, 1e-9))
+                acc, nacc, samples, t_log = dict.fromkeys(acc, 0.0), 0, 0, now
+            if judge.hold is not None and step % cfg['eval_every'] == 0:
+                judge(step)
             if step % cfg['checkpoint_every'] == 0:
-                save_ckpt()
+                ckpt.save_last(model, opt, step, cfg)
         epoch += 1
-    result = None
-    if main:
-        if bar is not None:
-            bar.close()
-        save_ckpt()
-        if hold is not None:
-            final = log_eval()
-            final['split'] = 'holdout'
-            final['last_step'] = step
-            final['last_step_loss'] = final['loss']
-            if cfg['keep_best'] and best['step'] is not None and best['step'] != step:
-                model.load_state_dict(torch.load(best_path, map_location=device, weights_only=True)['model'])
-                final = evaluate(model, hold, cfg, device)
-                final.update(split='holdout', last_step=step, last_step_loss=last_eval['metrics']['loss'])
-            final['best_step'] = best['step']
-        else:
-            final = evaluate(model, ds, cfg, device)
-            final['split'] = 'train (no holdout bag: a single dataset file)'
-        final['step'] = best['step'] if cfg['keep_best'] and best['step'] is not None else step
-        final['train_files'] = [os.path.basename(f) for f in train_files]
-        final['holdout_files'] = [os.path.basename(f) for f in hold_files]
-        with open(os.path.join(out_dir, 'metrics.json'), 'w') as f:
-            json.dump(final, f, indent=1, sort_keys=True, default=float)
-            f.write('\n')
-        writer.close()
-        csv_f.close()
-        plot_curves(os.path.join(out_dir, 'log.csv'), os.path.join(out_dir, 'learning_curves.png'))
-        torch.save(model.state_dict(), os.path.join(out_dir, 'model_state.pt'))
-        export_torchscript(copy.deepcopy(model).cpu(), out_dir, config=cfg,
-                           manifest_sha256=_manifest_sha(data_dir), dt=cfg['dt'])
-        result = final
-    if world > 1:
-        dist.barrier()
-        dist.destroy_process_group()
-    return result
+    return step
+
+
+def _final_metrics(model, ds, hold, cfg, device, step, judge, ckpt):
+    """metrics.json's content: the holdout metrics of the exported weights (the best step's with keep_best,
+    which then stay loaded in model), or the training windows' when there is no holdout bag."""
+    if hold is None:
+        final = evaluate(model, ds, cfg, device)
+        final['split'] = 'train (no holdout bag: a single dataset file)'
+        final['step'] = ckpt.best_step if cfg['keep_best'] and ckpt.best_step is not None else step
+        return final
+    last = judge(step)
+    final = dict(last, split='holdout', last_step=step, last_step_loss=last['loss'])
+    if cfg['keep_best'] and ckpt.best_step is not None and ckpt.best_step != step:
+        ckpt.load_best(model, device)
+        final = evaluate(model, hold, cfg, device)
+        final.update(split='holdout', last_step=step, last_step_loss=last['loss'])
+    final['best_step'] = ckpt.best_step
+    final['step'] = ckpt.best_step if cfg['keep_best'] and ckpt.best_step is not None else step
+    return final
 
 
 def _check_dataset(ds, cfg):
@@ -422,26 +380,6 @@ def _check_dataset(ds, cfg):
     if tuple(shape) != (cfg['image_height'], cfg['image_width']):
         raise ValueError('dataset images %s != config %dx%d'
                          % (shape, cfg['image_height'], cfg['image_width']))
-
-
-def plot_curves(csv_path, png_path):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    rows = list(csv.DictReader(open(csv_path)))
-    fig, axes = plt.subplots(1, 4, figsize=(16, 3.5))
-    for ax, key in zip(axes, ('loss', 'collision', 'bumpy', 'position')):
-        for split in ('train', 'holdout'):
-            pts = [(int(r['step']), float(r[key])) for r in rows if r['split'] == split and r[key] != '']
-            if pts:
-                ax.plot(*zip(*pts), label=split, marker='.' if split == 'holdout' else None)
-        ax.set_title(key)
-        ax.set_xlabel('step')
-        ax.set_yscale('log' if key in ('loss', 'position') else 'linear')
-        ax.legend()
-    fig.tight_layout()
-    fig.savefig(png_path, dpi=80)
-    plt.close(fig)
 
 
 def main(argv=None):
