@@ -177,140 +177,32 @@ def _any_in_step(t, flag, t0, dt):
 
 
 def label_streams(s, settings):
-    """Streams -> per-step label arrays (kept steps only) and counts of dropped steps by reason."""
+    """Streams -> per-step label arrays (kept steps only) and counts of dropped steps by reason.
+
+    Steps of 1 / rate_hz from the latest first sample to the earliest last sample of the required streams;
+    each stream is turned into per-step values by its own function below, then steps are selected."""
     dt = 1.0 / settings.rate_hz
-    req_t = {'image': s.image_t, 'cmd_vel': s.cmd_t, 'odometry': s.odom_t, 'collision': s.coll_t,
-             'bumpiness': s.bump_t, 'gps': s.gps_t, 'heading': s.heading_t, 'status': s.status_t}
-    starts = [req_t[k][0] for k in settings.required if len(req_t[k])]
-    ends = [req_t[k][-1] for k in settings.required if len(req_t[k])]
-    t_first, t_last = max(starts), min(ends)
-    n = int(np.floor((t_last - t_first) / dt + 1e-9))  # whole steps only: [t_k, t_k + dt] inside the bag
-    stats = {'grid_steps': max(n, 0), 'dropped_gap': 0, 'dropped_not_driving': 0, 'dropped_not_forward': 0,
-             'dropped_in_collision': 0, 'collisions': 0, 'flips': 0, 'episodes': 0, 'steps': 0, 'bumpy': 0,
-             'gap_image': 0, 'gap_odometry': 0, 'gap_cmd_vel': 0,
-             'collision_messages': int((s.coll[:, 0] > 0.5).sum()) if len(s.coll_t) else 0}
-    if n <= 0:
+    t0, stats = _step_grid(s, settings, dt)
+    if t0 is None:
         return None, stats
-    k = np.arange(n)
-    t0 = t_first + k * dt
-
-    # inputs fresh enough
-    i_img = _latest(s.image_t, t0)
-    i_odo = _latest(s.odom_t, t0)
-    i_cmd = _latest(s.cmd_t, t0)
-    gap_img = (i_img < 0) | (t0 - s.image_t[np.maximum(i_img, 0)] > settings.image_gap_s)
-    gap_odo = (i_odo < 0) | (t0 - s.odom_t[np.maximum(i_odo, 0)] > settings.odometry_gap_s)
-    gap_cmd = (i_cmd < 0) | (t0 - s.cmd_t[np.maximum(i_cmd, 0)] > settings.cmd_gap_s)
-    # the next odometry sample must also be close (interpolation across a hole is not a pose)
-    i_odo_next = np.minimum(i_odo + 1, len(s.odom_t) - 1)
-    gap_odo |= (s.odom_t[i_odo_next] - t0 > settings.odometry_gap_s)
-    gap = gap_img | gap_odo | gap_cmd
-    # which stream was stale, per gap step (a step can count for several)
-    stats['gap_image'], stats['gap_odometry'], stats['gap_cmd_vel'] = (
-        int(gap_img.sum()), int(gap_odo.sum()), int(gap_cmd.sum()))
-
-    # collector state in effect at t_k
-    if len(s.status_t):
-        i_st = _latest(s.status_t, t0)
-        state = np.where(i_st >= 0, s.status[np.maximum(i_st, 0), 0], -1)
-        not_driving = state != STATE_DRIVING
-        flipped_state = state == STATE_FLIPPED
-    else:
-        not_driving = np.zeros(n, bool)
-        flipped_state = np.zeros(n, bool)
-    min_lin = settings.min_linear_mps
-    not_forward = s.cmd[np.maximum(i_cmd, 0), 0] < min_lin
-
-    # executed command: time-weighted mean over [t_k, t_k + dt), cut at the first command that does not
-    # drive forward (the reset manoeuvre after a collision starts inside the collision step)
-    commands = np.zeros((n, 2), np.float64)
-    for j in range(n):
-        a, b = t0[j], t0[j] + dt
-        i = max(i_cmd[j], 0)
-        acc = np.zeros(2)
-        tot = 0.0
-        cur_t = a
-        while True:
-            nxt = s.cmd_t[i + 1] if i + 1 < len(s.cmd_t) else np.inf
-            seg_end = min(nxt, b)
-            if s.cmd[i, 0] < min_lin and tot > 0.0:
-                break
-            acc += s.cmd[i] * (seg_end - cur_t)
-            tot += seg_end - cur_t
-            if nxt >= b:
-                break
-            cur_t = nxt
-            i += 1
-        commands[j] = acc / tot if tot > 0 else s.cmd[max(i_cmd[j], 0)]
-
-    collision = _any_in_step(s.coll_t, s.coll[:, 0], t0, dt) if len(s.coll_t) else np.zeros(n, bool)
-    flip = _any_in_step(s.coll_t, s.coll[:, 1], t0, dt) if len(s.coll_t) else np.zeros(n, bool)
-
-    # bumpiness: mean figure of the samples inside the step (the one in effect if none)
-    if len(s.bump_t):
-        lo = np.searchsorted(s.bump_t, t0, side='left')
-        hi = np.searchsorted(s.bump_t, t0 + dt, side='left')
-        c = np.concatenate([[0.0], np.cumsum(s.bump[:, 0])])
-        cnt = hi - lo
-        i_b = _latest(s.bump_t, t0)
-        eff = np.where(i_b >= 0, s.bump[np.maximum(i_b, 0), 0], np.nan)
-        bumpiness = np.where(cnt > 0, (c[hi] - c[lo]) / np.maximum(cnt, 1), eff)
-        if settings.bumpy_threshold_radps >= 0:
-            bumpy = np.nan_to_num(bumpiness, nan=0.0) > settings.bumpy_threshold_radps
-        else:
-            bumpy = _any_in_step(s.bump_t, s.bump[:, 1], t0, dt)
-    else:
-        bumpiness = np.full(n, np.nan)
-        bumpy = np.zeros(n, bool)
-
-    # pose: odometry interpolated at t_k (yaw unwrapped first)
-    yaw_u = np.unwrap(s.odom[:, 2])
-    x = np.interp(t0, s.odom_t, s.odom[:, 0])
-    y = np.interp(t0, s.odom_t, s.odom[:, 1])
-    yaw = np.interp(t0, s.odom_t, yaw_u)
-    yaw = (yaw + np.pi) % (2 * np.pi) - np.pi
-
-    def newest(tt, vals, width):
-        out = np.full((n, width), np.nan)
-        if len(tt):
-            i = _latest(tt, t0)
-            ok = (i >= 0) & (t0 - tt[np.maximum(i, 0)] <= settings.gps_max_age_s)
-            out[ok] = vals[i[ok]].reshape(-1, width)
-        return out
-    gps = newest(s.gps_t, s.gps, 3)
-    heading = newest(s.heading_t, s.heading, 1)[:, 0]
-
-    # step selection and episodes
-    keep = np.zeros(n, bool)
-    episode = np.full(n, -1, np.int64)
-    ep = -1
-    prev_kept = -2
-    for j in range(n):
-        if gap[j]:
-            stats['dropped_gap'] += 1
-        elif not_driving[j] or flipped_state[j]:
-            stats['dropped_not_driving'] += 1
-        elif not_forward[j]:
-            stats['dropped_not_forward'] += 1
-        elif collision[j] and j > 0 and collision[j - 1]:
-            # still in the collision that an earlier step already recorded
-            stats['dropped_in_collision'] += 1
-        else:
-            keep[j] = True
-            if prev_kept != j - 1 or collision[prev_kept]:
-                ep += 1
-            episode[j] = ep
-            prev_kept = j
-            stats['collisions'] += int(collision[j])
-            stats['flips'] += int(flip[j])
-
-    idx = np.nonzero(keep)[0]
+    n = len(t0)
+    i_img, i_cmd, gap = _stale_inputs(s, t0, settings, stats)
+    not_driving = _collector_not_driving(s, t0)
+    not_forward = s.cmd[np.maximum(i_cmd, 0), 0] < settings.min_linear_mps
+    commands = executed_commands(s.cmd_t, s.cmd, t0, i_cmd, dt, settings.min_linear_mps)
+    no_events = np.zeros(n, bool)
+    collision = _any_in_step(s.coll_t, s.coll[:, 0], t0, dt) if len(s.coll_t) else no_events
+    flip = _any_in_step(s.coll_t, s.coll[:, 1], t0, dt) if len(s.coll_t) else no_events
+    bumpiness, bumpy = bumpiness_per_step(s.bump_t, s.bump, t0, dt, settings.bumpy_threshold_radps)
+    x, y, yaw = _poses(s.odom_t, s.odom, t0)
+    gps = _newest(s.gps_t, s.gps, 3, t0, settings.gps_max_age_s)
+    heading = _newest(s.heading_t, s.heading, 1, t0, settings.gps_max_age_s)[:, 0]
+    idx, episode = select_steps(gap, not_driving, not_forward, collision, flip, stats)
     if len(idx) == 0:
         return None, stats
-    ep_k = episode[idx]
     done = np.ones(len(idx), bool)
-    done[:-1] = ep_k[1:] != ep_k[:-1]
-    stats['episodes'] = int(ep_k.max() + 1)
+    done[:-1] = episode[1:] != episode[:-1]
+    stats['episodes'] = int(episode.max() + 1)
     stats['steps'] = int(len(idx))
     stats['bumpy'] = int(bumpy[idx].sum())
     arrays = {
@@ -325,11 +217,146 @@ def label_streams(s, settings):
         'heading': heading[idx],
         'stamp': t0[idx],
         'image_stamp': s.image_header_t[i_img[idx]],
-        'step_index': k[idx].astype(np.int32),
-        'episode': ep_k.astype(np.int32),
+        'step_index': idx.astype(np.int32),
+        'episode': episode.astype(np.int32),
         'done': done,
     }
     return arrays, stats
+
+
+def _step_grid(s, settings, dt):
+    """(step start times t_k, stats with the grid size and zeroed counters); t_k None if no whole step."""
+    req_t = {'image': s.image_t, 'cmd_vel': s.cmd_t, 'odometry': s.odom_t, 'collision': s.coll_t,
+             'bumpiness': s.bump_t, 'gps': s.gps_t, 'heading': s.heading_t, 'status': s.status_t}
+    starts = [req_t[k][0] for k in settings.required if len(req_t[k])]
+    ends = [req_t[k][-1] for k in settings.required if len(req_t[k])]
+    t_first, t_last = max(starts), min(ends)
+    n = int(np.floor((t_last - t_first) / dt + 1e-9))  # whole steps only: [t_k, t_k + dt] inside the bag
+    stats = {'grid_steps': max(n, 0), 'dropped_gap': 0, 'dropped_not_driving': 0, 'dropped_not_forward': 0,
+             'dropped_in_collision': 0, 'collisions': 0, 'flips': 0, 'episodes': 0, 'steps': 0, 'bumpy': 0,
+             'gap_image': 0, 'gap_odometry': 0, 'gap_cmd_vel': 0,
+             'collision_messages': int((s.coll[:, 0] > 0.5).sum()) if len(s.coll_t) else 0}
+    if n <= 0:
+        return None, stats
+    return t_first + np.arange(n) * dt, stats
+
+
+def _stale_inputs(s, t0, settings, stats):
+    """(newest image index, newest command index, gap per step): a step is a gap when its image, odometry
+    (before or after t_k: interpolation across a hole is not a pose) or command is older than its limit.
+    Counts the steps each stream made stale into stats (a step can count for several)."""
+    i_img = _latest(s.image_t, t0)
+    i_odo = _latest(s.odom_t, t0)
+    i_cmd = _latest(s.cmd_t, t0)
+    gap_img = (i_img < 0) | (t0 - s.image_t[np.maximum(i_img, 0)] > settings.image_gap_s)
+    gap_odo = (i_odo < 0) | (t0 - s.odom_t[np.maximum(i_odo, 0)] > settings.odometry_gap_s)
+    gap_cmd = (i_cmd < 0) | (t0 - s.cmd_t[np.maximum(i_cmd, 0)] > settings.cmd_gap_s)
+    i_odo_next = np.minimum(i_odo + 1, len(s.odom_t) - 1)
+    gap_odo |= (s.odom_t[i_odo_next] - t0 > settings.odometry_gap_s)
+    stats['gap_image'], stats['gap_odometry'], stats['gap_cmd_vel'] = (
+        int(gap_img.sum()), int(gap_odo.sum()), int(gap_cmd.sum()))
+    return i_img, i_cmd, gap_img | gap_odo | gap_cmd
+
+
+def _collector_not_driving(s, t0):
+    """Per step: the collector's state in effect at t_k is not driving (or it was flipped); none if the bag
+    has no collector status."""
+    if not len(s.status_t):
+        return np.zeros(len(t0), bool)
+    i_st = _latest(s.status_t, t0)
+    state = np.where(i_st >= 0, s.status[np.maximum(i_st, 0), 0], -1)
+    return (state != STATE_DRIVING) | (state == STATE_FLIPPED)
+
+
+def executed_commands(cmd_t, cmd, t0, i_cmd, dt, min_linear):
+    """Executed command per step: the time-weighted mean over [t_k, t_k + dt), cut at the first command that
+    does not drive forward (the reset manoeuvre after a collision starts inside the collision step)."""
+    n = len(t0)
+    commands = np.zeros((n, 2), np.float64)
+    for j in range(n):
+        a, b = t0[j], t0[j] + dt
+        i = max(i_cmd[j], 0)
+        acc = np.zeros(2)
+        tot = 0.0
+        cur_t = a
+        while True:
+            nxt = cmd_t[i + 1] if i + 1 < len(cmd_t) else np.inf
+            seg_end = min(nxt, b)
+            if cmd[i, 0] < min_linear and tot > 0.0:
+                break
+            acc += cmd[i] * (seg_end - cur_t)
+            tot += seg_end - cur_t
+            if nxt >= b:
+                break
+            cur_t = nxt
+            i += 1
+        commands[j] = acc / tot if tot > 0 else cmd[max(i_cmd[j], 0)]
+    return commands
+
+
+def bumpiness_per_step(bump_t, bump, t0, dt, threshold):
+    """(figure, bumpy) per step: the mean bumpiness figure of the samples inside the step (the one in effect
+    if none; NaN without samples); bumpy = figure > threshold, or the labeller's own flag if threshold < 0."""
+    n = len(t0)
+    if not len(bump_t):
+        return np.full(n, np.nan), np.zeros(n, bool)
+    lo = np.searchsorted(bump_t, t0, side='left')
+    hi = np.searchsorted(bump_t, t0 + dt, side='left')
+    c = np.concatenate([[0.0], np.cumsum(bump[:, 0])])
+    cnt = hi - lo
+    i_b = _latest(bump_t, t0)
+    eff = np.where(i_b >= 0, bump[np.maximum(i_b, 0), 0], np.nan)
+    bumpiness = np.where(cnt > 0, (c[hi] - c[lo]) / np.maximum(cnt, 1), eff)
+    if threshold >= 0:
+        return bumpiness, np.nan_to_num(bumpiness, nan=0.0) > threshold
+    return bumpiness, _any_in_step(bump_t, bump[:, 1], t0, dt)
+
+
+def _poses(odom_t, odom, t0):
+    """(x, y, yaw) of odometry interpolated at t_k (yaw unwrapped first, wrapped to [-pi, pi))."""
+    yaw_u = np.unwrap(odom[:, 2])
+    x = np.interp(t0, odom_t, odom[:, 0])
+    y = np.interp(t0, odom_t, odom[:, 1])
+    yaw = np.interp(t0, odom_t, yaw_u)
+    return x, y, (yaw + np.pi) % (2 * np.pi) - np.pi
+
+
+def _newest(tt, vals, width, t0, max_age):
+    """[n, width]: the newest sample at or before t_k, NaN if none or older than max_age."""
+    out = np.full((len(t0), width), np.nan)
+    if len(tt):
+        i = _latest(tt, t0)
+        ok = (i >= 0) & (t0 - tt[np.maximum(i, 0)] <= max_age)
+        out[ok] = vals[i[ok]].reshape(-1, width)
+    return out
+
+
+def select_steps(gap, not_driving, not_forward, collision, flip, stats):
+    """(kept step indices, episode of each kept step). A step is dropped for a gap, the collector not
+    driving, a command not driving forward, or being the continuation of a collision an earlier step already
+    recorded (first reason wins; counted in stats). An episode ends at a collision or a dropped step."""
+    keep = []
+    episode = []
+    ep = -1
+    prev_kept = -2
+    for j in range(len(gap)):
+        if gap[j]:
+            stats['dropped_gap'] += 1
+        elif not_driving[j]:
+            stats['dropped_not_driving'] += 1
+        elif not_forward[j]:
+            stats['dropped_not_forward'] += 1
+        elif collision[j] and j > 0 and collision[j - 1]:
+            stats['dropped_in_collision'] += 1
+        else:
+            if prev_kept != j - 1 or collision[prev_kept]:
+                ep += 1
+            keep.append(j)
+            episode.append(ep)
+            prev_kept = j
+            stats['collisions'] += int(collision[j])
+            stats['flips'] += int(flip[j])
+    return np.asarray(keep, np.int64), np.asarray(episode, np.int64)
 
 
 def header_offsets(s):
