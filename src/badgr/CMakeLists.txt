@@ -20,4 +20,12 @@ if(CATKIN_ENABLE_TESTING)
     roslaunch_add_file_check(${f} USE_TEST_DEPENDENCIES)
   endforeach()
   add_rostest(test/bringup.test)
+  # Integration on top: the simulator's topics through sim.launch, and the closed loop (navigate.launch) of
+  # each policy in the simulator (learned/: the learned policy with badgr_planner's shipped default model;
+  # learned/not_passing/ is not registered, see its file)
+  file(GLOB BADGR_SIM_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/sim_*.test
+       ${CMAKE_CURRENT_SOURCE_DIR}/test/learned/*.test)
+  foreach(t ${BADGR_SIM_ROSTESTS})
+    add_rostest(${t})
+  endforeach()
 endif()

@@ -102,8 +102,6 @@ install(TARGETS ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay planner_node
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/demo.py scripts/ess.py scripts/export_model.py
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -120,14 +118,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_rate_monitor.cpp
   )
   target_link_libraries(test_planner_core ${PROJECT_NAME}_core gtest_main)
+  # The planner on its own (synthetic inputs, refusals); the closed-loop tests in the simulator live in the
+  # bringup package (src/badgr/test), which sits above the planner and the sim.
   file(GLOB BADGR_PLANNER_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.test)
-  # Closed-loop tests of the learned policy need the shipped default model (models/default).
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/models/default/model.pt")
-    file(GLOB BADGR_PLANNER_LEARNED_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/learned/*.test)
-    list(APPEND BADGR_PLANNER_ROSTESTS ${BADGR_PLANNER_LEARNED_ROSTESTS})
-  else()
-    message(WARNING "${PROJECT_NAME}: models/default/model.pt missing: learned-policy sim tests not registered")
-  endif()
   foreach(t ${BADGR_PLANNER_ROSTESTS})
     add_rostest(${t} DEPENDENCIES ${PROJECT_NAME}_nodelet planner_node)
   endforeach()

@@ -19,11 +19,9 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
-  <exec_depend>badgr_learning</exec_depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>badgr_sim</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -123,15 +123,10 @@ def test_rejects_bad_settings():
         ReferencePlanner(_const_model(), horizon_reduction='average')
 
 
-def _export(out_dir, seed):
-    import importlib.util
-    here = os.path.dirname(os.path.abspath(__file__))
-    spec = importlib.util.spec_from_file_location(
-        'export_model', os.path.join(here, '..', '..', 'scripts', 'export_model.py'))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    mod.export(out_dir, seed=seed)
-    return os.path.join(out_dir, 'model.pt')
+# The shipped default model (trained weights): the planner package's own, so the equivalence check needs
+# neither badgr_learning nor a random export.
+DEFAULT_MODEL = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'models', 'default',
+                             'model.pt')
 
 
 @pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction,elapsed', [
@@ -143,7 +138,7 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
     tool = _find_tool('badgr_planner_replay')
     N, H = 1024, 8
     with tempfile.TemporaryDirectory() as d:
-        model_path = _export(d, seed=11)
+        model_path = DEFAULT_MODEL
         rng = np.random.default_rng(5)
         img = rng.integers(0, 256, (96, 128, 3), dtype=np.uint8)
         eps = rng.standard_normal((N, H, 2)).astype(np.float32)

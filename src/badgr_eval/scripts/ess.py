@@ -6,7 +6,7 @@ the planner does (area interpolation), and runs the Python reference planner (th
 by test/python/test_reference.py) with the default model for a few warm-started steps per frame, once
 with the cost averaged over the horizon and once summed, from the same noise. Prints a markdown table.
 
-    rosrun badgr_planner ess.py [--model M] [--worlds urban:101,offroad:101] [--frames 4] [--steps 5]
+    rosrun badgr_eval ess.py [--model M] [--worlds urban:101,offroad:101] [--frames 4] [--steps 5]
 """
 import argparse
 import os

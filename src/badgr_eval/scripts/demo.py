@@ -12,23 +12,12 @@ the goal. policy auto = badgr if the default model exists, else the LIDAR baseli
 import argparse
 import math
 import os
-import random
 import signal
 import subprocess
 import sys
 import time
 
 import rospkg
-
-
-def free_port():
-    import socket
-    for _ in range(50):
-        port = random.randint(11400, 11999)
-        with socket.socket() as s:
-            if s.connect_ex(('127.0.0.1', port)) != 0:
-                return port
-    raise SystemExit('no free ROS master port in 11400-11999')
 
 
 def main(argv=None):
@@ -58,6 +47,7 @@ def main(argv=None):
     world = W.from_spec(args.world, seed=args.seed)
     origin = LocalTangentPlane(37.915021, -122.334439)  # the sim's default GPS origin (sim.launch)
     lat, lon, _ = origin.to_geodetic(args.goal_x, args.goal_y)
+    from badgr_eval.procs import free_port
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
     os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']

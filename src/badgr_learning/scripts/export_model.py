@@ -23,7 +23,7 @@ def export(out_dir, seed=0, init=None):
     if init:
         state = torch.load(init, map_location='cpu')
         model.load_state_dict(state.get('model', state) if isinstance(state, dict) else state)
-    cfg = {'source': 'badgr_planner/scripts/export_model.py', 'seed': seed, 'init': init or 'random'}
+    cfg = {'source': 'badgr_learning/scripts/export_model.py', 'seed': seed, 'init': init or 'random'}
     return export_torchscript(model, out_dir, config=cfg)
 
 
