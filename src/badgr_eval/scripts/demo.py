@@ -12,7 +12,6 @@ the goal. policy auto = badgr if the default model exists, else the LIDAR baseli
 import argparse
 import math
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -47,7 +46,7 @@ def main(argv=None):
     world = W.from_spec(args.world, seed=args.seed)
     origin = LocalTangentPlane(37.915021, -122.334439)  # the sim's default GPS origin (sim.launch)
     lat, lon, _ = origin.to_geodetic(args.goal_x, args.goal_y)
-    from badgr_eval.procs import free_port
+    from badgr_eval.procs import free_port, interrupt_group
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
     os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
@@ -60,12 +59,7 @@ def main(argv=None):
     try:
         return run(args, world, policy, launch)
     finally:
-        if launch.poll() is None:
-            os.killpg(launch.pid, signal.SIGINT)
-            try:
-                launch.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(launch.pid, signal.SIGKILL)
+        interrupt_group(launch, sigint_wait_s=20.0)
 
 
 def run(args, world, policy, launch):

@@ -46,6 +46,7 @@ import time
 import yaml
 
 from badgr_eval.experiment import ExperimentError, _number
+from badgr_eval.procs import interrupt_group
 
 EXIT_BAD_INPUT = 2
 EXIT_REFUSED = 3
@@ -730,13 +731,7 @@ def _run_logged(cmd, log_path, log, prefix, echo=True, env=None):
                     log("%s%s" % (prefix, line.rstrip()))
             return p.wait()
         except BaseException:
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-                try:
-                    p.wait(timeout=60)
-                except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
-                    p.wait()
+            interrupt_group(p, sigint_wait_s=60.0)
             raise
         finally:
             if p.poll() is not None and os.path.exists(pid_path):

@@ -85,9 +85,9 @@ def sweep(token, prefix=False, grace_s=3.0):
     return [p.pid for p in procs]
 
 
-def stop_launch(popen, token, sigint_wait_s=25.0):
-    """End a roslaunch started with start_new_session: SIGINT (roslaunch stops its nodes), SIGKILL its group
-    if it hangs, then sweep whatever still holds the token."""
+def interrupt_group(popen, sigint_wait_s=25.0):
+    """End a process started with start_new_session, as Ctrl-C would: SIGINT to its group (roslaunch stops
+    its nodes), SIGKILL to the group if it has not exited after sigint_wait_s."""
     if popen is not None and popen.poll() is None:
         kill_group(popen.pid, signal.SIGINT)
         deadline = time.monotonic() + sigint_wait_s
@@ -96,4 +96,10 @@ def stop_launch(popen, token, sigint_wait_s=25.0):
         if popen.poll() is None:
             kill_group(popen.pid, signal.SIGKILL)
             popen.wait()
+
+
+def stop_launch(popen, token, sigint_wait_s=25.0):
+    """End a roslaunch started with start_new_session (interrupt_group), then sweep whatever still holds
+    the token."""
+    interrupt_group(popen, sigint_wait_s)
     return sweep(token)
