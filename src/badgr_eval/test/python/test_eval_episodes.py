@@ -168,5 +168,7 @@ def test_rerun_skips_finished_episodes_and_summary_merges_dirs(runs, tmp_path):
     assert s["methods"]["naive"]["n"] == 3 and s["methods"]["naive"]["success"] == 1
     assert s["methods"]["naive"]["collision"] == 1 and s["methods"]["naive"]["trapped"] == 1
     assert sorted(s["by_world"]) == ["empty_0", "thick_grass_0", "wall_0"]
+    # one map per world, and the methods side by side (naive and "broken", the error run)
     assert {f for f in os.listdir(str(tmp_path)) if f.startswith("fig_")} == \
-        {"fig_empty_0.png", "fig_thick_grass_0.png", "fig_wall_0.png"}
+        {"fig_empty_0.png", "fig_thick_grass_0.png", "fig_wall_0.png", "fig_methods.png"}
+    assert "![methods](fig_methods.png)" in open(os.path.join(str(tmp_path), "summary.md")).read()
