@@ -75,7 +75,9 @@ class Episode:
         self.lock = threading.Lock()
         self.errors = []            # planner / sim ERROR and FATAL lines from /rosout
         self.stopped = False
-        self.death = None           # set when a process death (or the launch's exit) ended the episode
+        # what ended the episode if a process did: {"died": [(name, pid, code), ...]} or {"launch_exited":
+        # True}; the record's reason is built from it once every process has ended (failure_reason_final)
+        self.death = None
         self.mon = EpisodeMonitor(
             (spec["goal"]["x"], spec["goal"]["y"]), goal_radius_m=spec["goal_radius_m"],
             gps_allowance_m=spec["gps_allowance_m"], sim_time_cap_s=spec["sim_time_cap_s"],
@@ -160,17 +162,15 @@ class Episode:
             parts.append("last error: " + errs[-1])
         return "; ".join(parts)
 
-    def _wait_for_error_lines(self, timeout_s=10.0):
-        """After a death: wait until an ERROR/FATAL line has reached /rosout or a log file (a loaded machine
-        writes the dying node's last lines late), at most timeout_s (a node may die without a word)."""
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            with self.lock:
-                if self.errors:
-                    return
-            if self._log_errors():
-                return
-            time.sleep(0.2)
+    def failure_reason_final(self):
+        """The reason of an episode a process death ended, from the logs once every process has ended (stop():
+        a node's log is complete only at its exit, and on a loaded machine the line that names the cause
+        comes after the death is seen); None if no death ended it."""
+        if self.death is None:
+            return None
+        if self.death.get("launch_exited"):
+            return self._failure_reason()
+        return self._failure_reason(self.death["died"], exit_code=False)
 
     def _log_errors(self):
         """'FATAL ...' / 'ERROR ...' lines of roslaunch's output and the nodes' logs (each file in order)."""
@@ -258,19 +258,18 @@ class Episode:
                 if mon.outcome is not None:
                     break
             now = time.monotonic()
+            # on a death the reason is provisional here: main() rebuilds it after stop()
             if self.launch.poll() is not None:
-                self._wait_for_error_lines()
                 with self.lock:
                     mon.fail(self._failure_reason())
-                self.death = ()
+                self.death = {"launch_exited": True}
                 break
             if now >= next_died_check:
                 died = self._died()
                 if died:
-                    self._wait_for_error_lines()
                     with self.lock:
                         mon.fail(self._failure_reason(died))
-                    self.death = died
+                    self.death = {"died": died}
                     break
                 next_died_check = now + 1.0
             if self.rtf_guard:
@@ -337,9 +336,7 @@ def main(argv=None):
         return 130      # no record: a rerun does this episode again
     ep.stop()
     if rec["outcome"] == "error" and ep.death is not None:
-        # every process has ended now, so its log files are complete (a node's stdout log is flushed at
-        # exit; on a loaded machine the line that names the cause can come after the death is seen)
-        rec["reason"] = ep._failure_reason(ep.death or None, exit_code=not ep.death)
+        rec["reason"] = ep.failure_reason_final()
     ok = rec["outcome"] != "error"
     write_json_atomic(spec["record_path"], rec)
     if ok and not spec.get("keep_logs"):
