@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 
 import torch  # noqa: E402
 
+from badgr_learning import schema  # noqa: E402
 from badgr_learning import train as T  # noqa: E402
 
 
@@ -37,19 +38,19 @@ def make_dataset(d, files=2, steps=1000):
     os.makedirs(d, exist_ok=True)
     for i in range(files):
         ep = np.arange(steps) // 50
+        stamp = np.arange(steps) * 0.25
+        bumpy = rng.random(steps) < 0.3
+        arrays = {'commands': np.stack([rng.uniform(0.75, 1.25, steps), rng.uniform(-1, 1, steps)],
+                                       1).astype(np.float32),
+                  'collision': np.r_[ep[1:] != ep[:-1], True], 'bumpy': bumpy,
+                  'bumpiness': bumpy.astype(np.float32),
+                  'position': np.stack([np.arange(steps) * 0.25, np.zeros(steps)], 1), 'yaw': np.zeros(steps),
+                  'gps': np.full((steps, 3), np.nan), 'heading': np.full(steps, np.nan), 'stamp': stamp,
+                  'image_stamp': stamp, 'step_index': np.arange(steps, dtype=np.int32),
+                  'episode': ep.astype(np.int32), 'done': np.r_[ep[1:] != ep[:-1], True]}
         with h5py.File(os.path.join(d, 'f%d.h5' % i), 'w') as f:
-            f['image'] = rng.integers(0, 256, (steps, 96, 128, 3), dtype=np.uint8)
-            f['commands'] = np.stack([rng.uniform(0.75, 1.25, steps), rng.uniform(-1, 1, steps)],
-                                     1).astype(np.float32)
-            f['collision'] = np.r_[ep[1:] != ep[:-1], True]
-            f['bumpy'] = rng.random(steps) < 0.3
-            f['position'] = np.stack([np.arange(steps) * 0.25, np.zeros(steps)], 1)
-            f['yaw'] = np.zeros(steps)
-            f['episode'] = ep.astype(np.int32)
-            f['done'] = np.r_[ep[1:] != ep[:-1], True]
-            f['stamp'] = np.arange(steps) * 0.25
-            f.attrs['format'] = 'badgr-dataset'
-            f.attrs['dt'] = 0.25
+            schema.write(f, rng.integers(0, 256, (steps, 96, 128, 3), dtype=np.uint8), arrays,
+                         {'dt': 0.25, 'rate_hz': 4.0})
 
 
 def run(data, out, device, steps, batch, threads):

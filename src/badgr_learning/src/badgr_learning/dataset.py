@@ -18,7 +18,9 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset, Sampler
 
-PER_STEP_KEYS = ('commands', 'collision', 'bumpy', 'position', 'yaw', 'episode', 'done')
+from badgr_learning import schema
+
+PER_STEP_KEYS = schema.TRAINING_ARRAYS
 
 
 def dataset_files(data_dir):
@@ -30,7 +32,12 @@ def dataset_files(data_dir):
         raise FileNotFoundError('no dataset files (*.h5) in %s' % data_dir)
     keep = []
     for f in files:
-        with h5py.File(f, 'r') as h:
+        try:
+            h = h5py.File(f, 'r')
+        except OSError as e:
+            raise schema.SchemaError('%s: not an HDF5 file (%s)' % (f, e))
+        with h:
+            schema.check_file(h, f)
             if h['stamp'].shape[0] > 0:
                 keep.append(f)
     if not keep:

@@ -27,12 +27,11 @@ import time
 
 import numpy as np
 
-from badgr_learning import __version__
+from badgr_learning import __version__, schema
 from badgr_learning.bagio import (STATE_DRIVING, STATE_FLIPPED, STREAM_TYPES, BagError, decode_image,
                                   read_streams)
 
-DATASET_FORMAT = 'badgr-dataset'
-DATASET_VERSION = 1
+DATASET_FORMAT, DATASET_VERSION = schema.FORMAT, schema.VERSION
 MANIFEST_NAME = 'manifest.json'
 
 
@@ -414,12 +413,7 @@ def export_bag(bag_path, out_path, settings, sha256=None):
     if arrays is None:
         # no usable step (e.g. the last split, after the collector is DONE): an empty file, so the bag is
         # skipped next time and listed in the manifest with 0 steps
-        arrays = {'image_index': np.zeros(0, np.int64), 'commands': np.zeros((0, 2), np.float32),
-                  'collision': np.zeros(0, bool), 'bumpy': np.zeros(0, bool),
-                  'bumpiness': np.zeros(0, np.float32), 'position': np.zeros((0, 2)), 'yaw': np.zeros(0),
-                  'gps': np.zeros((0, 3)), 'heading': np.zeros(0), 'stamp': np.zeros(0),
-                  'image_stamp': np.zeros(0), 'step_index': np.zeros(0, np.int32),
-                  'episode': np.zeros(0, np.int32), 'done': np.zeros(0, bool)}
+        arrays = dict(schema.empty_arrays(), image_index=np.zeros(0, np.int64))
     n = len(arrays['stamp'])
     images = np.empty((n, h, w, 3), np.uint8)
     for j, i in enumerate(arrays.pop('image_index')):
@@ -432,24 +426,14 @@ def export_bag(bag_path, out_path, settings, sha256=None):
         fcpl = h5py.h5p.create(h5py.h5p.FILE_CREATE)
         fcpl.set_obj_track_times(False)
         with h5py.File(h5py.h5f.create(tmp.encode(), h5py.h5f.ACC_TRUNC, fcpl=fcpl)) as f:
-            f.create_dataset('image', data=images, chunks=(1, h, w, 3) if n else None,
-                             compression=comp if n else None, track_times=False)
-            for key, val in arrays.items():
-                f.create_dataset(key, data=val, track_times=False)
-            f.attrs['format'] = DATASET_FORMAT
-            f.attrs['version'] = DATASET_VERSION
-            f.attrs['source_bag'] = name
-            f.attrs['source_sha256'] = sha256
-            f.attrs['source_duration_s'] = float(s.duration_s)
-            f.attrs['source_messages'] = int(s.message_count)
-            f.attrs['source_topics'] = json.dumps(s.topics, sort_keys=True)
-            f.attrs['image_encoding_in'] = s.image_type or ''
-            f.attrs['rate_hz'] = settings.rate_hz
-            f.attrs['dt'] = 1.0 / settings.rate_hz
-            f.attrs['settings'] = json.dumps(settings.to_dict(), sort_keys=True)
-            f.attrs['settings_sha256'] = settings.digest()
-            f.attrs['stats'] = json.dumps(stats, sort_keys=True)
-            f.attrs['software'] = 'badgr_learning %s' % __version__
+            schema.write(f, images, arrays, {
+                'source_bag': name, 'source_sha256': sha256, 'source_duration_s': float(s.duration_s),
+                'source_messages': int(s.message_count),
+                'source_topics': json.dumps(s.topics, sort_keys=True),
+                'image_encoding_in': s.image_type or '', 'rate_hz': settings.rate_hz,
+                'dt': 1.0 / settings.rate_hz, 'settings': json.dumps(settings.to_dict(), sort_keys=True),
+                'settings_sha256': settings.digest(), 'stats': json.dumps(stats, sort_keys=True),
+                'software': 'badgr_learning %s' % __version__}, compression=comp)
         os.replace(tmp, out_path)
     finally:
         if os.path.exists(tmp):
@@ -515,7 +499,7 @@ def write_manifest(out_dir):
                           'source_sha256': str(f.attrs['source_sha256']),
                           'settings_sha256': str(f.attrs['settings_sha256']),
                           'stats': json.loads(f.attrs['stats']), 'steps': int(f['stamp'].shape[0])})
-    manifest = {'format': 'badgr-dataset-manifest', 'version': DATASET_VERSION,
+    manifest = {'format': schema.MANIFEST_FORMAT, 'version': DATASET_VERSION,
                 'software': 'badgr_learning %s' % __version__, 'files': files,
                 'total_steps': sum(f['steps'] for f in files)}
     tmp = os.path.join(out_dir, '.%s.tmp-%d' % (MANIFEST_NAME, os.getpid()))

@@ -6,6 +6,8 @@ import importlib.util
 
 import numpy as np
 
+from badgr_learning import schema
+
 
 def load_executable(path, name):
     """The Python executable at ``path`` (no .py suffix) imported as module ``name``."""
@@ -37,17 +39,15 @@ def write_h5(path, episodes, dt=0.25, image_fill=None):
     img = np.zeros((n, 96, 128, 3), np.uint8)
     for i in range(n):
         img[i] = (i * 10) % 256 if image_fill is None else image_fill(i)
+    stamp = np.arange(n) * dt
+    arrays = {
+        'commands': np.stack([cols['linear'], cols['angular']], 1).astype(np.float32),
+        'collision': np.asarray(cols['collision'], bool), 'bumpy': np.asarray(cols['bumpy'], bool),
+        'bumpiness': np.asarray(cols['bumpy'], np.float32),
+        'position': np.stack([cols['x'], cols['y']], 1).astype(np.float64),
+        'yaw': np.asarray(cols['yaw'], np.float64), 'gps': np.full((n, 3), np.nan),
+        'heading': np.full(n, np.nan), 'stamp': stamp, 'image_stamp': stamp,
+        'step_index': np.arange(n, dtype=np.int32), 'episode': ep.astype(np.int32), 'done': done}
     with h5py.File(path, 'w') as f:
-        f['image'] = img
-        f['commands'] = np.stack([cols['linear'], cols['angular']], 1).astype(np.float32)
-        f['collision'] = np.asarray(cols['collision'], bool)
-        f['bumpy'] = np.asarray(cols['bumpy'], bool)
-        f['bumpiness'] = np.asarray(cols['bumpy'], np.float32)
-        f['position'] = np.stack([cols['x'], cols['y']], 1)
-        f['yaw'] = np.asarray(cols['yaw'], np.float64)
-        f['episode'] = ep.astype(np.int32)
-        f['done'] = done
-        f['stamp'] = np.arange(n) * dt
-        f.attrs['format'] = 'badgr-dataset'
-        f.attrs['dt'] = dt
+        schema.write(f, img, arrays, {'dt': dt, 'rate_hz': 1.0 / dt})
     return path
