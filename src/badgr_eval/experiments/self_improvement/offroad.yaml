@@ -1,8 +1,9 @@
 # The self-improvement experiment's evaluation (the paper's Sec. V-C, Fig. 8): three models on the target
 # domain, the start/goal pairs and seeds of ../offroad.yaml (world offroad_dense seed 101, never collected
-# in): zero-shot (urban data only), target-domain only (off-road data only), and the urban model fine-tuned
-# on urban + off-road data. The models are made by scripts/self_improvement, which runs this file with
-# SELF_IMPROVEMENT_MODELS set to its models directory:
+# in): zero-shot (urban data only), target-domain only (off-road data only), the urban model fine-tuned
+# on urban + off-road data, and for reference the shipped default model (all data, from scratch, 10000
+# steps; the badgr row of ../offroad.yaml). The models are made by scripts/self_improvement, which runs
+# this file with SELF_IMPROVEMENT_MODELS set to its models directory:
 #   rosrun badgr_eval self_improvement DATASET_DIR            (README.md of this directory)
 name: self_improvement_offroad
 runs: 3
@@ -31,4 +32,7 @@ methods:                          # the learned planner keeps its 4 Hz only at r
   - name: finetuned
     policy: badgr
     model: "${SELF_IMPROVEMENT_MODELS}/finetuned/model.pt"
+    rtf: 1
+  - name: all_data_default
+    policy: badgr                 # no model: the shipped default (badgr_planner/models/default)
     rtf: 1
