@@ -256,7 +256,6 @@ class Simulator:
         self._root_qpos = m.jnt_qposadr[m.joint("root").id]
         self._root_dof = m.jnt_dofadr[m.joint("root").id]
         self._wheel_dof = np.array([m.jnt_dofadr[m.joint("wheel_" + n).id] for n in self.WHEELS])
-        self._wheel_left = np.array([1.0, 0.0, 1.0, 0.0])
         self._body = m.body("base_link").id
         self._imu_site = m.site("imu").id
         self._laser_site = m.site("laser").id

@@ -18,7 +18,6 @@ A world is a plain dictionary (so it round-trips through YAML unchanged):
 
 Terrain classes match badgr_msgs/SimGroundTruth TERRAIN_*.
 """
-import copy
 import math
 import os
 
@@ -607,6 +606,3 @@ def is_free(world, x, y, clearance=ROBOT_RADIUS_M, terrain=None):
             return False
     return True
 
-
-def copy_world(world):
-    return copy.deepcopy(world)
