@@ -605,4 +605,3 @@ def is_free(world, x, y, clearance=ROBOT_RADIUS_M, terrain=None):
         if cls == THICK_GRASS:
             return False
     return True
-
