@@ -91,6 +91,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_imu_frame.cpp
     test/gtest/test_lidar_collision.cpp
     test/gtest/test_stamp_guard.cpp
+    test/gtest/test_publish_grid.cpp
   )
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "badgr_drivers/core/bumpiness.hpp"
+#include "badgr_drivers/core/publish_grid.hpp"
 #include "badgr_drivers/imu_input.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
@@ -45,9 +46,7 @@ class BumpinessLabeller {
   std::string frame_id_;
   ros::Publisher pub_;
   ros::Subscriber sub_;
-  double period_s_ = 0.05;
-  double next_pub_s_ = 0.0;
-  bool has_next_ = false;
+  PublishGrid grid_;  // publish_rate_hz of IMU time
   std::string ns_;
   boost::recursive_mutex reconf_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<BumpinessLiveConfig>> reconf_;

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "badgr_drivers/core/imu_collision.hpp"
+#include "badgr_drivers/core/publish_grid.hpp"
 #include "badgr_drivers/imu_input.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
@@ -52,11 +53,8 @@ class ImuCollisionDetector {
   std::string frame_id_;
   ros::Publisher pub_;
   ros::Subscriber imu_sub_, odom_sub_, cmd_sub_;
-  double period_s_ = 0.05;
-  double next_pub_s_ = 0.0;  // IMU stamp at or after which the next message goes out
-  bool has_next_ = false;
-  ImuCollisionResult pending_;  // most severe state since the last message
-  bool has_pending_ = false;
+  PublishGrid grid_;          // publish_rate_hz of IMU time
+  SeverestSince severest_;    // the most severe state since the last message
   std::string ns_;
   boost::recursive_mutex reconf_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<ImuCollisionLiveConfig>> reconf_;

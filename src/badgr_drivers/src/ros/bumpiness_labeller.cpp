@@ -34,9 +34,9 @@ BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
   reconf_ = std::make_unique<dynamic_reconfigure::Server<BumpinessLiveConfig>>(reconf_mutex_, pnh);
   reconf_->setCallback([this](BumpinessLiveConfig& live, uint32_t level) { reconfigure(live, level); });
   pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 100);
+  grid_.setRate(rate_hz);  // before the first sample can arrive
   sub_ = nh.subscribe(imu_topic, 500, &BumpinessLabeller::imuCallback, this,
                       ros::TransportHints().tcpNoDelay());
-  period_s_ = 1.0 / rate_hz;
 }
 
 void BumpinessLabeller::reconfigure(BumpinessLiveConfig& live, uint32_t) {
@@ -70,18 +70,13 @@ void BumpinessLabeller::addSample(const ImuSample& s, const std::string& frame_i
     case StampVerdict::JUMP_BACK:
       warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): window cleared");
       frame_id_ = frame_id;
-      has_next_ = false;
+      grid_.reset();
       break;
     case StampVerdict::NOT_FINITE:
       warn_.warn("imu_nan", "IMU sample with NaN/inf angular velocity or stamp: dropped");
       return;
   }
-  const double t = s.t_s;
-  if (!has_next_ || t >= next_pub_s_) {
-    publish();
-    next_pub_s_ = (std::floor(t / period_s_) + 1.0) * period_s_;
-    has_next_ = true;
-  }
+  if (grid_.due(s.t_s)) publish();
 }
 
 void BumpinessLabeller::publish() {

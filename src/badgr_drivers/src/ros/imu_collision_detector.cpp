@@ -54,12 +54,12 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   reconf_ = std::make_unique<dynamic_reconfigure::Server<ImuCollisionLiveConfig>>(reconf_mutex_, pnh);
   reconf_->setCallback([this](ImuCollisionLiveConfig& live, uint32_t level) { reconfigure(live, level); });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
+  grid_.setRate(rate_hz);  // before the first sample can arrive
   // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   imu_sub_ = nh.subscribe(imu_topic, 500, &ImuCollisionDetector::imuCallback, this, hints);
   odom_sub_ = nh.subscribe(odom_topic, 100, &ImuCollisionDetector::odomCallback, this, hints);
   cmd_sub_ = nh.subscribe(cmd_topic, 100, &ImuCollisionDetector::cmdCallback, this, hints);
-  period_s_ = 1.0 / rate_hz;
 }
 
 void ImuCollisionDetector::reconfigure(ImuCollisionLiveConfig& live, uint32_t) {
@@ -105,8 +105,8 @@ void ImuCollisionDetector::addSample(const ImuSample& s, const std::string& fram
     case StampVerdict::JUMP_BACK:
       warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): detector state reset");
       frame_id_ = frame_id;
-      has_next_ = false;
-      has_pending_ = false;
+      grid_.reset();
+      severest_.reset();
       break;
     case StampVerdict::NOT_FINITE:
       warn_.warn("imu_nan", "IMU sample with NaN/inf values or stamp: dropped");
@@ -121,20 +121,8 @@ void ImuCollisionDetector::addSample(const ImuSample& s, const std::string& fram
                   r.rate_hz, core_.config().impact_window_s, r.impact_window_s);
     warn_.warn("imu_rate", buf);
   }
-  if (!has_pending_ || (r.collision && !pending_.collision) ||
-      (r.collision && static_cast<int>(r.kind) > static_cast<int>(pending_.kind))) {
-    pending_ = r;
-    has_pending_ = true;
-  }
-  if (!has_next_ || r.stamp_s >= next_pub_s_) {
-    ImuCollisionResult out = pending_.collision ? pending_ : r;
-    out.stamp_s = r.stamp_s;  // the newest sample dates the message
-    publish(out);
-    has_pending_ = false;
-    // Next boundary on the rate grid: 20 Hz -> stamps ..., 12.35, 12.40, ...
-    next_pub_s_ = (std::floor(r.stamp_s / period_s_) + 1.0) * period_s_;
-    has_next_ = true;
-  }
+  severest_.offer(r);
+  if (grid_.due(r.stamp_s)) publish(severest_.take(r));
 }
 
 void ImuCollisionDetector::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
