@@ -30,6 +30,10 @@ TOPICS = {
 }
 
 
+# the sim's catch-up limit: behind its rtf cap by less than this it runs flat out to catch up (sim_node)
+CATCH_UP_S = 0.5
+
+
 def wall_wait(cond, timeout):
     """Wait on a condition with a wall-clock limit (never a fixed sleep)."""
     end = time.monotonic() + timeout
@@ -89,27 +93,37 @@ class TestSimTopics(unittest.TestCase):
             self.assertAlmostEqual(fix.latitude, 37.915021, delta=1e-3)        # within ~100 m of the origin
             self.assertAlmostEqual(fix.longitude, -122.334439, delta=1e-3)
 
-    def test_1b_rtf_cap(self):
-        # the launch caps the real-time factor at 5: over >= 2 s of wall time, sim time advances at most 5x
-        # (10 % slack for scheduling). A lower bound would only measure the machine's load (a starved
-        # simulator runs slower, by design); that the clock advances is the wall_wait condition.
-        self.assertTrue(wall_wait(lambda: self.clock, 30.0))
+    def measured_rtf(self, window_s):
+        """Sim time over wall time across >= window_s of wall time, and the wall time it took."""
         w0, s0 = time.monotonic(), self.clock[-1]
-        self.assertTrue(wall_wait(lambda: time.monotonic() - w0 > 2.0 and self.clock[-1] > s0, 30.0))
-        rtf = (self.clock[-1] - s0) / (time.monotonic() - w0)
-        self.assertLess(rtf, 5.5)
+        self.assertTrue(wall_wait(lambda: time.monotonic() - w0 > window_s and self.clock[-1] > s0, 30.0))
+        w = time.monotonic() - w0
+        return (self.clock[-1] - s0) / w, w
+
+    @staticmethod
+    def cap_bound(rtf, window_s):
+        """The most a capped sim may advance per wall second over a window: it paces sim time to rtf x wall
+        time since its origin and catches up a lag of up to CATCH_UP_S in a burst (sim_node), so over W s
+        it can run rtf x (W + CATCH_UP_S); 5 % for the /clock delivery delay at both ends."""
+        return rtf * (window_s + CATCH_UP_S) / window_s * 1.05
+
+    def test_1b_rtf_cap(self):
+        # the launch caps the real-time factor at 5 (uncapped, the sim runs at 15x or more). A lower
+        # bound would only measure the machine's load (a starved simulator runs slower, by design); that the
+        # clock advances is the wall_wait condition.
+        self.assertTrue(wall_wait(lambda: self.clock, 30.0))
+        rtf, w = self.measured_rtf(3.0)
+        self.assertLess(rtf, self.cap_bound(5.0, w))
 
     def test_1c_rtf_is_live(self):
-        # ~rtf is reread every second of wall time: lowered to 1.5, sim time advances at most 1.5x (+10 %)
+        # ~rtf is reread every second of wall time: lowered to 1.5, sim time keeps within the 1.5x cap's bound
         # once the change is in (the next poll, <= 1 s); then back to 5 for the other tests
         rospy.set_param("/sim/rtf", 1.5)
         try:
             t_set = time.monotonic()
             self.assertTrue(wall_wait(lambda: time.monotonic() - t_set > 1.5, 5.0))
-            w0, s0 = time.monotonic(), self.clock[-1]
-            self.assertTrue(wall_wait(lambda: time.monotonic() - w0 > 2.0 and self.clock[-1] > s0, 30.0))
-            rtf = (self.clock[-1] - s0) / (time.monotonic() - w0)
-            self.assertLess(rtf, 1.65)
+            rtf, w = self.measured_rtf(3.0)
+            self.assertLess(rtf, self.cap_bound(1.5, w))     # 1.88 at most: well below the old cap of 5
         finally:
             rospy.set_param("/sim/rtf", 5.0)
 

@@ -33,6 +33,10 @@ struct Conversions {
   /// Finite returns within [range_min, range_max] as points in base_link.
   static void scanToPoints(const sensor_msgs::LaserScan& scan, const LaserPose& laser,
                            std::vector<Eigen::Vector2f>& points);
+  /// The chosen plan into a Plan message: per step of `plan` (H x 2) its command, and the predictions of
+  /// sample `best` (collision and bumpy probability, position in the robot frame); its reward.
+  static void fillPlan(const ActionSequence& plan, const Predictions& pred, int best, float reward,
+                       badgr_msgs::Plan* out);
   /// Markers: a subset of candidates coloured by predicted collision (red) / bumpiness (blue), free
   /// ones green; the chosen plan (white, thick); the goal direction (arrow).
   static visualization_msgs::MarkerArrayPtr candidatesToMarkers(const Predictions& pred, int best,

@@ -69,6 +69,10 @@ struct PlannerRosSettings {
   static PlannerRosSettings read(const ros::NodeHandle& pnh);
 };
 
+/// The recovery's notion of a free path: the chosen sample's collision probability stays below this at every
+/// step (the LIDAR model's are 0 or 1; a learned model's are calibrated probabilities).
+constexpr float kFreePathCollisionProb = 0.5f;
+
 class PlannerRos {
  public:
   /// Reads parameters, loads the model (throws std::runtime_error: refuse to start), starts the timer.
@@ -82,7 +86,28 @@ class PlannerRos {
   void headingCallback(const badgr_msgs::HeadingConstPtr& msg);
   bool setGoal(badgr_msgs::SetGoal::Request& req, badgr_msgs::SetGoal::Response& res);
   void reconfigure(badgr_planner::PlannerConfig& config, uint32_t level);
+  /// One control step (the timer): inputs -> goal test -> plan (or the naive action) -> cmd_vel + Plan.
   void control(const ros::TimerEvent& event);
+  /// The inputs of one step, copied under the input lock.
+  struct StepInputs {
+    GeoPoint fix, goal;
+    double heading = 0.0;
+    sensor_msgs::ImageConstPtr image;
+    sensor_msgs::LaserScanConstPtr scan;
+    bool reset = false;  ///< a new goal: restart the running plan and the recovery
+  };
+  /// Copies the inputs; false (after stop() with the reason) without a goal, at the goal, on stale inputs
+  /// or a refused goal.
+  bool takeInputs(const ros::Time& now, StepInputs* in);
+  /// Zero cmd_vel and the Plan with goal_reached; no further planning until a new goal.
+  void stopAtGoal(double distance_m, const badgr_msgs::PlanPtr& plan);
+  /// The action of this step and the Plan's plan fields: the naive policy, or an MPPI step (warm start
+  /// shifted by the elapsed ROS time) followed by the LIDAR policy's recovery. Throws on a model error.
+  Eigen::Vector2f planStep(const StepInputs& in, const GoalInRobotFrame& g, const ros::Time& now,
+                           badgr_msgs::Plan* plan);
+  /// The rotate-in-place recovery given whether the chosen path is free: may replace the action and set
+  /// the Plan's state (RECOVERING, TRAPPED) and reason.
+  void recover(bool free, const GoalInRobotFrame& g, Eigen::Vector2f* action, badgr_msgs::Plan* plan);
   /// Zero cmd_vel and a Plan with the state and reason (default STATE_STOPPED); logs throttled.
   void stop(const std::string& why, bool error, uint8_t state = badgr_msgs::Plan::STATE_STOPPED);
   /// A Plan with the common fields (policy, dt, achieved rate, last goal distance and bearing) filled.

@@ -122,4 +122,17 @@ visualization_msgs::MarkerArrayPtr Conversions::candidatesToMarkers(const Predic
   return arr;
 }
 
+void Conversions::fillPlan(const ActionSequence& plan, const Predictions& pred, int best, float reward,
+                           badgr_msgs::Plan* out) {
+  for (int h = 0; h < plan.rows(); ++h) {
+    out->linear_mps.push_back(plan(h, kLinear));
+    out->angular_radps.push_back(plan(h, kAngular));
+    out->collision_prob.push_back(pred.collision(best, h));
+    out->bumpy_prob.push_back(pred.bumpy(best, h));
+    out->position_x_m.push_back(pred.position(best, 2 * h));
+    out->position_y_m.push_back(pred.position(best, 2 * h + 1));
+  }
+  out->reward = reward;
+}
+
 }  // namespace badgr_planner

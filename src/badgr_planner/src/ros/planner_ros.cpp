@@ -173,11 +173,14 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
     planner_->optimizer().seed(s.seed >= 0 ? static_cast<std::uint64_t>(s.seed) : entropy());
   }
 
+  // From here on the model says what it needs (the policy string was read once, above).
+  const bool needs_image = planner_ && planner_->model().needsImage();
+  const bool needs_scan = planner_ && planner_->model().needsScan();
   watchdog_.addInput("odometry", s.max_age_odom_s);
   watchdog_.addInput("gps", s.max_age_gps_s);
   watchdog_.addInput("heading", s.max_age_heading_s);
-  if (s.policy == "badgr") watchdog_.addInput("camera", s.max_age_camera_s);
-  if (s.policy == "lidar") watchdog_.addInput("scan", s.max_age_scan_s);
+  if (needs_image) watchdog_.addInput("camera", s.max_age_camera_s);
+  if (needs_scan) watchdog_.addInput("scan", s.max_age_scan_s);
 
   if (!s.goal.empty()) {
     goal_ = parseGoal(s.goal);  // throws std::invalid_argument -> refuse to start
@@ -187,9 +190,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   plan_pub_ = nh_.advertise<badgr_msgs::Plan>("planner/plan", 1);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner/candidates", 1);
-  if (s.policy == "badgr")
-    image_sub_ = nh_.subscribe("camera/image_raw", 1, &PlannerRos::imageCallback, this);
-  if (s.policy == "lidar") scan_sub_ = nh_.subscribe("scan", 1, &PlannerRos::scanCallback, this);
+  if (needs_image) image_sub_ = nh_.subscribe("camera/image_raw", 1, &PlannerRos::imageCallback, this);
+  if (needs_scan) scan_sub_ = nh_.subscribe("scan", 1, &PlannerRos::scanCallback, this);
   odom_sub_ = nh_.subscribe("odometry/filtered", 5, &PlannerRos::odomCallback, this);
   fix_sub_ = nh_.subscribe("navsat/fix", 5, &PlannerRos::fixCallback, this);
   heading_sub_ = nh_.subscribe("compass/heading", 5, &PlannerRos::headingCallback, this);
@@ -351,141 +353,22 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
       *out = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
   } step_timer{t0, &last_step_wall_ms_};
-  GeoPoint fix, goal;
-  double heading = 0.0;
-  sensor_msgs::ImageConstPtr image;
-  sensor_msgs::LaserScanConstPtr scan;
-  bool reset = false;
-  {
-    std::lock_guard<std::mutex> lock(input_mutex_);
-    if (!goal_) {
-      stop("no goal (set ~goal or call planner/set_goal)", false);
-      return;
-    }
-    if (goal_reached_) {
-      stop("goal reached", false, badgr_msgs::Plan::STATE_GOAL_REACHED);
-      return;
-    }
-    const auto stale = watchdog_.stale(now.toSec());
-    if (!stale.empty()) {
-      stop("stale inputs: " + watchdog_.describe(now.toSec()), false);
-      return;
-    }
-    fix = *fix_;
-    goal = *goal_;
-    heading = heading_rad_;
-    image = image_;
-    scan = scan_;
-    reset = goal_new_;
-    goal_new_ = false;
-    const std::string why = checkGoal(goal);
-    if (!why.empty()) {
-      stop("goal refused: " + why, true);
-      return;
-    }
-  }
-  const GoalInRobotFrame g = goalInRobotFrame(fix, heading, goal);
+  StepInputs in;
+  if (!takeInputs(now, &in)) return;
+  const GoalInRobotFrame g = goalInRobotFrame(in.fix, in.heading, in.goal);
   last_goal_distance_m_ = g.distance_m;
   last_goal_bearing_rad_ = g.bearing_rad;
-  auto plan = newPlan(image ? image->header.stamp : (scan ? scan->header.stamp : now));
+  auto plan = newPlan(in.image ? in.image->header.stamp : (in.scan ? in.scan->header.stamp : now));
   if (g.distance_m <= settings_.goal_radius_m) {
-    {
-      std::lock_guard<std::mutex> lock(input_mutex_);
-      goal_reached_ = true;
-    }
-    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
-    plan->goal_reached = true;
-    plan->state = badgr_msgs::Plan::STATE_GOAL_REACHED;
-    plan->stop_reason = "goal reached";
-    plan_pub_.publish(plan);
-    ROS_INFO("planner: goal reached (%.2f m <= %.2f m); stopped", g.distance_m, settings_.goal_radius_m);
+    stopAtGoal(g.distance_m, plan);
     return;
   }
-  const Eigen::Vector2f goal_xy = g.position.cast<float>();
   Eigen::Vector2f action;
-  if (!planner_) {
-    action = settings_.naive.action(goal_xy);
-    plan->linear_mps = {action(0)};
-    plan->angular_radps = {action(1)};
-    plan->num_samples = 1;
-  } else {
-    std::lock_guard<std::mutex> lock(plan_mutex_);
-    try {
-      if (reset) {
-        planner_->optimizer().reset();
-        if (recovery_) recovery_->reset();
-      }
-      // Warm start: shift the running plan by the ROS (sim) time since the last planning step, so the
-      // plan advances with time at any control rate (one dt at 4 Hz, 0.4 dt at 10 Hz).
-      double elapsed = settings_.dt_s;
-      if (!last_plan_time_.isZero() && now >= last_plan_time_) elapsed = (now - last_plan_time_).toSec();
-      last_plan_time_ = now;
-      planner_->optimizer().setElapsed(elapsed);
-      if (settings_.policy == "badgr") {
-        Conversions::imageToRgb(*image, settings_.image_height, settings_.image_width, rgb_);
-        obs_.image = rgb_.data();
-        obs_.image_height = settings_.image_height;
-        obs_.image_width = settings_.image_width;
-      } else {
-        Conversions::scanToPoints(*scan, settings_.laser, obs_.scan_points);
-      }
-      const PlanResult r = planner_->step(obs_, goal_xy);
-      action = r.action;
-      const int H = settings_.optimizer.horizon;
-      const Predictions& p = planner_->predictions();
-      for (int h = 0; h < H; ++h) {
-        plan->linear_mps.push_back(r.plan(h, kLinear));
-        plan->angular_radps.push_back(r.plan(h, kAngular));
-        plan->collision_prob.push_back(p.collision(r.best_index, h));
-        plan->bumpy_prob.push_back(p.bumpy(r.best_index, h));
-        plan->position_x_m.push_back(p.position(r.best_index, 2 * h));
-        plan->position_y_m.push_back(p.position(r.best_index, 2 * h + 1));
-      }
-      plan->reward = r.best_reward;
-      if (r.weights_fell_back)
-        ROS_WARN_THROTTLE(2.0,
-                          "planner: update weights unusable (gamma %g, best reward %g): executing the "
-                          "best sample",
-                          settings_.optimizer.gamma, r.best_reward);
-      ROS_DEBUG_THROTTLE(1.0, "planner: effective sample size %.1f of %d (best reward %.4f)", r.ess,
-                         settings_.optimizer.num_samples, r.best_reward);
-      if (recovery_) {
-        // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one (the core checks
-        // the swept footprint against the scan and turns the other way, or declares the robot trapped);
-        // after a full turn without one the robot is trapped and stops. The running plan restarts once a
-        // path is free.
-        const bool free = p.collision.row(r.best_index).maxCoeff() < 0.5f;
-        const RecoveryState before = recovery_->state();
-        const double rotated = recovery_->rotated_rad();
-        const int reversals = recovery_->reversals();
-        if (recovery_->update(free, g.bearing_rad, 1.0 / settings_.rate_hz, obs_.scan_points)) {
-          action = recovery_->action();
-          planner_->optimizer().reset();
-          if (recovery_->state() == RecoveryState::kTrapped) {
-            plan->state = badgr_msgs::Plan::STATE_TRAPPED;
-            plan->stop_reason = "trapped: " + recovery_->reason();
-            if (before != RecoveryState::kTrapped)
-              ROS_ERROR("planner: trapped: %s; stopped", recovery_->reason().c_str());
-          } else {
-            plan->state = badgr_msgs::Plan::STATE_RECOVERING;
-            if (before == RecoveryState::kNone)
-              ROS_WARN("planner: no collision-free path; rotating in place %s",
-                       action(1) > 0.0f ? "left" : "right");
-            if (recovery_->reversals() != reversals)
-              ROS_WARN("planner: recovery: %s", recovery_->reason().c_str());
-          }
-        } else if (before != RecoveryState::kNone) {
-          ROS_INFO("planner: collision-free path found after rotating %.2f rad", rotated);
-        }
-      }
-      plan->num_samples = static_cast<uint32_t>(settings_.optimizer.num_samples);
-      if (settings_.marker_candidates > 0 && markers_pub_.getNumSubscribers() > 0)
-        markers_pub_.publish(Conversions::candidatesToMarkers(p, r.best_index, settings_.marker_candidates,
-                                                              goal_xy, plan->header));
-    } catch (const std::exception& e) {
-      stop(std::string("model error: ") + e.what(), true);
-      return;
-    }
+  try {
+    action = planStep(in, g, now, plan.get());
+  } catch (const std::exception& e) {
+    stop(std::string("model error: ") + e.what(), true);
+    return;
   }
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
   cmd->linear.x = action(0);
@@ -494,6 +377,127 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
   plan->planning_time_ms = static_cast<float>(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   plan_pub_.publish(plan);
+}
+
+bool PlannerRos::takeInputs(const ros::Time& now, StepInputs* in) {
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  if (!goal_) {
+    stop("no goal (set ~goal or call planner/set_goal)", false);
+    return false;
+  }
+  if (goal_reached_) {
+    stop("goal reached", false, badgr_msgs::Plan::STATE_GOAL_REACHED);
+    return false;
+  }
+  if (!watchdog_.stale(now.toSec()).empty()) {
+    stop("stale inputs: " + watchdog_.describe(now.toSec()), false);
+    return false;
+  }
+  in->fix = *fix_;
+  in->goal = *goal_;
+  in->heading = heading_rad_;
+  in->image = image_;
+  in->scan = scan_;
+  in->reset = goal_new_;
+  goal_new_ = false;
+  const std::string why = checkGoal(in->goal);
+  if (!why.empty()) {
+    stop("goal refused: " + why, true);
+    return false;
+  }
+  return true;
+}
+
+void PlannerRos::stopAtGoal(double distance_m, const badgr_msgs::PlanPtr& plan) {
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    goal_reached_ = true;
+  }
+  cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+  plan->goal_reached = true;
+  plan->state = badgr_msgs::Plan::STATE_GOAL_REACHED;
+  plan->stop_reason = "goal reached";
+  plan_pub_.publish(plan);
+  ROS_INFO("planner: goal reached (%.2f m <= %.2f m); stopped", distance_m, settings_.goal_radius_m);
+}
+
+Eigen::Vector2f PlannerRos::planStep(const StepInputs& in, const GoalInRobotFrame& g, const ros::Time& now,
+                                     badgr_msgs::Plan* plan) {
+  const Eigen::Vector2f goal_xy = g.position.cast<float>();
+  if (!planner_) {
+    const Eigen::Vector2f action = settings_.naive.action(goal_xy);
+    plan->linear_mps = {action(0)};
+    plan->angular_radps = {action(1)};
+    plan->num_samples = 1;
+    return action;
+  }
+  std::lock_guard<std::mutex> lock(plan_mutex_);
+  if (in.reset) {
+    planner_->optimizer().reset();
+    if (recovery_) recovery_->reset();
+  }
+  // Warm start: shift the running plan by the ROS (sim) time since the last planning step, so the plan
+  // advances with time at any control rate (one dt at 4 Hz, 0.4 dt at 10 Hz).
+  double elapsed = settings_.dt_s;
+  if (!last_plan_time_.isZero() && now >= last_plan_time_) elapsed = (now - last_plan_time_).toSec();
+  last_plan_time_ = now;
+  planner_->optimizer().setElapsed(elapsed);
+  if (planner_->model().needsImage()) {
+    Conversions::imageToRgb(*in.image, settings_.image_height, settings_.image_width, rgb_);
+    obs_.image = rgb_.data();
+    obs_.image_height = settings_.image_height;
+    obs_.image_width = settings_.image_width;
+  }
+  if (planner_->model().needsScan()) Conversions::scanToPoints(*in.scan, settings_.laser, obs_.scan_points);
+  const PlanResult r = planner_->step(obs_, goal_xy);
+  const Predictions& p = planner_->predictions();
+  Conversions::fillPlan(r.plan, p, r.best_index, r.best_reward, plan);
+  plan->num_samples = static_cast<uint32_t>(settings_.optimizer.num_samples);
+  if (r.weights_fell_back)
+    ROS_WARN_THROTTLE(2.0,
+                      "planner: update weights unusable (gamma %g, best reward %g): executing the best "
+                      "sample",
+                      settings_.optimizer.gamma, r.best_reward);
+  ROS_DEBUG_THROTTLE(1.0, "planner: effective sample size %.1f of %d (best reward %.4f)", r.ess,
+                     settings_.optimizer.num_samples, r.best_reward);
+  Eigen::Vector2f action = r.action;
+  if (recovery_) {
+    const bool free = p.collision.row(r.best_index).maxCoeff() < kFreePathCollisionProb;
+    recover(free, g, &action, plan);
+  }
+  if (settings_.marker_candidates > 0 && markers_pub_.getNumSubscribers() > 0)
+    markers_pub_.publish(Conversions::candidatesToMarkers(p, r.best_index, settings_.marker_candidates,
+                                                          goal_xy, plan->header));
+  return action;
+}
+
+void PlannerRos::recover(bool free, const GoalInRobotFrame& g, Eigen::Vector2f* action,
+                         badgr_msgs::Plan* plan) {
+  // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one (the core checks the
+  // swept footprint against the scan and turns the other way, or declares the robot trapped); after a full
+  // turn without one the robot is trapped and stops. The running plan restarts once a path is free.
+  const RecoveryState before = recovery_->state();
+  const double rotated = recovery_->rotated_rad();
+  const int reversals = recovery_->reversals();
+  if (!recovery_->update(free, g.bearing_rad, 1.0 / settings_.rate_hz, obs_.scan_points)) {
+    if (before != RecoveryState::kNone)
+      ROS_INFO("planner: collision-free path found after rotating %.2f rad", rotated);
+    return;
+  }
+  *action = recovery_->action();
+  planner_->optimizer().reset();
+  if (recovery_->state() == RecoveryState::kTrapped) {
+    plan->state = badgr_msgs::Plan::STATE_TRAPPED;
+    plan->stop_reason = "trapped: " + recovery_->reason();
+    if (before != RecoveryState::kTrapped)
+      ROS_ERROR("planner: trapped: %s; stopped", recovery_->reason().c_str());
+    return;
+  }
+  plan->state = badgr_msgs::Plan::STATE_RECOVERING;
+  if (before == RecoveryState::kNone)
+    ROS_WARN("planner: no collision-free path; rotating in place %s",
+             (*action)(1) > 0.0f ? "left" : "right");
+  if (recovery_->reversals() != reversals) ROS_WARN("planner: recovery: %s", recovery_->reason().c_str());
 }
 
 }  // namespace badgr_planner
