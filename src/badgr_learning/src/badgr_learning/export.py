@@ -31,7 +31,6 @@ from badgr_learning import __version__, schema
 from badgr_learning.bagio import (STATE_DRIVING, STATE_FLIPPED, STREAM_TYPES, BagError, decode_image,
                                   read_streams)
 
-DATASET_FORMAT, DATASET_VERSION = schema.FORMAT, schema.VERSION
 MANIFEST_NAME = 'manifest.json'
 
 
@@ -493,13 +492,13 @@ def write_manifest(out_dir):
     files = []
     for p in sorted(glob.glob(os.path.join(out_dir, '*.h5'))):
         with h5py.File(p, 'r') as f:
-            if f.attrs.get('format') != DATASET_FORMAT:
+            if f.attrs.get('format') != schema.FORMAT:
                 continue
             files.append({'file': os.path.basename(p), 'source_bag': str(f.attrs['source_bag']),
                           'source_sha256': str(f.attrs['source_sha256']),
                           'settings_sha256': str(f.attrs['settings_sha256']),
                           'stats': json.loads(f.attrs['stats']), 'steps': int(f['stamp'].shape[0])})
-    manifest = {'format': schema.MANIFEST_FORMAT, 'version': DATASET_VERSION,
+    manifest = {'format': schema.MANIFEST_FORMAT, 'version': schema.VERSION,
                 'software': 'badgr_learning %s' % __version__, 'files': files,
                 'total_steps': sum(f['steps'] for f in files)}
     tmp = os.path.join(out_dir, '.%s.tmp-%d' % (MANIFEST_NAME, os.getpid()))

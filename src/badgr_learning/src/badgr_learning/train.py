@@ -354,19 +354,20 @@ def _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt):
 def _final_metrics(model, ds, hold, cfg, device, step, judge, ckpt):
     """metrics.json's content: the holdout metrics of the exported weights (the best step's with keep_best,
     which then stay loaded in model), or the training windows' when there is no holdout bag."""
+    exported_step = ckpt.best_step if cfg['keep_best'] and ckpt.best_step is not None else step
     if hold is None:
         final = evaluate(model, ds, cfg, device)
         final['split'] = 'train (no holdout bag: a single dataset file)'
-        final['step'] = ckpt.best_step if cfg['keep_best'] and ckpt.best_step is not None else step
+        final['step'] = exported_step
         return final
     last = judge(step)
     final = dict(last, split='holdout', last_step=step, last_step_loss=last['loss'])
-    if cfg['keep_best'] and ckpt.best_step is not None and ckpt.best_step != step:
+    if exported_step != step:
         ckpt.load_best(model, device)
         final = evaluate(model, hold, cfg, device)
         final.update(split='holdout', last_step=step, last_step_loss=last['loss'])
     final['best_step'] = ckpt.best_step
-    final['step'] = ckpt.best_step if cfg['keep_best'] and ckpt.best_step is not None else step
+    final['step'] = exported_step
     return final
 
 
