@@ -377,3 +377,11 @@ def decode_image(pytype, raw, height, width, bag_name):
     if img.shape[0] != height or img.shape[1] != width:
         img = cv2.resize(np.ascontiguousarray(img), (width, height), interpolation=cv2.INTER_AREA)
     return np.ascontiguousarray(img)
+
+
+def sim_terrain_names():
+    """{code: name} of badgr_msgs/SimGroundTruth's TERRAIN_* constants (0 concrete, 1 grass, ...): the
+    simulator's ground-truth terrain, for the evaluation scripts (never a label)."""
+    from badgr_msgs.msg import SimGroundTruth
+    return {v: k[len('TERRAIN_'):].lower() for k, v in vars(SimGroundTruth).items()
+            if k.startswith('TERRAIN_')}
