@@ -34,7 +34,7 @@ DEFAULT_ROUGHNESS_M = {"concrete": 0.0, "grass": 0.02, "tall_grass": 0.006, "thi
                        "dirt": 0.006}
 
 TEST_WORLDS = ("empty", "wall", "tall_grass", "grass_concrete", "thick_grass")
-GENERATED_WORLDS = ("urban", "offroad", "offroad_dense")
+GENERATED_WORLDS = ("urban", "offroad", "offroad_dense", "offroad_thick")
 WORLD_TYPES = GENERATED_WORLDS + TEST_WORLDS
 
 #: half-diagonal of the robot footprint (0.508 x 0.430 m) plus a margin, used for free-pose checks [m]
@@ -298,6 +298,14 @@ OFFROAD_DENSE_PARAMS = dict(OFFROAD_PARAMS, **{
     "tall_fields": (2, 4), "thick_bands": (1, 3), "tall_spacing_m": 0.7,
     "trees": (60, 90), "rocks": (15, 25),
 })
+#: ``offroad_thick``: a collection family for the stall the other worlds rarely show: 14-19 thick-grass
+#: patches up to 3.5 m and 3-4 bands (14-22 % of the ground over seeds 1-6, against 5-12 % in offroad_dense), 25-40
+#: trees and 8-14 rocks so that a random walk reaches the grass between them, 1-2 tall-grass fields.
+OFFROAD_THICK_PARAMS = dict(OFFROAD_PARAMS, **{
+    "thick_patches": (14, 20), "thick_radius_m": (1.5, 3.5),
+    "thick_bands": (3, 5), "tall_fields": (1, 3), "tall_spacing_m": 0.7,
+    "trees": (25, 41), "rocks": (8, 15),
+})
 
 
 def _offroad(seed, params=None, kind="offroad"):
@@ -403,14 +411,16 @@ def _offroad(seed, params=None, kind="offroad"):
 
 
 def generate(kind, seed=0):
-    """Build the world description of ``kind`` (urban, offroad, offroad_dense or a test world) for
-    ``seed``."""
+    """Build the world description of ``kind`` (urban, offroad, offroad_dense, offroad_thick or a test
+    world) for ``seed``."""
     if kind == "urban":
         return _urban(seed)
     if kind in ("offroad", "off-road", "off_road"):
         return _offroad(seed)
     if kind == "offroad_dense":
         return _offroad(seed, OFFROAD_DENSE_PARAMS, "offroad_dense")
+    if kind == "offroad_thick":
+        return _offroad(seed, OFFROAD_THICK_PARAMS, "offroad_thick")
     if kind in TEST_WORLDS:
         return _test_world(kind, seed)
     raise WorldError("unknown world type %r (known: %s)" % (kind, ", ".join(WORLD_TYPES)))

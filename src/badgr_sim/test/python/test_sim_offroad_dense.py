@@ -74,3 +74,14 @@ def test_dense_world_simulates():
         gt += sim.step((0.5, 0.0)).ground_truth
     assert not any(g.flipped for g in gt)
     assert math.hypot(*(gt[-1].position[:2] - gt[0].position[:2])) > 0.3
+
+
+def test_offroad_thick_has_several_times_the_thick_grass_of_offroad_dense():
+    """offroad_thick is the collection family for the stall: 14-22 % of its ground thick grass (seeds 1-6)."""
+    def thick(kind, seed):
+        return float((W.terrain_map(W.generate(kind, seed)) == W.THICK_GRASS).mean())
+    for seed in range(1, 7):
+        assert 0.12 < thick("offroad_thick", seed) < 0.3, seed
+    dense = np.mean([thick("offroad_dense", s) for s in range(1, 7)])
+    ours = np.mean([thick("offroad_thick", s) for s in range(1, 7)])
+    assert ours > 2 * dense, (ours, dense)
