@@ -299,8 +299,9 @@ OFFROAD_DENSE_PARAMS = dict(OFFROAD_PARAMS, **{
     "trees": (60, 90), "rocks": (15, 25),
 })
 #: ``offroad_thick``: a collection family for the stall the other worlds rarely show: 14-19 thick-grass
-#: patches up to 3.5 m and 3-4 bands (14-22 % of the ground over seeds 1-6, against 5-12 % in offroad_dense), 25-40
-#: trees and 8-14 rocks so that a random walk reaches the grass between them, 1-2 tall-grass fields.
+#: patches up to 3.5 m and 3-4 bands (14-22 % of the ground over seeds 1-6, against 5-12 % in
+#: offroad_dense), 25-40 trees and 8-14 rocks so that a random walk reaches the grass between them, 1-2
+#: tall-grass fields.
 OFFROAD_THICK_PARAMS = dict(OFFROAD_PARAMS, **{
     "thick_patches": (14, 20), "thick_radius_m": (1.5, 3.5),
     "thick_bands": (3, 5), "tall_fields": (1, 3), "tall_spacing_m": 0.7,
