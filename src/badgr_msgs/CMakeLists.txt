@@ -3,6 +3,9 @@ project(badgr_msgs)
 
 find_package(catkin REQUIRED COMPONENTS geometry_msgs message_generation std_msgs)
 
+# badgr_msgs.ports: the free-port helper of every package that starts a private ROS master
+catkin_python_setup()
+
 add_message_files(
   FILES
   Bumpiness.msg

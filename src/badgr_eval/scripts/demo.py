@@ -46,7 +46,8 @@ def main(argv=None):
     world = W.from_spec(args.world, seed=args.seed)
     origin = LocalTangentPlane(37.915021, -122.334439)  # the sim's default GPS origin (sim.launch)
     lat, lon, _ = origin.to_geodetic(args.goal_x, args.goal_y)
-    from badgr_eval.procs import free_port, interrupt_group
+    from badgr_eval.procs import interrupt_group
+    from badgr_msgs.ports import free_port
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
     os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']

@@ -4,26 +4,13 @@ directory.)"""
 import atexit
 import glob
 import os
-import random
 import signal
-import socket
 import subprocess
 import tempfile
 import time
 import xmlrpc.client
 
-
-def free_port():
-    """A free TCP port in 11400-11999 for the launch's own master."""
-    for _ in range(200):
-        port = random.randint(11400, 11999)
-        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-            try:
-                s.bind(("127.0.0.1", port))
-            except OSError:
-                continue
-            return port
-    raise RuntimeError("no free port in 11400-11999")
+from badgr_msgs.ports import free_port
 
 
 def _shutting_down():

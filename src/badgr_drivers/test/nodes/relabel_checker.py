@@ -13,7 +13,6 @@ on bags made here from thick_grass.bag:
   by time), warning once per detector with the measured rate.
 """
 import os
-import socket
 import subprocess
 import tempfile
 import unittest
@@ -22,15 +21,10 @@ import rosbag
 import rospkg
 import rostest
 from badgr_msgs.msg import Collision
+from badgr_msgs.ports import free_port
 
 BAGS = os.path.join(rospkg.RosPack().get_path('badgr_drivers'), 'test', 'bags')
 SRC = os.path.join(BAGS, 'thick_grass.bag')
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(('localhost', 0))
-        return s.getsockname()[1]
 
 
 def relabel(*args):

@@ -20,6 +20,7 @@ import threading
 import time
 
 from badgr_eval import procs
+from badgr_msgs import ports
 from badgr_eval.outcome import EpisodeMonitor
 from badgr_eval.rtf_guard import RtfGuard
 
@@ -98,7 +99,7 @@ class Episode:
         import rosgraph
         last = "no port tried"
         for attempt in range(5):
-            port = procs.free_port()
+            port = ports.free_port()
             env = self._env(port)
             self.cmd = launch_command(self.spec, port)
             log = open(self.launch_log, "a")

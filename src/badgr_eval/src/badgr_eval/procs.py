@@ -1,4 +1,5 @@
-"""Processes of an episode: a verified-free master port, and ending every process an episode started.
+"""Processes of an episode: ending every process an episode started (its master port comes from
+badgr_msgs.ports).
 
 roslaunch starts each node (and the master) in its own session, so killing roslaunch's process group does
 not reach them once roslaunch itself is gone. Every process of an episode therefore carries the episode's
@@ -6,37 +7,12 @@ token in its environment (BADGR_EVAL_TOKEN, inherited by roslaunch's children) a
 processes holding that token, by PID.
 """
 import os
-import random
 import signal
-import socket
 import time
 
 import psutil
 
 TOKEN_VAR = "BADGR_EVAL_TOKEN"
-PORT_RANGE = (20000, 32000)   # below Linux's ephemeral range (32768-60999) that nodes' own servers use
-
-
-def port_is_free(port):
-    """True if nothing listens on the port and it can be bound (all interfaces)."""
-    with socket.socket() as s:
-        if s.connect_ex(("127.0.0.1", port)) == 0:
-            return False
-    with socket.socket() as s:
-        try:
-            s.bind(("", port))
-        except OSError:
-            return False
-    return True
-
-
-def free_port(rng=None, tries=200):
-    rng = rng or random.SystemRandom()
-    for _ in range(tries):
-        port = rng.randint(*PORT_RANGE)
-        if port_is_free(port):
-            return port
-    raise RuntimeError("no free ROS master port in %d-%d" % PORT_RANGE)
 
 
 def has_token(proc, token, prefix=False):
