@@ -390,7 +390,8 @@ def main(argv=None):
     ap.add_argument('--init', metavar='MODEL',
                     help='fine-tune from a model (run dir, model.pt or checkpoint)')
     ap.add_argument('--config', metavar='YAML', action='append',
-                    help='overrides of config/train.yaml (repeatable: later files win)')
+                    help='overrides of the defaults (train.DEFAULTS, mirrored in config/train.yaml; '
+                         'repeatable: later files win)')
     ap.add_argument('--resume', action='store_true', help='resume from RUN_DIR/checkpoints/last.pt')
     ap.add_argument('--steps', type=int, help='override the number of steps')
     args = ap.parse_args(argv)
