@@ -26,3 +26,21 @@ def test_rows_sum_the_splits_of_a_run_and_match_the_longest_name():
     assert lines[4] == "| urban (10) | LIDAR | 50 | 2 | 10 | train |"
     assert lines[5] == "| total | | 225 | 6 | 59 | |"
     assert unmatched == ["stray_2026-01-01_0.h5"]
+
+
+def test_several_plans_are_merged(tmp_path, capsys):
+    import json
+    import yaml
+    files = [("urban_s1_2026-01-01-00-00-00_1_0.h5", 10, 1, 2),
+             ("offroad_thick_s1_2026-01-01-00-00-00_2_0.h5", 20, 3, 4)]
+    (tmp_path / "manifest.json").write_text(json.dumps({"files": [
+        {"file": f, "steps": n, "stats": {"collisions": c, "bumpy": b}} for f, n, c, b in files]}))
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    run_a = {"name": "urban_s1", "world": "urban", "seed": 1, "detector": "lidar"}
+    run_b = {"name": "offroad_thick_s1", "world": "offroad_thick", "seed": 1, "detector": "imu"}
+    a.write_text(yaml.safe_dump({"runs": [run_a]}))
+    b.write_text(yaml.safe_dump({"runs": [run_b]}))
+    assert dt.main([str(tmp_path), "--plan", str(a), "--plan", str(b)]) == 0
+    out = capsys.readouterr()
+    assert "| offroad_thick (1) | IMU | 20 | 3 | 4 | train |" in out.out
+    assert "| total | | 30 | 4 | 6 | |" in out.out and "match no run" not in out.err
