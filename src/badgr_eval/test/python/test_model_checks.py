@@ -55,8 +55,8 @@ def test_hard_turns_lateral_offset_within_15_percent(concrete_rows):
         # a 1 rad/s arc at 0.8 m/s over 2 s: the unicycle gives 1.13 m sideways, the 6 rad/s^2 ramp takes
         # some off (odometry ~1.0 m), the body's sideslip more (ground truth ~0.8 m)
         assert abs(true_y) > 0.6 and abs(odom_y) > abs(true_y), r
-        # the target, 15 %; the shipped model (10000 steps, 3.5 h of data) is within 7.5 % (-1 rad/s)
-        # and 2.6 % (+1 rad/s) of odometry
+        # the target, 15 %; the shipped model (4.0 h of labelled data) is within 0.6 % (-1 rad/s)
+        # and 3.4 % (+1 rad/s) of odometry (models/default/README.md)
         assert abs(pred_y - odom_y) <= 0.15 * abs(odom_y), r
         assert abs(pred_y - true_y) <= 0.5 * abs(true_y), r
 
