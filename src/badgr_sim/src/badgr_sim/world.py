@@ -308,6 +308,9 @@ OFFROAD_THICK_PARAMS = dict(OFFROAD_PARAMS, **{
     "trees": (25, 41), "rocks": (8, 15),
 })
 
+#: the off-road world types built from the offroad generator with their parameter overrides
+OFFROAD_FAMILIES = {"offroad_dense": OFFROAD_DENSE_PARAMS, "offroad_thick": OFFROAD_THICK_PARAMS}
+
 
 def _offroad(seed, params=None, kind="offroad"):
     P = dict(OFFROAD_PARAMS)
@@ -418,10 +421,8 @@ def generate(kind, seed=0):
         return _urban(seed)
     if kind in ("offroad", "off-road", "off_road"):
         return _offroad(seed)
-    if kind == "offroad_dense":
-        return _offroad(seed, OFFROAD_DENSE_PARAMS, "offroad_dense")
-    if kind == "offroad_thick":
-        return _offroad(seed, OFFROAD_THICK_PARAMS, "offroad_thick")
+    if kind in OFFROAD_FAMILIES:
+        return _offroad(seed, OFFROAD_FAMILIES[kind], kind)
     if kind in TEST_WORLDS:
         return _test_world(kind, seed)
     raise WorldError("unknown world type %r (known: %s)" % (kind, ", ".join(WORLD_TYPES)))

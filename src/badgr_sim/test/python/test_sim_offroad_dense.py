@@ -80,8 +80,8 @@ def test_offroad_thick_has_several_times_the_thick_grass_of_offroad_dense():
     """offroad_thick is the collection family for the stall: 14-22 % of its ground thick grass (seeds 1-6)."""
     def thick(kind, seed):
         return float((W.terrain_map(W.generate(kind, seed)) == W.THICK_GRASS).mean())
-    for seed in range(1, 7):
-        assert 0.12 < thick("offroad_thick", seed) < 0.3, seed
+    ours = [thick("offroad_thick", s) for s in range(1, 7)]
+    for seed, fraction in zip(range(1, 7), ours):
+        assert 0.12 < fraction < 0.3, (seed, fraction)
     dense = np.mean([thick("offroad_dense", s) for s in range(1, 7)])
-    ours = np.mean([thick("offroad_thick", s) for s in range(1, 7)])
-    assert ours > 2 * dense, (ours, dense)
+    assert np.mean(ours) > 2 * dense, (ours, dense)
