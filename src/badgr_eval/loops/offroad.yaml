@@ -22,7 +22,9 @@ collect:
 export:
   settings: export_settings.yaml  # the default model's labels (bumpy_threshold_radps 0.12)
 train:
-  config: ../../badgr_learning/config/default_model.yaml
+  config:                         # the shipped model's: default_model.yaml, then its 3 s horizon
+    - ../../badgr_learning/config/default_model.yaml
+    - ../../badgr_learning/config/horizon12.yaml
   overrides: {steps: 3000}
   holdout_fraction: 0.25
 evaluate:

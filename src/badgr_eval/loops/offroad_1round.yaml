@@ -1,5 +1,6 @@
 # The one round that was run (results: ../experiments/results/improve_offroad_round1/): loops/offroad.yaml
 # shortened to 2 x 10 min of collection, 2000 fine-tuning steps, 2 collection runs and 2 episodes side by side.
+# It ran from the default model of commit 13baf5d (H 8, with default_model.yaml alone).
 #   rosrun badgr_eval improve $(rospack find badgr_eval)/loops/offroad_1round.yaml --data DATASET_DIR --out DIR
 name: offroad_self_improve_1round
 model: ../../badgr_planner/models/default/model.pt
@@ -17,7 +18,9 @@ collect:
 export:
   settings: export_settings.yaml  # the default model's labels (bumpy_threshold_radps 0.12)
 train:
-  config: ../../badgr_learning/config/default_model.yaml
+  config:                         # the shipped model's: default_model.yaml, then its 3 s horizon
+    - ../../badgr_learning/config/default_model.yaml
+    - ../../badgr_learning/config/horizon12.yaml
   overrides: {steps: 2000}
   holdout_fraction: 0.25
 evaluate:

@@ -9,14 +9,13 @@ with the cost averaged over the horizon and once summed, from the same noise. Pr
     rosrun badgr_eval ess.py [--model M] [--worlds urban:101,offroad:101] [--frames 4] [--steps 5]
 """
 import argparse
-import os
 
 import numpy as np
 import torch
 
+from badgr_eval import experiment as X
+from badgr_eval.model_checks import model_horizon
 from badgr_planner.reference import ReferencePlanner
-
-HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def frames(kind, seed, n):
@@ -35,7 +34,7 @@ def frames(kind, seed, n):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--model', default=os.path.join(HERE, '..', 'models', 'default', 'model.pt'))
+    ap.add_argument('--model', default=X.default_model(), help='model.pt (default: the shipped one)')
     ap.add_argument('--worlds', default='urban:101,offroad:101', help='kind:seed,... (sim worlds)')
     ap.add_argument('--frames', type=int, default=4, help='frames per world, 2 s of driving apart')
     ap.add_argument('--steps', type=int, default=5, help='warm-started planner steps per frame')
@@ -56,7 +55,7 @@ def main():
         image = torch.from_numpy(np.ascontiguousarray(img)[None])
         for red in ess:
             p = ReferencePlanner(model, num_samples=args.samples, gamma=args.gamma, horizon_reduction=red,
-                                 seed=7)
+                                 horizon=model_horizon(args.model), seed=7)
             for _ in range(args.steps):
                 p.step(image, goal)
                 ess[red].append(p.ess)

@@ -3,5 +3,6 @@
 #       --config $(rospack find badgr_learning)/config/default_model.yaml \
 #       --config $(rospack find badgr_learning)/config/horizon12.yaml --steps 5000
 # The model's weights do not depend on H (the LSTM steps over the actions), so it fine-tunes from the
-# H 8 default model. The planner must plan over the same H: `horizon: 12` (badgr_eval/experiments/horizon).
+# H 8 model. The shipped default model (badgr_planner/models/default) is this fine-tune; the planner plans
+# over the model's H (planner.yaml `horizon: 0` reads model.json).
 horizon: 12

@@ -6,7 +6,8 @@ goal_radius_m: 2.0            # goal reached within this distance: stop and repo
 max_goal_distance_m: 10000.0  # goals farther from the robot's fix are refused [m]
 # Optimizer (Algorithm 2): N sequences of H steps, one iteration per control step.
 num_samples: 4096             # N [-]
-horizon: 8                    # H [-]; must equal the model's
+horizon: 0                    # H [-]; 0: the model's (model.json) under policy badgr, 8 (2 s) under
+                              # lidar and naive; a value set here must equal the model's
 dt: 0.25                      # model step [s]; must equal the model's
 sigma: 1.0                    # noise std in units of half the action range [-]
 beta: 0.6                     # time correlation of the samples [-]

@@ -1,7 +1,9 @@
 # The off-road experiment (experiments/offroad.yaml: same world, pairs and seeds) with a model that predicts
 # 3 s ahead instead of 2 s (H 12; badgr_learning/config/horizon12.yaml) and the planner planning over H 12.
-# The model is not shipped: train it (the command in horizon12.yaml), then
-#   BADGR_H12_MODEL=RUN/model.pt rosrun badgr_eval run experiments/horizon/offroad_h12.yaml --out DIR --jobs 1
+# This model is now the shipped default (badgr_planner/models/default); the results in
+# results/horizon_offroad ran with it before it was shipped:
+#   BADGR_H12_MODEL=$(rospack find badgr_planner)/models/default/model.pt \
+#       rosrun badgr_eval run experiments/horizon/offroad_h12.yaml --out DIR --jobs 1
 name: offroad_h12
 runs: 3
 sim_time_cap_s: 120

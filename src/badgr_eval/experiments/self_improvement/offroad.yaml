@@ -1,8 +1,8 @@
 # The self-improvement experiment's evaluation (the paper's Sec. V-C, Fig. 8): three models on the target
 # domain, the start/goal pairs and seeds of ../offroad.yaml (world offroad_dense seed 101, never collected
 # in): zero-shot (urban data only), target-domain only (off-road data only), the urban model fine-tuned
-# on urban + off-road data, and for reference the shipped default model (all data, from scratch, 10000
-# steps; the badgr row of ../offroad.yaml). The models are made by scripts/self_improvement, which runs
+# on urban + off-road data, and for reference the shipped default model (the badgr row of ../offroad.yaml;
+# the committed results ran with that of commit 14d021b: all data, from scratch, 10000 steps). The models are made by scripts/self_improvement, which runs
 # this file with SELF_IMPROVEMENT_MODELS set to its models directory:
 #   rosrun badgr_eval self_improvement DATASET_DIR            (README.md of this directory)
 name: self_improvement_offroad

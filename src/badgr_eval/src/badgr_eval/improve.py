@@ -319,7 +319,9 @@ def validate(raw, base_dir=".", default_name="loop", check_model=True, check_dat
     cfg["export"] = e
 
     t = dict(DEFAULTS["train"], **_mapping("train", raw["train"], TRAIN_KEYS))
-    if t["config"] is not None:
+    if isinstance(t["config"], list):   # layered: later files win (train --config A --config B)
+        t["config"] = [_path("train.config[%d]" % i, p, base_dir) for i, p in enumerate(t["config"])]
+    elif t["config"] is not None:
         t["config"] = _path("train.config", t["config"], base_dir)
     if not isinstance(t["overrides"], dict):
         _err("train.overrides", "expected a mapping of train.yaml keys, got %r" % (t["overrides"],))

@@ -10,6 +10,7 @@ come from: in a skid-steer turn the body slips sideways (about 15 degrees at 1 r
 wheel odometry cannot see, so the two differ most for hard turns.
 """
 import math
+import os
 
 import numpy as np
 
@@ -60,31 +61,39 @@ def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0),
         sim.close()
 
 
-def predict(model, frame, commands, image_hw=(96, 128)):
-    """Model outputs for constant commands [(v, w), ...] on one frame: (collision [K, H], bumpy, position)."""
+def model_horizon(model_path):
+    """H of a model file, from the model.json beside it (the contract the planner reads too)."""
+    import json
+    with open(os.path.join(os.path.dirname(os.path.abspath(model_path)), 'model.json')) as f:
+        return int(json.load(f)['horizon'])
+
+
+def predict(model, frame, commands, horizon=8, image_hw=(96, 128)):
+    """Model outputs for constant commands [(v, w), ...] held for ``horizon`` steps on one frame:
+    (collision [K, H], bumpy [K, H], position [K, H, 2])."""
     import cv2
     import torch
     h, w = image_hw
     small = cv2.resize(frame, (w, h), interpolation=cv2.INTER_AREA)
     img = torch.from_numpy(np.ascontiguousarray(small)).unsqueeze(0)
-    horizon = 8
     acts = torch.tensor([[list(c)] * horizon for c in commands], dtype=torch.float32)
     with torch.no_grad():
         coll, bump, pos = model(img, acts)
     return coll.numpy(), bump.numpy(), pos.numpy()
 
 
-def arc_check(model, world, start, commands, **kw):
-    """Per command: true (ground truth), odometry and predicted end position [m, robot frame], collision max,
-    bumpy mean, terrain and contact."""
+def arc_check(model, world, start, commands, horizon=8, **kw):
+    """Per command held for ``horizon`` steps (the model's H): true (ground truth), odometry and predicted
+    positions per step and at the end [m, robot frame], collision max, bumpy mean, terrain and contact."""
     rows = []
-    truths = [drive_arc(world, start, c, **kw) for c in commands]
+    truths = [drive_arc(world, start, c, horizon=horizon, **kw) for c in commands]
     frames = truths[0][0]
-    coll, bump, pos = predict(model, frames, commands)
+    coll, bump, pos = predict(model, frames, commands, horizon=horizon)
     for k, c in enumerate(commands):
         _, true, contact, terrains, odom = truths[k]
         rows.append({'command': list(c), 'true_end': true[-1].tolist(), 'odom_end': odom[-1].tolist(),
                      'pred_end': pos[k, -1].tolist(),
+                     'true': true.tolist(), 'odom': odom.tolist(), 'pred': pos[k].tolist(),
                      'collision_max': float(coll[k].max()), 'bumpy_mean': float(bump[k].mean()),
                      'contact': contact, 'terrains': terrains})
     return rows

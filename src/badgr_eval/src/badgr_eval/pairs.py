@@ -108,7 +108,8 @@ def propose(world, n=5, seed=0, min_m=20.0, max_m=35.0, candidates=4000, min_sep
     """n pairs [{start: [x, y, yaw], goal: [x, y], ...why}] for the world, best scored first.
 
     The first ``clear_ahead_m`` of the straight line from the start hold no obstacle and no thick grass: a
-    robot at a fixed 0.8 m/s with a 2 s horizon (1.6 m) needs room to see and turn before its first obstacle
+    robot at a fixed 0.8 m/s that looks 2-3 s ahead (1.6-2.4 m; H 8 or the shipped model's 12) needs room to
+    see and turn before its first obstacle
     (without it, 4 of 5 off-road starts had a rock, tree or thick grass 1-2.5 m ahead, and every method
     failed).
     """

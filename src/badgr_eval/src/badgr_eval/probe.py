@@ -63,14 +63,17 @@ def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=DEFAULT_COMM
     import torch
     with open(record_path) as f:
         rec = json.load(f)
-    net = torch.jit.load(resolve_model(rec, model), map_location="cpu")
+    path = resolve_model(rec, model)
+    net = torch.jit.load(path, map_location="cpu")
+    horizon = model_checks.model_horizon(path)
     world = world_of(rec, record_path)
     out = []
     for b in back_m:
         x, y, yaw, actual = pose_back(rec["path"], b)
         # arc_check warms up for warm_s at 0.8 m/s, so start that much further back
         x0, y0 = x - 0.8 * warm_s * math.cos(yaw), y - 0.8 * warm_s * math.sin(yaw)
-        rows = model_checks.arc_check(net, world, (x0, y0, yaw), list(commands), warm_s=warm_s)
+        rows = model_checks.arc_check(net, world, (x0, y0, yaw), list(commands), horizon=horizon,
+                                      warm_s=warm_s)
         for r in rows:
             r.update({"episode": rec["episode"], "outcome": rec["outcome"], "reason": rec.get("reason"),
                       "back_m": round(actual, 2), "pose": [round(x, 2), round(y, 2), round(yaw, 3)]})

@@ -15,6 +15,16 @@ if LEARNING_SRC not in sys.path:
 from badgr_eval import improve as imp  # noqa: E402
 
 SHIPPED = os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "default", "model.json")
+with open(SHIPPED) as _f:
+    SHIPPED_H = json.load(_f)["horizon"]   # the loop's training config must match the model's contract
+
+
+def _set_json(path, **kv):
+    with open(str(path)) as f:
+        d = json.load(f)
+    d.update(kv)
+    with open(str(path), "w") as f:
+        json.dump(d, f)
 
 
 class Kill(BaseException):
@@ -102,7 +112,7 @@ def setup(tmp_path):
                                        "  - {name: naive, policy: naive}\n")
     raw = {"model": "model/model.pt", "data": "data", "rounds": 2,
            "collect": {"worlds": [{"type": "wall", "seed": 0}], "sim_time_s": 60, "chunk_s": 30},
-           "train": {"overrides": {"steps": 3}}, "evaluate": {"experiment": "exp.yaml"}}
+           "train": {"overrides": {"steps": 3, "horizon": SHIPPED_H}}, "evaluate": {"experiment": "exp.yaml"}}
     return tmp_path, raw
 
 
@@ -284,9 +294,8 @@ def test_collect_plan_chunks_and_seeds(setup):
     (lambda r, t: r.update(modle="x"), "modle: unknown key"),
     (lambda r, t: r.update(model="nope/model.pt"), "model: no such file"),
     (lambda r, t: os.remove(str(t / "model" / "model_state.pt")), "model: no model_state.pt beside"),
-    (lambda r, t: (t / "model" / "model.json").write_text(
-        (t / "model" / "model.json").read_text().replace('"horizon": 8', '"horizon": 6')),
-     "model: model.json horizon is 6, the training config has 8"),
+    (lambda r, t: _set_json(t / "model" / "model.json", horizon=6),
+     "model: model.json horizon is 6, the training config has %d" % SHIPPED_H),
     (lambda r, t: (t / "data" / "manifest.json").write_text(json.dumps(
         {"format": "badgr-dataset-manifest", "total_steps": 0, "files": []})), "data: the dataset"),
     (lambda r, t: os.remove(str(t / "data" / "manifest.json")), "data: "),

@@ -1,8 +1,8 @@
 """The shipped default model against the simulator on rendered frames (issue: "the model must predict
-turns"): for constant commands (0.8 m/s, w) held for the 2 s horizon from the same moving state, the
-predicted end point's lateral offset is within 15 % (the issue's target) of what the
+turns"): for constant commands (0.8 m/s, w) held for the model's horizon (model.json: H 12, 3 s) from the
+same moving state, the predicted end point's lateral offset is within 15 % (the issue's target) of what the
 robot's odometry measured (the source of the position labels; the ground truth differs by the sideslip
-odometry cannot see, about 20 % at 1 rad/s, and is checked more loosely), turns in open space are not
+odometry cannot see, about 10-20 % at 1 rad/s, and is checked more loosely), turns in open space are not
 predicted as collisions, and bumpiness follows the terrain, not the turn."""
 
 import os
@@ -25,7 +25,7 @@ def model():
     from badgr_learning.model import load_for_inference
     path = os.path.join(rospkg.RosPack().get_path('badgr_planner'), 'models', 'default', 'model.pt')
     torch.set_num_threads(1)
-    return load_for_inference(path)
+    return load_for_inference(path), mc.model_horizon(path)
 
 
 @pytest.fixture(scope='module')
@@ -39,7 +39,8 @@ def worlds():
 @pytest.fixture(scope='module')
 def concrete_rows(model, worlds):
     # empty: 20 x 20 m of concrete, the robot at the origin facing east: 10 m from any wall
-    return mc.arc_check(model, worlds['empty'], (0.0, 0.0, 0.0), COMMANDS)
+    net, horizon = model
+    return mc.arc_check(net, worlds['empty'], (0.0, 0.0, 0.0), COMMANDS, horizon=horizon)
 
 
 def test_true_arcs_are_open_and_on_concrete(concrete_rows):
@@ -52,11 +53,12 @@ def test_hard_turns_lateral_offset_within_15_percent(concrete_rows):
         if abs(r['command'][1]) < 1.0:
             continue
         true_y, odom_y, pred_y = r['true_end'][1], r['odom_end'][1], r['pred_end'][1]
-        # a 1 rad/s arc at 0.8 m/s over 2 s: the unicycle gives 1.13 m sideways, the 6 rad/s^2 ramp takes
-        # some off (odometry ~1.0 m), the body's sideslip more (ground truth ~0.8 m)
+        # a 1 rad/s arc at 0.8 m/s over 3 s: the unicycle gives 0.8 (1 - cos 3) = 1.59 m sideways (1.13 m
+        # over 2 s), the 6 rad/s^2 ramp takes some off (odometry ~1.6 m), the body's sideslip more (ground
+        # truth ~1.5 m)
         assert abs(true_y) > 0.6 and abs(odom_y) > abs(true_y), r
-        # the issue's target, 15 %; the shipped model (4.0 h of labelled data) is within 0.6 % (-1 rad/s)
-        # and 3.4 % (+1 rad/s) of odometry (models/default/README.md)
+        # the issue's target, 15 %; the shipped model is within 3.1 % (-1 rad/s) and 1.2 % (+1 rad/s) of
+        # odometry at 3 s (models/default/README.md)
         assert abs(pred_y - odom_y) <= 0.15 * abs(odom_y), r
         assert abs(pred_y - true_y) <= 0.5 * abs(true_y), r
 
@@ -67,13 +69,14 @@ def test_turn_direction_is_ordered(concrete_rows):
 
 
 def test_no_collision_predicted_for_turns_in_open_space(concrete_rows):
-    for r in concrete_rows:   # the nearest wall is 10 m away: nothing within the 1.6 m of any arc
+    for r in concrete_rows:   # the nearest wall is 10 m away: nothing within the 2.4 m of any arc
         assert r['collision_max'] < 0.2, r
 
 
 def test_bumpiness_follows_terrain_not_turning(model, worlds, concrete_rows):
     # grass_concrete: grass for x >= 0; starting at x = 4 m heading east keeps every arc on grass
-    grass_rows = mc.arc_check(model, worlds['grass_concrete'], (4.0, 0.0, 0.0), COMMANDS)
+    net, horizon = model
+    grass_rows = mc.arc_check(net, worlds['grass_concrete'], (4.0, 0.0, 0.0), COMMANDS, horizon=horizon)
     for r in grass_rows:
         assert set(r['terrains']) == {1}, r
     worst_concrete = max(r['bumpy_mean'] for r in concrete_rows)

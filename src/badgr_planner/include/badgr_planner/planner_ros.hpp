@@ -32,6 +32,10 @@
 
 namespace badgr_planner {
 
+/// H of the lidar and naive policies when ~horizon is 0 (2 s at dt 0.25 s, the released code's H); policy
+/// badgr then plans over the model's H (model.json).
+constexpr int kDefaultHorizon = 8;
+
 /// Everything read from the parameter server (private namespace); defaults as documented in README.
 struct PlannerRosSettings {
   std::string policy = "badgr";          ///< badgr | lidar | naive

@@ -55,7 +55,22 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
 
   OptimizerSettings& o = s.optimizer;
   o.num_samples = param(pnh, "num_samples", o.num_samples);
-  o.horizon = param(pnh, "horizon", o.horizon);
+  // ~horizon 0 (the default): the model's H from model.json under policy badgr, so that a model trained
+  // for another horizon needs no second setting; kDefaultHorizon (2 s) for lidar and naive.
+  const int horizon = param(pnh, "horizon", 0);
+  require(horizon >= 0, "~horizon must be >= 1, or 0 for the model's");
+  if (s.policy == "badgr")
+    require(!s.model_path.empty(), "~model (path of model.pt) is required by policy badgr");
+  if (horizon > 0) {
+    o.horizon = horizon;
+  } else if (s.policy == "badgr") {
+    const std::string meta_path = TorchModel::metadataPath(s.model_path);
+    o.horizon = ModelMetadata::load(meta_path).horizon;
+    ROS_INFO("planner: ~horizon 0: planning over the model's horizon, %d steps (%s)", o.horizon,
+             meta_path.c_str());
+  } else {
+    o.horizon = kDefaultHorizon;
+  }
   o.sigma = param(pnh, "sigma", o.sigma);
   o.beta = param(pnh, "beta", o.beta);
   o.gamma = param(pnh, "gamma", o.gamma);
@@ -123,8 +138,6 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   for (double a :
        {s.max_age_camera_s, s.max_age_scan_s, s.max_age_odom_s, s.max_age_gps_s, s.max_age_heading_s})
     require(a > 0.0, "every ~max_age_*_s must be > 0");
-  if (s.policy == "badgr")
-    require(!s.model_path.empty(), "~model (path of model.pt) is required by policy badgr");
   return s;
 }
 

@@ -49,10 +49,22 @@ class PlannerRefuses(unittest.TestCase):
         self.assertIn('does not exist', out)
 
     def test_mismatching_model_json(self):
-        rc, out = self.run_planner('_policy:=badgr', '_model:=%s/test/models/mismatch/model.pt' % PKG)
+        rc, out = self.run_planner('_policy:=badgr', '_model:=%s/test/models/mismatch/model.pt' % PKG,
+                                   '_horizon:=8')
         self.assertEqual(rc, 1, out)
         self.assertIn('does not match', out)
         self.assertIn('horizon 10', out)
+
+    def test_horizon_0_takes_the_models(self):
+        # ~horizon 0 (the default) plans over model.json's H 10: the contract check passes and the planner
+        # stops only at the model file itself, which is not TorchScript.
+        rc, out = self.run_planner('_policy:=badgr', '_model:=%s/test/models/mismatch/model.pt' % PKG)
+        self.assertEqual(rc, 1, out)
+        self.assertIn("planning over the model's horizon, 10 steps", out)
+        self.assertNotIn('does not match', out)
+        rc, out = self.run_planner('_policy:=lidar', '_horizon:=-1')
+        self.assertEqual(rc, 1, out)
+        self.assertIn("horizon must be >= 1, or 0 for the model's", out)
 
     def test_bad_parameters(self):
         rc, out = self.run_planner('_policy:=lidar', '_beta:=1.5')
