@@ -2,7 +2,7 @@
   <!-- The simulated Jackal (MuJoCo). Publishes camera/image_raw, camera/camera_info, scan, imu/data,
        odometry/filtered, navsat/fix, compass/heading, tf, tf_static, /clock and sim/ground_truth/state;
        listens to cmd_vel; serves sim/reset, sim/pause, sim/step. Sim time: /use_sim_time is set true. -->
-  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
+  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
   <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
   <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
   <arg name="noise_seed" default="$(arg seed)" doc="seed of the sensor noise (IMU, GPS, compass, LIDAR, odometry)"/>

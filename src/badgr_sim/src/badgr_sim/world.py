@@ -34,7 +34,7 @@ DEFAULT_ROUGHNESS_M = {"concrete": 0.0, "grass": 0.02, "tall_grass": 0.006, "thi
                        "dirt": 0.006}
 
 TEST_WORLDS = ("empty", "wall", "tall_grass", "grass_concrete", "thick_grass")
-GENERATED_WORLDS = ("urban", "offroad", "offroad_dense", "offroad_thick")
+GENERATED_WORLDS = ("urban", "offroad", "offroad_dense", "offroad_thick", "offroad_forest")
 WORLD_TYPES = GENERATED_WORLDS + TEST_WORLDS
 
 #: half-diagonal of the robot footprint (0.508 x 0.430 m) plus a margin, used for free-pose checks [m]
@@ -308,8 +308,17 @@ OFFROAD_THICK_PARAMS = dict(OFFROAD_PARAMS, **{
     "trees": (25, 41), "rocks": (8, 15),
 })
 
+#: ``offroad_forest``: a variant no collection plan uses (generalisation): a forest of 130-179 trees (~2x
+#: offroad_dense, ~6x offroad) with wider trunks, grassy clearings, few thick-grass patches, small tall-grass
+#: patches and no fields or bands.
+OFFROAD_FOREST_PARAMS = dict(OFFROAD_PARAMS, **{
+    "meadows": (4, 8), "thick_patches": (1, 3), "tall_patches": (2, 5),
+    "trees": (130, 180), "tree_radius_m": (0.15, 0.45), "rocks": (6, 12),
+})
+
 #: the off-road world types built from the offroad generator with their parameter overrides
-OFFROAD_FAMILIES = {"offroad_dense": OFFROAD_DENSE_PARAMS, "offroad_thick": OFFROAD_THICK_PARAMS}
+OFFROAD_FAMILIES = {"offroad_dense": OFFROAD_DENSE_PARAMS, "offroad_thick": OFFROAD_THICK_PARAMS,
+                    "offroad_forest": OFFROAD_FOREST_PARAMS}
 
 
 def _offroad(seed, params=None, kind="offroad"):
@@ -415,8 +424,8 @@ def _offroad(seed, params=None, kind="offroad"):
 
 
 def generate(kind, seed=0):
-    """Build the world description of ``kind`` (urban, offroad, offroad_dense, offroad_thick or a test
-    world) for ``seed``."""
+    """Build the world description of ``kind`` (urban, offroad, offroad_dense, offroad_thick, offroad_forest
+    or a test world) for ``seed``."""
     if kind == "urban":
         return _urban(seed)
     if kind in ("offroad", "off-road", "off_road"):

@@ -85,3 +85,16 @@ def test_offroad_thick_has_several_times_the_thick_grass_of_offroad_dense():
         assert 0.12 < fraction < 0.3, (seed, fraction)
     dense = np.mean([thick("offroad_dense", s) for s in range(1, 7)])
     assert np.mean(ours) > 2 * dense, (ours, dense)
+
+
+def test_offroad_forest_is_a_forest():
+    """offroad_forest (generalisation only): about twice offroad_dense's trees, little thick grass, no fields;
+    the start stays free (checked for every type in test_sim_world)."""
+    def trees(kind, seed):
+        return sum(o["kind"] == "tree" for o in W.generate(kind, seed)["obstacles"])
+    forest = [trees("offroad_forest", s) for s in range(6)]
+    assert all(130 <= n < 180 for n in forest), forest   # every tree of the drawn count found a place
+    assert np.mean(forest) > 1.5 * np.mean([trees("offroad_dense", s) for s in range(6)])
+    for s in range(6):
+        t = W.terrain_map(W.generate("offroad_forest", s))
+        assert (t == W.THICK_GRASS).mean() < 0.05 and (t == W.GRASS).mean() > 0.1, s

@@ -8,7 +8,7 @@ from badgr_sim import geo
 from badgr_sim import world as W
 
 
-@pytest.mark.parametrize("kind", ["urban", "offroad", "offroad_dense", "offroad_thick"])
+@pytest.mark.parametrize("kind", list(W.GENERATED_WORLDS))
 def test_generator_is_deterministic_per_seed(kind):
     a, b = W.generate(kind, 5), W.generate(kind, 5)
     assert a == b
@@ -20,7 +20,7 @@ def test_generator_is_deterministic_per_seed(kind):
     assert not np.array_equal(W.heightfield(a), W.heightfield(c))
 
 
-@pytest.mark.parametrize("kind", ["urban", "offroad", "offroad_dense", "offroad_thick"])
+@pytest.mark.parametrize("kind", list(W.GENERATED_WORLDS))
 @pytest.mark.parametrize("seed", range(6))
 def test_generated_worlds_are_40m_with_a_free_start(kind, seed):
     w = W.generate(kind, seed)
