@@ -1,0 +1,37 @@
+"""Every committed experiment YAML loads (schema, worlds, free starts and goals), so that `make experiments`
+and the README's commands cannot fail on a typo; the environment variables their headers name are set the
+way their commands set them."""
+import glob
+import os
+
+import pytest
+
+from badgr_eval import experiment as X
+
+EXP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments")
+FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(EXP, "horizon", "*.yaml"))
+               + [os.path.join(EXP, "self_improvement", "offroad.yaml")])
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: os.path.relpath(p, EXP))
+def test_committed_experiment_loads(path, monkeypatch, tmp_path):
+    monkeypatch.setenv("BADGR_H12_MODEL", X.default_model())
+    monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
+    exp = X.load(path)
+    assert exp["worlds"] and exp["methods"]
+    for w in exp["worlds"]:
+        assert w["pairs"], w
+
+
+def test_generalisation_uses_no_training_world():
+    # the default model's training worlds (models/default/README.md): urban 1-40, offroad 1-6,
+    # offroad_dense 1-8, 11, 12, offroad_thick 1-8; offroad_forest is in no collection plan
+    exp = X.load(os.path.join(EXP, "generalisation.yaml"))
+    trained = {"urban": set(range(1, 41)), "offroad": set(range(1, 7)),
+               "offroad_dense": set(range(1, 9)) | {11, 12}, "offroad_thick": set(range(1, 9))}
+    kinds = set()
+    for w in exp["worlds"]:
+        src = w["source"]
+        kinds.add(src["type"])
+        assert src["seed"] not in trained.get(src["type"], set()), src
+    assert "offroad_forest" in kinds
