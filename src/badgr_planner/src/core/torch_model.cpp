@@ -25,14 +25,17 @@ std::string TorchModel::metadataPath(const std::string& model_path) {
   return dir + "/model.json";
 }
 
+ModelMetadata TorchModel::readMetadata(const std::string& model_path) {
+  if (model_path.empty()) throw std::runtime_error("no model path given (parameter 'model')");
+  if (!std::ifstream(model_path).good())
+    throw std::runtime_error("model file " + model_path + " does not exist or cannot be read");
+  return ModelMetadata::load(metadataPath(model_path));
+}
+
 TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectation& want)
     : impl_(std::make_unique<Impl>()), want_(want) {
-  if (settings.model_path.empty()) throw std::runtime_error("no model path given (parameter 'model')");
-  if (!std::ifstream(settings.model_path).good())
-    throw std::runtime_error("model file " + settings.model_path + " does not exist or cannot be read");
-  const std::string meta_path = metadataPath(settings.model_path);
-  meta_ = ModelMetadata::load(meta_path);
-  checkMetadata(meta_, want_, meta_path);
+  meta_ = readMetadata(settings.model_path);
+  checkMetadata(meta_, want_, metadataPath(settings.model_path));
   if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
   at::set_num_threads(settings.num_threads);
   torch::jit::getProfilingMode() = settings.profiling_executor;

@@ -64,10 +64,9 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   if (horizon > 0) {
     o.horizon = horizon;
   } else if (s.policy == "badgr") {
-    const std::string meta_path = TorchModel::metadataPath(s.model_path);
-    o.horizon = ModelMetadata::load(meta_path).horizon;
+    o.horizon = TorchModel::readMetadata(s.model_path).horizon;
     ROS_INFO("planner: ~horizon 0: planning over the model's horizon, %d steps (%s)", o.horizon,
-             meta_path.c_str());
+             TorchModel::metadataPath(s.model_path).c_str());
   } else {
     o.horizon = kDefaultHorizon;
   }
