@@ -1,8 +1,9 @@
 // Latency of full planning steps (sampling + model + reward + update) with the learned model.
 // Usage: badgr_planner_bench --model model.pt [--iters 200] [--warmup 20] [--samples 4096] [--threads 2]
 //        [--profiling 0] [--image img.u8 (uint8 [96, 128, 3]; default random pixels)] [--goal_x 20]
-//        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum]. Prints one JSON object, with the
-//        effective sample size (sum w)^2 / sum w^2 of the updates (p50, min, max).
+//        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)].
+//        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
+//        max).
 #include "badgr_planner/mppi_planner.hpp"
 #include "badgr_planner/torch_model.hpp"
 #include "badgr_planner/tool_args.hpp"
@@ -39,7 +40,9 @@ int main(int argc, char** argv) {
     ts.warmup_samples = os.num_samples;
     const int iters = static_cast<int>(args.num("iters", 200));
     const int warmup = static_cast<int>(args.num("warmup", 20));
-    bp::ModelExpectation want;
+    bp::ModelExpectation want;  // H: --horizon, else the model's (model.json)
+    os.horizon = want.horizon =
+        static_cast<int>(args.num("horizon", bp::TorchModel::readMetadata(ts.model_path).horizon));
     auto model = std::make_unique<bp::TorchModel>(ts, want);
     bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
     const std::string reduction = args.str("horizon_reduction", "mean");
@@ -70,12 +73,13 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
-        "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"iters\": %d, \"threads\": %d, \"profiling\": %d, "
-        "\"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, \"ess_p50\": %.2f, "
+        "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"horizon\": %d, \"iters\": %d, \"threads\": %d, "
+        "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, \"ess_p50\": %.2f, "
         "\"ess_min\": %.2f, \"ess_max\": %.2f}\n",
         percentile(total, 0.5), percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), percentile(model_ms, 0.5),
-        percentile(rest, 0.5), os.num_samples, iters, ts.num_threads, ts.profiling_executor ? 1 : 0,
+        percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
+        ts.profiling_executor ? 1 : 0,
         ts.optimize_for_inference ? 1 : 0, reduction.c_str(), os.gamma, percentile(ess, 0.5),
         *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()));
     return 0;
