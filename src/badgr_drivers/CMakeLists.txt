@@ -67,8 +67,12 @@ target_link_libraries(bumpiness_labeller ${PROJECT_NAME}_ros ${catkin_LIBRARIES}
 # Core throughput benchmark (run by bench/detectors.py).
 add_executable(detectors_bench bench/detectors_bench.cpp)
 target_link_libraries(detectors_bench ${PROJECT_NAME}_core)
+# End-to-end latency probe nodelet (loaded into the detectors' manager by bench/detectors.py).
+add_library(${PROJECT_NAME}_bench_nodelets bench/latency_probe.cpp)
+target_link_libraries(${PROJECT_NAME}_bench_nodelets ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_bench_nodelets ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros ${PROJECT_NAME}_bench_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -90,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_imu_collision.cpp
     test/gtest/test_imu_frame.cpp
     test/gtest/test_lidar_collision.cpp
+    test/gtest/test_lidar_collision_cached.cpp
     test/gtest/test_stamp_guard.cpp
     test/gtest/test_publish_grid.cpp
   )

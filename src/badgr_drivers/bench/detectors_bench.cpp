@@ -1,5 +1,9 @@
 // Core throughput of the three detectors (no ROS): prints one JSON object.
 //   usage: detectors_bench [scans] [imu_samples]
+// The LIDAR detector runs in 5 interleaved rounds of the cached-geometry path (LidarCollision::process) and
+// the straightforward reference (lidarCollisionReference), scans/5 each: the rates are the medians of the
+// rounds, the speed-up the median of the per-round ratios (neighbours in time share the machine's load).
+#include <algorithm>
 #include <chrono>
 #include <cinttypes>
 #include <cmath>
@@ -16,6 +20,12 @@
 namespace {
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 }  // namespace
 
@@ -37,14 +47,36 @@ int main(int argc, char** argv) {
   v.range_min_m = 0.05;
   v.range_max_m = 12.0;
   v.size = 360;
+  const int rounds = 5;
+  const int64_t per_round = std::max<int64_t>(1, scans / rounds);
+  std::vector<double> cached_rates, reference_rates, ratios;
   int64_t hits = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  for (int64_t i = 0; i < scans; ++i) {
-    v.ranges = pool[i % pool.size()].data();
-    hits += lidar.process(v).collision ? 1 : 0;
+  std::chrono::steady_clock::time_point t0, t1;
+  for (int round = 0; round < rounds; ++round) {
+    int64_t cached_hits = 0, reference_hits = 0;
+    t0 = std::chrono::steady_clock::now();
+    for (int64_t i = 0; i < per_round; ++i) {
+      v.ranges = pool[i % pool.size()].data();
+      cached_hits += lidar.process(v).collision ? 1 : 0;
+    }
+    t1 = std::chrono::steady_clock::now();
+    cached_rates.push_back(per_round / seconds(t0, t1));
+    t0 = std::chrono::steady_clock::now();
+    for (int64_t i = 0; i < per_round; ++i) {
+      v.ranges = pool[i % pool.size()].data();
+      reference_hits += badgr_drivers::lidarCollisionReference(lidar.config(), v).collision ? 1 : 0;
+    }
+    t1 = std::chrono::steady_clock::now();
+    reference_rates.push_back(per_round / seconds(t0, t1));
+    ratios.push_back(cached_rates.back() / reference_rates.back());
+    if (cached_hits != reference_hits) {
+      std::fprintf(stderr, "LIDAR cached path and reference disagree: %" PRId64 " vs %" PRId64
+                   " collisions\n", cached_hits, reference_hits);
+      return 1;
+    }
+    hits += cached_hits;
   }
-  auto t1 = std::chrono::steady_clock::now();
-  const double lidar_rate = scans / seconds(t0, t1);
+  const double lidar_rate = median(cached_rates);
 
   // IMU at 100 Hz with commands and odometry at 10 Hz (as in the simulator).
   badgr_drivers::ImuCollision imu{badgr_drivers::ImuCollisionConfig()};
@@ -78,8 +110,10 @@ int main(int argc, char** argv) {
   const double bump_rate = imu_n / seconds(t0, t1);
 
   std::printf(
-      "{\"lidar_scans_per_s\": %.1f, \"imu_msgs_per_s\": %.1f, \"bumpiness_msgs_per_s\": %.1f, "
+      "{\"lidar_scans_per_s\": %.1f, \"lidar_reference_scans_per_s\": %.1f, \"lidar_speedup\": %.2f, "
+      "\"imu_msgs_per_s\": %.1f, \"bumpiness_msgs_per_s\": %.1f, "
       "\"scans\": %" PRId64 ", \"imu_samples\": %" PRId64 ", \"checksum\": %" PRId64 "}\n",
-      lidar_rate, imu_rate, bump_rate, scans, imu_n, hits + events + bumpy);
+      lidar_rate, median(reference_rates), median(ratios), imu_rate, bump_rate, per_round * rounds, imu_n,
+      hits + events + bumpy);
   return 0;
 }

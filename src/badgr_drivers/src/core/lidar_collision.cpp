@@ -12,6 +12,31 @@ namespace {
 bool finitePositive(double v) {
   return std::isfinite(v) && v > 0.0;
 }
+
+// Shared by both paths: the checks before any beam is looked at. False: the scan is not used (out says why).
+bool checkScan(const LidarScanView& scan, LidarCollisionResult* out) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  out->nearest_range_m = nan;
+  out->nearest_bearing_rad = nan;
+  out->footprint_clearance_m = nan;
+  if (scan.size == 0 || scan.ranges == nullptr) {
+    out->issues |= LIDAR_ISSUE_EMPTY;
+    return false;
+  }
+  if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) ||
+      scan.angle_increment_rad == 0.0 || std::isnan(scan.range_min_m) || std::isnan(scan.range_max_m) ||
+      scan.range_max_m <= scan.range_min_m) {
+    out->issues |= LIDAR_ISSUE_BAD_GEOMETRY;
+    return false;
+  }
+  return true;
+}
+
+// A scan spanning the full circle is treated as a ring: a cluster may wrap from the last beam to the first.
+bool isRing(double angle_increment_rad, std::size_t n) {
+  return std::fabs(angle_increment_rad) * static_cast<double>(n) >=
+         2.0 * M_PI - 0.5 * std::fabs(angle_increment_rad);
+}
 }  // namespace
 
 std::string LidarCollisionConfig::validate() const {
@@ -56,31 +81,16 @@ void LidarCollision::setConfig(const LidarCollisionConfig& config) {
   config_ = config;
 }
 
-LidarCollisionResult LidarCollision::process(const LidarScanView& scan) const {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
+LidarCollisionResult lidarCollisionReference(const LidarCollisionConfig& config, const LidarScanView& scan) {
   LidarCollisionResult out;
-  out.nearest_range_m = nan;
-  out.nearest_bearing_rad = nan;
-  out.footprint_clearance_m = nan;
-  if (scan.size == 0 || scan.ranges == nullptr) {
-    out.issues |= LIDAR_ISSUE_EMPTY;
-    return out;
-  }
-  if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) ||
-      scan.angle_increment_rad == 0.0 || std::isnan(scan.range_min_m) || std::isnan(scan.range_max_m) ||
-      scan.range_max_m <= scan.range_min_m) {
-    out.issues |= LIDAR_ISSUE_BAD_GEOMETRY;
-    return out;
-  }
+  if (!checkScan(scan, &out)) return out;
   const double range_min = std::max(0.0, scan.range_min_m);
   const std::size_t n = scan.size;
-  // A scan spanning the full circle is treated as a ring: a cluster may wrap from the last beam to the first.
-  const bool ring = std::fabs(scan.angle_increment_rad) * static_cast<double>(n) >=
-                    2.0 * M_PI - 0.5 * std::fabs(scan.angle_increment_rad);
+  const bool ring = isRing(scan.angle_increment_rad, n);
 
   double best_clearance = std::numeric_limits<double>::infinity();
-  int cluster = 0;                      // hits in the running cluster
-  int gap = config_.max_gap_beams + 1;  // non-hits since the last hit (starts "no cluster")
+  int cluster = 0;                     // hits in the running cluster
+  int gap = config.max_gap_beams + 1;  // non-hits since the last hit (starts "no cluster")
   const std::size_t passes = ring ? 2 * n : n;
   for (std::size_t k = 0; k < passes; ++k) {
     const std::size_t i = k % n;
@@ -103,11 +113,11 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) const {
     }
     if (valid) {
       const double bearing = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
-      const double a = bearing + config_.laser_yaw_rad;
-      const double x = config_.laser_offset_x_m + r * std::cos(a);
-      const double y = config_.laser_offset_y_m + r * std::sin(a);
-      const double c = footprintClearance(x, y, config_.footprint_length_m, config_.footprint_width_m);
-      hit = c < config_.trip_distance_m;
+      const double a = bearing + config.laser_yaw_rad;
+      const double x = config.laser_offset_x_m + r * std::cos(a);
+      const double y = config.laser_offset_y_m + r * std::sin(a);
+      const double c = footprintClearance(x, y, config.footprint_length_m, config.footprint_width_m);
+      hit = c < config.trip_distance_m;
       if (first_pass) {
         ++out.valid_beams;
         if (hit) ++out.hit_beams;
@@ -120,7 +130,7 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) const {
       }
     }
     if (hit) {
-      cluster = (gap <= config_.max_gap_beams) ? cluster + 1 : 1;
+      cluster = (gap <= config.max_gap_beams) ? cluster + 1 : 1;
       gap = 0;
       out.largest_cluster_beams = std::max(out.largest_cluster_beams, cluster);
     } else {
@@ -130,6 +140,126 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) const {
   // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
   out.largest_cluster_beams = std::min(out.largest_cluster_beams, out.hit_beams);
   if (out.valid_beams == 0 && out.no_return_beams == 0) {
+    out.issues |= LIDAR_ISSUE_NO_VALID_BEAM;
+    return out;
+  }
+  out.usable = true;
+  out.collision = out.largest_cluster_beams >= config.min_cluster_beams;
+  return out;
+}
+
+
+void LidarCollision::updateGeometry(const LidarScanView& scan) {
+  if (geometry_valid_ && scan.size == geometry_size_ && scan.angle_min_rad == geometry_angle_min_rad_ &&
+      scan.angle_increment_rad == geometry_increment_rad_ && config_.laser_yaw_rad == geometry_yaw_rad_)
+    return;
+  const std::size_t n = scan.size;
+  // assign() reuses the capacity: a scan size seen before allocates nothing.
+  cos_.assign(n, 0.0);
+  sin_.assign(n, 0.0);
+  hits_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The same expressions as lidarCollisionReference(), so the products below are bit for bit the same.
+    const double bearing = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+    const double a = bearing + config_.laser_yaw_rad;
+    cos_[i] = std::cos(a);
+    sin_[i] = std::sin(a);
+  }
+  ring_ = isRing(scan.angle_increment_rad, n);
+  geometry_angle_min_rad_ = scan.angle_min_rad;
+  geometry_increment_rad_ = scan.angle_increment_rad;
+  geometry_yaw_rad_ = config_.laser_yaw_rad;
+  geometry_size_ = n;
+  geometry_valid_ = true;
+  ++geometry_updates_;
+}
+
+LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
+  LidarCollisionResult out;
+  if (!checkScan(scan, &out)) return out;
+  updateGeometry(scan);
+  const std::size_t n = scan.size;
+  const float* ranges = scan.ranges;
+  const double range_min = std::max(0.0, scan.range_min_m);
+  const double range_max = scan.range_max_m;
+  const double ox = config_.laser_offset_x_m;
+  const double oy = config_.laser_offset_y_m;
+  const double length = config_.footprint_length_m;
+  const double width = config_.footprint_width_m;
+  const double trip = config_.trip_distance_m;
+  const int max_gap = config_.max_gap_beams;
+  const float inf = std::numeric_limits<float>::infinity();
+  const double* cos_a = cos_.data();
+  const double* sin_a = sin_.data();
+  std::uint8_t* hits = hits_.data();
+
+  double best_clearance = std::numeric_limits<double>::infinity();
+  std::size_t best = n;    // index of the return nearest the footprint (n: none)
+  int cluster = 0;         // hits in the running cluster
+  int gap = max_gap + 1;   // non-hits since the last hit (starts "no cluster")
+  int largest = 0;
+  std::uint32_t issues = LIDAR_ISSUE_NONE;
+  int valid_beams = 0, no_return_beams = 0, hit_beams = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float r = ranges[i];
+    bool hit = false;
+    if (std::isnan(r)) {
+      issues |= LIDAR_ISSUE_NAN;
+    } else if (r == inf || r >= range_max) {
+      ++no_return_beams;
+    } else if (r == -inf) {
+      issues |= LIDAR_ISSUE_NEG_INF;
+    } else if (r <= 0.0f) {
+      issues |= LIDAR_ISSUE_ZERO;
+    } else if (r < range_min) {
+      issues |= LIDAR_ISSUE_BELOW_MIN;
+    } else {
+      const double x = ox + r * cos_a[i];
+      const double y = oy + r * sin_a[i];
+      const double c = footprintClearance(x, y, length, width);
+      hit = c < trip;
+      ++valid_beams;
+      if (hit) ++hit_beams;
+      if (c < best_clearance) {
+        best_clearance = c;
+        best = i;
+      }
+    }
+    hits[i] = hit;
+    if (hit) {
+      cluster = (gap <= max_gap) ? cluster + 1 : 1;
+      gap = 0;
+      largest = std::max(largest, cluster);
+    } else {
+      ++gap;
+    }
+  }
+  if (ring_) {
+    // The cluster running at the last beam may continue at the first. Once the running cluster has ended
+    // (gap > max_gap) the second pass could only repeat clusters of the first, so it stops there.
+    for (std::size_t i = 0; i < n && gap <= max_gap; ++i) {
+      if (hits[i]) {
+        ++cluster;
+        gap = 0;
+        largest = std::max(largest, cluster);
+      } else {
+        ++gap;
+      }
+    }
+  }
+  out.issues = issues;
+  out.valid_beams = valid_beams;
+  out.no_return_beams = no_return_beams;
+  out.hit_beams = hit_beams;
+  // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
+  out.largest_cluster_beams = std::min(largest, hit_beams);
+  if (best < n) {
+    out.nearest_range_m = ranges[best];
+    out.nearest_bearing_rad =
+        static_cast<float>(scan.angle_min_rad + static_cast<double>(best) * scan.angle_increment_rad);
+    out.footprint_clearance_m = static_cast<float>(best_clearance);
+  }
+  if (valid_beams == 0 && no_return_beams == 0) {
     out.issues |= LIDAR_ISSUE_NO_VALID_BEAM;
     return out;
   }

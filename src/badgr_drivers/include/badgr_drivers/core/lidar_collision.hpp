@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace badgr_drivers {
 
@@ -69,22 +70,51 @@ struct LidarCollisionResult {
  */
 double footprintClearance(double x_m, double y_m, double length_m, double width_m);
 
-/** @brief Stateless LIDAR collision detector. */
+/**
+ * @brief The straightforward evaluation of one scan (trigonometry per beam, two passes on a ring): the
+ *        reference the cached path of LidarCollision is tested and benchmarked against.
+ */
+LidarCollisionResult lidarCollisionReference(const LidarCollisionConfig& config, const LidarScanView& scan);
+
+/**
+ * @brief LIDAR collision detector. The beam directions (cos, sin of bearing + laser yaw) are computed once
+ *        per scan geometry (angle_min, angle_increment, size, laser yaw) and reused while it stays the same;
+ *        a scan with another geometry recomputes them. No allocation per scan once the geometry is known.
+ *        Results are identical (bit for bit) to lidarCollisionReference().
+ *        Not thread-safe: process() updates the cache (the ROS shell serialises calls).
+ */
 class LidarCollision {
  public:
   /** @throws std::invalid_argument when config.validate() reports a problem. */
   explicit LidarCollision(const LidarCollisionConfig& config);
 
   /** @brief Evaluate one scan. */
-  LidarCollisionResult process(const LidarScanView& scan) const;
+  LidarCollisionResult process(const LidarScanView& scan);
 
   const LidarCollisionConfig& config() const { return config_; }
 
   /** @brief Replace the thresholds (validated; throws std::invalid_argument). */
   void setConfig(const LidarCollisionConfig& config);
 
+  /** @brief How often the beam geometry was (re)computed (for tests). */
+  std::size_t geometryUpdates() const { return geometry_updates_; }
+
  private:
+  /** @brief Recompute the beam table if the scan's geometry differs from the cached one. */
+  void updateGeometry(const LidarScanView& scan);
+
   LidarCollisionConfig config_;
+  // Cached beam geometry and the key it was computed for.
+  bool geometry_valid_ = false;
+  double geometry_angle_min_rad_ = 0.0;
+  double geometry_increment_rad_ = 0.0;
+  double geometry_yaw_rad_ = 0.0;
+  std::size_t geometry_size_ = 0;
+  bool ring_ = false;
+  std::vector<double> cos_;         ///< cos(bearing_i + laser yaw)
+  std::vector<double> sin_;         ///< sin(bearing_i + laser yaw)
+  std::vector<std::uint8_t> hits_;  ///< per-beam hit flags of the current scan (second pass of a ring)
+  std::size_t geometry_updates_ = 0;
 };
 
 }  // namespace badgr_drivers
