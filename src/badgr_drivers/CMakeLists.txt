@@ -44,6 +44,9 @@ add_library(${PROJECT_NAME}_core
   src/core/lidar_collision.cpp
   src/core/stamp_guard.cpp
 )
+# The LIDAR core's per-beam clearance loop vectorises only when sqrt may run on every beam: neither flag
+# changes a result (IEEE rounding stays; no errno, no trap handlers); the gtest checks bit-identity.
+set_source_files_properties(src/core/lidar_collision.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 # Thin ROS shells, shared by the nodelets and the nodes.
 add_library(${PROJECT_NAME}_ros

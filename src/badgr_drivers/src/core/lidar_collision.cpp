@@ -158,6 +158,7 @@ void LidarCollision::updateGeometry(const LidarScanView& scan) {
   cos_.assign(n, 0.0);
   sin_.assign(n, 0.0);
   hits_.assign(n, 0);
+  clearance_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     // The same expressions as lidarCollisionReference(), so the products below are bit for bit the same.
     const double bearing = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
@@ -184,19 +185,33 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
   const double range_max = scan.range_max_m;
   const double ox = config_.laser_offset_x_m;
   const double oy = config_.laser_offset_y_m;
-  const double length = config_.footprint_length_m;
-  const double width = config_.footprint_width_m;
+  const double half_length = 0.5 * config_.footprint_length_m;
+  const double half_width = 0.5 * config_.footprint_width_m;
   const double trip = config_.trip_distance_m;
   const int max_gap = config_.max_gap_beams;
   const float inf = std::numeric_limits<float>::infinity();
   const double* cos_a = cos_.data();
   const double* sin_a = sin_.data();
+  double* clearance = clearance_.data();
   std::uint8_t* hits = hits_.data();
 
+  // Clearance of every beam, valid or not (garbage for the invalid ones, never read): no branches, so the
+  // compiler vectorises it. The same arithmetic as footprintClearance(), bit for bit.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = ranges[i];
+    const double dx = std::fabs(ox + r * cos_a[i]) - half_length;
+    const double dy = std::fabs(oy + r * sin_a[i]) - half_width;
+    const double ex = dx < 0.0 ? 0.0 : dx;  // std::max(dx, 0.0)
+    const double ey = dy < 0.0 ? 0.0 : dy;
+    const double outside = std::sqrt(ex * ex + ey * ey);
+    const double inside = dx < dy ? dy : dx;  // std::max(dx, dy)
+    clearance[i] = ((dx > 0.0) | (dy > 0.0)) ? outside : inside;
+  }
+
   double best_clearance = std::numeric_limits<double>::infinity();
-  std::size_t best = n;    // index of the return nearest the footprint (n: none)
-  int cluster = 0;         // hits in the running cluster
-  int gap = max_gap + 1;   // non-hits since the last hit (starts "no cluster")
+  std::size_t best = n;   // index of the return nearest the footprint (n: none)
+  int cluster = 0;        // hits in the running cluster
+  int gap = max_gap + 1;  // non-hits since the last hit (starts "no cluster")
   int largest = 0;
   std::uint32_t issues = LIDAR_ISSUE_NONE;
   int valid_beams = 0, no_return_beams = 0, hit_beams = 0;
@@ -214,12 +229,10 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
     } else if (r < range_min) {
       issues |= LIDAR_ISSUE_BELOW_MIN;
     } else {
-      const double x = ox + r * cos_a[i];
-      const double y = oy + r * sin_a[i];
-      const double c = footprintClearance(x, y, length, width);
+      const double c = clearance[i];
       hit = c < trip;
       ++valid_beams;
-      if (hit) ++hit_beams;
+      hit_beams += hit;
       if (c < best_clearance) {
         best_clearance = c;
         best = i;
