@@ -44,9 +44,10 @@ add_library(${PROJECT_NAME}_core
   src/core/lidar_collision.cpp
   src/core/stamp_guard.cpp
 )
-# The LIDAR core's per-beam clearance loop vectorises only when sqrt may run on every beam: neither flag
-# changes a result (IEEE rounding stays; no errno, no trap handlers); the gtest checks bit-identity.
-set_source_files_properties(src/core/lidar_collision.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The LIDAR core's per-beam loop vectorises only when sqrt may run on every beam; no flag changes a result
+# (IEEE rounding stays; no errno, no trap handlers, no fused multiply-add): the gtest checks bit-identity.
+set_source_files_properties(src/core/lidar_collision.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # Thin ROS shells, shared by the nodelets and the nodes.
 add_library(${PROJECT_NAME}_ros

@@ -32,6 +32,56 @@ bool checkScan(const LidarScanView& scan, LidarCollisionResult* out) {
   return true;
 }
 
+// Beams per class (lidarCollisionReference's if-chain: NaN, no return, -inf, <= 0, below range_min, valid).
+struct BeamCounts {
+  int nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0;
+};
+
+// The cached path's first pass: each beam's class and footprint clearance (+inf for a beam that is not
+// valid), as 0/1 sums and selects without branches, so that it vectorises (also with AVX2 where the CPU has
+// it: same IEEE results, the file is built with -ffp-contract=off). The arithmetic is footprintClearance()'s
+// and the class tests are the reference's (a float compared with a double is compared as a double).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+BeamCounts classifyBeams(const float* ranges, const double* cos_a, const double* sin_a, std::size_t n,
+                         double ox, double oy, double half_length, double half_width, double range_min,
+                         double range_max, double* clearance) {
+  const double inf = std::numeric_limits<double>::infinity();
+  int nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = ranges[i];
+    const double dx = std::fabs(ox + r * cos_a[i]) - half_length;
+    const double dy = std::fabs(oy + r * sin_a[i]) - half_width;
+    const double ex = dx < 0.0 ? 0.0 : dx;  // std::max(dx, 0.0)
+    const double ey = dy < 0.0 ? 0.0 : dy;
+    const double outside = std::sqrt(ex * ex + ey * ey);
+    const double inside = dx < dy ? dy : dx;  // std::max(dx, dy)
+    const double c = ((dx > 0.0) | (dy > 0.0)) ? outside : inside;
+    const bool is_nan = r != r;
+    const bool is_no_return = (r == inf) | (r >= range_max);  // all compares are false for NaN
+    const bool is_neg_inf = !is_no_return & (r == -inf);
+    const bool is_zero = !is_no_return & !is_neg_inf & (r <= 0.0);
+    const bool is_below_min = !is_no_return & (r > 0.0) & (r < range_min);
+    const bool is_valid = !is_no_return & (r > 0.0) & (r >= range_min);
+    nan += is_nan;
+    no_return += is_no_return;
+    neg_inf += is_neg_inf;
+    zero += is_zero;
+    below_min += is_below_min;
+    valid += is_valid;
+    clearance[i] = is_valid ? c : inf;
+  }
+  BeamCounts counts;
+  counts.nan = nan;
+  counts.no_return = no_return;
+  counts.neg_inf = neg_inf;
+  counts.zero = zero;
+  counts.below_min = below_min;
+  counts.valid = valid;
+  return counts;
+}
+
 // A scan spanning the full circle is treated as a ring: a cluster may wrap from the last beam to the first.
 bool isRing(double angle_increment_rad, std::size_t n) {
   return std::fabs(angle_increment_rad) * static_cast<double>(n) >=
@@ -183,61 +233,30 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
   const float* ranges = scan.ranges;
   const double range_min = std::max(0.0, scan.range_min_m);
   const double range_max = scan.range_max_m;
-  const double ox = config_.laser_offset_x_m;
-  const double oy = config_.laser_offset_y_m;
-  const double half_length = 0.5 * config_.footprint_length_m;
-  const double half_width = 0.5 * config_.footprint_width_m;
+  const BeamCounts counts =
+      classifyBeams(ranges, cos_.data(), sin_.data(), n, config_.laser_offset_x_m, config_.laser_offset_y_m,
+                    0.5 * config_.footprint_length_m, 0.5 * config_.footprint_width_m, range_min,
+                    scan.range_max_m, clearance_.data());
+  const double* clearance = clearance_.data();
+  std::uint8_t* hits = hits_.data();
   const double trip = config_.trip_distance_m;
   const int max_gap = config_.max_gap_beams;
-  const float inf = std::numeric_limits<float>::infinity();
-  const double* cos_a = cos_.data();
-  const double* sin_a = sin_.data();
-  double* clearance = clearance_.data();
-  std::uint8_t* hits = hits_.data();
 
-  // Clearance of every beam, valid or not (garbage for the invalid ones, never read): no branches, so the
-  // compiler vectorises it. The same arithmetic as footprintClearance(), bit for bit.
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = ranges[i];
-    const double dx = std::fabs(ox + r * cos_a[i]) - half_length;
-    const double dy = std::fabs(oy + r * sin_a[i]) - half_width;
-    const double ex = dx < 0.0 ? 0.0 : dx;  // std::max(dx, 0.0)
-    const double ey = dy < 0.0 ? 0.0 : dy;
-    const double outside = std::sqrt(ex * ex + ey * ey);
-    const double inside = dx < dy ? dy : dx;  // std::max(dx, dy)
-    clearance[i] = ((dx > 0.0) | (dy > 0.0)) ? outside : inside;
-  }
-
+  // Nearest return, hits and clusters. Invalid beams have clearance +inf: never nearest, never a hit.
   double best_clearance = std::numeric_limits<double>::infinity();
   std::size_t best = n;   // index of the return nearest the footprint (n: none)
   int cluster = 0;        // hits in the running cluster
   int gap = max_gap + 1;  // non-hits since the last hit (starts "no cluster")
   int largest = 0;
-  std::uint32_t issues = LIDAR_ISSUE_NONE;
-  int valid_beams = 0, no_return_beams = 0, hit_beams = 0;
+  int hit_beams = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const float r = ranges[i];
-    bool hit = false;
-    if (std::isnan(r)) {
-      issues |= LIDAR_ISSUE_NAN;
-    } else if (r == inf || r >= range_max) {
-      ++no_return_beams;
-    } else if (r == -inf) {
-      issues |= LIDAR_ISSUE_NEG_INF;
-    } else if (r <= 0.0f) {
-      issues |= LIDAR_ISSUE_ZERO;
-    } else if (r < range_min) {
-      issues |= LIDAR_ISSUE_BELOW_MIN;
-    } else {
-      const double c = clearance[i];
-      hit = c < trip;
-      ++valid_beams;
-      hit_beams += hit;
-      if (c < best_clearance) {
-        best_clearance = c;
-        best = i;
-      }
+    const double c = clearance[i];
+    if (c < best_clearance) {  // strict: the first of equal clearances stays, as in the reference
+      best_clearance = c;
+      best = i;
     }
+    const bool hit = c < trip;
+    hit_beams += hit;
     hits[i] = hit;
     if (hit) {
       cluster = (gap <= max_gap) ? cluster + 1 : 1;
@@ -260,9 +279,12 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
       }
     }
   }
-  out.issues = issues;
-  out.valid_beams = valid_beams;
-  out.no_return_beams = no_return_beams;
+  if (counts.nan) out.issues |= LIDAR_ISSUE_NAN;
+  if (counts.neg_inf) out.issues |= LIDAR_ISSUE_NEG_INF;
+  if (counts.zero) out.issues |= LIDAR_ISSUE_ZERO;
+  if (counts.below_min) out.issues |= LIDAR_ISSUE_BELOW_MIN;
+  out.valid_beams = counts.valid;
+  out.no_return_beams = counts.no_return;
   out.hit_beams = hit_beams;
   // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
   out.largest_cluster_beams = std::min(largest, hit_beams);
@@ -272,7 +294,7 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
         static_cast<float>(scan.angle_min_rad + static_cast<double>(best) * scan.angle_increment_rad);
     out.footprint_clearance_m = static_cast<float>(best_clearance);
   }
-  if (valid_beams == 0 && no_return_beams == 0) {
+  if (counts.valid == 0 && counts.no_return == 0) {
     out.issues |= LIDAR_ISSUE_NO_VALID_BEAM;
     return out;
   }
