@@ -1,8 +1,9 @@
 // Core throughput of the three detectors (no ROS): prints one JSON object.
 //   usage: detectors_bench [scans] [imu_samples]
 // The LIDAR detector runs in 5 interleaved rounds of the cached-geometry path (LidarCollision::process) and
-// the straightforward reference (lidarCollisionReference), scans/5 each: the rates are the medians of the
-// rounds, the speed-up the median of the per-round ratios (neighbours in time share the machine's load).
+// the straightforward reference (lidarCollisionReference), scans/5 each (a quarter of that for the slow
+// reference): the rates are the medians of the rounds, the speed-up the median of the per-round ratios
+// (neighbours in time share the machine's load).
 #include <algorithm>
 #include <chrono>
 #include <cinttypes>
@@ -48,30 +49,32 @@ int main(int argc, char** argv) {
   v.range_max_m = 12.0;
   v.size = 360;
   const int rounds = 5;
-  const int64_t per_round = std::max<int64_t>(1, scans / rounds);
+  const int64_t per_round = std::max<int64_t>(64, scans / rounds);
+  const int64_t per_reference_round = std::max<int64_t>(64, per_round / 4);
   std::vector<double> cached_rates, reference_rates, ratios;
   int64_t hits = 0;
   std::chrono::steady_clock::time_point t0, t1;
   for (int round = 0; round < rounds; ++round) {
-    int64_t cached_hits = 0, reference_hits = 0;
+    int64_t cached_hits = 0, reference_hits = 0, cached_hits_compared = 0;
     t0 = std::chrono::steady_clock::now();
     for (int64_t i = 0; i < per_round; ++i) {
       v.ranges = pool[i % pool.size()].data();
       cached_hits += lidar.process(v).collision ? 1 : 0;
+      if (i + 1 == per_reference_round) cached_hits_compared = cached_hits;
     }
     t1 = std::chrono::steady_clock::now();
     cached_rates.push_back(per_round / seconds(t0, t1));
     t0 = std::chrono::steady_clock::now();
-    for (int64_t i = 0; i < per_round; ++i) {
+    for (int64_t i = 0; i < per_reference_round; ++i) {
       v.ranges = pool[i % pool.size()].data();
       reference_hits += badgr_drivers::lidarCollisionReference(lidar.config(), v).collision ? 1 : 0;
     }
     t1 = std::chrono::steady_clock::now();
-    reference_rates.push_back(per_round / seconds(t0, t1));
+    reference_rates.push_back(per_reference_round / seconds(t0, t1));
     ratios.push_back(cached_rates.back() / reference_rates.back());
-    if (cached_hits != reference_hits) {
+    if (cached_hits_compared != reference_hits) {
       std::fprintf(stderr, "LIDAR cached path and reference disagree: %" PRId64 " vs %" PRId64
-                   " collisions\n", cached_hits, reference_hits);
+                   " collisions\n", cached_hits_compared, reference_hits);
       return 1;
     }
     hits += cached_hits;
