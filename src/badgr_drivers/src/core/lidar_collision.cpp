@@ -34,21 +34,22 @@ bool checkScan(const LidarScanView& scan, LidarCollisionResult* out) {
 
 // Beams per class (lidarCollisionReference's if-chain: NaN, no return, -inf, <= 0, below range_min, valid).
 struct BeamCounts {
-  int nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0;
+  std::int64_t nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0, hit = 0;
 };
 
 // The cached path's first pass: each beam's class and footprint clearance (+inf for a beam that is not
 // valid), as 0/1 sums and selects without branches, so that it vectorises (also with AVX2 where the CPU has
-// it: same IEEE results, the file is built with -ffp-contract=off). The arithmetic is footprintClearance()'s
+// it: same IEEE results, the file is built with -ffp-contract=off). The 64-bit counters fill the same lanes
+// as the doubles (narrower ones, or a byte array of hits, make the compiler shuffle and spill). The arithmetic is footprintClearance()'s
 // and the class tests are the reference's (a float compared with a double is compared as a double).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 BeamCounts classifyBeams(const float* ranges, const double* cos_a, const double* sin_a, std::size_t n,
                          double ox, double oy, double half_length, double half_width, double range_min,
-                         double range_max, double* clearance) {
+                         double range_max, double trip, double* clearance) {
   const double inf = std::numeric_limits<double>::infinity();
-  int nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0;
+  std::int64_t nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0, hit = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = ranges[i];
     const double dx = std::fabs(ox + r * cos_a[i]) - half_length;
@@ -70,6 +71,7 @@ BeamCounts classifyBeams(const float* ranges, const double* cos_a, const double*
     zero += is_zero;
     below_min += is_below_min;
     valid += is_valid;
+    hit += is_valid & (c < trip);
     clearance[i] = is_valid ? c : inf;
   }
   BeamCounts counts;
@@ -79,6 +81,7 @@ BeamCounts classifyBeams(const float* ranges, const double* cos_a, const double*
   counts.zero = zero;
   counts.below_min = below_min;
   counts.valid = valid;
+  counts.hit = hit;
   return counts;
 }
 
@@ -207,7 +210,6 @@ void LidarCollision::updateGeometry(const LidarScanView& scan) {
   // assign() reuses the capacity: a scan size seen before allocates nothing.
   cos_.assign(n, 0.0);
   sin_.assign(n, 0.0);
-  hits_.assign(n, 0);
   clearance_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     // The same expressions as lidarCollisionReference(), so the products below are bit for bit the same.
@@ -233,32 +235,55 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
   const float* ranges = scan.ranges;
   const double range_min = std::max(0.0, scan.range_min_m);
   const double range_max = scan.range_max_m;
+  const double trip = config_.trip_distance_m;
+  const int max_gap = config_.max_gap_beams;
   const BeamCounts counts =
       classifyBeams(ranges, cos_.data(), sin_.data(), n, config_.laser_offset_x_m, config_.laser_offset_y_m,
                     0.5 * config_.footprint_length_m, 0.5 * config_.footprint_width_m, range_min,
-                    scan.range_max_m, clearance_.data());
+                    scan.range_max_m, trip, clearance_.data());
   const double* clearance = clearance_.data();
-  std::uint8_t* hits = hits_.data();
-  const double trip = config_.trip_distance_m;
-  const int max_gap = config_.max_gap_beams;
 
-  // Nearest return, hits and clusters. Invalid beams have clearance +inf: never nearest, never a hit.
-  double best_clearance = std::numeric_limits<double>::infinity();
-  std::size_t best = n;   // index of the return nearest the footprint (n: none)
+  // The return nearest the footprint: the first beam of the smallest clearance (invalid beams have +inf),
+  // kept in 4 lanes so that the compares do not wait on each other; each lane keeps its first minimum, so
+  // the smallest value with, on a tie, the smallest index is the reference's.
+  constexpr std::size_t kLanes = 4;
+  double lane_min[kLanes];
+  std::size_t lane_best[kLanes];
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    lane_min[k] = std::numeric_limits<double>::infinity();
+    lane_best[k] = n;
+  }
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      if (clearance[i + k] < lane_min[k]) {
+        lane_min[k] = clearance[i + k];
+        lane_best[k] = i + k;
+      }
+    }
+  }
+  for (; i < n; ++i) {  // the tail: later indices than every lane's, so a tie keeps the lane's
+    if (clearance[i] < lane_min[0]) {
+      lane_min[0] = clearance[i];
+      lane_best[0] = i;
+    }
+  }
+  double best_clearance = lane_min[0];
+  std::size_t best = lane_best[0];  // n: none
+  for (std::size_t k = 1; k < kLanes; ++k) {
+    if (lane_min[k] < best_clearance || (lane_min[k] == best_clearance && lane_best[k] < best)) {
+      best_clearance = lane_min[k];
+      best = lane_best[k];
+    }
+  }
+
+  // Clusters of hits (none without hits; an invalid beam's +inf is no hit).
   int cluster = 0;        // hits in the running cluster
   int gap = max_gap + 1;  // non-hits since the last hit (starts "no cluster")
   int largest = 0;
-  int hit_beams = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double c = clearance[i];
-    if (c < best_clearance) {  // strict: the first of equal clearances stays, as in the reference
-      best_clearance = c;
-      best = i;
-    }
-    const bool hit = c < trip;
-    hit_beams += hit;
-    hits[i] = hit;
-    if (hit) {
+  const int hit_beams = static_cast<int>(counts.hit);
+  for (std::size_t i = 0; i < n && hit_beams > 0; ++i) {
+    if (clearance[i] < trip) {
       cluster = (gap <= max_gap) ? cluster + 1 : 1;
       gap = 0;
       largest = std::max(largest, cluster);
@@ -266,11 +291,11 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
       ++gap;
     }
   }
-  if (ring_) {
+  if (ring_ && hit_beams > 0) {
     // The cluster running at the last beam may continue at the first. Once the running cluster has ended
     // (gap > max_gap) the second pass could only repeat clusters of the first, so it stops there.
     for (std::size_t i = 0; i < n && gap <= max_gap; ++i) {
-      if (hits[i]) {
+      if (clearance[i] < trip) {
         ++cluster;
         gap = 0;
         largest = std::max(largest, cluster);
@@ -283,8 +308,8 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
   if (counts.neg_inf) out.issues |= LIDAR_ISSUE_NEG_INF;
   if (counts.zero) out.issues |= LIDAR_ISSUE_ZERO;
   if (counts.below_min) out.issues |= LIDAR_ISSUE_BELOW_MIN;
-  out.valid_beams = counts.valid;
-  out.no_return_beams = counts.no_return;
+  out.valid_beams = static_cast<int>(counts.valid);
+  out.no_return_beams = static_cast<int>(counts.no_return);
   out.hit_beams = hit_beams;
   // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
   out.largest_cluster_beams = std::min(largest, hit_beams);

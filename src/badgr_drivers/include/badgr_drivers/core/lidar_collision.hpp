@@ -113,8 +113,7 @@ class LidarCollision {
   bool ring_ = false;
   std::vector<double> cos_;         ///< cos(bearing_i + laser yaw)
   std::vector<double> sin_;         ///< sin(bearing_i + laser yaw)
-  std::vector<double> clearance_;   ///< per-beam footprint clearance of the current scan
-  std::vector<std::uint8_t> hits_;  ///< per-beam hit flags of the current scan (second pass of a ring)
+  std::vector<double> clearance_;  ///< per-beam footprint clearance of the current scan (+inf: not valid)
   std::size_t geometry_updates_ = 0;
 };
 
