@@ -234,7 +234,6 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
   const std::size_t n = scan.size;
   const float* ranges = scan.ranges;
   const double range_min = std::max(0.0, scan.range_min_m);
-  const double range_max = scan.range_max_m;
   const double trip = config_.trip_distance_m;
   const int max_gap = config_.max_gap_beams;
   const BeamCounts counts =
@@ -253,19 +252,19 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
     lane_min[k] = std::numeric_limits<double>::infinity();
     lane_best[k] = n;
   }
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
+  std::size_t b = 0;
+  for (; b + kLanes <= n; b += kLanes) {
     for (std::size_t k = 0; k < kLanes; ++k) {
-      if (clearance[i + k] < lane_min[k]) {
-        lane_min[k] = clearance[i + k];
-        lane_best[k] = i + k;
+      if (clearance[b + k] < lane_min[k]) {
+        lane_min[k] = clearance[b + k];
+        lane_best[k] = b + k;
       }
     }
   }
-  for (; i < n; ++i) {  // the tail: later indices than every lane's, so a tie keeps the lane's
-    if (clearance[i] < lane_min[0]) {
-      lane_min[0] = clearance[i];
-      lane_best[0] = i;
+  for (; b < n; ++b) {  // the tail: later indices than every lane's, so a tie keeps the lane's
+    if (clearance[b] < lane_min[0]) {
+      lane_min[0] = clearance[b];
+      lane_best[0] = b;
     }
   }
   double best_clearance = lane_min[0];
