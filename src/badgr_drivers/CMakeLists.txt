@@ -76,7 +76,7 @@ add_library(${PROJECT_NAME}_bench_nodelets bench/latency_probe.cpp)
 target_link_libraries(${PROJECT_NAME}_bench_nodelets ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_bench_nodelets ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros ${PROJECT_NAME}_bench_nodelets
+install(TARGETS ${PROJECT_NAME}_bench_nodelets ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}

@@ -37,11 +37,12 @@ struct BeamCounts {
   std::int64_t nan = 0, no_return = 0, neg_inf = 0, zero = 0, below_min = 0, valid = 0, hit = 0;
 };
 
-// The cached path's first pass: each beam's class and footprint clearance (+inf for a beam that is not
-// valid), as 0/1 sums and selects without branches, so that it vectorises (also with AVX2 where the CPU has
-// it: same IEEE results, the file is built with -ffp-contract=off). The 64-bit counters fill the same lanes
-// as the doubles (narrower ones, or a byte array of hits, make the compiler shuffle and spill). The arithmetic is footprintClearance()'s
-// and the class tests are the reference's (a float compared with a double is compared as a double).
+// The cached path's first pass: each beam's class, footprint clearance (+inf for a beam that is not valid)
+// and hit, as 0/1 sums and selects without branches, so that it vectorises (also with AVX2 where the CPU
+// has it: same IEEE results, the file is built with -ffp-contract=off). The 64-bit counters fill the same
+// lanes as the doubles (narrower ones, or a byte array of hits, make the compiler shuffle and spill). The
+// arithmetic is footprintClearance()'s and the class tests are the reference's (a float compared with a
+// double is compared as a double).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 __attribute__((target_clones("avx2", "default")))
 #endif
