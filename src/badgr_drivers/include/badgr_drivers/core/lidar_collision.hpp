@@ -111,8 +111,8 @@ class LidarCollision {
   double geometry_yaw_rad_ = 0.0;
   std::size_t geometry_size_ = 0;
   bool ring_ = false;
-  std::vector<double> cos_;         ///< cos(bearing_i + laser yaw)
-  std::vector<double> sin_;         ///< sin(bearing_i + laser yaw)
+  std::vector<double> cos_;        ///< cos(bearing_i + laser yaw)
+  std::vector<double> sin_;        ///< sin(bearing_i + laser yaw)
   std::vector<double> clearance_;  ///< per-beam footprint clearance of the current scan (+inf: not valid)
   std::size_t geometry_updates_ = 0;
 };
