@@ -19,6 +19,8 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
 )
 find_package(Eigen3 REQUIRED)
+# The project's warning policy (BADGR_WERROR, badgr_strict_warnings); exported below for the other packages.
+include(cmake/badgr_warnings.cmake)
 
 # Live thresholds (same names as the YAML parameters).
 generate_dynamic_reconfigure_options(
@@ -32,9 +34,11 @@ catkin_package(
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS badgr_msgs dynamic_reconfigure geometry_msgs nav_msgs nodelet pluginlib roscpp sensor_msgs tf2_ros
   DEPENDS EIGEN3
+  CFG_EXTRAS badgr_warnings.cmake
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+# Our headers with -I; ROS, Eigen and generated headers as system headers (their warnings are not ours).
+badgr_include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core: Eigen and the standard library only.
 add_library(${PROJECT_NAME}_core
@@ -68,6 +72,9 @@ target_link_libraries(bumpiness_labeller ${PROJECT_NAME}_ros ${catkin_LIBRARIES}
 add_executable(detectors_bench bench/detectors_bench.cpp)
 target_link_libraries(detectors_bench ${PROJECT_NAME}_core)
 
+badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets
+  lidar_collision_detector imu_collision_detector bumpiness_labeller detectors_bench)
+
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -94,6 +101,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_publish_grid.cpp
   )
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
+  badgr_strict_warnings(test_${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)

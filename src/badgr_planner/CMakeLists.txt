@@ -52,10 +52,12 @@ catkin_package(
 )
 
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
-add_compile_options(-Wall -Wextra)
 
-include_directories(include ${catkin_INCLUDE_DIRS})
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${GEOGRAPHICLIB_INCLUDE_DIR})
+# badgr_include_directories / badgr_strict_warnings come from badgr_drivers (cmake/badgr_warnings.cmake):
+# our headers with -I; ROS, OpenCV, Eigen, Boost, GeographicLib and generated headers as system headers.
+# LibTorch's headers come with its imported targets, which CMake always includes as system headers.
+badgr_include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS}
+  ${GEOGRAPHICLIB_INCLUDE_DIR})
 
 # ROS-free core: optimizer, critics, LIDAR model + recovery, naive policy, geodesy, watchdog, rate monitor,
 # model metadata.
@@ -93,6 +95,9 @@ target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_torch ${PROJECT_NAME
 add_executable(${PROJECT_NAME}_replay src/tools/replay_main.cpp)
 target_link_libraries(${PROJECT_NAME}_replay ${PROJECT_NAME}_torch ${PROJECT_NAME}_core)
 
+badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_torch ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
+  planner_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay)
+
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${PROJECT_NAME}_torch
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -118,6 +123,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_rate_monitor.cpp
   )
   target_link_libraries(test_planner_core ${PROJECT_NAME}_core gtest_main)
+  badgr_strict_warnings(test_planner_core)
   # The planner on its own (synthetic inputs, refusals); the closed-loop tests in the simulator live in the
   # bringup package (src/badgr/test), which sits above the planner and the sim.
   file(GLOB BADGR_PLANNER_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.test)

@@ -1,7 +1,8 @@
 /**
  * @file imu_input.hpp
- * @brief ROS side of the IMU conditioning shared by the two IMU detectors: reads the robot profile's imu/*
- *        parameters, finds the mounting (profile roll/pitch/yaw or tf2, REP 145) and runs ImuConditioner.
+ * @brief ROS side of the IMU conditioning shared by the two IMU detectors: reads the robot profile's imu
+ *        parameters (the imu namespace), finds the mounting (profile roll/pitch/yaw or tf2, REP 145) and
+ *        runs ImuConditioner.
  */
 #ifndef SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_INPUT_HPP_
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_INPUT_HPP_

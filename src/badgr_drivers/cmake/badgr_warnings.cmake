@@ -1,0 +1,42 @@
+# The project's warning policy for its own C++ targets (one place for every catkin package).
+# badgr_drivers includes this file itself and exports it (catkin_package CFG_EXTRAS), so any package that
+# finds badgr_drivers through catkin gets the same two functions:
+#
+#   badgr_include_directories(<dir>...)  the project's own directories (this package's, or under the
+#                                        workspace's source tree) with -I, every other one (ROS, LibTorch,
+#                                        Eigen, OpenCV, generated message and dynamic_reconfigure headers)
+#                                        with -isystem, so third-party warnings never fail the build
+#   badgr_strict_warnings(<target>...)   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor and, while
+#                                        BADGR_WERROR is ON (the default), -Werror
+#
+# Users on another compiler or with newer dependency headers can build with -DBADGR_WERROR=OFF.
+option(BADGR_WERROR "Treat warnings in the BADGR packages' own C++ code as errors" ON)
+
+set(BADGR_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+function(badgr_include_directories)
+  foreach(dir ${ARGN})
+    get_filename_component(abs "${dir}" ABSOLUTE)
+    string(FIND "${abs}/" "${PROJECT_SOURCE_DIR}/" in_package)
+    string(FIND "${abs}/" "${CMAKE_SOURCE_DIR}/" in_workspace)
+    if(in_package EQUAL 0 OR in_workspace EQUAL 0)
+      include_directories("${abs}")
+    else()
+      include_directories(SYSTEM "${abs}")
+    endif()
+  endforeach()
+  # dynamic_reconfigure adds the devel include folder (its generated *Config.h) with a plain -I;
+  # naming it as a system folder too makes GCC search it as one.
+  if(CATKIN_DEVEL_PREFIX)
+    include_directories(SYSTEM "${CATKIN_DEVEL_PREFIX}/include")
+  endif()
+endfunction()
+
+function(badgr_strict_warnings)
+  foreach(target ${ARGN})
+    target_compile_options(${target} PRIVATE ${BADGR_WARNING_FLAGS})
+    if(BADGR_WERROR)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endforeach()
+endfunction()
