@@ -6,13 +6,21 @@
 #                                        workspace's source tree) with -I, every other one (ROS, LibTorch,
 #                                        Eigen, OpenCV, generated message and dynamic_reconfigure headers)
 #                                        with -isystem, so third-party warnings never fail the build
-#   badgr_strict_warnings(<target>...)   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor and, while
-#                                        BADGR_WERROR is ON (the default), -Werror
+#   badgr_strict_warnings(<target>...)   BADGR_WARNING_FLAGS (below) and, while BADGR_WERROR is ON (the
+#                                        default), -Werror
+#
+# Checked but left out: -Wconversion (the nodes and libraries are clean; the tests' double literals in float Eigen
+# matrices and the benches' int64 -> double timings are not), -Wsign-conversion (Eigen/std index mixing),
+# -Wdouble-promotion (float message fields used in double arithmetic on purpose).
 #
 # Users on another compiler or with newer dependency headers can build with -DBADGR_WERROR=OFF.
 option(BADGR_WERROR "Treat warnings in the BADGR packages' own C++ code as errors" ON)
 
-set(BADGR_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+set(BADGR_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
+  -Wold-style-cast -Wcast-qual -Wmissing-declarations -Wredundant-decls -Wformat=2)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND BADGR_WARNING_FLAGS -Wduplicated-cond -Wlogical-op)  # GCC only; clang would reject them
+endif()
 
 function(badgr_include_directories)
   foreach(dir ${ARGN})
