@@ -37,8 +37,11 @@ catkin_package(
   CFG_EXTRAS badgr_warnings.cmake
 )
 
-# Our headers with -I; ROS, Eigen and generated headers as system headers (their warnings are not ours).
-badgr_include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS})
+# ROS, Eigen and generated headers as system headers: their warnings are not ours
+# (cmake/badgr_warnings.cmake).
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
+badgr_system_include_directories(${catkin_INCLUDE_DIRS})
 
 # ROS-free core: Eigen and the standard library only.
 add_library(${PROJECT_NAME}_core

@@ -53,11 +53,13 @@ catkin_package(
 
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 
-# badgr_include_directories / badgr_strict_warnings come from badgr_drivers (cmake/badgr_warnings.cmake):
-# our headers with -I; ROS, OpenCV, Eigen, Boost, GeographicLib and generated headers as system headers.
-# LibTorch's headers come with its imported targets, which CMake always includes as system headers.
-badgr_include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS}
-  ${GEOGRAPHICLIB_INCLUDE_DIR})
+include_directories(include ${catkin_INCLUDE_DIRS})
+# Third-party headers as system headers, so their warnings never fail our -Werror build: Eigen, Boost,
+# GeographicLib here; ROS, OpenCV and generated headers by badgr_system_include_directories (from
+# badgr_drivers' cmake/badgr_warnings.cmake, like badgr_strict_warnings); LibTorch's come with its
+# imported targets, which CMake always includes as system headers.
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${GEOGRAPHICLIB_INCLUDE_DIR})
+badgr_system_include_directories(${catkin_INCLUDE_DIRS})
 
 # ROS-free core: optimizer, critics, LIDAR model + recovery, naive policy, geodesy, watchdog, rate monitor,
 # model metadata.
