@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
         "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"horizon\": %d, \"iters\": %d, \"threads\": %d, "
-        "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, \"ess_p50\": %.2f, "
-        "\"ess_min\": %.2f, \"ess_max\": %.2f}\n",
+        "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, "
+        "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f}\n",
         percentile(total, 0.5), percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), percentile(model_ms, 0.5),
         percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
