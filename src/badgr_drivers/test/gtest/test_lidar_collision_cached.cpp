@@ -19,6 +19,18 @@ namespace {
 const float kInf = std::numeric_limits<float>::infinity();
 const float kNan = std::numeric_limits<float>::quiet_NaN();
 
+// A 360-beam full-circle scan like the simulator's (angle_min -pi, 1 deg steps, 0.05-12 m) over ranges.
+LidarScanView ringScan(const std::vector<float>& ranges) {
+  LidarScanView v;
+  v.angle_min_rad = -M_PI;
+  v.angle_increment_rad = 2.0 * M_PI / 360.0;
+  v.range_min_m = 0.05;
+  v.range_max_m = 12.0;
+  v.ranges = ranges.data();
+  v.size = ranges.size();
+  return v;
+}
+
 // Equal, or both NaN (a NaN field means "no such return" in both).
 bool same(float a, float b) {
   return (std::isnan(a) && std::isnan(b)) || a == b;
@@ -145,13 +157,7 @@ TEST(LidarCollisionCached, SameAsReferenceOnRandomScansWithChangingGeometry) {
 TEST(LidarCollisionCached, GeometryIsRecomputedExactlyWhenItChanges) {
   std::vector<float> ranges(360, kInf);
   for (int i = 178; i <= 182; ++i) ranges[i] = 0.3f;
-  LidarScanView v;
-  v.angle_min_rad = -M_PI;
-  v.angle_increment_rad = 2.0 * M_PI / 360.0;
-  v.range_min_m = 0.05;
-  v.range_max_m = 12.0;
-  v.ranges = ranges.data();
-  v.size = ranges.size();
+  LidarScanView v = ringScan(ranges);
   LidarCollision d{LidarCollisionConfig()};
   EXPECT_EQ(d.geometryUpdates(), 0u);
   EXPECT_TRUE(d.process(v).collision);  // default pose: 0.30 m ahead of the laser trips (see the other tests)
@@ -201,13 +207,7 @@ TEST(LidarCollisionCached, WrappedClusterAndALaterOneOnARing) {
   // 6 hits, whose second pass continues past beam 1.
   std::vector<float> ranges(360, kInf);
   for (int i : {358, 359, 0, 1, 3, 4}) ranges[i] = 0.4f;
-  LidarScanView v;
-  v.angle_min_rad = -M_PI;
-  v.angle_increment_rad = 2.0 * M_PI / 360.0;
-  v.range_min_m = 0.05;
-  v.range_max_m = 12.0;
-  v.ranges = ranges.data();
-  v.size = ranges.size();
+  const LidarScanView v = ringScan(ranges);
   LidarCollisionConfig c;
   c.laser_offset_x_m = 0.0;
   c.trip_distance_m = 0.25;
