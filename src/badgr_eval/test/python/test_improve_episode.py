@@ -23,6 +23,8 @@ if LEARNING_SRC not in sys.path:
     sys.path.insert(0, LEARNING_SRC)
 MODEL = os.path.abspath(os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "default",
                                      "model.pt"))
+with open(os.path.join(os.path.dirname(MODEL), "model.json")) as _f:
+    HORIZON = json.load(_f)["horizon"]   # the loop's training config must match the model's contract
 
 EXPERIMENT = """
 name: t_improve
@@ -47,8 +49,8 @@ collect:
   min_free_gb: 1
 export: {jobs: 1}
 train:
-  overrides: {steps: 4, batch_size: 8, eval_every: 1000, checkpoint_every: 1000, log_every: 2,
-              eval_max_windows: 64, progress: false}
+  overrides: {horizon: %(horizon)d, steps: 4, batch_size: 8, eval_every: 1000, checkpoint_every: 1000,
+              log_every: 2, eval_max_windows: 64, progress: false}
 evaluate: {experiment: experiment.yaml}
 """
 
@@ -63,7 +65,7 @@ def loop(tmp_path_factory):
     write_synthetic_bag(str(root / "bags" / "synthetic_old.bag"), duration_s=8.0, collisions=[(3.0, 3.5)])
     E.export([str(root / "bags")], str(root / "data"), jobs=1, progress=False)
     (root / "experiment.yaml").write_text(EXPERIMENT)
-    (root / "loop.yaml").write_text(LOOP % {"model": MODEL})
+    (root / "loop.yaml").write_text(LOOP % {"model": MODEL, "horizon": HORIZON})
     cfg = improve.load(str(root / "loop.yaml"))
     improve.check_experiment(cfg)
     out = root / "out"

@@ -1,4 +1,5 @@
 """The Python reference planner: hand arithmetic, and the same action as the C++ core from the same noise."""
+import json
 import math
 import os
 import subprocess
@@ -131,12 +132,14 @@ DEFAULT_MODEL = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '
 
 @pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction,elapsed', [
     ((8.0, 3.0), 'zero', 0, 50.0, 'mean', 0.25),
-    ((8.0, 3.0), 'zero', 0, 50.0, 'sum', 0.1),
+    ((8.0, 3.0), 'zero', 0, 5.0, 'sum', 0.1),   # sum at gamma 50 over H 12 puts all weight on one sample
     ((-2.0, -6.0), 'previous', 1, 5.0, 'mean', 0.1),
 ])
 def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction, elapsed):
     tool = _find_tool('badgr_planner_replay')
-    N, H = 1024, 8
+    with open(os.path.join(os.path.dirname(DEFAULT_MODEL), 'model.json')) as f:
+        H = json.load(f)['horizon']   # the planner refuses any other H for this model
+    N = 1024
     with tempfile.TemporaryDirectory() as d:
         model_path = DEFAULT_MODEL
         rng = np.random.default_rng(5)
