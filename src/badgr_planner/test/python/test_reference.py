@@ -174,7 +174,9 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
         p.mean = torch.from_numpy(mean.copy())
         a = p.step(torch.from_numpy(img[None].copy()), goal, eps=torch.from_numpy(eps), elapsed_s=elapsed)
         np.testing.assert_allclose(cpp_actions, p.actions.numpy(), atol=1e-6)
-        np.testing.assert_allclose(cpp_rewards, p.rewards.numpy(), atol=1e-4)
+        # float32 sums of 12 steps' costs (rewards up to ~30 in magnitude with the summed cost): LibTorch and
+        # torch eager may order the reductions differently, measured up to 1.6e-4 apart (5.6e-6 relative)
+        np.testing.assert_allclose(cpp_rewards, p.rewards.numpy(), rtol=1e-5, atol=1e-4)
         np.testing.assert_allclose(cpp_mean, p.mean.numpy(), atol=1e-4)
         assert abs(float(a[1]) - cpp_mean[0, 1]) < 1e-4
         # Not a degenerate case: the weights are spread (more than one sample counts) and the update moved
