@@ -2,7 +2,7 @@
 """Headless navigation demo: the simulated Jackal drives to a GPS goal with the BADGR planner.
 
     demo.py [--world urban] [--seed 0] [--policy auto|badgr|lidar|naive] [--goal-x 8 --goal-y -14.5]
-            [--timeout 120] [--rtf 4] [--out demo_out]
+            [--timeout 120] [--rtf 2] [--out demo_out]
 
 Starts `roslaunch badgr navigate.launch` on a free port, prints progress (true and GPS distance to the
 goal) every few seconds of sim time, ends with the outcome (goal reached / collision / timeout) and writes
@@ -31,7 +31,8 @@ def main(argv=None):
                     '16 m east of the start along the road)')
     ap.add_argument('--goal-y', type=float, default=-14.5)
     ap.add_argument('--timeout', type=float, default=120.0, help='sim time limit [s]')
-    ap.add_argument('--rtf', type=float, default=4.0, help='cap on the real-time factor')
+    ap.add_argument('--rtf', type=float, default=2.0,
+                    help='cap on the real-time factor (2: the H 12 planner keeps its 4 Hz on 2 cores)')
     ap.add_argument('--out', default='demo_out')
     args = ap.parse_args(argv)
 
