@@ -45,6 +45,7 @@ def main():
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     model = torch.jit.optimize_for_inference(torch.jit.load(args.model))
+    horizon = model_horizon(args.model)
     goal = tuple(float(v) for v in args.goal.split(','))
     imgs = []
     for spec in args.worlds.split(','):
@@ -55,7 +56,7 @@ def main():
         image = torch.from_numpy(np.ascontiguousarray(img)[None])
         for red in ess:
             p = ReferencePlanner(model, num_samples=args.samples, gamma=args.gamma, horizon_reduction=red,
-                                 horizon=model_horizon(args.model), seed=7)
+                                 horizon=horizon, seed=7)
             for _ in range(args.steps):
                 p.step(image, goal)
                 ess[red].append(p.ess)
