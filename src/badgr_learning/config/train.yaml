@@ -20,6 +20,8 @@ loss_weights:                # multipliers of the per-head losses
 bumpy_pos_weight: 0.2        # pos_weight of the bumpy cross-entropy (original code)
 l2_kernel: 1.0e-2            # loss += 0.5 * l2_kernel * sum(w^2) over kernels (no biases)
 balance_collision: true      # 50/50 windows with / without a collision label
+mirror_prob: 0.0             # training windows mirrored left <-> right (image flipped, yaw rate and lateral
+                             # position negated) with this probability; 0: none, as the original code
 holdout_fraction: 0.1        # fraction of bags held out (at least one when there are 2+)
 holdout_bags: []             # or named bags (file stems); wins over the fraction
 eval_every: 1000             # steps between holdout evaluations

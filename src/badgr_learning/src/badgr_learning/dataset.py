@@ -69,6 +69,21 @@ def split_by_bag(files, holdout_fraction=0.1, holdout_bags=(), seed=0):
     return train, hold
 
 
+def mirror(image, window):
+    """The window of the robot's mirror image (left <-> right): the camera image flipped about its vertical
+    axis, the yaw rates and the lateral positions negated; labels, speeds and masks unchanged. Valid for a
+    robot and camera symmetric about the robot's x axis (the Jackal, the camera on that axis), where the
+    mirrored world is as plausible as the real one: turning into an obstacle on the left is the mirror of
+    turning into one on the right."""
+    w = dict(window)
+    a = window['actions'].copy()
+    a[:, 1] = -a[:, 1]
+    p = window['position'].copy()
+    p[:, 1] = -p[:, 1]
+    w['actions'], w['position'] = a, p
+    return image[:, ::-1], w
+
+
 class WindowDataset(Dataset):
     """H-step windows over a set of dataset files.
 
@@ -78,12 +93,18 @@ class WindowDataset(Dataset):
     """
 
     def __init__(self, files, horizon=8, action_low=(0.75, -1.0), action_high=(1.25, 1.0),
-                 preload_images=True):
+                 preload_images=True, mirror_prob=0.0):
         import h5py
         self.files = list(files)
         self.horizon = int(horizon)
         self.low = np.asarray(action_low, np.float32)
         self.high = np.asarray(action_high, np.float32)
+        self.mirror_prob = float(mirror_prob)
+        if not 0.0 <= self.mirror_prob <= 1.0:
+            raise ValueError('mirror_prob must be in [0, 1], got %r' % mirror_prob)
+        if self.mirror_prob and not np.isclose(self.low[1], -self.high[1]):
+            raise ValueError('mirror_prob needs an angular range symmetric about 0 (got [%g, %g] rad/s): '
+                             'a mirrored window negates the yaw rate' % (self.low[1], self.high[1]))
         self.preload = preload_images
         self._h5 = {}
         cols = {k: [] for k in PER_STEP_KEYS}
@@ -172,8 +193,11 @@ class WindowDataset(Dataset):
         t = int(t)
         # torch's RNG: seeded by the training seed, distinct per DataLoader worker
         w = self.window(t, torch.rand(self.horizon, 2, dtype=torch.float64).numpy())
+        image = self._image(t)
+        if self.mirror_prob and float(torch.rand(1)) < self.mirror_prob:
+            image, w = mirror(image, w)
         out = {k: torch.from_numpy(v) for k, v in w.items()}
-        out['image'] = torch.from_numpy(np.ascontiguousarray(self._image(t)))
+        out['image'] = torch.from_numpy(np.ascontiguousarray(image))
         return out
 
 

@@ -39,6 +39,9 @@ DEFAULTS = {
     'bumpy_pos_weight': 0.2,        # weighted cross-entropy for bumpy (ORIGINAL_CODE.md)
     'l2_kernel': 1.0e-2,            # 0.5 * l2 * sum(w^2) over kernels, added to the loss
     'balance_collision': True,      # 50/50 windows with / without a collision label
+    'mirror_prob': 0.0,             # training windows mirrored left <-> right (image flipped, yaw rate and
+                                    # lateral position negated) with this probability; 0: none, as the
+                                    # original code
     'holdout_fraction': 0.1,        # fraction of bags held out (at least one when there are 2+)
     'holdout_bags': [],             # or named bags (stems); wins over the fraction
     'eval_every': 1000,             # steps between holdout evaluations
@@ -226,9 +229,9 @@ def _train(data_dir, out_dir, cfg, init, resume):
     train_files, hold_files = split_by_bag(files, cfg['holdout_fraction'], cfg['holdout_bags'], cfg['seed'])
     kw = dict(horizon=cfg['horizon'], action_low=cfg['action_low'], action_high=cfg['action_high'],
               preload_images=cfg['preload_images'])
-    ds = WindowDataset(train_files, **kw)
+    ds = WindowDataset(train_files, mirror_prob=cfg['mirror_prob'], **kw)
     _check_dataset(ds, cfg)
-    hold = WindowDataset(hold_files, **kw) if hold_files else None
+    hold = WindowDataset(hold_files, **kw) if hold_files else None   # holdout as recorded, never mirrored
     model = BadgrModel(cfg['image_height'], cfg['image_width'], cfg['horizon'], cfg['action_low'],
                        cfg['action_high'])
     if init:

@@ -6,7 +6,7 @@ import torch
 
 from learning_fixtures import write_h5
 
-from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, split_by_bag
+from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, mirror, split_by_bag
 
 
 @pytest.fixture
@@ -126,3 +126,65 @@ def test_lazy_images_match_preloaded_in_worker_processes(tmp_path):
     # image of step i is filled with 7 i + 3 (fork-safe: each worker opens its own HDF5 handle)
     assert batch['image'][:, 0, 0, 0].tolist() == [7 * i + 3 for i in range(7)]
     np.testing.assert_array_equal(batch['image'][3].numpy(), eager[3]['image'].numpy())
+
+
+def _left_arc(tmp_path, name='arc.h5'):
+    # a left arc (+0.4 rad/s) drifting to +y, ending in a collision; the image's left half bright, the
+    # right half dark, so a flip shows
+    def left_bright(i):
+        img = np.zeros((96, 128, 3), np.uint8)
+        img[:, :64] = 200
+        img[:, 64:, 1] = 30
+        return img
+    return write_h5(str(tmp_path / name), [{'collision': [0, 0, 0, 1], 'angular': [0.4] * 4,
+                                            'linear': [1.0, 1.1, 0.9, 1.0], 'x': [0, 0.25, 0.5, 0.7],
+                                            'y': [0, 0.05, 0.15, 0.3], 'bumpy': [0, 1, 0, 0]}],
+                    image_fill=left_bright)
+
+
+def test_mirror_flips_image_yaw_rate_and_lateral_position_only(tmp_path):
+    ds = WindowDataset([_left_arc(tmp_path)], horizon=3)
+    w = ds.window(0, rand_actions=np.full((3, 2), 0.5))
+    img, m = mirror(ds._image(0), w)
+    # left <-> right in the picture: the bright half is on the right now
+    assert img[:, 64:].mean() > 150 and img[:, :64].mean() < 20
+    np.testing.assert_array_equal(img, ds._image(0)[:, ::-1])
+    np.testing.assert_allclose(m['actions'][:, 0], w['actions'][:, 0])        # speeds kept
+    np.testing.assert_allclose(m['actions'][:, 1], -w['actions'][:, 1])       # a right arc now
+    np.testing.assert_allclose(m['position'][:, 0], w['position'][:, 0])
+    np.testing.assert_allclose(m['position'][:, 1], -w['position'][:, 1])     # drifting to -y
+    assert (w['position'][:2, 1] > 0).all() and (m['position'][:2, 1] < 0).all()
+    for k in ('collision', 'collision_mask', 'bumpy', 'bumpy_mask', 'position_mask', 'done'):
+        np.testing.assert_array_equal(m[k], w[k])
+    # the window itself is left as it was, and mirroring twice gives it back
+    assert w['actions'][0, 1] == pytest.approx(0.4)
+    img2, m2 = mirror(img, m)
+    np.testing.assert_array_equal(img2, ds._image(0))
+    for k in w:
+        np.testing.assert_array_equal(m2[k], w[k])
+
+
+def test_mirror_prob_in_training_items(tmp_path):
+    p = _left_arc(tmp_path)
+    torch.manual_seed(0)
+    never = [WindowDataset([p], horizon=3)[0] for _ in range(5)]
+    assert all(float(i['actions'][0, 1]) == pytest.approx(0.4) for i in never)
+    always = WindowDataset([p], horizon=3, mirror_prob=1.0)
+    for _ in range(5):
+        i = always[0]
+        assert float(i['actions'][0, 1]) == pytest.approx(-0.4)
+        assert float(i['position'][0, 1]) < 0 and i['image'][:, 64:].float().mean() > 150
+    half = WindowDataset([p], horizon=3, mirror_prob=0.5)
+    signs = [float(half[0]['actions'][0, 1]) > 0 for _ in range(400)]
+    assert 0.4 < np.mean(signs) < 0.6
+    # the holdout is never mirrored: window() is what evaluation reads
+    assert half.window(0)['actions'][0, 1] == pytest.approx(0.4)
+
+
+def test_mirror_refuses_an_asymmetric_yaw_range(tmp_path):
+    p = _left_arc(tmp_path)
+    with pytest.raises(ValueError, match='symmetric'):
+        WindowDataset([p], horizon=3, action_low=(0.75, -0.5), action_high=(1.25, 1.0), mirror_prob=0.5)
+    with pytest.raises(ValueError, match='mirror_prob'):
+        WindowDataset([p], horizon=3, mirror_prob=1.5)
+    WindowDataset([p], horizon=3, action_low=(0.75, -0.5), action_high=(1.25, 1.0))   # no mirror: fine
