@@ -25,8 +25,9 @@ STREAM_TYPES = {
     'status': ('badgr_msgs/CollectorStatus',),
 }
 
-# Collision.KIND_FLIP and CollectorStatus constants (duplicated so the library needs no generated messages
-# at import time; test_export checks them against badgr_msgs).
+# Collision.KIND_STUCK, KIND_FLIP and CollectorStatus constants (duplicated so the library needs no
+# generated messages at import time; test_export checks them against badgr_msgs).
+KIND_STUCK = 3
 KIND_FLIP = 4
 STATE_DRIVING = 1
 STATE_FLIPPED = 4
@@ -126,7 +127,7 @@ class Streams:
         self.odom_t, self.odom = [], []            # [x m, y m, yaw rad]
         self.gps_t, self.gps = [], []              # [lat deg, lon deg, alt m] (NaN without a fix)
         self.heading_t, self.heading = [], []      # [rad]
-        self.coll_t, self.coll = [], []            # [collision, flip]
+        self.coll_t, self.coll = [], []            # [collision, flip, stuck]
         self.bump_t, self.bump = [], []            # [angular_speed_radps, bumpy]
         self.status_t, self.status = [], []        # [state]
         self.offsets = {}                          # stream -> [header stamp - record time] [s]
@@ -143,7 +144,7 @@ class Streams:
         self.odom_t, self.odom = arr(self.odom_t, self.odom, 3)
         self.gps_t, self.gps = arr(self.gps_t, self.gps, 3)
         self.heading_t, self.heading = arr(self.heading_t, self.heading, 1)
-        self.coll_t, self.coll = arr(self.coll_t, self.coll, 2)
+        self.coll_t, self.coll = arr(self.coll_t, self.coll, 3)
         self.bump_t, self.bump = arr(self.bump_t, self.bump, 2)
         self.status_t, self.status = arr(self.status_t, self.status, 1)
         t = np.asarray(self.image_t, np.float64)
@@ -319,7 +320,8 @@ def read_streams(path, topics, required, time_source='bag'):
                     s.heading.append(msg.heading_rad)
                 elif stream == 'collision':
                     s.coll_t.append(t)
-                    s.coll.append((float(msg.collision), float(msg.collision and msg.kind == KIND_FLIP)))
+                    s.coll.append((float(msg.collision), float(msg.collision and msg.kind == KIND_FLIP),
+                                   float(msg.collision and msg.kind == KIND_STUCK)))
                 elif stream == 'bumpiness':
                     s.bump_t.append(t)
                     s.bump.append((msg.angular_speed_radps, float(msg.bumpy)))

@@ -47,6 +47,10 @@ class ExportSettings:
     gps_max_age_s: float = 2.0                 # older GPS fix / heading: stored as NaN [s]
     min_linear_mps: float = 0.01               # cmd_vel linear below: not driving (reverse, stop, turn) [m/s]
     bumpy_threshold_radps: float = -1.0        # < 0: the detector's bumpy flag; else figure > this [rad/s]
+    # IMU "stuck" events (Collision.kind STUCK) labelled this much earlier, where the stall began: the
+    # detector declares a stall only after stall_time_s (0.7 s) below the commanded speed, so 0.7 puts the
+    # label where the robot stopped. 0: at the event [s]
+    stuck_onset_s: float = 0.0
     topics: dict = dataclasses.field(default_factory=lambda: {
         'image': 'camera/image_raw', 'cmd_vel': 'cmd_vel', 'odometry': 'odometry/filtered',
         'gps': 'navsat/fix', 'heading': 'compass/heading', 'collision': 'events/collision',
@@ -68,6 +72,8 @@ class ExportSettings:
         for k in ('image_gap_s', 'odometry_gap_s', 'cmd_gap_s', 'gps_max_age_s'):
             if not getattr(self, k) > 0:
                 raise ValueError('%s must be > 0, got %r' % (k, getattr(self, k)))
+        if not 0.0 <= self.stuck_onset_s <= 10.0:
+            raise ValueError('stuck_onset_s must be in [0, 10] s, got %r' % self.stuck_onset_s)
         unknown = set(self.required) - set(self.topics)
         if unknown:
             raise ValueError('required streams without a topic: %s' % sorted(unknown))
@@ -140,7 +146,7 @@ class ExportSettings:
 
 
 # Settings added after datasets were first exported, with their defaults (see ExportSettings.digest).
-LATER_DEFAULTS = {'headerless': 'shift'}
+LATER_DEFAULTS = {'headerless': 'shift', 'stuck_onset_s': 0.0}
 
 
 def sha256_file(path, bufsize=1 << 20):
@@ -174,6 +180,17 @@ def _any_in_step(t, flag, t0, dt):
     return out
 
 
+def collision_flags(coll_t, coll, stuck_onset_s):
+    """Per collision message: 1 where it reports a collision, and also within stuck_onset_s before the first
+    message of each run of "stuck" messages (coll columns: collision, flip, stuck)."""
+    flags = coll[:, 0].copy()
+    if stuck_onset_s > 0 and len(coll_t):
+        stuck = coll[:, 2] > 0.5
+        for i in np.nonzero(stuck & ~np.r_[False, stuck[:-1]])[0]:
+            flags[(coll_t >= coll_t[i] - stuck_onset_s) & (coll_t < coll_t[i])] = 1.0
+    return flags
+
+
 def label_streams(s, settings):
     """Streams -> per-step label arrays (kept steps only) and counts of dropped steps by reason.
 
@@ -189,7 +206,8 @@ def label_streams(s, settings):
     not_forward = s.cmd[np.maximum(i_cmd, 0), 0] < settings.min_linear_mps
     commands = executed_commands(s.cmd_t, s.cmd, t0, i_cmd, dt, settings.min_linear_mps)
     no_events = np.zeros(n, bool)
-    collision = _any_in_step(s.coll_t, s.coll[:, 0], t0, dt) if len(s.coll_t) else no_events
+    collision = _any_in_step(s.coll_t, collision_flags(s.coll_t, s.coll, settings.stuck_onset_s), t0, dt) \
+        if len(s.coll_t) else no_events
     flip = _any_in_step(s.coll_t, s.coll[:, 1], t0, dt) if len(s.coll_t) else no_events
     bumpiness, bumpy = bumpiness_per_step(s.bump_t, s.bump, t0, dt, settings.bumpy_threshold_radps)
     x, y, yaw = _poses(s.odom_t, s.odom, t0)

@@ -23,13 +23,15 @@ def _in(t, intervals):
 
 def write_synthetic_bag(path, duration_s=10.0, t0=1000.0, speed=1.0, width=160, height=120,
                         encoding='rgb8', compressed=False, collisions=(), bumpy=(), resets=(),
+                        collision_kind=None,
                         omit=(), namespace='', sensors=False, textured=False, camera_hz=10.0,
                         image_offset=0.01, compression='lz4', chunk_threshold=768 * 1024, header_offset_s=0.0,
                         compressed_format='png'):
     """Write a bag; returns its duration in seconds.
 
     collisions / bumpy / resets: lists of (start_s, end_s) relative to t0. During a reset the collector
-    status is BACKING_UP and cmd_vel reverses. sensors: also scan (10 Hz, 360 rays) and IMU (100 Hz), the
+    status is BACKING_UP and cmd_vel reverses. collision_kind: the Collision.kind of the collision messages
+    (default KIND_CLOSE, a LIDAR detector's). sensors: also scan (10 Hz, 360 rays) and IMU (100 Hz), the
     bulk of a real bag. textured: images with noise (compress like camera images) instead of uniform ones.
     """
     import genpy
@@ -96,7 +98,8 @@ def write_synthetic_bag(path, duration_s=10.0, t0=1000.0, speed=1.0, width=160, 
             tw.angular.z = 0.1 * math.sin(0.1 * i)
         add(t, 'cmd_vel', tw)
         c = Collision(collision=_in(t - t0, collisions), source=Collision.SOURCE_LIDAR,
-                      kind=Collision.KIND_CLOSE if _in(t - t0, collisions) else Collision.KIND_NONE)
+                      kind=(Collision.KIND_CLOSE if collision_kind is None else collision_kind)
+                      if _in(t - t0, collisions) else Collision.KIND_NONE)
         stamp(c, t)
         add(t, 'events/collision', c)
         b_on = _in(t - t0, bumpy)

@@ -25,6 +25,7 @@ def _bag(tmp_path, name='a', **kw):
 
 def test_constants_match_messages(msgs):
     assert bagio.KIND_FLIP == msgs.Collision.KIND_FLIP
+    assert bagio.KIND_STUCK == msgs.Collision.KIND_STUCK
     assert bagio.STATE_DRIVING == msgs.CollectorStatus.STATE_DRIVING
     assert bagio.STATE_FLIPPED == msgs.CollectorStatus.STATE_FLIPPED
 
@@ -302,3 +303,39 @@ def test_cli_exit_codes(tmp_path, msgs):
     r = subprocess.run([sys.executable, node, str(tmp_path / 'nope'), '--out', out], capture_output=True,
                        text=True, env=env, timeout=120)
     assert r.returncode == 2 and 'no such bag' in r.stderr
+
+
+def test_stuck_labels_move_to_the_stall_onset(tmp_path, msgs):
+    # the bag of test_round_trip_labels_by_hand with its 4.0-4.4 s collision reported as an IMU "stuck":
+    # at stuck_onset_s 0 the label is the step holding 4.0 s (3.76); at 0.7 the messages from 3.3 s on
+    # count, so the label moves to the step holding 3.3 s (3.26, covering [3.26, 3.51)) and the episode ends
+    # there. An impact (kind IMPACT) is not moved.
+    kw = dict(duration_s=10.0, collisions=[(4.0, 4.5)], resets=[(4.6, 6.0)])
+    stuck = _bag(tmp_path, 'stuck', collision_kind=msgs.Collision.KIND_STUCK, **kw)
+    impact = _bag(tmp_path, 'impact', collision_kind=msgs.Collision.KIND_IMPACT, **kw)
+
+    def labels(bag, onset):
+        out = str(tmp_path / ('ds_%s_%g' % (os.path.basename(bag), onset)))
+        res = export([bag], out, settings=ExportSettings(stuck_onset_s=onset), jobs=1, progress=False)
+        assert not res['failed']
+        with h5py.File(os.path.join(out, os.path.basename(bag)[:-4] + '.h5'), 'r') as f:
+            stamp = f['stamp'][:] - T0
+            return stamp[f['collision'][:]], np.bincount(f['episode'][:])
+
+    coll, eps = labels(stuck, 0.0)
+    np.testing.assert_allclose(coll, [3.76], atol=1e-9)
+    assert eps[0] == 16
+    coll, eps = labels(stuck, 0.7)
+    np.testing.assert_allclose(coll, [3.26], atol=1e-9)
+    assert eps[0] == 14          # 0.01 .. 3.26: two steps fewer, the label where the robot stopped
+    coll, eps = labels(impact, 0.7)
+    np.testing.assert_allclose(coll, [3.76], atol=1e-9)
+    assert eps[0] == 16
+
+
+def test_stuck_onset_setting_is_checked_and_hashed_only_when_set():
+    with pytest.raises(ValueError, match='stuck_onset_s'):
+        ExportSettings(stuck_onset_s=-0.1).validate()
+    # a dataset exported before the setting existed still matches at its default
+    assert ExportSettings().digest() == ExportSettings(stuck_onset_s=0.0).digest()
+    assert ExportSettings().digest() != ExportSettings(stuck_onset_s=0.7).digest()
