@@ -333,9 +333,8 @@ def test_stuck_labels_move_to_the_stall_onset(tmp_path, msgs):
     assert eps[0] == 16
 
 
-def test_stuck_onset_setting_is_checked_and_hashed_only_when_set():
+def test_stuck_onset_setting_is_checked():
     with pytest.raises(ValueError, match='stuck_onset_s'):
         ExportSettings(stuck_onset_s=-0.1).validate()
-    # a dataset exported before the setting existed still matches at its default
-    assert ExportSettings().digest() == ExportSettings(stuck_onset_s=0.0).digest()
-    assert ExportSettings().digest() != ExportSettings(stuck_onset_s=0.7).digest()
+    with pytest.raises(ValueError, match='stuck_onset_s'):
+        ExportSettings(stuck_onset_s=11.0).validate()

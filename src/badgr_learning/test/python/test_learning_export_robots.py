@@ -214,12 +214,15 @@ def _write(p, text):
 
 
 def test_default_settings_digest_is_unchanged_by_the_new_setting():
-    # Datasets exported before `headerless` existed must still be recognised as up to date.
+    # Datasets exported before `headerless` and `stuck_onset_s` existed must still be recognised as up to
+    # date: at their defaults the digest is that of the settings without them.
     import hashlib
     d = ExportSettings().to_dict()
     d.pop('headerless')
+    d.pop('stuck_onset_s')
     assert ExportSettings().digest() == hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()
     assert ExportSettings(headerless='refuse').digest() != ExportSettings().digest()
+    assert ExportSettings(stuck_onset_s=0.7).digest() != ExportSettings().digest()
 
 
 # --- images ---------------------------------------------------------------------------------------
