@@ -55,13 +55,14 @@ def main():
     ap.add_argument('--reps', type=int, default=7)
     a = ap.parse_args()
     from badgr_learning.model import BadgrModel
+    from badgr_learning.train import load_init_weights
     torch.set_num_threads(a.threads)
     mdir = os.path.join(ROOT, 'src', 'badgr_planner', 'models', 'default')
     with open(os.path.join(mdir, 'model.json')) as f:
         meta = json.load(f)
     h = int(meta['horizon'])
     model = BadgrModel(meta['image_height'], meta['image_width'], h, meta['action_low'], meta['action_high'])
-    model.load_state_dict(torch.load(os.path.join(mdir, 'model_state.pt'), map_location='cpu'))
+    load_init_weights(model, mdir)
     model.eval()
     g = torch.Generator().manual_seed(0)
     shape = (1, meta['image_height'], meta['image_width'], 3)

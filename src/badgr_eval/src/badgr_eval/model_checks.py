@@ -23,6 +23,21 @@ def _robot_frame(p0, yaw0, p):
     return np.array([c * d[0] - s * d[1], s * d[0] + c * d[1]])
 
 
+def tree_world(x, y, base='concrete'):
+    """The 20 x 20 m `empty` test world on ground `base` with one tree trunk (a cylinder of r 0.25 m, the
+    first tree of offroad_dense seed 103) at (x, y): a scene that is its own mirror image about y = 0 when
+    the trunk is moved to -y."""
+    import copy
+    from badgr_sim import world as W
+    w = W.from_spec('empty', 0)
+    w['terrain']['base'] = base
+    trees = [o for o in W.generate('offroad_dense', 103)['obstacles'] if o['kind'] == 'tree']
+    tree = copy.deepcopy(trees[0])
+    tree['pos'][0], tree['pos'][1], tree['name'] = float(x), float(y), 'tree'
+    w['obstacles'].append(tree)
+    return w
+
+
 def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
     """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains,
     odometry positions [horizon, 2] in the robot frame).

@@ -4,30 +4,18 @@ camera frame, flipped left <-> right, and the path, with y negated, of a tree 0.
 right arc. If the camera or the chassis were off the robot's x axis, the mirrored windows would teach the
 model a robot that does not exist."""
 
-import copy
-
 import numpy as np
 import pytest
 
 from badgr_eval import model_checks as mc
 
 
-def _tree_world(side):
-    from badgr_sim import world as W
-    w = W.from_spec('empty', 0)
-    trees = [o for o in W.generate('offroad_dense', 103)['obstacles'] if o['kind'] == 'tree']
-    tree = copy.deepcopy(trees[0])
-    tree['pos'][0], tree['pos'][1], tree['name'] = 2.5, side * 0.8, 'tree'
-    w['obstacles'].append(tree)
-    return w
-
-
 @pytest.fixture(scope='module')
 def arcs():
     from badgr_sim import glsetup
     glsetup.choose_backend()
-    left = mc.drive_arc(_tree_world(+1), (-0.4, 0.0, 0.0), (0.8, 0.5), horizon=12, warm_s=0.5)
-    right = mc.drive_arc(_tree_world(-1), (-0.4, 0.0, 0.0), (0.8, -0.5), horizon=12, warm_s=0.5)
+    left = mc.drive_arc(mc.tree_world(2.5, 0.8), (-0.4, 0.0, 0.0), (0.8, 0.5), horizon=12, warm_s=0.5)
+    right = mc.drive_arc(mc.tree_world(2.5, -0.8), (-0.4, 0.0, 0.0), (0.8, -0.5), horizon=12, warm_s=0.5)
     return left, right
 
 

@@ -6,7 +6,6 @@ odometry cannot see, about 10-20 % at 1 rad/s, and is checked more loosely), tur
 predicted as collisions, bumpiness follows the terrain, not the turn, and a tree reads the same on the
 left as on the right."""
 
-import copy
 import os
 
 import pytest
@@ -88,28 +87,18 @@ def test_bumpiness_follows_terrain_not_turning(model, worlds, concrete_rows):
     assert best_grass > 3.0 * worst_concrete, (concrete_rows, grass_rows)
 
 
-def _tree_ahead(y):
-    from badgr_sim import world as W
-    w = W.from_spec('empty', 0)
-    w['terrain']['base'] = 'dirt'
-    trees = [o for o in W.generate('offroad_dense', 103)['obstacles'] if o['kind'] == 'tree']
-    tree = copy.deepcopy(trees[0])   # a cylinder (r 0.25 m): its own mirror image, unlike a rock
-    tree['pos'][0], tree['pos'][1], tree['name'] = 2.0, y, 'tree'
-    w['obstacles'].append(tree)
-    return w
-
-
 def test_a_tree_on_the_left_reads_as_one_on_the_right(model, worlds):
-    # a tree 2.4 m ahead of the robot (it starts 0.4 m behind the origin) and 0.9 m to one side: the half
-    # turn toward it hits it, the half turn away is free. The model of 4.0 h of data before the mirror
+    # a tree 2.4 m ahead of the robot (it starts 0.4 m behind the origin) and 0.9 m to one side, on dirt (a
+    # cylinder, its own mirror image, unlike a rock): the half turn toward it hits it, the half turn away is
+    # free. The model of 4.0 h of data before the mirror
     # augmentation read the turn into it as 0.61 on the left and 0.99 on the right; with it, 0.88 and 0.98
     # (models/default/README.md, "Left and right").
     net, horizon = model
     into = {}
     for side in (+1, -1):
         commands = [(0.8, side * 0.5), (0.8, -side * 0.5)]
-        rows = mc.arc_check(net, _tree_ahead(side * 0.9), (-0.4, 0.0, 0.0), commands, horizon=horizon,
-                            warm_s=0.5)
+        world = mc.tree_world(2.0, side * 0.9, base='dirt')
+        rows = mc.arc_check(net, world, (-0.4, 0.0, 0.0), commands, horizon=horizon, warm_s=0.5)
         towards, away = rows
         assert towards['contact'] and not away['contact'], rows
         assert towards['collision_max'] > 0.5 and away['collision_max'] < 0.1, rows
