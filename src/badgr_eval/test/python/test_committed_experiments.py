@@ -10,12 +10,14 @@ from badgr_eval import experiment as X
 
 EXP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments")
 FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(EXP, "horizon", "*.yaml"))
+               + glob.glob(os.path.join(EXP, "candidates", "*.yaml"))
                + [os.path.join(EXP, "self_improvement", "offroad.yaml")])
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: os.path.relpath(p, EXP))
 def test_committed_experiment_loads(path, monkeypatch, tmp_path):
-    monkeypatch.setenv("BADGR_H12_MODEL", X.default_model())
+    for var in ("BADGR_H12_MODEL", "BADGR_H16_MODEL", "BADGR_ONSET_MODEL"):
+        monkeypatch.setenv(var, X.default_model())
     monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
     exp = X.load(path)
     assert exp["worlds"] and exp["methods"]

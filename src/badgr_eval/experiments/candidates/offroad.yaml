@@ -1,0 +1,31 @@
+# Candidate models of the #14 work on the offroad experiment (experiments/offroad.yaml: same world, pairs and seeds);
+# their rows are in results/offroad and the README. The shipped default model (H 12 with mirror augmentation,
+# badgr_planner/models/default) ran as badgr_mirror before it was copied there. The candidates start from it
+# (C=$(rospack find badgr_learning)/config, M=$(rospack find badgr_planner)/models/default/model.pt):
+#   H 16:  rosrun badgr_learning train --data DATASET --out RUN_H16 --init $M --steps 5000 --config $C/default_model.yaml \
+#              --config $C/horizon12.yaml --config $C/mirror.yaml --config $C/horizon16.yaml
+#   onset: echo -e 'bumpy_threshold_radps: 0.12\nstuck_onset_s: 0.7' > S.yaml
+#          rosrun badgr_learning export COLLECT/offroad* --out DATASET_ONSET --settings S.yaml  (urban files as before)
+#          rosrun badgr_learning train --data DATASET_ONSET --out RUN_ONSET --init $M --steps 3000 \
+#              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml
+#   BADGR_H16_MODEL=RUN_H16/model.pt BADGR_ONSET_MODEL=RUN_ONSET/model.pt \
+#       rosrun badgr_eval run experiments/candidates/offroad.yaml --out DIR --jobs 1 [--methods NAME]
+name: offroad_candidates
+runs: 3
+sim_time_cap_s: 120
+rtf: 2
+detectors: true
+detector: imu
+worlds:
+  - type: offroad_dense
+    seed: 101
+    pairs:
+      - {start: [8.3, -11.1, 2.338], goal: [-13.7, 11.7]}  # 31.7 m; line: dirt 56%, grass 4%, tall_grass 10%, thick_grass 31%; obstacles on it: tree_54, rock_6, rock_8; free route 35.2 m
+      - {start: [-15.3, -14.7, 0.569], goal: [11.3, 2.3]}  # 31.6 m; line: dirt 53%, grass 9%, tall_grass 8%, thick_grass 30%; obstacles on it: tree_4, tree_33, tree_36; free route 33.6 m
+      - {start: [-7.3, -6.3, 1.445], goal: [-4.7, 14.3]}  # 20.8 m; line: dirt 57%, tall_grass 22%, thick_grass 21%; obstacles on it: tree_24, tree_35, rock_8, rock_17; free route 23.0 m
+      - {start: [-15.1, -0.3, -0.199], goal: [18.7, -7.1]}  # 34.5 m; line: dirt 41%, grass 19%, thick_grass 40%; obstacles on it: tree_24, rock_7, rock_14; free route 39.4 m
+      - {start: [14.9, 14.3, -2.058], goal: [0.5, -12.9]}  # 30.8 m; line: dirt 43%, grass 24%, tall_grass 13%, thick_grass 19%; obstacles on it: tree_9, tree_51, tree_54; free route 33.3 m
+methods:
+  - {name: badgr_mirror, policy: badgr, rtf: 1}   # the shipped model
+  - {name: badgr_mirror_h16, policy: badgr, rtf: 1, model: $BADGR_H16_MODEL}   # not shipped
+  - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
