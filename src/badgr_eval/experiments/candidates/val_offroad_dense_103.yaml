@@ -1,0 +1,24 @@
+# A validation world for planner and model variants, not an evaluation world: offroad_dense seed 103 (in no
+# collection plan), 4 pairs from `rosrun badgr_eval pairs --world offroad_dense --seed 103 -n 4`, 2 runs each.
+# Results in results/val_offroad_dense_103: badgr and badgr_best ran with the model of commit 50963aa (then
+# the default), badgr_mirror with the shipped model before it was copied into models/default, so today
+# `badgr` and `badgr_mirror` run the same model:
+#   rosrun badgr_eval run experiments/candidates/val_offroad_dense_103.yaml --out DIR --jobs 1
+name: val_offroad_dense_103
+runs: 2
+sim_time_cap_s: 120
+rtf: 1
+detectors: true
+detector: imu
+worlds:
+  - type: offroad_dense
+    seed: 103
+    pairs:
+      - {start: [10.1, 12.7, -3.067], goal: [-14.1, 10.9]}
+      - {start: [-18.9, -18.9, 0.44], goal: [8.7, -5.9]}
+      - {start: [-17.1, 14.5, -1.001], goal: [-0.3, -11.7]}
+      - {start: [-1.3, -15.7, 0.812], goal: [17.3, 3.9]}
+methods:
+  - {name: badgr, policy: badgr}
+  - {name: badgr_best, policy: badgr, planner: {use_best_sample: true}}
+  - {name: badgr_mirror, policy: badgr}
