@@ -1,13 +1,20 @@
 #!/usr/bin/env python3
-"""Planning-step latency of the MPPI planner at N 4096, H 8: C++ core (badgr_planner_bench, LibTorch) and
-the Python reference (torch eager) in the same run, against the lower bound from the model's FLOPs at the
-machine's measured single-precision matmul rate.
+"""Planning-step latency of the MPPI planner at N 4096, H 8: C++ core (badgr_planner_bench, LibTorch) at the
+precision `auto` picks (bf16 on a CPU with AVX512-BF16 / AMX-BF16, else fp32) and at fp32, and the Python
+reference (torch eager), in the same run, against the lower bound from the model's FLOPs at the machine's
+measured matmul rate at that precision; the decisions of bf16 against fp32 on recorded planner inputs; and
+how the step scales with N and H.
 
-    python bench/planner.py [--iters 200] [--threads 2]
+    python bench/planner.py [--iters 200] [--threads 2] [--precision auto|fp32|bf16] [--inputs NPZ]
 
-A full step is sampling + model + reward + update. The model is the paper's architecture
-(badgr_learning.model.BadgrModel) with seeded random weights: latency does not depend on the weights.
-Prints one JSON object as its last line.
+A full step is sampling + model + reward + update. The latency model is the paper's architecture
+(badgr_learning.model.BadgrModel) with seeded random weights: latency does not depend on the weights. The
+agreement uses the shipped model on the recorded inputs (default: the 12 thick-grass steps of
+badgr_planner's test data; a whole episode with `rosrun badgr_planner planner_inputs EPISODE.bag OUT.npz`).
+`agreement` is the fraction of steps whose executed angular command is within 0.02 rad/s of fp32's, for the
+precision used (1 when that is fp32); `agreement_bf16` always measures bf16 (emulated, so slow, on a CPU
+without it). `scaling`: C++ p50 at N 1024, 4096, 16384 (H 8) and at H 16 (N 4096), and the exponent of
+time against N x H fitted to them. Prints one JSON object as its last line.
 """
 import argparse
 import json
@@ -48,6 +55,34 @@ def sgemm_gflops(n=1024, reps=20):
     return 2.0 * n ** 3 / best / 1e9
 
 
+def bf16_gflops(n=1024, reps=20):
+    a, b = torch.randn(n, n).bfloat16(), torch.randn(n, n).bfloat16()
+    for _ in range(3):
+        torch.mm(a, b)
+    best = float('inf')
+    for _ in range(reps):
+        t = time.perf_counter()
+        torch.mm(a, b)
+        best = min(best, time.perf_counter() - t)
+    return 2.0 * n ** 3 / best / 1e9
+
+
+def run_json(cmd):
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+    if out.returncode != 0:
+        raise SystemExit('%s failed: %s' % (os.path.basename(cmd[0]), out.stderr))
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def agreement(precision, inputs_npz, threads):
+    from badgr_planner import inputs
+    shipped = os.path.join(ROOT, 'src', 'badgr_planner', 'models', 'default', 'model.pt')
+    with tempfile.TemporaryDirectory() as d:
+        steps = inputs.write_raw(inputs.load(inputs_npz), d)
+        return run_json([find_tool('badgr_planner_agreement'), '--model', shipped, '--inputs', d,
+                         '--steps', str(steps), '--precision', precision, '--threads', str(threads)])
+
+
 def model_flops(model, n):
     """Multiply-adds x 2 of one planning forward: CNN once, then per-sequence action MLP, LSTM, head."""
     h, w = model.image_height, model.image_width
@@ -77,6 +112,11 @@ def main():
     ap.add_argument('--iters', type=int, default=200)
     ap.add_argument('--threads', type=int, default=2)
     ap.add_argument('--samples', type=int, default=4096)
+    ap.add_argument('--precision', default='auto', choices=['auto', 'fp32', 'bf16'])
+    recorded = os.path.join(ROOT, 'src', 'badgr_planner', 'test', 'data', 'offroad_thick_grass_inputs.npz')
+    ap.add_argument('--inputs', default=recorded,
+                    help='recorded planner inputs (.npz of planner_inputs) for the agreement')
+    ap.add_argument('--scaling-iters', type=int, default=20)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     N = args.samples
@@ -85,11 +125,27 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         export_torchscript(model, d, config={'source': 'bench/planner.py'})
         tool = [find_tool('badgr_planner_bench'), '--model', os.path.join(d, 'model.pt'),
-                '--iters', str(args.iters), '--samples', str(N), '--threads', str(args.threads)]
-        out = subprocess.run(tool, capture_output=True, text=True, timeout=1800)
-        if out.returncode != 0:
-            raise SystemExit('badgr_planner_bench failed: ' + out.stderr)
-        cpp = json.loads(out.stdout.strip().splitlines()[-1])
+                '--threads', str(args.threads)]
+        cpp = run_json(tool + ['--iters', str(args.iters), '--samples', str(N),
+                               '--precision', args.precision])
+        fp32 = cpp if cpp['precision'] == 'fp32' else run_json(
+            tool + ['--iters', str(args.iters), '--samples', str(N), '--precision', 'fp32'])
+        # H 16: the same weights (they do not depend on H: the LSTM steps over the actions), model.json's H 16
+        long = BadgrModel(horizon=16).eval()
+        long.load_state_dict(model.state_dict())
+        d16 = os.path.join(d, 'h16')
+        export_torchscript(long, d16, config={'source': 'bench/planner.py'})
+        scaling = {}
+        for n, h in ((1024, 8), (4096, 8), (16384, 8), (4096, 16)):
+            path = os.path.join(d16 if h == 16 else d, 'model.pt')
+            r = run_json([tool[0], '--model', path] + tool[3:] + [
+                '--iters', str(args.scaling_iters), '--warmup', '3', '--samples', str(n),
+                '--precision', cpp['precision']])
+            scaling['N%d_H%d' % (n, h)] = round(r['cpp_ms_p50'], 2)
+        nh = np.log([n * h for n, h in ((1024, 8), (4096, 8), (16384, 8), (4096, 16))])
+        scaling['exponent_vs_NH'] = round(float(np.polyfit(nh, np.log(list(scaling.values())), 1)[0]), 3)
+    bf16 = agreement('bf16', args.inputs, args.threads)
+    used = bf16['agreement'] if cpp['precision'] == 'bf16' else 1.0
 
     # Python reference: the same step (sampling, model, reward, update) in torch eager.
     planner = ReferencePlanner(ShippedModel(model).eval(), num_samples=N, seed=1)
@@ -103,16 +159,24 @@ def main():
     py50, py99 = percentiles(py_ms)
 
     gflops = sgemm_gflops()
+    rate = bf16_gflops() if cpp['precision'] == 'bf16' else gflops
     flops = model_flops(model, N)
-    bound_ms = flops / (gflops * 1e9) * 1000
+    bound_ms = flops / (rate * 1e9) * 1000
     load = os.getloadavg()[0]
     result = {
         'cpp_ms_p50': round(cpp['cpp_ms_p50'], 2), 'cpp_ms_p99': round(cpp['cpp_ms_p99'], 2),
         'cpp_model_ms_p50': round(cpp['cpp_model_ms_p50'], 2),
         'cpp_non_model_ms_p50': round(cpp['cpp_non_model_ms_p50'], 2),
+        'cpp_fp32_ms_p50': round(fp32['cpp_ms_p50'], 2), 'cpp_fp32_ms_p99': round(fp32['cpp_ms_p99'], 2),
+        'precision': cpp['precision'], 'precision_reason': cpp['precision_reason'],
+        'agreement': round(used, 4), 'agreement_bf16': bf16['agreement'],
+        'agreement_steps': bf16['steps'], 'bf16_angular_diff_max': bf16['angular_diff_max'],
+        'bf16_collision_diff_max': bf16['collision_diff_max'],
+        'bf16_collision_within_0p02': bf16['collision_within_tolerance'],
+        'bf16_native': bf16['native'], 'scaling': scaling,
         'python_ms_p50': round(py50, 2), 'python_ms_p99': round(py99, 2),
         'flop_bound_ms': round(bound_ms, 2), 'model_gflop': round(flops / 1e9, 3),
-        'sgemm_gflops': round(gflops, 1),
+        'sgemm_gflops': round(gflops, 1), 'matmul_gflops_at_precision': round(rate, 1),
         'speedup_vs_python': round(py50 / cpp['cpp_ms_p50'], 2),
         'cpp_over_bound': round(cpp['cpp_ms_p50'] / bound_ms, 2),
         'samples': N, 'horizon': 8, 'threads': args.threads, 'iters': args.iters,

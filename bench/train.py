@@ -7,7 +7,9 @@ Writes a synthetic dataset (2 files x 1000 steps of random 96x128 images, an epi
 ending in a collision) and runs the real training loop (DataLoader over H = 8 windows, 50/50 sampler,
 model, losses, L2, Adam) for --steps steps per device. samples_per_s is the median of the logged rates
 after the first 20 steps (warm-up), with --threads torch threads (1, the training default); on a machine
-with several cores the run is repeated with one thread per core (cpu_all_threads). Last line: one JSON
+with several cores the run is repeated with one thread per core (cpu_all_threads). The CPU run is repeated
+with `bf16_autocast` (cpu_bf16, bf16_samples_per_s, and bf16_over_fp32 measured in the same process; faster
+only on a CPU with AVX512-BF16 / AMX, whose presence is reported as cpu_native_bf16). Last line: one JSON
 object.
 """
 
@@ -53,10 +55,19 @@ def make_dataset(d, files=2, steps=1000):
                          {'dt': 0.25, 'rate_hz': 4.0})
 
 
-def run(data, out, device, steps, batch, threads):
+def cpu_native_bf16():
+    try:
+        with open('/proc/cpuinfo') as f:
+            flags = next((ln.split(':', 1)[1].split() for ln in f if ln.startswith('flags')), [])
+    except OSError:
+        return None
+    return bool({'avx512_bf16', 'amx_bf16'} & set(flags))
+
+
+def run(data, out, device, steps, batch, threads, bf16=False):
     cfg = T.load_config(overrides={'steps': steps, 'batch_size': batch, 'device': device, 'log_every': 10,
                                    'eval_every': 10 ** 9, 'checkpoint_every': 10 ** 9, 'progress': False,
-                                   'threads': threads, 'holdout_fraction': 0.5})
+                                   'threads': threads, 'holdout_fraction': 0.5, 'bf16_autocast': bf16})
     t = time.time()
     T.train(data, out, cfg)
     wall = time.time() - t
@@ -82,6 +93,11 @@ def main():
         cpu = run(data, os.path.join(tmp, 'cpu'), 'cpu', args.steps, args.batch, args.threads)
         result['cpu'] = cpu
         result['samples_per_s'] = cpu['samples_per_s']
+        cpu_bf16 = run(data, os.path.join(tmp, 'cpu_bf16'), 'cpu', args.steps, args.batch, args.threads, True)
+        result['cpu_bf16'] = cpu_bf16
+        result['bf16_samples_per_s'] = cpu_bf16['samples_per_s']
+        result['bf16_over_fp32'] = round(cpu_bf16['samples_per_s'] / cpu['samples_per_s'], 3)
+        result['cpu_native_bf16'] = cpu_native_bf16()
         if (os.cpu_count() or 1) > 1 and args.threads == 1:
             # the same with torch's default threads (all cores), for comparison
             allc = run(data, os.path.join(tmp, 'cpu_all'), 'cpu', args.steps, args.batch, os.cpu_count())

@@ -70,6 +70,7 @@ add_library(${PROJECT_NAME}_core
   src/core/model_metadata.cpp
   src/core/mppi_planner.cpp
   src/core/optimizer.cpp
+  src/core/precision.cpp
   src/core/rate_monitor.cpp
   src/core/recovery.cpp
   src/core/watchdog.cpp
@@ -96,17 +97,20 @@ add_executable(${PROJECT_NAME}_bench src/tools/bench_main.cpp)
 target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_torch ${PROJECT_NAME}_core)
 add_executable(${PROJECT_NAME}_replay src/tools/replay_main.cpp)
 target_link_libraries(${PROJECT_NAME}_replay ${PROJECT_NAME}_torch ${PROJECT_NAME}_core)
+add_executable(${PROJECT_NAME}_agreement src/tools/agreement_main.cpp)
+target_link_libraries(${PROJECT_NAME}_agreement ${PROJECT_NAME}_torch ${PROJECT_NAME}_core)
 
 badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_torch ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
-  planner_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay)
+  planner_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay ${PROJECT_NAME}_agreement)
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${PROJECT_NAME}_torch
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay planner_node
+install(TARGETS ${PROJECT_NAME}_agreement ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay planner_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/planner_inputs DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -122,6 +126,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_lidar_model.cpp
     test/test_metadata.cpp
     test/test_recovery.cpp
+    test/test_precision.cpp
     test/test_rate_monitor.cpp
   )
   target_link_libraries(test_planner_core ${PROJECT_NAME}_core gtest_main)

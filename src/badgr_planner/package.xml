@@ -20,6 +20,8 @@
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rosbag</exec_depend>       <!-- planner_inputs: planning steps from an episode bag -->
+  <exec_depend>python3-opencv</exec_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
 

@@ -22,6 +22,9 @@ l2_kernel: 1.0e-2            # loss += 0.5 * l2_kernel * sum(w^2) over kernels (
 balance_collision: true      # 50/50 windows with / without a collision label
 mirror_prob: 0.0             # training windows mirrored left <-> right (image flipped, yaw rate and lateral
                              # position negated) with this probability; 0: none, as the original code
+bf16_autocast: false         # forward and losses under torch.autocast(bfloat16) on the training device;
+                             # weights, gradients, Adam and the holdout evaluation stay fp32. Faster only
+                             # where the CPU has AVX512-BF16 / AMX (or on a GPU); false: fp32
 holdout_fraction: 0.1        # fraction of bags held out (at least one when there are 2+)
 holdout_bags: []             # or named bags (file stems); wins over the fraction
 eval_every: 1000             # steps between holdout evaluations

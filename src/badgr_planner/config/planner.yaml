@@ -40,6 +40,8 @@ image_height: 96              # [px]; images of another size are resized (area i
 image_width: 128
 num_threads: 2                # LibTorch intra-op threads
 profiling_executor: false     # TorchScript profiling executor (false measured faster and steadier)
+precision: auto               # model forward: auto (bf16 where the CPU has AVX512-BF16 or AMX-BF16, else fp32;
+                              # logged at load) | fp32 | bf16 (forced: emulated, slower, on a CPU without it)
 # LIDAR model (policy lidar): unicycle rollout, collision when the inflated footprint holds a scan point.
 footprint_length_m: 0.51      # Jackal 0.508 m [m]
 footprint_width_m: 0.43       # Jackal 0.430 m [m]

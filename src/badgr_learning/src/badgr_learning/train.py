@@ -42,6 +42,9 @@ DEFAULTS = {
     'mirror_prob': 0.0,             # training windows mirrored left <-> right (image flipped, yaw rate and
                                     # lateral position negated) with this probability; 0: none, as the
                                     # original code
+    'bf16_autocast': False,         # forward and losses under torch.autocast(bfloat16) on the training
+                                    # device; weights, gradients, Adam and the holdout evaluation stay
+                                    # fp32. Faster only where the CPU has AVX512-BF16 / AMX (or on a GPU)
     'holdout_fraction': 0.1,        # fraction of bags held out (at least one when there are 2+)
     'holdout_bags': [],             # or named bags (stems); wins over the fraction
     'eval_every': 1000,             # steps between holdout evaluations
@@ -327,7 +330,10 @@ def _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt):
             if step >= cfg['steps']:
                 break
             batch = {k: v.to(rt['device'], non_blocking=True) for k, v in batch.items()}
-            loss, parts = losses(net(batch['image'], batch['actions']), batch, cfg['loss_weights'],
+            bf16 = bool(cfg['bf16_autocast'])
+            with torch.autocast(rt['device'].type, dtype=torch.bfloat16, enabled=bf16):
+                out = net(batch['image'], batch['actions'])
+            loss, parts = losses(tuple(o.float() for o in out), batch, cfg['loss_weights'],
                                  cfg['bumpy_pos_weight'])
             total = loss + cfg['l2_kernel'] * l2_kernels(model) if cfg['l2_kernel'] else loss
             opt.zero_grad(set_to_none=True)

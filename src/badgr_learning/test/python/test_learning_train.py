@@ -123,6 +123,25 @@ def test_short_run_writes_everything_and_resumes(tmp_path, data_dir):
                    '--init', str(tmp_path / 'nope')]) == 2
 
 
+def test_bf16_autocast_trains_in_bf16_and_exports_fp32(tmp_path, data_dir):
+    def first_loss(run, bf16):
+        cfg = _cfg(tmp_path, steps=3, bf16_autocast=bf16)
+        assert T.main(['--data', data_dir, '--out', run, '--config', cfg]) == 0
+        rows = [r for r in csv.DictReader(open(os.path.join(run, 'log.csv'))) if r['split'] == 'train']
+        return float(rows[0]['loss'])
+    fp32 = first_loss(str(tmp_path / 'fp32'), False)
+    run = str(tmp_path / 'bf16')
+    bf16 = first_loss(run, True)
+    # the same seed and windows: the first step's loss is the same up to bf16's rounding, and not identical
+    assert bf16 != fp32
+    assert bf16 == pytest.approx(fp32, rel=0.02)
+    state = torch.load(os.path.join(run, 'model_state.pt'), weights_only=True)
+    assert all(v.dtype == torch.float32 for v in state.values() if v.is_floating_point())
+    m = json.load(open(os.path.join(run, 'metrics.json')))
+    assert m['step'] == 3 and np.isfinite(m['loss'])
+    assert json.load(open(os.path.join(run, 'model.json')))['config']['bf16_autocast'] is True
+
+
 def test_ddp_two_gloo_processes(tmp_path, data_dir):
     run = str(tmp_path / 'ddp')
     env = dict(os.environ, OMP_NUM_THREADS='1', PYTHONPATH=os.pathsep.join(sys.path))

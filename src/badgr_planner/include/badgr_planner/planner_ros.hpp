@@ -9,6 +9,7 @@
 #include "badgr_planner/geodesy.hpp"
 #include "badgr_planner/lidar_model.hpp"
 #include "badgr_planner/mppi_planner.hpp"
+#include "badgr_planner/precision.hpp"
 #include "badgr_planner/rate_monitor.hpp"
 #include "badgr_planner/recovery.hpp"
 #include "badgr_planner/watchdog.hpp"
@@ -61,6 +62,7 @@ struct PlannerRosSettings {
   int seed = -1;        ///< -1: random seed
   int num_threads = 2;  ///< LibTorch intra-op threads
   bool profiling_executor = false;
+  Precision precision = Precision::kAuto;  ///< the learned model's forward (precision.hpp)
   LidarModelSettings lidar;
   bool lidar_rotate_in_place = true;  ///< LIDAR policy: rotate in place while no sampled path is free
   double recovery_sweep_s = 0.5;      ///< the swept-footprint check covers max(period, this) of rotation [s]

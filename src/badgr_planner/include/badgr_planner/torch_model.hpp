@@ -7,8 +7,10 @@
 
 #include "badgr_planner/event_model.hpp"
 #include "badgr_planner/model_metadata.hpp"
+#include "badgr_planner/precision.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace badgr_planner {
@@ -23,6 +25,11 @@ struct TorchModelSettings {
   bool optimize_for_inference = true;
   int warmup_iterations = 3;  ///< forward passes at load time [-]
   int warmup_samples = 4096;  ///< N of the warm-up passes [-]
+  /// Forward precision: auto = bf16 where the CPU has it natively, else fp32 (choosePrecision). The model
+  /// file is unchanged: bf16 runs the fp32 TorchScript graph under LibTorch's CPU autocast.
+  Precision precision = Precision::kAuto;
+  /// The CPU features to decide on; unset: detected (cpuinfo, through ATen). Set by tests to simulate a CPU.
+  std::optional<CpuCapabilities> capabilities;
 };
 
 class TorchModel : public EventModel {
@@ -38,6 +45,10 @@ class TorchModel : public EventModel {
   bool needsScan() const override { return false; }
   void predict(const Observation& obs, const ActionBatch& actions, Predictions& out) override;
   const ModelMetadata& metadata() const { return meta_; }
+  /// The precision the forward runs at, and why (for the log).
+  const PrecisionChoice& precision() const { return precision_; }
+  /// This CPU's features, as LibTorch's cpuinfo reports them.
+  static CpuCapabilities detectCpu();
   /// The LibTorch version this binary was built with.
   static std::string torchVersion();
   /// Path of model.json for a model.pt path.
@@ -50,6 +61,7 @@ class TorchModel : public EventModel {
   std::unique_ptr<Impl> impl_;
   ModelMetadata meta_;
   ModelExpectation want_;
+  PrecisionChoice precision_;
 };
 
 }  // namespace badgr_planner

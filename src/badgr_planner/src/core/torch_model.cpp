@@ -1,10 +1,13 @@
 #include "badgr_planner/torch_model.hpp"
 
 #include <ATen/Parallel.h>
+#include <ATen/autocast_mode.h>
+#include <ATen/cpu/Utils.h>
 #include <torch/script.h>
 #include <torch/version.h>
 
 #include <cstring>
+#include <optional>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -18,6 +21,44 @@ struct TorchModel::Impl {
 std::string TorchModel::torchVersion() {
   return TORCH_VERSION;
 }
+
+CpuCapabilities TorchModel::detectCpu() {
+  CpuCapabilities caps;
+  const auto features = at::cpu::get_cpu_capabilities();
+  const auto flag = [&](const char* key) {
+    const auto it = features.find(key);
+    return it != features.end() && it->second.isBool() && it->second.toBool();
+  };
+  caps.avx512_bf16 = flag("avx512_bf16");
+  caps.amx_bf16 = flag("amx_bf16");
+  if (caps.amx_bf16 && !at::cpu::init_amx()) caps.amx_bf16 = false;  // the kernel refused the AMX state
+  return caps;
+}
+
+namespace {
+/// LibTorch's CPU autocast to bf16 for one forward (thread-local state, restored on exit).
+class Bf16Autocast {
+ public:
+  Bf16Autocast()
+      : was_enabled_(at::autocast::is_autocast_enabled(at::kCPU)),
+        was_dtype_(at::autocast::get_autocast_dtype(at::kCPU)) {
+    at::autocast::set_autocast_enabled(at::kCPU, true);
+    at::autocast::set_autocast_dtype(at::kCPU, at::kBFloat16);
+    at::autocast::increment_nesting();
+  }
+  ~Bf16Autocast() {
+    if (at::autocast::decrement_nesting() == 0) at::autocast::clear_cache();
+    at::autocast::set_autocast_enabled(at::kCPU, was_enabled_);
+    at::autocast::set_autocast_dtype(at::kCPU, was_dtype_);
+  }
+  Bf16Autocast(const Bf16Autocast&) = delete;
+  Bf16Autocast& operator=(const Bf16Autocast&) = delete;
+
+ private:
+  bool was_enabled_;
+  at::ScalarType was_dtype_;
+};
+}  // namespace
 
 std::string TorchModel::metadataPath(const std::string& model_path) {
   const auto slash = model_path.find_last_of('/');
@@ -38,6 +79,8 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
   checkMetadata(meta_, want_, metadataPath(settings.model_path));
   if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
   at::set_num_threads(settings.num_threads);
+  precision_ =
+      choosePrecision(settings.precision, settings.capabilities ? *settings.capabilities : detectCpu());
   torch::jit::getProfilingMode() = settings.profiling_executor;
   try {
     impl_->module = torch::jit::load(settings.model_path, torch::kCPU);
@@ -91,6 +134,8 @@ void TorchModel::predict(const Observation& obs, const ActionBatch& actions, Pre
   out.resize(N, H);
   try {
     c10::InferenceMode guard;
+    std::optional<Bf16Autocast> autocast;
+    if (precision_.precision == Precision::kBf16) autocast.emplace();
     // from_blob: no copies of the inputs; the model converts and normalises inside.
     at::Tensor image = torch::from_blob(const_cast<std::uint8_t*>(obs.image),
                                         {1, want_.image_height, want_.image_width, 3}, torch::kUInt8);

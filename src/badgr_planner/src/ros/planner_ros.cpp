@@ -109,6 +109,11 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   s.num_threads = param(pnh, "num_threads", s.num_threads);
   require(s.num_threads >= 1, "~num_threads must be >= 1");
   s.profiling_executor = param(pnh, "profiling_executor", s.profiling_executor);
+  try {
+    s.precision = precisionFromString(param<std::string>(pnh, "precision", toString(s.precision)));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("bad parameter: ~") + e.what());
+  }
 
   s.lidar.dt_s = s.dt_s;
   s.lidar.footprint_length_m = param(pnh, "footprint_length_m", s.lidar.footprint_length_m);
@@ -151,6 +156,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       ts.num_threads = s.num_threads;
       ts.profiling_executor = s.profiling_executor;
       ts.warmup_samples = s.optimizer.num_samples;
+      ts.precision = s.precision;
       ModelExpectation want;
       want.image_height = s.image_height;
       want.image_width = s.image_width;
@@ -165,6 +171,10 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
                tm->metadata().dataset_manifest_sha256.empty()
                    ? "unknown"
                    : tm->metadata().dataset_manifest_sha256.c_str());
+      ROS_INFO("planner: model precision %s", tm->precision().reason.c_str());
+      if (!tm->precision().native)
+        ROS_WARN("planner: bf16 is emulated on this CPU (%s) and slower than fp32; precision auto would use "
+                 "fp32", TorchModel::detectCpu().describe().c_str());
       model = std::move(tm);
     } else {
       model = std::make_unique<LidarModel>(s.lidar);

@@ -1,7 +1,8 @@
 // Latency of full planning steps (sampling + model + reward + update) with the learned model.
 // Usage: badgr_planner_bench --model model.pt [--iters 200] [--warmup 20] [--samples 4096] [--threads 2]
 //        [--profiling 0] [--image img.u8 (uint8 [96, 128, 3]; default random pixels)] [--goal_x 20]
-//        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)].
+//        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)]
+//        [--precision auto|fp32|bf16 (default auto)].
 //        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
 //        max).
 #include "badgr_planner/mppi_planner.hpp"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     ts.num_threads = static_cast<int>(args.num("threads", 2));
     ts.profiling_executor = args.num("profiling", 0) != 0;
     ts.optimize_for_inference = args.num("optimize", 1) != 0;
+    ts.precision = bp::precisionFromString(args.str("precision", "auto"));
     bp::OptimizerSettings os;
     os.num_samples = static_cast<int>(args.num("samples", 4096));
     os.gamma = args.num("gamma", os.gamma);
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     os.horizon = want.horizon =
         static_cast<int>(args.num("horizon", bp::TorchModel::readMetadata(ts.model_path).horizon));
     auto model = std::make_unique<bp::TorchModel>(ts, want);
+    const bp::PrecisionChoice precision = model->precision();
     bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
     const std::string reduction = args.str("horizon_reduction", "mean");
     planner.reward().setHorizonReduction(bp::horizonReductionFromString(reduction));
@@ -75,13 +78,16 @@ int main(int argc, char** argv) {
         "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
         "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"horizon\": %d, \"iters\": %d, \"threads\": %d, "
         "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, "
-        "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f}\n",
+        "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f, \"precision\": \"%s\", \"native\": %s, "
+        "\"precision_reason\": \"%s\"}\n",
         percentile(total, 0.5), percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), percentile(model_ms, 0.5),
         percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
         ts.profiling_executor ? 1 : 0,
         ts.optimize_for_inference ? 1 : 0, reduction.c_str(), os.gamma, percentile(ess, 0.5),
-        *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()));
+        *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()),
+        bp::toString(precision.precision).c_str(), precision.native ? "true" : "false",
+        precision.reason.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());

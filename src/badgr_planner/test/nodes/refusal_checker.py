@@ -83,6 +83,12 @@ class PlannerRefuses(unittest.TestCase):
         rc, out = self.run_planner('_policy:=lidar', '_num_samples:=many')
         self.assertEqual(rc, 1, out)
         self.assertIn('num_samples has the wrong type', out)
+        rc, out = self.run_planner('_policy:=lidar', '_precision:=fp16')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('precision must be auto, fp32 or bf16', out)
+        rc, out = self.run_planner('_policy:=lidar', '_precision:=int8')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('slower than fp32', out)
 
     def test_zz_no_command_was_published(self):
         self.assertEqual(self.cmds, [])
