@@ -14,7 +14,7 @@ import numpy as np
 import torch
 
 from badgr_eval import experiment as X
-from badgr_eval.model_checks import model_horizon
+from badgr_learning.model import model_horizon
 from badgr_planner.reference import ReferencePlanner
 
 

@@ -8,7 +8,16 @@
 #          rosrun badgr_learning export COLLECT/offroad* --out DATASET_ONSET --settings S.yaml  (urban files as before)
 #          rosrun badgr_learning train --data DATASET_ONSET --out RUN_ONSET --init $M --steps 3000 \
 #              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml
-#   BADGR_H16_MODEL=RUN_H16/model.pt BADGR_ONSET_MODEL=RUN_ONSET/model.pt \
+#   edges: 10 more off-road worlds (rocks and trees beside tall and thick grass), exported with the settings of
+#          DATASET (edges) or DATASET_ONSET (edges_onset) into a copy of it, the same fine-tune for 5000 steps:
+#          rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_edges.yaml \
+#              --data-dir COLLECT --jobs 1
+#          rosrun badgr_learning export COLLECT/offroad_thick_s9 COLLECT/offroad_thick_s1[0-3] COLLECT/offroad_dense_s1[3-7] \
+#              --out DATASET_EDGES --settings SETTINGS    (DATASET_EDGES: DATASET's files plus these)
+#          rosrun badgr_learning train --data DATASET_EDGES --out RUN_EDGES --init $M --steps 5000 \
+#              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml
+#   BADGR_H16_MODEL=RUN_H16/model.pt BADGR_ONSET_MODEL=RUN_ONSET/model.pt BADGR_EDGES_MODEL=RUN_EDGES/model.pt \
+#   BADGR_EDGES_ONSET_MODEL=RUN_EDGES_ONSET/model.pt \
 #       rosrun badgr_eval run experiments/candidates/offroad.yaml --out DIR --jobs 1 [--methods NAME]
 name: offroad_candidates
 runs: 3
@@ -29,3 +38,5 @@ methods:
   - {name: badgr_mirror, policy: badgr, rtf: 1}   # the shipped model
   - {name: badgr_mirror_h16, policy: badgr, rtf: 1, model: $BADGR_H16_MODEL}   # not shipped
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
+  - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
+  - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}

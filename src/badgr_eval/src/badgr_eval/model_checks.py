@@ -10,7 +10,6 @@ come from: in a skid-steer turn the body slips sideways (about 15 degrees at 1 r
 wheel odometry cannot see, so the two differ most for hard turns.
 """
 import math
-import os
 
 import numpy as np
 
@@ -74,13 +73,6 @@ def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0),
         return frame, np.array(pts), contact, terrains, np.array(opts)
     finally:
         sim.close()
-
-
-def model_horizon(model_path):
-    """H of a model file, from the model.json beside it (the contract the planner reads too)."""
-    import json
-    with open(os.path.join(os.path.dirname(os.path.abspath(model_path)), 'model.json')) as f:
-        return int(json.load(f)['horizon'])
 
 
 def predict(model, frame, commands, horizon=8, image_hw=(96, 128)):

@@ -61,11 +61,12 @@ def world_of(record, record_path):
 def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=DEFAULT_COMMANDS, warm_s=0.5):
     """Rows per (back_m, command): the model's collision max and end point beside the ground truth."""
     import torch
+    from badgr_learning.model import model_horizon
     with open(record_path) as f:
         rec = json.load(f)
     path = resolve_model(rec, model)
     net = torch.jit.load(path, map_location="cpu")
-    horizon = model_checks.model_horizon(path)
+    horizon = model_horizon(path)
     world = world_of(rec, record_path)
     out = []
     for b in back_m:

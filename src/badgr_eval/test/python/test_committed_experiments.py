@@ -16,7 +16,8 @@ FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(E
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: os.path.relpath(p, EXP))
 def test_committed_experiment_loads(path, monkeypatch, tmp_path):
-    for var in ("BADGR_H12_MODEL", "BADGR_H16_MODEL", "BADGR_ONSET_MODEL"):
+    for var in ("BADGR_H12_MODEL", "BADGR_H16_MODEL", "BADGR_ONSET_MODEL", "BADGR_EDGES_MODEL",
+                "BADGR_EDGES_ONSET_MODEL"):
         monkeypatch.setenv(var, X.default_model())
     monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
     exp = X.load(path)

@@ -21,10 +21,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 LEARNING_SRC = os.path.join(HERE, "..", "..", "..", "badgr_learning", "src")
 if LEARNING_SRC not in sys.path:
     sys.path.insert(0, LEARNING_SRC)
+from badgr_learning.model import model_horizon  # noqa: E402
+
 MODEL = os.path.abspath(os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "default",
                                      "model.pt"))
-with open(os.path.join(os.path.dirname(MODEL), "model.json")) as _f:
-    HORIZON = json.load(_f)["horizon"]   # the loop's training config must match the model's contract
+HORIZON = model_horizon(MODEL)   # the loop's training config must match the model's contract
 
 EXPERIMENT = """
 name: t_improve

@@ -13,10 +13,10 @@ if LEARNING_SRC not in sys.path:
     sys.path.insert(0, LEARNING_SRC)
 
 from badgr_eval import improve as imp  # noqa: E402
+from badgr_learning.model import model_horizon  # noqa: E402
 
 SHIPPED = os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "default", "model.json")
-with open(SHIPPED) as _f:
-    SHIPPED_H = json.load(_f)["horizon"]   # the loop's training config must match the model's contract
+SHIPPED_H = model_horizon(SHIPPED)   # the loop's training config must match the model's contract
 
 
 def _set_json(path, **kv):

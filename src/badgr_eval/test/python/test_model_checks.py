@@ -23,10 +23,10 @@ COMMANDS = [(0.8, -1.0), (0.8, -0.5), (0.8, 0.0), (0.8, 0.5), (0.8, 1.0)]
 
 @pytest.fixture(scope='module')
 def model():
-    from badgr_learning.model import load_for_inference
+    from badgr_learning.model import load_for_inference, model_horizon
     path = os.path.join(rospkg.RosPack().get_path('badgr_planner'), 'models', 'default', 'model.pt')
     torch.set_num_threads(1)
-    return load_for_inference(path), mc.model_horizon(path)
+    return load_for_inference(path), model_horizon(path)
 
 
 @pytest.fixture(scope='module')

@@ -200,6 +200,12 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
     return worst
 
 
+def model_horizon(model_path):
+    """H of a model.pt, from the model.json beside it (the contract the planner reads too)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(model_path)), 'model.json')
+    return int(load_metadata_checked(path, {})['horizon'])
+
+
 def load_metadata_checked(path, expect):
     """Read model.json and check the keys in `expect` ({key: value}); raises ValueError naming a mismatch."""
     with open(path) as f:

@@ -1,7 +1,8 @@
-// Minimal "--key value" argument parsing shared by the bench and replay tools.
+// Minimal "--key value" argument parsing, binary inputs and percentiles shared by the C++ tools.
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -34,6 +35,15 @@ class ToolArgs {
  private:
   std::map<std::string, std::string> values_;
 };
+
+/// The q-quantile (0..1) of v, linearly interpolated between order statistics; v must not be empty.
+inline double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
 
 template <typename T>
 std::vector<T> readBinary(const std::string& path, size_t count) {

@@ -23,14 +23,6 @@
 namespace bp = badgr_planner;
 
 namespace {
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
 std::unique_ptr<bp::MppiPlanner> makePlanner(const bp::ToolArgs& args, bp::Precision precision,
                                              const bp::OptimizerSettings& os, std::string* reason) {
   bp::TorchModelSettings ts;
@@ -110,10 +102,10 @@ int main(int argc, char** argv) {
         "\"fp32_ms_p50\": %.3f, \"fp32_ms_p99\": %.3f, \"reduced_ms_p50\": %.3f, \"reduced_ms_p99\": %.3f}\n",
         T, N, H, bp::toString(red_model.precision().precision).c_str(),
         red_model.precision().native ? "true" : "false", red_reason.c_str(), tol,
-        static_cast<double>(agree) / T, percentile(angular_diff, 0.5),
+        static_cast<double>(agree) / T, bp::percentile(angular_diff, 0.5),
         *std::max_element(angular_diff.begin(), angular_diff.end()), coll_max_diff,
-        static_cast<double>(coll_within) / (static_cast<double>(T) * N * H), percentile(ref_ms, 0.5),
-        percentile(ref_ms, 0.99), percentile(red_ms, 0.5), percentile(red_ms, 0.99));
+        static_cast<double>(coll_within) / (static_cast<double>(T) * N * H), bp::percentile(ref_ms, 0.5),
+        bp::percentile(ref_ms, 0.99), bp::percentile(red_ms, 0.5), bp::percentile(red_ms, 0.99));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_agreement: %s\n", e.what());

@@ -17,16 +17,6 @@
 
 namespace bp = badgr_planner;
 
-namespace {
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-}  // namespace
-
 int main(int argc, char** argv) {
   try {
     const bp::ToolArgs args(argc, argv);
@@ -80,11 +70,11 @@ int main(int argc, char** argv) {
         "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, "
         "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f, \"precision\": \"%s\", \"native\": %s, "
         "\"precision_reason\": \"%s\"}\n",
-        percentile(total, 0.5), percentile(total, 0.99),
-        std::accumulate(total.begin(), total.end(), 0.0) / total.size(), percentile(model_ms, 0.5),
-        percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
+        bp::percentile(total, 0.5), bp::percentile(total, 0.99),
+        std::accumulate(total.begin(), total.end(), 0.0) / total.size(), bp::percentile(model_ms, 0.5),
+        bp::percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
         ts.profiling_executor ? 1 : 0,
-        ts.optimize_for_inference ? 1 : 0, reduction.c_str(), os.gamma, percentile(ess, 0.5),
+        ts.optimize_for_inference ? 1 : 0, reduction.c_str(), os.gamma, bp::percentile(ess, 0.5),
         *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()),
         bp::toString(precision.precision).c_str(), precision.native ? "true" : "false",
         precision.reason.c_str());

@@ -67,28 +67,20 @@ class PlannerRefuses(unittest.TestCase):
         self.assertIn("horizon must be >= 1, or 0 for the model's", out)
 
     def test_bad_parameters(self):
-        rc, out = self.run_planner('_policy:=lidar', '_beta:=1.5')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('beta must be in [0, 1]', out)
-        rc, out = self.run_planner('_policy:=fast')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('policy must be badgr, lidar or naive', out)
-        rc, out = self.run_planner('_policy:=lidar', '_goal:=91,0')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('latitude outside', out)
-        # a wrong type is refused, not silently replaced by the default
-        rc, out = self.run_planner('_policy:=lidar', '_gamma:=fifty')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('gamma is not a number', out)
-        rc, out = self.run_planner('_policy:=lidar', '_num_samples:=many')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('num_samples has the wrong type', out)
-        rc, out = self.run_planner('_policy:=lidar', '_precision:=fp16')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('precision must be auto, fp32 or bf16', out)
-        rc, out = self.run_planner('_policy:=lidar', '_precision:=int8')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('slower than fp32', out)
+        cases = [
+            (('_policy:=lidar', '_beta:=1.5'), 'beta must be in [0, 1]'),
+            (('_policy:=fast',), 'policy must be badgr, lidar or naive'),
+            (('_policy:=lidar', '_goal:=91,0'), 'latitude outside'),
+            # a wrong type is refused, not silently replaced by the default
+            (('_policy:=lidar', '_gamma:=fifty'), 'gamma is not a number'),
+            (('_policy:=lidar', '_num_samples:=many'), 'num_samples has the wrong type'),
+            (('_policy:=lidar', '_precision:=fp16'), 'precision must be auto, fp32 or bf16'),
+            (('_policy:=lidar', '_precision:=int8'), 'slower than fp32'),
+        ]
+        for params, message in cases:
+            rc, out = self.run_planner(*params)
+            self.assertEqual(rc, 1, out)
+            self.assertIn(message, out)
 
     def test_zz_no_command_was_published(self):
         self.assertEqual(self.cmds, [])

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from badgr_planner import inputs
+from badgr_planner.tools import find_tool
 
 PKG = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MODEL = os.path.join(PKG, 'models', 'default', 'model.pt')
@@ -16,14 +17,6 @@ MODEL = os.path.join(PKG, 'models', 'default', 'model.pt')
 # `rosrun badgr_planner planner_inputs EPISODE.bag OUT --start-s 13 --max-steps 12`): collision
 # probabilities of 0.3-0.9 among the samples, the hardest decisions of the episode.
 RECORDED = os.path.join(PKG, 'test', 'data', 'offroad_thick_grass_inputs.npz')
-
-
-def _find_tool(name):
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
-        path = os.path.join(prefix, 'lib', 'badgr_planner', name)
-        if prefix and os.access(path, os.X_OK):
-            return path
-    raise AssertionError('%s not found under CMAKE_PREFIX_PATH: build the workspace, source its setup' % name)
 
 
 def _json(cmd):
@@ -41,7 +34,7 @@ def recorded():
 
 def _agreement(recorded, precision):
     d, steps = recorded
-    return _json([_find_tool('badgr_planner_agreement'), '--model', MODEL, '--inputs', d,
+    return _json([find_tool('badgr_planner_agreement'), '--model', MODEL, '--inputs', d,
                   '--steps', str(steps), '--precision', precision, '--threads', '1'])
 
 
@@ -83,7 +76,7 @@ def test_bf16_keeps_the_decisions(recorded):
 
 
 def test_auto_follows_the_cpu_and_says_why():
-    r = _json([_find_tool('badgr_planner_bench'), '--model', MODEL, '--iters', '1', '--warmup', '0',
+    r = _json([find_tool('badgr_planner_bench'), '--model', MODEL, '--iters', '1', '--warmup', '0',
                '--samples', '64', '--threads', '1', '--precision', 'auto'])
     native = bool({'avx512_bf16', 'amx_bf16'} & _cpu_flags())
     assert r['precision'] == ('bf16' if native else 'fp32'), r

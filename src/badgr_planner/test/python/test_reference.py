@@ -10,15 +10,7 @@ import pytest
 import torch
 
 from badgr_planner.reference import ReferencePlanner
-
-
-def _find_tool(name):
-    """The C++ tool built by this workspace (devel or install space on CMAKE_PREFIX_PATH)."""
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
-        path = os.path.join(prefix, 'lib', 'badgr_planner', name)
-        if prefix and os.access(path, os.X_OK):
-            return path
-    raise AssertionError('%s not found under CMAKE_PREFIX_PATH: build the workspace, source its setup' % name)
+from badgr_planner.tools import find_tool
 
 
 def _const_model(coll=0.0, bump=0.0):
@@ -136,7 +128,7 @@ DEFAULT_MODEL = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '
     ((-2.0, -6.0), 'previous', 1, 5.0, 'mean', 0.1),
 ])
 def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction, elapsed):
-    tool = _find_tool('badgr_planner_replay')
+    tool = find_tool('badgr_planner_replay')
     with open(os.path.join(os.path.dirname(DEFAULT_MODEL), 'model.json')) as f:
         H = json.load(f)['horizon']   # the planner refuses any other H for this model
     N = 1024
