@@ -33,30 +33,11 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 
 from badgr_learning.model import BadgrModel, ShippedModel, export_torchscript  # noqa: E402
 from badgr_planner.reference import ReferencePlanner  # noqa: E402
+from badgr_planner.tools import find_tool  # noqa: E402
 
 
-def find_tool(name):
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
-        path = os.path.join(prefix, 'lib', 'badgr_planner', name)
-        if prefix and os.access(path, os.X_OK):
-            return path
-    raise SystemExit('%s not found under CMAKE_PREFIX_PATH: build the workspace and source its setup' % name)
-
-
-def sgemm_gflops(n=1024, reps=20):
-    a, b = torch.randn(n, n), torch.randn(n, n)
-    for _ in range(3):
-        torch.mm(a, b)
-    best = float('inf')
-    for _ in range(reps):
-        t = time.perf_counter()
-        torch.mm(a, b)
-        best = min(best, time.perf_counter() - t)
-    return 2.0 * n ** 3 / best / 1e9
-
-
-def bf16_gflops(n=1024, reps=20):
-    a, b = torch.randn(n, n).bfloat16(), torch.randn(n, n).bfloat16()
+def matmul_gflops(dtype=torch.float32, n=1024, reps=20):
+    a, b = torch.randn(n, n).to(dtype), torch.randn(n, n).to(dtype)
     for _ in range(3):
         torch.mm(a, b)
     best = float('inf')
@@ -158,8 +139,8 @@ def main():
             py_ms.append(1000 * (time.perf_counter() - t))
     py50, py99 = percentiles(py_ms)
 
-    gflops = sgemm_gflops()
-    rate = bf16_gflops() if cpp['precision'] == 'bf16' else gflops
+    gflops = matmul_gflops()
+    rate = matmul_gflops(torch.bfloat16) if cpp['precision'] == 'bf16' else gflops
     flops = model_flops(model, N)
     bound_ms = flops / (rate * 1e9) * 1000
     load = os.getloadavg()[0]

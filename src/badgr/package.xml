@@ -3,7 +3,7 @@
   <name>badgr</name>
   <version>0.1.0</version>
   <description>Bringup for the BADGR stack: the user-facing launch files (collect, navigate, sim, record,
-    relabel), robot profiles and RViz configurations.</description>
+    relabel) and RViz configurations.</description>
   <maintainer email="dev@badgr.invalid">BADGR developers</maintainer>
   <license>MIT</license>
 

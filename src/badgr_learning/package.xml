@@ -8,6 +8,7 @@
   <license>MIT</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>badgr_drivers</exec_depend>   <!-- the robot profiles (config/robots/) the collector and export read -->
   <exec_depend>badgr_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>

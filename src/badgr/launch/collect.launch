@@ -26,7 +26,7 @@
   <arg name="output" default="screen" doc="screen | log: where the collector and recorder print"/>
   <arg name="extra_topics" default="" doc="space-separated topics recorded besides the stack's (e.g. a robot's own camera topic)"/>
 
-  <arg name="_profile" value="$(eval (find('badgr') + '/config/' + robot + '.yaml') if robot in ('sim', 'jackal', 'generic') else robot)"/>
+  <arg name="_profile" value="$(eval (find('badgr_drivers') + '/config/robots/' + robot + '.yaml') if robot in ('sim', 'jackal', 'generic') else robot)"/>
   <arg name="_sim" value="$(eval robot == 'sim')"/>
   <arg name="_other" value="$(eval robot not in ('sim', 'jackal'))"/>
   <!-- Recording in sim: the simulator starts paused and the collector un-pauses it once the recorder is

@@ -4,7 +4,7 @@
        Publishes events/collision (badgr_msgs/Collision) and events/bumpiness (badgr_msgs/Bumpiness).
        Forwards every argument to badgr_drivers/launch/detectors.launch (see src/badgr_drivers/README.md). -->
   <arg name="detector" default="lidar" doc="collision detector: lidar (urban) | imu (off-road) | both; bumpiness always runs"/>
-  <arg name="robot" default="sim" doc="robot profile: sim | jackal | generic (config/NAME.yaml) or the path of a profile YAML"/>
+  <arg name="robot" default="sim" doc="robot profile: sim | jackal | generic (badgr_drivers/config/robots/NAME.yaml) or the path of a profile YAML"/>
   <arg name="manager" default="" doc="join this existing nodelet manager; empty: start detector_manager"/>
   <arg name="config" default="$(find badgr_drivers)/config/detectors.yaml" doc="detector thresholds (YAML)"/>
   <arg name="override" default="" doc="optional YAML loaded last"/>

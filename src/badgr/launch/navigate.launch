@@ -59,7 +59,7 @@
     <arg name="seed" value="$(arg planner_seed)"/>
     <arg name="config" value="$(arg planner_config)"/>
     <arg name="override" value="$(arg planner_override)"/>
-    <arg name="profile" value="$(find badgr)/config/$(arg robot).yaml"/>
+    <arg name="profile" value="$(find badgr_drivers)/config/robots/$(arg robot).yaml"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 

@@ -1,7 +1,7 @@
 # Thresholds of the event detectors (same values as the in-class defaults of the core config structs).
 # Why each value: see README.md (chosen from the simulator's measured signals). Robot facts (footprint,
 # laser pose, IMU mounting and units, topics) are not here: they come from the robot profile
-# (badgr/config/<robot>.yaml), which detectors.launch loads into each detector's namespace.
+# (badgr_drivers/config/robots/<robot>.yaml), which detectors.launch loads into each detector's namespace.
 lidar_collision_detector:
   trip_distance_m: 0.2        # return closer than this to the footprint is a hit [m]
   min_cluster_beams: 3        # hits in one cluster to report a collision [-]

@@ -5,7 +5,7 @@
        Parameters: config (thresholds), then the robot profile (geometry, IMU mounting and units, topics)
        into each detector's private namespace, then the topic / IMU arguments, then override. -->
   <arg name="detector" default="lidar" doc="collision detector: lidar | imu | both (both publish events/collision; the source field tells them apart)"/>
-  <arg name="robot" default="sim" doc="robot profile: sim | jackal | generic (badgr/config/NAME.yaml) or the path of a profile YAML"/>
+  <arg name="robot" default="sim" doc="robot profile: sim | jackal | generic (badgr_drivers/config/robots/NAME.yaml) or the path of a profile YAML"/>
   <arg name="manager" default="" doc="name of an existing nodelet manager to join; empty: start detector_manager here"/>
   <arg name="config" default="$(find badgr_drivers)/config/detectors.yaml" doc="detector thresholds (YAML, one section per detector)"/>
   <arg name="override" default="" doc="optional YAML loaded last (sections per detector, e.g. thresholds or geometry of one robot)"/>
@@ -18,7 +18,7 @@
 
   <!-- Invalid choices stop the launch with a NameError naming the problem. -->
   <arg name="_check_detector" value="$(eval detector in ('lidar', 'imu', 'both') or ERROR_detector_must_be_lidar_imu_or_both)"/>
-  <arg name="_profile" value="$(eval (find('badgr') + '/config/' + robot + '.yaml') if robot in ('sim', 'jackal', 'generic') else robot)"/>
+  <arg name="_profile" value="$(eval (find('badgr_drivers') + '/config/robots/' + robot + '.yaml') if robot in ('sim', 'jackal', 'generic') else robot)"/>
   <arg name="_own_manager" value="$(eval manager == '')"/>
   <arg name="_mgr" value="$(eval 'detector_manager' if manager == '' else manager)"/>
 

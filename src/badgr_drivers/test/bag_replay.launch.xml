@@ -13,13 +13,13 @@
   <group if="$(eval variant == 'node')">
     <rosparam command="load" file="$(find badgr_drivers)/config/detectors.yaml"/>
     <node pkg="badgr_drivers" type="lidar_collision_detector" name="lidar_collision_detector" output="screen">
-      <rosparam command="load" file="$(find badgr)/config/sim.yaml"/>
+      <rosparam command="load" file="$(find badgr_drivers)/config/robots/sim.yaml"/>
     </node>
     <node pkg="badgr_drivers" type="imu_collision_detector" name="imu_collision_detector" output="screen">
-      <rosparam command="load" file="$(find badgr)/config/sim.yaml"/>
+      <rosparam command="load" file="$(find badgr_drivers)/config/robots/sim.yaml"/>
     </node>
     <node pkg="badgr_drivers" type="bumpiness_labeller" name="bumpiness_labeller" output="screen">
-      <rosparam command="load" file="$(find badgr)/config/sim.yaml"/>
+      <rosparam command="load" file="$(find badgr_drivers)/config/robots/sim.yaml"/>
     </node>
   </group>
   <include if="$(eval variant == 'jackal')" file="$(find badgr_drivers)/launch/jackal_adapter.launch">

@@ -3,7 +3,7 @@
 # badgr_learning.collector (RandomWalkConfig, CollectorConfig). An unknown name is an error at start-up.
 # Random walk: latent Ornstein-Uhlenbeck process per dimension, clipped into the limits, held dt_s.
 # The limits (linear_min_mps, linear_max_mps, angular_min_radps, angular_max_radps) are the robot's: they
-# come from the robot profile (badgr/config/<robot>.yaml), which collect.launch loads after this file.
+# come from the robot profile (badgr_drivers/config/robots/<robot>.yaml), which collect.launch loads after this file.
 linear_std_mps: 0.125          # stationary std of the latent process [m/s]
 linear_tau_s: 2.0              # correlation time [s]: autocorrelation exp(-k dt_s / tau)
 angular_std_radps: 0.5         # [rad/s]

@@ -28,8 +28,8 @@ from collect_util import CollectLaunch, bags, split_index
 DURATION_S = 45.0
 RTF = 3.0
 SPLIT_S = 20.0
-# the sim profile's gravity check at start (badgr/config/sim.yaml imu/gravity_check_s)
-with open(os.path.join(rospkg.RosPack().get_path("badgr"), "config", "sim.yaml")) as _f:
+# the sim profile's gravity check at start (badgr_drivers/config/robots/sim.yaml imu/gravity_check_s)
+with open(os.path.join(rospkg.RosPack().get_path("badgr_drivers"), "config", "robots", "sim.yaml")) as _f:
     GRAVITY_CHECK_S = float(yaml.safe_load(_f)["imu"]["gravity_check_s"])
 # Expected rates [Hz of sim time]: the launch args below, the simulator's and detectors' defaults.
 RATES = {

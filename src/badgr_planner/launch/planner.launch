@@ -10,7 +10,7 @@
   <arg name="alpha_bumpy" default="1.0" doc="weight of the bumpiness reward term"/>
   <arg name="seed" default="-1" doc="sampling noise seed; -1 = random"/>
   <arg name="config" default="$(find badgr_planner)/config/planner.yaml" doc="planner parameters (YAML)"/>
-  <arg name="profile" default="" doc="robot profile YAML (badgr/config/ROBOT.yaml: geometry, laser pose, action limits), loaded after config"/>
+  <arg name="profile" default="" doc="robot profile YAML (badgr_drivers/config/robots/ROBOT.yaml: geometry, laser pose, action limits), loaded after config"/>
   <arg name="override" default="" doc="optional YAML loaded after config and profile (rate, alpha_pos, alpha_bumpy, seed: use the args)"/>
   <arg name="use_nodelet" default="true" doc="true: nodelet in its own manager; false: planner_node"/>
   <arg name="manager" default="planner_manager" doc="name of the nodelet manager started here"/>

@@ -7,7 +7,7 @@ import yaml
 
 
 def dump(*args):
-    cmd = ['roslaunch', '--dump-params', 'badgr', 'detectors.launch', 'detector:=both'] + list(args)
+    cmd = ['roslaunch', '--dump-params', 'badgr_drivers', 'detectors.launch', 'detector:=both'] + list(args)
     out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     return yaml.safe_load(out.stdout)
@@ -58,6 +58,6 @@ def test_own_profile_and_arguments_over_it(tmp_path):
 @pytest.mark.parametrize('robot', ['nope', '/no/such/profile.yaml'])
 def test_unknown_robot_is_an_error(robot):
     # (--dump-params exits 0 on a load error; --nodes does not)
-    out = subprocess.run(['roslaunch', '--nodes', 'badgr', 'detectors.launch', 'robot:=' + robot],
+    out = subprocess.run(['roslaunch', '--nodes', 'badgr_drivers', 'detectors.launch', 'robot:=' + robot],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
     assert out.returncode != 0 and 'file does not exist' in out.stdout

@@ -6,16 +6,17 @@ bags) and by the `plan_image` node (nodes/plan_image), which publishes the annot
 Frames (REP 103 / 105): the plan's positions are in base_link at plan time (x forward, y left, metres);
 they lie on the ground, ``ground_z_m`` below base_link (the simulated Jackal: base_link at axle height,
 wheel radius 0.098 m). The camera's pose on the robot is the robot profile's ``camera`` block (x_m, y_m,
-z_m, pitch_rad: pitched down by pitch_rad; badgr/config/<robot>.yaml), the same as the sim's static
-transform base_link -> camera_link (badgr_sim simulator.sensor_frames); the optical frame has z forward,
-x right, y down. Intrinsics K and distortion D come from sensor_msgs/CameraInfo (K row-major 3x3, D).
+z_m, pitch_rad: pitched down by pitch_rad; badgr_drivers/config/robots/<robot>.yaml), the same as the sim's
+static transform base_link -> camera_link (badgr_sim simulator.sensor_frames); the optical frame has z
+forward, x right, y down. Intrinsics K and distortion D come from sensor_msgs/CameraInfo (K row-major 3x3, D).
 Projection is cv2.projectPoints with the pose as (rvec, tvec).
 """
 import math
 
 import numpy as np
 
-#: the simulated Jackal (badgr/config/sim.yaml camera block; badgr_sim model.py CAMERA_POS, CAMERA_PITCH_DEG)
+#: the simulated Jackal (badgr_drivers/config/robots/sim.yaml camera block; badgr_sim model.py CAMERA_POS,
+#: CAMERA_PITCH_DEG)
 SIM_CAMERA = {"x_m": 0.25, "y_m": 0.0, "z_m": 0.14, "pitch_rad": math.radians(8.0)}
 #: the ground below base_link of the simulated Jackal (base_link at axle height: the wheel radius) [m]
 SIM_GROUND_Z_M = -0.098

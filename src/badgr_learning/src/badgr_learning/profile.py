@@ -1,8 +1,9 @@
-"""Robot profiles (badgr/config/<robot>.yaml): reading and checking them outside ROS.
+"""Robot profiles (badgr_drivers/config/robots/<robot>.yaml): reading and checking them outside ROS.
 
 A profile is the one source of everything robot-specific (topics, footprint, laser and camera pose, IMU
-mounting and units, action limits, nominal rates); see badgr/config/generic.yaml for every key. Launch
-files load it into each node's private namespace; export reads the file (`--robot sim|jackal|FILE`).
+mounting and units, action limits, nominal rates); see badgr_drivers/config/robots/generic.yaml for every
+key. Launch files load it into each node's private namespace; export reads the file (`--robot
+sim|jackal|FILE`).
 """
 
 import math
@@ -34,17 +35,17 @@ class ProfileError(ValueError):
 
 
 def profile_dir():
-    """badgr/config, from the ROS package path (rospkg) or the source tree beside this package."""
+    """badgr_drivers/config/robots, from the ROS package path (rospkg) or the source tree beside this one."""
     try:
         import rospkg
-        return os.path.join(rospkg.RosPack().get_path('badgr'), 'config')
+        return os.path.join(rospkg.RosPack().get_path('badgr_drivers'), 'config', 'robots')
     except Exception:  # no ROS environment: the source tree layout
         here = os.path.dirname(os.path.abspath(__file__))
-        return os.path.normpath(os.path.join(here, '..', '..', '..', 'badgr', 'config'))
+        return os.path.normpath(os.path.join(here, '..', '..', '..', 'badgr_drivers', 'config', 'robots'))
 
 
 def profile_path(robot):
-    """sim | jackal | generic -> badgr/config/<robot>.yaml; anything else is a path."""
+    """sim | jackal | generic -> badgr_drivers/config/robots/<robot>.yaml; anything else is a path."""
     return os.path.join(profile_dir(), robot + '.yaml') if robot in NAMED else robot
 
 
