@@ -20,8 +20,7 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>topic_tools</exec_depend>
-  <!-- badgr_sim only records the test bags (scripts/record_test_bags.py); the relabel test runs badgr's
-       relabel.launch, but badgr depends on this package, so it is not listed (it would be a cycle). -->
+  <!-- badgr_sim only records the test bags (scripts/record_test_bags.py). -->
   <test_depend>badgr_sim</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>

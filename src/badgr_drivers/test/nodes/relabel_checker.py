@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""`rosrun badgr_drivers relabel` (roslaunch badgr relabel.launch) end to end, each run on its own master,
-on bags made here from thick_grass.bag:
+"""`rosrun badgr_drivers relabel` (roslaunch badgr_drivers relabel.launch) end to end, each run on its own
+master, on bags made here from thick_grass.bag:
 
 - the bag with stale events added: exit 0, every original message kept (the player waits for the recorder),
   stale events gone, fresh IMU events at 20 Hz;

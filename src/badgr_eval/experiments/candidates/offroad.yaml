@@ -19,6 +19,8 @@
 #   BADGR_H16_MODEL=RUN_H16/model.pt BADGR_ONSET_MODEL=RUN_ONSET/model.pt BADGR_EDGES_MODEL=RUN_EDGES/model.pt \
 #   BADGR_EDGES_ONSET_MODEL=RUN_EDGES_ONSET/model.pt \
 #       rosrun badgr_eval run experiments/candidates/offroad.yaml --out DIR --jobs 1 [--methods NAME]
+# edges_onset's last checkpoint (step 5000; the row is its best holdout step, 3000) reached the goal in 6 of its
+# first 14 episodes when the machine holding the data and records was lost; no row.
 name: offroad_candidates
 runs: 3
 sim_time_cap_s: 120

@@ -8,7 +8,9 @@
 #          rosrun badgr_learning export COLLECT/offroad* --out DATASET_ONSET --settings S.yaml  (urban files as before)
 #          rosrun badgr_learning train --data DATASET_ONSET --out RUN_ONSET --init $M --steps 3000 \
 #              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml
-#   BADGR_H16_MODEL=RUN_H16/model.pt BADGR_ONSET_MODEL=RUN_ONSET/model.pt \
+#   edges, edges_onset: see candidates/offroad.yaml
+#   BADGR_H16_MODEL=RUN_H16/model.pt BADGR_ONSET_MODEL=RUN_ONSET/model.pt BADGR_EDGES_MODEL=RUN_EDGES/model.pt \
+#   BADGR_EDGES_ONSET_MODEL=RUN_EDGES_ONSET/model.pt \
 #       rosrun badgr_eval run experiments/candidates/urban.yaml --out DIR --jobs 1 [--methods NAME]
 name: urban_candidates
 runs: 3
@@ -29,3 +31,5 @@ methods:
   - {name: badgr_mirror, policy: badgr, rtf: 1}   # the shipped model
   - {name: badgr_mirror_no_bumpy, policy: badgr, rtf: 1, planner: {alpha_bumpy: 0.0}}
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
+  - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
+  - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}   # 15/15, bumpiness 0.121 +- 0.017 (records lost, not in results/urban)

@@ -3,7 +3,7 @@
 # Results in results/val_offroad_dense_103: badgr and badgr_best ran with the model of commit 50963aa (then
 # the default), badgr_mirror with the shipped model before it was copied into models/default, so today
 # `badgr` and `badgr_mirror` run the same model:
-#   rosrun badgr_eval run experiments/candidates/val_offroad_dense_103.yaml --out DIR --jobs 1
+#   [BADGR_EDGES_ONSET_MODEL=RUN_EDGES_ONSET/model.pt] rosrun badgr_eval run experiments/candidates/val_offroad_dense_103.yaml --out DIR --jobs 1
 name: val_offroad_dense_103
 runs: 2
 sim_time_cap_s: 120
@@ -22,3 +22,4 @@ methods:
   - {name: badgr, policy: badgr}
   - {name: badgr_best, policy: badgr, planner: {use_best_sample: true}}
   - {name: badgr_mirror, policy: badgr}
+  - {name: badgr_edges_onset, policy: badgr, model: $BADGR_EDGES_ONSET_MODEL}   # candidates/offroad.yaml's commands; 3/8, 5 collisions (records lost, not in results/)

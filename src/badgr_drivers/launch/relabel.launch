@@ -1,7 +1,7 @@
 <launch>
   <!-- Relabel a recorded bag with fresh detectors (e.g. new thresholds, the IMU detector instead of the
        LIDAR one, another robot's IMU mounting), on sim time:
-         roslaunch badgr relabel.launch bag:=/data/in.bag out:=/data/relabelled.bag detector:=imu
+         roslaunch badgr_drivers relabel.launch bag:=/data/in.bag out:=/data/relabelled.bag detector:=imu
          rosrun badgr_drivers relabel bag:=... out:=...      (the same, with the relabel's exit status)
        The supervisor (badgr_drivers relabel_supervisor.py) checks the bag first (missing, empty, unindexed:
        an error), records every replayed topic except the old events/* (replayed as old_events/*, not
