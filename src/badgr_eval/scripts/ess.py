@@ -27,8 +27,7 @@ def frames(kind, seed, n):
     try:
         out = camera_frames(sim, n=n, drive_s=2.0, cmd=(0.8, 0.2))
     finally:
-        if sim.renderer is not None:
-            sim.renderer.close()
+        sim.close()
     return [cv2.resize(f, (128, 96), interpolation=cv2.INTER_AREA) for f in out]
 
 

@@ -44,7 +44,8 @@ def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0),
     The robot starts at rest at ``start`` (x, y, yaw), drives ``warm_cmd`` for ``warm_s`` (so it is moving,
     as when planning), the frame is rendered, then ``command`` is held for ``horizon`` steps of 0.25 s.
     """
-    from badgr_sim.simulator import SimConfig, Simulator, quat_yaw
+    from badgr_sim.sensors import quat_yaw
+    from badgr_sim.simulator import SimConfig, Simulator
     cfg = config or SimConfig()
     cfg.seed = noise_seed
     sim = Simulator(world, cfg)

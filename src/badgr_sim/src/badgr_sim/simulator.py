@@ -1,13 +1,13 @@
 """The simulated Jackal: MuJoCo physics, skid-steer drive, sensors with noise, ground truth.
 
 ``Simulator.step(cmd)`` advances one control period and returns the sensor readings that fell due in it.
-No ROS here: the node in ``nodes/sim_node`` wraps it, and tests drive it directly. With the same world,
+The sensors and their samples are in ``sensors.py``. No ROS here: the node in ``nodes/sim_node`` wraps
+it, and tests drive it directly. With the same world,
 config and seed, a sequence of ``step`` calls is deterministic.
 """
 import math
 import os
-from dataclasses import dataclass, field, fields
-from typing import List
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -16,7 +16,9 @@ import mujoco  # noqa: E402  (MUJOCO_GL must be set before the import)
 
 from . import geo  # noqa: E402
 from . import model as M  # noqa: E402
+from . import sensors as S  # noqa: E402
 from . import world as W  # noqa: E402
+from .sensors import GroundTruth, ImageSample, Readings, ScanSample  # noqa: E402
 
 
 #: the noise seed's streams, spawned in this order (append new ones at the end to keep the others)
@@ -130,93 +132,6 @@ class SimConfig:
         return cls(**kw).validate()
 
 
-@dataclass
-class ImuSample:
-    stamp: float
-    orientation_wxyz: np.ndarray         # imu_link in the world ENU frame
-    angular_velocity: np.ndarray         # imu_link frame [rad/s]
-    linear_acceleration: np.ndarray      # specific force in imu_link, +9.81 z at rest [m/s^2]
-
-
-@dataclass
-class OdomSample:
-    stamp: float
-    x: float                             # odom frame [m]
-    y: float
-    yaw: float                           # [rad]
-    v: float                             # body forward speed from the wheels [m/s]
-    w: float                             # yaw rate from the IMU gyro [rad/s]
-
-
-@dataclass
-class ScanSample:
-    stamp: float
-    ranges: np.ndarray                   # float32 [beams]; +inf where nothing within range_max
-
-
-@dataclass
-class ImageSample:
-    stamp: float
-    rgb: np.ndarray                      # uint8 [height, width, 3]
-
-
-@dataclass
-class GpsSample:
-    stamp: float
-    latitude_deg: float
-    longitude_deg: float
-    altitude_m: float
-    variance_m2: float
-
-
-@dataclass
-class CompassSample:
-    stamp: float
-    heading_rad: float                   # ENU yaw in (-pi, pi]
-    variance_rad2: float
-
-
-@dataclass
-class GroundTruth:
-    stamp: float
-    position: np.ndarray                 # world [m]
-    orientation_wxyz: np.ndarray
-    linear_velocity_body: np.ndarray     # [m/s]
-    angular_velocity_body: np.ndarray    # [rad/s]
-    in_contact: bool                     # touched a solid obstacle since the previous sample
-    contact_geom: str
-    contact_force_n: float
-    terrain: int
-    flipped: bool
-    wheel_speed_mps: float               # mean true wheel rim speed [m/s]
-
-
-@dataclass
-class Readings:
-    """What fell due during one control period (lists are empty when nothing was due)."""
-    time: float
-    imu: List[ImuSample] = field(default_factory=list)
-    odom: List[OdomSample] = field(default_factory=list)
-    scan: List[ScanSample] = field(default_factory=list)
-    image: List[ImageSample] = field(default_factory=list)
-    gps: List[GpsSample] = field(default_factory=list)
-    compass: List[CompassSample] = field(default_factory=list)
-    ground_truth: List[GroundTruth] = field(default_factory=list)
-
-
-def wrap_angle(a):
-    """Wrap to (-pi, pi]."""
-    a = math.fmod(a + math.pi, 2 * math.pi)
-    if a <= 0:
-        a += 2 * math.pi
-    return a - math.pi
-
-
-def quat_yaw(q):
-    w, x, y, z = q
-    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-
-
 class _Schedule:
     """Fires every ``period`` seconds of sim time (with a tolerance of half a physics step)."""
 
@@ -257,28 +172,12 @@ class Simulator:
         self._root_dof = m.jnt_dofadr[m.joint("root").id]
         self._wheel_dof = np.array([m.jnt_dofadr[m.joint("wheel_" + n).id] for n in self.WHEELS])
         self._body = m.body("base_link").id
-        self._imu_site = m.site("imu").id
-        self._laser_site = m.site("laser").id
-        self._sens = {n: (m.sensor_adr[m.sensor(n).id], m.sensor_dim[m.sensor(n).id])
-                      for n in ("accel", "gyro", "quat")}
         # geom classification for contact checks
         robot_bodies = {self._body} | {m.body("wheel_" + n).id for n in self.WHEELS}
         self._is_robot_geom = np.array([m.geom_bodyid[g] in robot_bodies for g in range(m.ngeom)])
         self._is_obstacle_geom = np.array([m.geom(g).name.startswith("obs_") for g in range(m.ngeom)])
         self._obstacle_names = [m.geom(g).name[4:] if self._is_obstacle_geom[g] else ""
                                 for g in range(m.ngeom)]
-        # LIDAR rays in the laser (= base_link orientation) frame: angle_min = -pi, increment 2 pi / beams
-        n = c.lidar_beams
-        self.lidar_angle_min = -math.pi
-        self.lidar_angle_increment = 2 * math.pi / n
-        ang = self.lidar_angle_min + self.lidar_angle_increment * np.arange(n)
-        self._ray_local = np.stack([np.cos(ang), np.sin(ang), np.zeros(n)], axis=1)
-        self._ray_vec = np.zeros(3 * n)
-        self._ray_geom = np.zeros(n, np.int32)
-        self._ray_dist = np.zeros(n)
-        self._ray_group = np.zeros(6, np.uint8)
-        self._ray_group[M.GROUP_OBSTACLE] = 1
-        self._ray_group[M.GROUP_TALL_GRASS] = 1
         # thick grass bookkeeping
         thick = self.terrain == W.THICK_GRASS
         self._has_thick = bool(thick.any())
@@ -305,9 +204,7 @@ class Simulator:
         # stiff wheel-joint friction constraints: with MuJoCo's default softness a stalled wheel creeps
         self.model.dof_solref[self._wheel_dof] = (2 * c.timestep_s, 1.0)
         self.model.dof_solimp[self._wheel_dof, :3] = (0.99, 0.999, 0.001)
-        self.renderer = None
-        self._scene_option = None
-        self._rgb = None
+        self.camera = S.Camera(c, m)
         self._init_state()
 
     # ------------------------------------------------------------------------------------------- set-up
@@ -328,12 +225,11 @@ class Simulator:
         eps = 0.5 * c.timestep_s
         self._sched = {k: _Schedule(getattr(c, k + "_rate_hz"), 0.0, eps)
                        for k in ("imu", "odom", "lidar", "camera", "gps", "compass", "ground_truth")}
-        self.gyro_bias = rng["imu"].normal(0.0, c.gyro_bias_radps, 3)
-        self.wheel_scale = 1.0 + rng["odom"].normal(0.0, c.wheel_scale_error)
-        self.compass_bias = rng["compass"].normal(0.0, c.compass_bias_rad)
-        self.gps_bias = rng["gps"].normal(0.0, c.gps_bias_m, 2)
-        self.odom = np.zeros(3)            # x, y, yaw in the odom frame
-        self._last_gyro = np.zeros(3)
+        self.imu = S.Imu(c, self.model, rng["imu"])
+        self.wheel_odometry = S.WheelOdometry(c, rng["odom"], self._sched["odom"].period)
+        self.lidar = S.Lidar(c, self.model, rng["lidar"])
+        self.gps = S.Gps(c, self.ltp, rng["gps"], self._sched["gps"].period)
+        self.compass = S.Compass(c, rng["compass"])
         self._contact_latch = (False, "", 0.0)
         self.reset_pose(self.world["start"]["x"], self.world["start"]["y"], self.world["start"]["yaw"])
 
@@ -380,24 +276,8 @@ class Simulator:
                 return x, y, float(self.pose_rng.uniform(-math.pi, math.pi))
         raise RuntimeError("no free pose found in %d tries" % tries)
 
-    def _ensure_renderer(self):
-        if self.renderer is None:
-            c = self.config
-            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, c.camera_width)
-            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, c.camera_height)
-            self.renderer = mujoco.Renderer(self.model, c.camera_height, c.camera_width)
-            opt = mujoco.MjvOption()
-            opt.geomgroup[:] = 0
-            for g in (M.GROUP_OBSTACLE, M.GROUP_TALL_GRASS, M.GROUP_ROBOT, M.GROUP_VISUAL_GROUND):
-                opt.geomgroup[g] = 1
-            opt.sitegroup[:] = 0
-            self._scene_option = opt
-            self._rgb = np.zeros((c.camera_height, c.camera_width, 3), np.uint8)
-
     def close(self):
-        if self.renderer is not None:
-            self.renderer.close()
-            self.renderer = None
+        self.camera.close()
 
     def __del__(self):
         try:
@@ -512,10 +392,11 @@ class Simulator:
     def _sensors(self, out):
         t = self.time
         s = self._sched
+        d = self.data
         if s["imu"].due(t):
-            out.imu.append(self._imu(t))
+            out.imu.append(self.imu.read(d, t))
         if s["odom"].due(t):
-            out.odom.append(self._odom(t))
+            out.odom.append(self.wheel_odometry.read(d.qvel[self._wheel_dof], self.imu.last_gyro[2], t))
         if s["ground_truth"].due(t):
             out.ground_truth.append(self.ground_truth(t))
         if s["lidar"].due(t) and self.config.lidar_enabled:
@@ -523,59 +404,9 @@ class Simulator:
         if s["camera"].due(t) and self.config.camera_enabled:
             out.image.append(ImageSample(t, self.render()))
         if s["gps"].due(t):
-            out.gps.append(self._gps(t))
+            out.gps.append(self.gps.read(d.xpos[self._body], t))
         if s["compass"].due(t):
-            out.compass.append(self._compass(t))
-
-    def _imu(self, t):
-        c = self.config
-        sd = self.data.sensordata
-        a0, _ = self._sens["accel"]
-        g0, _ = self._sens["gyro"]
-        q0, _ = self._sens["quat"]
-        rng = self.noise_rng["imu"]
-        gyro = sd[g0:g0 + 3] + self.gyro_bias + rng.normal(0.0, c.gyro_noise_radps, 3)
-        accel = sd[a0:a0 + 3] + rng.normal(0.0, c.accel_noise_mps2, 3)
-        q = sd[q0:q0 + 4].copy()
-        if c.orientation_noise_rad > 0:
-            e = rng.normal(0.0, c.orientation_noise_rad, 3) * 0.5
-            dq = np.array([1.0, e[0], e[1], e[2]])
-            q = _quat_mul(q, dq / np.linalg.norm(dq))
-        self._last_gyro = gyro
-        return ImuSample(t, q, gyro, accel)
-
-    def _odom(self, t):
-        """Wheel speeds (with a calibration error and noise) for the forward speed, the IMU gyro for yaw."""
-        c = self.config
-        wq = self.data.qvel[self._wheel_dof]
-        v = M.WHEEL_R * self.wheel_scale * float(wq.mean())
-        v *= 1.0 + self.noise_rng["odom"].normal(0.0, c.wheel_speed_noise)
-        w = float(self._last_gyro[2])
-        dt = self._sched["odom"].period
-        x, y, yaw = self.odom
-        yaw_mid = yaw + 0.5 * w * dt
-        self.odom = np.array([x + v * dt * math.cos(yaw_mid), y + v * dt * math.sin(yaw_mid),
-                              wrap_angle(yaw + w * dt)])
-        return OdomSample(t, float(self.odom[0]), float(self.odom[1]), float(self.odom[2]), v, w)
-
-    def _gps(self, t):
-        c = self.config
-        rng = self.noise_rng["gps"]
-        dt = self._sched["gps"].period
-        if c.gps_bias_tau_s > 0:
-            a = math.exp(-dt / c.gps_bias_tau_s)
-            self.gps_bias = a * self.gps_bias + math.sqrt(1 - a * a) * rng.normal(0.0, c.gps_bias_m, 2)
-        p = self.data.xpos[self._body]
-        e = p[0] + self.gps_bias[0] + rng.normal(0.0, c.gps_noise_m)
-        n = p[1] + self.gps_bias[1] + rng.normal(0.0, c.gps_noise_m)
-        lat, lon, alt = self.ltp.to_geodetic(e, n, p[2] + rng.normal(0.0, 2 * c.gps_noise_m))
-        return GpsSample(t, lat, lon, alt, c.gps_noise_m ** 2 + c.gps_bias_m ** 2)
-
-    def _compass(self, t):
-        c = self.config
-        yaw = quat_yaw(self.data.xquat[self._body])
-        h = wrap_angle(yaw + self.compass_bias + self.noise_rng["compass"].normal(0.0, c.compass_noise_rad))
-        return CompassSample(t, h, c.compass_noise_rad ** 2 + c.compass_bias_rad ** 2)
+            out.compass.append(self.compass.read(d.xquat[self._body], t))
 
     def ground_truth(self, t=None):
         d = self.data
@@ -596,40 +427,25 @@ class Simulator:
         R = self.data.xmat[self._body].reshape(3, 3)
         return bool(R[2, 2] < math.cos(math.radians(self.config.flip_angle_deg)))
 
+    @property
+    def lidar_angle_min(self):
+        return self.lidar.angle_min
+
+    @property
+    def lidar_angle_increment(self):
+        return self.lidar.angle_increment
+
     def scan(self):
         """One LIDAR sweep: ranges [beams] (float32), +inf where no return; noisy, clipped to range_min."""
-        c = self.config
-        d = self.data
-        R = d.site_xmat[self._laser_site].reshape(3, 3)
-        np.matmul(self._ray_local, R.T, out=self._ray_vec.reshape(-1, 3))
-        mujoco.mj_multiRay(self.model, d, d.site_xpos[self._laser_site], self._ray_vec, self._ray_group,
-                           1, -1, self._ray_geom, self._ray_dist, None, c.lidar_beams, c.lidar_range_max_m)
-        r = self._ray_dist.copy()
-        miss = self._ray_geom < 0
-        if c.lidar_noise_m > 0:
-            r += self.noise_rng["lidar"].normal(0.0, c.lidar_noise_m, r.size)
-        r = np.clip(r, c.lidar_range_min_m, c.lidar_range_max_m)
-        r[miss] = np.inf
-        return r.astype(np.float32)
+        return self.lidar.read(self.model, self.data)
 
     def render(self):
         """The front camera image, uint8 [height, width, 3]."""
-        self._ensure_renderer()
-        self.renderer.update_scene(self.data, camera="front", scene_option=self._scene_option)
-        return self.renderer.render(out=self._rgb).copy()
+        return self.camera.render(self.data)
 
     def camera_intrinsics(self):
         """(fx, fy, cx, cy) of the pinhole camera [px]."""
-        c = self.config
-        fy = 0.5 * c.camera_height / math.tan(math.radians(c.camera_fovy_deg) / 2)
-        return fy, fy, 0.5 * c.camera_width, 0.5 * c.camera_height
-
-
-def _quat_mul(a, b):
-    w1, x1, y1, z1 = a
-    w2, x2, y2, z2 = b
-    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+        return self.camera.intrinsics()
 
 
 def sensor_frames():

@@ -1,0 +1,272 @@
+"""The simulated Jackal's sensors and the samples they produce.
+
+Each sensor reads the MuJoCo state it needs and adds its own noise, drawn from its own random stream (the
+simulator spawns one per sensor from the noise seed, ``simulator.NOISE_STREAMS``), so a sensor that is off,
+or read more or less often, never changes another's noise. Per-run errors (gyro bias, wheel calibration,
+compass bias, the GPS's wandering bias) are drawn when the sensor is made. No ROS here.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import List
+
+import mujoco
+import numpy as np
+
+from . import model as M
+
+
+@dataclass
+class ImuSample:
+    stamp: float
+    orientation_wxyz: np.ndarray         # imu_link in the world ENU frame
+    angular_velocity: np.ndarray         # imu_link frame [rad/s]
+    linear_acceleration: np.ndarray      # specific force in imu_link, +9.81 z at rest [m/s^2]
+
+
+@dataclass
+class OdomSample:
+    stamp: float
+    x: float                             # odom frame [m]
+    y: float
+    yaw: float                           # [rad]
+    v: float                             # body forward speed from the wheels [m/s]
+    w: float                             # yaw rate from the IMU gyro [rad/s]
+
+
+@dataclass
+class ScanSample:
+    stamp: float
+    ranges: np.ndarray                   # float32 [beams]; +inf where nothing within range_max
+
+
+@dataclass
+class ImageSample:
+    stamp: float
+    rgb: np.ndarray                      # uint8 [height, width, 3]
+
+
+@dataclass
+class GpsSample:
+    stamp: float
+    latitude_deg: float
+    longitude_deg: float
+    altitude_m: float
+    variance_m2: float
+
+
+@dataclass
+class CompassSample:
+    stamp: float
+    heading_rad: float                   # ENU yaw in (-pi, pi]
+    variance_rad2: float
+
+
+@dataclass
+class GroundTruth:
+    stamp: float
+    position: np.ndarray                 # world [m]
+    orientation_wxyz: np.ndarray
+    linear_velocity_body: np.ndarray     # [m/s]
+    angular_velocity_body: np.ndarray    # [rad/s]
+    in_contact: bool                     # touched a solid obstacle since the previous sample
+    contact_geom: str
+    contact_force_n: float
+    terrain: int
+    flipped: bool
+    wheel_speed_mps: float               # mean true wheel rim speed [m/s]
+
+
+@dataclass
+class Readings:
+    """What fell due during one control period (lists are empty when nothing was due)."""
+    time: float
+    imu: List[ImuSample] = field(default_factory=list)
+    odom: List[OdomSample] = field(default_factory=list)
+    scan: List[ScanSample] = field(default_factory=list)
+    image: List[ImageSample] = field(default_factory=list)
+    gps: List[GpsSample] = field(default_factory=list)
+    compass: List[CompassSample] = field(default_factory=list)
+    ground_truth: List[GroundTruth] = field(default_factory=list)
+
+
+def wrap_angle(a):
+    """Wrap to (-pi, pi]."""
+    a = math.fmod(a + math.pi, 2 * math.pi)
+    if a <= 0:
+        a += 2 * math.pi
+    return a - math.pi
+
+
+def quat_yaw(q):
+    w, x, y, z = q
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+def quat_mul(a, b):
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+
+
+class Imu:
+    """MuJoCo's accelerometer, gyro and orientation at the imu site, with white noise and a constant gyro
+    bias."""
+
+    def __init__(self, config, model, rng):
+        self.config = config
+        self.rng = rng
+        self._adr = {n: model.sensor_adr[model.sensor(n).id] for n in ("accel", "gyro", "quat")}
+        self.gyro_bias = rng.normal(0.0, config.gyro_bias_radps, 3)
+        self.last_gyro = np.zeros(3)     # the latest gyro reading: odometry's yaw rate
+
+    def read(self, data, t):
+        c = self.config
+        sd = data.sensordata
+        a0, g0, q0 = self._adr["accel"], self._adr["gyro"], self._adr["quat"]
+        gyro = sd[g0:g0 + 3] + self.gyro_bias + self.rng.normal(0.0, c.gyro_noise_radps, 3)
+        accel = sd[a0:a0 + 3] + self.rng.normal(0.0, c.accel_noise_mps2, 3)
+        q = sd[q0:q0 + 4].copy()
+        if c.orientation_noise_rad > 0:
+            e = self.rng.normal(0.0, c.orientation_noise_rad, 3) * 0.5
+            dq = np.array([1.0, e[0], e[1], e[2]])
+            q = quat_mul(q, dq / np.linalg.norm(dq))
+        self.last_gyro = gyro
+        return ImuSample(t, q, gyro, accel)
+
+
+class WheelOdometry:
+    """Wheel speeds (with a per-run calibration error and noise) for the forward speed, the gyro for yaw,
+    integrated at the midpoint heading over its period."""
+
+    def __init__(self, config, rng, period_s):
+        self.config = config
+        self.rng = rng
+        self.period_s = period_s
+        self.wheel_scale = 1.0 + rng.normal(0.0, config.wheel_scale_error)
+        self.pose = np.zeros(3)          # x, y, yaw in the odom frame
+
+    def read(self, wheel_qvel, yaw_rate, t):
+        v = M.WHEEL_R * self.wheel_scale * float(wheel_qvel.mean())
+        v *= 1.0 + self.rng.normal(0.0, self.config.wheel_speed_noise)
+        w = float(yaw_rate)
+        dt = self.period_s
+        x, y, yaw = self.pose
+        yaw_mid = yaw + 0.5 * w * dt
+        self.pose = np.array([x + v * dt * math.cos(yaw_mid), y + v * dt * math.sin(yaw_mid),
+                              wrap_angle(yaw + w * dt)])
+        return OdomSample(t, float(self.pose[0]), float(self.pose[1]), float(self.pose[2]), v, w)
+
+
+class Lidar:
+    """A planar 360 degree scan by ray casting against obstacles and tall grass (what a real LIDAR sees),
+    angle_min = -pi, increment 2 pi / beams, in the laser frame (= base_link's orientation)."""
+
+    def __init__(self, config, model, rng):
+        self.config = config
+        self.rng = rng
+        self._site = model.site("laser").id
+        n = config.lidar_beams
+        self.angle_min = -math.pi
+        self.angle_increment = 2 * math.pi / n
+        ang = self.angle_min + self.angle_increment * np.arange(n)
+        self._ray_local = np.stack([np.cos(ang), np.sin(ang), np.zeros(n)], axis=1)
+        self._ray_vec = np.zeros(3 * n)
+        self._ray_geom = np.zeros(n, np.int32)
+        self._ray_dist = np.zeros(n)
+        self._ray_group = np.zeros(6, np.uint8)
+        self._ray_group[M.GROUP_OBSTACLE] = 1
+        self._ray_group[M.GROUP_TALL_GRASS] = 1
+
+    def read(self, model, data):
+        """Ranges [beams] (float32), +inf where no return; noisy, clipped to range_min."""
+        c = self.config
+        R = data.site_xmat[self._site].reshape(3, 3)
+        np.matmul(self._ray_local, R.T, out=self._ray_vec.reshape(-1, 3))
+        mujoco.mj_multiRay(model, data, data.site_xpos[self._site], self._ray_vec, self._ray_group,
+                           1, -1, self._ray_geom, self._ray_dist, None, c.lidar_beams, c.lidar_range_max_m)
+        r = self._ray_dist.copy()
+        miss = self._ray_geom < 0
+        if c.lidar_noise_m > 0:
+            r += self.rng.normal(0.0, c.lidar_noise_m, r.size)
+        r = np.clip(r, c.lidar_range_min_m, c.lidar_range_max_m)
+        r[miss] = np.inf
+        return r.astype(np.float32)
+
+
+class Gps:
+    """The body's position through the local tangent plane, with white noise and a bias that wanders as a
+    first-order Gauss-Markov process (correlation time gps_bias_tau_s; constant when it is 0)."""
+
+    def __init__(self, config, ltp, rng, period_s):
+        self.config = config
+        self.ltp = ltp
+        self.rng = rng
+        self.period_s = period_s
+        self.bias = rng.normal(0.0, config.gps_bias_m, 2)
+
+    def read(self, position, t):
+        c = self.config
+        if c.gps_bias_tau_s > 0:
+            a = math.exp(-self.period_s / c.gps_bias_tau_s)
+            self.bias = a * self.bias + math.sqrt(1 - a * a) * self.rng.normal(0.0, c.gps_bias_m, 2)
+        e = position[0] + self.bias[0] + self.rng.normal(0.0, c.gps_noise_m)
+        n = position[1] + self.bias[1] + self.rng.normal(0.0, c.gps_noise_m)
+        lat, lon, alt = self.ltp.to_geodetic(e, n, position[2] + self.rng.normal(0.0, 2 * c.gps_noise_m))
+        return GpsSample(t, lat, lon, alt, c.gps_noise_m ** 2 + c.gps_bias_m ** 2)
+
+
+class Compass:
+    """The body's ENU yaw with white noise and a constant per-run bias."""
+
+    def __init__(self, config, rng):
+        self.config = config
+        self.rng = rng
+        self.bias = rng.normal(0.0, config.compass_bias_rad)
+
+    def read(self, quat_wxyz, t):
+        c = self.config
+        h = wrap_angle(quat_yaw(quat_wxyz) + self.bias + self.rng.normal(0.0, c.compass_noise_rad))
+        return CompassSample(t, h, c.compass_noise_rad ** 2 + c.compass_bias_rad ** 2)
+
+
+class Camera:
+    """The front pinhole camera, rendered offscreen on first use (obstacles, tall grass, robot, ground)."""
+
+    def __init__(self, config, model):
+        self.config = config
+        self.model = model
+        self.renderer = None
+        self._scene_option = None
+        self._rgb = None
+
+    def _ensure_renderer(self):
+        if self.renderer is None:
+            c = self.config
+            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, c.camera_width)
+            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, c.camera_height)
+            self.renderer = mujoco.Renderer(self.model, c.camera_height, c.camera_width)
+            opt = mujoco.MjvOption()
+            opt.geomgroup[:] = 0
+            for g in (M.GROUP_OBSTACLE, M.GROUP_TALL_GRASS, M.GROUP_ROBOT, M.GROUP_VISUAL_GROUND):
+                opt.geomgroup[g] = 1
+            opt.sitegroup[:] = 0
+            self._scene_option = opt
+            self._rgb = np.zeros((c.camera_height, c.camera_width, 3), np.uint8)
+
+    def render(self, data):
+        """uint8 [height, width, 3]."""
+        self._ensure_renderer()
+        self.renderer.update_scene(data, camera="front", scene_option=self._scene_option)
+        return self.renderer.render(out=self._rgb).copy()
+
+    def intrinsics(self):
+        """(fx, fy, cx, cy) [px]."""
+        c = self.config
+        fy = 0.5 * c.camera_height / math.tan(math.radians(c.camera_fovy_deg) / 2)
+        return fy, fy, 0.5 * c.camera_width, 0.5 * c.camera_height
+
+    def close(self):
+        if self.renderer is not None:
+            self.renderer.close()
+            self.renderer = None
