@@ -121,16 +121,21 @@ def gps_allowance_m(gps_noise_m, gps_bias_m):
     return math.hypot(gps_noise_m, gps_bias_m) * math.sqrt(-2.0 * math.log(0.05))
 
 
+def read_yaml(path, error):
+    """The parsed YAML file at ``path``; raises ``error(message)`` when it cannot be read or is not YAML."""
+    try:
+        with open(path) as f:
+            return yaml.safe_load(f)
+    except OSError as e:
+        raise error("%s: cannot read: %s" % (path, e.strerror))
+    except yaml.YAMLError as e:
+        raise error("%s: not YAML: %s" % (path, " ".join(str(e).split())))
+
+
 def load(path, sim=None, planner=None, check_free=True):
     """Read and validate an experiment YAML; returns the normalised experiment dict.
     sim / planner: sim_settings() / planner_defaults() (read from the packages when None)."""
-    try:
-        with open(path) as f:
-            raw = yaml.safe_load(f)
-    except OSError as e:
-        raise ExperimentError("%s: cannot read: %s" % (path, e.strerror))
-    except yaml.YAMLError as e:
-        raise ExperimentError("%s: not YAML: %s" % (path, str(e).replace("\n", " ")))
+    raw = read_yaml(path, ExperimentError)
     try:
         return validate(raw, base_dir=os.path.dirname(os.path.abspath(path)),
                         default_name=os.path.splitext(os.path.basename(path))[0], sim=sim, planner=planner,

@@ -45,7 +45,7 @@ import time
 
 import yaml
 
-from badgr_eval.experiment import ExperimentError, _number
+from badgr_eval.experiment import ExperimentError, _number, read_yaml
 from badgr_eval.procs import interrupt_group
 
 EXIT_BAD_INPUT = 2
@@ -249,13 +249,7 @@ def _path(where, v, base_dir, must_exist=True, kind="file"):
 def load(path, check_model=True, check_data=True, overrides=None):
     """Load and validate a loop YAML; raises LoopError naming the key. ``overrides``: top-level keys that
     replace the file's (the command line's --model / --data; relative paths against the working directory)."""
-    try:
-        with open(path) as f:
-            raw = yaml.safe_load(f)
-    except OSError as e:
-        raise LoopError("%s: %s" % (path, e.strerror))
-    except yaml.YAMLError as e:
-        raise LoopError("%s: not valid YAML: %s" % (path, " ".join(str(e).split())))
+    raw = read_yaml(path, LoopError)
     if overrides and isinstance(raw, dict):
         raw = dict(raw, **{k: os.path.abspath(v) for k, v in overrides.items() if v is not None})
     name = os.path.splitext(os.path.basename(path))[0]
