@@ -2,8 +2,8 @@
 
 ``Simulator.step(cmd)`` advances one control period and returns the sensor readings that fell due in it.
 The sensors and their samples are in ``sensors.py``. No ROS here: the node in ``nodes/sim_node`` wraps
-it, and tests drive it directly. With the same world,
-config and seed, a sequence of ``step`` calls is deterministic.
+it, and tests drive it directly. With the same world, config and seed, a sequence of ``step`` calls is
+deterministic.
 """
 import math
 import os
