@@ -322,6 +322,7 @@ def _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt):
     heads = ('loss', 'collision', 'bumpy', 'position')
     acc, nacc, samples, t_log = dict.fromkeys(heads, 0.0), 0, 0, time.time()
     model.train()
+    bf16 = bool(cfg['bf16_autocast'])
     start = (step % steps_per_epoch) * cfg['batch_size']  # a resumed run continues its epoch's draws
     while step < cfg['steps']:
         sampler.set_epoch(epoch, start)
@@ -330,7 +331,6 @@ def _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt):
             if step >= cfg['steps']:
                 break
             batch = {k: v.to(rt['device'], non_blocking=True) for k, v in batch.items()}
-            bf16 = bool(cfg['bf16_autocast'])
             with torch.autocast(rt['device'].type, dtype=torch.bfloat16, enabled=bf16):
                 out = net(batch['image'], batch['actions'])
             loss, parts = losses(tuple(o.float() for o in out), batch, cfg['loss_weights'],

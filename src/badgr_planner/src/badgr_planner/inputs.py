@@ -17,7 +17,8 @@ KEYS = ('images', 'means', 'goals', 'elapsed')
 
 
 def _rgb(msg):
-    """An rgb8 / bgr8 / rgba8 / bgra8 / mono8 sensor_msgs/Image as uint8 [h, w, 3] RGB."""
+    """An rgb8 / bgr8 / rgba8 / bgra8 / mono8 sensor_msgs/Image as uint8 [h, w, 3] RGB. Not cv_bridge: its
+    Python imgmsg_to_cv2 (Debian 12) ignores `step`, so rows padded past width x channels come out sheared."""
     channels = {'rgb8': 3, 'bgr8': 3, 'rgba8': 4, 'bgra8': 4, 'mono8': 1}
     if msg.encoding not in channels:
         raise ValueError("unsupported image encoding '%s' (%s)" % (msg.encoding, ', '.join(channels)))

@@ -171,10 +171,11 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
                tm->metadata().dataset_manifest_sha256.empty()
                    ? "unknown"
                    : tm->metadata().dataset_manifest_sha256.c_str());
-      ROS_INFO("planner: model precision %s", tm->precision().reason.c_str());
-      if (!tm->precision().native)
-        ROS_WARN("planner: bf16 is emulated on this CPU (%s) and slower than fp32; precision auto would use "
-                 "fp32", TorchModel::detectCpu().describe().c_str());
+      if (tm->precision().native)
+        ROS_INFO("planner: model precision %s", tm->precision().reason.c_str());
+      else  // the reason names the CPU's missing features
+        ROS_WARN("planner: model precision %s; precision auto would use fp32",
+                 tm->precision().reason.c_str());
       model = std::move(tm);
     } else {
       model = std::make_unique<LidarModel>(s.lidar);

@@ -24,7 +24,7 @@ namespace bp = badgr_planner;
 
 namespace {
 std::unique_ptr<bp::MppiPlanner> makePlanner(const bp::ToolArgs& args, bp::Precision precision,
-                                             const bp::OptimizerSettings& os, std::string* reason) {
+                                             const bp::OptimizerSettings& os) {
   bp::TorchModelSettings ts;
   ts.model_path = args.str("model");
   ts.num_threads = static_cast<int>(args.num("threads", 2));
@@ -33,7 +33,6 @@ std::unique_ptr<bp::MppiPlanner> makePlanner(const bp::ToolArgs& args, bp::Preci
   bp::ModelExpectation want;
   want.horizon = os.horizon;
   auto model = std::make_unique<bp::TorchModel>(ts, want);
-  *reason = model->precision().reason;
   auto planner = std::make_unique<bp::MppiPlanner>(
       os, std::move(model),
       bp::RewardFunction::paper(args.num("alpha_pos", 1.0), args.num("alpha_bumpy", 1.0)));
@@ -55,10 +54,9 @@ int main(int argc, char** argv) {
     const int N = os.num_samples, H = os.horizon;
     const double tol = args.num("tolerance", 0.02);
     const auto requested = bp::precisionFromString(args.str("precision", "bf16"));
-    std::string ref_reason, red_reason;
-    auto ref = makePlanner(args, bp::Precision::kFp32, os, &ref_reason);
-    auto red = makePlanner(args, requested, os, &red_reason);
-    const auto& red_model = static_cast<const bp::TorchModel&>(red->model());
+    auto ref = makePlanner(args, bp::Precision::kFp32, os);
+    auto red = makePlanner(args, requested, os);
+    const bp::PrecisionChoice& red_precision = static_cast<const bp::TorchModel&>(red->model()).precision();
 
     const size_t image_size = 96 * 128 * 3;
     const auto images = bp::readBinary<std::uint8_t>(dir + "/images.u8", image_size * T);
@@ -100,8 +98,8 @@ int main(int argc, char** argv) {
         "\"precision_reason\": \"%s\", \"tolerance\": %.4f, \"agreement\": %.4f, \"angular_diff_p50\": %.5f, "
         "\"angular_diff_max\": %.5f, \"collision_diff_max\": %.5f, \"collision_within_tolerance\": %.5f, "
         "\"fp32_ms_p50\": %.3f, \"fp32_ms_p99\": %.3f, \"reduced_ms_p50\": %.3f, \"reduced_ms_p99\": %.3f}\n",
-        T, N, H, bp::toString(red_model.precision().precision).c_str(),
-        red_model.precision().native ? "true" : "false", red_reason.c_str(), tol,
+        T, N, H, bp::toString(red_precision.precision).c_str(), red_precision.native ? "true" : "false",
+        red_precision.reason.c_str(), tol,
         static_cast<double>(agree) / T, bp::percentile(angular_diff, 0.5),
         *std::max_element(angular_diff.begin(), angular_diff.end()), coll_max_diff,
         static_cast<double>(coll_within) / (static_cast<double>(T) * N * H), bp::percentile(ref_ms, 0.5),
