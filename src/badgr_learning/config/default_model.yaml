@@ -16,7 +16,8 @@ loss_weights:                # position x5 (the released code: 1): 0.5 * squared
   bumpy: 1.0                 # underfit (1 rad/s arcs predicted 20-30 % short of the true lateral offset)
   position: 5.0
 keep_best: true              # export the weights of the lowest holdout loss (checkpoints/best.pt)
-holdout_bags:                # two whole worlds held out (never trained on): urban seed 6, offroad seed 6
-  - offroad_s6_2026-12-16-09-02-34_16695_0
-  - urban_s6_2026-12-16-08-56-59_14511_0
+holdout_bags:                # two whole worlds held out (never trained on): urban seed 6, offroad seed 6;
+                             # patterns, so a recollection (other dates in the names) holds out the same
+  - 'offroad_s6_*'
+  - 'urban_s6_*'
 progress: false              # no tqdm bar in the log

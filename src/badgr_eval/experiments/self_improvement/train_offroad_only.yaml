@@ -4,4 +4,4 @@
 # offroad seed 6 as the default model does.
 steps: 5000
 holdout_bags:
-  - offroad_s6_2026-12-16-09-02-34_16695_0
+  - 'offroad_s6_*'

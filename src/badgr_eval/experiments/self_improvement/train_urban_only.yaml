@@ -3,4 +3,4 @@
 # dataset only (urban seeds 1-40, 33552 labelled steps), holding out urban seed 6 as the default model does.
 steps: 5000
 holdout_bags:
-  - urban_s6_2026-12-16-08-56-59_14511_0
+  - 'urban_s6_*'

@@ -11,6 +11,7 @@ state after executing actions 0..h, so its labels are: collision_h / bumpy_h = t
 - bumpy and position are masked.
 """
 
+import fnmatch
 import glob
 import os
 
@@ -46,18 +47,19 @@ def dataset_files(data_dir):
 
 
 def split_by_bag(files, holdout_fraction=0.1, holdout_bags=(), seed=0):
-    """(train_files, holdout_files). Named holdout bags (file or bag stems) win over the fraction.
+    """(train_files, holdout_files). Named holdout bags win over the fraction: file or bag stems, or shell
+    patterns of them (`urban_s6_*`: every split of world urban_s6 whatever its date); each must match.
 
     With fraction > 0 and at least 2 files, at least one file is held out; a single file is all train.
     """
     files = sorted(files)
     stems = {f: os.path.splitext(os.path.basename(f))[0] for f in files}
     if holdout_bags:
-        want = {os.path.splitext(os.path.basename(b))[0] for b in holdout_bags}
-        missing = want - set(stems.values())
+        want = [os.path.splitext(os.path.basename(b))[0] for b in holdout_bags]
+        missing = [w for w in want if not fnmatch.filter(stems.values(), w)]
         if missing:
             raise ValueError('holdout bags not in the dataset: %s' % sorted(missing))
-        hold = [f for f in files if stems[f] in want]
+        hold = [f for f in files if any(fnmatch.fnmatchcase(stems[f], w) for w in want)]
     elif holdout_fraction > 0 and len(files) >= 2:
         k = max(1, int(round(holdout_fraction * len(files))))
         k = min(k, len(files) - 1)

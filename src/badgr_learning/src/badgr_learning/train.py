@@ -46,7 +46,7 @@ DEFAULTS = {
                                     # device; weights, gradients, Adam and the holdout evaluation stay
                                     # fp32. Faster only where the CPU has AVX512-BF16 / AMX (or on a GPU)
     'holdout_fraction': 0.1,        # fraction of bags held out (at least one when there are 2+)
-    'holdout_bags': [],             # or named bags (stems); wins over the fraction
+    'holdout_bags': [],             # or named bags (stems or shell patterns); wins over the fraction
     'eval_every': 1000,             # steps between holdout evaluations
     'eval_max_windows': 4096,       # holdout windows evaluated (evenly spaced subset beyond this)
     'checkpoint_every': 1000,       # steps between checkpoints (last.pt)

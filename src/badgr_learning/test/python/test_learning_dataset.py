@@ -102,6 +102,15 @@ def test_split_by_bag(tmp_path):
     assert split_by_bag(files, 0.2, seed=1) == (train, hold)    # deterministic
     train, hold = split_by_bag(files, 0.2, holdout_bags=['b3'])
     assert hold == [files[3]]
+    # Patterns: every split of a world, whatever the date in its name.
+    named = ['%s/urban_s%d_2026-12-1%d_0.h5' % (tmp_path, w, d) for w in (1, 6, 16) for d in (6, 7)]
+    train, hold = split_by_bag(named, 0.5, holdout_bags=['urban_s6_*', 'urban_s1_2026-12-17_0.bag'])
+    assert [f.split('/')[-1] for f in hold] == [
+        'urban_s1_2026-12-17_0.h5', 'urban_s6_2026-12-16_0.h5', 'urban_s6_2026-12-17_0.h5']
+    assert [f.split('/')[-1] for f in train] == [
+        'urban_s16_2026-12-16_0.h5', 'urban_s16_2026-12-17_0.h5', 'urban_s1_2026-12-16_0.h5']
+    with pytest.raises(ValueError, match=r"urban_s7_\*"):
+        split_by_bag(named, holdout_bags=['urban_s6_*', 'urban_s7_*'])
     assert split_by_bag(files[:1], 0.5) == (files[:1], [])      # one bag: nothing to hold out
     with pytest.raises(ValueError):
         split_by_bag(files, holdout_bags=['nope'])
