@@ -12,6 +12,7 @@
   <exec_depend>badgr_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>nodelet</exec_depend>   <!-- the collector's start gate asks the detectors' manager what it has loaded -->
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>

@@ -30,8 +30,11 @@
   <arg name="_sim" value="$(eval robot == 'sim')"/>
   <arg name="_other" value="$(eval robot not in ('sim', 'jackal'))"/>
   <!-- Recording in sim: the simulator starts paused and the collector un-pauses it once the recorder is
-       connected to every publisher (at rtf 0 the first split would otherwise miss seconds of some topics). -->
+       connected to every publisher (at rtf 0 the first split would otherwise miss seconds of some topics)
+       and the detectors are loaded and connected to theirs (else the bumpiness labeller's gravity check
+       starts on a later IMU message and the first split's labels start late). -->
   <arg name="_gate" value="$(eval robot == 'sim' and record)"/>
+  <arg name="_gate_nodelets" value="$(eval str(['/' + n for n in (['lidar_collision_detector'] if detector in ('lidar', 'both') else []) + (['imu_collision_detector'] if detector in ('imu', 'both') else []) + ['bumpiness_labeller']]))"/>
 
   <group if="$(arg _sim)">
     <include file="$(find badgr_sim)/launch/sim.launch">
@@ -72,7 +75,9 @@
     <param name="rate_hz" value="$(arg control_rate)" type="double"/>
     <param name="status_rate_hz" value="$(arg status_rate)" type="double"/>
     <param name="log_period_s" value="$(arg log_period)" type="double"/>
-    <param if="$(arg _gate)" name="start_gate_node" value="/recorder"/>
+    <rosparam if="$(arg _gate)" param="start_gate" subst_value="true">
+      [{node: /recorder}, {node: /detector_manager, nodelets: $(arg _gate_nodelets)}]
+    </rosparam>
   </node>
 
   <include if="$(arg record)" file="$(find badgr)/launch/record.launch">

@@ -4,23 +4,20 @@
 Runs the launch file exactly as a user would (own master, rtf 3, a bounded duration) and checks that
 * the launch ends by itself when the duration is reached (the collector is required) with every split
   closed (no .bag.active left);
-* every split holds every expected topic from its first moment (tf_static in each one) at its expected
-  rate;
+* every split holds every expected topic (tf_static in each one), the first from sim time 0 (the detectors'
+  events too), the next ones without a gap or an overlap in header stamps, at its expected rate;
 * a collision is followed by a completed reset (back up, turn) and resumed random-walk driving;
 * the commands are the collector's: reversing at backup_speed during the back-up, in the random-walk
   limits while driving.
 The random-walk statistics themselves are checked with many samples by test_collector_random_walk.py.
 """
-import os
 import shutil
 import tempfile
 import unittest
 
 import rosbag
-import rospkg
 import rospy
 import rostest
-import yaml
 from badgr_msgs.msg import CollectorStatus as S
 
 from collect_util import CollectLaunch, bags, split_index
@@ -28,9 +25,6 @@ from collect_util import CollectLaunch, bags, split_index
 DURATION_S = 45.0
 RTF = 3.0
 SPLIT_S = 20.0
-# the sim profile's gravity check at start (badgr_drivers/config/robots/sim.yaml imu/gravity_check_s)
-with open(os.path.join(rospkg.RosPack().get_path("badgr_drivers"), "config", "robots", "sim.yaml")) as _f:
-    GRAVITY_CHECK_S = float(yaml.safe_load(_f)["imu"]["gravity_check_s"])
 # Expected rates [Hz of sim time]: the launch args below, the simulator's and detectors' defaults.
 RATES = {
     "camera/image_raw": 10.0, "camera/camera_info": 10.0, "scan": 10.0, "imu/data": 100.0,
@@ -41,6 +35,9 @@ RATES = {
     "sim/ground_truth/state": 50.0,
 }
 RATE_TOL = 0.2                    # +-20 %: the simulator may drop a few messages under load
+# How far the recorder's receive times (its view of /clock) were seen to lag the sim on a loaded machine,
+# around a split: only cmd_vel, without a header, is judged on them.
+RECEIVE_LAG_S = 1.0
 STATUS_HZ = (1.0, 4.0)            # 1 Hz plus one per state change
 
 
@@ -78,6 +75,12 @@ class TestCollectSim(unittest.TestCase):
                         t_done = t.to_sec()
         self.assertIsNotNone(t_done)
         status, cmds, collisions, odom = [], [], [], []
+        # Per split and topic, the stamps of its messages: header stamps (sim time, as the simulator and the
+        # detectors stamped them; what the dataset export uses), and for cmd_vel (no header) the recorder's
+        # receive time. Receive times follow the recorder's view of /clock, which on a loaded machine lags
+        # the sim by up to ~1 s around a split (seen: a split closed at 19.19 s of receive time held camera
+        # frames stamped up to 20.1 s), so they do not show whether data is missing.
+        splits = []
         for path in closed:
             with rosbag.Bag(path) as bag:
                 info = bag.get_type_and_topic_info().topics
@@ -85,29 +88,18 @@ class TestCollectSim(unittest.TestCase):
                 collector_topics = set() if start >= t_done else {"cmd_vel", "collector/status"}
                 for topic in set(RATES) - {"cmd_vel"} | collector_topics | {"tf_static"}:
                     self.assertIn(topic, info, "%s missing in %s" % (topic, path))
-                if end - start >= 0.9 * SPLIT_S:
-                    for topic, hz in RATES.items():
-                        if topic == "cmd_vel" and end > t_done:
-                            continue
-                        stamps = [t.to_sec() for _, _, t in bag.read_messages(topics=[topic])]
-                        # Every topic from the first moment of every split: the simulator starts paused
-                        # until the recorder is connected to every publisher (collect.launch's start gate),
-                        # and splits follow each other without a gap (a few periods of slack).
-                        # The IMU-fed detectors hold their first events back while they check gravity
-                        # over the profile's imu/gravity_check_s (1 s for the sim), then publish them with
-                        # their original stamps: in the first split they are recorded that much later.
-                        late = GRAVITY_CHECK_S if (topic.startswith("events/") and
-                                                   split_index(path) == 0) else 0.0
-                        self.assertLess(stamps[0] - start, 3.0 / hz + 0.3 + late,
-                                        "%s starts %.2f s into %s" % (topic, stamps[0] - start, path))
-                        self.assertLess(end - stamps[-1], 3.0 / hz + 0.3,
-                                        "%s ends early in %s" % (topic, path))
-                        rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
-                        self.assertLess(abs(rate - hz), RATE_TOL * hz,
-                                        "%s: %.1f Hz, expected %.1f Hz (%s)" % (topic, rate, hz, path))
-                    if end <= t_done:
-                        st_rate = info["collector/status"].message_count / (end - start)
-                        self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
+                stamps = {topic: [] for topic in RATES}
+                for topic, msg, t in bag.read_messages(topics=list(RATES)):
+                    if topic == "cmd_vel":
+                        stamps[topic].append(t.to_sec())
+                    else:
+                        header = (msg.transforms[0] if topic == "tf" else msg).header
+                        stamps[topic].append(header.stamp.to_sec())
+                # cmd_vel only while the collector ran (the sim and the recorder may outlive it)
+                splits.append((path, end - start, end > t_done, stamps))
+                if end - start >= 0.9 * SPLIT_S and end <= t_done:
+                    st_rate = info["collector/status"].message_count / (end - start)
+                    self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
                 for topic, msg, t in bag.read_messages(
                         topics=["collector/status", "cmd_vel", "events/collision", "odometry/filtered"]):
                     ts = t.to_sec()
@@ -119,6 +111,42 @@ class TestCollectSim(unittest.TestCase):
                         collisions.append((ts, msg.collision))
                     else:
                         odom.append((ts, msg.pose.pose.position.x, msg.pose.pose.position.y))
+
+        # Every topic from the first moment: the simulator starts paused at sim time 0 until the recorder
+        # and the detectors are connected to every publisher (collect.launch's start gate); the detectors
+        # stamp their events with the IMU / scan stamps they come from, so theirs start at 0 too (a
+        # detector that missed the first IMU messages starts late). Splits follow each other without a gap
+        # or an overlap (a few periods of slack), and each full split holds every topic at its rate.
+        for topic, hz in RATES.items():
+            slack = 3.0 / hz + 0.3
+            prev = None
+            for path, span, after_done, stamps in splits:
+                st = stamps[topic]
+                collector_gone = topic == "cmd_vel" and after_done   # the collector ended in this split
+                if collector_gone and not st:
+                    break
+                if prev is None:
+                    self.assertLess(st[0], slack, "%s starts at %.2f s (%s)" % (topic, st[0], path))
+                elif topic == "cmd_vel":   # receive times: the recorder may deliver a backlog late
+                    self.assertTrue(0 <= st[0] - prev < slack + RECEIVE_LAG_S, "cmd_vel: %.2f s from its "
+                                    "last receive time in a split to its first in %s" % (st[0] - prev, path))
+                else:
+                    self.assertTrue(0 < st[0] - prev < slack, "%s: %.2f s from its last stamp in a split to "
+                                    "its first in %s" % (topic, st[0] - prev, path))
+                if span >= 0.9 * SPLIT_S and not collector_gone:
+                    rate = (len(st) - 1) / (st[-1] - st[0])
+                    self.assertLess(abs(rate - hz), RATE_TOL * hz,
+                                    "%s: %.1f Hz, expected %.1f Hz (%s)" % (topic, rate, hz, path))
+                prev = st[-1]
+                if collector_gone:
+                    break
+        # No command lost over the run: the collector's 20 Hz over all its splits (receive times over 45 s:
+        # a lag of RECEIVE_LAG_S moves this by ~2 %).
+        sent = [t for _, _, after_done, stamps in splits if not after_done for t in stamps["cmd_vel"]]
+        rate = (len(sent) - 1) / (sent[-1] - sent[0])
+        self.assertLess(abs(rate - RATES["cmd_vel"]), 0.05 * RATES["cmd_vel"], "cmd_vel: %.2f Hz" % rate)
+        print("first event stamps: %s" % ", ".join("%s %.2f s" % (t, splits[0][3][t][0])
+                                                   for t in RATES if t.startswith("events/")))
 
         # Collision -> BACKING_UP -> TURNING -> DRIVING, in this order.
         states = [(t, m.state) for t, m in status]

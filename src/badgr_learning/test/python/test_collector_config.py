@@ -79,3 +79,36 @@ def test_flip_check_uses_the_profiles_imu_mounting():
     assert node_mod.tilt_of(m) is None  # below 1 m/s^2: no direction read
     node, _, _ = node_mod.split_params(_params("sim", imu={"accel_units": "g"}))
     assert node_mod.tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0)
+
+
+def test_start_gate_waits_for_the_detectors_collect_launch_loads():
+    # collect.launch's gate (record in sim) names the recorder and the detectors' manager with exactly the
+    # nodelets detectors.launch loads into it: a detector missing from the gate could start after the sim
+    # and label the first split late.
+    import roslaunch.config
+    import rospkg
+    launch = os.path.join(rospkg.RosPack().get_path("badgr"), "launch", "collect.launch")
+    node_mod = _node()
+    for detector in ("lidar", "imu", "both"):
+        cfg = roslaunch.config.load_config_default([(launch, ["detector:=" + detector])], None)
+        gate = node_mod.gate_entries(cfg.params["/collector/start_gate"].value)
+        loaded = sorted("/" + n.name for n in cfg.nodes
+                        if n.package == "nodelet" and n.args.split()[:1] == ["load"]
+                        and n.args.split()[2] == "detector_manager")
+        assert len(loaded) == (3 if detector == "both" else 2)
+        assert [e["node"] for e in gate] == ["/recorder", "/detector_manager"]
+        assert gate[0]["nodelets"] == [] and sorted(gate[1]["nodelets"]) == loaded
+    cfg = roslaunch.config.load_config_default([(launch, ["record:=false"])], None)
+    assert "/collector/start_gate" not in cfg.params
+
+
+def test_start_gate_entries_are_checked():
+    node_mod = _node()
+    assert node_mod.gate_entries([{"node": "/a"}, {"node": "/m", "nodelets": ["/n"]}]) == \
+        [{"node": "/a", "nodelets": []}, {"node": "/m", "nodelets": ["/n"]}]
+    for bad in ("/recorder", [{"node": "recorder"}], [{"nodes": "/a"}], [{"node": "/m", "nodelets": "/n"}],
+                [{"node": "/m", "nodelets": ["n"]}], ["/a"]):
+        with pytest.raises(ValueError, match="start_gate"):
+            node_mod.gate_entries(bad)
+    with pytest.raises(ValueError, match="only applies to robot 'sim'"):
+        node_mod.split_params(_params("jackal", robot="jackal", start_gate=[{"node": "/recorder"}]))
