@@ -21,6 +21,14 @@
 #       rosrun badgr_eval run experiments/candidates/offroad.yaml --out DIR --jobs 1 [--methods NAME]
 # edges_onset's last checkpoint (step 5000; the row is its best holdout step, 3000) reached the goal in 6 of its
 # first 14 episodes when the machine holding the data and records was lost; no row.
+#   edges_onset_last: all of the above collected again (collect_plan_sim, _thick, _offroad_edges), exported with the
+#          onset settings for every off-road world, the same 5000-step fine-tune, keeping the last step:
+#          echo 'keep_best: false' > LAST.yaml
+#          rosrun badgr_learning train --data DATASET_ONSET --out RUN_LAST --init $M --steps 5000 --config $C/default_model.yaml \
+#              --config $C/horizon12.yaml --config $C/mirror.yaml --config LAST.yaml
+#   more_onset_last: that dataset plus 10 more off-road worlds (collect_plan_offroad_more.yaml, onset settings), the same
+#          fine-tune into RUN_MORE
+#   BADGR_EDGES_ONSET_LAST_MODEL=RUN_LAST/model.pt BADGR_MORE_ONSET_MODEL=RUN_MORE/model.pt rosrun badgr_eval run ... --methods NAME
 name: offroad_candidates
 runs: 3
 sim_time_cap_s: 120
@@ -42,3 +50,5 @@ methods:
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
   - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
   - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}
+  - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}
+  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}

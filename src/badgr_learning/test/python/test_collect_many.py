@@ -45,6 +45,22 @@ def test_plan_errors_name_the_key(cm, tmp_path, text, needle):
     assert needle in str(e.value)
 
 
+def test_committed_plans_collect_each_world_once_and_no_evaluation_world(cm):
+    # Every collection plan of config/ loads, no world (type, seed) is collected by two plans or twice, and
+    # none is an evaluation world (the experiments use seeds >= 100) or the improve loop's (offroad_dense
+    # 9 and 10): a model must never be judged on a world it was trained on.
+    import glob
+    plans = sorted(glob.glob(os.path.join(os.path.dirname(SCRIPT), '..', 'config', 'collect_plan_*.yaml')))
+    assert len(plans) >= 4
+    seen = {}
+    for plan in plans:
+        for run in cm.load_plan(plan):
+            world = (run['world'], run['seed'])
+            assert world not in seen, '%s in %s and %s' % (world, seen[world], plan)
+            seen[world] = plan
+            assert run['seed'] < 100 and world not in {('offroad_dense', 9), ('offroad_dense', 10)}, world
+
+
 def test_recorded_time_counts_closed_bags_only(cm, tmp_path):
     import rosbag
     import rospy
