@@ -3,6 +3,7 @@ and the README's commands cannot fail on a typo; the environment variables their
 way their commands set them."""
 import glob
 import os
+import re
 
 import pytest
 
@@ -16,9 +17,10 @@ FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(E
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: os.path.relpath(p, EXP))
 def test_committed_experiment_loads(path, monkeypatch, tmp_path):
-    for var in ("BADGR_H12_MODEL", "BADGR_H16_MODEL", "BADGR_ONSET_MODEL", "BADGR_EDGES_MODEL",
-                "BADGR_EDGES_ONSET_MODEL"):
-        monkeypatch.setenv(var, X.default_model())
+    # candidate models are named by environment variables (the commands in each YAML train them)
+    with open(path) as f:
+        for var in set(re.findall(r"\$(BADGR_[A-Z0-9_]+_MODEL)", f.read())):
+            monkeypatch.setenv(var, X.default_model())
     monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
     exp = X.load(path)
     assert exp["worlds"] and exp["methods"]
