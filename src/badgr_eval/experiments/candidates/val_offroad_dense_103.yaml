@@ -23,5 +23,5 @@ methods:
   - {name: badgr_best, policy: badgr, planner: {use_best_sample: true}}
   - {name: badgr_mirror, policy: badgr}
   - {name: badgr_edges_onset, policy: badgr, model: $BADGR_EDGES_ONSET_MODEL}   # candidates/offroad.yaml's commands; 3/8, 5 collisions (records lost, not in results/)
-  - {name: badgr_edges_onset_last, policy: badgr, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands
-  - {name: badgr_more_onset, policy: badgr, model: $BADGR_MORE_ONSET_MODEL}
+  - {name: badgr_edges_onset_last, policy: badgr, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands; 1/8, 5 collisions (results/val_offroad_dense_103_recollected)
+  - {name: badgr_more_onset, policy: badgr, model: $BADGR_MORE_ONSET_MODEL}   # 4/8, 4 collisions
