@@ -88,29 +88,26 @@ class TestCollectSim(unittest.TestCase):
                 collector_topics = set() if start >= t_done else {"cmd_vel", "collector/status"}
                 for topic in set(RATES) - {"cmd_vel"} | collector_topics | {"tf_static"}:
                     self.assertIn(topic, info, "%s missing in %s" % (topic, path))
-                stamps = {topic: [] for topic in RATES}
-                for topic, msg, t in bag.read_messages(topics=list(RATES)):
-                    if topic == "cmd_vel":
-                        stamps[topic].append(t.to_sec())
-                    else:
-                        header = (msg.transforms[0] if topic == "tf" else msg).header
-                        stamps[topic].append(header.stamp.to_sec())
-                # cmd_vel only while the collector ran (the sim and the recorder may outlive it)
-                splits.append((path, end - start, end > t_done, stamps))
                 if end - start >= 0.9 * SPLIT_S and end <= t_done:
                     st_rate = info["collector/status"].message_count / (end - start)
                     self.assertTrue(STATUS_HZ[0] * 0.9 <= st_rate <= STATUS_HZ[1], st_rate)
-                for topic, msg, t in bag.read_messages(
-                        topics=["collector/status", "cmd_vel", "events/collision", "odometry/filtered"]):
-                    ts = t.to_sec()
+                stamps = {topic: [] for topic in RATES}
+                for topic, msg, t in bag.read_messages(topics=list(RATES) + ["collector/status"]):
+                    ts = t.to_sec()   # receive time: the state machine's checks below use it throughout
                     if topic == "collector/status":
                         status.append((ts, msg))
-                    elif topic == "cmd_vel":
+                        continue
+                    if topic == "cmd_vel":
                         cmds.append((ts, msg.linear.x, msg.angular.z))
-                    elif topic == "events/collision":
+                        stamps[topic].append(ts)
+                        continue
+                    if topic == "events/collision":
                         collisions.append((ts, msg.collision))
-                    else:
+                    elif topic == "odometry/filtered":
                         odom.append((ts, msg.pose.pose.position.x, msg.pose.pose.position.y))
+                    stamps[topic].append((msg.transforms[0] if topic == "tf" else msg).header.stamp.to_sec())
+                # cmd_vel only while the collector ran (the sim and the recorder may outlive it)
+                splits.append((path, end - start, end > t_done, stamps))
 
         # Every topic from the first moment: the simulator starts paused at sim time 0 until the recorder
         # and the detectors are connected to every publisher (collect.launch's start gate); the detectors
