@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Count test cases over every JUnit XML file of a test run and print "N passed, N failed".
 
+Each failed case is printed with the first lines of its failure message, so that the tail of a CI log
+(often all of it that is kept) says why a test failed, not only which.
+
 rostest writes both a rostest-*.xml (one case per <test> plus the checker's cases) and the checker's
 rosunit-*.xml; only the rosunit file is counted when both exist, so no case counts twice.
 """
@@ -14,16 +17,33 @@ def cases(path):
     try:
         root = ET.parse(path).getroot()
     except (ET.ParseError, OSError) as e:
-        yield ("%s (unreadable: %s)" % (path, e), "failed")
+        yield ("%s (unreadable: %s)" % (path, e), "failed", "")
         return
     for tc in root.iter("testcase"):
         name = "%s.%s" % (tc.get("classname", ""), tc.get("name", ""))
-        if tc.find("failure") is not None or tc.find("error") is not None:
-            yield (name, "failed")
+        bad = tc.find("failure") if tc.find("failure") is not None else tc.find("error")
+        if bad is not None:
+            yield (name, "failed", failure_text(bad))
         elif tc.find("skipped") is not None:
-            yield (name, "skipped")
+            yield (name, "skipped", "")
         else:
-            yield (name, "passed")
+            yield (name, "passed", "")
+
+
+def failure_text(element, max_lines=6, max_chars=800):
+    """The message of a <failure>/<error> element: its message attribute and the last lines of its text
+    (where a traceback ends in the assertion), at most max_lines lines and max_chars characters."""
+    parts = [element.get("message", "") or ""]
+    body = [ln for ln in (element.text or "").strip().splitlines() if ln.strip()]
+    parts += body[-max_lines:]
+    seen, lines = set(), []
+    for ln in "\n".join(parts).splitlines():
+        ln = ln.rstrip()
+        if ln and ln not in seen:
+            seen.add(ln)
+            lines.append(ln)
+    text = "\n".join(lines[-max_lines:])
+    return text if len(text) <= max_chars else text[:max_chars] + " ..."
 
 
 def main(dirs):
@@ -46,12 +66,14 @@ def main(dirs):
     counts = {"passed": 0, "failed": 0, "skipped": 0}
     failed = []
     for f in sorted(counted):
-        for name, st in cases(f):
+        for name, st, text in cases(f):
             counts[st] += 1
             if st == "failed":
-                failed.append("%s  [%s]" % (name, os.path.relpath(f)))
-    for name in failed:
+                failed.append(("%s  [%s]" % (name, os.path.relpath(f)), text))
+    for name, text in failed:
         print("FAILED: " + name)
+        for ln in text.splitlines():
+            print("    " + ln)
     line = "%d passed, %d failed" % (counts["passed"], counts["failed"])
     if counts["skipped"]:
         line += ", %d skipped" % counts["skipped"]
@@ -60,7 +82,7 @@ def main(dirs):
 
 
 def _rostest_ok(path):
-    return all(st != "failed" for _, st in cases(path))
+    return all(st != "failed" for _, st, _ in cases(path))
 
 
 if __name__ == "__main__":

@@ -51,6 +51,9 @@ lidar_rotate_in_place: true   # no sampled path free: rotate in place (the paper
                               # the swept footprint is checked first: blocked -> the other way; both -> trapped
 recovery_sweep_s: 0.5         # the swept check covers max(control period, this) of rotation at the angular limit [s]
 recovery_margin_m: 0.1        # clearance the turning footprint keeps from scan points [m] (< footprint_margin_m)
+recovery_backup_m: 0.3        # both turns blocked: back up straight at most this far, rear checked alike, then turn
+                              # again; still blocked -> trapped [m] (0 = never: the paper's rotate-only policy)
+recovery_backup_mps: 0.2      # reversing speed of that back-up [m/s]
 laser_x_m: 0.12               # laser position in base_link (sim Jackal: 0.12, 0, 0.20) [m]
 laser_y_m: 0.0
 laser_yaw_rad: 0.0

@@ -56,6 +56,10 @@ TEST(Recovery, FreePathResetsTheCount) {
 TEST(Recovery, RejectsBadSettings) {
   EXPECT_THROW(RotateInPlaceRecovery(0.0), std::invalid_argument);
   EXPECT_THROW(RotateInPlaceRecovery(1.0, -1.0), std::invalid_argument);
+  const badgr_planner::LidarModelSettings fp;
+  EXPECT_THROW(RotateInPlaceRecovery(1.0, 6.28, fp, 0.5, 0.1, 0.0), std::invalid_argument);        // speed 0
+  EXPECT_THROW(RotateInPlaceRecovery(1.0, 6.28, fp, 0.5, 0.1, 0.2, -0.1), std::invalid_argument);  // < 0 m
+  EXPECT_THROW(RotateInPlaceRecovery(1.0, 6.28, fp, 0.5, 0.1, 0.2, NAN), std::invalid_argument);
 }
 
 namespace {
@@ -131,7 +135,8 @@ TEST(RotationSweep, DefaultClearanceIsSmallerThanThePlanningMargin) {
 TEST(Recovery, BlockedTowardsTheGoalTurnsTheOtherWay) {
   // Goal on the left, the post of the previous test at the front-left: the left turn is blocked, the
   // recovery turns right instead (one reversal), at the full rate (clearance 0.2 m as in that test).
-  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
+  // max_backup_m 0: the paper's rotate-only policy (the back-up has its own tests below).
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2, 0.2, 0.0);
   const Points post{{0.2f, 0.4f}};
   ASSERT_TRUE(r.update(false, 0.5, 0.25, post));
   EXPECT_EQ(r.state(), RecoveryState::kRotating);
@@ -155,8 +160,8 @@ TEST(Recovery, BlockedTowardsTheGoalTurnsTheOtherWay) {
 
 TEST(Recovery, BlockedBothWaysAtOnceIsTrappedWithoutMoving) {
   // Wall 0.5 m ahead, clearance 0.2 m (see CornerSwingsIntoAWallAhead): neither turn is safe, so the robot
-  // never rotates.
-  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
+  // never rotates (rotate-only: max_backup_m 0).
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2, 0.2, 0.0);
   ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.5f)));
   EXPECT_EQ(r.state(), RecoveryState::kTrapped);
   EXPECT_FLOAT_EQ(r.action()(0), 0.0f);
@@ -177,7 +182,7 @@ TEST(Recovery, SweepCoversAtLeastSweepTime) {
   // 0.255 cos 0.1 + 0.215 sin 0.1 = 0.2752, 0.225 m from the wall) still traps (clearance 0.2 m).
   RotationSweep s(LidarModelSettings(), 0.2);
   EXPECT_FALSE(s.blocked(0.1, wallAhead(0.5f)));
-  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2, 0.2, 0.0);
   r.update(false, 0.3, 0.1, wallAhead(0.5f));
   EXPECT_EQ(r.state(), RecoveryState::kTrapped);
   // sweep_time 0: only the period's 0.1 rad is checked: it rotates.
@@ -185,4 +190,102 @@ TEST(Recovery, SweepCoversAtLeastSweepTime) {
   r0.update(false, 0.3, 0.1, wallAhead(0.5f));
   EXPECT_EQ(r0.state(), RecoveryState::kRotating);
   EXPECT_THROW(RotateInPlaceRecovery(1.0, 6.28, LidarModelSettings(), -1.0), std::invalid_argument);
+}
+
+namespace {
+/// A wall behind the robot at x (< 0) [m], points every 2 cm for |y| <= 1 m.
+Points wallBehind(float x) { return wallAhead(x); }
+
+Points concat(Points a, const Points& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+}  // namespace
+
+TEST(RotationSweep, ReversingTowardsAWallBehind) {
+  // Wall behind at x = -0.5: the rear (x = -0.255) is 0.245 m from it. Backing up 0.04 m leaves 0.205 m
+  // (free with the 0.2 m clearance), 0.05 m leaves 0.195 m (blocked). A wall ahead never blocks reversing
+  // (the footprint moves away from it), and 0 m is never blocked.
+  RotationSweep s(LidarModelSettings(), 0.2);
+  EXPECT_FALSE(s.blockedReversing(0.04, wallBehind(-0.5f)));
+  std::string why;
+  EXPECT_TRUE(s.blockedReversing(0.05, wallBehind(-0.5f), &why));
+  EXPECT_NE(why.find("after backing up 0.05 m"), std::string::npos) << why;
+  EXPECT_FALSE(s.blockedReversing(0.5, wallAhead(0.3f)));
+  EXPECT_FALSE(s.blockedReversing(0.0, wallBehind(-0.3f)));
+  EXPECT_THROW(s.blockedReversing(-0.1, wallBehind(-0.5f)), std::invalid_argument);
+}
+
+TEST(Recovery, BlockedBothWaysBacksUpThenTurns) {
+  // The wall 0.5 m ahead blocks both turns (clearance 0.2 m, see CornerSwingsIntoAWallAhead): the robot backs
+  // up at 0.2 m/s, 0.05 m in a 0.25 s period (its rear checked over the 0.5 s sweep time: 0.1 m, free with
+  // nothing behind). The scan then shows the wall 0.55 m ahead, where the 0.5 rad sweep comes no closer than
+  // 0.55 - 0.3269 = 0.223 m: free, so it turns towards the goal (right) and keeps what it backed up.
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);  // back-up 0.3 m at 0.2
+  ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.5f)));
+  EXPECT_EQ(r.state(), RecoveryState::kRotating);
+  EXPECT_TRUE(r.backing_up());
+  EXPECT_FLOAT_EQ(r.action()(0), -0.2f);
+  EXPECT_FLOAT_EQ(r.action()(1), 0.0f);
+  EXPECT_NEAR(r.backed_up_m(), 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(r.rotated_rad(), 0.0);
+  EXPECT_NE(r.reason().find("backing up: rotating in place is blocked both ways"), std::string::npos)
+      << r.reason();
+  ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.55f)));
+  EXPECT_FALSE(r.backing_up());
+  EXPECT_FLOAT_EQ(r.action()(0), 0.0f);
+  EXPECT_FLOAT_EQ(r.action()(1), -1.0f);
+  EXPECT_NEAR(r.rotated_rad(), 0.25, 1e-12);
+  EXPECT_NEAR(r.backed_up_m(), 0.05, 1e-12);
+  // A free path ends the recovery and clears the back-up.
+  EXPECT_FALSE(r.update(true, -0.3, 0.25, wallAhead(0.55f)));
+  EXPECT_DOUBLE_EQ(r.backed_up_m(), 0.0);
+}
+
+TEST(Recovery, BackUpIsBoundedByMaxBackup) {
+  // A scan that never changes (the wall stays 0.5 m ahead): 0.3 m / 0.05 m = 6 periods of backing up, both
+  // turns retried after each, then trapped, stopped, saying how far it backed up.
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2, 0.2, 0.3);
+  int backing = 0;
+  while (r.update(false, 0.3, 0.25, wallAhead(0.5f)) && r.state() == RecoveryState::kRotating) {
+    EXPECT_TRUE(r.backing_up());
+    ++backing;
+    ASSERT_LT(backing, 20);
+  }
+  EXPECT_EQ(backing, 6);
+  EXPECT_EQ(r.state(), RecoveryState::kTrapped);
+  EXPECT_FALSE(r.backing_up());
+  EXPECT_FLOAT_EQ(r.action()(0), 0.0f);
+  EXPECT_FLOAT_EQ(r.action()(1), 0.0f);
+  EXPECT_NEAR(r.backed_up_m(), 0.3, 1e-9);
+  EXPECT_NE(r.reason().find("after backing up 0.30 m"), std::string::npos) << r.reason();
+}
+
+TEST(Recovery, BlockedBehindTooIsTrapped) {
+  // Walls 0.5 m ahead and 0.3 m behind (the rear 0.045 m from it, already inside the clearance: backing up
+  // comes closer): no turn and no back-up is safe, so the robot never moves.
+  RotateInPlaceRecovery r(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.2);
+  ASSERT_TRUE(r.update(false, 0.3, 0.25, concat(wallAhead(0.5f), wallBehind(-0.3f))));
+  EXPECT_EQ(r.state(), RecoveryState::kTrapped);
+  EXPECT_FLOAT_EQ(r.action()(0), 0.0f);
+  EXPECT_DOUBLE_EQ(r.backed_up_m(), 0.0);
+  EXPECT_NE(r.reason().find("and so is backing up"), std::string::npos) << r.reason();
+}
+
+TEST(Recovery, TheWallStopOfTheRunnerEpisode) {
+  // Like the trapped episode in sim_wall_lidar.test's world (design.md, recovery_backup_m): the wall
+  // 0.42 m ahead, the front 0.165 m from it (inside the 0.2 m planning margin, outside the 0.1 m
+  // clearance). A 0.5 rad turn either way brings the corner to 0.2238 + 0.1031 = 0.3269 m: 0.093 m from the
+  // wall, blocked. The rotate-only policy is trapped there; with the default back-up the robot reverses
+  // 0.05 m, and from 0.47 m (0.143 m at the sweep's worst) it turns.
+  RotateInPlaceRecovery paper(1.0, 6.283185307179586, LidarModelSettings(), 0.5, 0.1, 0.2, 0.0);
+  ASSERT_TRUE(paper.update(false, -0.3, 0.25, wallAhead(0.42f)));
+  EXPECT_EQ(paper.state(), RecoveryState::kTrapped);
+  RotateInPlaceRecovery r;  // the defaults: 1 rad/s, clearance 0.1 m, back-up 0.3 m at 0.2 m/s
+  ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.42f)));
+  EXPECT_TRUE(r.backing_up());
+  EXPECT_FLOAT_EQ(r.action()(0), -0.2f);
+  ASSERT_TRUE(r.update(false, -0.3, 0.25, wallAhead(0.47f)));
+  EXPECT_FALSE(r.backing_up());
+  EXPECT_FLOAT_EQ(r.action()(1), -1.0f);
 }

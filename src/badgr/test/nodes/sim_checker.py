@@ -36,7 +36,8 @@ class SimNavigation(unittest.TestCase):
         avoid_terrain = rospy.get_param('~avoid_terrain', -1)
         max_closest = rospy.get_param('~max_closest_m') if expect == 'avoid' else None
         st = {'contact': None, 'reached': None, 'pose': None, 'min_dist': float('inf'), 'plans': 0,
-              'terrains': set()}
+              'terrains': set(), 'states': {}, 'stop_reasons': set(), 'min_rate_hz': float('inf'),
+              'max_planning_ms': 0.0}
 
         def gt(m):
             st['pose'] = (m.pose.position.x, m.pose.position.y, m.header.stamp.to_sec())
@@ -48,6 +49,12 @@ class SimNavigation(unittest.TestCase):
 
         def plan(m):
             st['plans'] += 1
+            st['states'][m.state] = st['states'].get(m.state, 0) + 1
+            if m.stop_reason:
+                st['stop_reasons'].add(m.stop_reason)
+            if st['plans'] > 8:   # the rate is measured over the last second: skip the first plans
+                st['min_rate_hz'] = min(st['min_rate_hz'], m.rate_hz)
+            st['max_planning_ms'] = max(st['max_planning_ms'], m.planning_time_ms)
             if m.goal_reached and st['reached'] is None:
                 st['reached'] = st['pose']
 
@@ -60,25 +67,31 @@ class SimNavigation(unittest.TestCase):
                 break
             time.sleep(0.1)
         rospy.loginfo('sim_checker: %r', st)
-        self.assertGreater(st['plans'], 0, 'the planner never planned')
+        # every failure message carries the episode's state, so the test's XML (and CI's log of it) says
+        # what happened: the last true pose, the plan states seen (Plan.STATE_* -> count), the lowest
+        # planner rate and the slowest planning step
+        ctx = (' [pose %s, closest %.2f m, plans %d, states %s, stop reasons %s, min rate %.2f Hz, '
+               'max planning %.0f ms]' % (st['pose'], st['min_dist'], st['plans'], st['states'], sorted(
+                   st['stop_reasons']), st['min_rate_hz'], st['max_planning_ms']))
+        self.assertGreater(st['plans'], 0, 'the planner never planned' + ctx)
         if expect == 'reach':
-            self.assertIsNotNone(st['reached'], 'goal not reached in %.0f s of sim time (closest %.2f m)'
-                                 % (timeout, st['min_dist']))
-            self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],))
+            self.assertIsNotNone(st['reached'], 'goal not reached in %.0f s of sim time' % timeout + ctx)
+            self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],) + ctx)
             x, y, _ = st['reached']
-            self.assertLess(math.hypot(x - gx, y - gy), true_radius)
+            self.assertLess(math.hypot(x - gx, y - gy), true_radius, 'goal reported at (%.2f, %.2f), true '
+                            'distance over %.1f m' % (x, y, true_radius) + ctx)
             if require_terrain >= 0:
                 self.assertIn(require_terrain, st['terrains'],
-                              'never drove over terrain %d' % require_terrain)
+                              'never drove over terrain %d' % require_terrain + ctx)
         elif expect == 'avoid':
-            self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],))
+            self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],) + ctx)
             self.assertLess(st['min_dist'], max_closest, 'came no closer than %.2f m to the goal (required < '
-                            '%.2f m)' % (st['min_dist'], max_closest))
+                            '%.2f m)' % (st['min_dist'], max_closest) + ctx)
         else:
-            self.assertIsNotNone(st['contact'], 'expected a collision (closest %.2f m)' % st['min_dist'])
-            self.assertIsNone(st['reached'])
+            self.assertIsNotNone(st['contact'], 'expected a collision' + ctx)
+            self.assertIsNone(st['reached'], ctx)
         if avoid_terrain >= 0:
-            self.assertNotIn(avoid_terrain, st['terrains'], 'drove over terrain %d' % avoid_terrain)
+            self.assertNotIn(avoid_terrain, st['terrains'], 'drove over terrain %d' % avoid_terrain + ctx)
 
 
 if __name__ == '__main__':

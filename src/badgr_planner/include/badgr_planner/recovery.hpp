@@ -3,7 +3,10 @@
  * place to look for one; after a full rotation without a free path the robot is trapped and stops.
  * Before every rotation step the footprint swept by the rotation is checked against the scan, so the
  * chassis corner never swings into what the robot stopped next to: blocked one way, it turns the other
- * way; blocked both ways, it is trapped (the paper's LIDAR policy only rotates, it never backs up).
+ * way; blocked both ways, it backs up straight (its rear checked the same way) a little at a time, up to
+ * max_backup_m, and tries the rotation again; blocked then too, it is trapped. The paper's LIDAR policy
+ * only rotates: the back-up is for the case it does not describe, a robot that stopped (coasting into its
+ * planning margin) too close to turn its corner, and max_backup_m 0 turns it off.
  */
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_RECOVERY_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_RECOVERY_HPP_
@@ -45,7 +48,20 @@ class RotationSweep {
   bool blocked(double rotation_rad, const std::vector<Eigen::Vector2f>& points,
                std::string* why = nullptr) const;
 
+  /**
+   * @brief As blocked() for driving straight back by distance_m (>= 0) from the current pose, checked at
+   * steps <= 2 cm up to and including distance_m.
+   */
+  bool blockedReversing(double distance_m, const std::vector<Eigen::Vector2f>& points,
+                        std::string* why = nullptr) const;
+
  private:
+  /// The first point the footprint at pose (x, 0, yaw(k)) for k = 1..steps comes within the margin of and
+  /// closer than now (the rule of blocked()); why names it with the motion described by what.
+  template <typename Pose>
+  bool blockedAlong(int steps, Pose pose, double reach, const std::vector<Eigen::Vector2f>& points,
+                    std::string* why) const;
+
   LidarModelSettings fp_;
   double margin_m_;
   double max_step_rad_;
@@ -61,10 +77,14 @@ class RotateInPlaceRecovery {
    *        period plus the time the chassis takes to stop turning [s]
    * @param sweep_margin_m clearance the turning footprint must keep from scan points [m]; smaller than the
    *        planning margin (0.2), which the robot is often already inside when every sample collides
+   * @param backup_speed_mps reversing speed (> 0) when the rotation is blocked both ways [m/s]
+   * @param max_backup_m the most the robot backs up in one recovery (>= 0; 0: never, the paper's policy)
+   *        [m]; each step checks max(control period, sweep_time_s) of reversing ahead
    */
   explicit RotateInPlaceRecovery(double angular_radps = 1.0, double max_rotation_rad = 6.283185307179586,
                                  const LidarModelSettings& footprint = LidarModelSettings(),
-                                 double sweep_time_s = 0.5, double sweep_margin_m = 0.1);
+                                 double sweep_time_s = 0.5, double sweep_margin_m = 0.1,
+                                 double backup_speed_mps = 0.2, double max_backup_m = 0.3);
 
   /**
    * @brief One control period.
@@ -78,28 +98,40 @@ class RotateInPlaceRecovery {
               const std::vector<Eigen::Vector2f>& scan_points);
   /// As above with no scan points (nothing blocks the rotation).
   bool update(bool path_free, double goal_bearing_rad, double period_s);
-  /// (linear m/s, angular rad/s): (0, +-angular_radps) while rotating, (0, 0) when trapped.
+  /// (linear m/s, angular rad/s): (0, +-angular_radps) while rotating, (-backup_speed_mps, 0) while backing
+  /// up, (0, 0) when trapped.
   Eigen::Vector2f action() const { return action_; }
   RecoveryState state() const { return state_; }
   /// Why the robot is trapped (empty otherwise), or why the rotation changed direction.
   const std::string& reason() const { return reason_; }
   /// Rotation commanded since the recovery started [rad].
   double rotated_rad() const { return rotated_rad_; }
-  /// Times the rotation reversed because the swept footprint was blocked (0 or 1 per recovery).
+  /// Times the rotation reversed because the swept footprint was blocked (0 or 1 per try; a back-up
+  /// starts a new try).
   int reversals() const { return reversals_; }
+  /// Distance backed up since the recovery started [m].
+  double backed_up_m() const { return backed_up_m_; }
+  /// True while the last update() backed up.
+  bool backing_up() const { return backing_up_; }
   void reset();
 
  private:
   void trap(const std::string& why);
+  /// Rotating is blocked both ways (why): back up one period if allowed and free, else trapped.
+  void backUpOrTrap(const std::string& why, double period_s, const std::vector<Eigen::Vector2f>& points);
 
   double angular_radps_;
   double max_rotation_rad_;
   double sweep_time_s_;
+  double backup_speed_mps_;
+  double max_backup_m_;
   RotationSweep sweep_;
   RecoveryState state_ = RecoveryState::kNone;
   double direction_ = 1.0;
   double rotated_rad_ = 0.0;
   int reversals_ = 0;
+  double backed_up_m_ = 0.0;
+  bool backing_up_ = false;
   std::string reason_;
   Eigen::Vector2f action_ = Eigen::Vector2f::Zero();
 };

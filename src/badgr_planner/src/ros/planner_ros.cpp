@@ -125,6 +125,11 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   s.recovery_margin_m = param(pnh, "recovery_margin_m", s.recovery_margin_m);
   require(s.recovery_margin_m >= 0.0 && std::isfinite(s.recovery_margin_m),
           "~recovery_margin_m must be >= 0");
+  s.recovery_backup_m = param(pnh, "recovery_backup_m", s.recovery_backup_m);
+  require(s.recovery_backup_m >= 0.0 && std::isfinite(s.recovery_backup_m), "~recovery_backup_m must be >= 0");
+  s.recovery_backup_mps = param(pnh, "recovery_backup_mps", s.recovery_backup_mps);
+  require(s.recovery_backup_mps > 0.0 && std::isfinite(s.recovery_backup_mps),
+          "~recovery_backup_mps must be > 0");
   try {
     s.lidar.validate();
   } catch (const std::invalid_argument& e) {
@@ -182,7 +187,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       if (s.lidar_rotate_in_place)
         recovery_.emplace(std::max(std::fabs(s.optimizer.action_low[kAngular]),
                                    std::fabs(s.optimizer.action_high[kAngular])),
-                          6.283185307179586, s.lidar, s.recovery_sweep_s, s.recovery_margin_m);
+                          6.283185307179586, s.lidar, s.recovery_sweep_s, s.recovery_margin_m,
+                          s.recovery_backup_mps, s.recovery_backup_m);
     }
     const double angular_max =
         std::max(std::fabs(s.optimizer.action_low[kAngular]), std::fabs(s.optimizer.action_high[kAngular]));
@@ -497,13 +503,19 @@ Eigen::Vector2f PlannerRos::planStep(const StepInputs& in, const GoalInRobotFram
 void PlannerRos::recover(bool free, const GoalInRobotFrame& g, Eigen::Vector2f* action,
                          badgr_msgs::Plan* plan) {
   // The paper's LIDAR policy: no sampled path is free -> rotate in place to find one (the core checks the
-  // swept footprint against the scan and turns the other way, or declares the robot trapped); after a full
-  // turn without one the robot is trapped and stops. The running plan restarts once a path is free.
+  // swept footprint against the scan and turns the other way, backs up a little when both turns are
+  // blocked, or declares the robot trapped); after a full turn without one the robot is trapped and stops.
+  // The running plan restarts once a path is free.
   const RecoveryState before = recovery_->state();
   const double rotated = recovery_->rotated_rad();
+  const double backed = recovery_->backed_up_m();
+  const bool was_backing = recovery_->backing_up();
   const int reversals = recovery_->reversals();
   if (!recovery_->update(free, g.bearing_rad, 1.0 / settings_.rate_hz, obs_.scan_points)) {
-    if (before != RecoveryState::kNone)
+    if (before != RecoveryState::kNone && backed > 0.0)
+      ROS_INFO("planner: collision-free path found after rotating %.2f rad and backing up %.2f m", rotated,
+               backed);
+    else if (before != RecoveryState::kNone)
       ROS_INFO("planner: collision-free path found after rotating %.2f rad", rotated);
     return;
   }
@@ -517,10 +529,13 @@ void PlannerRos::recover(bool free, const GoalInRobotFrame& g, Eigen::Vector2f* 
     return;
   }
   plan->state = badgr_msgs::Plan::STATE_RECOVERING;
-  if (before == RecoveryState::kNone)
+  if (before == RecoveryState::kNone && !recovery_->backing_up())
     ROS_WARN("planner: no collision-free path; rotating in place %s",
              (*action)(1) > 0.0f ? "left" : "right");
-  if (recovery_->reversals() != reversals) ROS_WARN("planner: recovery: %s", recovery_->reason().c_str());
+  if (recovery_->backing_up() && !was_backing)
+    ROS_WARN("planner: recovery: %s", recovery_->reason().c_str());
+  else if (!recovery_->backing_up() && recovery_->reversals() > reversals)
+    ROS_WARN("planner: recovery: %s", recovery_->reason().c_str());
 }
 
 }  // namespace badgr_planner
