@@ -67,7 +67,7 @@ struct PlannerRosSettings {
   bool lidar_rotate_in_place = true;  ///< LIDAR policy: rotate in place while no sampled path is free
   double recovery_sweep_s = 0.5;      ///< the swept-footprint check covers max(period, this) of rotation [s]
   double recovery_margin_m = 0.1;     ///< clearance the turning footprint must keep from scan points [m]
-  double recovery_backup_m = 0.3;     ///< rotation blocked both ways: back up at most this far (0 = never) [m]
+  double recovery_backup_m = 0.3;     ///< both turns blocked: back up at most this far (0 = never) [m]
   double recovery_backup_mps = 0.2;   ///< reversing speed of that back-up [m/s]
   LaserPose laser;
   NaivePolicy naive;

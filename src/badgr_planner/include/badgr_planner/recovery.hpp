@@ -56,8 +56,9 @@ class RotationSweep {
                         std::string* why = nullptr) const;
 
  private:
-  /// The first point the footprint at pose (x, 0, yaw(k)) for k = 1..steps comes within the margin of and
-  /// closer than now (the rule of blocked()); why names it with the motion described by what.
+  /// True if, at any pose(k, &x, &yaw) for k = 1..steps, the footprint comes within the margin of a scan
+  /// point within reach of base_link and closer to it than now (the rule of blocked()); why names the first
+  /// such point and the motion (a turn, or backing up when x != 0).
   template <typename Pose>
   bool blockedAlong(int steps, Pose pose, double reach, const std::vector<Eigen::Vector2f>& points,
                     std::string* why) const;

@@ -23,8 +23,8 @@ double RotationSweep::signedDistance(const Eigen::Vector2f& q, double yaw) const
 }
 
 template <typename Pose>
-bool RotationSweep::blockedAlong(int steps, Pose pose, double reach, const std::vector<Eigen::Vector2f>& points,
-                                 std::string* why) const {
+bool RotationSweep::blockedAlong(int steps, Pose pose, double reach,
+                                 const std::vector<Eigen::Vector2f>& points, std::string* why) const {
   for (const auto& q : points) {
     if (!std::isfinite(q.x()) || !std::isfinite(q.y()) || q.norm() > reach) continue;
     const double now = footprintSignedDistance(fp_, q, 0.0, 0.0, 0.0);

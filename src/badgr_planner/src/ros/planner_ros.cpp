@@ -126,7 +126,8 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
   require(s.recovery_margin_m >= 0.0 && std::isfinite(s.recovery_margin_m),
           "~recovery_margin_m must be >= 0");
   s.recovery_backup_m = param(pnh, "recovery_backup_m", s.recovery_backup_m);
-  require(s.recovery_backup_m >= 0.0 && std::isfinite(s.recovery_backup_m), "~recovery_backup_m must be >= 0");
+  require(s.recovery_backup_m >= 0.0 && std::isfinite(s.recovery_backup_m),
+          "~recovery_backup_m must be >= 0");
   s.recovery_backup_mps = param(pnh, "recovery_backup_mps", s.recovery_backup_mps);
   require(s.recovery_backup_mps > 0.0 && std::isfinite(s.recovery_backup_mps),
           "~recovery_backup_mps must be > 0");
