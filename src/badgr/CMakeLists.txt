@@ -21,8 +21,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/bringup.test)
   # Integration on top: the simulator's topics through sim.launch, and the closed loop (navigate.launch) of
-  # each policy in the simulator (learned/: the learned policy with badgr_planner's shipped default model;
-  # learned/not_passing/ is not registered, see its file)
+  # each policy in the simulator (learned/: the learned policy with badgr_planner's shipped default model)
   file(GLOB BADGR_SIM_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/sim_*.test
        ${CMAKE_CURRENT_SOURCE_DIR}/test/learned/*.test)
   foreach(t ${BADGR_SIM_ROSTESTS})

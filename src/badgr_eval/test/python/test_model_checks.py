@@ -58,7 +58,7 @@ def test_hard_turns_lateral_offset_within_15_percent(concrete_rows):
         # over 2 s), the 6 rad/s^2 ramp takes some off (odometry ~1.6 m), the body's sideslip more (ground
         # truth ~1.5 m)
         assert abs(true_y) > 0.6 and abs(odom_y) > abs(true_y), r
-        # the target, 15 %; the shipped model is within 3.1 % (-1 rad/s) and 1.2 % (+1 rad/s) of
+        # the target, 15 %; the shipped model is within 8.3 % (-1 rad/s) and 7.3 % (+1 rad/s) of
         # odometry at 3 s (models/default/README.md)
         assert abs(pred_y - odom_y) <= 0.15 * abs(odom_y), r
         assert abs(pred_y - true_y) <= 0.5 * abs(true_y), r
@@ -91,8 +91,8 @@ def test_a_tree_on_the_left_reads_as_one_on_the_right(model, worlds):
     # a tree 2.4 m ahead of the robot (it starts 0.4 m behind the origin) and 0.9 m to one side, on dirt (a
     # cylinder, its own mirror image, unlike a rock): the half turn toward it hits it, the half turn away is
     # free. The model of 4.0 h of data before the mirror
-    # augmentation read the turn into it as 0.61 on the left and 0.99 on the right; with it, 0.88 and 0.98
-    # (models/default/README.md, "Left and right").
+    # augmentation read the turn into it as 0.61 on the left and 0.99 on the right; the shipped model reads
+    # 0.90 and 0.83 (models/default/README.md, "Left and right").
     net, horizon = model
     into = {}
     for side in (+1, -1):
