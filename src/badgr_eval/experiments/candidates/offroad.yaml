@@ -1,7 +1,8 @@
 # Candidate models of the #14 work on the offroad experiment (experiments/offroad.yaml: same world, pairs and seeds);
-# their rows are in results/offroad and the README. The shipped default model (H 12 with mirror augmentation,
-# badgr_planner/models/default) ran as badgr_mirror before it was copied there. The candidates start from it
-# (C=$(rospack find badgr_learning)/config, M=$(rospack find badgr_planner)/models/default/model.pt):
+# their rows are in results/offroad and the README. The 64-world model (H 12 with mirror augmentation, the default
+# until commit 2d4f5ce) ran as badgr_mirror; the candidates start from it. It is no longer models/default (that
+# is more_onset now), so take it from git: git show 2d4f5ce:src/badgr_planner/models/default/model.pt > M64.pt
+# (C=$(rospack find badgr_learning)/config, M=M64.pt, BADGR_MIRROR_MODEL=M64.pt):
 #   H 16:  rosrun badgr_learning train --data DATASET --out RUN_H16 --init $M --steps 5000 --config $C/default_model.yaml \
 #              --config $C/horizon12.yaml --config $C/mirror.yaml --config $C/horizon16.yaml
 #   onset: echo -e 'bumpy_threshold_radps: 0.12\nstuck_onset_s: 0.7' > S.yaml
@@ -45,10 +46,10 @@ worlds:
       - {start: [-15.1, -0.3, -0.199], goal: [18.7, -7.1]}  # 34.5 m; line: dirt 41%, grass 19%, thick_grass 40%; obstacles on it: tree_24, rock_7, rock_14; free route 39.4 m
       - {start: [14.9, 14.3, -2.058], goal: [0.5, -12.9]}  # 30.8 m; line: dirt 43%, grass 24%, tall_grass 13%, thick_grass 19%; obstacles on it: tree_9, tree_51, tree_54; free route 33.3 m
 methods:
-  - {name: badgr_mirror, policy: badgr, rtf: 1}   # the shipped model
+  - {name: badgr_mirror, policy: badgr, rtf: 1, model: $BADGR_MIRROR_MODEL}   # the 64-world model
   - {name: badgr_mirror_h16, policy: badgr, rtf: 1, model: $BADGR_H16_MODEL}   # not shipped
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
   - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
   - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}
   - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # 6/15, 5 collisions, 4 trapped (results/offroad_recollected)
-  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # 4/15, 7 collisions, 4 trapped (results/offroad_recollected)
+  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 4/15, 7 collisions, 4 trapped (results/offroad_recollected)

@@ -1,7 +1,8 @@
 # Candidate models of the #14 work on the urban experiment (experiments/urban.yaml: same world, pairs and seeds);
-# their rows are in results/urban and the README. The shipped default model (H 12 with mirror augmentation,
-# badgr_planner/models/default) ran as badgr_mirror before it was copied there. The candidates start from it
-# (C=$(rospack find badgr_learning)/config, M=$(rospack find badgr_planner)/models/default/model.pt):
+# their rows are in results/urban and the README. The 64-world model (H 12 with mirror augmentation, the default
+# until commit 2d4f5ce) ran as badgr_mirror; the candidates start from it. It is no longer models/default (that
+# is more_onset now), so take it from git: git show 2d4f5ce:src/badgr_planner/models/default/model.pt > M64.pt
+# (C=$(rospack find badgr_learning)/config, M=M64.pt, BADGR_MIRROR_MODEL=M64.pt):
 #   H 16:  rosrun badgr_learning train --data DATASET --out RUN_H16 --init $M --steps 5000 --config $C/default_model.yaml \
 #              --config $C/horizon12.yaml --config $C/mirror.yaml --config $C/horizon16.yaml
 #   onset: echo -e 'bumpy_threshold_radps: 0.12\nstuck_onset_s: 0.7' > S.yaml
@@ -28,10 +29,10 @@ worlds:
       - {start: [11.1, -9.7, 2.554], goal: [-14.7, 7.5]}  # 31.0 m; line: concrete 40%, grass 60%; obstacles on it: building_3, bush_5, pole_10; paved route 38.9 m
       - {start: [-10.7, 7.9, -0.45], goal: [12.1, -3.1]}  # 25.3 m; line: concrete 43%, grass 57%; obstacles on it: bush_8, bush_9, pole_7; paved route 31.3 m
 methods:
-  - {name: badgr_mirror, policy: badgr, rtf: 1}   # the shipped model
-  - {name: badgr_mirror_no_bumpy, policy: badgr, rtf: 1, planner: {alpha_bumpy: 0.0}}
+  - {name: badgr_mirror, policy: badgr, rtf: 1, model: $BADGR_MIRROR_MODEL}   # the 64-world model
+  - {name: badgr_mirror_no_bumpy, policy: badgr, rtf: 1, model: $BADGR_MIRROR_MODEL, planner: {alpha_bumpy: 0.0}}
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
   - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
   - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}   # 15/15, bumpiness 0.121 +- 0.017 (records lost, not in results/urban)
   - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands; 15/15, bumpiness 0.120 +- 0.019 (results/urban_recollected)
-  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # 15/15, bumpiness 0.122 +- 0.017 (results/urban_recollected)
+  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 15/15, bumpiness 0.122 +- 0.017 (results/urban_recollected)

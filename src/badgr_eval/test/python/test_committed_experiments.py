@@ -30,10 +30,10 @@ def test_committed_experiment_loads(path, monkeypatch, tmp_path):
 
 def test_generalisation_uses_no_training_world():
     # the default model's training worlds (models/default/README.md): urban 1-40, offroad 1-6,
-    # offroad_dense 1-8, 11, 12, offroad_thick 1-8; offroad_forest is in no collection plan
+    # offroad_dense 1-8, 11-22, offroad_thick 1-18; offroad_forest is in no collection plan
     exp = X.load(os.path.join(EXP, "generalisation.yaml"))
     trained = {"urban": set(range(1, 41)), "offroad": set(range(1, 7)),
-               "offroad_dense": set(range(1, 9)) | {11, 12}, "offroad_thick": set(range(1, 9))}
+               "offroad_dense": set(range(1, 9)) | set(range(11, 23)), "offroad_thick": set(range(1, 19))}
     kinds = set()
     for w in exp["worlds"]:
         src = w["source"]
