@@ -17,6 +17,7 @@
 """
 import math
 import sys
+import threading
 import time
 import unittest
 
@@ -39,19 +40,23 @@ class SimNavigation(unittest.TestCase):
               'terrains': set(), 'states': {}, 'stop_reasons': set(), 'min_rate_hz': float('inf'),
               'max_planning_ms': 0.0}
 
+        lock = threading.Lock()   # the sets and dicts below are read (formatted) while callbacks still run
+
         def gt(m):
             st['pose'] = (m.pose.position.x, m.pose.position.y, m.header.stamp.to_sec())
             if st['reached'] is None:
-                st['terrains'].add(m.terrain)
+                with lock:
+                    st['terrains'].add(m.terrain)
             st['min_dist'] = min(st['min_dist'], math.hypot(m.pose.position.x - gx, m.pose.position.y - gy))
             if m.in_contact and st['contact'] is None:
                 st['contact'] = (m.contact_geom, m.pose.position.x, m.pose.position.y)
 
         def plan(m):
             st['plans'] += 1
-            st['states'][m.state] = st['states'].get(m.state, 0) + 1
-            if m.stop_reason:
-                st['stop_reasons'].add(m.stop_reason)
+            with lock:
+                st['states'][m.state] = st['states'].get(m.state, 0) + 1
+                if m.stop_reason:
+                    st['stop_reasons'].add(m.stop_reason)
             if st['plans'] > 8:   # the rate is measured over the last second: skip the first plans
                 st['min_rate_hz'] = min(st['min_rate_hz'], m.rate_hz)
             st['max_planning_ms'] = max(st['max_planning_ms'], m.planning_time_ms)
@@ -66,13 +71,15 @@ class SimNavigation(unittest.TestCase):
             if st['reached'] or now > timeout or (expect == 'collide' and st['contact']):
                 break
             time.sleep(0.1)
-        rospy.loginfo('sim_checker: %r', st)
+        with lock:
+            rospy.loginfo('sim_checker: %r', st)
+            states, reasons = dict(st['states']), sorted(st['stop_reasons'])
         # every failure message carries the episode's state, so the test's XML (and CI's log of it) says
         # what happened: the last true pose, the plan states seen (Plan.STATE_* -> count), the lowest
         # planner rate and the slowest planning step
         ctx = (' [pose %s, closest %.2f m, plans %d, states %s, stop reasons %s, min rate %.2f Hz, '
-               'max planning %.0f ms]' % (st['pose'], st['min_dist'], st['plans'], st['states'], sorted(
-                   st['stop_reasons']), st['min_rate_hz'], st['max_planning_ms']))
+               'max planning %.0f ms]' % (st['pose'], st['min_dist'], st['plans'], states, reasons,
+                                          st['min_rate_hz'], st['max_planning_ms']))
         self.assertGreater(st['plans'], 0, 'the planner never planned' + ctx)
         if expect == 'reach':
             self.assertIsNotNone(st['reached'], 'goal not reached in %.0f s of sim time' % timeout + ctx)
