@@ -1,7 +1,7 @@
 # One planning step of the MPPI planner: the chosen action sequence and what the model predicts for it.
 uint8 STATE_PLANNING = 0         # driving on the optimised plan
-uint8 STATE_RECOVERING = 1       # LIDAR policy: rotating in place, no collision-free sample
-uint8 STATE_TRAPPED = 2          # LIDAR policy: a full turn without a free sample; stopped
+uint8 STATE_RECOVERING = 1       # LIDAR policy: rotating in place (or backing up), no collision-free sample
+uint8 STATE_TRAPPED = 2          # LIDAR policy: a full turn without a free sample, or no safe turn or back-up; stopped
 uint8 STATE_GOAL_REACHED = 3     # within the goal radius; stopped
 uint8 STATE_STOPPED = 4          # stopped for another reason (stale input, model error, no goal): see stop_reason
 
