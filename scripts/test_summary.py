@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Count test cases over every JUnit XML file of a test run and print "N passed, N failed".
 
-Each failed case is printed with the first lines of its failure message, so that the tail of a CI log
+Each failed case is printed with the last lines of its failure message, so that the tail of a CI log
 (often all of it that is kept) says why a test failed, not only which.
 
 rostest writes both a rostest-*.xml (one case per <test> plus the checker's cases) and the checker's
@@ -33,11 +33,8 @@ def cases(path):
 def failure_text(element, max_lines=6, max_chars=800):
     """The message of a <failure>/<error> element: its message attribute and the last lines of its text
     (where a traceback ends in the assertion), at most max_lines lines and max_chars characters."""
-    parts = [element.get("message", "") or ""]
-    body = [ln for ln in (element.text or "").strip().splitlines() if ln.strip()]
-    parts += body[-max_lines:]
     seen, lines = set(), []
-    for ln in "\n".join(parts).splitlines():
+    for ln in ((element.get("message") or "") + "\n" + (element.text or "")).splitlines():
         ln = ln.rstrip()
         if ln and ln not in seen:
             seen.add(ln)
