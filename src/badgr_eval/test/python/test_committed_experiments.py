@@ -12,6 +12,7 @@ from badgr_eval import experiment as X
 EXP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments")
 FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(EXP, "horizon", "*.yaml"))
                + glob.glob(os.path.join(EXP, "candidates", "*.yaml"))
+               + glob.glob(os.path.join(EXP, "results", "*", "*.yaml"))
                + [os.path.join(EXP, "self_improvement", "offroad.yaml")])
 
 
