@@ -30,6 +30,10 @@
 #   more_onset_last: that dataset plus 10 more off-road worlds (collect_plan_offroad_more.yaml, onset settings), the same
 #          fine-tune into RUN_MORE
 #   BADGR_EDGES_ONSET_LAST_MODEL=RUN_LAST/model.pt BADGR_MORE_ONSET_MODEL=RUN_MORE/model.pt rosrun badgr_eval run ... --methods NAME
+#   more_long: RUN_MORE trained on from its step 5000 to 20000 (a copy of the run dir, same configs):
+#          cp -a RUN_MORE RUN_LONG; rosrun badgr_learning train --data DATASET_MORE --out RUN_LONG --resume --steps 20000 \
+#              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml --config LAST.yaml
+#          BADGR_MORE_LONG_MODEL=RUN_LONG/model.pt rosrun badgr_eval run ... --methods badgr_more_long
 name: offroad_candidates
 runs: 3
 sim_time_cap_s: 120
@@ -53,3 +57,4 @@ methods:
   - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}
   - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # 6/15, 5 collisions, 4 trapped (results/offroad_recollected)
   - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 4/15, 7 collisions, 4 trapped (results/offroad_recollected)
+  - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # more_onset_last trained on to 20000 steps
