@@ -18,6 +18,7 @@
   <arg name="status_rate" default="1.0" doc="collector/status rate [Hz]"/>
   <arg name="log_period" default="30.0" doc="one-line progress summary every this many wall-clock seconds"/>
   <arg name="camera_rate" default="10.0" doc="sim camera rate [Hz]"/>
+  <arg name="camera_model" default="pinhole" doc="sim camera: pinhole | fisheye (170 deg, the paper's; badgr_sim README)"/>
   <arg name="lidar_rate" default="10.0" doc="sim LIDAR rate [Hz]"/>
   <arg name="imu_rate" default="100.0" doc="sim IMU rate [Hz]"/>
   <arg name="odom_rate" default="50.0" doc="sim odometry/filtered rate [Hz]"/>
@@ -42,6 +43,7 @@
       <arg name="seed" value="$(arg seed)"/>
       <arg name="rtf" value="$(arg rtf)"/>
       <arg name="camera_rate" value="$(arg camera_rate)"/>
+      <arg name="camera_model" value="$(arg camera_model)"/>
       <arg name="lidar_rate" value="$(arg lidar_rate)"/>
       <arg name="imu_rate" value="$(arg imu_rate)"/>
       <arg name="odom_rate" value="$(arg odom_rate)"/>

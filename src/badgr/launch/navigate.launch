@@ -17,6 +17,7 @@
   <arg name="alpha_bumpy" default="1.0" doc="weight of the bumpiness reward term"/>
   <arg name="rate" default="4.0" doc="planner control rate [Hz]"/>
   <arg name="rtf" default="1.0" doc="sim: cap on the real-time factor; 0 = as fast as possible"/>
+  <arg name="camera_model" default="pinhole" doc="sim camera: pinhole | fisheye (170 deg, the paper's); the model must have been trained on the same camera"/>
   <arg name="detector" default="lidar" doc="collision detector for evaluation: lidar | imu | both"/>
   <arg name="detectors" default="true" doc="start the event detectors"/>
   <arg name="planner_config" default="$(find badgr_planner)/config/planner.yaml" doc="planner parameters (YAML)"/>
@@ -38,6 +39,7 @@
       <arg name="start_x" value="$(eval start.split(',')[0].strip() if start else '')"/>
       <arg name="start_y" value="$(eval start.split(',')[1].strip() if start else '')"/>
       <arg name="start_yaw" value="$(eval start.split(',')[2].strip() if start else '')"/>
+      <arg name="camera_model" value="$(arg camera_model)"/>
     </include>
     <include if="$(arg detectors)" file="$(find badgr_drivers)/launch/detectors.launch">
       <arg name="robot" value="sim"/>

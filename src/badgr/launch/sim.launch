@@ -14,6 +14,8 @@
   <arg name="camera_width" default="160" doc="image width [px]"/>
   <arg name="camera_height" default="120" doc="image height [px]"/>
   <arg name="camera_fovy" default="90.0" doc="vertical field of view [deg] (106 deg horizontal at 4:3)"/>
+  <arg name="camera_model" default="pinhole" doc="pinhole (camera_fovy) | fisheye: equidistant, camera_fisheye_fov across the width (the paper's robot: 170 deg); a model is trained for one of them"/>
+  <arg name="camera_fisheye_fov" default="170.0" doc="fisheye field of view across the image width [deg], in [90, 180]"/>
   <arg name="lidar_rate" default="10.0" doc="LIDAR scan rate [Hz]"/>
   <arg name="imu_rate" default="100.0" doc="IMU rate [Hz]"/>
   <arg name="odom_rate" default="50.0" doc="odometry/filtered and odom->base_link TF rate [Hz]"/>
@@ -42,6 +44,8 @@
     <arg name="camera_width" value="$(arg camera_width)"/>
     <arg name="camera_height" value="$(arg camera_height)"/>
     <arg name="camera_fovy" value="$(arg camera_fovy)"/>
+    <arg name="camera_model" value="$(arg camera_model)"/>
+    <arg name="camera_fisheye_fov" value="$(arg camera_fisheye_fov)"/>
     <arg name="lidar_rate" value="$(arg lidar_rate)"/>
     <arg name="imu_rate" value="$(arg imu_rate)"/>
     <arg name="odom_rate" value="$(arg odom_rate)"/>

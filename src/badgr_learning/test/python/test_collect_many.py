@@ -30,6 +30,10 @@ def test_plan_defaults_and_relative_world(cm, tmp_path):
                                         '  - {name: b, world: w/x.yaml, duration: 60, seed: 4, rtf: 2}\n'))
     assert runs[0]['seed'] == 0 and runs[0]['detector'] == 'lidar' and runs[0]['rtf'] == 3
     assert runs[1]['world'] == str(tmp_path / 'w' / 'x.yaml') and runs[1]['rtf'] == 2
+    assert runs[0]['camera_model'] == runs[1]['camera_model'] == 'pinhole'
+    runs = cm.load_plan(write(tmp_path, 'camera_model: fisheye\nruns:\n  - {name: a, world: urban, duration: 60}\n'
+                                        '  - {name: b, world: urban, duration: 60, camera_model: pinhole}\n'))
+    assert [r['camera_model'] for r in runs] == ['fisheye', 'pinhole']
 
 
 @pytest.mark.parametrize('text, needle', [
@@ -38,6 +42,7 @@ def test_plan_defaults_and_relative_world(cm, tmp_path):
     ('runs:\n  - {name: a, world: urban, duration: 1}\n  - {name: a, world: urban, duration: 1}\n',
      'duplicate name a'),
     ('jobs: 3\nruns: []\n', 'unknown key jobs'),
+    ('runs:\n  - {name: a, world: urban, duration: 60, camera_model: fish}\n', "camera_model 'fish'"),
 ])
 def test_plan_errors_name_the_key(cm, tmp_path, text, needle):
     with pytest.raises(SystemExit) as e:
@@ -46,7 +51,7 @@ def test_plan_errors_name_the_key(cm, tmp_path, text, needle):
 
 
 def test_committed_plans_collect_each_world_once_and_no_evaluation_world(cm):
-    # Every collection plan of config/ loads, no world (type, seed) is collected by two plans or twice, and
+    # Every collection plan of config/ loads, no world (type, seed, camera) is collected by two plans or twice, and
     # none is an evaluation world (the experiments use seeds >= 100) or the improve loop's (offroad_dense
     # 9 and 10): a model must never be judged on a world it was trained on.
     import glob
@@ -55,7 +60,7 @@ def test_committed_plans_collect_each_world_once_and_no_evaluation_world(cm):
     seen = {}
     for plan in plans:
         for run in cm.load_plan(plan):
-            world = (run['world'], run['seed'])
+            world = (run['world'], run['seed'], run['camera_model'])   # each camera collects a world once
             assert world not in seen, '%s in %s and %s' % (world, seen[world], plan)
             seen[world] = plan
             assert run['seed'] < 100 and world not in {('offroad_dense', 9), ('offroad_dense', 10)}, world

@@ -28,6 +28,7 @@ WHEEL_ARMATURE = 0.04      # motor + gearbox inertia reflected to a wheel joint 
 IMU_POS = (0.0, 0.0, 0.02)
 LASER_POS = (0.12, 0.0, 0.20)
 CAMERA_POS = (0.25, 0.0, 0.14)
+HEADLIGHT_DIFFUSE = "0.6 0.6 0.6"
 CAMERA_PITCH_DEG = 8.0     # camera looks down by this much
 
 # Terrain texture colours (RGB 0..1) and speckle amplitude, so classes look different to the camera.
@@ -97,9 +98,25 @@ def _yaw_quat(yaw):
 WHEEL_FRICTION_TIMECONST_S = 0.5
 
 
+def camera_axes():
+    """(x, y, z) axes of the MuJoCo camera "front" in the body frame: x right, y up (pitched), looking along
+    -z (forward, CAMERA_PITCH_DEG down)."""
+    pitch = math.radians(CAMERA_PITCH_DEG)
+    x = np.array([0.0, -1.0, 0.0])
+    y = np.array([math.sin(pitch), 0.0, math.cos(pitch)])
+    return x, y, np.cross(x, y)
+
+
+# Cube faces of the fisheye camera: name -> (x axis, y axis) in the axes (X, Y, Z) of camera "front", each
+# face a 90-degree square pinhole camera at the same position (front, right, left, up, down).
+FISHEYE_FACES = (("f", (1, 0, 0), (0, 1, 0)), ("r", (0, 0, 1), (0, 1, 0)), ("l", (0, 0, -1), (0, 1, 0)),
+                 ("u", (1, 0, 0), (0, 0, 1)), ("d", (1, 0, 0), (0, 0, -1)))
+
+
 def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True,
-               wheel_friction_timeconst_s=WHEEL_FRICTION_TIMECONST_S):
-    """Return (xml string, assets dict, terrain map, height array) for ``world``."""
+               wheel_friction_timeconst_s=WHEEL_FRICTION_TIMECONST_S, camera_faces=False):
+    """Return (xml string, assets dict, terrain map, height array) for ``world``. ``camera_faces`` adds the
+    fisheye camera's cube-face cameras "front_<face>" (FISHEYE_FACES) beside "front"."""
     W.validate(world)
     terrain = W.terrain_map(world)
     heights = W.heightfield(world, terrain)
@@ -126,8 +143,11 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True,
     p('  <visual><global offwidth="640" offheight="480"/>'
       '<quality shadowsize="0" numslices="10" numstacks="4" numquads="1" offsamples="0"/>'
       '<map znear="0.01" zfar="10"/>'
-      '<headlight ambient="0.45 0.45 0.45" diffuse="0.6 0.6 0.6" specular="0 0 0"/>'
-      '<rgba haze="0.7 0.8 0.9 1"/></visual>\n')
+      '<headlight ambient="0.45 0.45 0.45" diffuse="%s" specular="0 0 0"/>'
+      '<rgba haze="0.7 0.8 0.9 1"/></visual>\n'
+      # the cube faces keep one shading: the headlight (which turns with each face's camera) lights no
+      # diffuse, a lamp fixed along camera "front"'s view direction does (what the headlight does for it)
+      % ("0 0 0" if camera_faces else HEADLIGHT_DIFFUSE))
     p('  <asset>\n')
     p('    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.9 0.93 0.97" '
       'width="64" height="64"/>\n')
@@ -195,6 +215,13 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True,
         up = (math.sin(pitch), 0.0, math.cos(pitch))
         p('      <camera name="front" pos="%s" xyaxes="0 -1 0 %s" fovy="%g"/>\n'
           % (_f(CAMERA_POS), _f(up), camera_fovy_deg))
+        if camera_faces:
+            axes = np.stack(camera_axes())   # rows X, Y, Z of camera "front" in the body frame
+            for name, fx, fy in FISHEYE_FACES:
+                p('      <camera name="front_%s" pos="%s" xyaxes="%s %s" fovy="90"/>\n'
+                  % (name, _f(CAMERA_POS), _f(np.asarray(fx, float) @ axes), _f(np.asarray(fy, float) @ axes)))
+            p('      <light name="camera_lamp" directional="true" pos="%s" dir="%s" diffuse="%s" specular="0 0 0" '
+              'castshadow="false"/>\n' % (_f(CAMERA_POS), _f(-axes[2]), HEADLIGHT_DIFFUSE))
     for name, x, y in (("front_left", WHEELBASE / 2, TRACK / 2), ("front_right", WHEELBASE / 2, -TRACK / 2),
                        ("rear_left", -WHEELBASE / 2, TRACK / 2), ("rear_right", -WHEELBASE / 2, -TRACK / 2)):
         p('      <body name="wheel_%s" pos="%g %g 0">\n' % (name, x, y))

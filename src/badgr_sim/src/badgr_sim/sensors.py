@@ -231,42 +231,114 @@ class Compass:
 
 
 class Camera:
-    """The front pinhole camera, rendered offscreen on first use (obstacles, tall grass, robot, ground)."""
+    """The front camera, rendered offscreen on first use (obstacles, tall grass, robot, ground).
+
+    pinhole: camera "front" (camera_fovy_deg). fisheye: the equidistant model r = f theta (theta: angle from the
+    optical axis; f = half the width / half of camera_fisheye_fov_deg), resampled with OpenCV from five
+    90-degree cube faces ("front_<face>", model.FISHEYE_FACES) at the same pose; pixels beyond half the field
+    of view are black, as outside a lens's image circle."""
 
     def __init__(self, config, model):
         self.config = config
         self.model = model
+        self.fisheye = config.camera_model == "fisheye"
         self.renderer = None
         self._scene_option = None
         self._rgb = None
+        self._faces = None
+        self._maps = None
 
     def _ensure_renderer(self):
         if self.renderer is None:
             c = self.config
-            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, c.camera_width)
-            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, c.camera_height)
-            self.renderer = mujoco.Renderer(self.model, c.camera_height, c.camera_width)
+            if self.fisheye:
+                self._maps, size = fisheye_maps(c.camera_width, c.camera_height, c.camera_fisheye_fov_deg)
+                h = w = size
+                self._faces = np.zeros((len(M.FISHEYE_FACES), size, size, 3), np.uint8)
+            else:
+                h, w = c.camera_height, c.camera_width
+            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, w)
+            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, h)
+            self.renderer = mujoco.Renderer(self.model, h, w)
             opt = mujoco.MjvOption()
             opt.geomgroup[:] = 0
             for g in (M.GROUP_OBSTACLE, M.GROUP_TALL_GRASS, M.GROUP_ROBOT, M.GROUP_VISUAL_GROUND):
                 opt.geomgroup[g] = 1
             opt.sitegroup[:] = 0
             self._scene_option = opt
-            self._rgb = np.zeros((c.camera_height, c.camera_width, 3), np.uint8)
+            self._rgb = np.zeros((h, w, 3), np.uint8)
 
     def render(self, data):
         """uint8 [height, width, 3]."""
         self._ensure_renderer()
-        self.renderer.update_scene(data, camera="front", scene_option=self._scene_option)
-        return self.renderer.render(out=self._rgb).copy()
+        if not self.fisheye:
+            self.renderer.update_scene(data, camera="front", scene_option=self._scene_option)
+            return self.renderer.render(out=self._rgb).copy()
+        import cv2
+        for k, (name, _, _) in enumerate(M.FISHEYE_FACES):
+            self.renderer.update_scene(data, camera="front_" + name, scene_option=self._scene_option)
+            self.renderer.render(out=self._faces[k])
+        atlas = self._faces.reshape(-1, self._faces.shape[2], 3)   # faces stacked top to bottom
+        return cv2.remap(atlas, self._maps[0], self._maps[1], cv2.INTER_LINEAR,
+                         borderMode=cv2.BORDER_CONSTANT, borderValue=0)
 
     def intrinsics(self):
-        """(fx, fy, cx, cy) [px]."""
+        """(fx, fy, cx, cy) [px]; fisheye: f of r = f theta."""
         c = self.config
+        if self.fisheye:
+            f = fisheye_focal(c.camera_width, c.camera_fisheye_fov_deg)
+            return f, f, 0.5 * c.camera_width, 0.5 * c.camera_height
         fy = 0.5 * c.camera_height / math.tan(math.radians(c.camera_fovy_deg) / 2)
         return fy, fy, 0.5 * c.camera_width, 0.5 * c.camera_height
+
+    def distortion(self):
+        """(ROS CameraInfo distortion_model, D)."""
+        return ("equidistant", [0.0] * 4) if self.fisheye else ("plumb_bob", [0.0] * 5)
 
     def close(self):
         if self.renderer is not None:
             self.renderer.close()
             self.renderer = None
+
+
+def fisheye_focal(width, fov_deg):
+    """f [px] of an equidistant fisheye whose width spans fov_deg."""
+    return 0.5 * width / math.radians(0.5 * fov_deg)
+
+
+def fisheye_rays(width, height, fov_deg):
+    """Unit rays [h, w, 3] of the equidistant fisheye's pixels in the optical frame (x right, y down, z
+    forward; pixel (u, v) at (u - cx, v - cy) from the principal point, cx = width / 2 as the CameraInfo), and
+    the mask of pixels within half the field of view."""
+    f = fisheye_focal(width, fov_deg)
+    u, v = np.meshgrid(np.arange(width, dtype=np.float64) - 0.5 * width,
+                       np.arange(height, dtype=np.float64) - 0.5 * height)
+    theta = np.hypot(u, v) / f
+    phi = np.arctan2(v, u)
+    rays = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], axis=-1)
+    return rays, theta <= math.radians(0.5 * fov_deg) + 1e-9
+
+
+def fisheye_maps(width, height, fov_deg):
+    """((map_x, map_y) float32 [h, w] into the atlas of cube faces stacked top to bottom, face size [px]).
+    Pixels outside the field of view map outside the atlas (black with BORDER_CONSTANT)."""
+    f = fisheye_focal(width, fov_deg)
+    size = int(2 * math.ceil(f))          # face resolution at its centre >= the fisheye's at its centre
+    rays, inside = fisheye_rays(width, height, fov_deg)
+    d = rays * np.array([1.0, -1.0, -1.0])  # optical -> camera "front" axes (x right, y up, looking along -z)
+    best = np.full(rays.shape[:2], -np.inf)
+    mx = np.full(rays.shape[:2], -10.0)
+    my = np.full(rays.shape[:2], -10.0)
+    for k, (_, fx, fy) in enumerate(M.FISHEYE_FACES):
+        fx, fy = np.asarray(fx, float), np.asarray(fy, float)
+        fz = np.cross(fx, fy)
+        a, b, c = d @ fx, d @ fy, -(d @ fz)   # right, up, forward components in the face's camera
+        take = inside & (c > best) & (c > 1e-6)
+        cs = np.where(c > 1e-6, c, 1.0)
+        # pixel centres at integer + 0.5 in the face image (row 0 at the top), kept inside the face
+        fu = np.clip(0.5 * size * (1.0 + a / cs) - 0.5, 0.0, size - 1.0)
+        fv = np.clip(0.5 * size * (1.0 - b / cs) - 0.5, 0.0, size - 1.0)
+        mx = np.where(take, fu, mx)
+        my = np.where(take, k * size + fv, my)
+        best = np.where(take, c, best)
+    return (mx.astype(np.float32), my.astype(np.float32)), size

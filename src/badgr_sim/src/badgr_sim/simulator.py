@@ -54,7 +54,11 @@ class SimConfig:
     camera_rate_hz: float = 10.0
     camera_width: int = 160
     camera_height: int = 120
-    camera_fovy_deg: float = 90.0       # vertical; 106 deg horizontal at 4:3
+    camera_fovy_deg: float = 90.0       # pinhole: vertical; 106 deg horizontal at 4:3
+    # pinhole (camera_fovy_deg) | fisheye: equidistant (r = f theta), camera_fisheye_fov_deg across the width,
+    # black beyond it (the paper's robot carries 170-degree cameras); rendered from 5 cube faces
+    camera_model: str = "pinhole"
+    camera_fisheye_fov_deg: float = 170.0
     # LIDAR
     lidar_enabled: bool = True
     lidar_rate_hz: float = 10.0
@@ -107,6 +111,10 @@ class SimConfig:
                               % (self.camera_width, self.camera_height))
         if not (10.0 <= self.camera_fovy_deg <= 150.0):
             raise ConfigError("camera_fovy_deg %g is outside [10, 150]" % self.camera_fovy_deg)
+        if self.camera_model not in ("pinhole", "fisheye"):
+            raise ConfigError("camera_model %r is neither 'pinhole' nor 'fisheye'" % (self.camera_model,))
+        if not (90.0 <= self.camera_fisheye_fov_deg <= 180.0):
+            raise ConfigError("camera_fisheye_fov_deg %g is outside [90, 180]" % self.camera_fisheye_fov_deg)
         if not (1 <= self.lidar_beams <= 4096):
             raise ConfigError("lidar_beams %d is outside [1, 4096]" % self.lidar_beams)
         if not (0 <= self.lidar_range_min_m < self.lidar_range_max_m):
@@ -128,7 +136,8 @@ class SimConfig:
         kw = {}
         for k, v in d.items():
             t = known[k].type
-            kw[k] = (bool(v) if t in (bool, "bool") else int(v) if t in (int, "int") else float(v))
+            kw[k] = (bool(v) if t in (bool, "bool") else int(v) if t in (int, "int") else
+                     str(v) if t in (str, "str") else float(v))
         return cls(**kw).validate()
 
 
@@ -160,7 +169,7 @@ class Simulator:
         self.world = world
         self.model, self.terrain, self.heights = M.compile_model(
             world, timestep=c.timestep_s, camera_fovy_deg=c.camera_fovy_deg,
-            wheel_friction_timeconst_s=c.wheel_friction_timeconst_s)
+            wheel_friction_timeconst_s=c.wheel_friction_timeconst_s, camera_faces=c.camera_model == "fisheye")
         m = self.model
         m.actuator_forcerange[:, 0] = -c.wheel_torque_nm
         m.actuator_forcerange[:, 1] = c.wheel_torque_nm
@@ -444,8 +453,12 @@ class Simulator:
         return self.camera.render(self.data)
 
     def camera_intrinsics(self):
-        """(fx, fy, cx, cy) of the pinhole camera [px]."""
+        """(fx, fy, cx, cy) of the camera [px] (fisheye: the equidistant model's f, r = f theta)."""
         return self.camera.intrinsics()
+
+    def camera_distortion(self):
+        """(ROS distortion_model, D): ("plumb_bob", 5 zeros) or ("equidistant", 4 zeros: r = f theta)."""
+        return self.camera.distortion()
 
 
 def sensor_frames():
