@@ -31,7 +31,8 @@ def test_plan_defaults_and_relative_world(cm, tmp_path):
     assert runs[0]['seed'] == 0 and runs[0]['detector'] == 'lidar' and runs[0]['rtf'] == 3
     assert runs[1]['world'] == str(tmp_path / 'w' / 'x.yaml') and runs[1]['rtf'] == 2
     assert runs[0]['camera_model'] == runs[1]['camera_model'] == 'pinhole'
-    runs = cm.load_plan(write(tmp_path, 'camera_model: fisheye\nruns:\n  - {name: a, world: urban, duration: 60}\n'
+    runs = cm.load_plan(write(tmp_path, 'camera_model: fisheye\nruns:\n'
+                                        '  - {name: a, world: urban, duration: 60}\n'
                                         '  - {name: b, world: urban, duration: 60, camera_model: pinhole}\n'))
     assert [r['camera_model'] for r in runs] == ['fisheye', 'pinhole']
 
@@ -51,9 +52,9 @@ def test_plan_errors_name_the_key(cm, tmp_path, text, needle):
 
 
 def test_committed_plans_collect_each_world_once_and_no_evaluation_world(cm):
-    # Every collection plan of config/ loads, no world (type, seed, camera) is collected by two plans or twice, and
-    # none is an evaluation world (the experiments use seeds >= 100) or the improve loop's (offroad_dense
-    # 9 and 10): a model must never be judged on a world it was trained on.
+    # Every collection plan of config/ loads, no world (type, seed, camera) is collected by two plans or
+    # twice, and none is an evaluation world (the experiments use seeds >= 100) or the improve loop's
+    # (offroad_dense 9 and 10): a model must never be judged on a world it was trained on.
     import glob
     plans = sorted(glob.glob(os.path.join(os.path.dirname(SCRIPT), '..', 'config', 'collect_plan_*.yaml')))
     assert len(plans) >= 4

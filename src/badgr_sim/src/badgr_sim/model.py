@@ -219,8 +219,10 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True,
             axes = np.stack(camera_axes())   # rows X, Y, Z of camera "front" in the body frame
             for name, fx, fy in FISHEYE_FACES:
                 p('      <camera name="front_%s" pos="%s" xyaxes="%s %s" fovy="90"/>\n'
-                  % (name, _f(CAMERA_POS), _f(np.asarray(fx, float) @ axes), _f(np.asarray(fy, float) @ axes)))
-            p('      <light name="camera_lamp" directional="true" pos="%s" dir="%s" diffuse="%s" specular="0 0 0" '
+                  % (name, _f(CAMERA_POS), _f(np.asarray(fx, float) @ axes),
+                     _f(np.asarray(fy, float) @ axes)))
+            p('      <light name="camera_lamp" directional="true" pos="%s" dir="%s" diffuse="%s" '
+              'specular="0 0 0" '
               'castshadow="false"/>\n' % (_f(CAMERA_POS), _f(-axes[2]), HEADLIGHT_DIFFUSE))
     for name, x, y in (("front_left", WHEELBASE / 2, TRACK / 2), ("front_right", WHEELBASE / 2, -TRACK / 2),
                        ("rear_left", -WHEELBASE / 2, TRACK / 2), ("rear_right", -WHEELBASE / 2, -TRACK / 2)):

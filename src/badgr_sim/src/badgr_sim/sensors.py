@@ -233,8 +233,8 @@ class Compass:
 class Camera:
     """The front camera, rendered offscreen on first use (obstacles, tall grass, robot, ground).
 
-    pinhole: camera "front" (camera_fovy_deg). fisheye: the equidistant model r = f theta (theta: angle from the
-    optical axis; f = half the width / half of camera_fisheye_fov_deg), resampled with OpenCV from five
+    pinhole: camera "front" (camera_fovy_deg). fisheye: the equidistant model r = f theta (theta: angle from
+    the optical axis; f = half the width / half of camera_fisheye_fov_deg), resampled with OpenCV from five
     90-degree cube faces ("front_<face>", model.FISHEYE_FACES) at the same pose; pixels beyond half the field
     of view are black, as outside a lens's image circle."""
 

@@ -19,7 +19,8 @@ def red_pole_world(bearing_deg, dist_m):
     w = W.from_spec('empty', 0)
     w['terrain']['base'] = 'concrete'
     pole = {'name': 'pole', 'kind': 'pole', 'shape': 'cylinder', 'size': [TRUNK_R, 1.0],
-            'pos': [dist_m * math.cos(math.radians(bearing_deg)), dist_m * math.sin(math.radians(bearing_deg)), 1.0],
+            'pos': [dist_m * math.cos(math.radians(bearing_deg)),
+                    dist_m * math.sin(math.radians(bearing_deg)), 1.0],
             'rgba': [1.0, 0.0, 0.0, 1.0]}
     w['obstacles'].append(pole)
     W.validate(w)
