@@ -1,11 +1,11 @@
-# Off-road experiment of the paper (Sec. V-B, Fig. 7): 5 start locations x 3 runs
-# (the paper: 5 x 5; `runs: 5` gives that) for BADGR, the LIDAR policy and the naive
+# Off-road experiment of the paper (Sec. V-B, Fig. 7): 5 start locations x 5 runs
+# (the paper's 5 x 5) for BADGR, the LIDAR policy and the naive
 # policy; BADGR's time to goal against LIDAR's. World offroad_dense seed 101
-# (training worlds: offroad seeds 1-6, offroad_dense seeds 1-2).
+# (no training world uses a seed >= 100: models/default README).
 # Pairs from `rosrun badgr_eval pairs --world offroad_dense --seed 101 -n 5` (trees, rocks, thick grass and
 # tall grass across each straight line, the first 4 m ahead of each start clear). Run: rosrun badgr_eval run experiments/offroad.yaml --out DIR
 name: offroad
-runs: 3
+runs: 5
 sim_time_cap_s: 120
 rtf: 2
 detectors: true

@@ -1,10 +1,10 @@
-# Urban experiment of the paper (Sec. V-B, Table I): 5 start locations x 3 runs
-# (the paper: 5 x 5; `runs: 5` gives that) for BADGR, BADGR without the bumpiness cost,
+# Urban experiment of the paper (Sec. V-B, Table I): 5 start locations x 5 runs
+# (the paper's 5 x 5) for BADGR, BADGR without the bumpiness cost,
 # the LIDAR policy and the naive policy. World seed 101 (no training world uses a seed >= 100).
 # Pairs from `rosrun badgr_eval pairs --world urban --seed 101 -n 5` (each: a paved route and a shorter
 # straight line across grass, the first 4 m ahead of each start clear). Run: rosrun badgr_eval run experiments/urban.yaml --out DIR
 name: urban
-runs: 3
+runs: 5
 sim_time_cap_s: 120
 rtf: 2
 detectors: true

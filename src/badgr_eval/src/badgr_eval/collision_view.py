@@ -11,7 +11,6 @@ ground-truth path (points every 0.1 m of travel), so distances are in metres of 
 """
 import argparse
 import json
-import math
 import os
 import sys
 
@@ -72,8 +71,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="collisions", description=__doc__.split("\n\n")[0])
     ap.add_argument("records", nargs="+", help="episode records (DIR/records/*.json of `run`)")
     ap.add_argument("--fov-deg", default="106,170",
-                    help="horizontal fields of view [deg], comma-separated (the sim's pinhole 106, the paper's "
-                         "cameras 170)")
+                    help="horizontal fields of view [deg], comma-separated (the sim's pinhole 106, "
+                         "the paper's cameras 170)")
     ap.add_argument("--camera-x-m", type=float, default=0.25, help="camera ahead of base_link [m]")
     ap.add_argument("--json", help="also write the rows to this JSON file")
     a = ap.parse_args(argv)
@@ -96,9 +95,10 @@ def main(argv=None):
           " | ".join("in %g deg / m since" % f for f in fovs) + " |")
     print("|---|---|---|---|" + "---|" * len(fovs))
     for r in rows:
-        print("| %s | %s | %+.0f | %.0f | %s |" % (
-              r["episode"], r["geom"], r["bearing_deg"], r["edge_bearing_deg"], " | ".join("%s / %s" % ("yes" if r["in_view_%g" % f] else "no", r["m_since_in_view_%g" % f])
-                         for f in fovs)))
+        views = " | ".join("%s / %s" % ("yes" if r["in_view_%g" % f] else "no", r["m_since_in_view_%g" % f])
+                           for f in fovs)
+        print("| %s | %s | %+.0f | %.0f | %s |" % (r["episode"], r["geom"], r["bearing_deg"],
+                                                  r["edge_bearing_deg"], views))
     for f in fovs:
         n = sum(r["in_view_%g" % f] for r in rows)
         print("%d of %d collisions with the obstacle in a %g-degree view at contact" % (n, len(rows), f))
