@@ -97,8 +97,8 @@ def main(argv=None):
     for r in rows:
         views = " | ".join("%s / %s" % ("yes" if r["in_view_%g" % f] else "no", r["m_since_in_view_%g" % f])
                            for f in fovs)
-        print("| %s | %s | %+.0f | %.0f | %s |" % (r["episode"], r["geom"], r["bearing_deg"],
-                                                  r["edge_bearing_deg"], views))
+        cells = (r["episode"], r["geom"], r["bearing_deg"], r["edge_bearing_deg"], views)
+        print("| %s | %s | %+.0f | %.0f | %s |" % cells)
     for f in fovs:
         n = sum(r["in_view_%g" % f] for r in rows)
         print("%d of %d collisions with the obstacle in a %g-degree view at contact" % (n, len(rows), f))
