@@ -34,6 +34,15 @@
 #          cp -a RUN_MORE RUN_LONG; rosrun badgr_learning train --data DATASET_MORE --out RUN_LONG --resume --steps 20000 \
 #              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml --config LAST.yaml
 #          BADGR_MORE_LONG_MODEL=RUN_LONG/model.pt rosrun badgr_eval run ... --methods badgr_more_long
+#   relabel03: every off-road bag of DATASET_MORE relabelled by the IMU detector with impact_speed_drop_mps 0.3
+#          (sideswipes the 0.5 m/s default misses; doc/experiments.md), exported with the onset settings beside
+#          DATASET_MORE's urban files, the more_onset_last fine-tune from $M:
+#          printf 'imu_collision_detector:\n  impact_speed_drop_mps: 0.3\n' > I03.yaml
+#          rosrun badgr_drivers relabel bag:=COLLECT/W/B.bag out:=RELABEL/W/B.bag detector:=imu override:=I03.yaml rate:=10
+#              (every off-road bag B of every world W)
+#          rosrun badgr_learning export RELABEL/* --out DATASET_RELABEL --settings ONSET.yaml  (+ DATASET_MORE's urban files)
+#          rosrun badgr_learning train --data DATASET_RELABEL --out RUN_RELABEL --init $M --steps 5000 \
+#              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml --config LAST.yaml
 name: offroad_candidates
 runs: 3
 sim_time_cap_s: 120
@@ -58,3 +67,4 @@ methods:
   - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # 6/15, 5 collisions, 4 trapped (results/offroad_recollected)
   - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 4/15, 7 collisions, 4 trapped (results/offroad_recollected)
   - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # more_onset_last trained on to 20000 steps
+  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # off-road bags relabelled with impact_speed_drop_mps 0.3
