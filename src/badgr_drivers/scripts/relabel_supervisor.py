@@ -6,7 +6,9 @@ the recorder and the player itself (the player paused until the recorder and the
 so nothing of the bag's start is lost), warns when a detector's input is not in the bag or has no
 publisher a few seconds into playback, waits for the player and fails when it fails, waits for the last
 fresh events, stops the recorder with SIGINT so the output bag is closed and indexed, and checks it.
-A detector that refused to label (IMU gravity check) or produced no events at all is an error too.
+A detector that refused to label (IMU gravity check) or produced no events at all is an error too, and so is
+an output that lost messages of a replayed topic (a machine too busy for the playback rate: the recorder
+drops what it cannot take, and the export would then break episodes at the gaps).
 
 roslaunch 1.15 exits 0 whenever a required node ends, whatever its status; the status is also written to
 ~status_file, which `rosrun badgr_drivers relabel` turns into its exit status.
@@ -59,6 +61,21 @@ def check_bag(path):
         raise ValueError('%s: cannot read the bag (truncated or corrupt?): %s' % (name, e))
 
 
+def lost_messages(in_topics, out_counts):
+    """[(topic, recorded, in the bag)] for every replayed topic whose recording holds fewer messages than the
+    input bag. in_topics: check_bag's {'/topic': (type, count)}; out_counts: {'/topic' or 'topic': count}. The
+    old events/* (replayed as old_events/*, not recorded) and the topics the recorder excludes are skipped."""
+    import re
+    out = {'/' + t.lstrip('/'): n for t, n in out_counts.items()}
+    lost = []
+    for topic, (_, n) in sorted(in_topics.items()):
+        if topic in ('/events/collision', '/events/bumpiness') or re.fullmatch(EXCLUDE, topic):
+            continue
+        if out.get(topic, 0) < n:
+            lost.append((topic, out.get(topic, 0), n))
+    return lost
+
+
 class Supervisor:
     def __init__(self):
         self.bag = rospy.get_param('~bag', '')
@@ -77,6 +94,7 @@ class Supervisor:
         self.last_event_wall = None
         self.refusals = []
         self.procs = []
+        self.in_topics = {}
 
     # --- helpers -----------------------------------------------------------------------------------
     def warn(self, text):
@@ -137,6 +155,7 @@ class Supervisor:
             return self.finish(str(e))
         rospy.loginfo('relabel: %s: %d topics, %.1f s of record time', os.path.basename(self.bag),
                       len(topics), t1 - t0)
+        self.in_topics = topics
         inputs = self.inputs()
         for topic, users in sorted(inputs.items()):
             if topic in topics:
@@ -267,6 +286,12 @@ class Supervisor:
                 rospy.loginfo('relabel: wrote %s: %d events/collision (%d collision), %d events/bumpiness, '
                               '%d topics', out, got.get('events/collision', 0), self.collisions,
                               got.get('events/bumpiness', 0), len(got))
+                lost = lost_messages(self.in_topics, got)
+                if lost:
+                    self.errors.append(
+                        'the output lost messages of %d replayed topic(s): %s; the machine could not keep up '
+                        'with rate %g: relabel again at a lower rate' % (len(lost), ', '.join(
+                            '%s %d of %d' % (t, g, n) for t, g, n in lost), self.rate))
             except Exception as e:
                 self.errors.append('output bag %s is not readable (%s: %s)' % (out, type(e).__name__, e))
         status = 1 if self.errors else 0
