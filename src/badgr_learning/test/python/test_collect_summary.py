@@ -28,21 +28,21 @@ def gt_rows(events, t_end=20.0, dt=0.1):
 
 def test_contacts_are_matched_to_resets_by_bearing(cs):
     obstacles = {'tree_ahead': (1.0, 0.1), 'rock_side': (0.0, -0.8), 'wall_back': (-1.0, 0.0)}
-    gt = gt_rows([(2.0, 2.3, 'tree_ahead', DRIVING),      # bearing 5.7 deg, a reset 0.4 s after: labelled
-                  (6.0, 6.2, 'rock_side', DRIVING),       # bearing 90 deg, no reset: missed
+    gt = gt_rows([(2.0, 2.3, 'tree_ahead', DRIVING),      # bearing 5.7 deg, an event 0.4 s after: labelled
+                  (6.0, 6.2, 'rock_side', DRIVING),       # bearing 90 deg, no event: missed
                   (6.8, 7.0, 'rock_side', DRIVING),       # 0.8 s after the last: the same contact
                   (12.0, 12.5, 'wall_back', BACKING_UP),  # while backing up: not counted
                   (15.0, 15.1, 'pole_x', DRIVING)])       # not in the world file: "unknown", missed
-    out = cs.check_contacts(gt, reset_starts=[2.4, 12.2], obstacles=obstacles)
-    assert out['contacts_while_driving'] == 3 and out['followed_by_reset'] == 1
-    assert out['by_bearing_deg'] == {'0-20': {'contacts': 1, 'followed_by_reset': 1},
-                                     '90-180': {'contacts': 1, 'followed_by_reset': 0},
-                                     'unknown': {'contacts': 1, 'followed_by_reset': 0}}
+    out = cs.check_contacts(gt, label_onsets=[2.4, 12.2], obstacles=obstacles)
+    assert out['contacts_while_driving'] == 3 and out['labelled'] == 1
+    assert out['by_bearing_deg'] == {'0-20': {'contacts': 1, 'labelled': 1},
+                                     '90-180': {'contacts': 1, 'labelled': 0},
+                                     'unknown': {'contacts': 1, 'labelled': 0}}
 
 
-def test_a_reset_long_after_the_contact_does_not_label_it(cs):
+def test_an_event_long_after_the_contact_does_not_label_it(cs):
     gt = gt_rows([(2.0, 2.3, 'tree', DRIVING)])
-    late = cs.check_contacts(gt, reset_starts=[2.2 + 2.1], obstacles={'tree': (1.0, 0.0)})
-    early = cs.check_contacts(gt, reset_starts=[2.0 - 0.4], obstacles={'tree': (1.0, 0.0)})
-    assert late['followed_by_reset'] == 0 and early['followed_by_reset'] == 1
+    late = cs.check_contacts(gt, label_onsets=[2.2 + 2.1], obstacles={'tree': (1.0, 0.0)})
+    early = cs.check_contacts(gt, label_onsets=[2.0 - 0.4], obstacles={'tree': (1.0, 0.0)})
+    assert late['labelled'] == 0 and early['labelled'] == 1
     assert cs.check_contacts([], [], {}) is None
