@@ -37,4 +37,4 @@ methods:
   - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands; 15/15, bumpiness 0.120 +- 0.019 (results/urban_recollected)
   - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 15/15, bumpiness 0.122 +- 0.017 (results/urban_recollected)
   - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # candidates/offroad.yaml's commands
-  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # candidates/offroad.yaml's commands
+  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # candidates/offroad.yaml's commands; 14/15, 1 collision (results/urban_relabel03)
