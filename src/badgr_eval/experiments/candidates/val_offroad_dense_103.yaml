@@ -25,5 +25,5 @@ methods:
   - {name: badgr_edges_onset, policy: badgr, model: $BADGR_EDGES_ONSET_MODEL}   # candidates/offroad.yaml's commands; 3/8, 5 collisions (records lost, not in results/)
   - {name: badgr_edges_onset_last, policy: badgr, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands; 1/8, 5 collisions (results/val_offroad_dense_103_recollected)
   - {name: badgr_more_onset, policy: badgr, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7; 4/8, 4 collisions
-  - {name: badgr_more_long, policy: badgr, model: $BADGR_MORE_LONG_MODEL}   # candidates/offroad.yaml's commands; 4/8, 3 collisions, 1 trapped (not committed)
+  - {name: badgr_more_long, policy: badgr, model: $BADGR_MORE_LONG_MODEL}   # candidates/offroad.yaml's commands; 4/8, 3 collisions, 1 trapped (results/val_offroad_dense_103_more_long)
   - {name: badgr_relabel03, policy: badgr, model: $BADGR_RELABEL03_MODEL}   # candidates/offroad.yaml's commands; 3/8, 5 collisions (results/val_offroad_dense_103_relabel03)
