@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark of the simulated Jackal (badgr_sim): real-time factor with every sensor at its default rate,
-plus physics, camera and LIDAR rates on their own. Prints one JSON object as its last line.
+plus physics, camera (pinhole and fisheye) and LIDAR rates on their own. Prints one JSON object as its last
+line.
 
 The library loop drives a collector-like random walk (new command every 0.25 s) with the camera
 (160x120 at 10 Hz), LIDAR (360 beams at 10 Hz), IMU (100 Hz), odometry and ground truth (50 Hz), GPS and
@@ -80,7 +81,15 @@ def component_rates(world):
         sim.scan()
     lidar = n / (time.perf_counter() - t0)
     sim.close()
-    return physics, camera, lidar
+    fish = Simulator(world, SimConfig(camera_model="fisheye"))   # 5 cube faces and a remap per frame
+    fish.render()
+    n = 100
+    t0 = time.perf_counter()
+    for _ in range(n):
+        fish.render()
+    fisheye = n / (time.perf_counter() - t0)
+    fish.close()
+    return physics, camera, lidar, fisheye
 
 
 def node_rtf(world_name, seconds):
@@ -131,7 +140,7 @@ def main():
     world = W.generate(args.world, 0)
     rtf, rtf_cpu = library_rtf(world, args.seconds)
     offroad, offroad_cpu = library_rtf(W.generate("offroad", 0), args.seconds)
-    physics, camera, lidar = component_rates(world)
+    physics, camera, lidar, fisheye = component_rates(world)
     result = {"world": args.world, "real_time_factor": round(rtf, 2),
               "real_time_factor_offroad": round(offroad, 2),
               # sim seconds per CPU second of this process: the wall-clock factor on an otherwise idle core
@@ -139,7 +148,8 @@ def main():
               "cpu_real_time_factor_offroad": round(offroad_cpu, 2),
               "load_average_1min": round(os.getloadavg()[0], 2),
               "physics_steps_per_s": round(physics), "physics_real_time_factor": round(physics * 0.005, 1),
-              "camera_fps": round(camera, 1), "lidar_scans_per_s": round(lidar, 1),
+              "camera_fps": round(camera, 1), "camera_fisheye_fps": round(fisheye, 1),
+              "lidar_scans_per_s": round(lidar, 1),
               "camera": "160x120", "lidar_beams": 360, "sim_seconds": args.seconds,
               "machine": "%s %s, %d cores" % (platform.machine(), platform.system(), os.cpu_count())}
     if args.node:
