@@ -60,34 +60,26 @@ def library_rtf(world, seconds, **cfg):
     return seconds / wall, seconds / cpu
 
 
+def per_second(fn, n):
+    """Calls of fn per wall second over n calls."""
+    t0 = time.perf_counter()
+    for _ in range(n):
+        fn()
+    return n / (time.perf_counter() - t0)
+
+
 def component_rates(world):
     sim = Simulator(world, SimConfig())
     m, d = sim.model, sim.data
     d.ctrl[:] = 1.0 / 0.098
-    n = 4000
-    t0 = time.perf_counter()
-    for _ in range(n):
-        mujoco.mj_step(m, d)
-    physics = n / (time.perf_counter() - t0)
-    sim.render()
-    n = 100
-    t0 = time.perf_counter()
-    for _ in range(n):
-        sim.render()
-    camera = n / (time.perf_counter() - t0)
-    n = 500
-    t0 = time.perf_counter()
-    for _ in range(n):
-        sim.scan()
-    lidar = n / (time.perf_counter() - t0)
+    physics = per_second(lambda: mujoco.mj_step(m, d), 4000)
+    sim.render()   # the renderer is made on the first frame
+    camera = per_second(sim.render, 100)
+    lidar = per_second(sim.scan, 500)
     sim.close()
     fish = Simulator(world, SimConfig(camera_model="fisheye"))   # 5 cube faces and a remap per frame
     fish.render()
-    n = 100
-    t0 = time.perf_counter()
-    for _ in range(n):
-        fish.render()
-    fisheye = n / (time.perf_counter() - t0)
+    fisheye = per_second(fish.render, 100)
     fish.close()
     return physics, camera, lidar, fisheye
 

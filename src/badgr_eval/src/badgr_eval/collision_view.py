@@ -23,8 +23,9 @@ def _wrap_deg(a):
 
 
 def edge_bearings_deg(path, obstacle, camera_x_m):
-    """Per path point: the unsigned bearing [deg] of the obstacle's nearest edge from the camera (0 when the
-    camera is inside its radius). path [N, 2] (N >= 2), heading from consecutive points."""
+    """Per path point: (the unsigned bearing [deg] of the obstacle's nearest edge from the camera, 0 when the
+    camera is inside its radius; the signed bearing of its axis [deg], + left). path [N, 2] (N >= 2), heading
+    from consecutive points."""
     p = np.asarray(path, float)
     d = np.gradient(p, axis=0)
     heading = np.arctan2(d[:, 1], d[:, 0])
@@ -34,10 +35,9 @@ def edge_bearings_deg(path, obstacle, camera_x_m):
     radius = float(max(size[:2])) if obstacle.get("shape") != "cylinder" else float(size[0])
     rel = np.array([ox, oy]) - cam
     dist = np.hypot(rel[:, 0], rel[:, 1])
-    axis = np.abs(_wrap_deg(np.degrees(np.arctan2(rel[:, 1], rel[:, 0]) - heading)))
-    half = np.degrees(np.arcsin(np.clip(radius / np.maximum(dist, 1e-9), 0.0, 1.0)))
     signed = _wrap_deg(np.degrees(np.arctan2(rel[:, 1], rel[:, 0]) - heading))
-    return np.maximum(axis - half, 0.0), signed
+    half = np.degrees(np.arcsin(np.clip(radius / np.maximum(dist, 1e-9), 0.0, 1.0)))
+    return np.maximum(np.abs(signed) - half, 0.0), signed
 
 
 def analyse(record, world, fovs_deg, camera_x_m=0.25, step_m=0.1):

@@ -210,13 +210,10 @@ def build_mjcf(world, timestep=0.005, camera_fovy_deg=90.0, with_camera=True,
     p('      <site name="laser" pos="%s"/>\n' % _f(LASER_POS))
     if with_camera:
         # MuJoCo cameras look along their -z with +y up: rotate so it looks along +x, pitched down.
-        pitch = math.radians(CAMERA_PITCH_DEG)
-        # camera axes in the body frame: x_cam = -y_body, y_cam = up tilted, z_cam = -forward tilted
-        up = (math.sin(pitch), 0.0, math.cos(pitch))
-        p('      <camera name="front" pos="%s" xyaxes="0 -1 0 %s" fovy="%g"/>\n'
-          % (_f(CAMERA_POS), _f(up), camera_fovy_deg))
+        axes = np.stack(camera_axes())   # rows X, Y, Z of camera "front" in the body frame
+        p('      <camera name="front" pos="%s" xyaxes="%s %s" fovy="%g"/>\n'
+          % (_f(CAMERA_POS), _f(axes[0]), _f(axes[1]), camera_fovy_deg))
         if camera_faces:
-            axes = np.stack(camera_axes())   # rows X, Y, Z of camera "front" in the body frame
             for name, fx, fy in FISHEYE_FACES:
                 p('      <camera name="front_%s" pos="%s" xyaxes="%s %s" fovy="90"/>\n'
                   % (name, _f(CAMERA_POS), _f(np.asarray(fx, float) @ axes),
