@@ -13,7 +13,7 @@ imu_collision_detector:
   min_cmd_speed_mps: 0.2
   cmd_timeout_s: 1.0
   impact_window_s: 0.1
-  impact_speed_drop_mps: 0.5
+  impact_speed_drop_mps: 0.3
   impact_hold_s: 1.0
   quiet_window_s: 0.5
   quiet_gyro_radps: 0.0

@@ -79,13 +79,13 @@ TEST(ImuCollision, FortyFiveDegreeSlopeIsNotAFlip) {
 TEST(ImuCollision, ImpactWhileDrivingForward) {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
-  // One sample of -25 m/s^2 along x: speed lost = 25 / 64 = 0.39 m/s < 0.5 within the 0.1 s window.
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-25.0, 0, kG));
+  // One sample of -15 m/s^2 along x: speed lost = 15 / 64 = 0.23 m/s < 0.3 within the 0.1 s window.
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-15.0, 0, kG));
   EXPECT_FALSE(f.det.result().impact);
-  EXPECT_NEAR(f.det.result().speed_drop_mps, 25.0 / 64.0, 1e-9);
+  EXPECT_NEAR(f.det.result().speed_drop_mps, 15.0 / 64.0, 1e-9);
   f.drive(64, 1.0, 1.0, 0.02);
   // One sample of -40 m/s^2 (the gravity estimate before it is exactly g, so the gravity-free x is -40):
-  // 40 / 64 = 0.625 m/s lost > 0.5.
+  // 40 / 64 = 0.625 m/s lost > 0.3.
   f.drive(1, 1.0, 1.0, 0.02, Vector3d(-40.0, 0, kG));
   const double t_impact = f.t;
   auto r = f.det.result();
@@ -94,7 +94,7 @@ TEST(ImuCollision, ImpactWhileDrivingForward) {
   EXPECT_EQ(r.kind, ImuEventKind::IMPACT);
   EXPECT_NEAR(r.speed_drop_mps, 0.625, 1e-9);
   EXPECT_NEAR(r.linear_accel_mps2, 40.0, 1e-9);  // peak gravity-free |a|
-  // The drop stays above 0.5 while the spike is inside the 0.1 s window: the gravity estimate now holds
+  // The drop stays above 0.3 while the spike is inside the 0.1 s window: the gravity estimate now holds
   // -40/31, so each later sample adds +40/31/64 = 0.0202 m/s back: 0.625, 0.605, ..., 0.504 at 6/64 s; at
   // 7/64 s the spike has left the window. Held impact_hold_s = 1 s after the last of them: on at
   // 69/64 = 1.078 s <= 6/64 + 1 = 1.094 s, off at 71/64 = 1.109 s.
@@ -137,13 +137,15 @@ TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating) {
 TEST(ImuCollision, ImpactIntegratesOverTheWindow) {
   Feed f;
   f.drive(64, 1.0, 1.0, 0.02);
-  // Four samples of -10 m/s^2 in a row. The gravity estimate (mean of the 31 samples of the 0.5 s before)
-  // follows them: gravity-free x = -10, -10 + 10/31, -10 + 20/31, -10 + 30/31; summed times 1/64 s:
-  // (10 + 9.677 + 9.355 + 9.032) / 64 = 0.595 m/s > 0.5 (after three samples only 0.453).
-  f.drive(4, 1.0, 1.0, 0.02, Vector3d(-10.0, 0, kG));
+  // Four samples of -6 m/s^2 in a row. The gravity estimate (mean of the 31 samples of the 0.5 s before)
+  // follows them: gravity-free x = -6, -6 + 6/31, -6 + 12/31, -6 + 18/31; summed times 1/64 s:
+  // (6 + 5.806 + 5.613 + 5.419) / 64 = 0.357 m/s > 0.3 (after three samples only 0.272).
+  f.drive(3, 1.0, 1.0, 0.02, Vector3d(-6.0, 0, kG));
+  EXPECT_FALSE(f.det.result().impact);
+  EXPECT_NEAR(f.det.result().speed_drop_mps, (18.0 - 18.0 / 31.0) / 64.0, 1e-9);
+  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-6.0, 0, kG));
   EXPECT_TRUE(f.det.result().impact);
-  EXPECT_GT(f.det.result().speed_drop_mps, 0.59);
-  EXPECT_LT(f.det.result().speed_drop_mps, 0.60);
+  EXPECT_NEAR(f.det.result().speed_drop_mps, (24.0 - 36.0 / 31.0) / 64.0, 1e-9);
 }
 
 TEST(ImuCollision, QuietAfterMovingIsStuck) {

@@ -25,7 +25,7 @@ struct ImuCollisionConfig {
   double cmd_timeout_s = 1.0;      ///< a command older than this counts as zero (cmd_vel has no stamp)
   // Impact: a sudden drop of the body's speed along the commanded direction, from the accelerometer.
   double impact_window_s = 0.1;        ///< window over which the gravity-free x acceleration is integrated
-  double impact_speed_drop_mps = 0.5;  ///< speed lost within the window that counts as an impact (0: off)
+  double impact_speed_drop_mps = 0.3;  ///< speed lost within the window that counts as an impact (0: off)
   double impact_hold_s = 1.0;          ///< impact reported this long, or while stuck, whichever is longer
   // Stuck from the IMU: commanded to move, but angular velocity and linear acceleration have dropped.
   double quiet_window_s = 0.5;      ///< window over which the IMU must stay quiet
