@@ -27,3 +27,6 @@ methods:
   - {name: badgr_more_onset, policy: badgr, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7; 4/8, 4 collisions
   - {name: badgr_more_long, policy: badgr, model: $BADGR_MORE_LONG_MODEL}   # candidates/offroad.yaml's commands; 4/8, 3 collisions, 1 trapped (results/val_offroad_dense_103_more_long)
   - {name: badgr_relabel03, policy: badgr, model: $BADGR_RELABEL03_MODEL}   # candidates/offroad.yaml's commands; 3/8, 5 collisions (results/val_offroad_dense_103_relabel03)
+  - {name: badgr_relabel03_s1, policy: badgr, model: $BADGR_RELABEL03_S1_MODEL}   # relabel03's recipe, training seed 1 (SEED1.yaml: 'seed: 1')
+  - {name: badgr_relabel03_s2, policy: badgr, model: $BADGR_RELABEL03_S2_MODEL}   # relabel03's recipe, training seed 2
+  - {name: badgr_relabel03_apos05, policy: badgr, model: $BADGR_RELABEL03_MODEL, planner: {alpha_pos: 0.5}}   # relabel03, the goal weight halved

@@ -4,7 +4,10 @@ same moving state, the predicted end point's lateral offset is within 15 % (the 
 robot's odometry measured (the source of the position labels; the ground truth differs by the sideslip
 odometry cannot see, about 10-20 % at 1 rad/s, and is checked more loosely), turns in open space are not
 predicted as collisions, bumpiness follows the terrain, not the turn, and a tree reads the same on the
-left as on the right."""
+left as on the right.
+
+A candidate model is checked the same way before it is shipped: BADGR_CHECK_MODEL=RUN/model.pt pytest
+test_model_checks.py (the default: models/default/model.pt of badgr_planner)."""
 
 import os
 
@@ -24,7 +27,8 @@ COMMANDS = [(0.8, -1.0), (0.8, -0.5), (0.8, 0.0), (0.8, 0.5), (0.8, 1.0)]
 @pytest.fixture(scope='module')
 def model():
     from badgr_learning.model import load_for_inference, model_horizon
-    path = os.path.join(rospkg.RosPack().get_path('badgr_planner'), 'models', 'default', 'model.pt')
+    path = os.environ.get('BADGR_CHECK_MODEL') or os.path.join(
+        rospkg.RosPack().get_path('badgr_planner'), 'models', 'default', 'model.pt')
     torch.set_num_threads(1)
     return load_for_inference(path), model_horizon(path)
 
