@@ -15,6 +15,7 @@ gamma: 50.0                   # sharpness of the reward-weighted update, (0, 1e6
 horizon_reduction: mean       # cost over the horizon: mean (released code, with gamma 50) | sum (the paper's eq.)
 filter_init: zero             # a~_{-1}: zero (the paper; centre of the range) | previous (released code: a^_0)
 use_best_sample: false        # false: the paper's reward-weighted mean; true: execute the best sample (see README)
+constant_samples: 0           # K of the N samples held constant over the horizon, evenly over the limits (not in the paper; README)
 linear_min_mps: 0.75          # action limits; must equal the model's [m/s]
 linear_max_mps: 1.25
 angular_min_radps: -1.0       # [rad/s]

@@ -27,6 +27,7 @@ TEST(OptimizerSettings, DefaultsArePapers) {
   EXPECT_FALSE(s.planned[bp::kLinear]);
   EXPECT_TRUE(s.planned[bp::kAngular]);
   EXPECT_DOUBLE_EQ(s.fixed_action[bp::kLinear], 0.8);
+  EXPECT_EQ(s.constant_samples, 0);  // the paper: every sample drawn around the running estimate
   EXPECT_NO_THROW(s.validate());
 }
 
@@ -372,4 +373,70 @@ TEST(Optimizer, UseBestSampleTakesTheArgmax) {
   r << std::log(3.0f), 0.0f;
   EXPECT_EQ(opt.update(a, r), 0);
   EXPECT_FLOAT_EQ(opt.mean()(0, 1), 1.0f);
+}
+
+TEST(Optimizer, ConstantSamplesSpanTheYawRangeAndLeaveTheOthers) {
+  auto s = small(8, 3);
+  bp::Optimizer plain(s);
+  s.constant_samples = 5;
+  bp::Optimizer with(s);
+  bp::RowMatrixXf eps;
+  plain.drawNoise(eps);
+  bp::ActionBatch a0, a1;
+  plain.sample(eps, a0);
+  with.sample(eps, a1);
+  // rows 0-2: the same draws as without; rows 3-7: -1, -0.5, 0, 0.5, 1 rad/s at every step, 0.8 m/s fixed
+  EXPECT_TRUE(a1.topRows(3).isApprox(a0.topRows(3), 0.0f));
+  const float w[5] = {-1.0f, -0.5f, 0.0f, 0.5f, 1.0f};
+  for (int k = 0; k < 5; ++k)
+    for (int h = 0; h < 3; ++h) {
+      EXPECT_FLOAT_EQ(a1(3 + k, 2 * h + bp::kAngular), w[k]);
+      EXPECT_FLOAT_EQ(a1(3 + k, 2 * h + bp::kLinear), 0.8f);
+    }
+  // both dims planned: the yaw rate still sweeps, the linear velocity sits at the centre of its range
+  s.planned = {{true, true}};
+  s.constant_samples = 1;
+  bp::Optimizer both(s);
+  both.drawNoise(eps);
+  both.sample(eps, a1);
+  EXPECT_FLOAT_EQ(a1(7, bp::kLinear), 1.0f);   // (0.75 + 1.25) / 2
+  EXPECT_FLOAT_EQ(a1(7, bp::kAngular), 0.0f);  // one constant sample: the centre
+  s.constant_samples = 9;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s.constant_samples = -1;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+}
+
+TEST(Optimizer, ConstantSamplesFindTheTurnTheNoiseMisses) {
+  // The running estimate turns hard left (+1 rad/s), the reward wants hard right: -sum_h (w_h + 1)^2. With
+  // sigma 0.05 the 64 noisy samples stay within ~0.15 rad/s of +1 (clipped at 1): best reward about
+  // -3 * 1.85^2 = -10.3. The constant -1 rad/s sample scores 0, so with gamma 20 it takes all the weight:
+  // the next best, the constant -0.5 rad/s (-3 * 0.25 = -0.75), weighs exp(20 * -0.75) = 3e-7 beside it.
+  auto s = small(64, 3);
+  s.sigma = 0.05;
+  s.gamma = 20.0;
+  s.filter_init = bp::FilterInit::kPrevious;
+  for (int k : {0, 5}) {
+    s.constant_samples = k;
+    bp::Optimizer opt(s);
+    bp::ActionSequence m(3, 2);
+    m << 0.8, 1.0, 0.8, 1.0, 0.8, 1.0;
+    opt.setMean(m);
+    bp::RowMatrixXf eps;
+    opt.drawNoise(eps);
+    bp::ActionBatch a;
+    opt.sample(eps, a);
+    Eigen::VectorXf r(64);
+    for (int n = 0; n < 64; ++n) {
+      r(n) = 0.0f;
+      for (int h = 0; h < 3; ++h) r(n) -= (a(n, 2 * h + 1) + 1.0f) * (a(n, 2 * h + 1) + 1.0f);
+    }
+    const int best = opt.update(a, r);
+    if (k == 0) {
+      EXPECT_GT(opt.mean()(0, 1), 0.7f);
+    } else {
+      EXPECT_EQ(best, 64 - 5);  // the first constant sample: -1 rad/s
+      EXPECT_NEAR(opt.mean()(0, 1), -1.0f, 1e-4f);
+    }
+  }
 }

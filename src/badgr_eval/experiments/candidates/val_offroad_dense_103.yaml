@@ -30,3 +30,7 @@ methods:
   - {name: badgr_relabel03_s1, policy: badgr, model: $BADGR_RELABEL03_S1_MODEL}   # relabel03's recipe, training seed 1 (SEED1.yaml: 'seed: 1')
   - {name: badgr_relabel03_s2, policy: badgr, model: $BADGR_RELABEL03_S2_MODEL}   # relabel03's recipe, training seed 2
   - {name: badgr_relabel03_apos05, policy: badgr, model: $BADGR_RELABEL03_MODEL, planner: {alpha_pos: 0.5}}   # relabel03, the goal weight halved
+  - {name: badgr_relabel03_best, policy: badgr, model: $BADGR_RELABEL03_MODEL, planner: {use_best_sample: true}}   # relabel03, executing the best sample
+  - {name: badgr_relabel03_const, policy: badgr, model: $BADGR_RELABEL03_MODEL, planner: {constant_samples: 41}}   # relabel03, 41 of the 4096 samples constant yaw rates (badgr_planner README)
+  - {name: badgr_const, policy: badgr, planner: {constant_samples: 41}}   # the shipped model, 41 constant samples
+  - {name: badgr_relabel03_s2_const, policy: badgr, model: $BADGR_RELABEL03_S2_MODEL, planner: {constant_samples: 41}}   # seed 2, 41 constant samples

@@ -58,6 +58,13 @@ struct OptimizerSettings {
   /// the single best sample; the weighted mean of collision-free samples that pass an obstacle on both
   /// sides can itself collide (see README), the best sample cannot (under the model).
   bool use_best_sample = false;
+  /// K (not in the paper; 0 = the paper): the last K of the N samples are replaced by constant sequences,
+  /// the yaw rate held for the whole horizon at K values evenly spaced over its limits (low to high; one:
+  /// the centre; the linear range instead when only it is planned), a planned linear velocity beside it at
+  /// the centre of its range, unplanned dims at their fixed value. The noise around the running estimate
+  /// rarely holds a hard turn for the whole horizon, so a plan that is stuck heading into an obstacle can
+  /// miss the turn away that the model scores better (README, "Constant samples").
+  int constant_samples = 0;
 
   /// Throws std::invalid_argument with a message naming the bad setting.
   void validate() const;

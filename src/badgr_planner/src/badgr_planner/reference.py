@@ -26,7 +26,7 @@ class ReferencePlanner:
                  action_low=(0.75, -1.0), action_high=(1.25, 1.0), planned=(False, True),
                  fixed_action=(0.8, 0.0), filter_init='zero', alpha_pos=1.0, alpha_bumpy=1.0,
                  action_magnitude_weight=0.0, action_smoothness_weight=0.0, horizon_reduction='mean', dt=0.25,
-                 seed=0):
+                 seed=0, constant_samples=0):
         if not 0.0 <= beta <= 1.0:
             raise ValueError('beta must be in [0, 1]')
         if not (math.isfinite(gamma) and 0.0 < gamma <= MAX_GAMMA):
@@ -39,6 +39,9 @@ class ReferencePlanner:
             raise ValueError('at least one action dimension must be planned')
         if not (math.isfinite(dt) and dt > 0.0):
             raise ValueError('dt must be finite and > 0')
+        if not 0 <= int(constant_samples) <= int(num_samples):
+            raise ValueError('constant_samples must be in [0, num_samples]')
+        self.constant_samples = int(constant_samples)
         self.model = model
         self.dt = float(dt)
         self.shift_steps = 1.0
@@ -99,7 +102,21 @@ class ReferencePlanner:
             prev = cur
         a = torch.stack(out, dim=1)
         a = torch.maximum(torch.minimum(a, self.high), self.low)
-        return torch.where(self.planned, a, self.fixed)
+        a = torch.where(self.planned, a, self.fixed)
+        K = self.constant_samples
+        if K:
+            # the last K: constant over the horizon, the yaw rate (the linear velocity when only it is
+            # planned) evenly over its limits, a planned linear velocity beside it at its centre
+            swept = 1 if bool(self.planned[1]) else 0
+            f = (torch.full((1,), 0.5, dtype=torch.float64) if K == 1
+                 else torch.arange(K, dtype=torch.float64) / (K - 1))
+            lo, hi = self.low[swept].double(), self.high[swept].double()
+            const = (0.5 * (self.low + self.high)).expand(K, 2).clone()
+            const[:, swept] = (lo + f * (hi - lo)).float()
+            const = torch.where(self.planned, const, self.fixed)
+            a = a.clone()
+            a[self.N - K:] = const[:, None, :].expand(K, self.H, 2)
+        return a
 
     def reward(self, coll, bump, pos, actions, goal):
         """The paper's reward per sequence [N]; goal (x, y) in the robot frame."""

@@ -26,6 +26,8 @@ void OptimizerSettings::validate() const {
           << action_low[d] << ", " << action_high[d] << "]; ";
   }
   if (!planned[0] && !planned[1]) err << "at least one action dimension must be planned; ";
+  if (constant_samples < 0 || constant_samples > num_samples)
+    err << "constant_samples must be in [0, num_samples] (got " << constant_samples << "); ";
   const std::string msg = err.str();
   if (!msg.empty()) throw std::invalid_argument("invalid optimizer settings: " + msg);
 }
@@ -152,6 +154,22 @@ void Optimizer::sample(const RowMatrixXf& eps, ActionBatch& actions) const {
       Eigen::ArrayXf cur = beta * (shifted(h, d) + scale * eps.col(c).array()) + (1.0f - beta) * prev;
       actions.col(c) = cur.max(lo).min(hi).matrix();
       prev.swap(cur);
+    }
+  }
+  // The last K samples: constant sequences spanning the yaw-rate range (the linear range when only it is
+  // planned); a planned linear dim beside a planned yaw rate is held at its centre, unplanned dims keep
+  // their fixed value from above.
+  const int K = settings_.constant_samples;
+  const int swept = settings_.planned[kAngular] ? kAngular : kLinear;
+  for (int k = 0; k < K; ++k) {
+    const int n = N - K + k;
+    const double f = K == 1 ? 0.5 : static_cast<double>(k) / (K - 1);
+    for (int d = 0; d < kActionDim; ++d) {
+      if (!settings_.planned[d]) continue;
+      const double g = d == swept ? f : 0.5;
+      const float v = static_cast<float>(settings_.action_low[d] +
+                                         g * (settings_.action_high[d] - settings_.action_low[d]));
+      for (int h = 0; h < H; ++h) actions(n, kActionDim * h + d) = v;
     }
   }
 }

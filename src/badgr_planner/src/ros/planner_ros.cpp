@@ -88,6 +88,7 @@ PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
     throw std::runtime_error(std::string("bad parameter: ") + e.what());
   }
   o.use_best_sample = param(pnh, "use_best_sample", o.use_best_sample);
+  o.constant_samples = param(pnh, "constant_samples", o.constant_samples);
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {

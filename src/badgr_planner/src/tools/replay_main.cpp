@@ -2,7 +2,7 @@
 // Usage: badgr_planner_replay --model model.pt --image img.u8 --eps eps.f32 --mean mean.f32 --out out.f32
 //   [--samples N] [--horizon H] [--sigma s] [--beta b] [--gamma g] [--alpha_pos a] [--alpha_bumpy a]
 //   [--goal_x m] [--goal_y m] [--plan_linear 0|1] [--filter_init zero|previous]
-//   [--horizon_reduction mean|sum]
+//   [--horizon_reduction mean|sum] [--constant_samples K]
 //   [--elapsed s (time since the last step: the warm-start shift is elapsed / 0.25 s steps; default 0.25)]
 // Inputs are raw little-endian arrays: image uint8 [96, 128, 3], eps float32 [N, H, 2] (standard normal),
 // mean float32 [H, 2] (the running estimate before the step). Output float32: the updated mean [H, 2],
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     os.gamma = args.num("gamma", os.gamma);
     os.planned[bp::kLinear] = args.num("plan_linear", 0) != 0;
     os.filter_init = bp::filterInitFromString(args.str("filter_init", "zero"));
+    os.constant_samples = static_cast<int>(args.num("constant_samples", 0));
     const int N = os.num_samples, H = os.horizon;
     bp::TorchModelSettings ts;
     ts.model_path = args.str("model");

@@ -122,12 +122,15 @@ DEFAULT_MODEL = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '
                              'model.pt')
 
 
-@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction,elapsed', [
-    ((8.0, 3.0), 'zero', 0, 50.0, 'mean', 0.25),
-    ((8.0, 3.0), 'zero', 0, 5.0, 'sum', 0.1),   # sum at gamma 50 over H 12 puts all weight on one sample
-    ((-2.0, -6.0), 'previous', 1, 5.0, 'mean', 0.1),
+@pytest.mark.parametrize('goal,filter_init,plan_linear,gamma,reduction,elapsed,constant', [
+    ((8.0, 3.0), 'zero', 0, 50.0, 'mean', 0.25, 0),
+    ((8.0, 3.0), 'zero', 0, 5.0, 'sum', 0.1, 0),   # sum at gamma 50 over H 12 puts all weight on one sample
+    ((-2.0, -6.0), 'previous', 1, 5.0, 'mean', 0.1, 0),
+    ((-2.0, -6.0), 'zero', 0, 50.0, 'mean', 0.25, 41),
+    ((8.0, 3.0), 'previous', 1, 5.0, 'mean', 0.1, 7),
 ])
-def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction, elapsed):
+def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, gamma, reduction, elapsed,
+                                               constant):
     tool = find_tool('badgr_planner_replay')
     with open(os.path.join(os.path.dirname(DEFAULT_MODEL), 'model.json')) as f:
         H = json.load(f)['horizon']   # the planner refuses any other H for this model
@@ -150,7 +153,7 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
                 '--samples', str(N), '--horizon', str(H), '--goal_x', str(goal[0]), '--goal_y', str(goal[1]),
                 '--filter_init', filter_init, '--plan_linear', str(plan_linear), '--gamma', str(gamma),
                 '--alpha_pos', '1.5', '--alpha_bumpy', '0.7', '--horizon_reduction', reduction,
-                '--elapsed', str(elapsed)]
+                '--elapsed', str(elapsed), '--constant_samples', str(constant)]
         res = subprocess.run(args, capture_output=True, text=True, timeout=120)
         assert res.returncode == 0, res.stderr
         raw = np.fromfile(out, dtype=np.float32)
@@ -162,7 +165,7 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
         model = torch.jit.optimize_for_inference(model)
         p = ReferencePlanner(model, num_samples=N, horizon=H, gamma=gamma, filter_init=filter_init,
                              planned=(bool(plan_linear), True), alpha_pos=1.5, alpha_bumpy=0.7,
-                             horizon_reduction=reduction)
+                             horizon_reduction=reduction, constant_samples=constant)
         p.mean = torch.from_numpy(mean.copy())
         a = p.step(torch.from_numpy(img[None].copy()), goal, eps=torch.from_numpy(eps), elapsed_s=elapsed)
         np.testing.assert_allclose(cpp_actions, p.actions.numpy(), atol=1e-6)
@@ -175,3 +178,6 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
         # the first action away from where the shifted mean put it.
         assert float((p.weights > 1e-3).sum()) >= 2
         assert not math.isclose(float(a[1]), float(mean[1, 1]), abs_tol=1e-3)
+        if constant:   # the constant samples are there, on both sides
+            w = cpp_actions[N - constant:, :, 1]
+            assert np.all(w == w[:, :1]) and w[0, 0] == -1.0 and w[-1, 0] == 1.0
