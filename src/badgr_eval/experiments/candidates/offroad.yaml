@@ -72,6 +72,6 @@ methods:
   - {name: badgr_relabel03_s2, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL}   # relabel03's recipe, training seed 2; 4/15, 11 trapped (results/offroad_relabel03_s2)
   - {name: badgr_relabel03_apos05, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {alpha_pos: 0.5}}   # relabel03, the goal weight halved; 8/15, 4 collisions, 3 trapped (results/offroad_relabel03_apos05)
   - {name: badgr_relabel03_best, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {use_best_sample: true}}   # relabel03, executing the best sample; 8/15, 5 collisions, 2 trapped (results/offroad_relabel03_best)
-  - {name: badgr_relabel03_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {constant_samples: 41}}   # relabel03, 41 of the 4096 samples constant yaw rates (badgr_planner README)
-  - {name: badgr_const, policy: badgr, rtf: 1, planner: {constant_samples: 41}}   # the shipped model, 41 constant samples
+  - {name: badgr_relabel03_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {constant_samples: 41}}   # relabel03, 41 of the 4096 samples constant yaw rates (badgr_planner README); 11/15, 3 collisions, 1 trapped (results/offroad_constant_samples)
+  - {name: badgr_const, policy: badgr, rtf: 1, planner: {constant_samples: 41}}   # the shipped model, 41 constant samples; 6/15, 1 collision, 8 trapped (results/offroad_constant_samples)
   - {name: badgr_relabel03_s2_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL, planner: {constant_samples: 41}}   # seed 2, 41 constant samples

@@ -11,17 +11,9 @@ rosbag = pytest.importorskip('rosbag')
 rospkg = pytest.importorskip('rospkg')
 
 from badgr_eval import plan_check as PC  # noqa: E402
-from badgr_planner.reference import ReferencePlanner  # noqa: E402
+from badgr_planner.reference import ReferencePlanner, unicycle_model  # noqa: E402
 
-
-def _unicycle(image, actions):
-    """No events; positions from unicycle kinematics (dt 0.25 s)."""
-    n, h, _ = actions.shape
-    yaw = torch.cumsum(actions[..., 1] * 0.25, dim=1)
-    mid = yaw - 0.5 * actions[..., 1] * 0.25
-    x = torch.cumsum(actions[..., 0] * 0.25 * torch.cos(mid), dim=1)
-    y = torch.cumsum(actions[..., 0] * 0.25 * torch.sin(mid), dim=1)
-    return torch.zeros(n, h), torch.zeros(n, h), torch.stack([x, y], -1)
+_unicycle = unicycle_model()   # no events; positions from unicycle kinematics (dt 0.25 s)
 
 
 def test_a_goal_to_the_left_is_missed_by_a_right_turn_and_found_by_the_constants():

@@ -19,6 +19,21 @@ import torch
 MAX_GAMMA = 1e6  # as the C++ core's kMaxGamma
 
 
+def unicycle_model(coll=0.0, bump=0.0, dt=0.25):
+    """A stand-in model for tests and checks: positions from unicycle kinematics (midpoint heading per step),
+    constant event probabilities.
+
+    model(image, actions [N, H, 2]) -> (coll [N, H], bump [N, H], pos [N, H, 2])"""
+    def model(image, actions):
+        n, h, _ = actions.shape
+        yaw = torch.cumsum(actions[..., 1] * dt, dim=1)
+        mid = yaw - 0.5 * actions[..., 1] * dt
+        x = torch.cumsum(actions[..., 0] * dt * torch.cos(mid), dim=1)
+        y = torch.cumsum(actions[..., 0] * dt * torch.sin(mid), dim=1)
+        return torch.full((n, h), float(coll)), torch.full((n, h), float(bump)), torch.stack([x, y], -1)
+    return model
+
+
 class ReferencePlanner:
     """One MPPI iteration per call of step(); model(image, actions) -> (p_coll, p_bum, position)."""
 

@@ -9,20 +9,13 @@ import numpy as np
 import pytest
 import torch
 
-from badgr_planner.reference import ReferencePlanner
+from badgr_planner.reference import ReferencePlanner, unicycle_model
 from badgr_planner.tools import find_tool
 
 
 def _const_model(coll=0.0, bump=0.0):
     """Positions from unicycle kinematics; constant event probabilities."""
-    def model(image, actions):
-        n, h, _ = actions.shape
-        yaw = torch.cumsum(actions[..., 1] * 0.25, dim=1)
-        mid = yaw - 0.5 * actions[..., 1] * 0.25
-        x = torch.cumsum(actions[..., 0] * 0.25 * torch.cos(mid), dim=1)
-        y = torch.cumsum(actions[..., 0] * 0.25 * torch.sin(mid), dim=1)
-        return torch.full((n, h), coll), torch.full((n, h), bump), torch.stack([x, y], -1)
-    return model
+    return unicycle_model(coll, bump)
 
 
 def test_filter_hand_arithmetic():
