@@ -68,7 +68,7 @@ methods:
   - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 4/15, 7 collisions, 4 trapped (results/offroad_recollected)
   - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # more_onset_last trained on to 20000 steps; 3/15, 9 collisions, 3 trapped (results/offroad_more_long)
   - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # off-road bags relabelled with impact_speed_drop_mps 0.3; 10/15, 2 collisions, 3 trapped (results/offroad_relabel03)
-  - {name: badgr_relabel03_s1, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S1_MODEL}   # relabel03's recipe, training seed 1 (SEED1.yaml: 'seed: 1')
+  - {name: badgr_relabel03_s1, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S1_MODEL}   # relabel03's recipe, training seed 1 (SEED1.yaml: 'seed: 1'); fails the tree model check; 8/15, 3 collisions, 4 trapped (results/offroad_relabel03_s1)
   - {name: badgr_relabel03_s2, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL}   # relabel03's recipe, training seed 2; 4/15, 11 trapped (results/offroad_relabel03_s2)
   - {name: badgr_relabel03_apos05, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {alpha_pos: 0.5}}   # relabel03, the goal weight halved; 8/15, 4 collisions, 3 trapped (results/offroad_relabel03_apos05)
   - {name: badgr_relabel03_best, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {use_best_sample: true}}   # relabel03, executing the best sample; 8/15, 5 collisions, 2 trapped (results/offroad_relabel03_best)
