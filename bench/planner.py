@@ -13,8 +13,9 @@ agreement uses the shipped model on the recorded inputs (default: the 12 thick-g
 badgr_planner's test data; a whole episode with `rosrun badgr_planner planner_inputs EPISODE.bag OUT.npz`).
 `agreement` is the fraction of steps whose executed angular command is within 0.02 rad/s of fp32's, for the
 precision used (1 when that is fp32); `agreement_bf16` always measures bf16 (emulated, so slow, on a CPU
-without it). `scaling`: C++ p50 at N 1024, 4096, 16384 (H 8) and at H 16 (N 4096), and the exponent of
-time against N x H fitted to them. Prints one JSON object as its last line.
+without it; null with `bf16_error` on a CPU oneDNN cannot run bf16 on, below AVX512). `scaling`: C++ p50
+at N 1024, 4096, 16384 (H 8) and at H 16 (N 4096), and the exponent of time against N x H fitted to them.
+Prints one JSON object as its last line.
 """
 import argparse
 import json
@@ -48,20 +49,24 @@ def matmul_gflops(dtype=torch.float32, n=1024, reps=20):
     return 2.0 * n ** 3 / best / 1e9
 
 
-def run_json(cmd):
+def run_json(cmd, allow_fail=False):
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
     if out.returncode != 0:
+        if allow_fail:
+            return {'error': out.stderr.strip().splitlines()[-1] if out.stderr.strip() else 'failed'}
         raise SystemExit('%s failed: %s' % (os.path.basename(cmd[0]), out.stderr))
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
 def agreement(precision, inputs_npz, threads):
+    """bf16 against fp32 on recorded inputs; {'error': ...} on a CPU that cannot run bf16 (no AVX512)."""
     from badgr_planner import inputs
     shipped = os.path.join(ROOT, 'src', 'badgr_planner', 'models', 'default', 'model.pt')
     with tempfile.TemporaryDirectory() as d:
         steps = inputs.write_raw(inputs.load(inputs_npz), d)
         return run_json([find_tool('badgr_planner_agreement'), '--model', shipped, '--inputs', d,
-                         '--steps', str(steps), '--precision', precision, '--threads', str(threads)])
+                         '--steps', str(steps), '--precision', precision, '--threads', str(threads)],
+                        allow_fail=True)
 
 
 def model_flops(model, n):
@@ -150,11 +155,11 @@ def main():
         'cpp_non_model_ms_p50': round(cpp['cpp_non_model_ms_p50'], 2),
         'cpp_fp32_ms_p50': round(fp32['cpp_ms_p50'], 2), 'cpp_fp32_ms_p99': round(fp32['cpp_ms_p99'], 2),
         'precision': cpp['precision'], 'precision_reason': cpp['precision_reason'],
-        'agreement': round(used, 4), 'agreement_bf16': bf16['agreement'],
-        'agreement_steps': bf16['steps'], 'bf16_angular_diff_max': bf16['angular_diff_max'],
-        'bf16_collision_diff_max': bf16['collision_diff_max'],
-        'bf16_collision_within_0p02': bf16['collision_within_tolerance'],
-        'bf16_native': bf16['native'], 'scaling': scaling,
+        'agreement': round(used, 4), 'agreement_bf16': bf16.get('agreement'),
+        'agreement_steps': bf16.get('steps'), 'bf16_angular_diff_max': bf16.get('angular_diff_max'),
+        'bf16_collision_diff_max': bf16.get('collision_diff_max'),
+        'bf16_collision_within_0p02': bf16.get('collision_within_tolerance'),
+        'bf16_native': bf16.get('native'), 'bf16_error': bf16.get('error'), 'scaling': scaling,
         'python_ms_p50': round(py50, 2), 'python_ms_p99': round(py99, 2),
         'flop_bound_ms': round(bound_ms, 2), 'model_gflop': round(flops / 1e9, 3),
         'sgemm_gflops': round(gflops, 1), 'matmul_gflops_at_precision': round(rate, 1),

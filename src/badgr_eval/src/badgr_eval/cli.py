@@ -1,5 +1,6 @@
 """Command lines of badgr_eval: run, summary, pairs (the nodes/ executables call these)."""
 import argparse
+import json
 import os
 import sys
 
@@ -60,20 +61,42 @@ def summary_main(argv=None):
     ap.add_argument("dirs", nargs="+", help="run directories (DIR/records/*.json)")
     ap.add_argument("--out", default=None, help="where to write (default: the first DIR)")
     ap.add_argument("--no-figures", action="store_true")
+    ap.add_argument("--reference", default=None, metavar="SUMMARY_JSON",
+                    help="a committed summary.json: also write reproduction.md (is each method's success "
+                    "inside the reference's Wilson 95 %% interval?); exit 3 if one is not")
     args = ap.parse_args(argv)
     from badgr_eval import summary
     for d in args.dirs:
         if not os.path.isdir(d):
             print("badgr_eval summary: error: %s is not a directory" % d, file=sys.stderr)
             return 2
+    ref = None
+    if args.reference:
+        try:
+            with open(args.reference) as f:
+                ref = json.load(f)
+            if not isinstance(ref, dict) or not isinstance(ref.get("methods"), dict):
+                raise ValueError("no 'methods' table")
+        except (OSError, ValueError) as e:
+            print("badgr_eval summary: error: --reference %s: %s" % (args.reference, e), file=sys.stderr)
+            return 2
+    out = args.out or args.dirs[0]
     try:
-        s = summary.write(args.dirs, args.out or args.dirs[0], figures=not args.no_figures)
+        s = summary.write(args.dirs, out, figures=not args.no_figures)
     except ValueError as e:
         print("badgr_eval summary: error: %s" % e, file=sys.stderr)
         return 2
     if not s["episodes"]:
         print("badgr_eval summary: error: no records in %s" % " ".join(args.dirs), file=sys.stderr)
         return 1
+    if ref is not None:
+        rows, ok = summary.reproduce(s, ref)
+        md = summary.reproduce_markdown(rows, ok, os.path.basename(os.path.dirname(
+            os.path.abspath(args.reference))) + "/" + os.path.basename(args.reference))
+        with open(os.path.join(out, "reproduction.md"), "w") as f:
+            f.write(md)
+        print(md)
+        return 0 if ok else 3
     return 0
 
 

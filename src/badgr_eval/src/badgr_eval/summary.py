@@ -115,6 +115,48 @@ def summarize(records):
             "methods": methods, "by_world": by_world, "errors": errors}
 
 
+def reproduce(summ, ref):
+    """Compare a rerun's summary with a reference summary (a committed summary.json): per method of the
+    rerun, is its success fraction inside the reference's Wilson 95 % interval? Returns (rows, ok): rows
+    {method: {"n", "success", "ref_n", "ref_success", "ref_wilson95", "within"}}, "within" None where the
+    reference has no such method; ok is True when the two share a method and every shared one is within."""
+    rows, ok = {}, True
+    for m, s in summ["methods"].items():
+        r = ref.get("methods", {}).get(m)
+        row = {"n": s["n"], "success": s["success"]}
+        if r is None:
+            row.update(ref_n=None, ref_success=None, ref_wilson95=None, within=None)
+        else:
+            lo, hi = r.get("success_wilson95") or wilson(r["success"], r["n"])
+            frac = s["success"] / s["n"] if s["n"] else 0.0
+            # the interval is rounded to 4 places in summary.json: compare at that precision
+            within = bool(s["n"]) and round(lo, 4) <= round(frac, 4) <= round(hi, 4)
+            row.update(ref_n=r["n"], ref_success=r["success"], ref_wilson95=[lo, hi], within=within)
+            ok = ok and within
+        rows[m] = row
+    return rows, ok and any(r["within"] is not None for r in rows.values())
+
+
+def reproduce_markdown(rows, ok, ref_path):
+    lines = ["# Reproduction against %s" % ref_path, "",
+             "A method reproduces when its success fraction here lies inside the reference's Wilson 95 % "
+             "interval.", "",
+             "| method | success here | reference | reference Wilson 95 % | reproduced |",
+             "|---|---|---|---|---|"]
+    for m, r in rows.items():
+        if r["within"] is None:
+            lines.append("| %s | %d/%d | - | - | not in the reference |" % (m, r["success"], r["n"]))
+        else:
+            lines.append("| %s | %d/%d | %d/%d | %.2f-%.2f | %s |" % (
+                m, r["success"], r["n"], r["ref_success"], r["ref_n"], r["ref_wilson95"][0],
+                r["ref_wilson95"][1], "yes" if r["within"] else "**no**"))
+    shared = [r for r in rows.values() if r["within"] is not None]
+    lines += ["", "%s: %d of %d shared methods within the reference's interval." % (
+        "reproduced" if ok and shared else "NOT reproduced", sum(1 for r in shared if r["within"]),
+        len(shared))]
+    return "\n".join(lines) + "\n"
+
+
 def _fmt(v, nd=3, pm=None):
     if v is None:
         return "-"

@@ -333,6 +333,52 @@ def test_summary_counts_and_means_over_successful_runs():
     assert row in md
 
 
+def test_reproduction_against_the_reference_wilson_interval():
+    # reference 10/25: p = 0.4, centre = (0.4 + 3.8416 / 50) / 1.153664 = 0.413315, half = 1.96 sqrt(0.4 *
+    # 0.6 / 25 + 3.8416 / 2500) / 1.153664 = 1.96 * 0.105527 / 1.153664 = 0.179282: (0.2340, 0.5926)
+    ref = S.summarize([rec("a", "goal", ttg=1.0)] * 10 + [rec("a", "trapped")] * 15
+                      + [rec("b", "goal", ttg=1.0)] * 25)
+    assert ref["methods"]["a"]["success_wilson95"] == pytest.approx([0.2340, 0.5926], abs=1e-4)
+    # a: 6/25 = 0.24 inside; b: 23/25 = 0.92 inside b's (0.8668, 1); c is not in the reference
+    rerun = S.summarize([rec("a", "goal")] * 6 + [rec("a", "collision")] * 19 + [rec("b", "goal")] * 23
+                        + [rec("b", "trapped")] * 2 + [rec("c", "goal")])
+    rows, ok = S.reproduce(rerun, ref)
+    assert ok and rows["a"]["within"] and rows["b"]["within"] and rows["c"]["within"] is None
+    md = S.reproduce_markdown(rows, ok, "ref/summary.json")
+    assert "| a | 6/25 | 10/25 | 0.23-0.59 | yes |" in md and "not in the reference" in md
+    # 5/25 = 0.20 below 0.2340, 15/25 = 0.60 above 0.5926: not reproduced
+    for k in (5, 15):
+        rerun = S.summarize([rec("a", "goal")] * k + [rec("a", "trapped")] * (25 - k))
+        rows, ok = S.reproduce(rerun, ref)
+        assert not ok and rows["a"]["within"] is False
+        assert "| **no** |" in S.reproduce_markdown(rows, ok, "r")
+    # nothing shared is not a reproduction
+    rows, ok = S.reproduce(S.summarize([rec("c", "goal")]), ref)
+    assert not ok
+
+
+def test_summary_reference_exit_codes(tmp_path):
+    import json
+    from badgr_eval import cli
+    run = tmp_path / "run"
+    (run / "records").mkdir(parents=True)
+    for i, o in enumerate(["goal"] * 2 + ["trapped"] * 8):
+        r = rec("a", o, ttg=1.0 if o == "goal" else None)
+        r["episode"] = "e%02d" % i
+        (run / "records" / ("e%02d.json" % i)).write_text(json.dumps(r))
+    ref = tmp_path / "ref.json"
+    # reference 8/10: Wilson (0.49, 0.94); the run's 2/10 lies outside: exit 3, reproduction.md says so
+    ref.write_text(json.dumps(S.summarize([rec("a", "goal")] * 8 + [rec("a", "trapped")] * 2)))
+    assert cli.summary_main([str(run), "--no-figures", "--reference", str(ref)]) == 3
+    assert "NOT reproduced: 0 of 1" in (run / "reproduction.md").read_text()
+    ref.write_text(json.dumps(S.summarize([rec("a", "goal")] * 3 + [rec("a", "trapped")] * 7)))
+    assert cli.summary_main([str(run), "--no-figures", "--reference", str(ref)]) == 0
+    assert "reproduced: 1 of 1" in (run / "reproduction.md").read_text()
+    ref.write_text("[1, 2]")
+    assert cli.summary_main([str(run), "--no-figures", "--reference", str(ref)]) == 2
+    assert cli.summary_main([str(run), "--no-figures", "--reference", str(tmp_path / "missing.json")]) == 2
+
+
 def test_methods_figure(tmp_path):
     recs = [rec("a", "goal", 0.1, 10.0, path_m=20.0), rec("a", "collision", path_m=6.0),
             rec("b", "trapped", path_m=3.0)]

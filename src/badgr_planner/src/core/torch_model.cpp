@@ -79,8 +79,8 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
   checkMetadata(meta_, want_, metadataPath(settings.model_path));
   if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
   at::set_num_threads(settings.num_threads);
-  precision_ =
-      choosePrecision(settings.precision, settings.capabilities ? *settings.capabilities : detectCpu());
+  const CpuCapabilities caps = settings.capabilities ? *settings.capabilities : detectCpu();
+  precision_ = choosePrecision(settings.precision, caps);
   torch::jit::getProfilingMode() = settings.profiling_executor;
   try {
     impl_->module = torch::jit::load(settings.model_path, torch::kCPU);
@@ -110,7 +110,19 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
     actions.col(kActionDim * h + kAngular).setConstant(0.0f);
   }
   Predictions pred;
-  for (int i = 0; i < std::max(1, settings.warmup_iterations); ++i) predict(obs, actions, pred);
+  try {
+    for (int i = 0; i < std::max(1, settings.warmup_iterations); ++i) predict(obs, actions, pred);
+  } catch (const std::runtime_error& e) {
+    // oneDNN's bf16 LSTM needs AVX512 (or AVX-NE-CONVERT): on an AVX2-only CPU a forced bf16 fails in the
+    // first forward; say so at load, in the planner's words, not oneDNN's "primitive descriptor".
+    if (precision_.precision != Precision::kBf16) throw;
+    std::string cause = e.what();  // the TorchScript traceback's last line is oneDNN's own
+    while (!cause.empty() && (cause.back() == '\n' || cause.back() == ' ')) cause.pop_back();
+    cause = cause.substr(cause.find_last_of('\n') == std::string::npos ? 0 : cause.find_last_of('\n') + 1);
+    throw std::runtime_error("precision bf16: this CPU (" + caps.describe() +
+                             ") cannot run the model in bf16, not even emulated (oneDNN's bf16 LSTM needs "
+                             "AVX512 or AVX-NE-CONVERT): " + cause + "; use precision auto or fp32");
+  }
 }
 
 TorchModel::~TorchModel() = default;

@@ -61,8 +61,24 @@ def test_fp32_against_itself_is_exact(recorded):
     assert r['agreement'] == 1.0 and r['angular_diff_max'] == 0.0 and r['collision_diff_max'] == 0.0
 
 
+def _bf16_capable():
+    """oneDNN runs bf16 (natively or emulated) from AVX512 (avx512_core) on, or with AVX-NE-CONVERT."""
+    f = _cpu_flags()
+    return {'avx512f', 'avx512bw', 'avx512vl', 'avx512dq'} <= f or 'avx_ne_convert' in f
+
+
 def test_bf16_keeps_the_decisions(recorded):
-    r = _agreement(recorded, 'bf16')
+    d, steps = recorded
+    out = subprocess.run([find_tool('badgr_planner_agreement'), '--model', MODEL, '--inputs', d,
+                          '--steps', str(steps), '--precision', 'bf16', '--threads', '1'],
+                         capture_output=True, text=True, timeout=600)
+    if out.returncode != 0:
+        # only a CPU oneDNN cannot run bf16 on may refuse, and then at load with the planner's own words
+        assert not _bf16_capable(), out.stderr
+        assert 'precision bf16: this CPU' in out.stderr and 'use precision auto or fp32' in out.stderr, \
+            out.stderr
+        return
+    r = json.loads(out.stdout.strip().splitlines()[-1])
     assert r['precision'] == 'bf16'
     # bf16 really ran: its probabilities differ from fp32's
     assert r['collision_diff_max'] > 1e-4, r
