@@ -13,6 +13,7 @@ import datetime
 import json
 import os
 import warnings
+import zipfile
 
 import torch
 import torch.nn as nn
@@ -152,6 +153,18 @@ def load_for_inference(path):
         return torch.jit.optimize_for_inference(torch.jit.load(path, map_location='cpu'))
 
 
+def strip_debug_info(path):
+    """Rewrite a saved TorchScript file without its `*.debug_pkl` records: the source ranges of the trace,
+    which name the exporting machine's file paths (they would ship inside model.pt and show in TorchScript
+    error tracebacks). torch.jit.load reads them only if present; code, constants and weights are kept."""
+    tmp = path + '.strip'
+    with zipfile.ZipFile(path) as zi, zipfile.ZipFile(tmp, 'w', zipfile.ZIP_STORED) as zo:
+        for info in zi.infolist():
+            if not info.filename.endswith('.debug_pkl'):
+                zo.writestr(info, zi.read(info.filename))
+    os.replace(tmp, path)
+
+
 def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.25, trace_n=64,
                        check_tol=1e-5):
     """Write out_dir/model.pt (traced with N = trace_n, frozen) and out_dir/model.json.
@@ -177,6 +190,7 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
         traced = torch.jit.trace(shipped, (img, acts(trace_n)), check_trace=False)
         frozen = torch.jit.freeze(traced.eval())
         torch.jit.save(frozen, tmp_pt)
+        strip_debug_info(tmp_pt)
         worst = 0.0
         for loaded in (torch.jit.load(tmp_pt), load_for_inference(tmp_pt)):
             for n in (1, 7, trace_n):

@@ -2,6 +2,7 @@
 
 import json
 import os
+import zipfile
 
 import numpy as np
 import pytest
@@ -66,6 +67,10 @@ def test_torchscript_matches_eager_and_metadata(tmp_path):
     out = str(tmp_path / 'run')
     worst = export_torchscript(m, out, config={'steps': 1}, manifest_sha256='ab' * 32, trace_n=64)
     assert worst < 1e-5
+    # no trace source ranges (they name this machine's paths) in the file; code and weights are there
+    names = zipfile.ZipFile(os.path.join(out, 'model.pt')).namelist()
+    assert not [n for n in names if n.endswith('.debug_pkl')], names
+    assert any('/code/' in n for n in names) and any('/constants/' in n for n in names), names
     img = torch.randint(0, 256, (1, 96, 128, 3), dtype=torch.uint8)
     plain = torch.jit.load(os.path.join(out, 'model.pt'))
     ts = load_for_inference(os.path.join(out, 'model.pt'))

@@ -1,9 +1,11 @@
 """The reduced-precision planner path: the same decisions as fp32 on recorded inputs, and the fallback of
-`precision: auto` on a CPU without native bf16 (the choice itself is gtested with simulated CPUs)."""
+`precision: auto` on a CPU without native bf16 (the choice itself is gtested with simulated CPUs); the
+shipped model file itself."""
 import json
 import os
 import subprocess
 import tempfile
+import zipfile
 
 import numpy as np
 import pytest
@@ -99,3 +101,10 @@ def test_auto_follows_the_cpu_and_says_why():
     assert r['native'] is True
     if not native:
         assert 'falling back' in r['precision_reason'], r
+
+
+def test_the_shipped_model_carries_no_trace_source_ranges():
+    # the exporter strips them (badgr_learning.model.strip_debug_info): they name the exporting machine's
+    # file paths, which would ship in model.pt and show in every TorchScript error
+    names = zipfile.ZipFile(MODEL).namelist()
+    assert not [n for n in names if n.endswith('.debug_pkl')], names
