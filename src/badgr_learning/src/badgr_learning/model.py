@@ -158,10 +158,15 @@ def strip_debug_info(path):
     which name the exporting machine's file paths (they would ship inside model.pt and show in TorchScript
     error tracebacks). torch.jit.load reads them only if present; code, constants and weights are kept."""
     tmp = path + '.strip'
-    with zipfile.ZipFile(path) as zi, zipfile.ZipFile(tmp, 'w', zipfile.ZIP_STORED) as zo:
-        for info in zi.infolist():
-            if not info.filename.endswith('.debug_pkl'):
-                zo.writestr(info, zi.read(info.filename))
+    try:
+        with zipfile.ZipFile(path) as zi, zipfile.ZipFile(tmp, 'w', zipfile.ZIP_STORED) as zo:
+            for info in zi.infolist():
+                if not info.filename.endswith('.debug_pkl'):
+                    zo.writestr(info, zi.read(info.filename))
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
     os.replace(tmp, path)
 
 

@@ -118,7 +118,8 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
     if (precision_.precision != Precision::kBf16) throw;
     std::string cause = e.what();  // the TorchScript traceback's last line is oneDNN's own
     while (!cause.empty() && (cause.back() == '\n' || cause.back() == ' ')) cause.pop_back();
-    cause = cause.substr(cause.find_last_of('\n') == std::string::npos ? 0 : cause.find_last_of('\n') + 1);
+    const auto last_newline = cause.find_last_of('\n');
+    if (last_newline != std::string::npos) cause.erase(0, last_newline + 1);
     throw std::runtime_error("precision bf16: this CPU (" + caps.describe() +
                              ") cannot run the model in bf16, not even emulated (oneDNN's bf16 LSTM needs "
                              "AVX512 or AVX-NE-CONVERT): " + cause + "; use precision auto or fp32");
