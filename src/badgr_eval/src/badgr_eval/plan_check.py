@@ -51,23 +51,26 @@ def _topic(bag, suffix):
 
 
 def _rgb(im):
+    """The camera frame as uint8 [h, w, 3] RGB: only the colour encodings the model was trained on."""
+    from badgr_planner.inputs import rgb_image
     if im.encoding not in ("rgb8", "bgr8"):
         raise SystemExit("plan_check: camera encoding %r (expected rgb8 or bgr8)" % im.encoding)
-    a = np.frombuffer(im.data, np.uint8).reshape(im.height, im.step)[:, :3 * im.width]
-    a = a.reshape(im.height, im.width, 3)
-    return a[:, :, ::-1] if im.encoding == "bgr8" else a
+    try:
+        return rgb_image(im)
+    except ValueError as e:
+        raise SystemExit("plan_check: camera frame: %s" % e)
 
 
 def run(bag_path, model_path, every_s=1.0, last_s=None, n_constants=41, margin=0.05, planner_over=None):
     import cv2
     import rosbag
     import torch
-    from badgr_learning.model import load_for_inference, model_horizon
+    from badgr_learning.model import load_for_inference, load_metadata_checked
     from badgr_planner.reference import ReferencePlanner
-    with open(os.path.splitext(model_path)[0] + ".json") as f:
-        meta = json.load(f)
-    hw = (int(meta["image_height"]), int(meta["image_width"]))
-    net, H = load_for_inference(model_path), model_horizon(model_path)
+    # model.json beside model.pt, whatever the .pt is called (the planner's contract)
+    meta = load_metadata_checked(os.path.join(os.path.dirname(os.path.abspath(model_path)), "model.json"), {})
+    hw, H = (int(meta["image_height"]), int(meta["image_width"])), int(meta["horizon"])
+    net = load_for_inference(model_path)
     cfg = X.planner_defaults()
     cfg.update(planner_over or {})
     ref = ReferencePlanner(net, horizon=H, alpha_pos=float(cfg["alpha_pos"]),

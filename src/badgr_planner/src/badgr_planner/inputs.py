@@ -16,7 +16,7 @@ IMAGE_HW = (96, 128)
 KEYS = ('images', 'means', 'goals', 'elapsed')
 
 
-def _rgb(msg):
+def rgb_image(msg):
     """An rgb8 / bgr8 / rgba8 / bgra8 / mono8 sensor_msgs/Image as uint8 [h, w, 3] RGB. Not cv_bridge: its
     Python imgmsg_to_cv2 (Debian 12) ignores `step`, so rows padded past width x channels come out sheared."""
     channels = {'rgb8': 3, 'bgr8': 3, 'rgba8': 4, 'bgra8': 4, 'mono8': 1}
@@ -68,7 +68,7 @@ def from_bag(path, camera_topic='camera/image_raw', plan_topic='planner/plan', m
         img = images.get(cur.header.stamp.to_nsec())
         if img is None:
             continue
-        out['images'].append(_model_size(_rgb(img)))
+        out['images'].append(_model_size(rgb_image(img)))
         out['means'].append(np.stack([prev.linear_mps, prev.angular_radps], -1))
         b, d = cur.goal_bearing_rad, cur.goal_distance_m
         out['goals'].append([d * np.cos(b), d * np.sin(b)])
