@@ -3,6 +3,7 @@
 The one port helper of the stack. It lives in badgr_msgs because every package that starts its own master
 depends on this package and on nothing else in common.
 """
+import os
 import random
 import socket
 
@@ -35,3 +36,18 @@ def free_port(rng=None, tries=200, port_range=PORT_RANGE):
         if port_is_free(port):
             return port
     raise RuntimeError("no free ROS master port in %d-%d" % tuple(port_range))
+
+
+def own_master_env(port, ros_home=None, base=None, **extra):
+    """The environment of a process that talks to a private master on ``port`` (loopback).
+
+    ``base`` (default ``os.environ``) copied; ROS_MASTER_URI set to the port; ROS_HOME set when given, and a
+    ROS_LOG_DIR inherited from outside dropped so that the logs follow ROS_HOME; ``extra`` variables added.
+    The one place the stack builds it: episodes, collection runs, benchmarks and test-bag recording."""
+    env = dict(os.environ if base is None else base)
+    env["ROS_MASTER_URI"] = "http://localhost:%d" % int(port)
+    if ros_home is not None:
+        env["ROS_HOME"] = ros_home
+        env.pop("ROS_LOG_DIR", None)
+    env.update({k: str(v) for k, v in extra.items()})
+    return env
