@@ -57,9 +57,11 @@ class Graph:
 
     def __init__(self, prefix=()):
         self.prefix = list(prefix)  # for the manager, e.g. chrt -f 10
-        self.port = random.randint(11400, 11999)
-        self.env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % self.port)
-        self.env.setdefault('ROS_HOME', os.path.join('/tmp', 'badgr_bench_ros_home'))
+        from badgr_msgs.ports import free_port, own_master_env
+        self.port = free_port()
+        # scripts/bench sets ROS_HOME; run alone, the logs go to a fresh temporary directory
+        ros_home = os.environ.get('ROS_HOME') or tempfile.mkdtemp(prefix='badgr-bench-')
+        self.env = own_master_env(self.port, ros_home)
         self.procs = []
 
     def start(self, cmd):

@@ -86,10 +86,9 @@ def component_rates(world):
 
 def node_rtf(world_name, seconds):
     """Start roscore and the node (rtf 0) under a private ROS_HOME/port; rtf from /clock over `seconds`."""
-    env = dict(os.environ)
-    port = 11400 + (os.getpid() % 600)
-    env["ROS_MASTER_URI"] = "http://localhost:%d" % port
-    env["ROS_HOME"] = tempfile.mkdtemp(prefix="badgr-bench-")
+    from badgr_msgs.ports import free_port, own_master_env   # the sourced workspace's (the node needs it)
+    port = free_port()
+    env = own_master_env(port, tempfile.mkdtemp(prefix="badgr-bench-"))
     procs = [subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL)]
     try:

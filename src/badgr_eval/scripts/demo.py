@@ -48,10 +48,10 @@ def main(argv=None):
     origin = LocalTangentPlane(37.915021, -122.334439)  # the sim's default GPS origin (sim.launch)
     lat, lon, _ = origin.to_geodetic(args.goal_x, args.goal_y)
     from badgr_eval.procs import interrupt_group
-    from badgr_msgs.ports import free_port
+    from badgr_msgs.ports import free_port, own_master_env
     port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
-    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
+    env = own_master_env(port)
+    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']   # this process's own node talks to it too
     cmd = ['roslaunch', '-p', str(port), 'badgr', 'navigate.launch', 'world:=%s' % args.world,
            'seed:=%d' % args.seed, 'policy:=%s' % policy, 'goal:=%.9f,%.9f' % (lat, lon),
            'rtf:=%g' % args.rtf, 'detectors:=false', 'output:=log', 'start:=%s' % args.start]

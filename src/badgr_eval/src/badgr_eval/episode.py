@@ -20,9 +20,10 @@ import threading
 import time
 
 from badgr_eval import procs
-from badgr_msgs import ports
 from badgr_eval.outcome import EpisodeMonitor
 from badgr_eval.rtf_guard import RtfGuard
+from badgr_learning.fileio import write_json_atomic
+from badgr_msgs import ports
 
 # roslaunch's lines for a node that died: "[name-N] process has died [pid P, exit code C, ..." and, for a
 # required node, "REQUIRED process [name-N] has died!" followed by "process has died [pid P, exit code C, ..."
@@ -32,16 +33,6 @@ DIED_RE = re.compile(r"(?:\[([^\]]+)\] |REQUIRED process \[([^\]]+)\] has died!\
 
 class Interrupted(Exception):
     pass
-
-
-def write_json_atomic(path, data):
-    tmp = "%s.tmp.%d" % (path, os.getpid())
-    with open(tmp, "w") as f:
-        json.dump(data, f, indent=1, sort_keys=False)
-        f.write("\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
 
 
 def launch_command(spec, port):
@@ -86,13 +77,6 @@ class Episode:
             stale_error_s=spec["stale_error_s"])
 
     # ---------------------------------------------------------------------------------------- launching
-    def _env(self, port):
-        env = dict(os.environ)
-        env.update({"ROS_MASTER_URI": "http://localhost:%d" % port, "ROS_HOME": self.ros_home,
-                    procs.TOKEN_VAR: self.token, "PYTHONUNBUFFERED": "1"})
-        env.pop("ROS_LOG_DIR", None)
-        return env
-
     def _start(self):
         """roslaunch on a port verified free before and owned by this episode's master after."""
         os.makedirs(self.ros_home, exist_ok=True)
@@ -100,7 +84,8 @@ class Episode:
         last = "no port tried"
         for attempt in range(5):
             port = ports.free_port()
-            env = self._env(port)
+            env = ports.own_master_env(port, self.ros_home, PYTHONUNBUFFERED="1",
+                                       **{procs.TOKEN_VAR: self.token})
             self.cmd = launch_command(self.spec, port)
             log = open(self.launch_log, "a")
             log.write("# attempt %d: %s\n" % (attempt, " ".join(self.cmd)))

@@ -22,7 +22,7 @@ import yaml
 
 from badgr_eval import experiment as X
 from badgr_eval import procs
-from badgr_eval.episode import write_json_atomic
+from badgr_learning.fileio import write_json_atomic
 
 
 def prepare(exp, out_dir, exp_path=None):

@@ -214,7 +214,7 @@ def markdown(summ, figures=()):
 
 
 def write(dirs, out_dir, figures=True):
-    from badgr_eval.episode import write_json_atomic
+    from badgr_learning.fileio import write_json_atomic
     records, worlds = load_records(dirs)
     os.makedirs(out_dir, exist_ok=True)
     summ = summarize(records)
