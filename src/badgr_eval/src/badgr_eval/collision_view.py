@@ -10,12 +10,15 @@ of its largest horizontal half-extent) is within half the field of view. Heading
 ground-truth path (points every 0.1 m of travel), so distances are in metres of path, not seconds.
 """
 import argparse
-import json
-import os
-import sys
 
 import numpy as np
 import yaml
+
+from badgr_eval import records as R
+from badgr_eval.path_overlay import SIM_CAMERA
+
+#: the simulated Jackal's camera, ahead of base_link [m] (its robot profile's camera block)
+SIM_CAMERA_X_M = SIM_CAMERA["x_m"]
 
 
 def _wrap_deg(a):
@@ -40,7 +43,7 @@ def edge_bearings_deg(path, obstacle, camera_x_m):
     return np.maximum(np.abs(signed) - half, 0.0), signed
 
 
-def analyse(record, world, fovs_deg, camera_x_m=0.25, step_m=0.1):
+def analyse(record, world, fovs_deg, camera_x_m=SIM_CAMERA_X_M, step_m=0.1):
     """One row per collision record ({} when the record is no collision or its obstacle is unknown)."""
     if record.get("outcome") != "collision" or not record.get("collisions"):
         return {}
@@ -61,36 +64,26 @@ def analyse(record, world, fovs_deg, camera_x_m=0.25, step_m=0.1):
     return row
 
 
-def _world_of(record_path, record):
-    run_dir = os.path.dirname(os.path.dirname(os.path.abspath(record_path)))
-    with open(os.path.join(run_dir, record["world_file"])) as f:
-        return yaml.safe_load(f)
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="collisions", description=__doc__.split("\n\n")[0])
     ap.add_argument("records", nargs="+", help="episode records (DIR/records/*.json of `run`)")
-    ap.add_argument("--fov-deg", default="106,170",
+    ap.add_argument("--fov-deg", type=R.number_list, default="106,170",
                     help="horizontal fields of view [deg], comma-separated (the sim's pinhole 106, "
                          "the paper's cameras 170)")
-    ap.add_argument("--camera-x-m", type=float, default=0.25, help="camera ahead of base_link [m]")
+    ap.add_argument("--camera-x-m", type=float, default=SIM_CAMERA_X_M,
+                    help="camera ahead of base_link [m] (default: the simulated Jackal's)")
     ap.add_argument("--json", help="also write the rows to this JSON file")
     a = ap.parse_args(argv)
-    try:
-        fovs = [float(v) for v in a.fov_deg.split(",") if v.strip()]
-    except ValueError:
-        ap.error("--fov-deg: expected numbers separated by commas, got %r" % a.fov_deg)
-    rows = []
-    for path in a.records:
-        try:
-            with open(path) as f:
-                rec = json.load(f)
-            row = analyse(rec, _world_of(path, rec), fovs, a.camera_x_m)
-        except (OSError, KeyError, ValueError, yaml.YAMLError) as e:
-            print("collisions: %s: %s" % (path, e), file=sys.stderr)
-            return 2
-        if row:
-            rows.append(row)
+    fovs = a.fov_deg
+
+    def rows_of_record(path):
+        rec = R.load(path)
+        with open(R.world_path(rec, path)) as f:
+            row = analyse(rec, yaml.safe_load(f), fovs, a.camera_x_m)
+        return [row] if row else []
+    rows = R.rows_of("collisions", a.records, rows_of_record, (OSError, KeyError, ValueError, yaml.YAMLError))
+    if rows is None:
+        return 2
     print("| episode | obstacle | bearing [deg] | nearest edge [deg] | " +
           " | ".join("in %g deg / m since" % f for f in fovs) + " |")
     print("|---|---|---|---|" + "---|" * len(fovs))
@@ -103,6 +96,5 @@ def main(argv=None):
         n = sum(r["in_view_%g" % f] for r in rows)
         print("%d of %d collisions with the obstacle in a %g-degree view at contact" % (n, len(rows), f))
     if a.json:
-        with open(a.json, "w") as fh:
-            json.dump(rows, fh, indent=1)
+        R.write_rows(a.json, rows)
     return 0

@@ -11,15 +11,13 @@ an unavoidable contact, shows here.
     rosrun badgr_eval probe DIR/records/urban_101__p03__badgr__r00.json [--model M] [--back-m 1.6,2.4,3.2]
 """
 import argparse
-import json
 import math
-import os
-import sys
 
 import numpy as np
 
 from badgr_eval import experiment as X
 from badgr_eval import model_checks
+from badgr_eval import records as R
 
 #: constant commands probed: the planner's fixed speed and five yaw rates [m/s, rad/s]
 DEFAULT_COMMANDS = tuple((0.8, w) for w in (-1.0, -0.5, 0.0, 0.5, 1.0))
@@ -49,25 +47,16 @@ def resolve_model(record, model=None):
     return X.default_model() if m == "default" else m
 
 
-def world_of(record, record_path):
-    from badgr_sim import world as W
-    f = record["world_file"]
-    if not os.path.isabs(f):
-        # records/<episode>.json -> the run directory holds worlds/<world>.yaml
-        f = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(record_path))), f)
-    return W.load(f)
-
-
 def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=DEFAULT_COMMANDS, warm_s=0.5):
     """Rows per (back_m, command): the model's collision max and end point beside the ground truth."""
     import torch
     from badgr_learning.model import model_horizon
-    with open(record_path) as f:
-        rec = json.load(f)
+    from badgr_sim import world as W
+    rec = R.load(record_path)
     path = resolve_model(rec, model)
     net = torch.jit.load(path, map_location="cpu")
     horizon = model_horizon(path)
-    world = world_of(rec, record_path)
+    world = W.load(R.world_path(rec, record_path))
     out = []
     for b in back_m:
         x, y, yaw, actual = pose_back(rec["path"], b)
@@ -102,23 +91,14 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="probe", description=__doc__.split("\n\n")[0])
     ap.add_argument("records", nargs="+", help="episode records (DIR/records/*.json of `run`)")
     ap.add_argument("--model", help="TorchScript model (default: the record's model)")
-    ap.add_argument("--back-m", default="1.6,2.4,3.2",
+    ap.add_argument("--back-m", type=R.number_list, default="1.6,2.4,3.2",
                     help="distances back along the path from its end [m], comma-separated")
     ap.add_argument("--json", help="also write the rows to this JSON file")
     a = ap.parse_args(argv)
-    try:
-        back = [float(v) for v in a.back_m.split(",") if v.strip()]
-    except ValueError:
-        ap.error("--back-m: expected numbers separated by commas, got %r" % a.back_m)
-    rows = []
-    for path in a.records:
-        try:
-            rows += probe(path, a.model, back)
-        except (OSError, KeyError, ValueError) as e:
-            print("probe: %s: %s" % (path, e), file=sys.stderr)
-            return 2
+    rows = R.rows_of("probe", a.records, lambda path: probe(path, a.model, a.back_m))
+    if rows is None:
+        return 2
     print(format_rows(rows))
     if a.json:
-        with open(a.json, "w") as f:
-            json.dump(rows, f, indent=1)
+        R.write_rows(a.json, rows)
     return 0
