@@ -1,5 +1,7 @@
-"""Pictures of a world: a top-down map of terrain classes and obstacles, and front-camera frames."""
+"""Pictures of a world: a top-down map of terrain classes and obstacles, and front-camera frames (and the
+PNG files of both that render_world writes)."""
 import math
+import os
 
 import numpy as np
 
@@ -105,4 +107,33 @@ def legend():
     return items
 
 
-__all__ = ["top_down_map", "camera_frames", "feature_views", "legend", "M"]
+def write_pictures(world, out_dir, noise_seed=0, px_per_m=12.0, frames=3, width=160, height=120, drive_s=2.0,
+                   features=False, save_yaml=False):
+    """Write <out_dir>/map_<name>_<seed>.png (top_down_map) and camera_<name>_<seed>.png (the frames side
+    by side: ``frames`` of them driving ``drive_s`` s apart, or feature_views with ``features``) of a world,
+    and with ``save_yaml`` world_<name>_<seed>.yaml; ``noise_seed``: the simulator's (SimConfig.seed).
+    Returns the paths written, in that order."""
+    import cv2
+    from .simulator import SimConfig, Simulator
+    os.makedirs(out_dir, exist_ok=True)
+    tag = "%s_%d" % (world["name"], world["seed"])
+    sim = Simulator(world, SimConfig(seed=noise_seed, camera_width=width, camera_height=height))
+    try:
+        map_path = os.path.join(out_dir, "map_%s.png" % tag)
+        cv2.imwrite(map_path, top_down_map(world, px_per_m, sim.terrain)[:, :, ::-1])
+        if features:
+            images = [rgb for _, rgb in feature_views(sim)]
+        else:
+            images = camera_frames(sim, frames, drive_s)
+        cam_path = os.path.join(out_dir, "camera_%s.png" % tag)
+        cv2.imwrite(cam_path, np.concatenate(images, axis=1)[:, :, ::-1])
+    finally:
+        sim.close()
+    paths = [map_path, cam_path]
+    if save_yaml:
+        paths.append(os.path.join(out_dir, "world_%s.yaml" % tag))
+        W.save(world, paths[-1])
+    return paths
+
+
+__all__ = ["top_down_map", "camera_frames", "feature_views", "legend", "write_pictures", "M"]

@@ -1,7 +1,7 @@
 """The simulated Jackal: MuJoCo physics, skid-steer drive, sensors with noise, ground truth.
 
 ``Simulator.step(cmd)`` advances one control period and returns the sensor readings that fell due in it.
-The sensors and their samples are in ``sensors.py``. No ROS here: the node in ``nodes/sim_node`` wraps
+The sensors and their samples are in ``sensors.py``. No ROS here: the node's shell in ``ros_node.py`` wraps
 it, and tests drive it directly. With the same world, config and seed, a sequence of ``step`` calls is
 deterministic.
 """
