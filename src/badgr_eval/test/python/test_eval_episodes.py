@@ -14,57 +14,29 @@ pytestmark = [pytest.mark.slow,
 
 EXPERIMENTS = {
     # naive policy, straight 6 m east on empty concrete: the planner reports the goal
-    "goal": """
-name: t_goal
-sim_time_cap_s: 40
-rtf: 4
-worlds:
-  - {type: empty, seed: 0, pairs: [{start: [0, 0, 0], goal: [6, 0]}]}
-methods:
-  - {name: naive, policy: naive}
-""",
+    "goal": dict(name="t_goal", world="empty", start=(0, 0, 0), goal=(6, 0),
+                 method={"name": "naive", "policy": "naive"}),
     # naive straight at a goal behind the wall (near face 3 m ahead); planner radius 0.5 m so the GPS error
     # (up to ~2.7 m) cannot end the run before contact: the chassis touches the wall
-    "collision": """
-name: t_collision
-sim_time_cap_s: 40
-rtf: 4
-worlds:
-  - {type: wall, seed: 0, pairs: [{start: [0, 0, 0], goal: [5.6, 0]}]}
-methods:
-  - {name: naive, policy: naive, planner: {goal_radius_m: 0.5}}
-""",
+    "collision": dict(name="t_collision", world="wall", start=(0, 0, 0), goal=(5.6, 0),
+                      method={"name": "naive", "policy": "naive", "planner": {"goal_radius_m": 0.5}}),
     # naive into the thick grass (x 2..6 m): the robot stalls and moves < 0.5 m in 20 s
-    "trapped": """
-name: t_trapped
-sim_time_cap_s: 80
-rtf: 4
-worlds:
-  - {type: thick_grass, seed: 0, pairs: [{start: [0, 0, 0], goal: [7, 0]}]}
-methods:
-  - {name: naive, policy: naive}
-""",
+    "trapped": dict(name="t_trapped", world="thick_grass", start=(0, 0, 0), goal=(7, 0), sim_time_cap_s=80,
+                    method={"name": "naive", "policy": "naive"}),
     # the learned policy with a model file that does not exist: the planner refuses to start
-    "error": """
-name: t_error
-sim_time_cap_s: 40
-rtf: 4
-worlds:
-  - {type: empty, seed: 0, pairs: [{start: [0, 0, 0], goal: [6, 0]}]}
-methods:
-  - {name: broken, policy: badgr, model: no_such_dir/model.pt}
-""",
+    "error": dict(name="t_error", world="empty", start=(0, 0, 0), goal=(6, 0),
+                  method={"name": "broken", "policy": "badgr", "model": "no_such_dir/model.pt"}),
 }
 
 
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory):
+def runs(tmp_path_factory, experiment_yaml):
     from badgr_eval import runner
     root = tmp_path_factory.mktemp("eval")
     out = {}
-    for outcome, text in EXPERIMENTS.items():
+    for outcome, kw in EXPERIMENTS.items():
         path = root / ("%s.yaml" % outcome)
-        path.write_text(text)
+        path.write_text(experiment_yaml(**kw))      # sim_time_cap_s 40 and rtf 4 unless given
         d = root / ("out_%s" % outcome)
         # the goal episode also records its bag (run --bags)
         records, skipped = runner.run_experiment(str(path), str(d), progress=False, bags=outcome == "goal")

@@ -27,15 +27,8 @@ MODEL = os.path.abspath(os.path.join(HERE, "..", "..", "..", "badgr_planner", "m
                                      "model.pt"))
 HORIZON = model_horizon(MODEL)   # the loop's training config must match the model's contract
 
-EXPERIMENT = """
-name: t_improve
-sim_time_cap_s: 30
-rtf: 2
-worlds:
-  - {type: empty, seed: 0, pairs: [{start: [0, 0, 0], goal: [6, 0]}]}
-methods:
-  - {name: badgr, policy: badgr}
-"""
+EXPERIMENT = dict(name="t_improve", world="empty", start=(0, 0, 0), goal=(6, 0),
+                  method={"name": "badgr", "policy": "badgr"}, sim_time_cap_s=30, rtf=2)
 
 LOOP = """
 name: t_loop
@@ -57,7 +50,7 @@ evaluate: {experiment: experiment.yaml}
 
 
 @pytest.fixture(scope="module")
-def loop(tmp_path_factory):
+def loop(tmp_path_factory, experiment_yaml):
     from badgr_eval import improve
     from badgr_learning import export as E
     from badgr_learning.synthetic import write_synthetic_bag
@@ -65,7 +58,7 @@ def loop(tmp_path_factory):
     (root / "bags").mkdir()
     write_synthetic_bag(str(root / "bags" / "synthetic_old.bag"), duration_s=8.0, collisions=[(3.0, 3.5)])
     E.export([str(root / "bags")], str(root / "data"), jobs=1, progress=False)
-    (root / "experiment.yaml").write_text(EXPERIMENT)
+    (root / "experiment.yaml").write_text(experiment_yaml(**EXPERIMENT))
     (root / "loop.yaml").write_text(LOOP % {"model": MODEL, "horizon": HORIZON})
     cfg = improve.load(str(root / "loop.yaml"))
     improve.check_experiment(cfg)
