@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Effective sample size (sum w)^2 / sum w^2 of the planner's update, horizon_reduction mean against sum.
 
-Renders front-camera frames in simulated worlds (badgr_sim, no ROS), resizes them to the model's 96x128 as
-the planner does (area interpolation), and runs the Python reference planner (the C++ core's math, checked
-by test/python/test_reference.py) with the default model for a few warm-started steps per frame, once
-with the cost averaged over the horizon and once summed, from the same noise. Prints a markdown table.
+Renders front-camera frames in simulated worlds (badgr_sim, no ROS), resizes them to the model's image
+size (its model.json) as the planner does (area interpolation), and runs the Python reference planner (the
+C++ core's math, checked by test/python/test_reference.py) with the default model for a few warm-started
+steps per frame, once with the cost averaged over the horizon and once summed, from the same noise. Prints
+a markdown table.
 
     rosrun badgr_eval ess.py [--model M] [--worlds urban:101,offroad:101] [--frames 4] [--steps 5]
 """
@@ -14,11 +15,12 @@ import numpy as np
 import torch
 
 from badgr_eval import experiment as X
-from badgr_learning.model import model_horizon
+from badgr_eval import model_checks
 from badgr_planner.reference import ReferencePlanner
 
 
-def frames(kind, seed, n):
+def frames(kind, seed, n, hw):
+    """n camera frames of world kind:seed, 2 s of driving apart, resized to hw (height, width) [px]."""
     import cv2
     from badgr_sim import world as W
     from badgr_sim.render import camera_frames
@@ -28,7 +30,7 @@ def frames(kind, seed, n):
         out = camera_frames(sim, n=n, drive_s=2.0, cmd=(0.8, 0.2))
     finally:
         sim.close()
-    return [cv2.resize(f, (128, 96), interpolation=cv2.INTER_AREA) for f in out]
+    return [cv2.resize(f, (hw[1], hw[0]), interpolation=cv2.INTER_AREA) for f in out]
 
 
 def main():
@@ -44,12 +46,13 @@ def main():
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     model = torch.jit.optimize_for_inference(torch.jit.load(args.model))
-    horizon = model_horizon(args.model)
+    meta = model_checks.model_meta(args.model)
+    horizon, hw = int(meta['horizon']), model_checks.image_hw(meta)
     goal = tuple(float(v) for v in args.goal.split(','))
     imgs = []
     for spec in args.worlds.split(','):
         kind, seed = spec.split(':')
-        imgs += [(spec, f) for f in frames(kind, int(seed), args.frames)]
+        imgs += [(spec, f) for f in frames(kind, int(seed), args.frames, hw)]
     ess = {'mean': [], 'sum': []}
     for _, img in imgs:
         image = torch.from_numpy(np.ascontiguousarray(img)[None])

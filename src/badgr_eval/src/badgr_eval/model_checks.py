@@ -10,10 +10,32 @@ come from: in a skid-steer turn the body slips sideways (about 15 degrees at 1 r
 wheel odometry cannot see, so the two differ most for hard turns.
 """
 import math
+import os
 
 import numpy as np
 
 DT_S = 0.25
+
+
+def model_meta(model_path):
+    """The model's contract: the model.json beside ``model_path`` (whatever the .pt is called, as the planner
+    reads it), checked to be a badgr model. Its horizon and image size are what the checks feed the model."""
+    from badgr_learning.model import load_metadata_checked
+    return load_metadata_checked(os.path.join(os.path.dirname(os.path.abspath(model_path)), 'model.json'), {})
+
+
+def image_hw(meta):
+    """(height, width) [px] of the model's input image, from its model.json."""
+    return int(meta['image_height']), int(meta['image_width'])
+
+
+def constant_commands(n, planner):
+    """``n`` constant commands [(v, w), ...]: the planner's fixed speed (fixed_linear_mps) and w evenly over
+    its yaw-rate limits (angular_min_radps .. angular_max_radps, low to high); ``planner`` is its config
+    (badgr_eval.experiment.planner_defaults(), with any overrides)."""
+    v = float(planner['fixed_linear_mps'])
+    ws = np.linspace(float(planner['angular_min_radps']), float(planner['angular_max_radps']), n)
+    return [(v, float(w)) for w in ws]
 
 
 def _robot_frame(p0, yaw0, p):
@@ -37,7 +59,7 @@ def tree_world(x, y, base='concrete'):
     return w
 
 
-def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
+def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
     """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains,
     odometry positions [horizon, 2] in the robot frame).
 
@@ -76,12 +98,13 @@ def drive_arc(world, start, command, horizon=8, warm_s=1.5, warm_cmd=(0.8, 0.0),
         sim.close()
 
 
-def predict(model, frame, commands, horizon=8, image_hw=(96, 128)):
-    """Model outputs for constant commands [(v, w), ...] held for ``horizon`` steps on one frame:
-    (collision [K, H], bumpy [K, H], position [K, H, 2])."""
+def predict(model, frame, commands, meta):
+    """Model outputs for constant commands [(v, w), ...] held for the model's horizon on one frame resized to
+    its image size (``meta``: its model.json): (collision [K, H], bumpy [K, H], position [K, H, 2])."""
     import cv2
     import torch
-    h, w = image_hw
+    h, w = image_hw(meta)
+    horizon = int(meta['horizon'])
     small = cv2.resize(frame, (w, h), interpolation=cv2.INTER_AREA)
     img = torch.from_numpy(np.ascontiguousarray(small)).unsqueeze(0)
     acts = torch.tensor([[list(c)] * horizon for c in commands], dtype=torch.float32)
@@ -90,13 +113,14 @@ def predict(model, frame, commands, horizon=8, image_hw=(96, 128)):
     return coll.numpy(), bump.numpy(), pos.numpy()
 
 
-def arc_check(model, world, start, commands, horizon=8, **kw):
-    """Per command held for ``horizon`` steps (the model's H): true (ground truth), odometry and predicted
-    positions per step and at the end [m, robot frame], collision max, bumpy mean, terrain and contact."""
+def arc_check(model, world, start, commands, meta, **kw):
+    """Per command held for the model's horizon (``meta``: its model.json): true (ground truth), odometry and
+    predicted positions per step and at the end [m, robot frame], collision max, bumpy mean, terrain and
+    contact. ``kw``: drive_arc's warm-up and noise options."""
     rows = []
-    truths = [drive_arc(world, start, c, horizon=horizon, **kw) for c in commands]
+    truths = [drive_arc(world, start, c, int(meta['horizon']), **kw) for c in commands]
     frames = truths[0][0]
-    coll, bump, pos = predict(model, frames, commands, horizon=horizon)
+    coll, bump, pos = predict(model, frames, commands, meta)
     for k, c in enumerate(commands):
         _, true, contact, terrains, odom = truths[k]
         rows.append({'command': list(c), 'true_end': true[-1].tolist(), 'odom_end': odom[-1].tolist(),

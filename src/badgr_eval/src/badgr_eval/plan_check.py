@@ -21,13 +21,14 @@ import os
 import numpy as np
 
 from badgr_eval import experiment as X
+from badgr_eval.model_checks import constant_commands, image_hw, model_meta
 
 
-def constant_sequences(horizon, n, linear_mps=0.8, angular_limits=(-1.0, 1.0)):
-    """[n, H, 2] sequences holding (linear_mps, w) with w evenly over the limits (low to high)."""
+def constant_sequences(horizon, n, planner):
+    """[n, H, 2] sequences holding model_checks.constant_commands(n, planner): the planner's fixed speed
+    and w evenly over its yaw-rate limits (low to high)."""
     import torch
-    w = np.linspace(angular_limits[0], angular_limits[1], n)
-    return torch.tensor([[[linear_mps, x]] * horizon for x in w], dtype=torch.float32)
+    return torch.tensor([[list(c)] * horizon for c in constant_commands(n, planner)], dtype=torch.float32)
 
 
 def check_plan(model, image, executed, goal, constants, planner):
@@ -65,11 +66,10 @@ def run(bag_path, model_path, every_s=1.0, last_s=None, n_constants=41, margin=0
     import cv2
     import rosbag
     import torch
-    from badgr_learning.model import load_for_inference, load_metadata_checked
+    from badgr_learning.model import load_for_inference
     from badgr_planner.reference import ReferencePlanner
-    # model.json beside model.pt, whatever the .pt is called (the planner's contract)
-    meta = load_metadata_checked(os.path.join(os.path.dirname(os.path.abspath(model_path)), "model.json"), {})
-    hw, H = (int(meta["image_height"]), int(meta["image_width"])), int(meta["horizon"])
+    meta = model_meta(model_path)
+    hw, H = image_hw(meta), int(meta["horizon"])
     net = load_for_inference(model_path)
     cfg = X.planner_defaults()
     cfg.update(planner_over or {})
@@ -78,8 +78,7 @@ def run(bag_path, model_path, every_s=1.0, last_s=None, n_constants=41, margin=0
                            action_magnitude_weight=float(cfg["action_magnitude_weight"]),
                            action_smoothness_weight=float(cfg["action_smoothness_weight"]),
                            horizon_reduction=cfg["horizon_reduction"])
-    consts = constant_sequences(H, n_constants, float(cfg["fixed_linear_mps"]),
-                                (float(cfg["angular_min_radps"]), float(cfg["angular_max_radps"])))
+    consts = constant_sequences(H, n_constants, cfg)
     ws = consts[:, 0, 1].numpy()
     rows = []
     with rosbag.Bag(bag_path) as bag:

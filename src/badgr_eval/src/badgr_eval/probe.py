@@ -19,8 +19,8 @@ from badgr_eval import experiment as X
 from badgr_eval import model_checks
 from badgr_eval import records as R
 
-#: constant commands probed: the planner's fixed speed and five yaw rates [m/s, rad/s]
-DEFAULT_COMMANDS = tuple((0.8, w) for w in (-1.0, -0.5, 0.0, 0.5, 1.0))
+#: constant commands probed: the planner's fixed speed and this many yaw rates evenly over its limits
+N_COMMANDS = 5
 
 
 def pose_back(path, back_m, tangent_m=0.3):
@@ -47,23 +47,27 @@ def resolve_model(record, model=None):
     return X.default_model() if m == "default" else m
 
 
-def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=DEFAULT_COMMANDS, warm_s=0.5):
-    """Rows per (back_m, command): the model's collision max and end point beside the ground truth."""
+def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=None, warm_s=0.5):
+    """Rows per (back_m, command): the model's collision max and end point beside the ground truth.
+    ``commands`` [(v, w), ...] default to N_COMMANDS over the planner's limits at its fixed speed, which is
+    also the speed of the straight warm-up."""
     import torch
-    from badgr_learning.model import model_horizon
     from badgr_sim import world as W
     rec = R.load(record_path)
     path = resolve_model(rec, model)
     net = torch.jit.load(path, map_location="cpu")
-    horizon = model_horizon(path)
+    meta = model_checks.model_meta(path)
     world = W.load(R.world_path(rec, record_path))
+    planner = X.planner_defaults()
+    commands = list(commands or model_checks.constant_commands(N_COMMANDS, planner))
+    warm_cmd = (float(planner["fixed_linear_mps"]), 0.0)
     out = []
     for b in back_m:
         x, y, yaw, actual = pose_back(rec["path"], b)
-        # arc_check warms up for warm_s at 0.8 m/s, so start that much further back
-        x0, y0 = x - 0.8 * warm_s * math.cos(yaw), y - 0.8 * warm_s * math.sin(yaw)
-        rows = model_checks.arc_check(net, world, (x0, y0, yaw), list(commands), horizon=horizon,
-                                      warm_s=warm_s)
+        # arc_check warms up for warm_s straight ahead, so start that much further back
+        x0, y0 = x - warm_cmd[0] * warm_s * math.cos(yaw), y - warm_cmd[0] * warm_s * math.sin(yaw)
+        rows = model_checks.arc_check(net, world, (x0, y0, yaw), commands, meta, warm_s=warm_s,
+                                      warm_cmd=warm_cmd)
         for r in rows:
             r.update({"episode": rec["episode"], "outcome": rec["outcome"], "reason": rec.get("reason"),
                       "back_m": round(actual, 2), "pose": [round(x, 2), round(y, 2), round(yaw, 3)]})

@@ -26,11 +26,11 @@ COMMANDS = [(0.8, -1.0), (0.8, -0.5), (0.8, 0.0), (0.8, 0.5), (0.8, 1.0)]
 
 @pytest.fixture(scope='module')
 def model():
-    from badgr_learning.model import load_for_inference, model_horizon
+    from badgr_learning.model import load_for_inference
     path = os.environ.get('BADGR_CHECK_MODEL') or os.path.join(
         rospkg.RosPack().get_path('badgr_planner'), 'models', 'default', 'model.pt')
     torch.set_num_threads(1)
-    return load_for_inference(path), model_horizon(path)
+    return load_for_inference(path), mc.model_meta(path)   # its horizon and image size from model.json
 
 
 @pytest.fixture(scope='module')
@@ -44,8 +44,8 @@ def worlds():
 @pytest.fixture(scope='module')
 def concrete_rows(model, worlds):
     # empty: 20 x 20 m of concrete, the robot at the origin facing east: 10 m from any wall
-    net, horizon = model
-    return mc.arc_check(net, worlds['empty'], (0.0, 0.0, 0.0), COMMANDS, horizon=horizon)
+    net, meta = model
+    return mc.arc_check(net, worlds['empty'], (0.0, 0.0, 0.0), COMMANDS, meta)
 
 
 def test_true_arcs_are_open_and_on_concrete(concrete_rows):
@@ -80,8 +80,8 @@ def test_no_collision_predicted_for_turns_in_open_space(concrete_rows):
 
 def test_bumpiness_follows_terrain_not_turning(model, worlds, concrete_rows):
     # grass_concrete: grass for x >= 0; starting at x = 4 m heading east keeps every arc on grass
-    net, horizon = model
-    grass_rows = mc.arc_check(net, worlds['grass_concrete'], (4.0, 0.0, 0.0), COMMANDS, horizon=horizon)
+    net, meta = model
+    grass_rows = mc.arc_check(net, worlds['grass_concrete'], (4.0, 0.0, 0.0), COMMANDS, meta)
     for r in grass_rows:
         assert set(r['terrains']) == {1}, r
     worst_concrete = max(r['bumpy_mean'] for r in concrete_rows)
@@ -97,12 +97,12 @@ def test_a_tree_on_the_left_reads_as_one_on_the_right(model, worlds):
     # free. The model of 4.0 h of data before the mirror
     # augmentation read the turn into it as 0.61 on the left and 0.99 on the right; the shipped model reads
     # 0.90 and 0.83 (models/default/README.md, "Left and right").
-    net, horizon = model
+    net, meta = model
     into = {}
     for side in (+1, -1):
         commands = [(0.8, side * 0.5), (0.8, -side * 0.5)]
         world = mc.tree_world(2.0, side * 0.9, base='dirt')
-        rows = mc.arc_check(net, world, (-0.4, 0.0, 0.0), commands, horizon=horizon, warm_s=0.5)
+        rows = mc.arc_check(net, world, (-0.4, 0.0, 0.0), commands, meta, warm_s=0.5)
         towards, away = rows
         assert towards['contact'] and not away['contact'], rows
         assert towards['collision_max'] > 0.5 and away['collision_max'] < 0.1, rows

@@ -19,8 +19,10 @@ _unicycle = unicycle_model()   # no events; positions from unicycle kinematics (
 def test_a_goal_to_the_left_is_missed_by_a_right_turn_and_found_by_the_constants():
     H = 4
     ref = ReferencePlanner(_unicycle, num_samples=1, horizon=H)
-    consts = PC.constant_sequences(H, 5)   # -1, -0.5, 0, 0.5, 1 rad/s at 0.8 m/s
-    assert consts[:, 0, 1].tolist() == [-1.0, -0.5, 0.0, 0.5, 1.0]
+    # the planner's limits: -1 .. 1 rad/s in 5 -> -1, -0.5, 0, 0.5, 1 rad/s, at its fixed 0.8 m/s
+    limits = {'fixed_linear_mps': 0.8, 'angular_min_radps': -1.0, 'angular_max_radps': 1.0}
+    consts = PC.constant_sequences(H, 5, limits)
+    assert consts[:, 0, 1].tolist() == [-1.0, -0.5, 0.0, 0.5, 1.0] and (consts[:, :, 0] == 0.8).all()
     img = torch.zeros(1, 96, 128, 3, dtype=torch.uint8)
     executed = np.array([[0.8, -1.0]] * H)
     r_exe, r_const, coll = PC.check_plan(_unicycle, img, executed, (0.0, 10.0), consts, ref)
