@@ -1,4 +1,5 @@
-"""Reading the streams export needs out of one rosbag (no rospy; the rosbag Python API only).
+"""Reading bags (no rospy; the rosbag Python API only): `BagReader`, the one way the stack's export and
+`export --check` open a bag and iterate its messages, and `read_streams`, the streams export needs.
 
 Every stream is read in one pass over the bag. Images are kept as raw serialised bytes and only the ones
 export actually uses (at most one per 4 Hz step) are deserialised and resized: that is most of export's
@@ -13,6 +14,9 @@ import struct
 import cv2
 import numpy as np
 
+from badgr_learning.collector.state_machine import KIND_FLIP, KIND_STUCK
+from badgr_learning.orientation import yaw_of
+
 # Logical stream name -> message types accepted.
 STREAM_TYPES = {
     'image': ('sensor_msgs/Image', 'sensor_msgs/CompressedImage'),
@@ -24,13 +28,6 @@ STREAM_TYPES = {
     'bumpiness': ('badgr_msgs/Bumpiness',),
     'status': ('badgr_msgs/CollectorStatus',),
 }
-
-# Collision.KIND_STUCK, KIND_FLIP and CollectorStatus constants (duplicated so the library needs no
-# generated messages at import time; test_export checks them against badgr_msgs).
-KIND_STUCK = 3
-KIND_FLIP = 4
-STATE_DRIVING = 1
-STATE_FLIPPED = 4
 
 
 class BagError(Exception):
@@ -106,8 +103,11 @@ def image_encoding_problem(pytype, raw):
     return None
 
 
-def _yaw(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+def header_stamp(raw):
+    """Header stamp [s] of a serialised message that starts with a std_msgs/Header, read without
+    deserialising it: uint32 seq, then time (uint32 secs, uint32 nsecs), little endian."""
+    _, secs, nsecs = struct.unpack_from('<3I', raw, 0)
+    return secs + 1e-9 * nsecs
 
 
 def _stamp(msg):
@@ -245,25 +245,53 @@ def _bag_summary(bag):
     return topic_info, counts, bag.get_start_time(), bag.get_end_time()
 
 
+class BagReader:
+    """One bag, open for reading: its summary (topic_info {topic: type}, counts {topic: messages}, t_start,
+    t_end [s] of record time) and `messages(topics)`. Opening failures raise BagError naming the bag.
+
+    Bags are opened without the per-message connection index (the chunk reader does not need it: that saves
+    a third of the time of a small-message-heavy bag); bag versions other than 2.0 are reopened with it."""
+
+    def __init__(self, path):
+        import rosbag  # imported here so the rest of the library (model, training) works without ROS
+        self.path = path
+        self.name = os.path.basename(path)
+        try:
+            bag = rosbag.Bag(path, 'r', skip_index=True)
+            if bag.version != 200:
+                bag.close()
+                bag = rosbag.Bag(path, 'r')
+        except rosbag.ROSBagUnindexedException:
+            raise BagError('%s: bag is unindexed or its index is damaged (recording interrupted, or a '
+                           'truncated / corrupt file); try `rosbag reindex %s`' % (self.name, self.name))
+        except Exception as e:  # truncated header, not a bag, unreadable
+            raise BagError('%s: cannot open bag: %s: %s' % (self.name, type(e).__name__, e))
+        self._bag = bag
+        try:
+            self.topic_info, self.counts, self.t_start, self.t_end = _bag_summary(bag)
+        except Exception:
+            bag.close()
+            raise
+
+    def messages(self, topics):
+        """(topic, serialised bytes, message class, record time [s]) of the topics, in chunk order."""
+        return _iter_messages(self._bag, topics)
+
+    def close(self):
+        self._bag.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
 def read_streams(path, topics, required, time_source='bag'):
     """Read one bag into Streams. Raises BagError with the bag and topic named on any problem."""
-    import rosbag  # imported here so the rest of the library (model, training) works without ROS
-
-    name = os.path.basename(path)
-    try:
-        # The per-message connection index is not needed by the chunk reader: skipping it saves a third
-        # of the time of a small-message-heavy bag. Other bag versions are reopened with their index.
-        bag = rosbag.Bag(path, 'r', skip_index=True)
-        if bag.version != 200:
-            bag.close()
-            bag = rosbag.Bag(path, 'r')
-    except rosbag.ROSBagUnindexedException:
-        raise BagError('%s: bag is unindexed or its index is damaged (recording interrupted, or a '
-                       'truncated / corrupt file); try `rosbag reindex %s`' % (name, name))
-    except Exception as e:  # truncated header, not a bag, unreadable
-        raise BagError('%s: cannot open bag: %s: %s' % (name, type(e).__name__, e))
-    try:
-        topic_info, counts, t_start, t_end = _bag_summary(bag)
+    with BagReader(path) as bag:
+        name = bag.name
+        topic_info, counts = bag.topic_info, bag.counts
         resolved = resolve_topics(name, topic_info, topics, required, counts)
         s = Streams()
         s.topics = resolved
@@ -271,7 +299,7 @@ def read_streams(path, topics, required, time_source='bag'):
         by_topic = {t: k for k, t in resolved.items()}
         current = None
         try:
-            for topic, data, pytype, tb in _iter_messages(bag, list(by_topic)):
+            for topic, data, pytype, tb in bag.messages(list(by_topic)):
                 current = topic
                 stream = by_topic[topic]
                 if stream == 'image':
@@ -282,10 +310,7 @@ def read_streams(path, topics, required, time_source='bag'):
                                            'topics: image: to the colour camera)' % (name, topic, why))
                     s.image_raw.append(data)
                     s.image_pytype = pytype
-                    # The image header stamp is read without deserialising the pixels: Header starts with
-                    # uint32 seq, then time (uint32 secs, uint32 nsecs), little endian.
-                    hdr = struct.unpack_from('<3I', data, 0)
-                    th = hdr[1] + 1e-9 * hdr[2]
+                    th = header_stamp(data)  # without deserialising the pixels
                     s.image_header_t.append(th)
                     s.image_bag_t.append(tb)
                     s.image_t.append(th if time_source == 'header' else tb)
@@ -308,7 +333,7 @@ def read_streams(path, topics, required, time_source='bag'):
                 elif stream == 'odometry':
                     p = msg.pose.pose
                     s.odom_t.append(t)
-                    s.odom.append((p.position.x, p.position.y, _yaw(p.orientation)))
+                    s.odom.append((p.position.x, p.position.y, yaw_of(p.orientation)))
                 elif stream == 'gps':
                     s.gps_t.append(t)
                     if msg.status.status < 0:
@@ -333,10 +358,8 @@ def read_streams(path, topics, required, time_source='bag'):
         except Exception as e:  # corrupt chunk, bad compression, truncated data
             raise BagError('%s: corrupt or truncated bag (last good message on %s): %s: %s'
                            % (name, current or 'none', type(e).__name__, e))
-        s.duration_s = t_end - t_start
+        s.duration_s = bag.t_end - bag.t_start
         s.message_count = sum(counts.values())
-    finally:
-        bag.close()
     s.finish()
     return s
 

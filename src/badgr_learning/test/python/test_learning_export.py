@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from badgr_learning import bagio
-from badgr_learning.export import ExportSettings, export, find_bags
+from badgr_learning.collector import state_machine
+from badgr_learning.export import export, find_bags
+from badgr_learning.fileio import sha256_file
+from badgr_learning.settings import ExportSettings
 
 T0 = 1000.0
 
@@ -24,22 +27,24 @@ def _bag(tmp_path, name='a', **kw):
 
 
 def test_constants_match_messages(msgs):
-    assert bagio.KIND_FLIP == msgs.Collision.KIND_FLIP
-    assert bagio.KIND_STUCK == msgs.Collision.KIND_STUCK
-    assert bagio.STATE_DRIVING == msgs.CollectorStatus.STATE_DRIVING
-    assert bagio.STATE_FLIPPED == msgs.CollectorStatus.STATE_FLIPPED
+    # export and the collector read the kinds and states from the state machine (no messages at import)
+    assert state_machine.KIND_FLIP == msgs.Collision.KIND_FLIP
+    assert state_machine.KIND_STUCK == msgs.Collision.KIND_STUCK
+    for s in state_machine.State:
+        assert s.value == getattr(msgs.CollectorStatus, 'STATE_' + s.name), s
 
 
 @pytest.mark.parametrize('compression', ['lz4', 'bz2', 'none'])
 def test_chunk_reader_equals_rosbag(tmp_path, msgs, compression):
-    # export's own chunk parser must yield exactly what rosbag's read_messages does
+    # export's own chunk parser (BagReader.messages) must yield exactly what rosbag's read_messages does
     import rosbag
     bag = _bag(tmp_path, duration_s=3.0, compression=compression, chunk_threshold=64 * 1024,
                collisions=[(1.0, 1.2)])
     topics = ['/camera/image_raw', '/odometry/filtered', '/events/collision', '/cmd_vel']
     with rosbag.Bag(bag) as b:
         ref = sorted((t, raw[1], m.to_nsec()) for t, raw, m in b.read_messages(topics=topics, raw=True))
-        got = sorted((t, d, int(round(s * 1e9))) for t, d, _, s in bagio._iter_messages(b, topics))
+    with bagio.BagReader(bag) as b:
+        got = sorted((t, d, int(round(s * 1e9))) for t, d, _, s in b.messages(topics))
     assert len(ref) == 30 + 150 + 30 + 30
     assert [(t, d) for t, d, _ in got] == [(t, d) for t, d, _ in ref]
     # times: float seconds keep ~0.1 us at t ~ 1000 s
@@ -110,7 +115,6 @@ def test_round_trip_labels_by_hand(tmp_path, msgs):
         assert np.all(f['heading'][:] == 0.0)
         # provenance
         assert f.attrs['source_bag'] == 'a.bag'
-        from badgr_learning.export import sha256_file
         assert f.attrs['source_sha256'] == sha256_file(bag)
         assert f.attrs['rate_hz'] == 4.0
         assert json.loads(f.attrs['settings'])['topics']['odometry'] == 'odometry/filtered'
@@ -121,7 +125,6 @@ def test_round_trip_labels_by_hand(tmp_path, msgs):
 def test_same_bag_same_bytes(tmp_path, msgs):
     # export is a pure function: HDF5 object times are off, so a later export is byte-identical
     import time
-    from badgr_learning.export import sha256_file
     bag = _bag(tmp_path, duration_s=3.0)
     export([bag], str(tmp_path / 'd1'), jobs=1, progress=False)
     time.sleep(1.1)  # HDF5 stores times in whole seconds: make sure the clock has moved on

@@ -12,7 +12,10 @@ import numpy as np
 import pytest
 
 from badgr_learning import profile as prof
-from badgr_learning.export import ExportSettings, check_bag, export, low_yield_warning
+from badgr_learning.check import check_bag
+from badgr_learning.export import export
+from badgr_learning.labels import clock_rules, low_yield_warning
+from badgr_learning.settings import ExportSettings
 
 NODE = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nodes', 'export')
 
@@ -211,6 +214,44 @@ def test_header_clock_ahead_shifts_headerless_commands(tmp_path, msgs):
 def _write(p, text):
     p.write_text(text)
     return p
+
+
+def test_clock_rules_by_hand():
+    hdr, shift, refuse = (ExportSettings(time_source='header'), ExportSettings(time_source='header'),
+                          ExportSettings(time_source='header', headerless='refuse'))
+    # offsets image +15.0, odometry +15.2: median +15.1, spread 0.2 <= 0.5 (one clock); 15.1 > 0.05, so
+    # the header-less cmd_vel is shifted (or refused)
+    offs = {'image': 15.0, 'odometry': 15.2}
+    assert clock_rules(offs, {'cmd_vel'}, [], [], shift) == (pytest.approx(15.1), [], ['cmd_vel'])
+    offset, problems, shifted = clock_rules(offs, {'cmd_vel'}, [], [], refuse)
+    assert not shifted and len(problems) == 1 and 'cmd_vel has no header stamps' in problems[0]
+    # within 0.05 s of record time: nothing to shift
+    assert clock_rules({'image': 0.04, 'odometry': 0.04}, {'cmd_vel'}, [], [], hdr)[1:] == ([], [])
+    # image +0.0, odometry +0.6: spread 0.6 > 0.5, two clocks
+    problems = clock_rules({'image': 0.0, 'odometry': 0.6}, {'cmd_vel'}, [], [], hdr)[1]
+    assert len(problems) == 1 and 'not on one clock' in problems[0] and 'odometry +0.60 s' in problems[0]
+    # time_source bag: 11 images over 2.0 s of record time whose header stamps span 2.4 s: 2.4 / 2.0 - 1
+    # = 0.2 > 0.1, another clock; 2.1 s is 0.05 off: fine; 10 images are too few to judge
+    rec = np.linspace(0.0, 2.0, 11)
+    bag = ExportSettings()
+    assert 'recorded on another clock' in clock_rules({'image': 0.0}, set(), rec, rec * 1.2, bag)[1][0]
+    assert clock_rules({'image': 0.0}, set(), rec, rec * 1.05, bag)[1] == []
+    assert clock_rules({'image': 0.0}, set(), rec[:10], rec[:10] * 1.2, bag)[1] == []
+    assert clock_rules({}, set(), [], [], hdr) == (None, [], [])
+
+
+def test_check_and_export_apply_the_same_clock_rules(tmp_path, msgs):
+    # The bag whose header stamps run 15 s ahead: with headerless refuse export fails it and --check lists
+    # the same reason; with shift export pairs the commands and --check notes the shift.
+    ahead = _bag(tmp_path, 'ahead', duration_s=4.0, header_offset_s=15.0)
+    refuse = ExportSettings(time_source='header', headerless='refuse')
+    err = export([ahead], str(tmp_path / 'ds'), refuse, jobs=1, progress=False)['failed'][0]['error']
+    problems = check_bag(ahead, refuse)['problems']
+    assert problems == [err[len('ahead.bag: '):]], (problems, err)
+    res = check_bag(ahead, ExportSettings(time_source='header'))
+    assert not res['problems'] and res['notes'] == ['cmd_vel has no header stamps: shifted by the measured '
+                                                    'offset +15.00 s']
+    assert check_bag(ahead, ExportSettings())['problems'] == []   # record time: the header clock unused
 
 
 def test_default_settings_digest_is_unchanged_by_the_new_setting():
