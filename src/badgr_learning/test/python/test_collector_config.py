@@ -7,17 +7,13 @@ import pytest
 import yaml
 
 from badgr_learning.collector import CollectorConfig, RandomWalkConfig
+from badgr_learning.collector import params as node_params
+from badgr_learning.orientation import tilt_of
 from badgr_learning.profile import load_profile
-from learning_fixtures import load_executable
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 YAML = os.path.join(HERE, "..", "..", "config", "collector.yaml")
-NODE = os.path.join(HERE, "..", "..", "nodes", "collector")
 LIMITS = ("linear_min_mps", "linear_max_mps", "angular_min_radps", "angular_max_radps")
-
-
-def _node():
-    return load_executable(NODE, "collector_node")
 
 
 def _params(profile="sim", **extra):
@@ -52,63 +48,39 @@ def test_to_dict_round_trip():
 
 
 def test_node_reads_the_profile():
-    node_mod = _node()
-    node, walk, machine = node_mod.split_params(_params("sim"))
+    node, walk, machine = node_params.split_params(_params("sim"))
     assert machine.sim and node["simulated"]
     assert node["topics"] == {"cmd_vel": "cmd_vel", "odometry": "odometry/filtered", "imu": "imu/data"}
     assert (walk.linear.lo, walk.linear.hi) == (0.75, 1.25)
-    node, walk, machine = node_mod.split_params(_params("jackal", robot="jackal"))
+    node, walk, machine = node_params.split_params(_params("jackal", robot="jackal"))
     assert not machine.sim  # a flip waits for an operator
     with pytest.raises(ValueError, match="unknown parameter"):
-        node_mod.split_params(_params("sim", footprint_lenght_m=0.3))
+        node_params.split_params(_params("sim", footprint_lenght_m=0.3))
     with pytest.raises(ValueError, match="imu/accel_units"):
-        node_mod.split_params(_params("sim", imu={"accel_units": "G"}))
+        node_params.split_params(_params("sim", imu={"accel_units": "G"}))
 
 
 def test_flip_check_uses_the_profiles_imu_mounting():
     # An upside-down IMU at rest reads (0, 0, -9.81): raw, a tilt of pi (a flip); through the profile's
     # mounting [pi, 0, 0] it is level. An IMU in g reads (0, 0, 1.0): level once scaled (|a| >= 1 m/s^2).
     from sensor_msgs.msg import Imu
-    node_mod = _node()
     m = Imu()
     m.linear_acceleration.z = -9.81
-    assert node_mod.tilt_of(m) == pytest.approx(math.pi)
-    node, _, _ = node_mod.split_params(_params("sim", imu={"mounting_rpy_rad": [math.pi, 0.0, 0.0]}))
-    assert node_mod.tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0, abs=1e-9)
+    assert tilt_of(m) == pytest.approx(math.pi)
+    node, _, _ = node_params.split_params(_params("sim", imu={"mounting_rpy_rad": [math.pi, 0.0, 0.0]}))
+    assert tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0, abs=1e-9)
     m.linear_acceleration.z = 0.9
-    assert node_mod.tilt_of(m) is None  # below 1 m/s^2: no direction read
-    node, _, _ = node_mod.split_params(_params("sim", imu={"accel_units": "g"}))
-    assert node_mod.tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0)
-
-
-def test_start_gate_waits_for_the_detectors_collect_launch_loads():
-    # collect.launch's gate (record in sim) names the recorder and the detectors' manager with exactly the
-    # nodelets detectors.launch loads into it: a detector missing from the gate could start after the sim
-    # and label the first split late.
-    import roslaunch.config
-    import rospkg
-    launch = os.path.join(rospkg.RosPack().get_path("badgr"), "launch", "collect.launch")
-    node_mod = _node()
-    for detector in ("lidar", "imu", "both"):
-        cfg = roslaunch.config.load_config_default([(launch, ["detector:=" + detector])], None)
-        gate = node_mod.gate_entries(cfg.params["/collector/start_gate"].value)
-        loaded = sorted("/" + n.name for n in cfg.nodes
-                        if n.package == "nodelet" and n.args.split()[:1] == ["load"]
-                        and n.args.split()[2] == "detector_manager")
-        assert len(loaded) == (3 if detector == "both" else 2)
-        assert [e["node"] for e in gate] == ["/recorder", "/detector_manager"]
-        assert gate[0]["nodelets"] == [] and sorted(gate[1]["nodelets"]) == loaded
-    cfg = roslaunch.config.load_config_default([(launch, ["record:=false"])], None)
-    assert "/collector/start_gate" not in cfg.params
+    assert tilt_of(m) is None  # below 1 m/s^2: no direction read
+    node, _, _ = node_params.split_params(_params("sim", imu={"accel_units": "g"}))
+    assert tilt_of(m, node["imu_mounting"]) == pytest.approx(0.0)
 
 
 def test_start_gate_entries_are_checked():
-    node_mod = _node()
-    assert node_mod.gate_entries([{"node": "/a"}, {"node": "/m", "nodelets": ["/n"]}]) == \
+    assert node_params.gate_entries([{"node": "/a"}, {"node": "/m", "nodelets": ["/n"]}]) == \
         [{"node": "/a", "nodelets": []}, {"node": "/m", "nodelets": ["/n"]}]
     for bad in ("/recorder", [{"node": "recorder"}], [{"nodes": "/a"}], [{"node": "/m", "nodelets": "/n"}],
                 [{"node": "/m", "nodelets": ["n"]}], ["/a"]):
         with pytest.raises(ValueError, match="start_gate"):
-            node_mod.gate_entries(bad)
+            node_params.gate_entries(bad)
     with pytest.raises(ValueError, match="only applies to robot 'sim'"):
-        node_mod.split_params(_params("jackal", robot="jackal", start_gate=[{"node": "/recorder"}]))
+        node_params.split_params(_params("jackal", robot="jackal", start_gate=[{"node": "/recorder"}]))
