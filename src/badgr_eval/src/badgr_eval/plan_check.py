@@ -21,6 +21,7 @@ import os
 import numpy as np
 
 from badgr_eval import experiment as X
+from badgr_eval import plan_bag
 from badgr_eval.model_checks import constant_commands, image_hw, model_meta
 
 
@@ -43,21 +44,10 @@ def check_plan(model, image, executed, goal, constants, planner):
     return float(r[0]), r[1:].numpy(), coll[0].numpy()
 
 
-def _topic(bag, suffix):
-    names = [t for t in bag.get_type_and_topic_info().topics if t.rstrip("/").endswith(suffix)]
-    if len(names) != 1:
-        raise SystemExit("plan_check: %s: %s topic %s in the bag" % (
-            bag.filename, "no" if not names else "more than one", suffix))
-    return names[0]
-
-
 def _rgb(im):
     """The camera frame as uint8 [h, w, 3] RGB: only the colour encodings the model was trained on."""
-    from badgr_planner.inputs import rgb_image
-    if im.encoding not in ("rgb8", "bgr8"):
-        raise SystemExit("plan_check: camera encoding %r (expected rgb8 or bgr8)" % im.encoding)
     try:
-        return rgb_image(im)
+        return plan_bag.rgb(im)
     except ValueError as e:
         raise SystemExit("plan_check: camera frame: %s" % e)
 
@@ -82,7 +72,7 @@ def run(bag_path, model_path, every_s=1.0, last_s=None, n_constants=41, margin=0
     ws = consts[:, 0, 1].numpy()
     rows = []
     with rosbag.Bag(bag_path) as bag:
-        t_img, t_plan = _topic(bag, "camera/image_raw"), _topic(bag, "planner/plan")
+        t_img, t_plan = (plan_bag.topic(bag, s, "plan_check") for s in ("camera/image_raw", "planner/plan"))
         images = {m.header.stamp.to_nsec(): m for _, m, _ in bag.read_messages([t_img])}
         plans = [m for _, m, _ in bag.read_messages([t_plan])]
     driving = [p for p in plans if len(p.angular_radps) == H]

@@ -109,19 +109,14 @@ def test_projection_matches_the_simulators_camera():
 
 
 def test_plan_frames_script_on_a_bag(tmp_path):
-    """nodes/plan_frames on a bag of 5 camera images, their CameraInfo and 5 straight plans (1 s apart):
+    """plan_frames on a bag of 5 camera images, their CameraInfo and 5 straight plans (1 s apart):
     one frame every 2 s -> the plans at 1, 3 and 5 s, each with the path on the centre column."""
     rosbag = pytest.importorskip("rosbag")
     msgs = pytest.importorskip("badgr_msgs.msg")
-    import importlib.machinery
-    import importlib.util
     import os
     import rospy
     from sensor_msgs.msg import CameraInfo, Image
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "nodes", "plan_frames")
-    loader = importlib.machinery.SourceFileLoader("plan_frames", path)
-    mod = importlib.util.module_from_spec(importlib.util.spec_from_loader("plan_frames", loader))
-    loader.exec_module(mod)
+    from badgr_eval import plan_frames as mod
     bag = str(tmp_path / "run.bag")
     with rosbag.Bag(bag, "w") as b:
         info = CameraInfo(height=120, width=160, K=K.ravel().tolist(), D=[0.0] * 5)
