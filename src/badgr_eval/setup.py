@@ -2,4 +2,4 @@
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=['badgr_eval'], package_dir={'': 'src'}))
+setup(**generate_distutils_setup(packages=['badgr_eval', 'badgr_eval.improve'], package_dir={'': 'src'}))

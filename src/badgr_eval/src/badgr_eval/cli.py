@@ -1,12 +1,17 @@
-"""Command lines of badgr_eval: run, summary, pairs (the nodes/ executables call these)."""
+"""Command lines of badgr_eval: run, summary, pairs, improve (the nodes/ executables call these)."""
 import argparse
 import json
 import os
+import signal
 import sys
 
 import yaml
 
 from badgr_eval import experiment as X
+
+#: exit statuses: bad input (one line naming the key), refused (improve: not enough disk)
+EXIT_BAD_INPUT = 2
+EXIT_REFUSED = 3
 
 
 def run_main(argv=None):
@@ -50,7 +55,7 @@ def run_main(argv=None):
                                                  summarize=not args.no_summary)
     except X.ExperimentError as e:
         print("badgr_eval run: error: %s" % e, file=sys.stderr)
-        return 2
+        return EXIT_BAD_INPUT
     return 0
 
 
@@ -69,7 +74,7 @@ def summary_main(argv=None):
     for d in args.dirs:
         if not os.path.isdir(d):
             print("badgr_eval summary: error: %s is not a directory" % d, file=sys.stderr)
-            return 2
+            return EXIT_BAD_INPUT
     ref = None
     if args.reference:
         try:
@@ -79,13 +84,13 @@ def summary_main(argv=None):
                 raise ValueError("no 'methods' table")
         except (OSError, ValueError) as e:
             print("badgr_eval summary: error: --reference %s: %s" % (args.reference, e), file=sys.stderr)
-            return 2
+            return EXIT_BAD_INPUT
     out = args.out or args.dirs[0]
     try:
         s = summary.write(args.dirs, out, figures=not args.no_figures)
     except ValueError as e:
         print("badgr_eval summary: error: %s" % e, file=sys.stderr)
-        return 2
+        return EXIT_BAD_INPUT
     if not s["episodes"]:
         print("badgr_eval summary: error: no records in %s" % " ".join(args.dirs), file=sys.stderr)
         return 1
@@ -118,10 +123,10 @@ def pairs_main(argv=None):
         world = W.from_spec(args.world, args.seed)
     except (W.WorldError, OSError) as e:
         print("badgr_eval pairs: error: --world: %s" % e, file=sys.stderr)
-        return 2
+        return EXIT_BAD_INPUT
     if not (0 < args.min_m <= args.max_m) or args.n < 1:
         print("badgr_eval pairs: error: need 0 < --min-m <= --max-m and -n >= 1", file=sys.stderr)
-        return 2
+        return EXIT_BAD_INPUT
     found = P.propose(world, n=args.n, seed=args.seed, min_m=args.min_m, max_m=args.max_m,
                       clear_ahead_m=args.clear_ahead_m)
     if args.world.endswith((".yaml", ".yml")):
@@ -136,4 +141,59 @@ def pairs_main(argv=None):
     if len(found) < args.n:
         print("badgr_eval pairs: found only %d of %d pairs" % (len(found), args.n), file=sys.stderr)
         return 1
+    return 0
+
+
+def improve_main(argv=None):
+    from badgr_eval.improve import config as C
+    from badgr_eval.improve.errors import LoopError, Refused, StageError
+    from badgr_eval.improve.loop import Loop
+    from badgr_eval.improve.manifest import StageRunner
+    ap = argparse.ArgumentParser(prog="rosrun badgr_eval improve",
+                                 description="The self-improvement loop: rounds of collect -> export -> "
+                                 "fine-tune -> evaluate -> keep the model if not worse. Resumable: a rerun "
+                                 "skips finished stages and resumes the one that was interrupted.")
+    ap.add_argument("loop", help="loop YAML (schema: the badgr_eval README_improve.md)")
+    ap.add_argument("--out", required=True, help="output directory (a rerun resumes)")
+    ap.add_argument("--data", default=None, help="the starting dataset (an export output directory): "
+                    "replaces the YAML's data")
+    ap.add_argument("--model", default=None, help="the starting model.pt: replaces the YAML's model")
+    ap.add_argument("--check", action="store_true", help="validate the loop, list the stages and their "
+                    "state, exit")
+    args = ap.parse_args(argv)
+    try:
+        cfg = C.load(args.loop, overrides={"data": args.data, "model": args.model})
+        C.check_experiment(cfg)
+    except LoopError as e:
+        print("badgr_eval improve: error: %s" % e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.check:
+        sr = StageRunner(args.out)
+        keys = ["round_00/evaluate"] + ["round_%02d/%s" % (r, s) for r in range(1, cfg["rounds"] + 1)
+                                        for s in ("collect", "export", "train", "evaluate", "decide")]
+        for k in keys:
+            m = sr.manifest(k)
+            print("%-20s %s" % (k, m["status"] if m else "to do"))
+        print("%s: valid; %d rounds, %d collection chunks of %.0f s per round"
+              % (args.loop, cfg["rounds"], cfg["collect"]["chunks"] * len(cfg["collect"]["worlds"]),
+                 cfg["collect"]["sim_time_s"] / cfg["collect"]["chunks"]), file=sys.stderr)
+        return 0
+
+    def on_term(signum, frame):
+        raise KeyboardInterrupt    # the running tool gets SIGINT and closes its files (procs.run_logged)
+    signal.signal(signal.SIGTERM, on_term)
+    try:
+        Loop(cfg, args.out, loop_path=args.loop).run()
+    except Refused as e:
+        print("badgr_eval improve: refused: %s" % e, file=sys.stderr)
+        return EXIT_REFUSED
+    except StageError as e:
+        print("badgr_eval improve: error: %s" % e, file=sys.stderr)
+        return 1
+    except X.ExperimentError as e:      # the runner refusing the evaluation's experiment
+        print("badgr_eval improve: error: evaluate.experiment: %s" % e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("badgr_eval improve: interrupted; rerun the same command to resume", file=sys.stderr)
+        return 130
     return 0

@@ -51,7 +51,7 @@ evaluate: {experiment: experiment.yaml}
 
 @pytest.fixture(scope="module")
 def loop(tmp_path_factory, experiment_yaml):
-    from badgr_eval import improve
+    from badgr_eval.improve import config, loop as L
     from badgr_learning import export as E
     from badgr_learning.synthetic import write_synthetic_bag
     root = tmp_path_factory.mktemp("improve")
@@ -60,10 +60,10 @@ def loop(tmp_path_factory, experiment_yaml):
     E.export([str(root / "bags")], str(root / "data"), jobs=1, progress=False)
     (root / "experiment.yaml").write_text(experiment_yaml(**EXPERIMENT))
     (root / "loop.yaml").write_text(LOOP % {"model": MODEL, "horizon": HORIZON})
-    cfg = improve.load(str(root / "loop.yaml"))
-    improve.check_experiment(cfg)
+    cfg = config.load(str(root / "loop.yaml"))
+    config.check_experiment(cfg)
     out = root / "out"
-    lp = improve.Loop(cfg, str(out), loop_path=str(root / "loop.yaml"))
+    lp = L.Loop(cfg, str(out), loop_path=str(root / "loop.yaml"))
     summary = lp.run()
     return {"root": root, "out": out, "summary": summary, "loop": lp, "cfg": cfg}
 
@@ -116,8 +116,8 @@ def test_keep_or_reject_follows_the_records(loop):
 
 
 def test_rerun_skips_every_stage(loop):
-    from badgr_eval import improve
-    lp = improve.Loop(loop["cfg"], str(loop["out"]), loop_path=str(loop["root"] / "loop.yaml"))
+    from badgr_eval.improve.loop import Loop
+    lp = Loop(loop["cfg"], str(loop["out"]), loop_path=str(loop["root"] / "loop.yaml"))
     s = lp.run()
     assert lp.runner.ran == [] and len(lp.runner.skipped) == 6
     assert s["rounds"] == loop["summary"]["rounds"]

@@ -1,5 +1,6 @@
-"""The improve loop's stages, manifests and resume (no ROS, no simulator: the stages are small fakes), keep /
-reject by the evaluation, and the loop YAML's validation (one error naming the key, exit status 2)."""
+"""The improve loop (badgr_eval.improve): its stages, manifests and resume (no ROS, no simulator: the stages
+are small fakes), keep / reject by the evaluation, the holdout, and the loop YAML's validation (one error
+naming the key, exit status 2)."""
 import json
 import os
 import shutil
@@ -12,7 +13,13 @@ LEARNING_SRC = os.path.join(HERE, "..", "..", "..", "badgr_learning", "src")
 if LEARNING_SRC not in sys.path:
     sys.path.insert(0, LEARNING_SRC)
 
-from badgr_eval import improve as imp  # noqa: E402
+from badgr_eval.cli import improve_main  # noqa: E402
+from badgr_eval.improve import config, loop as L  # noqa: E402
+from badgr_eval.improve.decide import decide  # noqa: E402
+from badgr_eval.improve.errors import LoopError, Refused  # noqa: E402
+from badgr_eval.improve.holdout import pick_holdout  # noqa: E402
+from badgr_eval.improve.manifest import file_ref  # noqa: E402
+from badgr_learning.fileio import sha256_json  # noqa: E402
 from badgr_learning.model import model_horizon  # noqa: E402
 
 SHIPPED = os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "default", "model.json")
@@ -72,7 +79,7 @@ class Fakes:
         p = os.path.join(ctx.work_dir, "model.pt")
         with open(p, "w") as f:
             f.write("model of round %d" % rnd)
-        return {"model": imp.file_ref(p), "metrics": {"loss": 0.5 / rnd, "collision": {"auc": 0.9}}}
+        return {"model": file_ref(p), "metrics": {"loss": 0.5 / rnd, "collision": {"auc": 0.9}}}
 
     def evaluate(self, loop, rnd, ctx):
         self.calls.append((rnd, "evaluate", ctx.resume))
@@ -120,14 +127,14 @@ def make(tmp_path, raw):
     import yaml
     p = tmp_path / "loop.yaml"
     p.write_text(yaml.safe_dump(raw))
-    return str(p), imp.load(str(p))
+    return str(p), config.load(str(p))
 
 
 def run(tmp_path, raw, fakes, out="out", disk_free=10 ** 12):
     path, cfg = make(tmp_path, raw)
     usage = type("U", (), {"free": disk_free})
-    loop = imp.Loop(cfg, str(tmp_path / out), stages=fakes.stages(), loop_path=path, log=lambda m: None,
-                    disk_usage=lambda p: usage)
+    loop = L.Loop(cfg, str(tmp_path / out), stages=fakes.stages(), loop_path=path, log=lambda m: None,
+                  disk_usage=lambda p: usage)
     return loop.run(), loop
 
 
@@ -165,7 +172,7 @@ def test_two_rounds_keep_better_reject_worse(setup):
     # every stage's manifest: done, with its inputs' digest
     for k in ("round_00/evaluate", "round_01/collect", "round_02/decide"):
         m = loop.runner.manifest(k)
-        assert m["status"] == "done" and m["inputs_sha256"] == imp.sha256_json(m["inputs"])
+        assert m["status"] == "done" and m["inputs_sha256"] == sha256_json(m["inputs"])
 
 
 def test_rerun_of_a_finished_loop_runs_nothing(setup):
@@ -255,7 +262,7 @@ def test_disk_check_refuses_before_collecting(setup):
     tmp, raw = setup
     f = Fakes(SUCCESS)
     raw["collect"]["min_free_gb"] = 2.0
-    with pytest.raises(imp.Refused) as e:
+    with pytest.raises(Refused) as e:
         run(tmp, raw, f, disk_free=1.5 * 1024 ** 3)
     assert "collect.min_free_gb" in str(e.value) and "1.5 GB free" in str(e.value)
     assert f.called() == [(0, "evaluate")]
@@ -264,17 +271,17 @@ def test_disk_check_refuses_before_collecting(setup):
 def test_decide_by_hand():
     ev = lambda k, n=5, err=0: {"methods": {"a": {"n": n, "success": k, "error": err}}}  # noqa: E731
     cur = {"eval": ev(2), "label": "x"}
-    assert imp.decide(cur, {"eval": ev(2)}, ["a"], "success")[0]                  # a tie is not worse: kept
-    assert not imp.decide(cur, {"eval": ev(1)}, ["a"], "success")[0]
-    assert not imp.decide(cur, {"eval": ev(3, err=1)}, ["a"], "success")[0]  # more errors: broken
-    assert not imp.decide(cur, {"eval": ev(0, n=0)}, ["a"], "success")[0]
+    assert decide(cur, {"eval": ev(2)}, ["a"], "success")[0]                  # a tie is not worse: kept
+    assert not decide(cur, {"eval": ev(1)}, ["a"], "success")[0]
+    assert not decide(cur, {"eval": ev(3, err=1)}, ["a"], "success")[0]  # more errors: broken
+    assert not decide(cur, {"eval": ev(0, n=0)}, ["a"], "success")[0]
 
 
 def test_pick_holdout():
-    assert imp.pick_holdout(["b", "a"], 0.25) == ["b"]             # max(1, round(0.5)) = 1, the last by name
-    assert imp.pick_holdout(["a"], 0.25) == ["a"]
-    assert imp.pick_holdout(list("abcdefgh"), 0.25) == ["g", "h"]  # round(2.0)
-    assert imp.pick_holdout(["a", "b"], 0.9) == ["b"]               # leaves one to train on
+    assert pick_holdout(["b", "a"], 0.25) == ["b"]             # max(1, round(0.5)) = 1, the last by name
+    assert pick_holdout(["a"], 0.25) == ["a"]
+    assert pick_holdout(list("abcdefgh"), 0.25) == ["g", "h"]  # round(2.0)
+    assert pick_holdout(["a", "b"], 0.9) == ["b"]               # leaves one to train on
 
 
 def test_collect_plan_chunks_and_seeds(setup):
@@ -282,7 +289,7 @@ def test_collect_plan_chunks_and_seeds(setup):
     raw["collect"] = {"worlds": [{"type": "wall"}, {"type": "urban", "seed": 3, "detector": "imu"}],
                       "sim_time_s": 700, "chunk_s": 300, "seed": 5}
     _, cfg = make(tmp, raw)
-    plan = imp.collect_plan(cfg, 2)
+    plan = L.collect_plan(cfg, 2)
     # ceil(700 / 300) = 3 chunks of 233.333 s per world; seeds 5 + 1000 * 2 + 0..5
     assert [p["name"] for p in plan] == ["r02_wall_0_c00", "r02_wall_0_c01", "r02_wall_0_c02",
                                          "r02_urban_3_c00", "r02_urban_3_c01", "r02_urban_3_c02"]
@@ -314,10 +321,10 @@ def test_bad_input_is_one_line_naming_the_key_exit_2(setup, edit, needle, capsys
     import yaml
     p = tmp / "loop.yaml"
     p.write_text(yaml.safe_dump(raw))
-    with pytest.raises(imp.LoopError) as e:
-        imp.load(str(p))
+    with pytest.raises(LoopError) as e:
+        config.load(str(p))
     assert needle in str(e.value) and "\n" not in str(e.value)
-    assert imp.main([str(p), "--out", str(tmp / "o")]) == 2
+    assert improve_main([str(p), "--out", str(tmp / "o")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("badgr_eval improve: error: ") and needle in err[0]
 
@@ -330,14 +337,14 @@ def test_command_line_data_overrides_the_yaml(setup, tmp_path, monkeypatch):
     p = tmp / "loop.yaml"
     p.write_text(yaml.safe_dump(raw))
     monkeypatch.chdir(str(tmp))
-    cfg = imp.load(str(p), overrides={"data": "data2", "model": None})
+    cfg = config.load(str(p), overrides={"data": "data2", "model": None})
     assert cfg["data"] == str(tmp / "data2")
 
 
 def test_shipped_example_loop_is_valid_with_a_dataset(setup):
     tmp, _ = setup
     here = os.path.join(HERE, "..", "..", "loops", "offroad.yaml")
-    cfg = imp.load(here, overrides={"data": str(tmp / "data")})
+    cfg = config.load(here, overrides={"data": str(tmp / "data")})
     assert cfg["collect"]["chunks"] == 4 and cfg["evaluate"]["methods"] == ["badgr"]
     assert cfg["train_config"]["steps"] == 3000 and cfg["export"]["settings"].endswith("export_settings.yaml")
 
@@ -346,43 +353,20 @@ def test_shipped_one_round_loop_is_the_one_that_ran(setup):
     # results/improve_offroad_round1: 2 x 10 min in 5-min chunks, 2000 steps, 2 runs and 2 episodes at a time
     tmp, _ = setup
     here = os.path.join(HERE, "..", "..", "loops", "offroad_1round.yaml")
-    cfg = imp.load(here, overrides={"data": str(tmp / "data")})
+    cfg = config.load(here, overrides={"data": str(tmp / "data")})
     assert cfg["rounds"] == 1 and cfg["collect"]["chunks"] == 2 and cfg["collect"]["jobs"] == 2
     assert cfg["train_config"]["steps"] == 2000 and cfg["evaluate"]["jobs"] == 2
 
 
-def test_tool_of_a_killed_loop_still_running_is_refused_and_a_killed_parent_stops_its_tool(tmp_path):
-    import signal
-    import subprocess
-    import time
-    log = str(tmp_path / "tool.log")
-    # a stand-in for collect_many left running by a loop killed with -9
-    p = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    try:
-        (tmp_path / "tool.log.pid").write_text("%d\n" % p.pid)
-        with pytest.raises(imp.StageError) as e:
-            imp._run_logged([sys.executable, "-c", "pass"], log, lambda m: None, "")
-        assert "still running" in str(e.value) and str(p.pid) in str(e.value)
-    finally:
-        p.kill()
-        p.wait()
-    assert imp._run_logged([sys.executable, "-c", "print('hi')"], log, lambda m: None, "") == 0
-    assert not (tmp_path / "tool.log.pid").exists() and "hi" in (tmp_path / "tool.log").read_text()
-    # kill -9 of the loop's process: its tool gets SIGINT (PR_SET_PDEATHSIG) and ends
-    code = ("import sys; sys.path[:0] = %r; from badgr_eval import improve; "
-            "improve._run_logged([sys.executable, '-c', 'import time; time.sleep(60)'], %r, print, '')"
-            % (sys.path[:3], str(tmp_path / "t2.log")))
-    parent = subprocess.Popen([sys.executable, "-c", code])
-    pid_file = tmp_path / "t2.log.pid"
-    deadline = time.monotonic() + 60
-    while not pid_file.exists() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    child = int(pid_file.read_text())
-    parent.send_signal(signal.SIGKILL)
-    parent.wait()
-    import psutil
-    deadline = time.monotonic() + 30
-    while psutil.pid_exists(child) and psutil.Process(child).status() != psutil.STATUS_ZOMBIE and \
-            time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert imp._still_running(str(pid_file)) is None
+def test_failed_tool_is_a_stage_error_naming_the_stage_and_its_log(tmp_path):
+    from badgr_eval.improve import stages
+    from badgr_eval.improve.errors import StageError
+    from badgr_eval.improve.manifest import StageContext
+    ctx = StageContext("round_01/train", {}, str(tmp_path), False, lambda m: None)
+    log = str(tmp_path / "train.log")
+    with pytest.raises(StageError) as e:
+        stages._run_tool("train", "train", [sys.executable, "-c", "import sys; sys.exit(4)"], log, ctx)
+    assert str(e.value) == "train: train exited with status 4 (log: %s)" % log
+    (tmp_path / "train.log.pid").write_text("%d\n" % os.getpid())     # this process: alive
+    with pytest.raises(StageError, match=r"^train: train is still running .*pid %d" % os.getpid()):
+        stages._run_tool("train", "train", [sys.executable, "-c", "pass"], log, ctx)
