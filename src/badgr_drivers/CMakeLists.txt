@@ -48,6 +48,7 @@ add_library(${PROJECT_NAME}_core
   src/core/bumpiness.cpp
   src/core/imu_collision.cpp
   src/core/imu_frame.cpp
+  src/core/imu_rules.cpp
   src/core/lidar_collision.cpp
   src/core/stamp_guard.cpp
 )
@@ -108,6 +109,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_bumpiness.cpp
     test/gtest/test_imu_collision.cpp
     test/gtest/test_imu_frame.cpp
+    test/gtest/test_imu_rules.cpp
     test/gtest/test_lidar_collision.cpp
     test/gtest/test_lidar_collision_cached.cpp
     test/gtest/test_stamp_guard.cpp

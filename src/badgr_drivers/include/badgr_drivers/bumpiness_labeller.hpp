@@ -6,7 +6,6 @@
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_BUMPINESS_LABELLER_HPP_
 
 #include <badgr_drivers/BumpinessLiveConfig.h>
-#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
@@ -17,6 +16,7 @@
 #include "badgr_drivers/core/bumpiness.hpp"
 #include "badgr_drivers/core/publish_grid.hpp"
 #include "badgr_drivers/imu_input.hpp"
+#include "badgr_drivers/detector_shell.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
 namespace badgr_drivers {
@@ -37,7 +37,6 @@ class BumpinessLabeller {
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
   void addSample(const ImuSample& s, const std::string& frame_id);
   void publish();
-  void reconfigure(BumpinessLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   Bumpiness core_;
@@ -47,9 +46,7 @@ class BumpinessLabeller {
   ros::Publisher pub_;
   ros::Subscriber sub_;
   PublishGrid grid_;  // publish_rate_hz of IMU time
-  std::string ns_;
-  boost::recursive_mutex reconf_mutex_;
-  std::unique_ptr<dynamic_reconfigure::Server<BumpinessLiveConfig>> reconf_;
+  LiveConfig<BumpinessLiveConfig> live_;  // last: its callback uses the members above
 };
 
 }  // namespace badgr_drivers

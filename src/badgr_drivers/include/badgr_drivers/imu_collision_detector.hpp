@@ -6,7 +6,6 @@
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_IMU_COLLISION_DETECTOR_HPP_
 
 #include <badgr_drivers/ImuCollisionLiveConfig.h>
-#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -19,6 +18,7 @@
 #include "badgr_drivers/core/imu_collision.hpp"
 #include "badgr_drivers/core/publish_grid.hpp"
 #include "badgr_drivers/imu_input.hpp"
+#include "badgr_drivers/detector_shell.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
 namespace badgr_drivers {
@@ -44,7 +44,6 @@ class ImuCollisionDetector {
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void publish(const ImuCollisionResult& r);
-  void reconfigure(ImuCollisionLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   ImuCollision core_;
@@ -55,9 +54,7 @@ class ImuCollisionDetector {
   ros::Subscriber imu_sub_, odom_sub_, cmd_sub_;
   PublishGrid grid_;          // publish_rate_hz of IMU time
   SeverestSince severest_;    // the most severe state since the last message
-  std::string ns_;
-  boost::recursive_mutex reconf_mutex_;
-  std::unique_ptr<dynamic_reconfigure::Server<ImuCollisionLiveConfig>> reconf_;
+  LiveConfig<ImuCollisionLiveConfig> live_;  // last: its callback uses the members above
 };
 
 }  // namespace badgr_drivers

@@ -6,7 +6,6 @@
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_LIDAR_COLLISION_DETECTOR_HPP_
 
 #include <badgr_drivers/LidarCollisionLiveConfig.h>
-#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -15,6 +14,7 @@
 #include <string>
 
 #include "badgr_drivers/core/lidar_collision.hpp"
+#include "badgr_drivers/detector_shell.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
 namespace badgr_drivers {
@@ -30,7 +30,6 @@ class LidarCollisionDetector {
 
  private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
-  void reconfigure(LidarCollisionLiveConfig& live, uint32_t level);
 
   std::mutex mutex_;
   LidarCollision core_;
@@ -38,8 +37,7 @@ class LidarCollisionDetector {
   std::string ns_;
   ros::Publisher pub_;
   ros::Subscriber sub_;
-  boost::recursive_mutex reconf_mutex_;
-  std::unique_ptr<dynamic_reconfigure::Server<LidarCollisionLiveConfig>> reconf_;
+  LiveConfig<LidarCollisionLiveConfig> live_;  // last: its callback uses the members above
 };
 
 }  // namespace badgr_drivers

@@ -2,22 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <limits>
 #include <stdexcept>
+
+#include "badgr_drivers/core/config_check.hpp"
 
 namespace badgr_drivers {
 
 std::string BumpinessConfig::validate() const {
-  std::ostringstream err;
-  if (!std::isfinite(window_s) || window_s <= 0.0 || window_s > 60.0)
-    err << "window_s must be in (0, 60], got " << window_s;
-  else if (!std::isfinite(threshold_radps) || threshold_radps < 0.0 || threshold_radps > 50.0)
-    err << "threshold_radps must be in [0, 50], got " << threshold_radps;
-  else if (min_samples < 1 || min_samples > 100000)
-    err << "min_samples must be in [1, 100000], got " << min_samples;
-  else if (!std::isfinite(jump_back_s) || jump_back_s <= 0.0)
-    err << "jump_back_s must be > 0, got " << jump_back_s;
-  return err.str();
+  return ConfigCheck()
+      .above("window_s", window_s, 0.0, 60.0, "in (0, 60]")
+      .in("threshold_radps", threshold_radps, 0.0, 50.0, "in [0, 50]")
+      .count("min_samples", min_samples, 1, 100000, "in [1, 100000]")
+      .above("jump_back_s", jump_back_s, 0.0, std::numeric_limits<double>::infinity(), "> 0")
+      .error();
 }
 
 Bumpiness::Bumpiness(const BumpinessConfig& config) : guard_(config.jump_back_s) {
@@ -27,21 +25,14 @@ Bumpiness::Bumpiness(const BumpinessConfig& config) : guard_(config.jump_back_s)
 void Bumpiness::setConfig(const BumpinessConfig& config) {
   const std::string err = config.validate();
   if (!err.empty()) throw std::invalid_argument("BumpinessConfig: " + err);
-  const bool new_jump = config.jump_back_s != config_.jump_back_s;
   config_ = config;
-  if (new_jump) {
-    const bool had = guard_.hasStamp();
-    const double newest = guard_.newest();
-    guard_ = StampGuard(config_.jump_back_s);
-    if (had) guard_.check(newest);
-  }
+  guard_.setJumpBack(config_.jump_back_s);
   evict();
 }
 
 StampVerdict Bumpiness::addSample(double t_s, double wx_radps, double wy_radps) {
-  if (!std::isfinite(wx_radps) || !std::isfinite(wy_radps)) return StampVerdict::NOT_FINITE;
-  const StampVerdict v = guard_.check(t_s);
-  if (v == StampVerdict::OUT_OF_ORDER || v == StampVerdict::NOT_FINITE) return v;
+  const StampVerdict v = guard_.check(t_s, std::isfinite(wx_radps) && std::isfinite(wy_radps));
+  if (!admitted(v)) return v;
   if (v == StampVerdict::JUMP_BACK) {
     window_.clear();
     rate_.reset();

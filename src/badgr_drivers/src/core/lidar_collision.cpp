@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include "badgr_drivers/core/config_check.hpp"
 
 namespace badgr_drivers {
 
 namespace {
-bool finitePositive(double v) {
-  return std::isfinite(v) && v > 0.0;
-}
-
 // Shared by both paths: the checks before any beam is looked at. False: the scan is not used (out says why).
 bool checkScan(const LidarScanView& scan, LidarCollisionResult* out) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -30,6 +27,19 @@ bool checkScan(const LidarScanView& scan, LidarCollisionResult* out) {
     return false;
   }
   return true;
+}
+
+// Shared by both paths: the verdict once the beams are counted into out.
+LidarCollisionResult finishScan(LidarCollisionResult out, int min_cluster_beams) {
+  // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
+  out.largest_cluster_beams = std::min(out.largest_cluster_beams, out.hit_beams);
+  if (out.valid_beams == 0 && out.no_return_beams == 0) {
+    out.issues |= LIDAR_ISSUE_NO_VALID_BEAM;
+    return out;
+  }
+  out.usable = true;
+  out.collision = out.largest_cluster_beams >= min_cluster_beams;
+  return out;
 }
 
 // Beams per class (lidarCollisionReference's if-chain: NaN, no return, -inf, <= 0, below range_min, valid).
@@ -94,24 +104,16 @@ bool isRing(double angle_increment_rad, std::size_t n) {
 }  // namespace
 
 std::string LidarCollisionConfig::validate() const {
-  std::ostringstream err;
-  if (!finitePositive(footprint_length_m) || footprint_length_m > 10.0)
-    err << "footprint_length_m must be in (0, 10], got " << footprint_length_m;
-  else if (!finitePositive(footprint_width_m) || footprint_width_m > 10.0)
-    err << "footprint_width_m must be in (0, 10], got " << footprint_width_m;
-  else if (!std::isfinite(laser_offset_x_m) || std::fabs(laser_offset_x_m) > 10.0)
-    err << "laser_offset_x_m must be finite and within 10 m, got " << laser_offset_x_m;
-  else if (!std::isfinite(laser_offset_y_m) || std::fabs(laser_offset_y_m) > 10.0)
-    err << "laser_offset_y_m must be finite and within 10 m, got " << laser_offset_y_m;
-  else if (!std::isfinite(laser_yaw_rad) || std::fabs(laser_yaw_rad) > 2.0 * M_PI)
-    err << "laser_yaw_rad must be in [-2 pi, 2 pi], got " << laser_yaw_rad;
-  else if (!std::isfinite(trip_distance_m) || trip_distance_m < 0.0 || trip_distance_m > 5.0)
-    err << "trip_distance_m must be in [0, 5], got " << trip_distance_m;
-  else if (min_cluster_beams < 1 || min_cluster_beams > 10000)
-    err << "min_cluster_beams must be in [1, 10000], got " << min_cluster_beams;
-  else if (max_gap_beams < 0 || max_gap_beams > 100)
-    err << "max_gap_beams must be in [0, 100], got " << max_gap_beams;
-  return err.str();
+  return ConfigCheck()
+      .above("footprint_length_m", footprint_length_m, 0.0, 10.0, "in (0, 10]")
+      .above("footprint_width_m", footprint_width_m, 0.0, 10.0, "in (0, 10]")
+      .in("laser_offset_x_m", laser_offset_x_m, -10.0, 10.0, "finite and within 10 m")
+      .in("laser_offset_y_m", laser_offset_y_m, -10.0, 10.0, "finite and within 10 m")
+      .in("laser_yaw_rad", laser_yaw_rad, -2.0 * M_PI, 2.0 * M_PI, "in [-2 pi, 2 pi]")
+      .in("trip_distance_m", trip_distance_m, 0.0, 5.0, "in [0, 5]")
+      .count("min_cluster_beams", min_cluster_beams, 1, 10000, "in [1, 10000]")
+      .count("max_gap_beams", max_gap_beams, 0, 100, "in [0, 100]")
+      .error();
 }
 
 double footprintClearance(double x_m, double y_m, double length_m, double width_m) {
@@ -191,15 +193,7 @@ LidarCollisionResult lidarCollisionReference(const LidarCollisionConfig& config,
       ++gap;
     }
   }
-  // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
-  out.largest_cluster_beams = std::min(out.largest_cluster_beams, out.hit_beams);
-  if (out.valid_beams == 0 && out.no_return_beams == 0) {
-    out.issues |= LIDAR_ISSUE_NO_VALID_BEAM;
-    return out;
-  }
-  out.usable = true;
-  out.collision = out.largest_cluster_beams >= config.min_cluster_beams;
-  return out;
+  return finishScan(out, config.min_cluster_beams);
 }
 
 
@@ -311,21 +305,14 @@ LidarCollisionResult LidarCollision::process(const LidarScanView& scan) {
   out.valid_beams = static_cast<int>(counts.valid);
   out.no_return_beams = static_cast<int>(counts.no_return);
   out.hit_beams = hit_beams;
-  // On a ring the second pass may count a wrapped cluster twice; it cannot hold more than all hits.
-  out.largest_cluster_beams = std::min(largest, hit_beams);
+  out.largest_cluster_beams = largest;
   if (best < n) {
     out.nearest_range_m = ranges[best];
     out.nearest_bearing_rad =
         static_cast<float>(scan.angle_min_rad + static_cast<double>(best) * scan.angle_increment_rad);
     out.footprint_clearance_m = static_cast<float>(best_clearance);
   }
-  if (counts.valid == 0 && counts.no_return == 0) {
-    out.issues |= LIDAR_ISSUE_NO_VALID_BEAM;
-    return out;
-  }
-  out.usable = true;
-  out.collision = out.largest_cluster_beams >= config_.min_cluster_beams;
-  return out;
+  return finishScan(out, config_.min_cluster_beams);
 }
 
 }  // namespace badgr_drivers

@@ -4,8 +4,8 @@
 
 namespace badgr_drivers {
 
-StampVerdict StampGuard::check(double t_s) {
-  if (!std::isfinite(t_s)) return StampVerdict::NOT_FINITE;
+StampVerdict StampGuard::check(double t_s, bool values_finite) {
+  if (!values_finite || !std::isfinite(t_s)) return StampVerdict::NOT_FINITE;
   if (!has_ || t_s >= newest_s_) {
     has_ = true;
     newest_s_ = t_s;

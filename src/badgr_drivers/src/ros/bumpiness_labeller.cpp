@@ -29,28 +29,14 @@ BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
            core_.config().min_samples);
   ROS_INFO("[%s] input %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_topic).c_str(),
            imu_->describe().c_str());
-  ns_ = pnh.getNamespace();
-  // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
-  reconf_ = std::make_unique<dynamic_reconfigure::Server<BumpinessLiveConfig>>(reconf_mutex_, pnh);
-  reconf_->setCallback([this](BumpinessLiveConfig& live, uint32_t level) { reconfigure(live, level); });
+  live_.serve(pnh, &mutex_, &core_, [](BumpinessLiveConfig& live, BumpinessConfig& c, auto copy) {
+    copy(live.threshold_radps, c.threshold_radps);
+    copy(live.window_s, c.window_s);
+  });
   pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 100);
   grid_.setRate(rate_hz);  // before the first sample can arrive
   sub_ = nh.subscribe(imu_topic, 500, &BumpinessLabeller::imuCallback, this,
                       ros::TransportHints().tcpNoDelay());
-}
-
-void BumpinessLabeller::reconfigure(BumpinessLiveConfig& live, uint32_t) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  BumpinessConfig c = core_.config();
-  c.threshold_radps = live.threshold_radps;
-  c.window_s = live.window_s;
-  try {
-    core_.setConfig(c);
-  } catch (const std::invalid_argument& e) {
-    ROS_ERROR("[%s] reconfigure rejected, keeping the previous thresholds: %s", ns_.c_str(), e.what());
-    live.threshold_radps = core_.config().threshold_radps;
-    live.window_s = core_.config().window_s;
-  }
 }
 
 void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -60,22 +46,9 @@ void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
 }
 
 void BumpinessLabeller::addSample(const ImuSample& s, const std::string& frame_id) {
-  switch (core_.addSample(s.t_s, s.gyro_radps.x(), s.gyro_radps.y())) {
-    case StampVerdict::ACCEPT:
-      frame_id_ = frame_id;
-      break;
-    case StampVerdict::OUT_OF_ORDER:
-      warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
-      return;
-    case StampVerdict::JUMP_BACK:
-      warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): window cleared");
-      frame_id_ = frame_id;
-      grid_.reset();
-      break;
-    case StampVerdict::NOT_FINITE:
-      warn_.warn("imu_nan", "IMU sample with NaN/inf angular velocity or stamp: dropped");
-      return;
-  }
+  const StampVerdict v = core_.addSample(s.t_s, s.gyro_radps.x(), s.gyro_radps.y());
+  if (!admitImuSample(v, "window cleared", &warn_, &grid_)) return;
+  frame_id_ = frame_id;
   if (grid_.due(s.t_s)) publish();
 }
 

@@ -49,10 +49,15 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
       c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
   ROS_INFO("[%s] inputs %s, %s, %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_topic).c_str(),
            nh.resolveName(odom_topic).c_str(), nh.resolveName(cmd_topic).c_str(), imu_->describe().c_str());
-  ns_ = pnh.getNamespace();
-  // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
-  reconf_ = std::make_unique<dynamic_reconfigure::Server<ImuCollisionLiveConfig>>(reconf_mutex_, pnh);
-  reconf_->setCallback([this](ImuCollisionLiveConfig& live, uint32_t level) { reconfigure(live, level); });
+  live_.serve(pnh, &mutex_, &core_, [](ImuCollisionLiveConfig& live, ImuCollisionConfig& k, auto copy) {
+    copy(live.impact_speed_drop_mps, k.impact_speed_drop_mps);
+    copy(live.impact_window_s, k.impact_window_s);
+    copy(live.impact_hold_s, k.impact_hold_s);
+    copy(live.min_cmd_speed_mps, k.min_cmd_speed_mps);
+    copy(live.stall_speed_ratio, k.stall_speed_ratio);
+    copy(live.stall_time_s, k.stall_time_s);
+    copy(live.flip_tilt_rad, k.flip_tilt_rad);
+  });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
   grid_.setRate(rate_hz);  // before the first sample can arrive
   // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
@@ -60,31 +65,6 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   imu_sub_ = nh.subscribe(imu_topic, 500, &ImuCollisionDetector::imuCallback, this, hints);
   odom_sub_ = nh.subscribe(odom_topic, 100, &ImuCollisionDetector::odomCallback, this, hints);
   cmd_sub_ = nh.subscribe(cmd_topic, 100, &ImuCollisionDetector::cmdCallback, this, hints);
-}
-
-void ImuCollisionDetector::reconfigure(ImuCollisionLiveConfig& live, uint32_t) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  ImuCollisionConfig c = core_.config();
-  c.impact_speed_drop_mps = live.impact_speed_drop_mps;
-  c.impact_window_s = live.impact_window_s;
-  c.impact_hold_s = live.impact_hold_s;
-  c.min_cmd_speed_mps = live.min_cmd_speed_mps;
-  c.stall_speed_ratio = live.stall_speed_ratio;
-  c.stall_time_s = live.stall_time_s;
-  c.flip_tilt_rad = live.flip_tilt_rad;
-  try {
-    core_.setConfig(c);
-  } catch (const std::invalid_argument& e) {
-    ROS_ERROR("[%s] reconfigure rejected, keeping the previous thresholds: %s", ns_.c_str(), e.what());
-    const ImuCollisionConfig& k = core_.config();
-    live.impact_speed_drop_mps = k.impact_speed_drop_mps;
-    live.impact_window_s = k.impact_window_s;
-    live.impact_hold_s = k.impact_hold_s;
-    live.min_cmd_speed_mps = k.min_cmd_speed_mps;
-    live.stall_speed_ratio = k.stall_speed_ratio;
-    live.stall_time_s = k.stall_time_s;
-    live.flip_tilt_rad = k.flip_tilt_rad;
-  }
 }
 
 void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -95,23 +75,9 @@ void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
 
 void ImuCollisionDetector::addSample(const ImuSample& s, const std::string& frame_id) {
   const StampVerdict v = core_.addImu(s.t_s, s.accel_mps2, s.gyro_radps);
-  switch (v) {
-    case StampVerdict::ACCEPT:
-      frame_id_ = frame_id;
-      break;
-    case StampVerdict::OUT_OF_ORDER:
-      warn_.warn("imu_order", "IMU stamps not monotonic: the older sample is dropped");
-      return;
-    case StampVerdict::JUMP_BACK:
-      warn_.warn("imu_jump", "IMU stamps jumped back (clock reset?): detector state reset");
-      frame_id_ = frame_id;
-      grid_.reset();
-      severest_.reset();
-      break;
-    case StampVerdict::NOT_FINITE:
-      warn_.warn("imu_nan", "IMU sample with NaN/inf values or stamp: dropped");
-      return;
-  }
+  if (!admitImuSample(v, "detector state reset", &warn_, &grid_)) return;
+  frame_id_ = frame_id;
+  if (v == StampVerdict::JUMP_BACK) severest_.reset();
   const ImuCollisionResult& r = core_.result();
   if (r.rate_hz > 0.0 && r.impact_window_s > core_.config().impact_window_s + 1e-9) {
     char buf[200];

@@ -33,30 +33,16 @@ LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHand
       "cluster >= %d beams (gaps <= %d)",
       pnh.getNamespace().c_str(), c.footprint_length_m, c.footprint_width_m, c.laser_offset_x_m,
       c.laser_offset_y_m, c.laser_yaw_rad, c.trip_distance_m, c.min_cluster_beams, c.max_gap_beams);
-  // Live thresholds: the server starts from the parameters just read (same names), so YAML values stay.
-  reconf_ = std::make_unique<dynamic_reconfigure::Server<LidarCollisionLiveConfig>>(reconf_mutex_, pnh);
-  reconf_->setCallback([this](LidarCollisionLiveConfig& live, uint32_t level) { reconfigure(live, level); });
+  live_.serve(pnh, &mutex_, &core_, [](LidarCollisionLiveConfig& live, LidarCollisionConfig& k, auto copy) {
+    copy(live.trip_distance_m, k.trip_distance_m);
+    copy(live.min_cluster_beams, k.min_cluster_beams);
+    copy(live.max_gap_beams, k.max_gap_beams);
+  });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
   const std::string scan_topic = topicParam(pnh, "topics/scan", "scan");
   ROS_INFO("[%s] input %s", ns_.c_str(), nh.resolveName(scan_topic).c_str());
   sub_ = nh.subscribe(scan_topic, 50, &LidarCollisionDetector::scanCallback, this,
                       ros::TransportHints().tcpNoDelay());
-}
-
-void LidarCollisionDetector::reconfigure(LidarCollisionLiveConfig& live, uint32_t) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  LidarCollisionConfig c = core_.config();
-  c.trip_distance_m = live.trip_distance_m;
-  c.min_cluster_beams = live.min_cluster_beams;
-  c.max_gap_beams = live.max_gap_beams;
-  try {
-    core_.setConfig(c);
-  } catch (const std::invalid_argument& e) {
-    ROS_ERROR("[%s] reconfigure rejected, keeping the previous thresholds: %s", ns_.c_str(), e.what());
-    live.trip_distance_m = core_.config().trip_distance_m;
-    live.min_cluster_beams = core_.config().min_cluster_beams;
-    live.max_gap_beams = core_.config().max_gap_beams;
-  }
 }
 
 void LidarCollisionDetector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "badgr_drivers/core/imu_frame.hpp"
+#include "badgr_drivers/core/imu_rules.hpp"
 #include "badgr_drivers/core/stamp_guard.hpp"
 
 namespace badgr_drivers {
@@ -95,19 +96,15 @@ class ImuCollision {
   void reset();
 
  private:
-  struct Sample {
-    double t_s;
-    Eigen::Vector3d accel;
-    double gyro_norm;
-    double dyn_accel_norm;  // |accel - gravity estimate| at arrival
-    double dv_x;            // (accel - gravity estimate).x * (time since the previous sample) [m/s]
-  };
+  /** @brief Composes the rules of imu_rules.hpp at stamp t [s] into result_; dyn_norm: this sample's |a|. */
   void evaluate(double t_s, double dyn_norm);
+  /** @brief Forget every sample, command and latch; the stamp guard is left to the caller. */
+  void clearState();
 
   ImuCollisionConfig config_;
   StampGuard guard_;
   RateEstimator rate_;
-  std::deque<Sample> samples_;
+  std::deque<ImuWindowSample> samples_;
   ImuCollisionResult result_;
   bool has_cmd_ = false;
   double cmd_t_s_ = 0, cmd_mps_ = 0;
@@ -115,12 +112,8 @@ class ImuCollision {
   double odom_t_s_ = 0, odom_mps_ = 0;
   int active_dir_ = 0;         // sign of the active command, 0 if none
   double active_since_s_ = 0;  // when the current command direction became active
-  bool stall_running_ = false;
-  double stall_since_s_ = 0;
-  double impact_until_s_ = -1e300;
-  double impact_peak_mps2_ = 0;
-  double impact_drop_mps_ = 0;
-  int impact_dir_ = 0;
+  StallTimer stall_;
+  ImpactLatch impact_;
   double impact_window_s_ = 0.1;  // impact_window_s, widened to two sample periods at a slow IMU
 };
 
