@@ -53,7 +53,7 @@ def collect_stage(loop, rnd, ctx):
     plan_path = os.path.join(work, "plan.yaml")
     with open(plan_path, "w") as f:
         yaml.safe_dump({"runs": runs}, f, sort_keys=False)
-    script = os.path.join(rospkg.RosPack().get_path("badgr_learning"), "scripts", "collect_many")
+    script = os.path.join(rospkg.RosPack().get_path("badgr"), "scripts", "collect_many")   # the bringup's
     cmd = [sys.executable, script, plan_path, "--data-dir", work, "--jobs", str(loop.cfg["collect"]["jobs"])]
     _run_tool("collect", "collect_many", cmd, os.path.join(work, "collect_many.log"), ctx)
     bags, sim_s = [], 0.0
