@@ -2,7 +2,7 @@
 # with the fisheye camera (camera_model: fisheye, 170 degrees across, the paper's cameras; badgr_sim README):
 # the 44 off-road worlds, offroad_dense and offroad_thick alternating, then
 # offroad. Same run names, so collect into another data directory:
-#   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_fisheye_offroad.yaml \
+#   rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_fisheye_offroad.yaml \
 #       --data-dir DATA/collect_fisheye --jobs 2
 # Why: two thirds of the pinhole model's off-road collisions touch an obstacle outside the pinhole's 106-degree
 # view, 9 in 10 within 170 degrees (doc/experiments.md, "Off-road").

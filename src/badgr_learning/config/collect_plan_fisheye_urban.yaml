@@ -1,7 +1,7 @@
 # The worlds of the four pinhole plans (collect_plan_sim, _thick, _offroad_edges, _offroad_more) collected again
 # with the fisheye camera (camera_model: fisheye, 170 degrees across, the paper's cameras; badgr_sim README):
 # the 40 urban worlds. Same run names, so collect into another data directory:
-#   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_fisheye_urban.yaml \
+#   rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_fisheye_urban.yaml \
 #       --data-dir DATA/collect_fisheye --jobs 2
 # Why: two thirds of the pinhole model's off-road collisions touch an obstacle outside the pinhole's 106-degree
 # view, 9 in 10 within 170 degrees (doc/experiments.md, "Off-road").

@@ -2,7 +2,7 @@
 # shipped model stalls in thick grass it reads as passable from 1-1.5 m, and hits rocks and trees at the edge
 # of grass patches. 5 more offroad_thick worlds (14-22 % thick grass) and 5 more offroad_dense worlds (trees
 # and rocks beside tall and thick grass), IMU detector (stuck and impacts), 5 min of sim time per world.
-#   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_edges.yaml \
+#   rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_edges.yaml \
 #       --data-dir DATA/collect --jobs 1
 # Seeds not in collect_plan_sim.yaml / collect_plan_thick.yaml (offroad_dense 9 and 10 belong to the improve
 # loop's example); the experiments use seeds >= 100.

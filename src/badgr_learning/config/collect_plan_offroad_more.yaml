@@ -2,7 +2,7 @@
 # or at the rocks and trees at its edge; "the next lever is more off-road hours there"): 5 more offroad_thick
 # worlds and 5 more offroad_dense worlds beyond collect_plan_offroad_edges.yaml, IMU detector, 5 min of sim
 # time per world.
-#   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_more.yaml \
+#   rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_more.yaml \
 #       --data-dir DATA/collect --jobs 2
 # Seeds in no other plan (offroad_dense 9 and 10 belong to the improve loop's example); the experiments use
 # seeds >= 100.

@@ -1,7 +1,7 @@
 # Collection plan of the sim model (src/badgr_planner/models/default): 56 worlds (urban, offroad and
 # offroad_dense), 5 min of sim time each
 # (4.7 h in all; raise the durations and rerun to add more: collect_many collects only what is missing).
-#   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
+#   rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_sim.yaml \
 #       --data-dir DATA/collect --jobs 2
 # Training world seeds are 1-40 (urban), 1-6 (offroad) and 1-8, 11-12 (offroad_dense; 9-10 are the
 # improve loop's target, loops/offroad.yaml); the experiments (src/badgr_eval/experiments) use seeds >= 100.

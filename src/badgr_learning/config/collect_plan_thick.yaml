@@ -2,7 +2,7 @@
 # collect_plan_sim.yaml's worlds rarely show (offroad_dense: 1.5 % of the walk's time in thick grass, 16 stuck
 # labels in 50 min; `rosrun badgr_learning events_vs_terrain`). offroad_thick worlds (badgr_sim README) have
 # 14-22 % of their ground in thick grass. IMU detector (stuck and impacts), 5 min of sim time per world.
-#   rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_thick.yaml \
+#   rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_thick.yaml \
 #       --data-dir DATA/collect --jobs 2
 # Seeds 1-8 for training; the experiments use seeds >= 100.
 rtf: 4

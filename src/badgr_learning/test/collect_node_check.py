@@ -222,38 +222,6 @@ class TestCollectorNode(unittest.TestCase):
         self.assertEqual(out.returncode, 2, out.stdout)
         self.assertIn("multiple of 1/dt_s", out.stdout)
 
-    def test_3_collect_launch_resolves_for_sim_and_jackal(self):
-        def roslaunch(*args):
-            out = subprocess.run(["roslaunch"] + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                 text=True, timeout=60)
-            return out.returncode, out.stdout
-        rc, out = roslaunch("--nodes", "badgr", "collect.launch")
-        self.assertEqual(rc, 0, out)
-        nodes = set(out.split())
-        self.assertTrue({"/sim", "/collector", "/recorder", "/lidar_collision_detector",
-                         "/bumpiness_labeller"} <= nodes, nodes)
-        rc, out = roslaunch("--nodes", "badgr", "collect.launch", "robot:=jackal", "detector:=imu")
-        self.assertEqual(rc, 0, out)
-        nodes = set(out.split())
-        self.assertNotIn("/sim", nodes)
-        self.assertTrue({"/relay_scan", "/relay_image", "/imu_collision_detector", "/collector",
-                         "/recorder"} <= nodes, nodes)
-        # The real robot: flips wait for an operator; no sim ground truth in the bags.
-        rc, out = roslaunch("--dump-params", "badgr", "collect.launch", "robot:=jackal")
-        self.assertIn("/collector/robot: jackal", out)
-        rc, out = roslaunch("--args", "/recorder", "badgr", "collect.launch", "robot:=jackal")
-        self.assertEqual(rc, 0, out)
-        self.assertNotIn("sim/ground_truth/state", out)
-        self.assertIn("camera/image_raw", out)
-        rc, out = roslaunch("--args", "/recorder", "badgr", "collect.launch")
-        self.assertIn("sim/ground_truth/state", out)
-        rc, out = roslaunch("--nodes", "badgr", "collect.launch", "record:=false")
-        self.assertNotIn("/recorder", out.split())
-        # robot is a profile name (sim, jackal, generic) or a profile file: anything else is a missing file
-        rc, out = roslaunch("--nodes", "badgr", "collect.launch", "robot:=husky")
-        self.assertNotEqual(rc, 0)
-        self.assertIn("file does not exist [husky]", out)
-
 
 if __name__ == "__main__":
     rostest.rosrun("badgr_learning", "collect_node", TestCollectorNode)

@@ -114,4 +114,4 @@ class TestCollectFault(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("collect_fault_check")
-    rostest.rosrun("badgr_learning", "collect_fault", TestCollectFault)
+    rostest.rosrun("badgr", "collect_fault", TestCollectFault)

@@ -195,4 +195,4 @@ class TestCollectSim(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("collect_sim_check")
-    rostest.rosrun("badgr_learning", "collect_sim", TestCollectSim)
+    rostest.rosrun("badgr", "collect_sim", TestCollectSim)

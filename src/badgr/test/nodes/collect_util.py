@@ -10,7 +10,7 @@ import tempfile
 import time
 import xmlrpc.client
 
-from badgr_msgs.ports import free_port
+from badgr_msgs.ports import free_port, own_master_env
 
 
 def _shutting_down():
@@ -40,7 +40,7 @@ class CollectLaunch:
         self.port = free_port()
         self.data_dir = data_dir
         self.ros_home = tempfile.mkdtemp(prefix="collect_test_ros_home_")
-        self.env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % self.port, ROS_HOME=self.ros_home)
+        self.env = own_master_env(self.port, ros_home=self.ros_home)
         self.log_path = os.path.join(self.ros_home, "roslaunch.out")
         cmd = ["roslaunch", "-p", str(self.port), "badgr", "collect.launch", "data_dir:=" + data_dir]
         cmd += ["%s:=%s" % (k, v) for k, v in sorted(args.items())]

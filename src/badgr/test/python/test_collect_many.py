@@ -2,21 +2,19 @@
 
 import json
 import os
+import runpy
+import types
 
 import pytest
-from learning_fixtures import load_executable
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'scripts', 'collect_many')
 
 
-def load_script():
-    return load_executable(SCRIPT, 'collect_many')
-
-
 @pytest.fixture
 def cm():
+    """The executable's functions (runpy: it has no .py suffix and is not a module of a package)."""
     pytest.importorskip('rosbag')
-    return load_script()
+    return types.SimpleNamespace(**runpy.run_path(SCRIPT, run_name='collect_many'))
 
 
 def write(tmp_path, text):
@@ -56,7 +54,9 @@ def test_committed_plans_collect_each_world_once_and_no_evaluation_world(cm):
     # twice, and none is an evaluation world (the experiments use seeds >= 100) or the improve loop's
     # (offroad_dense 9 and 10): a model must never be judged on a world it was trained on.
     import glob
-    plans = sorted(glob.glob(os.path.join(os.path.dirname(SCRIPT), '..', 'config', 'collect_plan_*.yaml')))
+    import rospkg
+    config = os.path.join(rospkg.RosPack().get_path('badgr_learning'), 'config')   # the plans of its datasets
+    plans = sorted(glob.glob(os.path.join(config, 'collect_plan_*.yaml')))
     assert len(plans) >= 4
     seen = {}
     for plan in plans:

@@ -11,7 +11,7 @@
 #              --config $C/default_model.yaml --config $C/horizon12.yaml --config $C/mirror.yaml
 #   edges: 10 more off-road worlds (rocks and trees beside tall and thick grass), exported with the settings of
 #          DATASET (edges) or DATASET_ONSET (edges_onset) into a copy of it, the same fine-tune for 5000 steps:
-#          rosrun badgr_learning collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_edges.yaml \
+#          rosrun badgr collect_many $(rospack find badgr_learning)/config/collect_plan_offroad_edges.yaml \
 #              --data-dir COLLECT --jobs 1
 #          rosrun badgr_learning export COLLECT/offroad_thick_s9 COLLECT/offroad_thick_s1[0-3] COLLECT/offroad_dense_s1[3-7] \
 #              --out DATASET_EDGES --settings SETTINGS    (DATASET_EDGES: DATASET's files plus these)
