@@ -25,6 +25,8 @@ python3-psutil:
   debian: [python3-psutil]
 python3-pytest:
   debian: [python3-pytest]
+python3-scipy:
+  debian: [python3-scipy]
 python3-tqdm:
   debian: [python3-tqdm]
 python3-yaml:

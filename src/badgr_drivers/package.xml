@@ -18,11 +18,17 @@
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3-rospkg-modules</exec_depend>
+  <exec_depend>rosgraph</exec_depend>        <!-- relabel_supervisor: the master's system state -->
+  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>topic_tools</exec_depend>
   <!-- badgr_sim only records the test bags (scripts/record_test_bags.py). -->
   <test_depend>badgr_sim</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-yaml</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

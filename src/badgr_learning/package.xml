@@ -10,13 +10,26 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>badgr_drivers</exec_depend>   <!-- the robot profiles (config/robots/) the collector and export read -->
   <exec_depend>badgr_msgs</exec_depend>
+  <exec_depend>genpy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>nodelet</exec_depend>   <!-- the collector's start gate asks the detectors' manager what it has loaded -->
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>roslz4</exec_depend>
+  <exec_depend>python3-h5py</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-rospkg-modules</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-torch-pip</exec_depend>   <!-- the venv's pinned torch (scripts/requirements.txt) -->
+  <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>

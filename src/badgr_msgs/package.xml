@@ -11,4 +11,5 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>

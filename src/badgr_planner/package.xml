@@ -22,7 +22,11 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosbag</exec_depend>       <!-- planner_inputs: planning steps from an episode bag -->
   <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-torch-pip</exec_depend>   <!-- reference.py: the Python reference planner -->
   <test_depend>roslaunch</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-rospkg-modules</test_depend>
   <test_depend>rostest</test_depend>
 
   <export>

@@ -8,6 +8,10 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>badgr_msgs</exec_depend>
+  <exec_depend>python3-mujoco-pip</exec_depend>   <!-- the venv's pinned mujoco (scripts/requirements.txt) -->
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
@@ -19,4 +23,5 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>badgr_msgs</test_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>
