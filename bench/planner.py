@@ -110,6 +110,8 @@ def main():
     model = BadgrModel().eval()
     with tempfile.TemporaryDirectory() as d:
         export_torchscript(model, d, config={'source': 'bench/planner.py'})
+        with open(os.path.join(d, 'model.json')) as f:
+            contract = json.load(f)  # the model's image size and H, as the planner reads them
         tool = [find_tool('badgr_planner_bench'), '--model', os.path.join(d, 'model.pt'),
                 '--threads', str(args.threads)]
         cpp = run_json(tool + ['--iters', str(args.iters), '--samples', str(N),
@@ -135,7 +137,7 @@ def main():
 
     # Python reference: the same step (sampling, model, reward, update) in torch eager.
     planner = ReferencePlanner(ShippedModel(model).eval(), num_samples=N, seed=1)
-    img = torch.randint(0, 256, (1, 96, 128, 3), dtype=torch.uint8)
+    img = torch.randint(0, 256, (1, contract['image_height'], contract['image_width'], 3), dtype=torch.uint8)
     py_ms = []
     for i in range(20 + max(20, args.iters // 2)):
         t = time.perf_counter()
@@ -165,7 +167,7 @@ def main():
         'sgemm_gflops': round(gflops, 1), 'matmul_gflops_at_precision': round(rate, 1),
         'speedup_vs_python': round(py50 / cpp['cpp_ms_p50'], 2),
         'cpp_over_bound': round(cpp['cpp_ms_p50'] / bound_ms, 2),
-        'samples': N, 'horizon': 8, 'threads': args.threads, 'iters': args.iters,
+        'samples': N, 'horizon': contract['horizon'], 'threads': args.threads, 'iters': args.iters,
         'load_avg_1min': round(load, 2), 'torch': torch.__version__,
     }
     print(json.dumps(result))

@@ -62,7 +62,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${GEOGRA
 badgr_system_include_directories(${catkin_INCLUDE_DIRS})
 
 # ROS-free core: optimizer, critics, LIDAR model + recovery, naive policy, geodesy, watchdog, rate monitor,
-# model metadata.
+# model metadata, the planner settings.
 add_library(${PROJECT_NAME}_core
   src/core/critics.cpp
   src/core/geodesy.cpp
@@ -70,6 +70,7 @@ add_library(${PROJECT_NAME}_core
   src/core/model_metadata.cpp
   src/core/mppi_planner.cpp
   src/core/optimizer.cpp
+  src/core/planner_settings.cpp
   src/core/precision.cpp
   src/core/rate_monitor.cpp
   src/core/recovery.cpp
@@ -125,6 +126,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_watchdog.cpp
     test/test_lidar_model.cpp
     test/test_metadata.cpp
+    test/test_planner_settings.cpp
     test/test_recovery.cpp
     test/test_precision.cpp
     test/test_rate_monitor.cpp

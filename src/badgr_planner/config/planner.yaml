@@ -36,9 +36,8 @@ max_age_scan_s: 0.5
 max_age_odom_s: 0.5
 max_age_gps_s: 1.5
 max_age_heading_s: 1.0
-# Learned model (policy badgr)
-image_height: 96              # [px]; images of another size are resized (area interpolation)
-image_width: 128
+# Learned model (policy badgr); its image size comes from model.json (images of another size are resized,
+# area interpolation)
 num_threads: 2                # LibTorch intra-op threads
 profiling_executor: false     # TorchScript profiling executor (false measured faster and steadier)
 precision: auto               # model forward: auto (bf16 where the CPU has AVX512-BF16 or AMX-BF16, else fp32;

@@ -31,6 +31,17 @@ float reward(const OneStep& s, double alpha_pos, double alpha_bum, Eigen::Vector
   bp::RewardFunction::paper(alpha_pos, alpha_bum).evaluate(s.p, s.a, goal, r);
   return r(0);
 }
+
+/// Two sequences of H = 3 without bumpiness at (1, 1) in every step (45 deg off a goal straight ahead):
+/// collision 0.1, 0.2, 0.3 and 0, 0, 1.
+bp::Predictions threeSteps() {
+  bp::Predictions p;
+  p.resize(2, 3);
+  p.collision << 0.1f, 0.2f, 0.3f, 0.0f, 0.0f, 1.0f;
+  p.bumpy.setZero();
+  p.position.setConstant(1.0f);
+  return p;
+}
 }  // namespace
 
 TEST(GoalAngleCritic, AngleRange) {
@@ -82,12 +93,8 @@ TEST(Critics, CollisionDominates) {
 }
 
 TEST(Critics, SumsOverTheHorizon) {
-  bp::Predictions p;
-  p.resize(2, 3);
-  p.collision << 0.1f, 0.2f, 0.3f, 0.0f, 0.0f, 1.0f;
-  p.bumpy.setZero();
-  p.position.setConstant(1.0f);  // 45 deg off a goal straight ahead
-  bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
+  const bp::Predictions p = threeSteps();
+  const bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
   Eigen::VectorXf r;
   auto sum00 = bp::RewardFunction::paper(0.0, 0.0);
   sum00.setHorizonReduction(bp::HorizonReduction::kSum);
@@ -103,12 +110,8 @@ TEST(Critics, SumsOverTheHorizon) {
 
 TEST(Critics, MeanReductionAveragesOverTheHorizon) {
   // The released code's reduction (the default): the same costs as SumsOverTheHorizon divided by H = 3.
-  bp::Predictions p;
-  p.resize(2, 3);
-  p.collision << 0.1f, 0.2f, 0.3f, 0.0f, 0.0f, 1.0f;
-  p.bumpy.setZero();
-  p.position.setConstant(1.0f);
-  bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
+  const bp::Predictions p = threeSteps();
+  const bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
   Eigen::VectorXf r;
   auto reward = bp::RewardFunction::paper(1.0, 0.0);
   EXPECT_EQ(reward.horizonReduction(), bp::HorizonReduction::kMean);

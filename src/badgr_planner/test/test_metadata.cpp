@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -30,7 +31,19 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
-std::string errorOf(const std::string& text, const bp::ModelExpectation& want = {}) {
+/// What kGood was trained for, spelled out (ModelExpectation has no defaults of its own).
+bp::ModelExpectation goodWant() {
+  bp::ModelExpectation want;
+  want.image_height = 96;
+  want.image_width = 128;
+  want.horizon = 8;
+  want.dt_s = 0.25;
+  want.action_low = {0.75, -1.0};
+  want.action_high = {1.25, 1.0};
+  return want;
+}
+
+std::string errorOf(const std::string& text, const bp::ModelExpectation& want = goodWant()) {
   try {
     const std::string p = write("meta.json", text);
     bp::checkMetadata(bp::ModelMetadata::load(p), want, p);
@@ -65,11 +78,50 @@ TEST(ModelMetadata, RefusesMismatches) {
   EXPECT_NE(errorOf(replace(kGood, "\"rgb8\"", "\"bgr8\"")).find("rgb8"), std::string::npos);
   EXPECT_NE(errorOf(replace(kGood, "\"horizon\": 8,", "")).find("'horizon'"), std::string::npos);
   EXPECT_NE(errorOf("{not json").find("not valid JSON"), std::string::npos);
-  bp::ModelExpectation want;
+  bp::ModelExpectation want = goodWant();
   want.horizon = 10;
   EXPECT_NE(errorOf(kGood, want).find("planner 10"), std::string::npos);
 }
 
 TEST(ModelMetadata, MissingFile) {
   EXPECT_THROW(bp::ModelMetadata::load(::testing::TempDir() + "no/such/model.json"), std::runtime_error);
+}
+
+TEST(ModelMetadata, BesideTheModelFile) {
+  // model.json is the file beside model.pt, whatever the .pt is called; a bare name is in ".".
+  EXPECT_EQ(bp::ModelMetadata::pathFor("models/run3/best.pt"), "models/run3/model.json");
+  EXPECT_EQ(bp::ModelMetadata::pathFor("model.pt"), "./model.json");
+  std::string dir = ::testing::TempDir() + "badgr_planner_XXXXXX";  // its own: /tmp is shared
+  ASSERT_NE(::mkdtemp(&dir[0]), nullptr);
+  const std::string pt = dir + "/best.pt", json = dir + "/model.json";
+  std::ofstream(pt) << "not TorchScript";
+  std::ofstream(json) << kGood;
+  EXPECT_EQ(bp::ModelMetadata::pathFor(pt), json);
+  EXPECT_EQ(bp::ModelMetadata::forModel(pt).horizon, 8);
+  std::remove(json.c_str());
+  std::remove(pt.c_str());
+  ::rmdir(dir.c_str());
+}
+
+TEST(ModelMetadata, ForModelNamesWhatIsMissing) {
+  auto errorFor = [](const std::string& pt) {
+    try {
+      bp::ModelMetadata::forModel(pt);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorFor("").find("no model path given"), std::string::npos);
+  EXPECT_NE(errorFor(::testing::TempDir() + "no/such/model.pt").find("does not exist"), std::string::npos);
+}
+
+TEST(ModelExpectation, OfAModelIsItsContract) {
+  const auto want = bp::ModelExpectation::of(bp::ModelMetadata::load(write("of.json", kGood)));
+  EXPECT_EQ(want.image_height, 96);
+  EXPECT_EQ(want.image_width, 128);
+  EXPECT_EQ(want.horizon, 8);
+  EXPECT_DOUBLE_EQ(want.dt_s, 0.25);
+  EXPECT_DOUBLE_EQ(want.action_low[1], -1.0);
+  EXPECT_DOUBLE_EQ(want.action_high[0], 1.25);
 }

@@ -15,6 +15,13 @@ bp::OptimizerSettings small(int n, int h) {
   s.horizon = h;
   return s;
 }
+
+/// Two one-step sequences at 0.8 m/s: turning left (+1 rad/s) and right (-1 rad/s).
+bp::ActionBatch leftAndRight() {
+  bp::ActionBatch a(2, 2);
+  a << 0.8, 1.0, 0.8, -1.0;
+  return a;
+}
 }  // namespace
 
 TEST(OptimizerSettings, DefaultsArePapers) {
@@ -237,8 +244,7 @@ TEST(Optimizer, RewardWeightedUpdate) {
   auto s = small(2, 1);
   s.gamma = 1.0;
   bp::Optimizer opt(s);
-  bp::ActionBatch a(2, 2);
-  a << 0.8, 1.0, 0.8, -1.0;
+  const bp::ActionBatch a = leftAndRight();
   Eigen::VectorXf r(2);
   r << std::log(3.0f), 0.0f;  // weights exp(ln 3) : exp(0) = 3 : 1 -> 0.75, 0.25
   const int best = opt.update(a, r);
@@ -257,8 +263,7 @@ TEST(Optimizer, MeanReductionSoftensTheWeightsByH) {
   // (costs / 8: -0 and -0.01) 1 : exp(-0.5) = 1 : 0.6065, ESS = 1.6065^2 / (1 + 0.3679) = 1.8868.
   auto s = small(2, 1);
   bp::Optimizer opt(s);
-  bp::ActionBatch a(2, 2);
-  a << 0.8, 1.0, 0.8, -1.0;
+  const bp::ActionBatch a = leftAndRight();
   Eigen::VectorXf r(2);
   r << 0.0f, -0.08f;
   opt.update(a, r);
@@ -272,8 +277,7 @@ TEST(Optimizer, UpdateIsStableForHugeRewards) {
   // Without subtracting max R, exp(50 * 1000) overflows to inf and the mean is NaN.
   auto s = small(2, 1);
   bp::Optimizer opt(s);
-  bp::ActionBatch a(2, 2);
-  a << 0.8, 1.0, 0.8, -1.0;
+  const bp::ActionBatch a = leftAndRight();
   Eigen::VectorXf r(2);
   r << 1000.0f, 1000.0f;
   opt.update(a, r);
@@ -367,8 +371,7 @@ TEST(Optimizer, UseBestSampleTakesTheArgmax) {
   s.gamma = 1.0;
   s.use_best_sample = true;
   bp::Optimizer opt(s);
-  bp::ActionBatch a(2, 2);
-  a << 0.8, 1.0, 0.8, -1.0;
+  const bp::ActionBatch a = leftAndRight();
   Eigen::VectorXf r(2);
   r << std::log(3.0f), 0.0f;
   EXPECT_EQ(opt.update(a, r), 0);

@@ -4,6 +4,7 @@
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_CONVERSIONS_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_CONVERSIONS_HPP_
 
+#include "badgr_planner/planner_settings.hpp"
 #include "badgr_planner/types.hpp"
 
 #include <badgr_msgs/Plan.h>
@@ -15,13 +16,6 @@
 #include <vector>
 
 namespace badgr_planner {
-
-/// Pose of the laser in base_link (planar).
-struct LaserPose {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
-};
 
 struct Conversions {
   /**

@@ -46,7 +46,7 @@ class Critic {
   double weight() const { return weight_; }
   void setWeight(double w) { weight_ = w; }
   /// Adds weight * sum over the horizon of this term into data.costs.
-  virtual void score(CriticData& data) const = 0;
+  virtual void score(CriticData& data) const;
   /// The per-step term, N x H (for tests and visualisation).
   virtual RowMatrixXf terms(const CriticData& data) const = 0;
 
@@ -59,7 +59,7 @@ class Critic {
 class CollisionCritic : public Critic {
  public:
   explicit CollisionCritic(double weight = 1.0) : Critic("collision", weight) {}
-  void score(CriticData& data) const override;
+  void score(CriticData& data) const override;  ///< adds the predictions directly (no copy)
   RowMatrixXf terms(const CriticData& data) const override;
 };
 
@@ -67,7 +67,6 @@ class CollisionCritic : public Critic {
 class GoalAngleCritic : public Critic {
  public:
   explicit GoalAngleCritic(double weight) : Critic("goal_angle", weight) {}
-  void score(CriticData& data) const override;
   RowMatrixXf terms(const CriticData& data) const override;
   /**
    * @brief Unsigned angle between two vectors in [0, pi]. When either is exactly the zero vector (a
@@ -81,32 +80,42 @@ class GoalAngleCritic : public Critic {
 class BumpyCritic : public Critic {
  public:
   explicit BumpyCritic(double weight) : Critic("bumpy", weight) {}
-  void score(CriticData& data) const override;
   RowMatrixXf terms(const CriticData& data) const override;
+};
+
+/// A term of the planned angular rate measured in units of scale_radps_ (its limit or its range).
+class AngularRateCritic : public Critic {
+ protected:
+  AngularRateCritic(std::string name, double weight, double scale_radps)
+      : Critic(std::move(name), weight), scale_radps_(scale_radps) {}
+  double scale_radps_;  ///< [rad/s]
 };
 
 /// Optional (default weight 0): squared planned angular rate, ((omega) / omega_max)^2, in [0, 1].
-class ActionMagnitudeCritic : public Critic {
+class ActionMagnitudeCritic : public AngularRateCritic {
  public:
   ActionMagnitudeCritic(double weight, double angular_max)
-      : Critic("action_magnitude", weight), angular_max_(angular_max) {}
-  void score(CriticData& data) const override;
+      : AngularRateCritic("action_magnitude", weight, angular_max) {}
   RowMatrixXf terms(const CriticData& data) const override;
-
- private:
-  double angular_max_;
 };
 
 /// Optional (default weight 0): squared change of the angular rate between steps, in units of the range.
-class ActionSmoothnessCritic : public Critic {
+class ActionSmoothnessCritic : public AngularRateCritic {
  public:
   ActionSmoothnessCritic(double weight, double angular_range)
-      : Critic("action_smoothness", weight), angular_range_(angular_range) {}
-  void score(CriticData& data) const override;
+      : AngularRateCritic("action_smoothness", weight, angular_range) {}
   RowMatrixXf terms(const CriticData& data) const override;
+};
 
- private:
-  double angular_range_;
+/// The reward's weights and horizon reduction (the ROS parameters of the same names).
+struct RewardSettings {
+  double alpha_pos = 1.0;                 ///< weight of R_pos [-]
+  double alpha_bumpy = 1.0;               ///< weight of R_bum [-]
+  double action_magnitude_weight = 0.0;   ///< [-] (0 = off)
+  double action_smoothness_weight = 0.0;  ///< [-] (0 = off)
+  HorizonReduction horizon_reduction = HorizonReduction::kMean;  ///< mean (released code) | sum (paper)
+  /// Throws std::invalid_argument naming every weight that is negative or not finite.
+  void validate() const;
 };
 
 /// The critics in order; computes rewards R_n = -sum_critics weight * sum_t term (/ H for kMean).
@@ -127,6 +136,9 @@ class RewardFunction {
   static RewardFunction paper(double alpha_pos, double alpha_bumpy, double action_magnitude_weight = 0.0,
                               double action_smoothness_weight = 0.0, double angular_max = 1.0,
                               double angular_range = 2.0);
+  /// paper() with the weights and horizon reduction of settings (validated first).
+  static RewardFunction fromSettings(const RewardSettings& settings, double angular_max,
+                                     double angular_range);
 
  private:
   std::vector<std::unique_ptr<Critic>> critics_;

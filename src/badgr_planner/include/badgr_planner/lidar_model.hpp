@@ -71,6 +71,8 @@ struct NaivePolicy {
   double angular_max_radps = 1.0;  ///< clip of the angular command [rad/s]
   /// (linear, angular) for a goal at (x, y) in the robot frame.
   Eigen::Vector2f action(const Eigen::Vector2f& goal) const;
+  /// Throws std::invalid_argument unless the gain is > 0 and the clip >= 0 (all finite).
+  void validate() const;
 };
 
 }  // namespace badgr_planner

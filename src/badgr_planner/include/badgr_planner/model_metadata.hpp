@@ -28,16 +28,24 @@ struct ModelMetadata {
 
   /// Reads and checks the fixed fields; throws std::runtime_error naming the file and the field.
   static ModelMetadata load(const std::string& path);
+  /// Path of model.json for a model.pt path (the file beside it, whatever the .pt is called).
+  static std::string pathFor(const std::string& model_path);
+  /// model.json of a model.pt that exists; throws std::runtime_error naming the missing file or bad field.
+  static ModelMetadata forModel(const std::string& model_path);
 };
 
-/// What the planner is configured for; a model must match it.
+/// What the planner is configured for; a model must match it. No defaults: filled from the planner's
+/// settings, or from the model's own metadata (of()) by the tools that take the model as it is.
 struct ModelExpectation {
-  int image_height = 96;
-  int image_width = 128;
-  int horizon = 8;
-  double dt_s = 0.25;
-  std::array<double, 2> action_low{{0.75, -1.0}};
-  std::array<double, 2> action_high{{1.25, 1.0}};
+  int image_height = 0;  ///< [px]
+  int image_width = 0;   ///< [px]
+  int horizon = 0;       ///< H [-]
+  double dt_s = 0.0;     ///< [s]
+  std::array<double, 2> action_low{{0.0, 0.0}};   ///< (m/s, rad/s)
+  std::array<double, 2> action_high{{0.0, 0.0}};  ///< (m/s, rad/s)
+
+  /// The contract of meta itself: image size, H, dt and action limits.
+  static ModelExpectation of(const ModelMetadata& meta);
 };
 
 /// Throws std::runtime_error listing every field of meta that disagrees with want.

@@ -9,7 +9,7 @@
 #include "badgr_planner/geodesy.hpp"
 #include "badgr_planner/lidar_model.hpp"
 #include "badgr_planner/mppi_planner.hpp"
-#include "badgr_planner/precision.hpp"
+#include "badgr_planner/planner_settings.hpp"
 #include "badgr_planner/rate_monitor.hpp"
 #include "badgr_planner/recovery.hpp"
 #include "badgr_planner/watchdog.hpp"
@@ -33,49 +33,9 @@
 
 namespace badgr_planner {
 
-/// H of the lidar and naive policies when ~horizon is 0 (2 s at dt 0.25 s, the released code's H); policy
-/// badgr then plans over the model's H (model.json).
-constexpr int kDefaultHorizon = 8;
-
-/// Everything read from the parameter server (private namespace); defaults as documented in README.
-struct PlannerRosSettings {
-  std::string policy = "badgr";          ///< badgr | lidar | naive
-  std::string model_path;                ///< model.pt (policy badgr)
-  std::string goal;                      ///< "lat,lon" or empty (then planner/set_goal)
-  double rate_hz = 4.0;                  ///< control rate [Hz]
-  double goal_radius_m = 2.0;            ///< reached within this distance [m]
-  double max_goal_distance_m = 10000.0;  ///< farther goals are refused [m]
-  double max_age_camera_s = 0.5;         ///< [s]
-  double max_age_scan_s = 0.5;           ///< [s]
-  double max_age_odom_s = 0.5;           ///< [s]
-  double max_age_gps_s = 1.5;            ///< [s]
-  double max_age_heading_s = 1.0;        ///< [s]
-  int image_height = 96;                 ///< [px]
-  int image_width = 128;                 ///< [px]
-  double dt_s = 0.25;                    ///< model step [s]
-  OptimizerSettings optimizer;
-  double alpha_pos = 1.0;
-  double alpha_bumpy = 1.0;
-  HorizonReduction horizon_reduction = HorizonReduction::kMean;  ///< mean (released code) | sum (paper)
-  double action_magnitude_weight = 0.0;
-  double action_smoothness_weight = 0.0;
-  int seed = -1;        ///< -1: random seed
-  int num_threads = 2;  ///< LibTorch intra-op threads
-  bool profiling_executor = false;
-  Precision precision = Precision::kAuto;  ///< the learned model's forward (precision.hpp)
-  LidarModelSettings lidar;
-  bool lidar_rotate_in_place = true;  ///< LIDAR policy: rotate in place while no sampled path is free
-  double recovery_sweep_s = 0.5;      ///< the swept-footprint check covers max(period, this) of rotation [s]
-  double recovery_margin_m = 0.1;     ///< clearance the turning footprint must keep from scan points [m]
-  double recovery_backup_m = 0.3;     ///< both turns blocked: back up at most this far (0 = never) [m]
-  double recovery_backup_mps = 0.2;   ///< reversing speed of that back-up [m/s]
-  LaserPose laser;
-  NaivePolicy naive;
-  int marker_candidates = 64;  ///< candidates drawn in planner/candidates (0 = none)
-
-  /// Reads and validates; throws std::runtime_error naming the parameter.
-  static PlannerRosSettings read(const ros::NodeHandle& pnh);
-};
+/// Reads the settings from the private namespace and validates them (PlannerSettings::validate), loading
+/// model.json (policy badgr) through ModelMetadata::forModel; throws std::runtime_error naming the parameter.
+PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh);
 
 /// The recovery's notion of a free path: the chosen sample's collision probability stays below this at every
 /// step (the LIDAR model's are 0 or 1; a learned model's are calibrated probabilities).
@@ -126,7 +86,7 @@ class PlannerRos {
   std::string checkGoal(const GeoPoint& goal) const;
 
   ros::NodeHandle nh_, pnh_;
-  PlannerRosSettings settings_;
+  PlannerSettings settings_;
   std::unique_ptr<MppiPlanner> planner_;  ///< null for the naive policy
   std::optional<RotateInPlaceRecovery> recovery_;  ///< LIDAR policy only
   Watchdog watchdog_;

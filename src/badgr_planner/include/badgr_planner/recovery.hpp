@@ -22,6 +22,17 @@ namespace badgr_planner {
 
 enum class RecoveryState { kNone, kRotating, kTrapped };
 
+/// The LIDAR policy's recovery as configured (the ROS parameters lidar_rotate_in_place and recovery_*).
+struct RecoverySettings {
+  bool rotate_in_place = true;  ///< no sampled path free: rotate in place (the paper's LIDAR policy)
+  double sweep_s = 0.5;         ///< the swept-footprint check covers max(period, this) of rotation [s]
+  double margin_m = 0.1;        ///< clearance the turning footprint must keep from scan points [m]
+  double backup_m = 0.3;        ///< both turns blocked: back up at most this far (0 = never) [m]
+  double backup_mps = 0.2;      ///< reversing speed of that back-up [m/s]
+  /// Throws std::invalid_argument naming every value out of range (by its parameter name).
+  void validate() const;
+};
+
 /**
  * @brief The robot's rectangle (LidarModelSettings: length, width, offset ahead of base_link) turned in
  * place about base_link, against scan points in base_link.

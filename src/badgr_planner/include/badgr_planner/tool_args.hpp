@@ -1,6 +1,10 @@
-// Minimal "--key value" argument parsing, binary inputs and percentiles shared by the C++ tools.
+// Shared by the C++ tools: minimal "--key value" argument parsing, binary inputs, percentiles, and the
+// model contract they plan with.
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_TOOL_ARGS_HPP_
+
+#include "badgr_planner/model_metadata.hpp"
+#include "badgr_planner/optimizer.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -10,6 +14,16 @@
 #include <vector>
 
 namespace badgr_planner {
+
+/// The tools plan for the model they are given: H, dt and the action limits of its contract (model.json).
+inline void applyContract(const ModelExpectation& model, OptimizerSettings* os) {
+  os->horizon = model.horizon;
+  os->dt_s = model.dt_s;
+  for (int d = 0; d < kActionDim; ++d) {
+    os->action_low[d] = model.action_low[d];
+    os->action_high[d] = model.action_high[d];
+  }
+}
 
 class ToolArgs {
  public:

@@ -51,10 +51,6 @@ class TorchModel : public EventModel {
   static CpuCapabilities detectCpu();
   /// The LibTorch version this binary was built with.
   static std::string torchVersion();
-  /// Path of model.json for a model.pt path.
-  static std::string metadataPath(const std::string& model_path);
-  /// model.json of a model.pt that exists; throws std::runtime_error naming the missing file or bad field.
-  static ModelMetadata readMetadata(const std::string& model_path);
 
  private:
   struct Impl;

@@ -4,16 +4,24 @@ An episode bag of `badgr_eval run --bags` (or any bag with `camera/image_raw` an
 planning step, the camera image it planned on (Plan.header.stamp), the plan it chose and the goal's bearing
 and distance. A step's inputs are that image at the model's size (area interpolation, as the planner
 resizes), the running estimate before the step (the previous plan), the goal in base_link and the time since
-the previous step. Saved as one compressed .npz; `write_raw` lays them out as the raw arrays that
-`badgr_planner_agreement` reads.
+the previous step. The model's size is its model.json's (`model_image_hw`), never a constant here. Saved as
+one compressed .npz; `write_raw` lays them out as the raw arrays that `badgr_planner_agreement` reads.
 """
+import json
 import os
 
 import cv2
 import numpy as np
 
-IMAGE_HW = (96, 128)
 KEYS = ('images', 'means', 'goals', 'elapsed')
+
+
+def model_image_hw(model_path):
+    """(height, width) of the input image of the model.pt at model_path, from the model.json beside it (the
+    planner's contract)."""
+    with open(os.path.join(os.path.dirname(os.path.abspath(model_path)), 'model.json')) as f:
+        meta = json.load(f)
+    return int(meta['image_height']), int(meta['image_width'])
 
 
 def rgb_image(msg):
@@ -33,15 +41,17 @@ def rgb_image(msg):
     return cv2.cvtColor(img, conv) if conv is not None else img
 
 
-def _model_size(img):
-    if img.shape[:2] == IMAGE_HW:
+def _model_size(img, image_hw):
+    if img.shape[:2] == tuple(image_hw):
         return np.ascontiguousarray(img)
-    return cv2.resize(img, (IMAGE_HW[1], IMAGE_HW[0]), interpolation=cv2.INTER_AREA)
+    return cv2.resize(img, (image_hw[1], image_hw[0]), interpolation=cv2.INTER_AREA)
 
 
-def from_bag(path, camera_topic='camera/image_raw', plan_topic='planner/plan', max_steps=0, start_s=0.0):
+def from_bag(path, image_hw, camera_topic='camera/image_raw', plan_topic='planner/plan', max_steps=0,
+             start_s=0.0):
     """The planning steps of the learned policy in the bag at path, from start_s seconds after its first
-    plan, at most max_steps (0: all): dict of images uint8 [T, 96, 128, 3], means float32 [T, H, 2],
+    plan, at most max_steps (0: all), with images at image_hw (the model's, `model_image_hw`): dict of
+    images uint8 [T, height, width, 3], means float32 [T, H, 2],
     goals float32 [T, 2], elapsed float32 [T]. A step counts when it and the step before it planned (a
     non-empty sequence) and its camera image is in the bag. Raises ValueError when no step qualifies."""
     import rosbag
@@ -68,7 +78,7 @@ def from_bag(path, camera_topic='camera/image_raw', plan_topic='planner/plan', m
         img = images.get(cur.header.stamp.to_nsec())
         if img is None:
             continue
-        out['images'].append(_model_size(rgb_image(img)))
+        out['images'].append(_model_size(rgb_image(img), image_hw))
         out['means'].append(np.stack([prev.linear_mps, prev.angular_radps], -1))
         b, d = cur.goal_bearing_rad, cur.goal_distance_m
         out['goals'].append([d * np.cos(b), d * np.sin(b)])

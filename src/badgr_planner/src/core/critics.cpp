@@ -1,6 +1,8 @@
 #include "badgr_planner/critics.hpp"
 
 #include <cmath>
+#include <sstream>
+#include <utility>
 #include <stdexcept>
 
 namespace badgr_planner {
@@ -11,6 +13,10 @@ void addWeighted(const RowMatrixXf& terms, double weight, Eigen::VectorXf& costs
   costs += static_cast<float>(weight) * terms.rowwise().sum();
 }
 }  // namespace
+
+void Critic::score(CriticData& data) const {
+  addWeighted(terms(data), weight_, data.costs);
+}
 
 RowMatrixXf CollisionCritic::terms(const CriticData& data) const {
   return data.predictions.collision;
@@ -43,36 +49,24 @@ RowMatrixXf GoalAngleCritic::terms(const CriticData& data) const {
   return out;
 }
 
-void GoalAngleCritic::score(CriticData& data) const {
-  addWeighted(terms(data), weight_, data.costs);
-}
-
 RowMatrixXf BumpyCritic::terms(const CriticData& data) const {
   const auto& pc = data.predictions.collision.array();
   return ((1.0f - pc) * data.predictions.bumpy.array() + pc).matrix();
 }
 
-void BumpyCritic::score(CriticData& data) const {
-  addWeighted(terms(data), weight_, data.costs);
-}
-
 RowMatrixXf ActionMagnitudeCritic::terms(const CriticData& data) const {
   const int N = static_cast<int>(data.actions.rows()), H = static_cast<int>(data.actions.cols()) / kActionDim;
   RowMatrixXf out(N, H);
-  const float s = static_cast<float>(1.0 / angular_max_);
+  const float s = static_cast<float>(1.0 / scale_radps_);
   for (int h = 0; h < H; ++h)
     out.col(h) = (data.actions.col(kActionDim * h + kAngular).array() * s).square().matrix();
   return out;
 }
 
-void ActionMagnitudeCritic::score(CriticData& data) const {
-  addWeighted(terms(data), weight_, data.costs);
-}
-
 RowMatrixXf ActionSmoothnessCritic::terms(const CriticData& data) const {
   const int N = static_cast<int>(data.actions.rows()), H = static_cast<int>(data.actions.cols()) / kActionDim;
   RowMatrixXf out = RowMatrixXf::Zero(N, H);
-  const float s = static_cast<float>(1.0 / angular_range_);
+  const float s = static_cast<float>(1.0 / scale_radps_);
   // Step h holds the change into step h+1; the last step has none (as the released code).
   for (int h = 0; h + 1 < H; ++h)
     out.col(h) =
@@ -84,14 +78,22 @@ RowMatrixXf ActionSmoothnessCritic::terms(const CriticData& data) const {
   return out;
 }
 
-void ActionSmoothnessCritic::score(CriticData& data) const {
-  addWeighted(terms(data), weight_, data.costs);
-}
-
 HorizonReduction horizonReductionFromString(const std::string& name) {
   if (name == "mean") return HorizonReduction::kMean;
   if (name == "sum") return HorizonReduction::kSum;
   throw std::invalid_argument("horizon_reduction must be 'mean' or 'sum' (got '" + name + "')");
+}
+
+void RewardSettings::validate() const {
+  std::ostringstream err;
+  const std::pair<const char*, double> weights[] = {{"alpha_pos", alpha_pos},
+                                                    {"alpha_bumpy", alpha_bumpy},
+                                                    {"action_magnitude_weight", action_magnitude_weight},
+                                                    {"action_smoothness_weight", action_smoothness_weight}};
+  for (const auto& [name, w] : weights)
+    if (!(w >= 0.0) || !std::isfinite(w)) err << name << " must be finite and >= 0 (got " << w << "); ";
+  const std::string msg = err.str();
+  if (!msg.empty()) throw std::invalid_argument("invalid reward settings: " + msg);
 }
 
 Critic* RewardFunction::find(const std::string& name) {
@@ -127,6 +129,15 @@ RewardFunction RewardFunction::paper(double alpha_pos, double alpha_bumpy, doubl
   r.add(std::make_unique<BumpyCritic>(alpha_bumpy));
   r.add(std::make_unique<ActionMagnitudeCritic>(action_magnitude_weight, angular_max));
   r.add(std::make_unique<ActionSmoothnessCritic>(action_smoothness_weight, angular_range));
+  return r;
+}
+
+RewardFunction RewardFunction::fromSettings(const RewardSettings& settings, double angular_max,
+                                            double angular_range) {
+  settings.validate();
+  RewardFunction r = paper(settings.alpha_pos, settings.alpha_bumpy, settings.action_magnitude_weight,
+                           settings.action_smoothness_weight, angular_max, angular_range);
+  r.setHorizonReduction(settings.horizon_reduction);
   return r;
 }
 

@@ -122,4 +122,12 @@ Eigen::Vector2f NaivePolicy::action(const Eigen::Vector2f& goal) const {
   return Eigen::Vector2f(static_cast<float>(linear_mps), static_cast<float>(w));
 }
 
+void NaivePolicy::validate() const {
+  if (!(gain_per_s > 0.0) || !std::isfinite(gain_per_s))
+    throw std::invalid_argument("naive policy: naive_gain must be finite and > 0");
+  if (!std::isfinite(linear_mps)) throw std::invalid_argument("naive policy: linear_mps must be finite");
+  if (!(angular_max_radps >= 0.0) || !std::isfinite(angular_max_radps))
+    throw std::invalid_argument("naive policy: angular_max_radps must be finite and >= 0");
+}
+
 }  // namespace badgr_planner

@@ -84,6 +84,30 @@ ModelMetadata ModelMetadata::load(const std::string& path) {
   return m;
 }
 
+std::string ModelMetadata::pathFor(const std::string& model_path) {
+  const auto slash = model_path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : model_path.substr(0, slash);
+  return dir + "/model.json";
+}
+
+ModelMetadata ModelMetadata::forModel(const std::string& model_path) {
+  if (model_path.empty()) throw std::runtime_error("no model path given (parameter 'model')");
+  if (!std::ifstream(model_path).good())
+    throw std::runtime_error("model file " + model_path + " does not exist or cannot be read");
+  return load(pathFor(model_path));
+}
+
+ModelExpectation ModelExpectation::of(const ModelMetadata& meta) {
+  ModelExpectation e;
+  e.image_height = meta.image_height;
+  e.image_width = meta.image_width;
+  e.horizon = meta.horizon;
+  e.dt_s = meta.dt_s;
+  e.action_low = meta.action_low;
+  e.action_high = meta.action_high;
+  return e;
+}
+
 void checkMetadata(const ModelMetadata& meta, const ModelExpectation& want, const std::string& path) {
   std::ostringstream err;
   auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-6 * std::max(1.0, std::fabs(b)); };

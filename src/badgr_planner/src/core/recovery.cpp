@@ -3,11 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace badgr_planner {
+
+void RecoverySettings::validate() const {
+  std::ostringstream err;
+  if (!(sweep_s >= 0.0) || !std::isfinite(sweep_s))
+    err << "recovery_sweep_s must be >= 0 (got " << sweep_s << "); ";
+  if (!(margin_m >= 0.0) || !std::isfinite(margin_m))
+    err << "recovery_margin_m must be >= 0 (got " << margin_m << "); ";
+  if (!(backup_m >= 0.0) || !std::isfinite(backup_m))
+    err << "recovery_backup_m must be >= 0 (got " << backup_m << "); ";
+  if (!(backup_mps > 0.0) || !std::isfinite(backup_mps))
+    err << "recovery_backup_mps must be > 0 (got " << backup_mps << "); ";
+  const std::string msg = err.str();
+  if (!msg.empty()) throw std::invalid_argument("invalid recovery settings: " + msg);
+}
 
 RotationSweep::RotationSweep(const LidarModelSettings& footprint, double margin_m, double max_step_rad)
     : fp_(footprint), margin_m_(margin_m), max_step_rad_(max_step_rad) {

@@ -8,7 +8,6 @@
 
 #include <cstring>
 #include <optional>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -60,23 +59,10 @@ class Bf16Autocast {
 };
 }  // namespace
 
-std::string TorchModel::metadataPath(const std::string& model_path) {
-  const auto slash = model_path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string(".") : model_path.substr(0, slash);
-  return dir + "/model.json";
-}
-
-ModelMetadata TorchModel::readMetadata(const std::string& model_path) {
-  if (model_path.empty()) throw std::runtime_error("no model path given (parameter 'model')");
-  if (!std::ifstream(model_path).good())
-    throw std::runtime_error("model file " + model_path + " does not exist or cannot be read");
-  return ModelMetadata::load(metadataPath(model_path));
-}
-
 TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectation& want)
     : impl_(std::make_unique<Impl>()), want_(want) {
-  meta_ = readMetadata(settings.model_path);
-  checkMetadata(meta_, want_, metadataPath(settings.model_path));
+  meta_ = ModelMetadata::forModel(settings.model_path);
+  checkMetadata(meta_, want_, ModelMetadata::pathFor(settings.model_path));
   if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
   at::set_num_threads(settings.num_threads);
   const CpuCapabilities caps = settings.capabilities ? *settings.capabilities : detectCpu();

@@ -16,144 +16,110 @@
 
 namespace badgr_planner {
 namespace {
-// Strict: a parameter set with the wrong type is an error, never silently the default.
-template <typename T>
-T param(const ros::NodeHandle& pnh, const std::string& name, const T& def) {
-  T v = def;
-  badgr_drivers::loadParam(pnh, name, &v);
-  return v;
-}
+/// Reads private parameters into values that keep their defaults when a parameter is unset. Strict: a
+/// parameter set with the wrong type is an error (std::invalid_argument), never silently the default.
+class ParamReader {
+ public:
+  explicit ParamReader(const ros::NodeHandle& pnh) : pnh_(pnh) {}
+  template <typename T>
+  void operator()(const std::string& name, T* value) const {
+    badgr_drivers::loadParam(pnh_, name, value);
+  }
+  /// A name parsed into an enum by parse (which throws std::invalid_argument on an unknown name).
+  template <typename E>
+  void operator()(const std::string& name, E* value, E (*parse)(const std::string&),
+                  const std::string& current) const {
+    std::string text = current;
+    badgr_drivers::loadParam(pnh_, name, &text);
+    *value = parse(text);
+  }
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::runtime_error("bad parameter: " + what);
+ private:
+  const ros::NodeHandle& pnh_;
+};
+
+void readParameters(const ParamReader& p, PlannerSettings* s) {
+  p("policy", &s->policy);
+  p("model", &s->model_path);
+  p("goal", &s->goal);
+  p("rate", &s->rate_hz);
+  p("goal_radius_m", &s->goal_radius_m);
+  p("max_goal_distance_m", &s->max_goal_distance_m);
+  p("max_age_camera_s", &s->max_age_camera_s);
+  p("max_age_scan_s", &s->max_age_scan_s);
+  p("max_age_odom_s", &s->max_age_odom_s);
+  p("max_age_gps_s", &s->max_age_gps_s);
+  p("max_age_heading_s", &s->max_age_heading_s);
+  p("horizon", &s->horizon);
+  p("dt", &s->dt_s);
+  OptimizerSettings& o = s->optimizer;
+  p("num_samples", &o.num_samples);
+  p("sigma", &o.sigma);
+  p("beta", &o.beta);
+  p("gamma", &o.gamma);
+  p("linear_min_mps", &o.action_low[kLinear]);
+  p("linear_max_mps", &o.action_high[kLinear]);
+  p("angular_min_radps", &o.action_low[kAngular]);
+  p("angular_max_radps", &o.action_high[kAngular]);
+  p("plan_linear", &o.planned[kLinear]);
+  p("plan_angular", &o.planned[kAngular]);
+  p("fixed_linear_mps", &o.fixed_action[kLinear]);
+  p("fixed_angular_radps", &o.fixed_action[kAngular]);
+  p("filter_init", &o.filter_init, filterInitFromString, "zero");
+  p("use_best_sample", &o.use_best_sample);
+  p("constant_samples", &o.constant_samples);
+  RewardSettings& r = s->reward;
+  p("horizon_reduction", &r.horizon_reduction, horizonReductionFromString, "mean");
+  p("alpha_pos", &r.alpha_pos);
+  p("alpha_bumpy", &r.alpha_bumpy);
+  p("action_magnitude_weight", &r.action_magnitude_weight);
+  p("action_smoothness_weight", &r.action_smoothness_weight);
+  p("seed", &s->seed);
+  p("num_threads", &s->num_threads);
+  p("profiling_executor", &s->profiling_executor);
+  p("precision", &s->precision, precisionFromString, toString(s->precision));
+  p("footprint_length_m", &s->lidar.footprint_length_m);
+  p("footprint_width_m", &s->lidar.footprint_width_m);
+  p("footprint_margin_m", &s->lidar.footprint_margin_m);
+  p("lidar_rotate_in_place", &s->recovery.rotate_in_place);
+  p("recovery_sweep_s", &s->recovery.sweep_s);
+  p("recovery_margin_m", &s->recovery.margin_m);
+  p("recovery_backup_m", &s->recovery.backup_m);
+  p("recovery_backup_mps", &s->recovery.backup_mps);
+  p("laser_x_m", &s->laser.x_m);
+  p("laser_y_m", &s->laser.y_m);
+  p("laser_yaw_rad", &s->laser.yaw_rad);
+  p("naive_gain", &s->naive.gain_per_s);
+  p("marker_candidates", &s->marker_candidates);
 }
 }  // namespace
 
-PlannerRosSettings PlannerRosSettings::read(const ros::NodeHandle& pnh) {
-  PlannerRosSettings s;
-  s.policy = param<std::string>(pnh, "policy", s.policy);
-  require(s.policy == "badgr" || s.policy == "lidar" || s.policy == "naive",
-          "~policy must be badgr, lidar or naive (got '" + s.policy + "')");
-  s.model_path = param<std::string>(pnh, "model", s.model_path);
-  s.goal = param<std::string>(pnh, "goal", s.goal);
-  s.rate_hz = param(pnh, "rate", s.rate_hz);
-  require(s.rate_hz > 0.0 && s.rate_hz <= 50.0, "~rate must be in (0, 50] Hz");
-  s.goal_radius_m = param(pnh, "goal_radius_m", s.goal_radius_m);
-  require(s.goal_radius_m > 0.0, "~goal_radius_m must be > 0");
-  s.max_goal_distance_m = param(pnh, "max_goal_distance_m", s.max_goal_distance_m);
-  require(s.max_goal_distance_m > s.goal_radius_m, "~max_goal_distance_m must exceed ~goal_radius_m");
-  s.max_age_camera_s = param(pnh, "max_age_camera_s", s.max_age_camera_s);
-  s.max_age_scan_s = param(pnh, "max_age_scan_s", s.max_age_scan_s);
-  s.max_age_odom_s = param(pnh, "max_age_odom_s", s.max_age_odom_s);
-  s.max_age_gps_s = param(pnh, "max_age_gps_s", s.max_age_gps_s);
-  s.max_age_heading_s = param(pnh, "max_age_heading_s", s.max_age_heading_s);
-  s.image_height = param(pnh, "image_height", s.image_height);
-  s.image_width = param(pnh, "image_width", s.image_width);
-  require(s.image_height > 0 && s.image_width > 0, "~image_height and ~image_width must be > 0");
-  s.dt_s = param(pnh, "dt", s.dt_s);
-  require(s.dt_s > 0.0, "~dt must be > 0");
-
-  OptimizerSettings& o = s.optimizer;
-  o.num_samples = param(pnh, "num_samples", o.num_samples);
-  // ~horizon 0 (the default): the model's H from model.json under policy badgr, so that a model trained
-  // for another horizon needs no second setting; kDefaultHorizon (2 s) for lidar and naive.
-  const int horizon = param(pnh, "horizon", 0);
-  require(horizon >= 0, "~horizon must be >= 1, or 0 for the model's");
-  if (s.policy == "badgr")
-    require(!s.model_path.empty(), "~model (path of model.pt) is required by policy badgr");
-  if (horizon > 0) {
-    o.horizon = horizon;
-  } else if (s.policy == "badgr") {
-    o.horizon = TorchModel::readMetadata(s.model_path).horizon;
-    ROS_INFO("planner: ~horizon 0: planning over the model's horizon, %d steps (%s)", o.horizon,
-             TorchModel::metadataPath(s.model_path).c_str());
-  } else {
-    o.horizon = kDefaultHorizon;
-  }
-  o.sigma = param(pnh, "sigma", o.sigma);
-  o.beta = param(pnh, "beta", o.beta);
-  o.gamma = param(pnh, "gamma", o.gamma);
-  o.dt_s = s.dt_s;
-  o.action_low[kLinear] = param(pnh, "linear_min_mps", o.action_low[kLinear]);
-  o.action_high[kLinear] = param(pnh, "linear_max_mps", o.action_high[kLinear]);
-  o.action_low[kAngular] = param(pnh, "angular_min_radps", o.action_low[kAngular]);
-  o.action_high[kAngular] = param(pnh, "angular_max_radps", o.action_high[kAngular]);
-  o.planned[kLinear] = param(pnh, "plan_linear", static_cast<bool>(o.planned[kLinear]));
-  o.planned[kAngular] = param(pnh, "plan_angular", static_cast<bool>(o.planned[kAngular]));
-  o.fixed_action[kLinear] = param(pnh, "fixed_linear_mps", o.fixed_action[kLinear]);
-  o.fixed_action[kAngular] = param(pnh, "fixed_angular_radps", o.fixed_action[kAngular]);
+PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
+  PlannerSettings s;
   try {
-    o.filter_init = filterInitFromString(param<std::string>(pnh, "filter_init", "zero"));
+    readParameters(ParamReader(pnh), &s);
+  } catch (const std::invalid_argument& e) {  // a wrong type or an unknown enum name
+    throw std::runtime_error(std::string("bad parameter: ") + e.what());
+  }
+  // model.json is the model metadata code's to read; the settings take its result (std::runtime_error
+  // naming the missing file or field passes through).
+  if (s.policy == "badgr") {
+    s.takeModel(ModelMetadata::forModel(s.model_path));
+    if (s.horizon == 0)
+      ROS_INFO("planner: ~horizon 0: planning over the model's horizon, %d steps (%s)", s.model_horizon,
+               ModelMetadata::pathFor(s.model_path).c_str());
+  }
+  s.resolve();
+  try {
+    s.validate();
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("bad parameter: ") + e.what());
   }
-  o.use_best_sample = param(pnh, "use_best_sample", o.use_best_sample);
-  o.constant_samples = param(pnh, "constant_samples", o.constant_samples);
-  try {
-    o.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("bad parameter: ") + e.what());
-  }
-  try {
-    s.horizon_reduction = horizonReductionFromString(param<std::string>(pnh, "horizon_reduction", "mean"));
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("bad parameter: ") + e.what());
-  }
-  s.alpha_pos = param(pnh, "alpha_pos", s.alpha_pos);
-  s.alpha_bumpy = param(pnh, "alpha_bumpy", s.alpha_bumpy);
-  s.action_magnitude_weight = param(pnh, "action_magnitude_weight", s.action_magnitude_weight);
-  s.action_smoothness_weight = param(pnh, "action_smoothness_weight", s.action_smoothness_weight);
-  require(s.alpha_pos >= 0 && s.alpha_bumpy >= 0 && s.action_magnitude_weight >= 0 &&
-              s.action_smoothness_weight >= 0,
-          "reward weights must be >= 0");
-  s.seed = param(pnh, "seed", s.seed);
-  s.num_threads = param(pnh, "num_threads", s.num_threads);
-  require(s.num_threads >= 1, "~num_threads must be >= 1");
-  s.profiling_executor = param(pnh, "profiling_executor", s.profiling_executor);
-  try {
-    s.precision = precisionFromString(param<std::string>(pnh, "precision", toString(s.precision)));
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("bad parameter: ~") + e.what());
-  }
-
-  s.lidar.dt_s = s.dt_s;
-  s.lidar.footprint_length_m = param(pnh, "footprint_length_m", s.lidar.footprint_length_m);
-  s.lidar.footprint_width_m = param(pnh, "footprint_width_m", s.lidar.footprint_width_m);
-  s.lidar.footprint_margin_m = param(pnh, "footprint_margin_m", s.lidar.footprint_margin_m);
-  s.lidar_rotate_in_place = param(pnh, "lidar_rotate_in_place", s.lidar_rotate_in_place);
-  s.recovery_sweep_s = param(pnh, "recovery_sweep_s", s.recovery_sweep_s);
-  require(s.recovery_sweep_s >= 0.0 && std::isfinite(s.recovery_sweep_s), "~recovery_sweep_s must be >= 0");
-  s.recovery_margin_m = param(pnh, "recovery_margin_m", s.recovery_margin_m);
-  require(s.recovery_margin_m >= 0.0 && std::isfinite(s.recovery_margin_m),
-          "~recovery_margin_m must be >= 0");
-  s.recovery_backup_m = param(pnh, "recovery_backup_m", s.recovery_backup_m);
-  require(s.recovery_backup_m >= 0.0 && std::isfinite(s.recovery_backup_m),
-          "~recovery_backup_m must be >= 0");
-  s.recovery_backup_mps = param(pnh, "recovery_backup_mps", s.recovery_backup_mps);
-  require(s.recovery_backup_mps > 0.0 && std::isfinite(s.recovery_backup_mps),
-          "~recovery_backup_mps must be > 0");
-  try {
-    s.lidar.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("bad parameter: ") + e.what());
-  }
-  s.laser.x_m = param(pnh, "laser_x_m", s.laser.x_m);
-  s.laser.y_m = param(pnh, "laser_y_m", s.laser.y_m);
-  s.laser.yaw_rad = param(pnh, "laser_yaw_rad", s.laser.yaw_rad);
-  s.naive.gain_per_s = param(pnh, "naive_gain", s.naive.gain_per_s);
-  require(s.naive.gain_per_s > 0.0, "~naive_gain must be > 0");
-  s.naive.linear_mps = o.fixed_action[kLinear];
-  s.naive.angular_max_radps = std::min(std::fabs(o.action_low[kAngular]), std::fabs(o.action_high[kAngular]));
-  s.marker_candidates = param(pnh, "marker_candidates", s.marker_candidates);
-  require(s.marker_candidates >= 0, "~marker_candidates must be >= 0");
-  for (double a :
-       {s.max_age_camera_s, s.max_age_scan_s, s.max_age_odom_s, s.max_age_gps_s, s.max_age_heading_s})
-    require(a > 0.0, "every ~max_age_*_s must be > 0");
   return s;
 }
 
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  settings_ = PlannerRosSettings::read(pnh_);
+  settings_ = readPlannerSettings(pnh_);
   const auto& s = settings_;
   if (s.policy != "naive") {
     std::unique_ptr<EventModel> model;
@@ -164,7 +130,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       ts.profiling_executor = s.profiling_executor;
       ts.warmup_samples = s.optimizer.num_samples;
       ts.precision = s.precision;
-      ModelExpectation want;
+      ModelExpectation want;  // the planner's settings: a model must match them
       want.image_height = s.image_height;
       want.image_width = s.image_width;
       want.horizon = s.optimizer.horizon;
@@ -186,20 +152,14 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
       model = std::move(tm);
     } else {
       model = std::make_unique<LidarModel>(s.lidar);
-      if (s.lidar_rotate_in_place)
-        recovery_.emplace(std::max(std::fabs(s.optimizer.action_low[kAngular]),
-                                   std::fabs(s.optimizer.action_high[kAngular])),
-                          6.283185307179586, s.lidar, s.recovery_sweep_s, s.recovery_margin_m,
-                          s.recovery_backup_mps, s.recovery_backup_m);
+      if (s.recovery.rotate_in_place)
+        recovery_.emplace(s.angularMaxRadps(), 6.283185307179586, s.lidar, s.recovery.sweep_s,
+                          s.recovery.margin_m, s.recovery.backup_mps, s.recovery.backup_m);
     }
-    const double angular_max =
-        std::max(std::fabs(s.optimizer.action_low[kAngular]), std::fabs(s.optimizer.action_high[kAngular]));
     planner_ = std::make_unique<MppiPlanner>(
         s.optimizer, std::move(model),
-        RewardFunction::paper(s.alpha_pos, s.alpha_bumpy, s.action_magnitude_weight,
-                              s.action_smoothness_weight, angular_max,
-                              s.optimizer.action_high[kAngular] - s.optimizer.action_low[kAngular]));
-    planner_->reward().setHorizonReduction(s.horizon_reduction);
+        RewardFunction::fromSettings(s.reward, s.angularMaxRadps(),
+                                     s.optimizer.action_high[kAngular] - s.optimizer.action_low[kAngular]));
     std::random_device entropy;
     planner_->optimizer().seed(s.seed >= 0 ? static_cast<std::uint64_t>(s.seed) : entropy());
   }
@@ -237,7 +197,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz, "
            "goal %s",
            s.policy.c_str(), s.optimizer.num_samples, s.optimizer.horizon,
-           s.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma,
+           s.reward.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma,
            s.rate_hz,
            s.goal.empty() ? "none (call planner/set_goal)" : s.goal.c_str());
 }

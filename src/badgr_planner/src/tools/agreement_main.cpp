@@ -4,7 +4,8 @@
 //        [--samples 4096] [--threads 2] [--seed 3] [--gamma 50] [--alpha_pos 1] [--alpha_bumpy 1]
 //        [--tolerance 0.02]
 // DIR holds raw little-endian arrays written by `rosrun badgr_planner planner_inputs` from an episode bag:
-// images.u8 [T, 96, 128, 3], means.f32 [T, H, 2] (the running estimate before each step: the previous plan),
+// images.u8 [T, h, w, 3] (model.json's image size),
+// means.f32 [T, H, 2] (the running estimate before each step: the previous plan),
 // goals.f32 [T, 2] (the goal in base_link [m]), elapsed.f32 [T] (time since the previous step [s]); H is
 // model.json's. Both planners get the same mean and the same noise at every step, so they differ only by the
 // model's precision. Prints one JSON object: agreement (fraction of steps whose executed angular command is
@@ -24,14 +25,13 @@ namespace bp = badgr_planner;
 
 namespace {
 std::unique_ptr<bp::MppiPlanner> makePlanner(const bp::ToolArgs& args, bp::Precision precision,
-                                             const bp::OptimizerSettings& os) {
+                                             const bp::OptimizerSettings& os,
+                                             const bp::ModelExpectation& want) {
   bp::TorchModelSettings ts;
   ts.model_path = args.str("model");
   ts.num_threads = static_cast<int>(args.num("threads", 2));
   ts.warmup_samples = os.num_samples;
   ts.precision = precision;
-  bp::ModelExpectation want;
-  want.horizon = os.horizon;
   auto model = std::make_unique<bp::TorchModel>(ts, want);
   auto planner = std::make_unique<bp::MppiPlanner>(
       os, std::move(model),
@@ -50,15 +50,17 @@ int main(int argc, char** argv) {
     bp::OptimizerSettings os;
     os.num_samples = static_cast<int>(args.num("samples", 4096));
     os.gamma = args.num("gamma", os.gamma);
-    os.horizon = bp::TorchModel::readMetadata(model_path).horizon;
+    // The model's contract (model.json): image size, H, dt, action limits.
+    const bp::ModelExpectation want = bp::ModelExpectation::of(bp::ModelMetadata::forModel(model_path));
+    bp::applyContract(want, &os);
     const int N = os.num_samples, H = os.horizon;
     const double tol = args.num("tolerance", 0.02);
     const auto requested = bp::precisionFromString(args.str("precision", "bf16"));
-    auto ref = makePlanner(args, bp::Precision::kFp32, os);
-    auto red = makePlanner(args, requested, os);
+    auto ref = makePlanner(args, bp::Precision::kFp32, os, want);
+    auto red = makePlanner(args, requested, os, want);
     const bp::PrecisionChoice& red_precision = static_cast<const bp::TorchModel&>(red->model()).precision();
 
-    const size_t image_size = 96 * 128 * 3;
+    const size_t image_size = static_cast<size_t>(want.image_height) * want.image_width * 3;
     const auto images = bp::readBinary<std::uint8_t>(dir + "/images.u8", image_size * T);
     const auto means = bp::readBinary<float>(dir + "/means.f32", static_cast<size_t>(T) * H * 2);
     const auto goals = bp::readBinary<float>(dir + "/goals.f32", static_cast<size_t>(T) * 2);
@@ -72,8 +74,8 @@ int main(int argc, char** argv) {
     for (int t = 0; t < T; ++t) {
       bp::Observation obs;
       obs.image = images.data() + image_size * t;
-      obs.image_height = 96;
-      obs.image_width = 128;
+      obs.image_height = want.image_height;
+      obs.image_width = want.image_width;
       const bp::ActionSequence mean = Eigen::Map<const bp::ActionSequence>(means.data() + t * H * 2, H, 2);
       const Eigen::Vector2f goal(goals[2 * t], goals[2 * t + 1]);
       ref->optimizer().drawNoise(eps);

@@ -1,6 +1,7 @@
 // Latency of full planning steps (sampling + model + reward + update) with the learned model.
 // Usage: badgr_planner_bench --model model.pt [--iters 200] [--warmup 20] [--samples 4096] [--threads 2]
-//        [--profiling 0] [--image img.u8 (uint8 [96, 128, 3]; default random pixels)] [--goal_x 20]
+//        [--profiling 0] [--image img.u8 (uint8 [h, w, 3],
+//        model.json's image size; default random pixels)] [--goal_x 20]
 //        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)]
 //        [--precision auto|fp32|bf16 (default auto)].
 //        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
@@ -32,16 +33,17 @@ int main(int argc, char** argv) {
     ts.warmup_samples = os.num_samples;
     const int iters = static_cast<int>(args.num("iters", 200));
     const int warmup = static_cast<int>(args.num("warmup", 20));
-    bp::ModelExpectation want;  // H: --horizon, else the model's (model.json)
-    os.horizon = want.horizon =
-        static_cast<int>(args.num("horizon", bp::TorchModel::readMetadata(ts.model_path).horizon));
+    // The model's contract (model.json): image size, dt, action limits; H: --horizon, else the model's.
+    bp::ModelExpectation want = bp::ModelExpectation::of(bp::ModelMetadata::forModel(ts.model_path));
+    want.horizon = static_cast<int>(args.num("horizon", want.horizon));
+    bp::applyContract(want, &os);
     auto model = std::make_unique<bp::TorchModel>(ts, want);
     const bp::PrecisionChoice precision = model->precision();
     bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
     const std::string reduction = args.str("horizon_reduction", "mean");
     planner.reward().setHorizonReduction(bp::horizonReductionFromString(reduction));
     planner.optimizer().seed(3);
-    std::vector<std::uint8_t> image(96 * 128 * 3);
+    std::vector<std::uint8_t> image(static_cast<size_t>(want.image_height) * want.image_width * 3);
     const std::string image_path = args.str("image", "-");
     if (image_path != "-") {
       image = bp::readBinary<std::uint8_t>(image_path, image.size());
@@ -53,8 +55,8 @@ int main(int argc, char** argv) {
                                static_cast<float>(args.num("goal_y", 5.0)));
     bp::Observation obs;
     obs.image = image.data();
-    obs.image_height = 96;
-    obs.image_width = 128;
+    obs.image_height = want.image_height;
+    obs.image_width = want.image_width;
     std::vector<double> total, model_ms, rest, ess;
     for (int i = 0; i < warmup + iters; ++i) {
       const auto r = planner.step(obs, goal);

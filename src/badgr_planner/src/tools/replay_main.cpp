@@ -1,10 +1,13 @@
 // One planning step from files, for checking the Python reference against the C++ core.
 // Usage: badgr_planner_replay --model model.pt --image img.u8 --eps eps.f32 --mean mean.f32 --out out.f32
-//   [--samples N] [--horizon H] [--sigma s] [--beta b] [--gamma g] [--alpha_pos a] [--alpha_bumpy a]
+//   [--samples N] [--horizon H (default: the model's)]
+//   [--sigma s] [--beta b] [--gamma g] [--alpha_pos a] [--alpha_bumpy a]
 //   [--goal_x m] [--goal_y m] [--plan_linear 0|1] [--filter_init zero|previous]
 //   [--horizon_reduction mean|sum] [--constant_samples K]
-//   [--elapsed s (time since the last step: the warm-start shift is elapsed / 0.25 s steps; default 0.25)]
-// Inputs are raw little-endian arrays: image uint8 [96, 128, 3], eps float32 [N, H, 2] (standard normal),
+//   [--elapsed s (time since the last step: the warm-start shift is elapsed / dt steps; default the
+//   model's dt)]
+// Inputs are raw little-endian arrays: image uint8 [h, w, 3] (model.json's image size),
+// eps float32 [N, H, 2] (standard normal),
 // mean float32 [H, 2] (the running estimate before the step). Output float32: the updated mean [H, 2],
 // then the rewards [N], then the sampled actions [N, H, 2].
 #include "badgr_planner/mppi_planner.hpp"
@@ -21,21 +24,22 @@ int main(int argc, char** argv) {
     const bp::ToolArgs args(argc, argv);
     bp::OptimizerSettings os;
     os.num_samples = static_cast<int>(args.num("samples", 4096));
-    os.horizon = static_cast<int>(args.num("horizon", 8));
     os.sigma = args.num("sigma", os.sigma);
     os.beta = args.num("beta", os.beta);
     os.gamma = args.num("gamma", os.gamma);
     os.planned[bp::kLinear] = args.num("plan_linear", 0) != 0;
     os.filter_init = bp::filterInitFromString(args.str("filter_init", "zero"));
     os.constant_samples = static_cast<int>(args.num("constant_samples", 0));
-    const int N = os.num_samples, H = os.horizon;
     bp::TorchModelSettings ts;
     ts.model_path = args.str("model");
+    // The model's contract (model.json): image size, dt, action limits; H: --horizon, else the model's.
+    bp::ModelExpectation want = bp::ModelExpectation::of(bp::ModelMetadata::forModel(ts.model_path));
+    want.horizon = static_cast<int>(args.num("horizon", want.horizon));
+    bp::applyContract(want, &os);
+    const int N = os.num_samples, H = os.horizon;
     ts.warmup_iterations = 1;
     ts.warmup_samples = 8;
     ts.num_threads = static_cast<int>(args.num("threads", 2));
-    bp::ModelExpectation want;
-    want.horizon = H;
     auto model = std::make_unique<bp::TorchModel>(ts, want);
     bp::MppiPlanner planner(
         os, std::move(model),
@@ -44,7 +48,8 @@ int main(int argc, char** argv) {
                                   args.num("action_smoothness_weight", 0.0)));
     planner.reward().setHorizonReduction(
         bp::horizonReductionFromString(args.str("horizon_reduction", "mean")));
-    const auto image = bp::readBinary<std::uint8_t>(args.str("image"), 96 * 128 * 3);
+    const auto image = bp::readBinary<std::uint8_t>(
+        args.str("image"), static_cast<size_t>(want.image_height) * want.image_width * 3);
     const auto eps_v = bp::readBinary<float>(args.str("eps"), static_cast<size_t>(N) * H * 2);
     const auto mean_v = bp::readBinary<float>(args.str("mean"), static_cast<size_t>(H) * 2);
     const bp::RowMatrixXf eps = Eigen::Map<const bp::RowMatrixXf>(eps_v.data(), N, 2 * H);
@@ -52,8 +57,8 @@ int main(int argc, char** argv) {
     planner.optimizer().setElapsed(args.num("elapsed", os.dt_s));
     bp::Observation obs;
     obs.image = image.data();
-    obs.image_height = 96;
-    obs.image_width = 128;
+    obs.image_height = want.image_height;
+    obs.image_width = want.image_width;
     planner.stepWithNoise(obs, Eigen::Vector2f(args.num("goal_x", 10.0), args.num("goal_y", 0.0)), eps);
     std::ofstream out(args.str("out"), std::ios::binary);
     const auto& m = planner.optimizer().mean();

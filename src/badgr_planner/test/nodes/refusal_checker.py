@@ -76,6 +76,11 @@ class PlannerRefuses(unittest.TestCase):
             (('_policy:=lidar', '_num_samples:=many'), 'num_samples has the wrong type'),
             (('_policy:=lidar', '_precision:=fp16'), 'precision must be auto, fp32 or bf16'),
             (('_policy:=lidar', '_precision:=int8'), 'slower than fp32'),
+            # each part of the settings refuses its own bad value, by name
+            (('_policy:=lidar', '_alpha_bumpy:=-1.0'), 'alpha_bumpy must be finite and >= 0'),
+            (('_policy:=lidar', '_recovery_backup_mps:=0.0'), 'recovery_backup_mps must be > 0'),
+            (('_policy:=naive', '_naive_gain:=0.0'), 'naive_gain must be finite and > 0'),
+            (('_policy:=lidar', '_rate:=60.0'), 'rate must be in (0, 50] Hz'),
         ]
         for params, message in cases:
             rc, out = self.run_planner(*params)

@@ -50,7 +50,7 @@ def _cpu_flags():
 
 def test_the_recorded_inputs_are_what_the_planner_saw():
     rec = inputs.load(RECORDED)
-    assert rec['images'].shape == (12, 96, 128, 3)
+    assert rec['images'].shape == (12,) + inputs.model_image_hw(MODEL) + (3,)  # the model.json's 96 x 128
     assert rec['means'].shape == (12, 12, 2)
     assert np.allclose(rec['means'][..., 0], 0.8)  # the fixed linear velocity of the released code
     assert ((rec['elapsed'] > 0.15) & (rec['elapsed'] < 0.35)).all()  # 4 Hz on a 10 Hz camera
