@@ -7,15 +7,12 @@
 
 #include <badgr_drivers/BumpinessLiveConfig.h>
 #include <ros/ros.h>
-#include <sensor_msgs/Imu.h>
 
 #include <memory>
 #include <mutex>
 #include <string>
 
 #include "badgr_drivers/core/bumpiness.hpp"
-#include "badgr_drivers/core/publish_grid.hpp"
-#include "badgr_drivers/imu_input.hpp"
 #include "badgr_drivers/detector_shell.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
@@ -34,18 +31,14 @@ class BumpinessLabeller {
   static BumpinessConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
 
  private:
-  void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
-  void addSample(const ImuSample& s, const std::string& frame_id);
+  void addSample(const ImuSample& s);
   void publish();
 
   std::mutex mutex_;
   Bumpiness core_;
   WarnOnce warn_;
-  std::unique_ptr<ImuInput> imu_;
-  std::string frame_id_;
+  std::unique_ptr<ImuFeed> imu_;
   ros::Publisher pub_;
-  ros::Subscriber sub_;
-  PublishGrid grid_;  // publish_rate_hz of IMU time
   LiveConfig<BumpinessLiveConfig> live_;  // last: its callback uses the members above
 };
 

@@ -9,7 +9,6 @@
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-#include <sensor_msgs/Imu.h>
 
 #include <memory>
 #include <mutex>
@@ -17,7 +16,6 @@
 
 #include "badgr_drivers/core/imu_collision.hpp"
 #include "badgr_drivers/core/publish_grid.hpp"
-#include "badgr_drivers/imu_input.hpp"
 #include "badgr_drivers/detector_shell.hpp"
 #include "badgr_drivers/ros_util.hpp"
 
@@ -39,8 +37,7 @@ class ImuCollisionDetector {
   static ImuCollisionConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
 
  private:
-  void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
-  void addSample(const ImuSample& s, const std::string& frame_id);
+  void addSample(const ImuSample& s);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void publish(const ImuCollisionResult& r);
@@ -48,12 +45,10 @@ class ImuCollisionDetector {
   std::mutex mutex_;
   ImuCollision core_;
   WarnOnce warn_;
-  std::unique_ptr<ImuInput> imu_;
-  std::string frame_id_;
+  std::unique_ptr<ImuFeed> imu_;
   ros::Publisher pub_;
-  ros::Subscriber imu_sub_, odom_sub_, cmd_sub_;
-  PublishGrid grid_;          // publish_rate_hz of IMU time
-  SeverestSince severest_;    // the most severe state since the last message
+  ros::Subscriber odom_sub_, cmd_sub_;
+  SeverestSince severest_;  // the most severe state since the last message
   LiveConfig<ImuCollisionLiveConfig> live_;  // last: its callback uses the members above
 };
 

@@ -22,34 +22,23 @@ BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
     : core_(BumpinessConfig()), warn_(pnh.getNamespace()) {
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
-  imu_ = std::make_unique<ImuInput>(pnh, &warn_);
-  const std::string imu_topic = topicParam(pnh, "topics/imu", "imu/data");
+  imu_ = std::make_unique<ImuFeed>(pnh, &warn_, rate_hz, "window cleared");
   ROS_INFO("[%s] bumpiness at %.1f Hz: mean |(wx, wy)| over %.3f s > %.3f rad/s (>= %d samples)",
            pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
            core_.config().min_samples);
-  ROS_INFO("[%s] input %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_topic).c_str(),
+  ROS_INFO("[%s] input %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_->topic()).c_str(),
            imu_->describe().c_str());
   live_.serve(pnh, &mutex_, &core_, [](BumpinessLiveConfig& live, BumpinessConfig& c, auto copy) {
     copy(live.threshold_radps, c.threshold_radps);
     copy(live.window_s, c.window_s);
   });
   pub_ = nh.advertise<badgr_msgs::Bumpiness>("events/bumpiness", 100);
-  grid_.setRate(rate_hz);  // before the first sample can arrive
-  sub_ = nh.subscribe(imu_topic, 500, &BumpinessLabeller::imuCallback, this,
-                      ros::TransportHints().tcpNoDelay());
-}
-
-void BumpinessLabeller::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
   // Roll and pitch rates of base_link: the mounting is applied first, after the gravity check.
-  for (const ImuSample& s : imu_->add(*msg)) addSample(s, msg->header.frame_id);
+  imu_->subscribe(nh, &mutex_, [this](const ImuSample& s) { addSample(s); });
 }
 
-void BumpinessLabeller::addSample(const ImuSample& s, const std::string& frame_id) {
-  const StampVerdict v = core_.addSample(s.t_s, s.gyro_radps.x(), s.gyro_radps.y());
-  if (!admitImuSample(v, "window cleared", &warn_, &grid_)) return;
-  frame_id_ = frame_id;
-  if (grid_.due(s.t_s)) publish();
+void BumpinessLabeller::addSample(const ImuSample& s) {
+  if (imu_->admit(core_.addSample(s.t_s, s.gyro_radps.x(), s.gyro_radps.y())) && imu_->due(s.t_s)) publish();
 }
 
 void BumpinessLabeller::publish() {
@@ -66,7 +55,7 @@ void BumpinessLabeller::publish() {
   }
   badgr_msgs::BumpinessPtr msg = boost::make_shared<badgr_msgs::Bumpiness>();
   msg->header.stamp.fromSec(r.newest_stamp_s);  // when the IMU stops, these messages stop (staleness)
-  msg->header.frame_id = frame_id_;
+  msg->header.frame_id = imu_->frameId();
   msg->angular_speed_radps = static_cast<float>(r.angular_speed_radps);
   msg->threshold_radps = static_cast<float>(core_.config().threshold_radps);
   msg->bumpy = r.bumpy;

@@ -35,9 +35,8 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
     : core_(ImuCollisionConfig()), warn_(pnh.getNamespace()) {
   double rate_hz = 20.0;
   core_.setConfig(readConfig(pnh, &rate_hz));
-  imu_ = std::make_unique<ImuInput>(pnh, &warn_);
+  imu_ = std::make_unique<ImuFeed>(pnh, &warn_, rate_hz, "detector state reset");
   // Inputs: the robot profile's topics (loaded into this namespace), remappable as usual.
-  const std::string imu_topic = topicParam(pnh, "topics/imu", "imu/data");
   const std::string odom_topic = topicParam(pnh, "topics/odometry", "odometry/filtered");
   const std::string cmd_topic = topicParam(pnh, "topics/cmd_executed", "cmd_vel");
   const ImuCollisionConfig& c = core_.config();
@@ -47,7 +46,7 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
       "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
       pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps,
       c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
-  ROS_INFO("[%s] inputs %s, %s, %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_topic).c_str(),
+  ROS_INFO("[%s] inputs %s, %s, %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_->topic()).c_str(),
            nh.resolveName(odom_topic).c_str(), nh.resolveName(cmd_topic).c_str(), imu_->describe().c_str());
   live_.serve(pnh, &mutex_, &core_, [](ImuCollisionLiveConfig& live, ImuCollisionConfig& k, auto copy) {
     copy(live.impact_speed_drop_mps, k.impact_speed_drop_mps);
@@ -59,24 +58,16 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
     copy(live.flip_tilt_rad, k.flip_tilt_rad);
   });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);
-  grid_.setRate(rate_hz);  // before the first sample can arrive
   // Deep queues: under load (or a fast bag replay) a short stall must not drop the IMU samples of an impact.
+  imu_->subscribe(nh, &mutex_, [this](const ImuSample& s) { addSample(s); });
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  imu_sub_ = nh.subscribe(imu_topic, 500, &ImuCollisionDetector::imuCallback, this, hints);
   odom_sub_ = nh.subscribe(odom_topic, 100, &ImuCollisionDetector::odomCallback, this, hints);
   cmd_sub_ = nh.subscribe(cmd_topic, 100, &ImuCollisionDetector::cmdCallback, this, hints);
 }
 
-void ImuCollisionDetector::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  // Mounting and units first (base_link, m/s^2); nothing reaches the rules before the gravity check passes.
-  for (const ImuSample& s : imu_->add(*msg)) addSample(s, msg->header.frame_id);
-}
-
-void ImuCollisionDetector::addSample(const ImuSample& s, const std::string& frame_id) {
+void ImuCollisionDetector::addSample(const ImuSample& s) {
   const StampVerdict v = core_.addImu(s.t_s, s.accel_mps2, s.gyro_radps);
-  if (!admitImuSample(v, "detector state reset", &warn_, &grid_)) return;
-  frame_id_ = frame_id;
+  if (!imu_->admit(v)) return;
   if (v == StampVerdict::JUMP_BACK) severest_.reset();
   const ImuCollisionResult& r = core_.result();
   if (r.rate_hz > 0.0 && r.impact_window_s > core_.config().impact_window_s + 1e-9) {
@@ -88,7 +79,7 @@ void ImuCollisionDetector::addSample(const ImuSample& s, const std::string& fram
     warn_.warn("imu_rate", buf);
   }
   severest_.offer(r);
-  if (grid_.due(r.stamp_s)) publish(severest_.take(r));
+  if (imu_->due(r.stamp_s)) publish(severest_.take(r));
 }
 
 void ImuCollisionDetector::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -112,7 +103,7 @@ void ImuCollisionDetector::publish(const ImuCollisionResult& r) {
   badgr_msgs::CollisionPtr msg = boost::make_shared<badgr_msgs::Collision>();
   // Stamped with the newest IMU sample; when the IMU stops, these messages stop (consumers see staleness).
   msg->header.stamp.fromSec(r.stamp_s);
-  msg->header.frame_id = frame_id_;
+  msg->header.frame_id = imu_->frameId();
   msg->collision = r.collision;
   msg->source = badgr_msgs::Collision::SOURCE_IMU;
   msg->kind = static_cast<uint8_t>(r.kind);
