@@ -16,7 +16,8 @@ horizon_reduction: mean       # cost over the horizon: mean (released code, with
 filter_init: zero             # a~_{-1}: zero (the paper; centre of the range) | previous (released code: a^_0)
 use_best_sample: false        # false: the paper's reward-weighted mean; true: execute the best sample (see README)
 constant_samples: 0           # K of the N samples held constant over the horizon, evenly over the limits (not in the paper; README)
-linear_min_mps: 0.75          # action limits; must equal the model's [m/s]
+linear_min_mps: 0.75          # action limits (required: the planner has no default; the robot profile
+                              # overrides them); under policy badgr they must equal the model.json's [m/s]
 linear_max_mps: 1.25
 angular_min_radps: -1.0       # [rad/s]
 angular_max_radps: 1.0

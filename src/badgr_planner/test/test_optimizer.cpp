@@ -22,6 +22,13 @@ bp::ActionBatch leftAndRight() {
   a << 0.8, 1.0, 0.8, -1.0;
   return a;
 }
+
+/// The rewards of the two leftAndRight() sequences.
+Eigen::VectorXf rewards(float left, float right) {
+  Eigen::VectorXf r(2);
+  r << left, right;
+  return r;
+}
 }  // namespace
 
 TEST(OptimizerSettings, DefaultsArePapers) {
@@ -244,10 +251,8 @@ TEST(Optimizer, RewardWeightedUpdate) {
   auto s = small(2, 1);
   s.gamma = 1.0;
   bp::Optimizer opt(s);
-  const bp::ActionBatch a = leftAndRight();
-  Eigen::VectorXf r(2);
-  r << std::log(3.0f), 0.0f;  // weights exp(ln 3) : exp(0) = 3 : 1 -> 0.75, 0.25
-  const int best = opt.update(a, r);
+  // weights exp(ln 3) : exp(0) = 3 : 1 -> 0.75, 0.25
+  const int best = opt.update(leftAndRight(), rewards(std::log(3.0f), 0.0f));
   EXPECT_EQ(best, 0);
   EXPECT_NEAR(opt.weights()(0), 0.75f, 1e-6);
   // a^ = 0.75 * 1 + 0.25 * (-1) = 0.5
@@ -261,33 +266,23 @@ TEST(Optimizer, MeanReductionSoftensTheWeightsByH) {
   // Two sequences whose summed costs over H = 8 differ by 0.08 (rewards -0.00 and -0.08): gamma 50 on the
   // sum gives weights 1 : exp(-4) = 1 : 0.0183, ESS = (1.0183)^2 / (1 + 0.000335) = 1.0366; on the mean
   // (costs / 8: -0 and -0.01) 1 : exp(-0.5) = 1 : 0.6065, ESS = 1.6065^2 / (1 + 0.3679) = 1.8868.
-  auto s = small(2, 1);
-  bp::Optimizer opt(s);
-  const bp::ActionBatch a = leftAndRight();
-  Eigen::VectorXf r(2);
-  r << 0.0f, -0.08f;
-  opt.update(a, r);
+  bp::Optimizer opt(small(2, 1));
+  opt.update(leftAndRight(), rewards(0.0f, -0.08f));
   EXPECT_NEAR(opt.effectiveSampleSize(), 1.0366, 1e-3);
-  r << 0.0f, -0.01f;
-  opt.update(a, r);
+  opt.update(leftAndRight(), rewards(0.0f, -0.01f));
   EXPECT_NEAR(opt.effectiveSampleSize(), 1.8868, 1e-3);
 }
 
 TEST(Optimizer, UpdateIsStableForHugeRewards) {
   // Without subtracting max R, exp(50 * 1000) overflows to inf and the mean is NaN.
-  auto s = small(2, 1);
-  bp::Optimizer opt(s);
+  bp::Optimizer opt(small(2, 1));
   const bp::ActionBatch a = leftAndRight();
-  Eigen::VectorXf r(2);
-  r << 1000.0f, 1000.0f;
-  opt.update(a, r);
+  opt.update(a, rewards(1000.0f, 1000.0f));
   EXPECT_NEAR(opt.mean()(0, 1), 0.0f, 1e-6);  // equal weights
-  r << -1000.0f, -1000.1f;                    // weights 1 : exp(-5) = 1 : 0.0067
-  opt.update(a, r);
+  opt.update(a, rewards(-1000.0f, -1000.1f));  // weights 1 : exp(-5) = 1 : 0.0067
   // (1 - e^-5) / (1 + e^-5) = 0.98661; float spacing at 1000 is 6e-5, so the gap is 0.09998, not 0.1.
   EXPECT_NEAR(opt.mean()(0, 1), (1.0f - std::exp(-5.0f)) / (1.0f + std::exp(-5.0f)), 1e-4);
-  r << std::nanf(""), 0.0f;
-  EXPECT_THROW(opt.update(a, r), std::invalid_argument);
+  EXPECT_THROW(opt.update(a, rewards(std::nanf(""), 0.0f)), std::invalid_argument);
 }
 
 TEST(Optimizer, LargestGammaGivesAFinitePlan) {
@@ -371,10 +366,7 @@ TEST(Optimizer, UseBestSampleTakesTheArgmax) {
   s.gamma = 1.0;
   s.use_best_sample = true;
   bp::Optimizer opt(s);
-  const bp::ActionBatch a = leftAndRight();
-  Eigen::VectorXf r(2);
-  r << std::log(3.0f), 0.0f;
-  EXPECT_EQ(opt.update(a, r), 0);
+  EXPECT_EQ(opt.update(leftAndRight(), rewards(std::log(3.0f), 0.0f)), 0);
   EXPECT_FLOAT_EQ(opt.mean()(0, 1), 1.0f);
 }
 

@@ -25,6 +25,13 @@ class ParamReader {
   void operator()(const std::string& name, T* value) const {
     badgr_drivers::loadParam(pnh_, name, value);
   }
+  /// As operator() for a parameter without a default: unset is an error.
+  template <typename T>
+  void required(const std::string& name, T* value, const std::string& where) const {
+    if (!pnh_.hasParam(name))
+      throw std::invalid_argument(pnh_.resolveName(name) + " is required (" + where + ")");
+    badgr_drivers::loadParam(pnh_, name, value);
+  }
   /// A name parsed into an enum by parse (which throws std::invalid_argument on an unknown name).
   template <typename E>
   void operator()(const std::string& name, E* value, E (*parse)(const std::string&),
@@ -57,10 +64,13 @@ void readParameters(const ParamReader& p, PlannerSettings* s) {
   p("sigma", &o.sigma);
   p("beta", &o.beta);
   p("gamma", &o.gamma);
-  p("linear_min_mps", &o.action_low[kLinear]);
-  p("linear_max_mps", &o.action_high[kLinear]);
-  p("angular_min_radps", &o.action_low[kAngular]);
-  p("angular_max_radps", &o.action_high[kAngular]);
+  // The action limits have one source: config/planner.yaml, overridden by the robot profile (under policy
+  // badgr they must equal model.json's); never the core's defaults.
+  const std::string limits = "the action limits: config/planner.yaml or the robot profile";
+  p.required("linear_min_mps", &o.action_low[kLinear], limits);
+  p.required("linear_max_mps", &o.action_high[kLinear], limits);
+  p.required("angular_min_radps", &o.action_low[kAngular], limits);
+  p.required("angular_max_radps", &o.action_high[kAngular], limits);
   p("plan_linear", &o.planned[kLinear]);
   p("plan_angular", &o.planned[kAngular]);
   p("fixed_linear_mps", &o.fixed_action[kLinear]);

@@ -16,6 +16,10 @@ import rostest
 from geometry_msgs.msg import Twist
 
 PKG = rospkg.RosPack().get_path('badgr_planner')
+# The action limits have no default in the planner (config/planner.yaml or the robot profile sets them);
+# the runs below give them as the launch file would.
+LIMITS = ('_linear_min_mps:=0.75', '_linear_max_mps:=1.25', '_angular_min_radps:=-1.0',
+          '_angular_max_radps:=1.0')
 
 
 def planner_exe():
@@ -35,10 +39,11 @@ class PlannerRefuses(unittest.TestCase):
 
     runs = 0
 
-    def run_planner(self, *params):
+    def run_planner(self, *params, limits=LIMITS):
         # A fresh node name per run: private parameters given as _name:=value stay on the server.
         PlannerRefuses.runs += 1
-        args = [planner_exe(), '__name:=planner_%d' % self.runs, '__ns:=/refused'] + list(params)
+        args = [planner_exe(), '__name:=planner_%d' % self.runs, '__ns:=/refused']
+        args += list(limits) + list(params)
         res = subprocess.run(args, capture_output=True, text=True, timeout=60)
         return res.returncode, res.stdout + res.stderr
 
@@ -86,6 +91,11 @@ class PlannerRefuses(unittest.TestCase):
             rc, out = self.run_planner(*params)
             self.assertEqual(rc, 1, out)
             self.assertIn(message, out)
+
+    def test_action_limits_are_required(self):
+        rc, out = self.run_planner('_policy:=lidar', limits=LIMITS[:3])
+        self.assertEqual(rc, 1, out)
+        self.assertIn('angular_max_radps is required', out)
 
     def test_zz_no_command_was_published(self):
         self.assertEqual(self.cmds, [])
