@@ -18,6 +18,7 @@ at N 1024, 4096, 16384 (H 8) and at H 16 (N 4096), and the exponent of time agai
 Prints one JSON object as its last line.
 """
 import argparse
+import dataclasses
 import json
 import os
 import subprocess
@@ -33,6 +34,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_planner', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 
 from badgr_learning.model import BadgrModel, ShippedModel, export_torchscript  # noqa: E402
+from badgr_learning.train import load_config  # noqa: E402
 from badgr_planner.reference import ReferencePlanner  # noqa: E402
 from badgr_planner.tools import find_tool  # noqa: E402
 
@@ -107,7 +109,7 @@ def main():
     torch.set_num_threads(args.threads)
     N = args.samples
     torch.manual_seed(0)
-    model = BadgrModel().eval()
+    model = BadgrModel.from_config(load_config()).eval()  # the training defaults' size, H and limits
     with tempfile.TemporaryDirectory() as d:
         export_torchscript(model, d, config={'source': 'bench/planner.py'})
         with open(os.path.join(d, 'model.json')) as f:
@@ -119,7 +121,7 @@ def main():
         fp32 = cpp if cpp['precision'] == 'fp32' else run_json(
             tool + ['--iters', str(args.iters), '--samples', str(N), '--precision', 'fp32'])
         # H 16: the same weights (they do not depend on H: the LSTM steps over the actions), model.json's H 16
-        long = BadgrModel(horizon=16).eval()
+        long = BadgrModel(dataclasses.replace(model.config, horizon=16)).eval()
         long.load_state_dict(model.state_dict())
         d16 = os.path.join(d, 'h16')
         export_torchscript(long, d16, config={'source': 'bench/planner.py'})

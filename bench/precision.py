@@ -61,7 +61,7 @@ def main():
     with open(os.path.join(mdir, 'model.json')) as f:
         meta = json.load(f)
     h = int(meta['horizon'])
-    model = BadgrModel(meta['image_height'], meta['image_width'], h, meta['action_low'], meta['action_high'])
+    model = BadgrModel.from_config(meta)
     load_init_weights(model, mdir)
     model.eval()
     g = torch.Generator().manual_seed(0)

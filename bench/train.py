@@ -3,14 +3,14 @@
 
     python bench/train.py [--steps 120] [--batch 32] [--threads 1]
 
-Writes a synthetic dataset (2 files x 1000 steps of random 96x128 images, an episode every 50 steps
-ending in a collision) and runs the real training loop (DataLoader over H = 8 windows, 50/50 sampler,
-model, losses, L2, Adam) for --steps steps per device. samples_per_s is the median of the logged rates
-after the first 20 steps (warm-up), with --threads torch threads (1, the training default); on a machine
-with several cores the run is repeated with one thread per core (cpu_all_threads). The CPU run is repeated
-with `bf16_autocast` (cpu_bf16, bf16_samples_per_s, and bf16_over_fp32 measured in the same process; faster
-only on a CPU with AVX512-BF16 / AMX, whose presence is reported as cpu_native_bf16). Last line: one JSON
-object.
+Writes a synthetic dataset (2 files x 1000 steps of random images of the training config's size, commands
+uniform in its action limits, an episode every 50 steps ending in a collision) and runs the real training
+loop (DataLoader over H = 8 windows, 50/50 sampler, model, losses, L2, Adam) for --steps steps per device.
+samples_per_s is the median of the logged rates after the first 20 steps (warm-up), with --threads torch
+threads (1, the training default); on a machine with several cores the run is repeated with one thread per
+core (cpu_all_threads). The CPU run is repeated with `bf16_autocast` (cpu_bf16, bf16_samples_per_s, and
+bf16_over_fp32 measured in the same process; faster only on a CPU with AVX512-BF16 / AMX, whose presence
+is reported as cpu_native_bf16). Last line: one JSON object.
 """
 
 import argparse
@@ -35,15 +35,18 @@ from badgr_learning import train as T  # noqa: E402
 
 
 def make_dataset(d, files=2, steps=1000):
+    """Random images of the training config's size, commands uniform in its action limits."""
     import h5py
+    cfg = T.load_config()
     rng = np.random.default_rng(0)
     os.makedirs(d, exist_ok=True)
+    (lin_lo, ang_lo), (lin_hi, ang_hi) = cfg['action_low'], cfg['action_high']
     for i in range(files):
         ep = np.arange(steps) // 50
         stamp = np.arange(steps) * 0.25
         bumpy = rng.random(steps) < 0.3
-        arrays = {'commands': np.stack([rng.uniform(0.75, 1.25, steps), rng.uniform(-1, 1, steps)],
-                                       1).astype(np.float32),
+        commands = np.stack([rng.uniform(lin_lo, lin_hi, steps), rng.uniform(ang_lo, ang_hi, steps)], 1)
+        arrays = {'commands': commands.astype(np.float32),
                   'collision': np.r_[ep[1:] != ep[:-1], True], 'bumpy': bumpy,
                   'bumpiness': bumpy.astype(np.float32),
                   'position': np.stack([np.arange(steps) * 0.25, np.zeros(steps)], 1), 'yaw': np.zeros(steps),
@@ -51,8 +54,8 @@ def make_dataset(d, files=2, steps=1000):
                   'image_stamp': stamp, 'step_index': np.arange(steps, dtype=np.int32),
                   'episode': ep.astype(np.int32), 'done': np.r_[ep[1:] != ep[:-1], True]}
         with h5py.File(os.path.join(d, 'f%d.h5' % i), 'w') as f:
-            schema.write(f, rng.integers(0, 256, (steps, 96, 128, 3), dtype=np.uint8), arrays,
-                         {'dt': 0.25, 'rate_hz': 4.0})
+            images = rng.integers(0, 256, (steps, cfg['image_height'], cfg['image_width'], 3), dtype=np.uint8)
+            schema.write(f, images, arrays, {'dt': 0.25, 'rate_hz': 4.0})
 
 
 def cpu_native_bf16():

@@ -6,10 +6,13 @@ threads: 1                   # torch intra-op threads per process: 1 = one CPU (
                              # faster than 2 threads, see README); 0 = torch's default (all cores)
 horizon: 8                   # H: actions / predicted steps per window
 dt: 0.25                     # seconds per step; must match the dataset's rate [s]
-image_height: 96             # model input height; must match the dataset [px]
-image_width: 128             # model input width; must match the dataset [px]
-action_low: [0.75, -1.0]     # lower action limits: linear [m/s], angular [rad/s]
-action_high: [1.25, 1.0]     # upper action limits: linear [m/s], angular [rad/s]
+image_height: null           # model input height; must match the dataset [px]; null: the height export
+                             # stores (badgr_learning.settings.ExportSettings)
+image_width: null            # model input width; must match the dataset [px]; null: export's width
+action_low: null             # lower action limits: [linear m/s, angular rad/s]; null: linear_min_mps and
+                             # angular_min_radps of the default robot's profile (profile.DEFAULT_ROBOT)
+action_high: null            # upper action limits: [linear m/s, angular rad/s]; null: that profile's
+                             # linear_max_mps and angular_max_radps
 batch_size: 32               # windows per optimiser step and process
 lr: 1.0e-4                   # Adam learning rate
 steps: 20000                 # optimiser steps (the original code ran 2e5 on a GPU)

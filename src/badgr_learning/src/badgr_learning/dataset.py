@@ -89,13 +89,13 @@ def mirror(image, window):
 class WindowDataset(Dataset):
     """H-step windows over a set of dataset files.
 
-    Items are dicts of tensors: image uint8 [96,128,3], actions float32 [H,2] (m/s, rad/s), collision,
-    collision_mask, bumpy, bumpy_mask, done float32 [H], position float32 [H,2] (m, start frame),
-    position_mask float32 [H].
+    Items are dicts of tensors: image uint8 [height, width, 3] (as stored), actions float32 [H,2] (m/s,
+    rad/s), collision, collision_mask, bumpy, bumpy_mask, done float32 [H], position float32 [H,2] (m, start
+    frame), position_mask float32 [H]. horizon and the action limits (low, high: linear [m/s], angular
+    [rad/s], which bound the random actions after done) are the model's: train passes its config's.
     """
 
-    def __init__(self, files, horizon=8, action_low=(0.75, -1.0), action_high=(1.25, 1.0),
-                 preload_images=True, mirror_prob=0.0):
+    def __init__(self, files, horizon, action_low, action_high, preload_images=True, mirror_prob=0.0):
         import h5py
         self.files = list(files)
         self.horizon = int(horizon)

@@ -41,8 +41,7 @@ def evaluate_models(models, sets, cfg=None):
     torch.set_num_threads(int(cfg['threads']) or torch.get_num_threads())
     nets = {}
     for name, path in models.items():
-        net = BadgrModel(cfg['image_height'], cfg['image_width'], cfg['horizon'], cfg['action_low'],
-                         cfg['action_high'])
+        net = BadgrModel.from_config(cfg)
         T.load_init_weights(net, path)
         nets[name] = net
     out = {}

@@ -7,8 +7,10 @@ CNN (conv 32@5x5/2, 64@3x3/2, 64@3x3/2, ReLU, valid; flatten; FC 256 ReLU; FC 12
 FC 128 split into the LSTM(64) initial (c, h). Actions (normalised to [-1, 1] with the action limits)
 through FC 16 ReLU, FC 16 into the LSTM step by step; per-step head FC 32 ReLU, FC 4.
 One multi-head network: collision is balanced by the 50/50 window sampler, bumpy by pos_weight.
+The image size, H and action limits come in a ModelConfig, from a training config or a model.json.
 """
 
+import dataclasses
 import datetime
 import json
 import os
@@ -27,11 +29,42 @@ def _conv_out(n, k, s):
     return (n - k) // s + 1
 
 
+@dataclasses.dataclass(frozen=True)
+class ModelConfig:
+    """The model's input size, horizon and action limits: the keys a training config (train.load_config)
+    and a model.json share, so a model is built from either (there is no default here: a training config
+    takes its image size from export's settings and its limits from the robot profile)."""
+    image_height: int             # input image height [px]
+    image_width: int              # input image width [px]
+    horizon: int                  # H: actions per sequence, predicted steps
+    action_low: tuple             # lower limits (linear [m/s], angular [rad/s]): normalised to -1
+    action_high: tuple            # upper limits (linear [m/s], angular [rad/s]): normalised to +1
+    lstm_units: int = 64          # the architecture's LSTM width (not in model.json)
+
+    @classmethod
+    def from_dict(cls, d):
+        """From a training config or a model.json (a dict); ValueError naming a missing key."""
+        missing = [k for k in MODEL_KEYS if d.get(k) is None]
+        if missing:
+            raise ValueError('model config: no %s (a training config or a model.json gives them)'
+                             % ', '.join(missing))
+        return cls(int(d['image_height']), int(d['image_width']), int(d['horizon']),
+                   tuple(float(v) for v in d['action_low']), tuple(float(v) for v in d['action_high']))
+
+
+# The keys ModelConfig.from_dict reads (a training config's and model.json's).
+MODEL_KEYS = ('image_height', 'image_width', 'horizon', 'action_low', 'action_high')
+
+
 class BadgrModel(nn.Module):
-    def __init__(self, image_height=96, image_width=128, horizon=8, action_low=(0.75, -1.0),
-                 action_high=(1.25, 1.0), lstm_units=64):
+    def __init__(self, config=None):
+        if not isinstance(config, ModelConfig):
+            raise TypeError('BadgrModel needs a ModelConfig (or BadgrModel.from_config(a training config or '
+                            'model.json)), got %r' % (config,))
         super().__init__()
-        self.image_height, self.image_width, self.horizon = image_height, image_width, horizon
+        self.config = config
+        image_height, image_width, lstm_units = config.image_height, config.image_width, config.lstm_units
+        self.image_height, self.image_width, self.horizon = image_height, image_width, config.horizon
         self.conv1 = nn.Conv2d(3, 32, 5, stride=2)
         self.conv2 = nn.Conv2d(32, 64, 3, stride=2)
         self.conv3 = nn.Conv2d(64, 64, 3, stride=2)
@@ -49,12 +82,17 @@ class BadgrModel(nn.Module):
         self.head1 = nn.Linear(lstm_units, 32)
         self.head2 = nn.Linear(32, 4)
         self.lstm_units = lstm_units
-        low = torch.tensor(action_low, dtype=torch.float32)
-        high = torch.tensor(action_high, dtype=torch.float32)
+        low = torch.tensor(config.action_low, dtype=torch.float32)
+        high = torch.tensor(config.action_high, dtype=torch.float32)
         if (high <= low).any():
             raise ValueError('action_high must exceed action_low')
         self.register_buffer('action_mid', (high + low) / 2)
         self.register_buffer('action_half', (high - low) / 2)
+
+    @classmethod
+    def from_config(cls, d):
+        """The model of a training config (train.load_config) or a model.json (a dict)."""
+        return cls(ModelConfig.from_dict(d))
 
     def encode(self, image):
         """uint8 [B, H, W, 3] RGB -> LSTM initial (h0, c0), each [B, units]."""

@@ -3,9 +3,11 @@
 A profile is the one source of everything robot-specific (topics, footprint, laser and camera pose, IMU
 mounting and units, action limits, nominal rates); see badgr_drivers/config/robots/generic.yaml for every
 key. Launch files load it into each node's private namespace; export reads the file (`--robot
-sim|jackal|FILE`).
+sim|jackal|FILE`). `action_limits` reads a profile's action limits; `default_action_limits` are
+DEFAULT_ROBOT's, the limits of a random walk or a training config that names none.
 """
 
+import functools
 import math
 import os
 
@@ -25,6 +27,11 @@ SECTION_KEYS = {
     'rates_hz': {k: float for k in ('image', 'scan', 'imu', 'odometry', 'gps', 'heading')},
 }
 NAMED = ('sim', 'jackal', 'generic')
+# The robot whose profile gives the action limits wherever no robot or model names them (a random walk, a
+# training config or a dataset window built without limits).
+DEFAULT_ROBOT = 'sim'
+# (lower, upper) limit keys of the two actions, in the model's action order (linear, angular).
+LIMIT_KEYS = (('linear_min_mps', 'angular_min_radps'), ('linear_max_mps', 'angular_max_radps'))
 # Profile topics -> export's logical streams (the events and the collector status are the stack's own).
 EXPORT_STREAMS = {'image': 'image', 'cmd_vel': 'cmd_vel', 'odometry': 'odometry', 'gps': 'gps',
                   'heading': 'heading'}
@@ -107,6 +114,22 @@ def load_profile(robot):
     except yaml.YAMLError as e:
         raise ProfileError('robot profile %s: not valid YAML: %s' % (path, str(e).replace('\n', ' ')))
     return validate_profile(d, os.path.basename(path))
+
+
+def action_limits(profile):
+    """((linear_min, angular_min), (linear_max, angular_max)) of a profile [m/s, rad/s]; ProfileError
+    naming a missing key."""
+    missing = [k for keys in LIMIT_KEYS for k in keys if k not in profile]
+    if missing:
+        raise ProfileError('profile %s: no action limit%s %s' % (
+            profile.get('name', '?'), 's' if len(missing) > 1 else '', ', '.join(missing)))
+    return tuple(tuple(float(profile[k]) for k in keys) for keys in LIMIT_KEYS)
+
+
+@functools.lru_cache(maxsize=None)
+def default_action_limits():
+    """The action limits of DEFAULT_ROBOT's profile: (low, high), each (linear [m/s], angular [rad/s])."""
+    return action_limits(load_profile(DEFAULT_ROBOT))
 
 
 def imu_mounting(imu):

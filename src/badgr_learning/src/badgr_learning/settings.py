@@ -5,15 +5,13 @@ import dataclasses
 import hashlib
 import json
 
-from badgr_learning.bagio import STREAM_TYPES
-
 
 @dataclasses.dataclass
 class ExportSettings:
     """Everything the labels depend on (stored in every file's attrs and hashed for the skip check)."""
     rate_hz: float = 4.0                       # label rate; dt = 1 / rate_hz [Hz]
-    image_height: int = 96                     # stored image height [px]
-    image_width: int = 128                     # stored image width [px]
+    image_height: int = 96                     # stored image height [px]; the model's by default (train)
+    image_width: int = 128                     # stored image width [px]; the model's by default (train)
     time_source: str = 'bag'                   # 'bag' (record time) or 'header' (header stamps) [-]
     image_gap_s: float = 0.5                   # newest image older than this: step dropped [s]
     odometry_gap_s: float = 0.5                # newest odometry older than this: step dropped [s]
@@ -76,6 +74,7 @@ class ExportSettings:
     def from_dict(cls, d, source='settings'):
         """Settings from a (partial) mapping over the defaults; `topics:` is merged over the default topics.
         Any problem is one ValueError line naming the key."""
+        from badgr_learning.bagio import STREAM_TYPES  # here: training reads the defaults without cv2
         if not isinstance(d, dict):
             raise ValueError('%s: expected a mapping of settings, got %s' % (source, type(d).__name__))
         fields = {f.name: f for f in dataclasses.fields(cls)}

@@ -19,19 +19,22 @@ import torch
 
 from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, dataset_files, split_by_bag
 from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
+from badgr_learning.profile import default_action_limits
 from badgr_learning.runlog import Checkpoints, RunLog
+from badgr_learning.settings import ExportSettings
 
-# The defaults; config/train.yaml holds the same values (a test checks they agree).
+# The defaults; config/train.yaml holds the same values (a test checks they agree). The image size and
+# action limits are None here: load_config fills them from export's settings and the robot profile.
 DEFAULTS = {
     'seed': 0,                      # seeds python, numpy and torch (per rank: seed + rank)
     'device': 'auto',               # auto (cuda if present) | cpu | cuda
     'threads': 1,                   # torch intra-op threads per process (1: one CPU); 0 = torch's default
     'horizon': 8,                   # H: actions / predicted steps per window
     'dt': 0.25,                     # seconds per step (must match the dataset's rate)
-    'image_height': 96,             # model input [px] (must match the dataset)
-    'image_width': 128,
-    'action_low': [0.75, -1.0],     # linear [m/s], angular [rad/s]
-    'action_high': [1.25, 1.0],
+    'image_height': None,           # model input [px] (must match the dataset); None: the size export
+    'image_width': None,            # stores (badgr_learning.settings.ExportSettings)
+    'action_low': None,             # linear [m/s], angular [rad/s]; None: the limits of the default
+    'action_high': None,            # robot's profile (badgr_learning.profile.default_action_limits)
     'batch_size': 32,               # per process
     'lr': 1.0e-4,                   # Adam learning rate
     'steps': 20000,                 # optimiser steps (the original code ran 2e5 on a GPU)
@@ -84,11 +87,24 @@ def load_config(path=None, overrides=None):
                 cfg[k].update(v)
             else:
                 cfg[k] = v
+    _fill_model_defaults(cfg)
     if cfg['batch_size'] < 1 or cfg['steps'] < 0 or cfg['horizon'] < 1 or not cfg['lr'] > 0:
         raise ValueError('batch_size, horizon must be >= 1, steps >= 0, lr > 0')
     if cfg['device'] not in ('auto', 'cpu', 'cuda'):
         raise ValueError('device must be auto, cpu or cuda')
     return cfg
+
+
+def _fill_model_defaults(cfg):
+    """The image size and action limits a config leaves None, from their one source each: the size export
+    stores and the default robot profile's limits (so model.json records the values trained with)."""
+    if cfg['image_height'] is None or cfg['image_width'] is None:
+        export = ExportSettings()
+        for k in ('image_height', 'image_width'):
+            cfg[k] = getattr(export, k) if cfg[k] is None else cfg[k]
+    if cfg['action_low'] is None or cfg['action_high'] is None:
+        for k, limits in zip(('action_low', 'action_high'), default_action_limits()):
+            cfg[k] = list(limits) if cfg[k] is None else cfg[k]
 
 
 def auc(scores, labels):
@@ -235,8 +251,7 @@ def _train(data_dir, out_dir, cfg, init, resume):
     ds = WindowDataset(train_files, mirror_prob=cfg['mirror_prob'], **kw)
     _check_dataset(ds, cfg)
     hold = WindowDataset(hold_files, **kw) if hold_files else None   # holdout as recorded, never mirrored
-    model = BadgrModel(cfg['image_height'], cfg['image_width'], cfg['horizon'], cfg['action_low'],
-                       cfg['action_high'])
+    model = BadgrModel.from_config(cfg)
     if init:
         load_init_weights(model, init)
     model.to(rt['device'])

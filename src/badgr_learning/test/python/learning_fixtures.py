@@ -1,5 +1,5 @@
-"""Hand-made dataset files for the dataset / model / training tests, and loading extension-less
-executables (nodes/, scripts/) as modules."""
+"""Hand-made dataset files for the dataset / model / training tests (and the training defaults' model and
+action limits they use), and loading extension-less executables (nodes/, scripts/) as modules."""
 
 import importlib.machinery
 import importlib.util
@@ -7,6 +7,17 @@ import importlib.util
 import numpy as np
 
 from badgr_learning import schema
+from badgr_learning.profile import default_action_limits
+
+# The action limits of the tests' windows: the default robot profile's (0.75..1.25 m/s, -1..1 rad/s).
+LIMITS = dict(zip(('action_low', 'action_high'), default_action_limits()))
+
+
+def default_model():
+    """The model of the training defaults (96 x 128 images, H 8, the default robot's limits)."""
+    from badgr_learning.model import BadgrModel
+    from badgr_learning.train import load_config
+    return BadgrModel.from_config(load_config())
 
 
 def load_executable(path, name):

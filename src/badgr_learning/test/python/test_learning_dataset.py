@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from learning_fixtures import write_h5
+from learning_fixtures import LIMITS, write_h5
 
 from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, mirror, split_by_bag
 
@@ -18,7 +18,7 @@ def ds(tmp_path):
          'angular': [0.1, 0.2, 0.3, 0.4, 0.5]},
         {'collision': [0, 0, 0, 0], 'bumpy': [0, 1, 1, 0]},
     ])
-    return WindowDataset([p], horizon=8)
+    return WindowDataset([p], horizon=8, **LIMITS)
 
 
 def test_window_inside_then_done_after_collision(ds):
@@ -63,7 +63,7 @@ def test_position_in_start_frame(tmp_path):
     # then (0, 3): also 1 m to the left -> (1, 1)
     p = write_h5(str(tmp_path / 'r.h5'), [{'collision': [0, 0, 0], 'x': [1, 1, 0], 'y': [2, 3, 3],
                                            'yaw': [np.pi / 2] * 3}])
-    w = WindowDataset([p], horizon=2).window(0)
+    w = WindowDataset([p], horizon=2, **LIMITS).window(0)
     np.testing.assert_allclose(w['position'], [[1, 0], [1, 1]], atol=1e-6)
 
 
@@ -119,7 +119,7 @@ def test_split_by_bag(tmp_path):
 def test_windows_across_files_keep_episodes_apart(tmp_path):
     a = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0, 0]}])
     b = write_h5(str(tmp_path / 'b.h5'), [{'collision': [0, 1]}])
-    d = WindowDataset([a, b], horizon=3)
+    d = WindowDataset([a, b], horizon=3, **LIMITS)
     np.testing.assert_array_equal(d.episode, [0, 0, 1, 1])
     w = d.window(1, rand_actions=np.zeros((3, 2)))
     np.testing.assert_array_equal(w['done'], [0, 1, 1])          # file a's episode ends at its step 1
@@ -128,8 +128,8 @@ def test_windows_across_files_keep_episodes_apart(tmp_path):
 
 def test_lazy_images_match_preloaded_in_worker_processes(tmp_path):
     p = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0] * 6 + [1]}], image_fill=lambda i: 7 * i + 3)
-    lazy = WindowDataset([p], horizon=4, preload_images=False)
-    eager = WindowDataset([p], horizon=4)
+    lazy = WindowDataset([p], horizon=4, **LIMITS, preload_images=False)
+    eager = WindowDataset([p], horizon=4, **LIMITS)
     loader = torch.utils.data.DataLoader(lazy, batch_size=7, num_workers=2)
     batch = next(iter(loader))
     # image of step i is filled with 7 i + 3 (fork-safe: each worker opens its own HDF5 handle)
@@ -152,7 +152,7 @@ def _left_arc(tmp_path, name='arc.h5'):
 
 
 def test_mirror_flips_image_yaw_rate_and_lateral_position_only(tmp_path):
-    ds = WindowDataset([_left_arc(tmp_path)], horizon=3)
+    ds = WindowDataset([_left_arc(tmp_path)], horizon=3, **LIMITS)
     w = ds.window(0, rand_actions=np.full((3, 2), 0.5))
     img, m = mirror(ds._image(0), w)
     # left <-> right in the picture: the bright half is on the right now
@@ -176,14 +176,14 @@ def test_mirror_flips_image_yaw_rate_and_lateral_position_only(tmp_path):
 def test_mirror_prob_in_training_items(tmp_path):
     p = _left_arc(tmp_path)
     torch.manual_seed(0)
-    never = [WindowDataset([p], horizon=3)[0] for _ in range(5)]
+    never = [WindowDataset([p], horizon=3, **LIMITS)[0] for _ in range(5)]
     assert all(float(i['actions'][0, 1]) == pytest.approx(0.4) for i in never)
-    always = WindowDataset([p], horizon=3, mirror_prob=1.0)
+    always = WindowDataset([p], horizon=3, **LIMITS, mirror_prob=1.0)
     for _ in range(5):
         i = always[0]
         assert float(i['actions'][0, 1]) == pytest.approx(-0.4)
         assert float(i['position'][0, 1]) < 0 and i['image'][:, 64:].float().mean() > 150
-    half = WindowDataset([p], horizon=3, mirror_prob=0.5)
+    half = WindowDataset([p], horizon=3, **LIMITS, mirror_prob=0.5)
     signs = [float(half[0]['actions'][0, 1]) > 0 for _ in range(400)]
     assert 0.4 < np.mean(signs) < 0.6
     # the holdout is never mirrored: window() is what evaluation reads
@@ -195,5 +195,5 @@ def test_mirror_refuses_an_asymmetric_yaw_range(tmp_path):
     with pytest.raises(ValueError, match='symmetric'):
         WindowDataset([p], horizon=3, action_low=(0.75, -0.5), action_high=(1.25, 1.0), mirror_prob=0.5)
     with pytest.raises(ValueError, match='mirror_prob'):
-        WindowDataset([p], horizon=3, mirror_prob=1.5)
+        WindowDataset([p], horizon=3, **LIMITS, mirror_prob=1.5)
     WindowDataset([p], horizon=3, action_low=(0.75, -0.5), action_high=(1.25, 1.0))   # no mirror: fine

@@ -20,7 +20,7 @@ def test_models_times_sets_match_train_evaluate(tmp_path, capsys):
         torch.manual_seed(seed)
         p = tmp_path / ('m%d' % seed)
         p.mkdir()
-        torch.save(BadgrModel().state_dict(), str(p / 'model_state.pt'))
+        torch.save(BadgrModel.from_config(T.load_config()).state_dict(), str(p / 'model_state.pt'))
         paths['m%d' % seed] = str(p)                                # a run directory, as train --init takes
     out = tmp_path / 'r.json'
     rc = E.main(['--model', 'm1=%s' % paths['m1'], '--model', 'm2=%s/model_state.pt' % paths['m2'],
@@ -31,9 +31,11 @@ def test_models_times_sets_match_train_evaluate(tmp_path, capsys):
     assert res['all/m1']['windows'] == 11 and res['b/m2']['windows'] == 2     # every step starts a window
     # the same numbers as train.evaluate on the same files and weights
     cfg = T.load_config()
-    net = BadgrModel()
+    net = BadgrModel.from_config(cfg)
     T.load_init_weights(net, paths['m2'])
-    ref = T.evaluate(net, WindowDataset([str(d / 'b.h5')], horizon=cfg['horizon']), cfg, torch.device('cpu'))
+    ds = WindowDataset([str(d / 'b.h5')], horizon=cfg['horizon'], action_low=cfg['action_low'],
+                       action_high=cfg['action_high'])
+    ref = T.evaluate(net, ds, cfg, torch.device('cpu'))
     assert res['b/m2']['loss'] == ref['loss']
     assert res['b/m2']['position_error_m'] == ref['position']['mean_error_m']
     assert '| b | m2 |' in capsys.readouterr().out

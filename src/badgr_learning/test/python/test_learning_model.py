@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import torch
 
-from learning_fixtures import write_h5
+from learning_fixtures import LIMITS, default_model, write_h5
 
 from badgr_learning.dataset import WindowDataset
-from badgr_learning.model import (BadgrModel, export_torchscript, load_for_inference, load_metadata_checked,
-                                  losses)
+from badgr_learning.model import (BadgrModel, ModelConfig, export_torchscript, load_for_inference,
+                                  load_metadata_checked, losses)
 
 
 def _acts(n, h=8, seed=0):
@@ -23,7 +23,7 @@ def _acts(n, h=8, seed=0):
 
 def test_architecture_shapes():
     torch.manual_seed(0)
-    m = BadgrModel()
+    m = default_model()
     # 96x128 -> conv 5/2: 46x62 -> 3/2: 22x30 -> 3/2: 10x14; 64 * 10 * 14 = 8960 features
     assert m.fc1.in_features == 8960 and m.fc1.out_features == 256
     assert (m.fc2.out_features, m.fc3.out_features, m.fc4.out_features) == (128, 128, 128)
@@ -42,6 +42,25 @@ def test_architecture_shapes():
     torch.testing.assert_close(c3[0], c3[2])
     c4, _, _ = m(torch.zeros_like(img), a)
     assert (c4 - c3).abs().max() > 1e-6
+
+
+def test_built_from_a_config_only(tmp_path):
+    # no second default: without a ModelConfig the model refuses; a training config and the model.json
+    # exported from it build the same shape (96x128 -> fc1 8960 inputs, H 8, 0.75..1.25 m/s, -1..1 rad/s)
+    with pytest.raises(TypeError, match='ModelConfig'):
+        BadgrModel()
+    with pytest.raises(TypeError, match='ModelConfig'):
+        BadgrModel({'image_height': 96})
+    with pytest.raises(ValueError, match='no image_width, action_high'):
+        ModelConfig.from_dict({'image_height': 96, 'horizon': 8, 'action_low': [0, 0]})
+    m = default_model()
+    assert m.config == ModelConfig(96, 128, 8, (0.75, -1.0), (1.25, 1.0))
+    export_torchscript(m, str(tmp_path), trace_n=4)
+    meta = json.load(open(os.path.join(str(tmp_path), 'model.json')))
+    again = BadgrModel.from_config(meta)
+    assert again.config == m.config and again.fc1.in_features == 8960
+    # mid (0.75 + 1.25) / 2 = 1.0, half (1.25 - 0.75) / 2 = 0.25; angular mid 0, half 1
+    assert again.action_mid.tolist() == [1.0, 0.0] and again.action_half.tolist() == [0.25, 1.0]
 
 
 def test_loss_masks_and_weights():
@@ -63,7 +82,7 @@ def test_loss_masks_and_weights():
 
 def test_torchscript_matches_eager_and_metadata(tmp_path):
     torch.manual_seed(1)
-    m = BadgrModel().eval()
+    m = default_model().eval()
     out = str(tmp_path / 'run')
     worst = export_torchscript(m, out, config={'steps': 1}, manifest_sha256='ab' * 32, trace_n=64)
     assert worst < 1e-5
@@ -115,10 +134,10 @@ def test_overfits_tiny_dataset(tmp_path, one_thread):
     ep0 = {'collision': [0] * 5 + [1], 'angular': list(np.linspace(-0.8, 0.8, 6)), 'bumpy': [1] * 6}
     ep1 = {'collision': [0] * 6, 'angular': list(np.linspace(0.5, -0.5, 6)), 'x': list(np.arange(6) * 0.3)}
     p = write_h5(str(tmp_path / 'a.h5'), [ep0, ep1], image_fill=lambda i: 30 if i < 6 else 220)
-    ds = WindowDataset([p], horizon=8)
+    ds = WindowDataset([p], horizon=8, **LIMITS)
     fixed = [ds[i] for i in range(len(ds))]          # one fixed random fill after done
     batch = {k: torch.stack([f[k] for f in fixed]) for k in fixed[0]}
-    m = BadgrModel()
+    m = default_model()
     opt = torch.optim.Adam(m.parameters(), lr=3e-3)
     w = {'collision': 2.0, 'bumpy': 1.0, 'position': 1.0}
     first = None

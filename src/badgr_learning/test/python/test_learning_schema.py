@@ -5,7 +5,7 @@ import pytest
 
 from badgr_learning import schema
 from badgr_learning.dataset import WindowDataset, dataset_files
-from learning_fixtures import write_h5
+from learning_fixtures import LIMITS, write_h5
 
 
 def _arrays(n):
@@ -60,5 +60,5 @@ def test_empty_file_is_valid_and_skipped(tmp_path):
     write_h5(str(d / 'one.h5'), [{'collision': [0, 1]}])
     files = dataset_files(str(d))
     assert files == [str(d / 'one.h5')]
-    ds = WindowDataset(files, horizon=2)
+    ds = WindowDataset(files, horizon=2, **LIMITS)
     assert len(ds) == 2 and ds.collision.tolist() == [False, True]

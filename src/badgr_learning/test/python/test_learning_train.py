@@ -13,6 +13,8 @@ import torch
 import yaml
 
 from badgr_learning import train as T
+from badgr_learning.profile import DEFAULT_ROBOT, ProfileError, action_limits, load_profile
+from badgr_learning.settings import ExportSettings
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PKG = os.path.join(HERE, '..', '..')
@@ -23,6 +25,25 @@ def test_yaml_defaults_equal_code_defaults():
         assert yaml.safe_load(f) == T.DEFAULTS
     cfg = T.load_config()
     assert cfg['lr'] == 1e-4 and cfg['batch_size'] == 32 and cfg['loss_weights']['collision'] == 2.0
+
+
+def test_model_keys_from_export_settings_and_the_profile(tmp_path):
+    # train.yaml leaves the image size and the limits null: load_config takes export's stored size and
+    # the default robot profile's (sim) linear_min/max_mps and angular_min/max_radps
+    cfg = T.load_config()
+    export = ExportSettings()
+    assert (cfg['image_height'], cfg['image_width']) == (export.image_height, export.image_width) == (96, 128)
+    sim = load_profile(DEFAULT_ROBOT)
+    assert cfg['action_low'] == [sim['linear_min_mps'], sim['angular_min_radps']] == [0.75, -1.0]
+    assert cfg['action_high'] == [sim['linear_max_mps'], sim['angular_max_radps']] == [1.25, 1.0]
+    # a config's own values win, key by key
+    p = tmp_path / 'c.yaml'
+    p.write_text('image_width: 160\naction_high: [1.5, 1.0]\n')
+    cfg = T.load_config(str(p))
+    assert (cfg['image_height'], cfg['image_width']) == (96, 160)
+    assert cfg['action_low'] == [0.75, -1.0] and cfg['action_high'] == [1.5, 1.0]
+    with pytest.raises(ProfileError, match='linear_max_mps, angular_max_radps'):
+        action_limits({'name': 'half', 'linear_min_mps': 0.5, 'angular_min_radps': -0.5})
 
 
 def test_bad_config_is_an_error(tmp_path):

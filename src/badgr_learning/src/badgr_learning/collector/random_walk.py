@@ -18,12 +18,15 @@ so it stays an exact OU process; the command is a censored Gaussian whose moment
 (:func:`stationary_stats`). The command is held for ``dt`` seconds (default 0.25 s, the dataset and
 planner step), so every 4 Hz dataset step carries exactly one action.
 
-This module is ROS-free (numpy only).
+This module is ROS-free (numpy; the default limits are the default robot profile's, read by
+badgr_learning.profile).
 """
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from badgr_learning.profile import default_action_limits
 
 
 @dataclass
@@ -55,13 +58,17 @@ class AxisConfig:
 
 
 def _default_linear():
-    # BADGR's linear range 0.75..1.25 m/s; std = half the half-range: ~4.6 % of the time at a limit.
-    return AxisConfig(lo=0.75, hi=1.25, std=0.125, tau_s=2.0)
+    # The limits of the default robot's profile (BADGR's 0.75..1.25 m/s); std 0.125 m/s, half that
+    # half-range: ~4.6 % of the time at a limit.
+    (lo, _), (hi, _) = default_action_limits()
+    return AxisConfig(lo=lo, hi=hi, std=0.125, tau_s=2.0)
 
 
 def _default_angular():
-    # BADGR's angular range -1..1 rad/s; std 0.5 rad/s, tau 1 s: turns of a few seconds, both ways.
-    return AxisConfig(lo=-1.0, hi=1.0, std=0.5, tau_s=1.0)
+    # The limits of the default robot's profile (BADGR's -1..1 rad/s); std 0.5 rad/s, tau 1 s: turns of a
+    # few seconds, both ways.
+    (_, lo), (_, hi) = default_action_limits()
+    return AxisConfig(lo=lo, hi=hi, std=0.5, tau_s=1.0)
 
 
 # Flat parameter names (ROS parameters, YAML) -> (axis, field).
@@ -100,7 +107,7 @@ class RandomWalkConfig:
 
     @classmethod
     def from_dict(cls, d):
-        """Build from a flat dict (ROS parameters), e.g. {'linear_min_mps': 0.75, 'angular_tau_s': 1.0}.
+        """Build from a flat dict (ROS parameters), e.g. {'linear_min_mps': 0.5, 'angular_tau_s': 1.0}.
 
         Keys: linear_min_mps, linear_max_mps, linear_std_mps, linear_tau_s, angular_min_radps,
         angular_max_radps, angular_std_radps, angular_tau_s, dt_s. Missing keys keep the defaults;
