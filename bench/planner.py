@@ -138,7 +138,9 @@ def main():
     used = bf16['agreement'] if cpp['precision'] == 'bf16' else 1.0
 
     # Python reference: the same step (sampling, model, reward, update) in torch eager.
-    planner = ReferencePlanner(ShippedModel(model).eval(), num_samples=N, seed=1)
+    planner = ReferencePlanner(ShippedModel(model).eval(), num_samples=N, seed=1,
+                               horizon=contract['horizon'], dt=contract['dt'],
+                               action_low=contract['action_low'], action_high=contract['action_high'])
     img = torch.randint(0, 256, (1, contract['image_height'], contract['image_width'], 3), dtype=torch.uint8)
     py_ms = []
     for i in range(20 + max(20, args.iters // 2)):
