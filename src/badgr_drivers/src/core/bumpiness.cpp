@@ -23,8 +23,7 @@ Bumpiness::Bumpiness(const BumpinessConfig& config) : guard_(config.jump_back_s)
 }
 
 void Bumpiness::setConfig(const BumpinessConfig& config) {
-  const std::string err = config.validate();
-  if (!err.empty()) throw std::invalid_argument("BumpinessConfig: " + err);
+  requireValid(config, "BumpinessConfig");
   config_ = config;
   guard_.setJumpBack(config_.jump_back_s);
   evict();

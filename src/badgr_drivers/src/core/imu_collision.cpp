@@ -39,8 +39,7 @@ ImuCollision::ImuCollision(const ImuCollisionConfig& config) : guard_(config.jum
 }
 
 void ImuCollision::setConfig(const ImuCollisionConfig& config) {
-  const std::string err = config.validate();
-  if (!err.empty()) throw std::invalid_argument("ImuCollisionConfig: " + err);
+  requireValid(config, "ImuCollisionConfig");
   guard_.setJumpBack(config.jump_back_s);
   config_ = config;
   impact_window_s_ = std::max(config_.impact_window_s, 2.0 * rate_.period_s());
@@ -55,26 +54,18 @@ void ImuCollision::clearState() {
   rate_.reset();
   samples_.clear();
   result_ = ImuCollisionResult();
-  has_cmd_ = has_odom_ = false;
+  cmd_mps_ = odom_mps_ = TimedValue();
   active_dir_ = 0;
   stall_ = StallTimer();
   impact_ = ImpactLatch();
 }
 
 bool ImuCollision::addCommand(double t_s, double linear_mps) {
-  if (!std::isfinite(t_s) || !std::isfinite(linear_mps)) return false;
-  has_cmd_ = true;
-  cmd_t_s_ = t_s;
-  cmd_mps_ = linear_mps;
-  return true;
+  return cmd_mps_.set(t_s, linear_mps);
 }
 
 bool ImuCollision::addOdometry(double t_s, double linear_mps) {
-  if (!std::isfinite(t_s) || !std::isfinite(linear_mps)) return false;
-  has_odom_ = true;
-  odom_t_s_ = t_s;
-  odom_mps_ = linear_mps;
-  return true;
+  return odom_mps_.set(t_s, linear_mps);
 }
 
 StampVerdict ImuCollision::addImu(double t_s, const Eigen::Vector3d& accel_mps2,
@@ -114,20 +105,20 @@ void ImuCollision::evaluate(double t_s, double dyn_norm) {
   r.rate_hz = rate_.rate_hz();
   r.impact_window_s = impact_window_s_;
 
-  const CommandInForce cmd = commandInForce(has_cmd_, cmd_t_s_, cmd_mps_, t_s, config_);
+  const CommandInForce cmd = commandInForce(cmd_mps_, t_s, config_);
   if (cmd.dir != active_dir_) {  // a new direction (or none): the stall timer restarts
     active_dir_ = cmd.dir;
     active_since_s_ = t_s;
     stall_.running = false;
   }
   r.commanded_speed_mps = cmd.speed_mps;
-  const bool odom_fresh = has_odom_ && std::fabs(t_s - odom_t_s_) <= config_.odom_timeout_s;
-  r.body_speed_mps = odom_fresh ? odom_mps_ : std::numeric_limits<double>::quiet_NaN();
+  const bool odom_fresh = odom_mps_.has && std::fabs(t_s - odom_mps_.t_s) <= config_.odom_timeout_s;
+  r.body_speed_mps = odom_fresh ? odom_mps_.value : std::numeric_limits<double>::quiet_NaN();
 
   const ImuWindowStats w = windowStats(samples_, t_s, impact_window_s_, config_);
   r.angular_speed_radps = w.gyro_quiet_radps;
   r.flipped = flipRule(w.gravity_mps2, config_, &r.tilt_rad);
-  r.stalled = stallRule(cmd, odom_fresh, odom_mps_, t_s, config_, &stall_);
+  r.stalled = stallRule(cmd, odom_fresh, odom_mps_.value, t_s, config_, &stall_);
   r.stuck_quiet = quietRule(cmd, t_s - active_since_s_, w, r.stuck_quiet, config_);
   const double drop = -cmd.dir * w.dv_x_mps;
   r.impact = impactRule(cmd, drop, dyn_norm, t_s, r.stalled || r.stuck_quiet, config_, &impact_);

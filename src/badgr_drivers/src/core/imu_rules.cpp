@@ -37,11 +37,10 @@ ImuWindowStats windowStats(const std::deque<ImuWindowSample>& samples, double t_
   return w;
 }
 
-CommandInForce commandInForce(bool has_cmd, double cmd_t_s, double cmd_mps, double t_s,
-                              const ImuCollisionConfig& c) {
+CommandInForce commandInForce(const TimedValue& cmd_mps, double t_s, const ImuCollisionConfig& c) {
   CommandInForce cmd;
   // cmd_vel has no stamp: a command older than the timeout counts as zero.
-  cmd.speed_mps = has_cmd && t_s - cmd_t_s <= c.cmd_timeout_s ? cmd_mps : 0.0;
+  cmd.speed_mps = cmd_mps.has && t_s - cmd_mps.t_s <= c.cmd_timeout_s ? cmd_mps.value : 0.0;
   if (std::fabs(cmd.speed_mps) >= c.min_cmd_speed_mps) cmd.dir = cmd.speed_mps > 0 ? 1 : -1;
   return cmd;
 }

@@ -132,8 +132,7 @@ LidarCollision::LidarCollision(const LidarCollisionConfig& config) {
 }
 
 void LidarCollision::setConfig(const LidarCollisionConfig& config) {
-  const std::string err = config.validate();
-  if (!err.empty()) throw std::invalid_argument("LidarCollisionConfig: " + err);
+  requireValid(config, "LidarCollisionConfig");
   config_ = config;
 }
 

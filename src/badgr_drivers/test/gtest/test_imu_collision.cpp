@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "badgr_drivers/core/imu_collision.hpp"
+#include "expect_rejected.hpp"
 
 using badgr_drivers::ImuCollision;
 using badgr_drivers::ImuCollisionConfig;
@@ -37,6 +38,13 @@ struct Feed {
       det.addOdometry(t, odom_mps);
       imu(1, a, gyro_radps);
     }
+  }
+  // n samples (1 s by default) at 1 m/s on smooth ground: |w| 0.02 rad/s, command and odometry 1 m/s.
+  void cruise(int n = 64) { drive(n, 1.0, 1.0, 0.02); }
+  // n samples of a jolt of accel_x [m/s^2] along x, commanded cmd_mps (odometry the same; |w| 0.02 rad/s while
+  // driving, 0 parked).
+  void jolt(double accel_x, int n = 1, double cmd_mps = 1.0) {
+    drive(n, cmd_mps, cmd_mps, cmd_mps == 0.0 ? 0.0 : 0.02, Vector3d(accel_x, 0, kG));
   }
 };
 }  // namespace
@@ -78,15 +86,15 @@ TEST(ImuCollision, FortyFiveDegreeSlopeIsNotAFlip) {
 
 TEST(ImuCollision, ImpactWhileDrivingForward) {
   Feed f;
-  f.drive(64, 1.0, 1.0, 0.02);
+  f.cruise();
   // One sample of -15 m/s^2 along x: speed lost = 15 / 64 = 0.23 m/s < 0.3 within the 0.1 s window.
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-15.0, 0, kG));
+  f.jolt(-15.0);
   EXPECT_FALSE(f.det.result().impact);
   EXPECT_NEAR(f.det.result().speed_drop_mps, 15.0 / 64.0, 1e-9);
-  f.drive(64, 1.0, 1.0, 0.02);
+  f.cruise();
   // One sample of -40 m/s^2 (the gravity estimate before it is exactly g, so the gravity-free x is -40):
   // 40 / 64 = 0.625 m/s lost > 0.3.
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-40.0, 0, kG));
+  f.jolt(-40.0);
   const double t_impact = f.t;
   auto r = f.det.result();
   EXPECT_TRUE(r.impact);
@@ -109,8 +117,8 @@ TEST(ImuCollision, ImpactWhileDrivingForward) {
 
 TEST(ImuCollision, ImpactEndsWhenTheCommandReverses) {
   Feed f;
-  f.drive(64, 1.0, 1.0, 0.02);
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-40.0, 0, kG));
+  f.cruise();
+  f.jolt(-40.0);
   EXPECT_TRUE(f.det.result().impact);
   f.drive(1, -0.5, 0.0, 0.02);  // the reset manoeuvre backs up
   EXPECT_FALSE(f.det.result().impact);
@@ -122,28 +130,28 @@ TEST(ImuCollision, ImpactEndsWhenTheCommandReverses) {
 TEST(ImuCollision, NoImpactWithoutCommandOrWhenAccelerating) {
   Feed f;
   f.drive(64, 0.0, 0.0, 0.0);
-  f.drive(1, 0.0, 0.0, 0.0, Vector3d(-40.0, 0, kG));  // pushed while parked: not "commanded to move"
+  f.jolt(-40.0, 1, 0.0);  // pushed while parked: not "commanded to move"
   EXPECT_FALSE(f.det.result().impact);
   f.drive(8, 0.0, 0.0, 0.0);  // the jolt leaves the 0.1 s window before the robot is commanded
-  f.drive(64, 1.0, 1.0, 0.02);
+  f.cruise();
   EXPECT_FALSE(f.det.result().impact);
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(+40.0, 0, kG));  // a forward jolt is not a speed drop
+  f.jolt(+40.0);  // a forward jolt is not a speed drop
   EXPECT_FALSE(f.det.result().impact);
   f.drive(64, -1.0, -1.0, 0.02);
-  f.drive(1, -1.0, -1.0, 0.02, Vector3d(+40.0, 0, kG));  // reversing into something: +x deceleration
+  f.jolt(+40.0, 1, -1.0);  // reversing into something: +x deceleration
   EXPECT_TRUE(f.det.result().impact);
 }
 
 TEST(ImuCollision, ImpactIntegratesOverTheWindow) {
   Feed f;
-  f.drive(64, 1.0, 1.0, 0.02);
+  f.cruise();
   // Four samples of -6 m/s^2 in a row. The gravity estimate (mean of the 31 samples of the 0.5 s before)
   // follows them: gravity-free x = -6, -6 + 6/31, -6 + 12/31, -6 + 18/31; summed times 1/64 s:
   // (6 + 5.806 + 5.613 + 5.419) / 64 = 0.357 m/s > 0.3 (after three samples only 0.272).
-  f.drive(3, 1.0, 1.0, 0.02, Vector3d(-6.0, 0, kG));
+  f.jolt(-6.0, 3);
   EXPECT_FALSE(f.det.result().impact);
   EXPECT_NEAR(f.det.result().speed_drop_mps, (18.0 - 18.0 / 31.0) / 64.0, 1e-9);
-  f.drive(1, 1.0, 1.0, 0.02, Vector3d(-6.0, 0, kG));
+  f.jolt(-6.0);
   EXPECT_TRUE(f.det.result().impact);
   EXPECT_NEAR(f.det.result().speed_drop_mps, (24.0 - 36.0 / 31.0) / 64.0, 1e-9);
 }
@@ -230,21 +238,19 @@ TEST(ImuCollision, BadSamplesAreDroppedAndJumpBackResets) {
 }
 
 TEST(ImuCollisionConfig, InvalidIsRejected) {
-  ImuCollisionConfig c;
-  EXPECT_TRUE(c.validate().empty());
-  c.quiet_window_s = 0.0;
-  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
-  c = ImuCollisionConfig();
-  c.quiet_gyro_radps = 0.05;
-  c.moving_gyro_radps = 0.01;  // below quiet 0.05: a "drop" upwards makes no sense
-  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
-  c = ImuCollisionConfig();
-  c.stall_speed_ratio = 1.5;
-  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
-  c = ImuCollisionConfig();
-  c.flip_tilt_rad = std::nan("");
-  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
-  c = ImuCollisionConfig();
-  c.impact_speed_drop_mps = -1.0;
-  EXPECT_THROW(ImuCollision{c}, std::invalid_argument);
+  using C = ImuCollisionConfig;
+  expectRejected<ImuCollision>([](C& c) { c.quiet_window_s = 0.0; }, "quiet_window_s must be in [0.05, 10], got 0");
+  // moving 0.01 below quiet 0.05: a "drop" upwards makes no sense
+  expectRejected<ImuCollision>(
+      [](C& c) {
+        c.quiet_gyro_radps = 0.05;
+        c.moving_gyro_radps = 0.01;
+      },
+      "moving_gyro_radps (0.01) must be >= quiet_gyro_radps (0.05): a drop goes from moving to quiet");
+  expectRejected<ImuCollision>([](C& c) { c.stall_speed_ratio = 1.5; },
+                               "stall_speed_ratio must be in [0, 1] (0 disables the stall rule), got 1.5");
+  expectRejected<ImuCollision>([](C& c) { c.flip_tilt_rad = std::nan(""); },
+                               "flip_tilt_rad must be in [0.1, pi], got nan");
+  expectRejected<ImuCollision>([](C& c) { c.impact_speed_drop_mps = -1.0; },
+                               "impact_speed_drop_mps must be in [0, 20] (0 disables the impact rule), got -1");
 }

@@ -15,6 +15,7 @@ using badgr_drivers::ImuEventKind;
 using badgr_drivers::ImuWindowSample;
 using badgr_drivers::ImuWindowStats;
 using badgr_drivers::StallTimer;
+using badgr_drivers::TimedValue;
 using Eigen::Vector3d;
 
 namespace {
@@ -50,16 +51,21 @@ TEST(ImuRules, WindowStatsSplitsByAge) {
 
 TEST(ImuRules, CommandInForceTimesOutAndNeedsTheMinimumSpeed) {
   ImuCollisionConfig c;  // timeout 1 s, min speed 0.2 m/s
-  CommandInForce cmd = badgr_drivers::commandInForce(true, 10.0, -0.5, 11.0, c);  // 1.0 s old: in force
+  TimedValue received;
+  received.set(10.0, -0.5);
+  CommandInForce cmd = badgr_drivers::commandInForce(received, 11.0, c);  // 1.0 s old: in force
   EXPECT_DOUBLE_EQ(cmd.speed_mps, -0.5);
   EXPECT_EQ(cmd.dir, -1);
-  cmd = badgr_drivers::commandInForce(true, 10.0, -0.5, 11.01, c);  // 1.01 s > 1 s: zero
+  cmd = badgr_drivers::commandInForce(received, 11.01, c);  // 1.01 s > 1 s: zero
   EXPECT_DOUBLE_EQ(cmd.speed_mps, 0.0);
   EXPECT_EQ(cmd.dir, 0);
-  cmd = badgr_drivers::commandInForce(true, 10.0, 0.19, 10.0, c);  // 0.19 < 0.2: creeping, not moving
+  received.set(10.0, 0.19);
+  cmd = badgr_drivers::commandInForce(received, 10.0, c);  // 0.19 < 0.2: creeping, not moving
   EXPECT_DOUBLE_EQ(cmd.speed_mps, 0.19);
   EXPECT_EQ(cmd.dir, 0);
-  EXPECT_EQ(badgr_drivers::commandInForce(false, 0.0, 1.0, 0.0, c).dir, 0);  // none received
+  EXPECT_FALSE(received.set(11.0, std::nan("")));  // dropped: the 0.19 command stays
+  EXPECT_DOUBLE_EQ(received.value, 0.19);
+  EXPECT_EQ(badgr_drivers::commandInForce(TimedValue(), 0.0, c).dir, 0);  // none received
 }
 
 TEST(ImuRules, FlipRuleKeepsTheTiltInFreeFall) {

@@ -6,36 +6,13 @@
 #include <vector>
 
 #include "badgr_drivers/core/lidar_collision.hpp"
+#include "expect_rejected.hpp"
+#include "lidar_scans.hpp"
 
 using badgr_drivers::footprintClearance;
-using badgr_drivers::LidarCollision;
-using badgr_drivers::LidarCollisionConfig;
-using badgr_drivers::LidarCollisionResult;
-using badgr_drivers::LidarScanView;
+using lidar_scans::Scan;
 
 namespace {
-const float kInf = std::numeric_limits<float>::infinity();
-const float kNan = std::numeric_limits<float>::quiet_NaN();
-
-// A 360-beam full-circle scan like the simulator's: angle_min -pi, 1 deg steps, beam 180 looks straight
-// ahead.
-struct Scan {
-  std::vector<float> ranges = std::vector<float>(360, kInf);
-  double angle_min = -M_PI;
-  double increment = 2.0 * M_PI / 360.0;
-  double range_min = 0.05;
-  double range_max = 12.0;
-  LidarScanView view() const {
-    LidarScanView v;
-    v.angle_min_rad = angle_min;
-    v.angle_increment_rad = increment;
-    v.range_min_m = range_min;
-    v.range_max_m = range_max;
-    v.ranges = ranges.data();
-    v.size = ranges.size();
-    return v;
-  }
-};
 
 // The arithmetic below assumes the laser at the footprint centre and a 0.25 m trip distance.
 LidarCollisionConfig testConfig() {
@@ -63,7 +40,7 @@ TEST(FootprintClearance, OutsideInsideAndCorner) {
 TEST(LidarCollision, WallAheadTrips) {
   Scan s;
   // A wall 0.40 m ahead of the laser (at base_link origin), seen over +-10 beams: range = 0.4 / cos(bearing).
-  for (int i = 170; i <= 190; ++i) s.ranges[i] = static_cast<float>(0.4 / std::cos((i - 180) * s.increment));
+  s.wallAhead(0.4, 170, 190);
   const LidarCollisionResult r = run(s);
   ASSERT_TRUE(r.usable);
   EXPECT_TRUE(r.collision);
@@ -79,7 +56,7 @@ TEST(LidarCollision, WallAheadTrips) {
 TEST(LidarCollision, WallBeyondTripDistanceDoesNotTrip) {
   Scan s;
   // 0.55 m ahead: clearance 0.55 - 0.254 = 0.296 > 0.25.
-  for (int i = 170; i <= 190; ++i) s.ranges[i] = static_cast<float>(0.55 / std::cos((i - 180) * s.increment));
+  s.wallAhead(0.55, 170, 190);
   const LidarCollisionResult r = run(s);
   ASSERT_TRUE(r.usable);
   EXPECT_FALSE(r.collision);
@@ -253,32 +230,27 @@ TEST(LidarCollisionConfig, DefaultsAreTheDocumentedOnes) {
   EXPECT_DOUBLE_EQ(c.trip_distance_m, 0.2);
   // Default geometry: a wall 0.30 m ahead of the laser is 0.42 m ahead of base_link: clearance 0.166 < 0.2.
   Scan s;
-  for (int i = 178; i <= 182; ++i) s.ranges[i] = static_cast<float>(0.30 / std::cos((i - 180) * s.increment));
+  s.wallAhead(0.30, 178, 182);
   const LidarCollisionResult r = LidarCollision(c).process(s.view());
   EXPECT_TRUE(r.collision);
   EXPECT_NEAR(r.footprint_clearance_m, 0.166, 1e-5);
   // 0.35 m ahead of the laser: clearance 0.216 > 0.2.
-  for (int i = 178; i <= 182; ++i) s.ranges[i] = static_cast<float>(0.35 / std::cos((i - 180) * s.increment));
+  s.wallAhead(0.35, 178, 182);
   EXPECT_FALSE(LidarCollision(c).process(s.view()).collision);
 }
 
 TEST(LidarCollisionConfig, InvalidIsRejected) {
-  LidarCollisionConfig c;
-  EXPECT_TRUE(c.validate().empty());
-  c.trip_distance_m = -0.1;
-  EXPECT_FALSE(c.validate().empty());
-  EXPECT_THROW(LidarCollision{c}, std::invalid_argument);
-  c = LidarCollisionConfig();
-  c.min_cluster_beams = 0;
-  EXPECT_THROW(LidarCollision{c}, std::invalid_argument);
-  c = LidarCollisionConfig();
-  c.footprint_length_m = std::nan("");
-  EXPECT_THROW(LidarCollision{c}, std::invalid_argument);
-  c = LidarCollisionConfig();
-  c.max_gap_beams = -1;
-  EXPECT_THROW(LidarCollision{c}, std::invalid_argument);
+  using C = LidarCollisionConfig;
+  expectRejected<LidarCollision>([](C& c) { c.trip_distance_m = -0.1; }, "trip_distance_m must be in [0, 5], got -0.1");
+  expectRejected<LidarCollision>([](C& c) { c.min_cluster_beams = 0; },
+                                 "min_cluster_beams must be in [1, 10000], got 0");
+  expectRejected<LidarCollision>([](C& c) { c.footprint_length_m = std::nan(""); },
+                                 "footprint_length_m must be in (0, 10], got nan");
+  expectRejected<LidarCollision>([](C& c) { c.max_gap_beams = -1; }, "max_gap_beams must be in [0, 100], got -1");
+  expectRejected<LidarCollision>([](C& c) { c.laser_offset_y_m = 10.5; },
+                                 "laser_offset_y_m must be finite and within 10 m, got 10.5");
   LidarCollision ok{LidarCollisionConfig()};
-  c = LidarCollisionConfig();
+  LidarCollisionConfig c;
   c.footprint_width_m = 0.0;
   EXPECT_THROW(ok.setConfig(c), std::invalid_argument);
   EXPECT_DOUBLE_EQ(ok.config().footprint_width_m, 0.430);  // unchanged after a rejected update

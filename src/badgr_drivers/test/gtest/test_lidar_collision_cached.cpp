@@ -8,24 +8,15 @@
 #include <vector>
 
 #include "badgr_drivers/core/lidar_collision.hpp"
+#include "lidar_scans.hpp"
 
-using badgr_drivers::LidarCollision;
 using badgr_drivers::lidarCollisionReference;
-using badgr_drivers::LidarCollisionConfig;
-using badgr_drivers::LidarCollisionResult;
-using badgr_drivers::LidarScanView;
 
 namespace {
-const float kInf = std::numeric_limits<float>::infinity();
-const float kNan = std::numeric_limits<float>::quiet_NaN();
-
-// A 360-beam full-circle scan like the simulator's (angle_min -pi, 1 deg steps, 0.05-12 m) over ranges.
+// The simulator's ring geometry over ranges.
 LidarScanView ringScan(const std::vector<float>& ranges) {
-  LidarScanView v;
-  v.angle_min_rad = -M_PI;
-  v.angle_increment_rad = 2.0 * M_PI / 360.0;
-  v.range_min_m = 0.05;
-  v.range_max_m = 12.0;
+  lidar_scans::Scan s;
+  LidarScanView v = s.view();
   v.ranges = ranges.data();
   v.size = ranges.size();
   return v;

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace badgr_drivers {
@@ -47,6 +48,13 @@ class ConfigCheck {
   }
   std::string error_;
 };
+
+/** @brief Throws std::invalid_argument("<type>: <first failure>") unless config.validate() is empty. */
+template <typename Config>
+void requireValid(const Config& config, const char* type) {
+  const std::string err = config.validate();
+  if (!err.empty()) throw std::invalid_argument(std::string(type) + ": " + err);
+}
 
 }  // namespace badgr_drivers
 

@@ -106,10 +106,8 @@ class ImuCollision {
   RateEstimator rate_;
   std::deque<ImuWindowSample> samples_;
   ImuCollisionResult result_;
-  bool has_cmd_ = false;
-  double cmd_t_s_ = 0, cmd_mps_ = 0;
-  bool has_odom_ = false;
-  double odom_t_s_ = 0, odom_mps_ = 0;
+  TimedValue cmd_mps_;   // newest command (receive time)
+  TimedValue odom_mps_;  // newest odometry forward speed (its stamp)
   int active_dir_ = 0;         // sign of the active command, 0 if none
   double active_since_s_ = 0;  // when the current command direction became active
   StallTimer stall_;

@@ -8,6 +8,7 @@
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_IMU_RULES_HPP_
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -41,15 +42,29 @@ struct ImuWindowStats {
 ImuWindowStats windowStats(const std::deque<ImuWindowSample>& samples, double t_s, double impact_window_s,
                            const ImuCollisionConfig& c);
 
+/** @brief The newest value of an input stream (the command, the odometry speed), dated t [s]. */
+struct TimedValue {
+  bool has = false;  ///< false until the first value
+  double t_s = 0;
+  double value = 0;
+  /** @brief Take value v dated t [s]; a non-finite t or v is dropped (false) and the old value stays. */
+  bool set(double t, double v) {
+    if (!std::isfinite(t) || !std::isfinite(v)) return false;
+    has = true;
+    t_s = t;
+    value = v;
+    return true;
+  }
+};
+
 /** @brief The command in force at stamp t and its direction. */
 struct CommandInForce {
   double speed_mps = 0;  ///< the command, or 0 once older than cmd_timeout_s (or none)
   int dir = 0;           ///< sign of speed_mps when |speed_mps| >= min_cmd_speed_mps ("commanded to move")
 };
 
-/** @brief Command rule: the command received at cmd_t [s] (has_cmd false: none yet) as in force at t [s]. */
-CommandInForce commandInForce(bool has_cmd, double cmd_t_s, double cmd_mps, double t_s,
-                              const ImuCollisionConfig& c);
+/** @brief Command rule: the newest command [m/s] as in force at t [s]. */
+CommandInForce commandInForce(const TimedValue& cmd_mps, double t_s, const ImuCollisionConfig& c);
 
 /**
  * @brief Flip rule: *tilt_rad becomes the angle between the gravity estimate and +z (kept from before while
