@@ -23,6 +23,7 @@
   <exec_depend>rosbag</exec_depend>       <!-- planner_inputs: planning steps from an episode bag -->
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-rospkg-modules</exec_depend>   <!-- planner_inputs: the shipped model's path -->
   <exec_depend>python3-torch-pip</exec_depend>   <!-- reference.py: the Python reference planner -->
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>
