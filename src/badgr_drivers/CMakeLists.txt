@@ -116,6 +116,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_publish_grid.cpp
   )
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
+  # The tests' shared fixtures: #include "test/gtest/...".
+  target_include_directories(test_${PROJECT_NAME}_core PRIVATE ${PROJECT_SOURCE_DIR})
   badgr_strict_warnings(test_${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)

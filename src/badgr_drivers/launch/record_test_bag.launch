@@ -21,6 +21,8 @@
     <arg name="ground_truth_rate" value="50.0"/>
   </include>
   <node pkg="badgr_drivers" type="test_bag_driver.py" name="test_bag_driver" output="screen" required="true">
+    <!-- The simulator's robot profile: the urban pattern's action limits. -->
+    <rosparam command="load" file="$(find badgr_drivers)/config/robots/sim.yaml"/>
     <param name="pattern" value="$(arg pattern)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="cycles" value="$(arg cycles)"/>

@@ -10,11 +10,11 @@ sim/ground_truth/state are recorded (bz2): a few hundred KB per bag.
 """
 import argparse
 import os
-import random
 import subprocess
 import sys
 
 import rospkg
+from badgr_msgs.ports import free_port, own_master_env
 
 # name -> (world, pattern, extra launch args)
 BAGS = {
@@ -39,13 +39,11 @@ def main():
     for name in args.only:
         world, pattern, extra = BAGS[name]
         out = os.path.join(os.path.abspath(args.out), name + '.bag')
-        env = dict(os.environ)
-        port = str(random.randint(11400, 11999))
-        env['ROS_MASTER_URI'] = 'http://localhost:' + port
-        cmd = ['roslaunch', '-p', port, 'badgr_drivers', 'record_test_bag.launch', 'world:=' + world,
+        port = free_port()
+        cmd = ['roslaunch', '-p', str(port), 'badgr_drivers', 'record_test_bag.launch', 'world:=' + world,
                'pattern:=' + pattern, 'out:=' + out, 'rtf:=' + args.rtf] + extra
         print('recording %s: %s' % (name, ' '.join(cmd)), flush=True)
-        subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(cmd, env=own_master_env(port), check=True, stdout=subprocess.DEVNULL)
         print('  -> %s (%.0f KB)' % (out, os.path.getsize(out) / 1024.0), flush=True)
 
 

@@ -8,7 +8,9 @@ ground truth is for their evaluation.
 
 Patterns (~param pattern):
   wall      drive at a wall, keep pushing 1.5 s after contact, back up, turn, repeat (cycles)
-  urban     time-correlated random steering at 0.75..1.25 m/s; same push/back-up/turn reset on contact
+  urban     time-correlated random steering within the robot profile's action limits (~linear_min_mps,
+            ~linear_max_mps, ~angular_min_radps, ~angular_max_radps: sim.yaml, loaded by
+            record_test_bag.launch); same push/back-up/turn reset on contact
   grass     concrete -> grass -> concrete runs at 1.0 and 1.25 m/s with 180 deg turns
   tall      through the tall-grass band and back (no contact expected)
   thick     drive into thick grass until stalled 1.5 s, back up, turn a little, repeat (cycles)
@@ -27,6 +29,11 @@ class Driver:
         self.cycles = int(rospy.get_param('~cycles', 5))
         self.duration_s = float(rospy.get_param('~duration_s', 60.0))
         self.rng = random.Random(int(rospy.get_param('~seed', 0)))
+        # Required (no defaults here): the robot profile's action limits [m/s, rad/s].
+        self.linear_mps = (float(rospy.get_param('~linear_min_mps')),
+                           float(rospy.get_param('~linear_max_mps')))
+        self.angular_radps = (float(rospy.get_param('~angular_min_radps')),
+                              float(rospy.get_param('~angular_max_radps')))
         self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
         self.gt = None
         rospy.Subscriber('sim/ground_truth/state', SimGroundTruth, self._on_gt, queue_size=10)
@@ -87,8 +94,8 @@ class Driver:
             end = rospy.get_time() + self.duration_s
             w = 0.0
             while not rospy.is_shutdown() and rospy.get_time() < end:
-                v = self.rng.uniform(0.75, 1.25)
-                w = 0.7 * w + 0.3 * self.rng.uniform(-1.0, 1.0)
+                v = self.rng.uniform(*self.linear_mps)
+                w = 0.7 * w + 0.3 * self.rng.uniform(*self.angular_radps)
                 self.hold(v, w, 0.5)
                 if self.contact_for(0.0)() and self.gt.in_contact:
                     self.hold(v, w, 5.0, until=self.contact_for(1.5))

@@ -27,8 +27,8 @@ class BumpinessLabeller {
   /** @throws std::invalid_argument on invalid parameters (the caller refuses to start). */
   BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh);
 
-  /** @brief Read and validate the parameters of pnh; publish_rate_hz goes to *rate_hz. */
-  static BumpinessConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
+  /** @brief Read and validate the parameters of pnh (defaults where unset). */
+  static BumpinessConfig readConfig(const ros::NodeHandle& pnh);
 
  private:
   void addSample(const ImuSample& s);

@@ -72,14 +72,14 @@ class ImuFeed {
  public:
   /**
    * @param jump_effect what the core resets on a clock jump back (for the warning)
-   * @throws std::invalid_argument on a bad imu parameter or topic name
+   * @throws std::invalid_argument on a bad publish_rate_hz, imu parameter or topic name (in that order)
    */
-  ImuFeed(const ros::NodeHandle& pnh, WarnOnce* warn, double rate_hz, std::string jump_effect)
-      : input_(pnh, warn),
+  ImuFeed(const ros::NodeHandle& pnh, WarnOnce* warn, std::string jump_effect)
+      : grid_(readPublishRate(pnh)),
+        input_(pnh, warn),
         warn_(warn),
         jump_effect_(std::move(jump_effect)),
-        topic_(topicParam(pnh, "topics/imu", "imu/data")),
-        grid_(rate_hz) {}
+        topic_(topicParam(pnh, "topics/imu", "imu/data")) {}
 
   /**
    * @brief Subscribe topics/imu on nh (deep queue: a short stall under load must not drop the samples of an
@@ -116,6 +116,8 @@ class ImuFeed {
     return true;
   }
 
+  /** @brief publish_rate_hz [Hz]. */
+  double rateHz() const { return 1.0 / grid_.period(); }
   /** @brief True if a message is due at the admitted sample stamped t [s]. */
   bool due(double t_s) { return grid_.due(t_s); }
   /** @brief frame_id of the newest admitted sample's message. */
@@ -133,10 +135,10 @@ class ImuFeed {
     for (const ImuSample& s : input_.add(*msg)) on_sample_(s);
   }
 
+  PublishGrid grid_;
   ImuInput input_;
   WarnOnce* warn_;
   std::string jump_effect_, topic_, frame_id_, msg_frame_id_;
-  PublishGrid grid_;
   std::mutex* mutex_ = nullptr;
   std::function<void(const ImuSample&)> on_sample_;
   ros::Subscriber sub_;

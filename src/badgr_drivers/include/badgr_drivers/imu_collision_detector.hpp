@@ -33,8 +33,8 @@ class ImuCollisionDetector {
   /** @throws std::invalid_argument on invalid parameters (the caller refuses to start). */
   ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh);
 
-  /** @brief Read and validate the parameters of pnh; publish_rate_hz goes to *rate_hz. */
-  static ImuCollisionConfig readConfig(const ros::NodeHandle& pnh, double* rate_hz);
+  /** @brief Read and validate the parameters of pnh (defaults where unset). */
+  static ImuCollisionConfig readConfig(const ros::NodeHandle& pnh);
 
  private:
   void addSample(const ImuSample& s);

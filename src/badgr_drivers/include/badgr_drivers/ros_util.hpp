@@ -75,17 +75,22 @@ inline std::string topicParam(const ros::NodeHandle& pnh, const std::string& nam
   return t;
 }
 
-/**
- * @brief Reads ~publish_rate_hz (default 20 Hz) and finishes validation: throws std::invalid_argument
- * naming the node when config_error is not empty or the rate is outside [0.1, 1000] Hz.
- */
-inline double readPublishRate(const ros::NodeHandle& pnh, const std::string& config_error) {
+/** @brief config if its validate() passes; else throws std::invalid_argument naming the node. */
+template <typename Config>
+Config validated(const ros::NodeHandle& pnh, const Config& config) {
+  const std::string err = config.validate();
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  return config;
+}
+
+/** @brief Reads ~publish_rate_hz (default 20 Hz); throws std::invalid_argument naming the node outside
+ *         [0.1, 1000] Hz. */
+inline double readPublishRate(const ros::NodeHandle& pnh) {
   double rate = 20.0;
   loadParam(pnh, "publish_rate_hz", &rate);
-  std::string err = config_error;
-  if (err.empty() && !(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
-    err = "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate);
-  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  if (!(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
+    throw std::invalid_argument(pnh.getNamespace() + ": publish_rate_hz must be in [0.1, 1000], got " +
+                                std::to_string(rate));
   return rate;
 }
 

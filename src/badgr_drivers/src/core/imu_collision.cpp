@@ -20,7 +20,8 @@ std::string ImuCollisionConfig::validate() const {
       .in("min_cmd_speed_mps", min_cmd_speed_mps, 0.01, 10.0, "in [0.01, 10]")
       .in("cmd_timeout_s", cmd_timeout_s, 0.01, 10.0, "in [0.01, 10]")
       .in("impact_window_s", impact_window_s, 0.01, 2.0, "in [0.01, 2]")
-      .in("impact_speed_drop_mps", impact_speed_drop_mps, 0.0, 20.0, "in [0, 20] (0 disables the impact rule)")
+      .in("impact_speed_drop_mps", impact_speed_drop_mps, 0.0, 20.0,
+          "in [0, 20] (0 disables the impact rule)")
       .in("impact_hold_s", impact_hold_s, 0.0, 10.0, "in [0, 10]")
       .in("quiet_window_s", quiet_window_s, 0.05, 10.0, "in [0.05, 10]")
       .in("quiet_gyro_radps", quiet_gyro_radps, 0.0, 10.0, "in [0, 10] (0 disables the quiet rule)")

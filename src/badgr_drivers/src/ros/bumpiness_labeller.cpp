@@ -8,24 +8,22 @@
 
 namespace badgr_drivers {
 
-BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh, double* rate_hz) {
+BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh) {
   BumpinessConfig c;
   loadParam(pnh, "window_s", &c.window_s);
   loadParam(pnh, "threshold_radps", &c.threshold_radps);
   loadParam(pnh, "min_samples", &c.min_samples);
   loadParam(pnh, "jump_back_s", &c.jump_back_s);
-  *rate_hz = readPublishRate(pnh, c.validate());
-  return c;
+  return validated(pnh, c);
 }
 
 BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : core_(BumpinessConfig()), warn_(pnh.getNamespace()) {
-  double rate_hz = 20.0;
-  core_.setConfig(readConfig(pnh, &rate_hz));
-  imu_ = std::make_unique<ImuFeed>(pnh, &warn_, rate_hz, "window cleared");
+    : core_(readConfig(pnh)),
+      warn_(pnh.getNamespace()),
+      imu_(std::make_unique<ImuFeed>(pnh, &warn_, "window cleared")) {
   ROS_INFO("[%s] bumpiness at %.1f Hz: mean |(wx, wy)| over %.3f s > %.3f rad/s (>= %d samples)",
-           pnh.getNamespace().c_str(), rate_hz, core_.config().window_s, core_.config().threshold_radps,
-           core_.config().min_samples);
+           pnh.getNamespace().c_str(), imu_->rateHz(), core_.config().window_s,
+           core_.config().threshold_radps, core_.config().min_samples);
   ROS_INFO("[%s] input %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_->topic()).c_str(),
            imu_->describe().c_str());
   live_.serve(pnh, &mutex_, &core_, [](BumpinessLiveConfig& live, BumpinessConfig& c, auto copy) {

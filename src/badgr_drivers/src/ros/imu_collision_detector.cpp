@@ -10,7 +10,7 @@
 
 namespace badgr_drivers {
 
-ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, double* rate_hz) {
+ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh) {
   ImuCollisionConfig c;
   loadParam(pnh, "flip_tilt_rad", &c.flip_tilt_rad);
   loadParam(pnh, "tilt_window_s", &c.tilt_window_s);
@@ -27,15 +27,13 @@ ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh, 
   loadParam(pnh, "stall_time_s", &c.stall_time_s);
   loadParam(pnh, "odom_timeout_s", &c.odom_timeout_s);
   loadParam(pnh, "jump_back_s", &c.jump_back_s);
-  *rate_hz = readPublishRate(pnh, c.validate());
-  return c;
+  return validated(pnh, c);
 }
 
 ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : core_(ImuCollisionConfig()), warn_(pnh.getNamespace()) {
-  double rate_hz = 20.0;
-  core_.setConfig(readConfig(pnh, &rate_hz));
-  imu_ = std::make_unique<ImuFeed>(pnh, &warn_, rate_hz, "detector state reset");
+    : core_(readConfig(pnh)),
+      warn_(pnh.getNamespace()),
+      imu_(std::make_unique<ImuFeed>(pnh, &warn_, "detector state reset")) {
   // Inputs: the robot profile's topics (loaded into this namespace), remappable as usual.
   const std::string odom_topic = topicParam(pnh, "topics/odometry", "odometry/filtered");
   const std::string cmd_topic = topicParam(pnh, "topics/cmd_executed", "cmd_vel");
@@ -44,8 +42,9 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
       "[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, quiet |w| < %.3f rad/s & |a| "
       "< %.2f m/s^2 "
       "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
-      pnh.getNamespace().c_str(), rate_hz, c.impact_speed_drop_mps, c.impact_window_s, c.quiet_gyro_radps,
-      c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
+      pnh.getNamespace().c_str(), imu_->rateHz(), c.impact_speed_drop_mps, c.impact_window_s,
+      c.quiet_gyro_radps, c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s,
+      c.flip_tilt_rad);
   ROS_INFO("[%s] inputs %s, %s, %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_->topic()).c_str(),
            nh.resolveName(odom_topic).c_str(), nh.resolveName(cmd_topic).c_str(), imu_->describe().c_str());
   live_.serve(pnh, &mutex_, &core_, [](ImuCollisionLiveConfig& live, ImuCollisionConfig& k, auto copy) {

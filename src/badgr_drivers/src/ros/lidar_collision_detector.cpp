@@ -20,9 +20,7 @@ LidarCollisionConfig LidarCollisionDetector::readConfig(const ros::NodeHandle& p
   loadParam(pnh, "trip_distance_m", &c.trip_distance_m);
   loadParam(pnh, "min_cluster_beams", &c.min_cluster_beams);
   loadParam(pnh, "max_gap_beams", &c.max_gap_beams);
-  const std::string err = c.validate();
-  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
-  return c;
+  return validated(pnh, c);
 }
 
 LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)

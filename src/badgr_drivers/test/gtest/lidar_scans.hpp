@@ -34,7 +34,8 @@ struct Scan {
     return v;
   }
 
-  // A straight wall distance_m ahead of the laser, seen by beams first..last: range = distance / cos(bearing).
+  // A straight wall distance_m ahead of the laser, seen by beams first..last:
+  // range = distance / cos(bearing).
   void wallAhead(double distance_m, int first, int last) {
     for (int i = first; i <= last; ++i)
       ranges[static_cast<std::size_t>(i)] = static_cast<float>(distance_m / std::cos((i - 180) * increment));

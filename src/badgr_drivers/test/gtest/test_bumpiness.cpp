@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "badgr_drivers/core/bumpiness.hpp"
-#include "expect_rejected.hpp"
+#include "test/gtest/expect_rejected.hpp"
 
 using badgr_drivers::Bumpiness;
 using badgr_drivers::BumpinessConfig;
@@ -104,7 +104,8 @@ TEST(Bumpiness, BadSamples) {
 TEST(BumpinessConfig, InvalidIsRejected) {
   using C = BumpinessConfig;
   expectRejected<Bumpiness>([](C& c) { c.window_s = 0.0; }, "window_s must be in (0, 60], got 0");
-  expectRejected<Bumpiness>([](C& c) { c.threshold_radps = -0.1; }, "threshold_radps must be in [0, 50], got -0.1");
+  expectRejected<Bumpiness>([](C& c) { c.threshold_radps = -0.1; },
+                            "threshold_radps must be in [0, 50], got -0.1");
   expectRejected<Bumpiness>([](C& c) { c.min_samples = 0; }, "min_samples must be in [1, 100000], got 0");
   expectRejected<Bumpiness>([](C& c) { c.window_s = std::nan(""); }, "window_s must be in (0, 60], got nan");
 }

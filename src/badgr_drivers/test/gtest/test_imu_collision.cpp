@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "badgr_drivers/core/imu_collision.hpp"
-#include "expect_rejected.hpp"
+#include "test/gtest/expect_rejected.hpp"
 
 using badgr_drivers::ImuCollision;
 using badgr_drivers::ImuCollisionConfig;
@@ -41,8 +41,8 @@ struct Feed {
   }
   // n samples (1 s by default) at 1 m/s on smooth ground: |w| 0.02 rad/s, command and odometry 1 m/s.
   void cruise(int n = 64) { drive(n, 1.0, 1.0, 0.02); }
-  // n samples of a jolt of accel_x [m/s^2] along x, commanded cmd_mps (odometry the same; |w| 0.02 rad/s while
-  // driving, 0 parked).
+  // n samples of a jolt of accel_x [m/s^2] along x, commanded cmd_mps (odometry the same; |w| 0.02 rad/s
+  // while driving, 0 parked).
   void jolt(double accel_x, int n = 1, double cmd_mps = 1.0) {
     drive(n, cmd_mps, cmd_mps, cmd_mps == 0.0 ? 0.0 : 0.02, Vector3d(accel_x, 0, kG));
   }
@@ -239,7 +239,8 @@ TEST(ImuCollision, BadSamplesAreDroppedAndJumpBackResets) {
 
 TEST(ImuCollisionConfig, InvalidIsRejected) {
   using C = ImuCollisionConfig;
-  expectRejected<ImuCollision>([](C& c) { c.quiet_window_s = 0.0; }, "quiet_window_s must be in [0.05, 10], got 0");
+  expectRejected<ImuCollision>([](C& c) { c.quiet_window_s = 0.0; },
+                               "quiet_window_s must be in [0.05, 10], got 0");
   // moving 0.01 below quiet 0.05: a "drop" upwards makes no sense
   expectRejected<ImuCollision>(
       [](C& c) {
@@ -251,6 +252,7 @@ TEST(ImuCollisionConfig, InvalidIsRejected) {
                                "stall_speed_ratio must be in [0, 1] (0 disables the stall rule), got 1.5");
   expectRejected<ImuCollision>([](C& c) { c.flip_tilt_rad = std::nan(""); },
                                "flip_tilt_rad must be in [0.1, pi], got nan");
-  expectRejected<ImuCollision>([](C& c) { c.impact_speed_drop_mps = -1.0; },
-                               "impact_speed_drop_mps must be in [0, 20] (0 disables the impact rule), got -1");
+  expectRejected<ImuCollision>(
+      [](C& c) { c.impact_speed_drop_mps = -1.0; },
+      "impact_speed_drop_mps must be in [0, 20] (0 disables the impact rule), got -1");
 }

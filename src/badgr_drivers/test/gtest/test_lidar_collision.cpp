@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "badgr_drivers/core/lidar_collision.hpp"
-#include "expect_rejected.hpp"
-#include "lidar_scans.hpp"
+#include "test/gtest/expect_rejected.hpp"
+#include "test/gtest/lidar_scans.hpp"
 
 using badgr_drivers::footprintClearance;
 using lidar_scans::Scan;
@@ -241,12 +241,14 @@ TEST(LidarCollisionConfig, DefaultsAreTheDocumentedOnes) {
 
 TEST(LidarCollisionConfig, InvalidIsRejected) {
   using C = LidarCollisionConfig;
-  expectRejected<LidarCollision>([](C& c) { c.trip_distance_m = -0.1; }, "trip_distance_m must be in [0, 5], got -0.1");
+  expectRejected<LidarCollision>([](C& c) { c.trip_distance_m = -0.1; },
+                                 "trip_distance_m must be in [0, 5], got -0.1");
   expectRejected<LidarCollision>([](C& c) { c.min_cluster_beams = 0; },
                                  "min_cluster_beams must be in [1, 10000], got 0");
   expectRejected<LidarCollision>([](C& c) { c.footprint_length_m = std::nan(""); },
                                  "footprint_length_m must be in (0, 10], got nan");
-  expectRejected<LidarCollision>([](C& c) { c.max_gap_beams = -1; }, "max_gap_beams must be in [0, 100], got -1");
+  expectRejected<LidarCollision>([](C& c) { c.max_gap_beams = -1; },
+                                 "max_gap_beams must be in [0, 100], got -1");
   expectRejected<LidarCollision>([](C& c) { c.laser_offset_y_m = 10.5; },
                                  "laser_offset_y_m must be finite and within 10 m, got 10.5");
   LidarCollision ok{LidarCollisionConfig()};

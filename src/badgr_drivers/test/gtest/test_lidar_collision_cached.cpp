@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "badgr_drivers/core/lidar_collision.hpp"
-#include "lidar_scans.hpp"
+#include "test/gtest/lidar_scans.hpp"
 
 using badgr_drivers::lidarCollisionReference;
 
