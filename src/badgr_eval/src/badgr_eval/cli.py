@@ -148,7 +148,7 @@ def improve_main(argv=None):
     from badgr_eval.improve import config as C
     from badgr_eval.improve.errors import LoopError, Refused, StageError
     from badgr_eval.improve.loop import Loop
-    from badgr_eval.improve.manifest import StageRunner
+    from badgr_learning.stage_engine import StageRunner
     ap = argparse.ArgumentParser(prog="rosrun badgr_eval improve",
                                  description="The self-improvement loop: rounds of collect -> export -> "
                                  "fine-tune -> evaluate -> keep the model if not worse. Resumable: a rerun "
@@ -168,7 +168,7 @@ def improve_main(argv=None):
         print("badgr_eval improve: error: %s" % e, file=sys.stderr)
         return EXIT_BAD_INPUT
     if args.check:
-        sr = StageRunner(args.out)
+        sr = StageRunner(args.out, prog="improve")
         keys = ["round_00/evaluate"] + ["round_%02d/%s" % (r, s) for r in range(1, cfg["rounds"] + 1)
                                         for s in ("collect", "export", "train", "evaluate", "decide")]
         for k in keys:

@@ -18,7 +18,7 @@ from badgr_eval.improve import config, loop as L  # noqa: E402
 from badgr_eval.improve.decide import decide  # noqa: E402
 from badgr_eval.improve.errors import LoopError, Refused  # noqa: E402
 from badgr_eval.improve.holdout import pick_holdout  # noqa: E402
-from badgr_eval.improve.manifest import file_ref  # noqa: E402
+from badgr_learning.stage_engine import file_ref  # noqa: E402
 from badgr_learning.fileio import sha256_json  # noqa: E402
 from badgr_learning.model import model_horizon  # noqa: E402
 
@@ -361,7 +361,7 @@ def test_shipped_one_round_loop_is_the_one_that_ran(setup):
 def test_failed_tool_is_a_stage_error_naming_the_stage_and_its_log(tmp_path):
     from badgr_eval.improve import stages
     from badgr_eval.improve.errors import StageError
-    from badgr_eval.improve.manifest import StageContext
+    from badgr_learning.stage_engine import StageContext
     ctx = StageContext("round_01/train", {}, str(tmp_path), False, lambda m: None)
     log = str(tmp_path / "train.log")
     with pytest.raises(StageError) as e:

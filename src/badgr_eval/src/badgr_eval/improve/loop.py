@@ -1,6 +1,6 @@
 """The improve loop's rounds: round 0 evaluates the starting model, then each round collects (its plan:
 collect_plan), exports, fine-tunes, evaluates and decides, every step a stage of the stage engine
-(improve.manifest), before the loop's summary is written."""
+(badgr_learning.stage_engine), before the loop's summary is written."""
 import copy
 import os
 import shutil
@@ -9,8 +9,8 @@ from badgr_eval.improve import report
 from badgr_eval.improve.decide import decide
 from badgr_eval.improve.errors import Refused, StageError
 from badgr_eval.improve.holdout import pick_holdout
-from badgr_eval.improve.manifest import StageRunner, file_ref
 from badgr_learning.fileio import write_json_atomic
+from badgr_learning.stage_engine import StageRunner, file_ref
 
 
 def collect_plan(cfg, rnd):
@@ -39,7 +39,7 @@ class Loop:
         self.cfg = cfg
         self.out_dir = os.path.abspath(out_dir)
         self.stages = dict(REAL_STAGES, **(stages or {}))
-        self.runner = StageRunner(self.out_dir, log)
+        self.runner = StageRunner(self.out_dir, log, prog="improve")
         self.log = self.runner.log
         self.loop_path = loop_path
         self.disk_usage = disk_usage

@@ -13,8 +13,8 @@ import yaml
 from badgr_eval import entries as E
 from badgr_eval import procs
 from badgr_eval.improve.errors import StageError
-from badgr_eval.improve.manifest import file_ref
 from badgr_learning.fileio import read_json
+from badgr_learning.stage_engine import file_ref
 
 
 def _run_tool(stage, name, cmd, log_path, ctx, echo=True):

@@ -1,6 +1,6 @@
-"""The improve loop's stage engine: each stage's manifest (DIR/<key>.stage.json), and whether a stage is
-skipped (done with the same inputs, its output files intact), resumed (interrupted) or started over (its
-inputs changed)."""
+"""The stage engine of multi-stage tools (badgr_learning's recipe, badgr_eval's improve loop): each stage's
+manifest (DIR/<key>.stage.json, with its inputs' and outputs' sha256), and whether a stage is skipped (done
+with the same inputs, its output files intact), resumed (interrupted) or started over (its inputs changed)."""
 import datetime
 import os
 import shutil
@@ -54,9 +54,10 @@ class StageContext:
 class StageRunner:
     """Runs a stage unless its manifest says it is done with the same inputs; records its manifest."""
 
-    def __init__(self, out_dir, log=None):
+    def __init__(self, out_dir, log=None, prog="stages"):
+        """``log(msg)`` gets one line per stage event; by default it goes to stderr as ``prog: msg``."""
         self.out_dir = os.path.abspath(out_dir)
-        self.log = log or (lambda msg: print("improve: %s" % msg, file=sys.stderr, flush=True))
+        self.log = log or (lambda msg: print("%s: %s" % (prog, msg), file=sys.stderr, flush=True))
         self.ran, self.skipped = [], []
 
     def manifest_path(self, key):
