@@ -20,6 +20,7 @@ import threading
 import time
 
 from badgr_eval import procs
+from badgr_eval import provenance
 from badgr_eval.outcome import EpisodeMonitor
 from badgr_eval.rtf_guard import RtfGuard
 from badgr_learning.fileio import write_json_atomic
@@ -284,6 +285,9 @@ class Episode:
         rec["rtf_changes"] = [list(c) for c in guard.changes] if guard else []
         rec["rtf_final"] = guard.rtf if guard else spec["rtf"]
         rec["command"] = " ".join(self.cmd or [])
+        if rec.get("provenance"):
+            # the runner's block (badgr_eval.provenance) dated when this episode ended
+            rec["provenance"] = dict(rec["provenance"], date_utc=provenance.utc_now())
         if result["outcome"] == "error":
             rec["logs"] = self.work
         return rec

@@ -22,6 +22,7 @@ import yaml
 
 from badgr_eval import experiment as X
 from badgr_eval import procs
+from badgr_eval import provenance as P
 from badgr_learning.fileio import write_json_atomic
 
 
@@ -49,8 +50,18 @@ def prepare(exp, out_dir, exp_path=None):
     return files
 
 
-def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, bags=False):
-    """The worker's SPEC of one episode; with ``bags`` navigate.launch records DIR/bags/<episode>.bag."""
+def method_provenance(exp, exp_path, repo_dir=None):
+    """{method name: the provenance block of its episodes} (badgr_eval.provenance; the date is set again as
+    each episode's record is written)."""
+    run = P.run_block(exp, exp_path, repo_dir)
+    return {m["name"]: P.episode_block(run, P.method_block(
+        m, m["model"] or (X.default_model() if m["policy"] in P.LEARNED_POLICIES else None)))
+        for m in exp["methods"]}
+
+
+def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, bags=False, provenance=None):
+    """The worker's SPEC of one episode; with ``bags`` navigate.launch records DIR/bags/<episode>.bag;
+    ``provenance`` ({method name: block}, method_provenance) goes into the record (None without it)."""
     from badgr_sim.geo import LocalTangentPlane
     method = next(m for m in exp["methods"] if m["name"] == ep["method"])
     world = next(w for w in exp["worlds"] if w["name"] == ep["world"])
@@ -81,6 +92,7 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, b
         "noise_seed": ep["noise_seed"], "planner_seed": ep["planner_seed"], "rtf": method["rtf"],
         "sim_time_cap_s": exp["sim_time_cap_s"], "goal_radius_m": exp["goal_radius_m"],
         "gps_allowance_m": exp["gps_allowance_m"], "planner_rate_target_hz": target_rate,
+        "provenance": dict(provenance[method["name"]]) if provenance else None,
     }
     return {
         "id": ep["id"], "token": "%s:%s" % (run_token, ep["id"]), "work_dir": work,
@@ -207,7 +219,8 @@ def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_lo
              exp["rtf"], out_dir), file=sys.stderr)
     runner = Runner(jobs)
     runner.install_signals()
-    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags) for e in todo]
+    prov = method_provenance(exp, exp_path)
+    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags, prov) for e in todo]
     records = runner.run(specs, progress=progress)
     runner.cleanup()
     if summarize:

@@ -1,12 +1,13 @@
 """Summary of episode records in the paper's shape: per method counts of each outcome, bumpiness and time
-to goal over the successful runs, success with a Wilson 95 % interval; summary.json, summary.md and one
-figure per world (badgr_eval.figures)."""
+to goal over the successful runs, success with a Wilson 95 % interval, and what made them (the records'
+provenance, badgr_eval.provenance); summary.json, summary.md and one figure per world (badgr_eval.figures)."""
 import glob
 import json
 import math
 import os
 import sys
 
+from badgr_eval import provenance as P
 from badgr_eval.outcome import OUTCOMES
 
 Z95 = 1.959963984540054
@@ -112,7 +113,7 @@ def summarize(records):
     errors = [{"episode": r["episode"], "reason": r.get("reason", "")}
               for r in records if r["outcome"] == "error"]
     return {"experiments": sorted({r.get("experiment", "") for r in records}), "episodes": len(records),
-            "methods": methods, "by_world": by_world, "errors": errors}
+            "methods": methods, "by_world": by_world, "errors": errors, "provenance": P.merge(records)}
 
 
 def reproduce(summ, ref):
@@ -210,7 +211,47 @@ def markdown(summ, figures=()):
                       % (m, s["rtf_lowered"], s["n"], s["rtf_min"])]
     if summ["errors"]:
         lines += ["", "## Errors", ""] + ["- %s: %s" % (e["episode"], e["reason"]) for e in summ["errors"]]
+    if summ.get("provenance"):
+        lines += ["", "## Provenance", ""] + provenance_lines(summ["provenance"])
     return "\n".join(lines) + "\n"
+
+
+def _val(v):
+    if isinstance(v, dict) and "mixed" in v:
+        return "mixed: " + "; ".join(_val(x) for x in v["mixed"])
+    if isinstance(v, dict) and "commit" in v:
+        if v["commit"] is None:
+            return v.get("reason", "unknown")
+        return v["commit"][:12] + (" (tree dirty)" if v.get("dirty") else "")
+    if isinstance(v, dict) and "cores" in v:
+        return "%s, %s cores" % (v.get("model"), v.get("cores"))
+    return "-" if v is None else str(v)
+
+
+def provenance_lines(prov):
+    """The provenance block as markdown lines: the run's keys, then a table of each method's model files
+    (sha256, first 12 hex digits) and planner overrides."""
+    dates = prov.get("episodes_utc")
+    lines = ["- code: %s" % _val(prov.get("git")),
+             "- experiment YAML sha256: %s" % _val(prov.get("experiment_sha256")),
+             "- lockstep: %s, latency_s: %s" % (_val(prov.get("lockstep")), _val(prov.get("latency_s"))),
+             "- CPU: %s" % _val(prov.get("cpu")),
+             "- episodes: %s" % (" to ".join(dates) if dates else "-")]
+    if prov.get("records_without_provenance"):
+        lines.append("- records without provenance: %d" % prov["records_without_provenance"])
+    if prov.get("reason"):
+        lines.append("- %s" % prov["reason"])
+    if prov.get("methods"):
+        lines += ["", "| method | model.pt sha256 | model.json sha256 | planner overrides |",
+                  "|---|---|---|---|"]
+        for name, m in prov["methods"].items():
+            if "mixed" in m:
+                lines.append("| %s | mixed (%d blocks) | | |" % (name, len(m["mixed"])))
+                continue
+            lines.append("| %s | %s | %s | %s |" % (
+                name, (m.get("model_sha256") or "-")[:12], (m.get("model_json_sha256") or "-")[:12],
+                ", ".join("%s: %s" % kv for kv in sorted((m.get("planner") or {}).items())) or "-"))
+    return lines
 
 
 def write(dirs, out_dir, figures=True):

@@ -1,0 +1,139 @@
+"""Provenance: what made a result. One block per episode record (the code's git commit and whether the tree
+was dirty, the experiment YAML's sha256, lockstep and latency, the CPU, the date, and the method's model
+files' sha256 and planner overrides) and its merge over the records of a summary.
+
+ROS-free: the caller resolves a method's model path (experiment.default_model for the shipped one).
+"""
+import datetime
+import os
+import re
+import subprocess
+
+from badgr_learning.fileio import sha256_file
+
+#: policies that run a learned model (the others' model argument is not loaded)
+LEARNED_POLICIES = ("badgr",)
+#: the run-level keys of a block; "method" and "date_utc" are the episode's own
+RUN_KEYS = ("git", "experiment_sha256", "lockstep", "latency_s", "cpu")
+
+
+def utc_now():
+    """The current time as UTC ISO 8601 to the second ("2026-12-23T16:50:00Z")."""
+    return datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def _git(repo_dir, *args):
+    return subprocess.run(["git", "-C", repo_dir] + list(args), stdout=subprocess.PIPE,
+                          stderr=subprocess.DEVNULL, universal_newlines=True, timeout=30, check=True).stdout
+
+
+def git_state(repo_dir=None):
+    """{"commit", "dirty"} of the checkout holding ``repo_dir`` (default: this module's); dirty: a tracked
+    file differs from the commit (untracked files do not count, as with `git describe --dirty`). Outside a
+    checkout (an installed package) or without git: both None and a "reason"."""
+    repo_dir = repo_dir or os.path.dirname(os.path.abspath(__file__))
+    try:
+        commit = _git(repo_dir, "rev-parse", "HEAD").strip()
+        dirty = bool(_git(repo_dir, "status", "--porcelain", "--untracked-files=no").strip())
+    except (OSError, subprocess.SubprocessError) as e:
+        return {"commit": None, "dirty": None,
+                "reason": "unknown: not a git checkout (%s)" % type(e).__name__}
+    return {"commit": commit, "dirty": dirty}
+
+
+def parse_lscpu(text):
+    """{"model", "cores"} from `lscpu` output: its "Model name" and its "CPU(s)" (logical CPUs)."""
+    fields = {}
+    for line in text.splitlines():
+        k, sep, v = line.partition(":")
+        if sep:
+            fields.setdefault(k.strip(), v.strip())
+    cores = fields.get("CPU(s)", "")
+    return {"model": fields.get("Model name"), "cores": int(cores) if cores.isdigit() else None}
+
+
+def cpu():
+    """The machine's CPU model name and logical core count (lscpu; /proc/cpuinfo where lscpu is missing)."""
+    try:
+        text = subprocess.run(["lscpu"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, timeout=30,
+                              universal_newlines=True, env=dict(os.environ, LC_ALL="C"), check=True).stdout
+        info = parse_lscpu(text)
+    except (OSError, subprocess.SubprocessError):
+        info = {"model": None, "cores": None}
+    if info["model"] is None:
+        try:
+            with open("/proc/cpuinfo") as f:
+                m = re.search(r"^model name\s*:\s*(.+)$", f.read(), re.M)
+            info["model"] = m.group(1).strip() if m else None
+        except OSError:
+            pass
+    if info["cores"] is None:
+        info["cores"] = os.cpu_count()
+    return info
+
+
+def model_files(model_path):
+    """sha256 of a model.pt and of the model.json beside it (None where a file is missing)."""
+    js = os.path.join(os.path.dirname(model_path), "model.json")
+    return {"model": model_path,
+            "model_sha256": sha256_file(model_path) if os.path.isfile(model_path) else None,
+            "model_json_sha256": sha256_file(js) if os.path.isfile(js) else None}
+
+
+def method_block(method, model_path):
+    """A method's part: name, policy, planner overrides and, for a learned policy, its model files
+    (``model_path``: the method's model or the shipped default); a baseline's model is None."""
+    out = {"name": method["name"], "policy": method["policy"], "planner": dict(method.get("planner") or {})}
+    if method["policy"] in LEARNED_POLICIES:
+        out.update(model_files(model_path))
+    else:
+        out.update(model=None, model_sha256=None, model_json_sha256=None)
+    return out
+
+
+def run_block(exp, exp_path, repo_dir=None):
+    """The run-level part of an experiment's provenance: git state, the YAML's sha256, lockstep and latency
+    (the experiment's ``lockstep``, default false, and ``latency_s``, default None) and the CPU."""
+    return {"git": git_state(repo_dir),
+            "experiment_sha256": sha256_file(exp_path) if exp_path else None,
+            "lockstep": bool(exp.get("lockstep", False)), "latency_s": exp.get("latency_s"), "cpu": cpu()}
+
+
+def episode_block(run, method, date_utc=None):
+    """One record's block: the run's keys, the method's block and the date (default now)."""
+    out = {k: run[k] for k in RUN_KEYS}
+    out["method"] = method
+    out["date_utc"] = date_utc or utc_now()
+    return out
+
+
+def _one_or_mixed(values):
+    """The value all give, else {"mixed": [each distinct value, in first-seen order]}."""
+    distinct = []
+    for v in values:
+        if v not in distinct:
+            distinct.append(v)
+    return distinct[0] if len(distinct) == 1 else {"mixed": distinct}
+
+
+def merge(records, date_utc=None):
+    """A summary's block from its records' blocks: each run-level key and each method's block as the one
+    value all records give (else {"mixed": [...]}), the first and last episode date, and how many records
+    carry none (made before provenance was recorded)."""
+    blocks = [r["provenance"] for r in records if isinstance(r.get("provenance"), dict)]
+    out = {"date_utc": date_utc or utc_now(), "records_without_provenance": len(records) - len(blocks)}
+    if not blocks:
+        out.update({k: None for k in RUN_KEYS})
+        out.update(methods={}, episodes_utc=None, reason="unknown: no record carries provenance")
+        return out
+    for k in RUN_KEYS:
+        out[k] = _one_or_mixed([b.get(k) for b in blocks])
+    names = []
+    for b in blocks:
+        if b["method"]["name"] not in names:
+            names.append(b["method"]["name"])
+    out["methods"] = {n: _one_or_mixed([b["method"] for b in blocks if b["method"]["name"] == n])
+                      for n in names}
+    dates = sorted(b["date_utc"] for b in blocks if b.get("date_utc"))
+    out["episodes_utc"] = [dates[0], dates[-1]] if dates else None
+    return out
