@@ -1,4 +1,4 @@
-"""Command lines of badgr_eval: run, summary, pairs, improve (the nodes/ executables call these)."""
+"""Command lines of badgr_eval: run, summary, pairs, improve, compare (the nodes/ executables call these)."""
 import argparse
 import json
 import os
@@ -196,4 +196,32 @@ def improve_main(argv=None):
     except KeyboardInterrupt:
         print("badgr_eval improve: interrupted; rerun the same command to resume", file=sys.stderr)
         return 130
+    return 0
+
+
+def compare_main(argv=None):
+    ap = argparse.ArgumentParser(prog="rosrun badgr_eval compare",
+                                 description="Compare two methods or two models on the same episodes "
+                                 "(records matched by world, pair, run, noise seed): the paired difference "
+                                 "A - B in success (95 %% interval, McNemar's exact p) and in time to goal "
+                                 "(95 %% paired-bootstrap interval); compare.json and compare.md.")
+    ap.add_argument("dir_a", help="run directory A (DIR/records/*.json): the candidate")
+    ap.add_argument("dir_b", help="run directory B: the reference (may be DIR_A, with two methods)")
+    ap.add_argument("--method-a", default=None, help="A's method (default: A's only method, else B's name)")
+    ap.add_argument("--method-b", default=None, help="B's method (default: B's only method, else A's name)")
+    ap.add_argument("--out", default=None, help="where to write compare.json and compare.md (default: DIR_A)")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the bootstrap resampling")
+    args = ap.parse_args(argv)
+    from badgr_eval import compare as C
+    for d in (args.dir_a, args.dir_b):
+        if not os.path.isdir(d):
+            print("badgr_eval compare: error: %s is not a directory" % d, file=sys.stderr)
+            return EXIT_BAD_INPUT
+    try:
+        _, md = C.write(args.dir_a, args.dir_b, args.out or args.dir_a, args.method_a, args.method_b,
+                        args.seed)
+    except ValueError as e:     # CompareError, or load_records refusing two different same-named worlds
+        print("badgr_eval compare: error: %s" % e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(md)
     return 0

@@ -74,28 +74,28 @@ def aggregate(records):
     lo, hi = wilson(out["success"], out["n"])
     out["success_wilson95"] = [round(lo, 4), round(hi, 4)]
     bm, bs = mean_std(r.get("bumpiness_mean_radps") for r in ok)
-    out["bumpiness_mean"], out["bumpiness_std"] = _r(bm, 4), _r(bs, 4)
+    out["bumpiness_mean"], out["bumpiness_std"] = round_or_none(bm, 4), round_or_none(bs, 4)
     tm, ts = mean_std(r.get("time_to_goal_s") for r in ok)
-    out["time_to_goal_mean"], out["time_to_goal_std"] = _r(tm, 2), _r(ts, 2)
+    out["time_to_goal_mean"], out["time_to_goal_std"] = round_or_none(tm, 2), round_or_none(ts, 2)
     # distance travelled (the ground-truth path) in every run, whatever its end: the paper's measure of a
     # model that fails (Sec. V-C: "travelled farther before colliding")
     dm, ds = mean_std(r.get("path_length_m") for r in records)
-    out["distance_mean_m"], out["distance_std_m"] = _r(dm, 2), _r(ds, 2)
+    out["distance_mean_m"], out["distance_std_m"] = round_or_none(dm, 2), round_or_none(ds, 2)
     gd, _ = mean_std(r.get("goal_true_distance_m") for r in ok)
-    out["goal_true_distance_mean_m"] = _r(gd, 2)
+    out["goal_true_distance_mean_m"] = round_or_none(gd, 2)
     fr = {}
     for r in ok:
         for k, v in (r.get("terrain_fraction") or {}).items():
             fr[k] = fr.get(k, 0.0) + v / len(ok)
     out["terrain_fraction_success"] = {k: round(v, 3) for k, v in sorted(fr.items())}
     rates = [r.get("planner_rate_hz") for r in records if r.get("planner_rate_hz")]
-    out["planner_rate_min_hz"] = _r(min(rates), 2) if rates else None
+    out["planner_rate_min_hz"] = round_or_none(min(rates), 2) if rates else None
     targets = [r.get("planner_rate_target_hz") for r in records if r.get("planner_rate_target_hz")]
     out["planner_rate_target_hz"] = targets[0] if targets else None
     out["stale_input_stops"] = sum(r.get("stale_input_stops", 0) or 0 for r in records)
     lowered = [r.get("rtf_final") for r in records if r.get("rtf_changes")]
     out["rtf_lowered"] = len(lowered)            # episodes whose rtf cap the guard lowered (rtf_guard)
-    out["rtf_min"] = _r(min(lowered), 3) if lowered else None
+    out["rtf_min"] = round_or_none(min(lowered), 3) if lowered else None
     return out
 
 
@@ -275,5 +275,5 @@ def write(dirs, out_dir, figures=True):
     return summ
 
 
-def _r(v, nd):
+def round_or_none(v, nd):
     return None if v is None else round(v, nd)

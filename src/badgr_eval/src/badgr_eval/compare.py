@@ -1,0 +1,200 @@
+"""Paired comparison of two methods (or two models) on the same episodes: records matched by world, pair,
+run and noise seed; the difference in success with Newcombe's 95 % interval for paired proportions and
+McNemar's exact p-value, and the difference in time to goal over the episodes both reached with a seeded
+paired-bootstrap 95 % interval; compare.json and compare.md.
+
+ROS-free (numpy, scipy). Differences are A - B: name the candidate A and the reference B.
+"""
+import math
+import os
+
+import numpy as np
+
+from badgr_eval import summary as S
+
+#: the fields that make two records the same episode (the method aside)
+EPISODE_KEY = ("world", "pair", "run", "noise_seed")
+BOOTSTRAP_RESAMPLES = 10000
+
+
+class CompareError(ValueError):
+    """Two record sets that cannot be compared (one line: what differs)."""
+
+
+def methods_of(records):
+    """Method names in first-seen order."""
+    out = []
+    for r in records:
+        if r["method"] not in out:
+            out.append(r["method"])
+    return out
+
+
+def pick_method(records, name, other, side):
+    """The method of one side: ``name`` if given, else the side's only method, else ``other`` (the other
+    side's name) where this side holds it; refuses otherwise, naming the methods there."""
+    have = methods_of(records)
+    if not have:
+        raise CompareError("%s holds no episode records" % side)
+    if name is None:
+        if len(have) == 1:
+            return have[0]
+        if other is not None and other in have:
+            return other
+        raise CompareError("%s holds methods %s: name one with --method-%s" % (side, ", ".join(have),
+                                                                               side[-1].lower()))
+    if name not in have:
+        raise CompareError("%s has no method %r (it holds %s)" % (side, name, ", ".join(have) or "none"))
+    return name
+
+
+def episode_key(r):
+    return tuple(r.get(k) for k in EPISODE_KEY)
+
+
+def _key_text(k):
+    return "%s pair %s run %s seed %s" % k
+
+
+def match(recs_a, recs_b):
+    """[(a, b)] of the records of the two sides with the same episode key, in key order; refuses when the two
+    sets of episodes differ or a matched pair's world or start and goal differ."""
+    a = {episode_key(r): r for r in recs_a}
+    b = {episode_key(r): r for r in recs_b}
+    if len(a) != len(recs_a) or len(b) != len(recs_b):
+        raise CompareError("a side holds two records of one episode (world, pair, run, noise seed)")
+    only_a, only_b = sorted(set(a) - set(b), key=str), sorted(set(b) - set(a), key=str)
+    if only_a or only_b:
+        raise CompareError("the episode sets differ: %d only in A (%s), %d only in B (%s); compare runs of "
+                           "the same experiment" % (len(only_a), "; ".join(_key_text(k) for k in only_a[:3])
+                                                    or "-", len(only_b),
+                                                    "; ".join(_key_text(k) for k in only_b[:3]) or "-"))
+    pairs = []
+    for k in sorted(a, key=str):
+        ra, rb = a[k], b[k]
+        da, db = ra.get("world_digest"), rb.get("world_digest")
+        if da and db and da != db:
+            raise CompareError("%s: the world differs (digest %s in A, %s in B)" % (_key_text(k), da, db))
+        if ra.get("start") != rb.get("start") or ra.get("goal") != rb.get("goal"):
+            raise CompareError("%s: start or goal differs between A and B" % _key_text(k))
+        pairs.append((ra, rb))
+    return pairs
+
+
+def newcombe_paired(a11, a10, a01, a00, z=S.Z95):
+    """Newcombe's (1998, method 10) interval for p_A - p_B of paired binary outcomes: a10 episodes only A
+    succeeded, a01 only B, a11 both, a00 neither; hybrid of the two Wilson intervals with the phi
+    correlation (0 when a margin is empty). Returns (lo, hi)."""
+    n = a11 + a10 + a01 + a00
+    if n == 0:
+        return -1.0, 1.0
+    p1, p2 = (a11 + a10) / n, (a11 + a01) / n
+    l1, u1 = S.wilson(a11 + a10, n, z)
+    l2, u2 = S.wilson(a11 + a01, n, z)
+    margins = (a11 + a10) * (a01 + a00) * (a11 + a01) * (a10 + a00)
+    phi = (a11 * a00 - a10 * a01) / math.sqrt(margins) if margins else 0.0
+    d = p1 - p2
+    lo = d - math.sqrt(max(0.0, (p1 - l1) ** 2 - 2 * phi * (p1 - l1) * (u2 - p2) + (u2 - p2) ** 2))
+    hi = d + math.sqrt(max(0.0, (u1 - p1) ** 2 - 2 * phi * (u1 - p1) * (p2 - l2) + (p2 - l2) ** 2))
+    return max(-1.0, lo), min(1.0, hi)
+
+
+def mcnemar_exact(a10, a01):
+    """Two-sided exact McNemar p-value: the binomial test of the discordant pairs at 1/2 (1 when none)."""
+    if a10 + a01 == 0:
+        return 1.0
+    from scipy.stats import binomtest
+    return float(binomtest(min(a10, a01), a10 + a01, 0.5).pvalue)
+
+
+def paired_bootstrap_mean(diffs, seed=0, resamples=BOOTSTRAP_RESAMPLES):
+    """(mean, lo, hi): the mean of paired differences and the 2.5 / 97.5 percentiles of the mean over
+    ``resamples`` resamplings of the pairs with replacement (numpy's default_rng(seed)); None for none."""
+    d = np.asarray(diffs, dtype=float)
+    if d.size == 0:
+        return None
+    rng = np.random.default_rng(seed)
+    means = d[rng.integers(0, d.size, size=(resamples, d.size))].mean(axis=1)
+    lo, hi = np.percentile(means, [2.5, 97.5])
+    return float(d.mean()), float(lo), float(hi)
+
+
+def compare(recs_a, recs_b, method_a=None, method_b=None, seed=0):
+    """The comparison of method A's records with method B's (each list: one run directory's records).
+    Episodes that ended in error on either side are left out of both and listed."""
+    ma = pick_method(recs_a, method_a, method_b, "DIR_A")
+    mb = pick_method(recs_b, method_b, ma, "DIR_B")
+    pairs = match([r for r in recs_a if r["method"] == ma], [r for r in recs_b if r["method"] == mb])
+    errors = [_key_text(episode_key(a)) for a, b in pairs if "error" in (a["outcome"], b["outcome"])]
+    pairs = [(a, b) for a, b in pairs if "error" not in (a["outcome"], b["outcome"])]
+    ok = [(a["outcome"] == "goal", b["outcome"] == "goal") for a, b in pairs]
+    a11 = sum(1 for x, y in ok if x and y)
+    a10 = sum(1 for x, y in ok if x and not y)
+    a01 = sum(1 for x, y in ok if y and not x)
+    a00 = len(ok) - a11 - a10 - a01
+    n = len(ok)
+    lo, hi = newcombe_paired(a11, a10, a01, a00)
+    both = [(a, b) for a, b in pairs if a["outcome"] == "goal" and b["outcome"] == "goal"
+            and a.get("time_to_goal_s") is not None and b.get("time_to_goal_s") is not None]
+    boot = paired_bootstrap_mean([a["time_to_goal_s"] - b["time_to_goal_s"] for a, b in both], seed)
+    r = S.round_or_none
+    ttg_a, ttg_b = [a["time_to_goal_s"] for a, _ in both], [b["time_to_goal_s"] for _, b in both]
+    return {
+        "method_a": ma, "method_b": mb, "episodes": n, "excluded_error": errors,
+        "success": {"a": a11 + a10, "b": a11 + a01, "both": a11, "only_a": a10, "only_b": a01,
+                    "neither": a00, "difference": r((a10 - a01) / n if n else None, 4),
+                    "difference_ci95": [r(lo, 4), r(hi, 4)], "ci_method": "Newcombe 1998 method 10",
+                    "mcnemar_exact_p": r(mcnemar_exact(a10, a01), 4)},
+        "time_to_goal": {"episodes_both_reached": len(both), "a_mean_s": r(_mean(ttg_a), 2),
+                         "b_mean_s": r(_mean(ttg_b), 2), "difference_mean_s": r(boot[0], 2) if boot else None,
+                         "difference_ci95_s": [r(boot[1], 2), r(boot[2], 2)] if boot else None,
+                         "ci_method": "paired bootstrap, %d resamples, seed %d"
+                                      % (BOOTSTRAP_RESAMPLES, seed)},
+    }
+
+
+def markdown(c, dir_a, dir_b):
+    s, t = c["success"], c["time_to_goal"]
+    n = c["episodes"]
+    lines = ["# Comparison: %s (A, %s) vs %s (B, %s)" % (c["method_a"], dir_a, c["method_b"], dir_b), "",
+             "%d episodes matched by world, pair, run and noise seed; differences are A - B." % n, "",
+             "| measure | A | B | A - B (95 %% interval) | p |", "|---|---|---|---|---|",
+             "| reached goal | %d/%d | %d/%d | %s (%s to %s) | %s (McNemar exact; %d only A, %d only B) |" % (
+                 s["a"], n, s["b"], n, _fmt(s["difference"], 3), _fmt(s["difference_ci95"][0], 3),
+                 _fmt(s["difference_ci95"][1], 3), _fmt(s["mcnemar_exact_p"], 4), s["only_a"], s["only_b"])]
+    ci = t["difference_ci95_s"] or [None, None]
+    lines.append("| time to goal, both reached (%d) [s] | %s | %s | %s (%s to %s) | - |" % (
+        t["episodes_both_reached"], _fmt(t["a_mean_s"], 1), _fmt(t["b_mean_s"], 1),
+        _fmt(t["difference_mean_s"], 1), _fmt(ci[0], 1), _fmt(ci[1], 1)))
+    lines += ["", "Success interval: %s; time interval: %s." % (s["ci_method"], t["ci_method"])]
+    if c["excluded_error"]:
+        lines += ["", "Left out (an error on either side): " + "; ".join(c["excluded_error"])]
+    return "\n".join(lines) + "\n"
+
+
+def write(dir_a, dir_b, out_dir, method_a=None, method_b=None, seed=0):
+    """Compare the records of two run directories; writes out_dir/compare.json and compare.md and returns
+    (comparison, markdown). The comparison also holds each side's provenance (badgr_eval.provenance)."""
+    from badgr_eval import provenance as P
+    from badgr_learning.fileio import write_json_atomic
+    recs_a, _ = S.load_records([dir_a])
+    recs_b, _ = S.load_records([dir_b])
+    c = compare(recs_a, recs_b, method_a, method_b, seed)
+    c["dir_a"], c["dir_b"] = os.path.abspath(dir_a), os.path.abspath(dir_b)
+    c["provenance_a"] = P.merge([r for r in recs_a if r["method"] == c["method_a"]])
+    c["provenance_b"] = P.merge([r for r in recs_b if r["method"] == c["method_b"]])
+    os.makedirs(out_dir, exist_ok=True)
+    write_json_atomic(os.path.join(out_dir, "compare.json"), c)
+    md = markdown(c, dir_a, dir_b)
+    with open(os.path.join(out_dir, "compare.md.tmp"), "w") as f:
+        f.write(md)
+    os.replace(os.path.join(out_dir, "compare.md.tmp"), os.path.join(out_dir, "compare.md"))
+    return c, md
+
+
+def _mean(v):
+    return S.mean_std(v)[0]
+
+
+def _fmt(v, nd):
+    return "-" if v is None else "%.*f" % (nd, v)

@@ -1,0 +1,144 @@
+"""compare (badgr_eval.compare, `rosrun badgr_eval compare`): episodes matched by world, pair, run and noise
+seed; the paired success difference with Newcombe's interval and McNemar's exact p, the paired time to goal
+with a seeded bootstrap; refusals; on a tiny synthetic run with known counts."""
+import json
+import os
+
+import pytest
+
+from badgr_eval import cli
+from badgr_eval import compare as C
+
+# 12 episodes (world w, pairs 0-3 x runs 0-2): both reach the goal in 3, only A in 7, only B in 1, neither 1
+PATTERN = [(True, True)] * 3 + [(True, False)] * 7 + [(False, True)] + [(False, False)]
+
+
+def rec(method, i, reached, ttg=None, outcome=None):
+    pair, run = divmod(i, 3)
+    return {"episode": "w_p%02d_%s_r%02d" % (pair, method, run), "method": method, "world": "w",
+            "world_digest": "d", "pair": pair, "run": run, "noise_seed": 1000 * run + 1,
+            "start": {"x": float(pair), "y": 0.0, "yaw": 0.0}, "goal": {"x": 20.0, "y": float(pair)},
+            "outcome": outcome or ("goal" if reached else "collision"),
+            "time_to_goal_s": ttg if reached else None}
+
+
+def run_pair(ttg_a=(30.0, 32.0, 34.0), ttg_b=(33.0, 35.0, 37.0)):
+    """Records of methods a and b on PATTERN; the 3 episodes both reached take ttg_a / ttg_b seconds."""
+    a, b = [], []
+    for i, (ra, rb) in enumerate(PATTERN):
+        a.append(rec("a", i, ra, ttg_a[i] if i < 3 else 40.0))
+        b.append(rec("b", i, rb, ttg_b[i] if i < 3 else 41.0))
+    return a, b
+
+
+def write_dir(path, records):
+    os.makedirs(os.path.join(str(path), "records"))
+    for r in records:
+        with open(os.path.join(str(path), "records", r["episode"] + ".json"), "w") as f:
+            json.dump(r, f)
+    return str(path)
+
+
+def test_mcnemar_exact_of_7_against_1_discordant_pairs():
+    # p = 2 * sum_{k<=1} C(8,k) / 2^8 = 2 * (1 + 8) / 256 = 0.0703125
+    assert C.mcnemar_exact(7, 1) == pytest.approx(0.0703125, abs=1e-12)
+    assert C.mcnemar_exact(1, 7) == pytest.approx(0.0703125, abs=1e-12)
+    assert C.mcnemar_exact(4, 4) == 1.0 and C.mcnemar_exact(0, 0) == 1.0
+    # 5 vs 0: 2 * C(5,0) / 2^5 = 0.0625
+    assert C.mcnemar_exact(5, 0) == pytest.approx(0.0625, abs=1e-12)
+
+
+def test_newcombe_interval_against_the_published_example_and_by_hand():
+    # Newcombe (1998), Stat. Med. 17:2635, example (a): 36 both, 12 only A, 2 only B, 0 neither:
+    # D = 10/50 = 0.2, method 10: 0.0569 to 0.3404
+    lo, hi = C.newcombe_paired(36, 12, 2, 0)
+    assert lo == pytest.approx(0.0569, abs=1e-4) and hi == pytest.approx(0.3404, abs=1e-4)
+    # 5 pairs, all only A (phi 0: an empty margin): Wilson(5/5) lo = 5 / (5 + z^2) = 5 / 8.8415 = 0.5655,
+    # Wilson(0/5) hi = 1 - 0.5655 = 0.4345; lo = 1 - sqrt(0.4345^2 + 0.4345^2) = 1 - 0.6145 = 0.3855, hi = 1
+    lo, hi = C.newcombe_paired(0, 5, 0, 0)
+    assert lo == pytest.approx(0.3855, abs=1e-4) and hi == 1.0
+    assert C.newcombe_paired(0, 0, 0, 0) == (-1.0, 1.0)
+
+
+def test_paired_bootstrap_is_seeded_and_exact_for_equal_differences():
+    assert C.paired_bootstrap_mean([-3.0, -3.0, -3.0]) == (-3.0, -3.0, -3.0)
+    assert C.paired_bootstrap_mean([]) is None
+    m, lo, hi = C.paired_bootstrap_mean([1.0, 2.0, 3.0, 4.0], seed=5)
+    # mean 2.5; the mean's standard error sqrt(1.25 / 4) = 0.559, so about 2.5 -+ 1.96 * 0.559 = 1.4 .. 3.6
+    assert m == 2.5 and lo == pytest.approx(1.4, abs=0.3) and hi == pytest.approx(3.6, abs=0.3)
+    assert C.paired_bootstrap_mean([1.0, 2.0, 3.0, 4.0], seed=5) == (m, lo, hi)
+
+
+def test_compare_counts_of_a_tiny_run():
+    a, b = run_pair()
+    c = C.compare(a, b)
+    assert (c["method_a"], c["method_b"], c["episodes"]) == ("a", "b", 12)
+    s = c["success"]
+    assert (s["a"], s["b"], s["both"], s["only_a"], s["only_b"], s["neither"]) == (10, 4, 3, 7, 1, 1)
+    assert s["difference"] == 0.5                        # (7 - 1) / 12
+    assert s["mcnemar_exact_p"] == 0.0703
+    assert s["difference_ci95"][0] < 0.5 < s["difference_ci95"][1]
+    t = c["time_to_goal"]
+    # both reached in 3: A 30, 32, 34 (mean 32), B 33, 35, 37 (mean 35): every difference -3 s
+    assert t["episodes_both_reached"] == 3 and (t["a_mean_s"], t["b_mean_s"]) == (32.0, 35.0)
+    assert t["difference_mean_s"] == -3.0 and t["difference_ci95_s"] == [-3.0, -3.0]
+
+
+def test_episodes_ending_in_error_are_left_out_of_both_sides():
+    a, b = run_pair()
+    b[11] = rec("b", 11, False, outcome="error")         # the "neither" episode
+    c = C.compare(a, b)
+    assert c["episodes"] == 11 and c["success"]["neither"] == 0
+    assert c["excluded_error"] == ["w pair 3 run 2 seed 2001"]
+
+
+def test_refuses_different_episode_sets_and_different_episodes():
+    a, b = run_pair()
+    with pytest.raises(C.CompareError, match="episode sets differ: 1 only in A .w pair 3 run 2"):
+        C.compare(a, b[:-1])
+    b[0] = dict(b[0], goal={"x": 21.0, "y": 0.0})
+    with pytest.raises(C.CompareError, match="start or goal differs"):
+        C.compare(a, b)
+    b[0] = dict(b[0], world_digest="other")
+    with pytest.raises(C.CompareError, match="the world differs"):
+        C.compare(a, b)
+
+
+def test_method_choice_of_a_directory_with_several_methods():
+    a, b = run_pair()
+    both = a + b
+    with pytest.raises(C.CompareError, match="DIR_A holds methods a, b: name one with --method-a"):
+        C.compare(both, both)
+    c = C.compare(both, both, method_a="a", method_b="b")          # two methods of one run
+    assert c["success"]["only_a"] == 7
+    c = C.compare(both, b, method_a="b")                           # B's only method
+    assert c["method_b"] == "b" and c["success"]["only_a"] == 0
+    c = C.compare(a, both)                                         # B: the name A's only method has
+    assert c["method_b"] == "a" and c["success"]["difference"] == 0.0
+    with pytest.raises(C.CompareError, match="DIR_B has no method 'x'"):
+        C.compare(a, both, method_b="x")
+    with pytest.raises(C.CompareError, match="DIR_A holds no episode records"):
+        C.compare([], b)
+
+
+def test_command_writes_compare_json_and_md(tmp_path, capsys):
+    a, b = run_pair()
+    da, db = write_dir(tmp_path / "cand", a), write_dir(tmp_path / "ref", b)
+    assert cli.compare_main([da, db, "--out", str(tmp_path / "out")]) == 0
+    c = json.load(open(str(tmp_path / "out" / "compare.json")))
+    assert c["success"]["mcnemar_exact_p"] == 0.0703 and c["dir_b"] == db
+    assert c["provenance_a"]["records_without_provenance"] == 12
+    md = open(str(tmp_path / "out" / "compare.md")).read()
+    assert "| reached goal | 10/12 | 4/12 | 0.500 (" in md
+    assert "0.0703 (McNemar exact; 7 only A, 1 only B)" in md
+    assert md in capsys.readouterr().out
+    # default --out: DIR_A
+    assert cli.compare_main([da, db]) == 0 and os.path.isfile(os.path.join(da, "compare.md"))
+
+
+def test_command_refuses_with_one_line_and_exit_2(tmp_path, capsys):
+    a, b = run_pair()
+    da, db = write_dir(tmp_path / "cand", a), write_dir(tmp_path / "ref", b[:-2])
+    assert cli.compare_main([da, db]) == 2
+    assert "badgr_eval compare: error: the episode sets differ: 2 only in A" in capsys.readouterr().err
+    assert cli.compare_main([da, str(tmp_path / "none")]) == 2
