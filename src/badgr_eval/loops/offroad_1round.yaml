@@ -1,4 +1,4 @@
-# The one round that was run (results: ../experiments/results/improve_offroad_round1/): loops/offroad.yaml
+# The one round that was run (results: ../experiments/results/archive/improve_offroad_round1/): loops/offroad.yaml
 # shortened to 2 x 10 min of collection, 2000 fine-tuning steps, 2 collection runs and 2 episodes side by side.
 # It ran from the default model of commit 13baf5d (H 8, with default_model.yaml alone).
 #   rosrun badgr_eval improve $(rospack find badgr_eval)/loops/offroad_1round.yaml --data DATASET_DIR --out DIR

@@ -1,5 +1,5 @@
 # Candidate models of the #14 work on the offroad experiment (experiments/offroad.yaml: same world, pairs and seeds);
-# their rows are in results/offroad and the README. The 64-world model (H 12 with mirror augmentation, the default
+# their rows are in results/archive/offroad and the README. The 64-world model (H 12 with mirror augmentation, the default
 # until commit 2d4f5ce) ran as badgr_mirror; the candidates start from it. It is no longer models/default (that
 # is more_onset now), so take it from git: git show 2d4f5ce:src/badgr_planner/models/default/model.pt > M64.pt
 # (C=$(rospack find badgr_learning)/config, M=M64.pt, BADGR_MIRROR_MODEL=M64.pt):
@@ -64,14 +64,14 @@ methods:
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
   - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
   - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}
-  - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # 6/15, 5 collisions, 4 trapped (results/offroad_recollected)
-  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 4/15, 7 collisions, 4 trapped (results/offroad_recollected)
-  - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # more_onset_last trained on to 20000 steps; 3/15, 9 collisions, 3 trapped (results/offroad_more_long)
-  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # off-road bags relabelled with impact_speed_drop_mps 0.3; 10/15, 2 collisions, 3 trapped (results/offroad_relabel03)
-  - {name: badgr_relabel03_s1, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S1_MODEL}   # relabel03's recipe, training seed 1 (SEED1.yaml: 'seed: 1'); fails the tree model check; 8/15, 3 collisions, 4 trapped (results/offroad_relabel03_s1)
-  - {name: badgr_relabel03_s2, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL}   # relabel03's recipe, training seed 2; 4/15, 11 trapped (results/offroad_relabel03_s2)
-  - {name: badgr_relabel03_apos05, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {alpha_pos: 0.5}}   # relabel03, the goal weight halved; 8/15, 4 collisions, 3 trapped (results/offroad_relabel03_apos05)
-  - {name: badgr_relabel03_best, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {use_best_sample: true}}   # relabel03, executing the best sample; 8/15, 5 collisions, 2 trapped (results/offroad_relabel03_best)
-  - {name: badgr_relabel03_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {constant_samples: 41}}   # relabel03, 41 of the 4096 samples constant yaw rates (badgr_planner README); 11/15, 3 collisions, 1 trapped (results/offroad_constant_samples)
-  - {name: badgr_const, policy: badgr, rtf: 1, planner: {constant_samples: 41}}   # the shipped model, 41 constant samples; 6/15, 1 collision, 8 trapped (results/offroad_constant_samples)
+  - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # 6/15, 5 collisions, 4 trapped (results/archive/offroad_recollected)
+  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 4/15, 7 collisions, 4 trapped (results/archive/offroad_recollected)
+  - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # more_onset_last trained on to 20000 steps; 3/15, 9 collisions, 3 trapped (results/archive/offroad_more_long)
+  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # off-road bags relabelled with impact_speed_drop_mps 0.3; 10/15, 2 collisions, 3 trapped (results/archive/offroad_relabel03)
+  - {name: badgr_relabel03_s1, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S1_MODEL}   # relabel03's recipe, training seed 1 (SEED1.yaml: 'seed: 1'); fails the tree model check; 8/15, 3 collisions, 4 trapped (results/archive/offroad_relabel03_s1)
+  - {name: badgr_relabel03_s2, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL}   # relabel03's recipe, training seed 2; 4/15, 11 trapped (results/archive/offroad_relabel03_s2)
+  - {name: badgr_relabel03_apos05, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {alpha_pos: 0.5}}   # relabel03, the goal weight halved; 8/15, 4 collisions, 3 trapped (results/archive/offroad_relabel03_apos05)
+  - {name: badgr_relabel03_best, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {use_best_sample: true}}   # relabel03, executing the best sample; 8/15, 5 collisions, 2 trapped (results/archive/offroad_relabel03_best)
+  - {name: badgr_relabel03_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {constant_samples: 41}}   # relabel03, 41 of the 4096 samples constant yaw rates (badgr_planner README); 11/15, 3 collisions, 1 trapped (results/archive/offroad_constant_samples)
+  - {name: badgr_const, policy: badgr, rtf: 1, planner: {constant_samples: 41}}   # the shipped model, 41 constant samples; 6/15, 1 collision, 8 trapped (results/archive/offroad_constant_samples)
   - {name: badgr_relabel03_s2_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL, planner: {constant_samples: 41}}   # seed 2, 41 constant samples

@@ -1,5 +1,5 @@
 # Candidate models of the #14 work on the urban experiment (experiments/urban.yaml: same world, pairs and seeds);
-# their rows are in results/urban and the README. The 64-world model (H 12 with mirror augmentation, the default
+# their rows are in results/archive/urban and the README. The 64-world model (H 12 with mirror augmentation, the default
 # until commit 2d4f5ce) ran as badgr_mirror; the candidates start from it. It is no longer models/default (that
 # is more_onset now), so take it from git: git show 2d4f5ce:src/badgr_planner/models/default/model.pt > M64.pt
 # (C=$(rospack find badgr_learning)/config, M=M64.pt, BADGR_MIRROR_MODEL=M64.pt):
@@ -33,11 +33,11 @@ methods:
   - {name: badgr_mirror_no_bumpy, policy: badgr, rtf: 1, model: $BADGR_MIRROR_MODEL, planner: {alpha_bumpy: 0.0}}
   - {name: badgr_onset, policy: badgr, rtf: 1, model: $BADGR_ONSET_MODEL}   # not shipped
   - {name: badgr_edges, policy: badgr, rtf: 1, model: $BADGR_EDGES_MODEL}
-  - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}   # 15/15, bumpiness 0.121 +- 0.017 (records lost, not in results/urban)
-  - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands; 15/15, bumpiness 0.120 +- 0.019 (results/urban_recollected)
-  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 15/15, bumpiness 0.122 +- 0.017 (results/urban_recollected)
+  - {name: badgr_edges_onset, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_MODEL}   # 15/15, bumpiness 0.121 +- 0.017 (records lost, not in results/archive/urban)
+  - {name: badgr_edges_onset_last, policy: badgr, rtf: 1, model: $BADGR_EDGES_ONSET_LAST_MODEL}   # candidates/offroad.yaml's commands; 15/15, bumpiness 0.120 +- 0.019 (results/archive/urban_recollected)
+  - {name: badgr_more_onset, policy: badgr, rtf: 1, model: $BADGR_MORE_ONSET_MODEL}   # shipped since 54282f7 (models/default); 15/15, bumpiness 0.122 +- 0.017 (results/archive/urban_recollected)
   - {name: badgr_more_long, policy: badgr, rtf: 1, model: $BADGR_MORE_LONG_MODEL}   # candidates/offroad.yaml's commands
-  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # candidates/offroad.yaml's commands; 14/15, 1 collision (results/urban_relabel03)
+  - {name: badgr_relabel03, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL}   # candidates/offroad.yaml's commands; 14/15, 1 collision (results/archive/urban_relabel03)
   - {name: badgr_relabel03_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_MODEL, planner: {constant_samples: 41}}   # relabel03, 41 of the 4096 samples constant yaw rates (badgr_planner README)
   - {name: badgr_const, policy: badgr, rtf: 1, planner: {constant_samples: 41}}   # the shipped model, 41 constant samples
   - {name: badgr_relabel03_s2_const, policy: badgr, rtf: 1, model: $BADGR_RELABEL03_S2_MODEL, planner: {constant_samples: 41}}   # seed 2, 41 constant samples

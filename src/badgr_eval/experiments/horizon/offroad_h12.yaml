@@ -1,7 +1,7 @@
 # The off-road experiment (experiments/offroad.yaml: same world, pairs and seeds) with a model that predicts
 # 3 s ahead instead of 2 s (H 12; badgr_learning/config/horizon12.yaml) and the planner planning over H 12.
 # This model is now the shipped default (badgr_planner/models/default); the results in
-# results/horizon_offroad ran with it before it was shipped:
+# results/archive/horizon_offroad ran with it before it was shipped:
 #   BADGR_H12_MODEL=$(rospack find badgr_planner)/models/default/model.pt \
 #       rosrun badgr_eval run experiments/horizon/offroad_h12.yaml --out DIR --jobs 1
 name: offroad_h12

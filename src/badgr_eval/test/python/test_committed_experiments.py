@@ -13,6 +13,7 @@ EXP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "expe
 FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(EXP, "horizon", "*.yaml"))
                + glob.glob(os.path.join(EXP, "candidates", "*.yaml"))
                + glob.glob(os.path.join(EXP, "results", "*", "*.yaml"))
+               + glob.glob(os.path.join(EXP, "results", "archive", "*", "*.yaml"))
                + [os.path.join(EXP, "self_improvement", "offroad.yaml")])
 
 
