@@ -3,5 +3,5 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['badgr_learning', 'badgr_learning.collector'],
+    packages=['badgr_learning', 'badgr_learning.collector', 'badgr_learning.generate'],
     package_dir={'': 'src'}))

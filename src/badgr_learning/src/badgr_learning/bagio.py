@@ -155,6 +155,11 @@ class Streams:
         self.image_bag_t = np.asarray(self.image_bag_t, np.float64)[order]
 
 
+def collision_row(collision, kind):
+    """A Streams.coll row of one events/collision message: (collision, flip, stuck) as 0/1 floats."""
+    return (float(collision), float(collision and kind == KIND_FLIP), float(collision and kind == KIND_STUCK))
+
+
 def _iter_messages(bag, topics):
     """(topic, serialised bytes, message class, record time [s]) of the topics, chunk by chunk.
 
@@ -345,8 +350,7 @@ def read_streams(path, topics, required, time_source='bag'):
                     s.heading.append(msg.heading_rad)
                 elif stream == 'collision':
                     s.coll_t.append(t)
-                    s.coll.append((float(msg.collision), float(msg.collision and msg.kind == KIND_FLIP),
-                                   float(msg.collision and msg.kind == KIND_STUCK)))
+                    s.coll.append(collision_row(msg.collision, msg.kind))
                 elif stream == 'bumpiness':
                     s.bump_t.append(t)
                     s.bump.append((msg.angular_speed_radps, float(msg.bumpy)))
@@ -399,6 +403,11 @@ def decode_image(pytype, raw, height, width, bag_name):
         img = img[:, :, ::-1]
     else:
         img = _raw_image_to_array(msg, bag_name)
+    return resize_rgb(img, height, width)
+
+
+def resize_rgb(img, height, width):
+    """uint8 [h, w, 3] -> [height, width, 3] with cv2.INTER_AREA (unchanged at that size): export's resize."""
     if img.shape[0] != height or img.shape[1] != width:
         img = cv2.resize(np.ascontiguousarray(img), (width, height), interpolation=cv2.INTER_AREA)
     return np.ascontiguousarray(img)

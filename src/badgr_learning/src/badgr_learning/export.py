@@ -28,7 +28,6 @@ MANIFEST_NAME = 'manifest.json'
 
 def export_bag(bag_path, out_path, settings, sha256=None):
     """Export one bag to out_path (written to a temporary name and renamed on success)."""
-    import h5py
     import cv2
     cv2.setNumThreads(1)
     settings.validate()
@@ -47,27 +46,36 @@ def export_bag(bag_path, out_path, settings, sha256=None):
     images = np.empty((n, h, w, 3), np.uint8)
     for j, i in enumerate(arrays.pop('image_index')):
         images[j] = decode_image(s.image_pytype, s.image_raw[i], h, w, name)
+    write_file(out_path, images, arrays, settings, stats, {
+        'source_bag': name, 'source_sha256': sha256, 'source_duration_s': float(s.duration_s),
+        'source_messages': int(s.message_count), 'source_topics': json.dumps(s.topics, sort_keys=True),
+        'image_encoding_in': s.image_type or ''})
+    return stats
+
+
+def write_file(out_path, images, arrays, settings, stats, source_attrs):
+    """One dataset file at out_path (written to a temporary name and renamed on success): the arrays and
+    images in the schema, the source's attributes, and the settings' and stats' (rate_hz, dt, settings,
+    settings_sha256, stats, software). Export and generate write through this."""
+    import h5py
     tmp = os.path.join(os.path.dirname(out_path) or '.',
                        '.%s.tmp-%d' % (os.path.basename(out_path), os.getpid()))
     comp = None if settings.compression == 'none' else settings.compression
+    attrs = dict(source_attrs)
+    attrs.update({'rate_hz': settings.rate_hz, 'dt': 1.0 / settings.rate_hz,
+                  'settings': json.dumps(settings.to_dict(), sort_keys=True),
+                  'settings_sha256': settings.digest(), 'stats': json.dumps(stats, sort_keys=True),
+                  'software': 'badgr_learning %s' % __version__})
     try:
-        # no object times (root group included), so the same bag and settings give the same bytes
+        # no object times (root group included), so the same input and settings give the same bytes
         fcpl = h5py.h5p.create(h5py.h5p.FILE_CREATE)
         fcpl.set_obj_track_times(False)
         with h5py.File(h5py.h5f.create(tmp.encode(), h5py.h5f.ACC_TRUNC, fcpl=fcpl)) as f:
-            schema.write(f, images, arrays, {
-                'source_bag': name, 'source_sha256': sha256, 'source_duration_s': float(s.duration_s),
-                'source_messages': int(s.message_count),
-                'source_topics': json.dumps(s.topics, sort_keys=True),
-                'image_encoding_in': s.image_type or '', 'rate_hz': settings.rate_hz,
-                'dt': 1.0 / settings.rate_hz, 'settings': json.dumps(settings.to_dict(), sort_keys=True),
-                'settings_sha256': settings.digest(), 'stats': json.dumps(stats, sort_keys=True),
-                'software': 'badgr_learning %s' % __version__}, compression=comp)
+            schema.write(f, images, arrays, attrs, compression=comp)
         os.replace(tmp, out_path)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
-    return stats
 
 
 def _existing_matches(out_path, sha256, digest):

@@ -15,7 +15,11 @@ def tilt_of(imu, mounting=None):
     axis; None near free fall (|a| < 1 m/s^2: no direction of gravity to read).
     mounting: (3x3 rotation IMU -> base_link, acceleration scale to m/s^2) from the robot profile."""
     a = imu.linear_acceleration
-    v = np.array([a.x, a.y, a.z])
+    return tilt_of_accel(np.array([a.x, a.y, a.z]), mounting)
+
+
+def tilt_of_accel(v, mounting=None):
+    """tilt_of for a specific force vector v [3] in the IMU frame (an in-process IMU sample)."""
     if mounting is not None:
         v = mounting[0].dot(v) * mounting[1]
     n = float(np.linalg.norm(v))
