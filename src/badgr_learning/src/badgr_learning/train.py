@@ -3,6 +3,7 @@
 One entry point for one CPU, one GPU, or data-parallel under torchrun (DDP; gloo on CPU, nccl on GPU):
 the process group is set up when torchrun's WORLD_SIZE > 1, with no change to the command otherwise.
 Rank 0 evaluates, logs (CSV, TensorBoard), checkpoints and exports model.pt + model.json at the end.
+`--seeds 0,1,2` trains several seeds side by side instead (badgr_learning.seeds).
 """
 
 import argparse
@@ -17,6 +18,7 @@ import time
 import numpy as np
 import torch
 
+from badgr_learning.cpu import require_native_bf16
 from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, dataset_files, split_by_bag
 from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
 from badgr_learning.profile import default_action_limits
@@ -47,7 +49,8 @@ DEFAULTS = {
                                     # original code
     'bf16_autocast': False,         # forward and losses under torch.autocast(bfloat16) on the training
                                     # device; weights, gradients, Adam and the holdout evaluation stay
-                                    # fp32. Faster only where the CPU has AVX512-BF16 / AMX (or on a GPU)
+                                    # fp32. On a CPU only where it has AVX512-BF16 / AMX (refused where
+                                    # bf16 would be emulated: badgr_learning.cpu)
     'holdout_fraction': 0.1,        # fraction of bags held out (at least one when there are 2+)
     'holdout_bags': [],             # or named bags (stems or shell patterns); wins over the fraction
     'eval_every': 1000,             # steps between holdout evaluations
@@ -294,6 +297,8 @@ def _runtime(cfg):
         dist.init_process_group('nccl' if use_cuda else 'gloo')
     device = torch.device('cuda', local_rank % max(torch.cuda.device_count(), 1)) if use_cuda \
         else torch.device('cpu')
+    if cfg['bf16_autocast'] and device.type == 'cpu':
+        require_native_bf16()
     if cfg['threads']:
         torch.set_num_threads(int(cfg['threads']))
     seed = int(cfg['seed']) + rank
@@ -407,6 +412,16 @@ def _check_dataset(ds, cfg):
                          % (shape, cfg['image_height'], cfg['image_width']))
 
 
+def headline(m):
+    """The one-line summary of a run's metrics (metrics.json): step, split, loss and each head's figure."""
+    return {'step': m['step'], 'split': m['split'], 'loss': m['loss'], 'collision_auc': m['collision']['auc'],
+            'bumpy_auc': m['bumpy']['auc'], 'position_error_m': m['position']['mean_error_m']}
+
+
+def _nan_as_null(x):
+    return None if isinstance(x, float) and math.isnan(x) else x
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='train', description='Train the BADGR predictive model.')
     ap.add_argument('--data', required=True, metavar='DIR', help='dataset directory (export output)')
@@ -418,17 +433,30 @@ def main(argv=None):
                          'repeatable: later files win)')
     ap.add_argument('--resume', action='store_true', help='resume from RUN_DIR/checkpoints/last.pt')
     ap.add_argument('--steps', type=int, help='override the number of steps')
+    ap.add_argument('--seeds', metavar='LIST',
+                    help='train these seeds side by side (e.g. 0,1,2), one process and one torch thread '
+                         'each, in RUN_DIR/seed_<k>/; a rerun skips finished seeds and resumes interrupted '
+                         'ones; RUN_DIR/seeds.json summarises their metrics')
+    ap.add_argument('--jobs', type=int, default=0,
+                    help='with --seeds: seeds trained at once (default: one per core, at most one per seed)')
     args = ap.parse_args(argv)
     try:
         cfg = load_config(args.config, {'steps': args.steps} if args.steps is not None else None)
         os.makedirs(args.out, exist_ok=True)
+        if args.seeds is not None:
+            from badgr_learning import seeds
+            summary = seeds.train_seeds(args.data, args.out, cfg, seeds.parse_seeds(args.seeds),
+                                        init=args.init, jobs=args.jobs or None)
+            print(json.dumps(summary['mean'], default=_nan_as_null))
+            return 0 if not summary['failed'] else 1
         m = train(args.data, args.out, cfg, init=args.init, resume=args.resume)
     except (ValueError, FileNotFoundError, RuntimeError) as e:
         print('train: error: %s' % e, file=sys.stderr)
         return 2
     if m is not None:
-        print(json.dumps({'step': m['step'], 'split': m['split'], 'loss': m['loss'],
-                          'collision_auc': m['collision']['auc'], 'bumpy_auc': m['bumpy']['auc'],
-                          'position_error_m': m['position']['mean_error_m']},
-                         default=lambda x: None if isinstance(x, float) and math.isnan(x) else x))
+        print(json.dumps(headline(m), default=_nan_as_null))
     return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

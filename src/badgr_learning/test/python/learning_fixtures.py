@@ -20,6 +20,15 @@ def default_model():
     return BadgrModel.from_config(load_config())
 
 
+def tiny_train_config(**kw):
+    """Training overrides of a few-step CPU run on the synthetic dataset (conftest's data_dir): batch 4,
+    holdout and checkpoint every 2 steps, one thread, half the bags held out."""
+    c = {'steps': 4, 'batch_size': 4, 'eval_every': 2, 'checkpoint_every': 2, 'log_every': 1,
+         'progress': False, 'threads': 1, 'holdout_fraction': 0.5}
+    c.update(kw)
+    return c
+
+
 def load_executable(path, name):
     """The Python executable at ``path`` (no .py suffix) imported as module ``name``."""
     loader = importlib.machinery.SourceFileLoader(name, path)

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import torch
 import yaml
+from learning_fixtures import tiny_train_config
 
 from badgr_learning import train as T
 from badgr_learning.profile import DEFAULT_ROBOT, ProfileError, action_limits, load_profile
@@ -83,26 +84,9 @@ def test_auc_and_dead_reckoning_by_hand():
     np.testing.assert_allclose(p[0], [[0.25, 0], [0.5, 0], [0.5 + 0.2194, 0.1199]], atol=1e-4)
 
 
-@pytest.fixture(scope='module')
-def data_dir(tmp_path_factory):
-    pytest.importorskip('badgr_msgs.msg')
-    from badgr_learning.export import export
-    from badgr_learning.synthetic import write_synthetic_bag
-    d = tmp_path_factory.mktemp('train')
-    for i in range(2):
-        write_synthetic_bag(str(d / ('bag%d.bag' % i)), duration_s=8.0, collisions=[(3.0, 3.5)],
-                            resets=[(3.6, 4.5)], bumpy=[(5.0, 6.0)])
-    res = export([str(d)], str(d / 'ds'), jobs=1, progress=False)
-    assert not res['failed']
-    return str(d / 'ds')
-
-
 def _cfg(tmp_path, **kw):
-    c = {'steps': 4, 'batch_size': 4, 'eval_every': 2, 'checkpoint_every': 2, 'log_every': 1,
-         'progress': False, 'threads': 1, 'holdout_fraction': 0.5}
-    c.update(kw)
     p = tmp_path / 'cfg.yaml'
-    p.write_text(yaml.safe_dump(c))
+    p.write_text(yaml.safe_dump(tiny_train_config(**kw)))
     return str(p)
 
 
@@ -144,7 +128,28 @@ def test_short_run_writes_everything_and_resumes(tmp_path, data_dir):
                    '--init', str(tmp_path / 'nope')]) == 2
 
 
-def test_bf16_autocast_trains_in_bf16_and_exports_fp32(tmp_path, data_dir):
+def test_bf16_autocast_is_refused_where_the_cpu_would_emulate_it(tmp_path, data_dir, capsys):
+    from badgr_learning import cpu
+    # an AVX2-only CPU (this project's 2-core EPYC): no avx512_bf16, no amx_bf16
+    avx2 = {'avx', 'avx2', 'fma', 'f16c'}
+    assert not cpu.native_bf16(avx2)
+    assert cpu.native_bf16(avx2 | {'avx512_bf16'}) and cpu.native_bf16(avx2 | {'amx_bf16'})
+    with pytest.raises(RuntimeError, match='no avx512_bf16 or amx_bf16 flag'):
+        cpu.require_native_bf16(avx2)
+    cpu.require_native_bf16({'amx_bf16'})  # native: no error
+    if cpu.native_bf16():
+        pytest.skip('this CPU has native bf16: train accepts bf16_autocast')
+    run = str(tmp_path / 'bf16')
+    assert T.main(['--data', data_dir, '--out', run, '--config', _cfg(tmp_path, bf16_autocast=True)]) == 2
+    err = capsys.readouterr().err
+    assert 'train: error: bf16_autocast' in err and 'avx512_bf16' in err
+    assert not os.path.exists(os.path.join(run, 'model.pt'))
+
+
+def test_bf16_autocast_trains_in_bf16_and_exports_fp32(tmp_path, data_dir, monkeypatch):
+    # the arithmetic is the same where bf16 is emulated (only slower): the CPU check is passed here
+    monkeypatch.setattr(T, 'require_native_bf16', lambda flags=None: None)
+
     def first_loss(run, bf16):
         cfg = _cfg(tmp_path, steps=3, bf16_autocast=bf16)
         assert T.main(['--data', data_dir, '--out', run, '--config', cfg]) == 0
