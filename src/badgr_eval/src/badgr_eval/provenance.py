@@ -72,20 +72,22 @@ def cpu():
     return info
 
 
-def model_files(model_path):
-    """sha256 of a model.pt and of the model.json beside it (None where a file is missing)."""
+def model_files(model_path, label=None):
+    """sha256 of a model.pt and of the model.json beside it (None where a file is missing); "model" is
+    ``label`` where given (the shipped model: "default", not this machine's path to it)."""
     js = os.path.join(os.path.dirname(model_path), "model.json")
-    return {"model": model_path,
+    return {"model": label or model_path,
             "model_sha256": sha256_file(model_path) if os.path.isfile(model_path) else None,
             "model_json_sha256": sha256_file(js) if os.path.isfile(js) else None}
 
 
-def method_block(method, model_path):
+def method_block(method, model_path, label=None):
     """A method's part: name, policy, planner overrides and, for a learned policy, its model files
-    (``model_path``: the method's model or the shipped default); a baseline's model is None."""
+    (``model_path``: the method's model or the shipped default, named ``label``); a baseline's model is
+    None."""
     out = {"name": method["name"], "policy": method["policy"], "planner": dict(method.get("planner") or {})}
     if method["policy"] in LEARNED_POLICIES:
-        out.update(model_files(model_path))
+        out.update(model_files(model_path, label))
     else:
         out.update(model=None, model_sha256=None, model_json_sha256=None)
     return out

@@ -54,9 +54,12 @@ def method_provenance(exp, exp_path, repo_dir=None):
     """{method name: the provenance block of its episodes} (badgr_eval.provenance; the date is set again as
     each episode's record is written)."""
     run = P.run_block(exp, exp_path, repo_dir)
-    return {m["name"]: P.episode_block(run, P.method_block(
-        m, m["model"] or (X.default_model() if m["policy"] in P.LEARNED_POLICIES else None)))
-        for m in exp["methods"]}
+    blocks = {}
+    for m in exp["methods"]:
+        shipped = m["model"] is None and m["policy"] in P.LEARNED_POLICIES
+        path = X.default_model() if shipped else m["model"]
+        blocks[m["name"]] = P.episode_block(run, P.method_block(m, path, "default" if shipped else None))
+    return blocks
 
 
 def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, bags=False, provenance=None):

@@ -224,7 +224,7 @@ def _val(v):
             return v.get("reason", "unknown")
         return v["commit"][:12] + (" (tree dirty)" if v.get("dirty") else "")
     if isinstance(v, dict) and "cores" in v:
-        return "%s, %s cores" % (v.get("model"), v.get("cores"))
+        return "%s, %s cores" % (v.get("model") or "model unknown", v.get("cores") or "?")
     return "-" if v is None else str(v)
 
 
@@ -241,6 +241,8 @@ def provenance_lines(prov):
         lines.append("- records without provenance: %d" % prov["records_without_provenance"])
     if prov.get("reason"):
         lines.append("- %s" % prov["reason"])
+    if prov.get("reconstructed"):
+        lines.append("- reconstructed: %s" % prov["reconstructed"])
     if prov.get("methods"):
         lines += ["", "| method | model.pt sha256 | model.json sha256 | planner overrides |",
                   "|---|---|---|---|"]
@@ -248,8 +250,9 @@ def provenance_lines(prov):
             if "mixed" in m:
                 lines.append("| %s | mixed (%d blocks) | | |" % (name, len(m["mixed"])))
                 continue
+            none = "unknown" if m.get("policy") in P.LEARNED_POLICIES else "-"
             lines.append("| %s | %s | %s | %s |" % (
-                name, (m.get("model_sha256") or "-")[:12], (m.get("model_json_sha256") or "-")[:12],
+                name, (m.get("model_sha256") or none)[:12], (m.get("model_json_sha256") or none)[:12],
                 ", ".join("%s: %s" % kv for kv in sorted((m.get("planner") or {}).items())) or "-"))
     return lines
 

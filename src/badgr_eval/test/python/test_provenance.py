@@ -154,5 +154,16 @@ def test_runner_puts_each_methods_block_into_its_records(tmp_path):
     assert bare["record"]["provenance"] is None
 
 
+def test_the_shipped_model_is_hashed_and_named_default(tmp_path, monkeypatch):
+    from badgr_eval import experiment as X
+    from badgr_eval import runner
+    from test_eval_core import check, minimal
+    (tmp_path / "model.pt").write_bytes(b"abc")
+    monkeypatch.setattr(X, "default_model", lambda: str(tmp_path / "model.pt"))
+    exp = check(minimal(methods=[{"name": "badgr", "policy": "badgr"}]))
+    m = runner.method_provenance(exp, None)["badgr"]["method"]
+    assert m["model"] == "default" and m["model_sha256"] == SHA_ABC     # not this machine's path
+
+
 if __name__ == "__main__":
     raise SystemExit(pytest.main([__file__, "-q"]))
