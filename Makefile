@@ -3,7 +3,8 @@
 #   make test-fast set up, build, then the edit loop's tests: core gtests, pytest (no `slow`), lint (~2-3 min)
 #   make demo      set up, build, run the simulated navigation demo headless
 #   make bench     set up, build, run every benchmark in bench/ (B=<name> runs bench/<name>.py alone)
-#   make experiments  set up, build, run the committed experiments (E=<name> runs one; JOBS, SHARD passed on)
+#   make experiments  set up, build, run the committed experiments and write their canonical folders
+#                  src/badgr_eval/experiments/results/<name>/ (E=<name> runs one; JOBS, SHARD passed on)
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
 B ?=
