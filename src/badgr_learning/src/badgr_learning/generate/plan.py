@@ -105,7 +105,10 @@ def _check_overrides(d, source):
         split_params(dict(d['collector']))
     except ValueError as e:
         raise PlanError('%s: collector: %s' % (source, e))
-    ExportSettings.from_dict(d['export'], source='%s: export' % source)
+    try:
+        ExportSettings.from_dict(d['export'], source='%s: export' % source)
+    except ValueError as e:
+        raise PlanError(str(e))
 
 
 def parse_plan(d, source='plan'):

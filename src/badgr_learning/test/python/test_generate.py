@@ -1,0 +1,227 @@
+"""`generate` (badgr_learning.generate): the plan, and short runs of one world and seed in-process.
+
+The file-level tests (loader, schema, identical bytes, --verify, resume, disk check) drive the runs with a
+scripted detector double (`ScriptedDetectors`: a LIDAR-like rule and a 20 Hz bumpiness figure), so they
+test the generator, not the detectors; `test_bound_cores_*` run the real detectors (badgr_drivers.cores)
+when the binding is built.
+"""
+import json
+import os
+import shutil
+
+import h5py
+import numpy as np
+import pytest
+
+from badgr_learning import schema
+from badgr_learning.generate import detectors as D
+from badgr_learning.generate import manifest as M
+from badgr_learning.generate import runner
+from badgr_learning.generate.cli import main as generate_main
+from badgr_learning.generate.plan import PlanError, parse_plan, parse_shard, shard_runs
+
+pytest.importorskip('mujoco')
+
+DURATION_S = 12.0
+
+
+class ScriptedDetectors:
+    """Test double of generate.detectors.RunDetectors: a collision (kind CLOSE) when a LIDAR return is
+    within 0.35 m of the laser, one message per scan; bumpiness = |(wx, wy)| of the IMU at 20 Hz, bumpy
+    above 0.1 rad/s."""
+
+    def __init__(self, detector, profile, on_collision, on_bumpiness, config=None):
+        self.on_collision, self.on_bumpiness = on_collision, on_bumpiness
+        self.next_bump_t = 0.0
+
+    def set_scan_geometry(self, *geometry):
+        pass
+
+    def imu_sample(self, t, accel, gyro):
+        if t >= self.next_bump_t - 1e-9:
+            self.next_bump_t = t + 0.05
+            w = float(np.hypot(gyro[0], gyro[1]))
+            self.on_bumpiness(t, w, w > 0.1)
+
+    def command(self, t, linear_mps):
+        pass
+
+    def odometry(self, t, linear_mps):
+        pass
+
+    def scan(self, t, ranges):
+        hit = bool(np.min(ranges) < 0.35)
+        self.on_collision(t, hit, 1 if hit else 0)
+
+
+def _plan(*entries, duration_s=DURATION_S):
+    return parse_plan({'duration_s': duration_s, 'worlds': list(entries)}, 'test plan')
+
+
+URBAN = {'world': 'urban', 'seeds': [1], 'detector': 'lidar'}
+EMPTY = {'world': 'empty', 'seeds': [2], 'detector': 'lidar'}
+
+
+@pytest.fixture
+def scripted(monkeypatch):
+    monkeypatch.setattr(D, 'RunDetectors', ScriptedDetectors)
+
+
+@pytest.fixture(scope='module')
+def generated(tmp_path_factory):
+    """One urban run (seed 1, 12 s) generated twice into two folders, with the scripted detectors."""
+    mp = pytest.MonkeyPatch()
+    mp.setattr(D, 'RunDetectors', ScriptedDetectors)
+    base = tmp_path_factory.mktemp('generate')
+    out = []
+    for k in range(2):
+        d = str(base / ('ds%d' % k))
+        res = runner.generate(_plan(URBAN), d, jobs=1, progress=False, log=lambda m: None)
+        assert not res['failed'], res['failed']
+        out.append(d)
+    mp.undo()
+    return out
+
+
+# ---------------------------------------------------------------------------------------------- the plan
+def test_plan_expands_worlds_times_seeds_in_order():
+    plan = parse_plan({'duration_s': 60, 'camera': 'fisheye', 'worlds': [
+        {'world': 'urban', 'seeds': '1-3', 'detector': 'lidar'},
+        {'world': 'offroad', 'seeds': [5, 2], 'detector': 'imu', 'duration_s': 30}]})
+    # urban 1, 2, 3 then offroad 2, 5 (seeds sorted): 3 + 2 = 5 runs
+    assert [r.name for r in plan.runs] == ['urban_s1', 'urban_s2', 'urban_s3', 'offroad_s2', 'offroad_s5']
+    assert [r.duration_s for r in plan.runs] == [60.0, 60.0, 60.0, 30.0, 30.0]
+    assert {r.camera for r in plan.runs} == {'fisheye'}
+    assert plan.runs[3].detector == 'imu'
+
+
+@pytest.mark.parametrize('d, message', [
+    ({'worlds': [{'world': 'moon', 'seeds': [1]}]}, "world must be one of"),
+    ({'worlds': [{'world': 'urban', 'seeds': 'x'}]}, "seed 'x' is neither"),
+    ({'worlds': [{'world': 'urban', 'seeds': [1], 'detector': 'radar'}]}, "detector must be one of"),
+    ({'worlds': [URBAN, URBAN]}, "run urban_s1 is listed twice"),
+    ({'worlds': [URBAN], 'duration_s': 0}, "duration_s must be a number > 0"),
+    ({'worlds': [URBAN], 'camera': 'thermal'}, "camera must be one of"),
+    ({'worlds': [URBAN], 'sim': {'lidar_beams': 0}}, "sim: lidar_beams 0 is outside"),
+    ({'worlds': [URBAN], 'collector': {'backup_speed_mps': -1.0}}, "collector: "),
+    ({'worlds': [URBAN], 'collector': {'seed': 3}}, "collector: seed is set per run"),
+    ({'worlds': [URBAN], 'export': {'rate_hz': 0}}, "export: rate_hz must be > 0"),
+    ({'worlds': [URBAN], 'wolds': []}, "unknown key wolds"),
+])
+def test_plan_errors_name_the_key(d, message):
+    with pytest.raises(PlanError, match='test plan: .*' + message):
+        parse_plan(d, 'test plan')
+
+
+def test_shards_split_a_plan_without_overlap():
+    plan = parse_plan({'worlds': [{'world': 'urban', 'seeds': '1-7'}]})
+    parts = [shard_runs(plan.runs, parse_shard('%d/3' % k)) for k in range(3)]
+    # 7 runs over 3 shards: indices 0,3,6 | 1,4 | 2,5
+    assert [[r.seed for r in p] for p in parts] == [[1, 4, 7], [2, 5], [3, 6]]
+    for bad in ('3/3', '1', '-1/2', 'a/b', '0/0'):
+        with pytest.raises(PlanError, match='--shard must be K/N'):
+            parse_shard(bad)
+
+
+def test_committed_plans_parse():
+    here = os.path.dirname(os.path.abspath(__file__))
+    from badgr_learning.generate.plan import load_plan
+    smoke = load_plan(os.path.join(here, '..', '..', 'config', 'generate_smoke.yaml'))
+    paper = load_plan(os.path.join(here, '..', '..', 'config', 'generate_paper.yaml'))
+    assert [r.name for r in smoke.runs] == ['urban_s1', 'offroad_s1']
+    # 40 x 2160 s + 6 x 7200 s + 10 x 2160 s = 151200 s = 42 h, the paper's volume
+    assert sum(r.duration_s for r in paper.runs) == 42 * 3600
+    assert paper.camera == 'fisheye'
+
+
+# ---------------------------------------------------------------------------------------------- the files
+def test_dataset_is_read_by_the_trainers_loader(generated):
+    from badgr_learning.dataset import WindowDataset, dataset_files
+    files = dataset_files(generated[0])
+    assert [os.path.basename(f) for f in files] == ['urban_s1.h5']
+    ds = WindowDataset(files, 4, (0.75, -1.0), (1.25, 1.0))
+    assert len(ds) > 0
+    item = ds[0]
+    assert tuple(item['image'].shape) == (96, 128, 3) and tuple(item['actions'].shape) == (4, 2)
+
+
+def test_schema_equals_exports(generated, data_dir):
+    """Same arrays (dtype, trailing shape), same attributes as a file export wrote (plus `generate`)."""
+    exported = sorted(f for f in os.listdir(data_dir) if f.endswith('.h5'))[0]
+    with h5py.File(os.path.join(data_dir, exported), 'r') as a, \
+            h5py.File(os.path.join(generated[0], 'urban_s1.h5'), 'r') as b:
+        assert sorted(a.keys()) == sorted(b.keys())
+        for k in a.keys():
+            assert (a[k].dtype, a[k].shape[1:]) == (b[k].dtype, b[k].shape[1:]), k
+        assert sorted(set(b.attrs) - {'generate'}) == sorted(a.attrs)
+        assert b.attrs['format'] == schema.FORMAT and b.attrs['dt'] == 0.25
+        stats = json.loads(b.attrs['stats'])
+        assert stats['steps'] == b['stamp'].shape[0] > 0
+        # the 4 Hz grid: consecutive kept steps are 0.25 s apart within an episode
+        st, ep = b['stamp'][:], b['episode'][:]
+        same = ep[1:] == ep[:-1]
+        np.testing.assert_allclose(np.diff(st)[same], 0.25, atol=1e-9)
+        # every kept step's image is its own step's frame: image_stamp == stamp
+        np.testing.assert_array_equal(b['image_stamp'][:], st)
+
+
+def test_rerun_gives_identical_bytes_and_manifest(generated):
+    a, b = (M.load(d)['files'][0] for d in generated)
+    assert a['sha256'] == b['sha256'] and a['steps'] == b['steps'] > 0
+    with open(os.path.join(generated[0], 'manifest.json')) as f1, \
+            open(os.path.join(generated[1], 'manifest.json')) as f2:
+        assert f1.read() == f2.read()
+
+
+def test_verify_passes_then_fails_on_a_tampered_file(generated, scripted, tmp_path, capsys):
+    d = str(tmp_path / 'ds')
+    shutil.copytree(generated[0], d)
+    plan_file = str(tmp_path / 'plan.yaml')
+    with open(plan_file, 'w') as f:
+        json.dump({'duration_s': DURATION_S, 'worlds': [URBAN]}, f)   # JSON is YAML
+    assert generate_main([plan_file, '--out', d, '--verify']) == 0
+    path = os.path.join(d, 'urban_s1.h5')
+    with open(path, 'r+b') as f:       # flip one byte in the middle of the file
+        f.seek(os.path.getsize(path) // 2)
+        byte = f.read(1)
+        f.seek(-1, 1)
+        f.write(bytes([byte[0] ^ 0xFF]))
+    capsys.readouterr()
+    assert generate_main([plan_file, '--out', d, '--verify']) == 1
+    assert 'MISMATCH: urban_s1.h5: sha256' in capsys.readouterr().err
+
+
+def test_resume_skips_finished_worlds(generated, scripted, tmp_path):
+    d = str(tmp_path / 'ds')
+    shutil.copytree(generated[0], d)
+    before = os.stat(os.path.join(d, 'urban_s1.h5')).st_mtime_ns
+    res = runner.generate(_plan(URBAN, EMPTY), d, jobs=1, progress=False, log=lambda m: None)
+    # urban_s1 is finished (entry + file with its sha256): only empty_s2 runs
+    assert [r.name for r in res['skipped']] == ['urban_s1']
+    assert [g['run'] for g in res['generated']] == ['empty_s2']
+    assert os.stat(os.path.join(d, 'urban_s1.h5')).st_mtime_ns == before
+    assert [e['file'] for e in res['manifest']['files']] == ['empty_s2.h5', 'urban_s1.h5']
+    assert res['manifest']['total_steps'] == sum(e['steps'] for e in res['manifest']['files'])
+    # a changed plan entry (another duration) is not the finished run: regenerated
+    res = runner.generate(_plan(URBAN, duration_s=DURATION_S / 2), d, jobs=1, progress=False,
+                          log=lambda m: None)
+    assert [g['run'] for g in res['generated']] == ['urban_s1']
+
+
+def test_disk_space_is_checked_before_each_world(scripted, tmp_path, monkeypatch):
+    import collections
+    usage = collections.namedtuple('usage', 'total used free')
+    monkeypatch.setattr(runner.shutil, 'disk_usage', lambda p: usage(10 ** 9, 10 ** 9 - 10 ** 6, 10 ** 6))
+    res = runner.generate(_plan(URBAN), str(tmp_path / 'ds'), jobs=1, progress=False, log=lambda m: None)
+    # 12 s at 4 Hz: 49 steps x 96 x 128 x 3 B = 1.8 MB, plus the 64 MiB margin: 68.9 MB > 1 MB free
+    assert len(res['failed']) == 1
+    assert 'not enough disk space for world urban_s1' in res['failed'][0]['error']
+    assert '1 MB free, up to 69 MB needed' in res['failed'][0]['error']
+    assert not os.path.exists(str(tmp_path / 'ds' / 'urban_s1.h5'))
+
+
+def test_bytes_needed_by_hand():
+    from badgr_learning.settings import ExportSettings
+    run = _plan(URBAN, duration_s=100.0).runs[0]
+    # (100 s x 4 Hz + 1) steps x 96 x 128 x 3 B + 64 MiB = 401 x 36864 + 67108864
+    assert runner.bytes_needed(run, ExportSettings()) == 401 * 36864 + 67108864
