@@ -88,7 +88,9 @@ class SimConfig:
     compass_rate_hz: float = 10.0
     compass_noise_rad: float = 0.02
     compass_bias_rad: float = 0.02       # std of the per-run constant bias [rad]
-    # ground truth
+    # ground truth (off: no ground-truth samples and no obstacle-contact bookkeeping, which only they report;
+    # physics and every sensor are unchanged)
+    ground_truth_enabled: bool = True
     ground_truth_rate_hz: float = 50.0
     flip_angle_deg: float = 60.0
 
@@ -332,7 +334,7 @@ class Simulator:
             mujoco.mj_step(m, d)
             self._nstep += 1
             self.time = self._nstep * c.timestep_s
-            if d.ncon:
+            if d.ncon and c.ground_truth_enabled:
                 self._check_contacts()
             self._sensors(out)
         out.time = self.time
@@ -406,7 +408,7 @@ class Simulator:
             out.imu.append(self.imu.read(d, t))
         if s["odom"].due(t):
             out.odom.append(self.wheel_odometry.read(d.qvel[self._wheel_dof], self.imu.last_gyro[2], t))
-        if s["ground_truth"].due(t):
+        if s["ground_truth"].due(t) and self.config.ground_truth_enabled:
             out.ground_truth.append(self.ground_truth(t))
         if s["lidar"].due(t) and self.config.lidar_enabled:
             out.scan.append(ScanSample(t, self.scan()))
