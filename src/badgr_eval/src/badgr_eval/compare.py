@@ -158,7 +158,7 @@ def markdown(c, dir_a, dir_b):
     n = c["episodes"]
     lines = ["# Comparison: %s (A, %s) vs %s (B, %s)" % (c["method_a"], dir_a, c["method_b"], dir_b), "",
              "%d episodes matched by world, pair, run and noise seed; differences are A - B." % n, "",
-             "| measure | A | B | A - B (95 %% interval) | p |", "|---|---|---|---|---|",
+             "| measure | A | B | A - B (95 % interval) | p |", "|---|---|---|---|---|",
              "| reached goal | %d/%d | %d/%d | %s (%s to %s) | %s (McNemar exact; %d only A, %d only B) |" % (
                  s["a"], n, s["b"], n, _fmt(s["difference"], 3), _fmt(s["difference_ci95"][0], 3),
                  _fmt(s["difference_ci95"][1], 3), _fmt(s["mcnemar_exact_p"], 4), s["only_a"], s["only_b"])]
@@ -179,6 +179,9 @@ def write(dir_a, dir_b, out_dir, method_a=None, method_b=None, seed=0):
     from badgr_learning.fileio import write_json_atomic
     recs_a, _ = S.load_records([dir_a])
     recs_b, _ = S.load_records([dir_b])
+    for d, recs in ((dir_a, recs_a), (dir_b, recs_b)):
+        if not recs:
+            raise CompareError("%s holds no episode records (DIR/records/*.json)" % d)
     c = compare(recs_a, recs_b, method_a, method_b, seed)
     c["dir_a"], c["dir_b"] = os.path.abspath(dir_a), os.path.abspath(dir_b)
     c["provenance_a"] = P.merge([r for r in recs_a if r["method"] == c["method_a"]])

@@ -129,7 +129,7 @@ def test_command_writes_compare_json_and_md(tmp_path, capsys):
     assert c["success"]["mcnemar_exact_p"] == 0.0703 and c["dir_b"] == db
     assert c["provenance_a"]["records_without_provenance"] == 12
     md = open(str(tmp_path / "out" / "compare.md")).read()
-    assert "| reached goal | 10/12 | 4/12 | 0.500 (" in md
+    assert "| A - B (95 % interval) |" in md and "| reached goal | 10/12 | 4/12 | 0.500 (" in md
     assert "0.0703 (McNemar exact; 7 only A, 1 only B)" in md
     assert md in capsys.readouterr().out
     # default --out: DIR_A
@@ -142,3 +142,6 @@ def test_command_refuses_with_one_line_and_exit_2(tmp_path, capsys):
     assert cli.compare_main([da, db]) == 2
     assert "badgr_eval compare: error: the episode sets differ: 2 only in A" in capsys.readouterr().err
     assert cli.compare_main([da, str(tmp_path / "none")]) == 2
+    (tmp_path / "empty").mkdir()
+    assert cli.compare_main([da, str(tmp_path / "empty")]) == 2
+    assert "empty holds no episode records" in capsys.readouterr().err
