@@ -22,7 +22,7 @@ def tilt_of_accel(v, mounting=None):
     """tilt_of for a specific force vector v [3] in the IMU frame (an in-process IMU sample)."""
     if mounting is not None:
         v = mounting[0].dot(v) * mounting[1]
-    n = float(np.linalg.norm(v))
+    n = math.sqrt(v.dot(v))         # = np.linalg.norm(v) bit for bit, without its dispatch
     if n < 1.0:
         return None
     return math.acos(max(-1.0, min(1.0, v[2] / n)))

@@ -109,6 +109,14 @@ def quat_mul(a, b):
                      w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
 
 
+def _quat_mul_floats(a, b):
+    """quat_mul on lists of floats: the same operations in the same order."""
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return [w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2]
+
+
 class Imu:
     """MuJoCo's accelerometer, gyro and orientation at the imu site, with white noise and a constant gyro
     bias."""
@@ -130,7 +138,10 @@ class Imu:
         if c.orientation_noise_rad > 0:
             e = self.rng.normal(0.0, c.orientation_noise_rad, 3) * 0.5
             dq = np.array([1.0, e[0], e[1], e[2]])
-            q = quat_mul(q, dq / np.linalg.norm(dq))
+            # = quat_mul(q, dq / np.linalg.norm(dq)) bit for bit (the norm is sqrt(dq . dq) there too), in
+            # Python floats: a fifth of the time of numpy's scalar arithmetic
+            dq = (dq / math.sqrt(dq.dot(dq))).tolist()
+            q = np.array(_quat_mul_floats(q.tolist(), dq))
         self.last_gyro = gyro
         return ImuSample(t, q, gyro, accel)
 
