@@ -210,11 +210,13 @@ def strip_debug_info(path):
 
 def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.25, trace_n=64,
                        check_tol=1e-5):
-    """Write out_dir/model.pt (traced with N = trace_n, frozen) and out_dir/model.json.
+    """Write out_dir/model.pt (planning_module.PlanningModule traced with N = trace_n, frozen) and
+    out_dir/model.json.
 
-    The saved file is loaded back both plain and optimised for inference and checked against eager for
-    N = 1, 7 and trace_n; returns the max abs difference of any output.
+    The saved file is loaded back both plain and optimised for inference and checked against the eager
+    ShippedModel for N = 1, 7 and trace_n; returns the max abs difference of any output.
     """
+    from badgr_learning.planning_module import PlanningModule
     model = model.cpu().eval()
     shipped = ShippedModel(model).eval()
     g = torch.Generator().manual_seed(0)
@@ -230,7 +232,7 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
         # traced module is checked against eager below instead
         warnings.filterwarnings('ignore', category=torch.jit.TracerWarning)
         warnings.filterwarnings('ignore', category=DeprecationWarning, module=r'torch\.jit.*')
-        traced = torch.jit.trace(shipped, (img, acts(trace_n)), check_trace=False)
+        traced = torch.jit.trace(PlanningModule(model).eval(), (img, acts(trace_n)), check_trace=False)
         frozen = torch.jit.freeze(traced.eval())
         torch.jit.save(frozen, tmp_pt)
         strip_debug_info(tmp_pt)
