@@ -9,6 +9,8 @@ gtest:
   debian: [libgtest-dev]
 gmock:
   debian: [libgmock-dev]
+pybind11-dev:
+  debian: [pybind11-dev]
 python3-geographiclib:
   debian: [python3-geographiclib]
 python3-h5py:

@@ -19,6 +19,13 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
 )
 find_package(Eigen3 REQUIRED)
+# pybind11 through CMake's FindPython3, on the interpreter catkin builds for (the venv's, scripts/build).
+set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE})
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG REQUIRED)
+# The Python package badgr_drivers (src/badgr_drivers: cores.py around the binding below); before the
+# dynamic_reconfigure generation, which adds badgr_drivers.cfg to it.
+catkin_python_setup()
 # The project's warning policy (BADGR_WERROR, badgr_strict_warnings); exported below for the other packages.
 include(cmake/badgr_warnings.cmake)
 
@@ -57,6 +64,13 @@ add_library(${PROJECT_NAME}_core
 set_source_files_properties(src/core/lidar_collision.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
+# The cores for Python (badgr_drivers._cores, wrapped by badgr_drivers.cores): one compile unit, no ROS.
+pybind11_add_module(${PROJECT_NAME}_cores_py MODULE src/python/cores.cpp)
+target_include_directories(${PROJECT_NAME}_cores_py SYSTEM PRIVATE ${Python3_INCLUDE_DIRS} ${pybind11_INCLUDE_DIRS})
+set_target_properties(${PROJECT_NAME}_cores_py PROPERTIES OUTPUT_NAME _cores
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+target_link_libraries(${PROJECT_NAME}_cores_py PRIVATE ${PROJECT_NAME}_core)
+
 # Thin ROS shells, shared by the nodelets and the nodes.
 add_library(${PROJECT_NAME}_ros
   src/ros/bumpiness_labeller.cpp
@@ -84,7 +98,7 @@ add_library(${PROJECT_NAME}_bench_nodelets bench/latency_probe.cpp)
 target_link_libraries(${PROJECT_NAME}_bench_nodelets ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_bench_nodelets ${catkin_EXPORTED_TARGETS})
 
-badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets
+badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_cores_py ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets
   lidar_collision_detector imu_collision_detector bumpiness_labeller detectors_bench
   ${PROJECT_NAME}_bench_nodelets)
 
@@ -96,6 +110,7 @@ install(TARGETS ${PROJECT_NAME}_bench_nodelets ${PROJECT_NAME}_core ${PROJECT_NA
 install(TARGETS bumpiness_labeller detectors_bench imu_collision_detector lidar_collision_detector
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+install(TARGETS ${PROJECT_NAME}_cores_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -17,6 +17,8 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
+  <build_depend>pybind11-dev</build_depend>  <!-- the cores for Python (badgr_drivers._cores) -->
+  <exec_depend>python3-numpy</exec_depend>   <!-- badgr_drivers._cores takes scans as numpy arrays -->
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-rospkg-modules</exec_depend>
   <exec_depend>rosgraph</exec_depend>        <!-- relabel_supervisor: the master's system state -->

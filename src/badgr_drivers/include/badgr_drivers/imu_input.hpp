@@ -74,8 +74,8 @@ class ImuInput {
   static double readScale(const ros::NodeHandle& pnh) {
     std::string units = "mps2";
     loadParam(pnh, "imu/accel_units", &units);
-    if (units == "mps2") return 1.0;
-    if (units == "g") return kStandardGravity;
+    double scale = 1.0;
+    if (accelScaleOf(units, &scale)) return scale;
     throw std::invalid_argument(pnh.resolveName("imu/accel_units") + " must be 'mps2' or 'g', got '" + units +
                                 "'");
   }

@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "badgr_drivers/core/publish_grid.hpp"
+
 namespace badgr_drivers {
 
 /** @brief Logs a warning the first time each cause occurs (per instance) and counts the rest silently. */
@@ -83,14 +85,21 @@ Config validated(const ros::NodeHandle& pnh, const Config& config) {
   return config;
 }
 
+/** @brief Config::forEachParam's parameters of pnh read into the defaults, validated (see validated()). */
+template <typename Config>
+Config readParams(const ros::NodeHandle& pnh) {
+  Config c;
+  Config::forEachParam([&](const char* name, auto field) { loadParam(pnh, name, &(c.*field)); });
+  return validated(pnh, c);
+}
+
 /** @brief Reads ~publish_rate_hz (default 20 Hz); throws std::invalid_argument naming the node outside
  *         [0.1, 1000] Hz. */
 inline double readPublishRate(const ros::NodeHandle& pnh) {
   double rate = 20.0;
   loadParam(pnh, "publish_rate_hz", &rate);
-  if (!(std::isfinite(rate) && rate >= 0.1 && rate <= 1000.0))
-    throw std::invalid_argument(pnh.getNamespace() + ": publish_rate_hz must be in [0.1, 1000], got " +
-                                std::to_string(rate));
+  const std::string err = PublishGrid::rateError(rate);
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
   return rate;
 }
 

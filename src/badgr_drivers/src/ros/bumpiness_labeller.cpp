@@ -9,12 +9,7 @@
 namespace badgr_drivers {
 
 BumpinessConfig BumpinessLabeller::readConfig(const ros::NodeHandle& pnh) {
-  BumpinessConfig c;
-  loadParam(pnh, "window_s", &c.window_s);
-  loadParam(pnh, "threshold_radps", &c.threshold_radps);
-  loadParam(pnh, "min_samples", &c.min_samples);
-  loadParam(pnh, "jump_back_s", &c.jump_back_s);
-  return validated(pnh, c);
+  return readParams<BumpinessConfig>(pnh);
 }
 
 BumpinessLabeller::BumpinessLabeller(ros::NodeHandle nh, ros::NodeHandle pnh)

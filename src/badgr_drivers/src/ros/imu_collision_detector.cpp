@@ -11,23 +11,7 @@
 namespace badgr_drivers {
 
 ImuCollisionConfig ImuCollisionDetector::readConfig(const ros::NodeHandle& pnh) {
-  ImuCollisionConfig c;
-  loadParam(pnh, "flip_tilt_rad", &c.flip_tilt_rad);
-  loadParam(pnh, "tilt_window_s", &c.tilt_window_s);
-  loadParam(pnh, "min_cmd_speed_mps", &c.min_cmd_speed_mps);
-  loadParam(pnh, "cmd_timeout_s", &c.cmd_timeout_s);
-  loadParam(pnh, "impact_window_s", &c.impact_window_s);
-  loadParam(pnh, "impact_speed_drop_mps", &c.impact_speed_drop_mps);
-  loadParam(pnh, "impact_hold_s", &c.impact_hold_s);
-  loadParam(pnh, "quiet_window_s", &c.quiet_window_s);
-  loadParam(pnh, "quiet_gyro_radps", &c.quiet_gyro_radps);
-  loadParam(pnh, "quiet_accel_mps2", &c.quiet_accel_mps2);
-  loadParam(pnh, "moving_gyro_radps", &c.moving_gyro_radps);
-  loadParam(pnh, "stall_speed_ratio", &c.stall_speed_ratio);
-  loadParam(pnh, "stall_time_s", &c.stall_time_s);
-  loadParam(pnh, "odom_timeout_s", &c.odom_timeout_s);
-  loadParam(pnh, "jump_back_s", &c.jump_back_s);
-  return validated(pnh, c);
+  return readParams<ImuCollisionConfig>(pnh);
 }
 
 ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)

@@ -8,19 +8,8 @@
 namespace badgr_drivers {
 
 LidarCollisionConfig LidarCollisionDetector::readConfig(const ros::NodeHandle& pnh) {
-  LidarCollisionConfig c;
-  loadParam(pnh, "footprint_length_m", &c.footprint_length_m);
-  loadParam(pnh, "footprint_width_m", &c.footprint_width_m);
-  // The robot profile's names (the planner's too); laser_offset_{x,y}_m are the old names, still read.
-  loadParam(pnh, "laser_offset_x_m", &c.laser_offset_x_m);
-  loadParam(pnh, "laser_offset_y_m", &c.laser_offset_y_m);
-  loadParam(pnh, "laser_x_m", &c.laser_offset_x_m);
-  loadParam(pnh, "laser_y_m", &c.laser_offset_y_m);
-  loadParam(pnh, "laser_yaw_rad", &c.laser_yaw_rad);
-  loadParam(pnh, "trip_distance_m", &c.trip_distance_m);
-  loadParam(pnh, "min_cluster_beams", &c.min_cluster_beams);
-  loadParam(pnh, "max_gap_beams", &c.max_gap_beams);
-  return validated(pnh, c);
+  // laser_x_m, laser_y_m (the robot profile's) win over the old names: LidarCollisionConfig::forEachParam.
+  return readParams<LidarCollisionConfig>(pnh);
 }
 
 LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHandle pnh)

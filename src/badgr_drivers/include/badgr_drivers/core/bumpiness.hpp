@@ -24,6 +24,15 @@ struct BumpinessConfig {
   double jump_back_s = 1.0;      ///< a stamp this much older than the newest resets the window
 
   std::string validate() const;
+
+  /** @brief f(name, &BumpinessConfig::field) for each ROS parameter (the shell's readConfig, the binding). */
+  template <typename F>
+  static void forEachParam(F&& f) {
+    f("window_s", &BumpinessConfig::window_s);
+    f("threshold_radps", &BumpinessConfig::threshold_radps);
+    f("min_samples", &BumpinessConfig::min_samples);
+    f("jump_back_s", &BumpinessConfig::jump_back_s);
+  }
 };
 
 /** @brief One bumpiness figure. */

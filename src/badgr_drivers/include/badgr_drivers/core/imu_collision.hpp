@@ -40,6 +40,27 @@ struct ImuCollisionConfig {
   double jump_back_s = 1.0;        ///< an IMU stamp this much older than the newest resets the state
 
   std::string validate() const;
+
+  /** @brief f(name, &ImuCollisionConfig::field) for each ROS parameter (the shell's readConfig, the binding). */
+  template <typename F>
+  static void forEachParam(F&& f) {
+    using C = ImuCollisionConfig;
+    f("flip_tilt_rad", &C::flip_tilt_rad);
+    f("tilt_window_s", &C::tilt_window_s);
+    f("min_cmd_speed_mps", &C::min_cmd_speed_mps);
+    f("cmd_timeout_s", &C::cmd_timeout_s);
+    f("impact_window_s", &C::impact_window_s);
+    f("impact_speed_drop_mps", &C::impact_speed_drop_mps);
+    f("impact_hold_s", &C::impact_hold_s);
+    f("quiet_window_s", &C::quiet_window_s);
+    f("quiet_gyro_radps", &C::quiet_gyro_radps);
+    f("quiet_accel_mps2", &C::quiet_accel_mps2);
+    f("moving_gyro_radps", &C::moving_gyro_radps);
+    f("stall_speed_ratio", &C::stall_speed_ratio);
+    f("stall_time_s", &C::stall_time_s);
+    f("odom_timeout_s", &C::odom_timeout_s);
+    f("jump_back_s", &C::jump_back_s);
+  }
 };
 
 /** @brief Kind of event (same numbering as badgr_msgs/Collision KIND_*). */

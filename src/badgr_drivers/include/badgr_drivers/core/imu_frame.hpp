@@ -17,6 +17,13 @@ namespace badgr_drivers {
 /** @brief Standard gravity [m/s^2]: the scale of an IMU that reports acceleration in g. */
 constexpr double kStandardGravity = 9.80665;
 
+/** @brief *scale of the robot profile's imu/accel_units: "mps2" 1, "g" kStandardGravity; false otherwise. */
+inline bool accelScaleOf(const std::string& units, double* scale) {
+  if (units != "mps2" && units != "g") return false;
+  *scale = units == "g" ? kStandardGravity : 1.0;
+  return true;
+}
+
 /** @brief How an IMU is mounted on the robot and what units it reports. */
 struct ImuMounting {
   /// Rotation of the IMU frame in base_link: v_base = rotation * v_imu (from roll, pitch, yaw, or tf).

@@ -26,6 +26,26 @@ struct LidarCollisionConfig {
 
   /** @brief Empty string when valid, else a description of the first problem. */
   std::string validate() const;
+
+  /**
+   * @brief f(name, &LidarCollisionConfig::field) for each ROS parameter, in reading order (the shell's
+   *        readConfig, the binding): the robot profile's laser_x_m, laser_y_m come after the old names
+   *        laser_offset_x_m, laser_offset_y_m of the same fields, so the new names win.
+   */
+  template <typename F>
+  static void forEachParam(F&& f) {
+    using C = LidarCollisionConfig;
+    f("footprint_length_m", &C::footprint_length_m);
+    f("footprint_width_m", &C::footprint_width_m);
+    f("laser_offset_x_m", &C::laser_offset_x_m);
+    f("laser_offset_y_m", &C::laser_offset_y_m);
+    f("laser_x_m", &C::laser_offset_x_m);
+    f("laser_y_m", &C::laser_offset_y_m);
+    f("laser_yaw_rad", &C::laser_yaw_rad);
+    f("trip_distance_m", &C::trip_distance_m);
+    f("min_cluster_beams", &C::min_cluster_beams);
+    f("max_gap_beams", &C::max_gap_beams);
+  }
 };
 
 /** @brief A view of one scan (REP 117 semantics for the special values). */

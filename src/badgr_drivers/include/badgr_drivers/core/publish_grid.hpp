@@ -7,6 +7,7 @@
 #define SRC_BADGR_DRIVERS_INCLUDE_BADGR_DRIVERS_CORE_PUBLISH_GRID_HPP_
 
 #include <cmath>
+#include <string>
 
 #include "badgr_drivers/core/imu_collision.hpp"
 
@@ -20,6 +21,12 @@ namespace badgr_drivers {
 class PublishGrid {
  public:
   explicit PublishGrid(double rate_hz = 20.0) { setRate(rate_hz); }
+
+  /** @brief "" if rate_hz (publish_rate_hz) is in [0.1, 1000] Hz, else why not. */
+  static std::string rateError(double rate_hz) {
+    if (std::isfinite(rate_hz) && rate_hz >= 0.1 && rate_hz <= 1000.0) return "";
+    return "publish_rate_hz must be in [0.1, 1000], got " + std::to_string(rate_hz);
+  }
 
   void setRate(double rate_hz) { period_s_ = 1.0 / rate_hz; }
   double period() const { return period_s_; }
