@@ -76,6 +76,6 @@ class RunDetectors:
         scan, kind CLOSE on a collision."""
         if self.lidar is None:
             return
-        r = self.lidar.add_scan(t, *self._scan_geometry, np.asarray(ranges, np.float32))
+        r = self.lidar.add_scan(*self._scan_geometry, np.asarray(ranges, np.float32))
         if r is not None:
             self.on_collision(t, bool(r.collision), KIND_CLOSE if r.collision else KIND_NONE)
