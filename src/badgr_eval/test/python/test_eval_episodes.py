@@ -79,6 +79,12 @@ def test_goal_episode(runs):
     assert os.path.getsize(os.path.join(d, "fig_empty_0.png")) > 1000
     assert os.path.isfile(os.path.join(d, "worlds", "empty_0.yaml"))
     assert not os.path.exists(os.path.join(d, "work", r["episode"]))    # logs of a clean episode removed
+    # what made it: this checkout's commit, the YAML's hash, the date the episode ended; naive has no model
+    p = r["provenance"]
+    assert len(p["git"]["commit"]) == 40 and p["lockstep"] is False and p["cpu"]["cores"] >= 1
+    assert p["method"]["name"] == "naive" and p["method"]["model_sha256"] is None
+    assert p["date_utc"].endswith("Z") and s["provenance"]["episodes_utc"] == [p["date_utc"]] * 2
+    assert "## Provenance" in md
 
 
 def test_goal_episode_bag(runs):
@@ -128,6 +134,9 @@ def test_error_episode(runs):
     assert os.path.isfile(os.path.join(r["logs"], "launch.log"))        # kept for an error
     s = json.load(open(os.path.join(d, "summary.json")))
     assert s["methods"]["broken"]["error"] == 1 and s["errors"][0]["episode"] == r["episode"]
+    m = r["provenance"]["method"]                  # a learned policy's model hashed; this one is missing
+    assert m["policy"] == "badgr" and m["model"].endswith("no_such_dir/model.pt")
+    assert m["model_sha256"] is None
 
 
 def test_rerun_skips_finished_episodes_and_summary_merges_dirs(runs, tmp_path):
