@@ -46,6 +46,16 @@ def dataset_files(data_dir):
     return keep
 
 
+def holdout_patterns(holdout_bags):
+    """The stems (or shell patterns of stems) that `holdout_bags` names: paths and extensions dropped."""
+    return [os.path.splitext(os.path.basename(b))[0] for b in holdout_bags]
+
+
+def is_holdout(stem, patterns):
+    """True if a file or bag stem matches one of `holdout_patterns` (exactly or as a shell pattern)."""
+    return any(fnmatch.fnmatchcase(stem, w) for w in patterns)
+
+
 def split_by_bag(files, holdout_fraction=0.1, holdout_bags=(), seed=0):
     """(train_files, holdout_files). Named holdout bags win over the fraction: file or bag stems, or shell
     patterns of them (`urban_s6_*`: every split of world urban_s6 whatever its date); each must match.
@@ -55,11 +65,11 @@ def split_by_bag(files, holdout_fraction=0.1, holdout_bags=(), seed=0):
     files = sorted(files)
     stems = {f: os.path.splitext(os.path.basename(f))[0] for f in files}
     if holdout_bags:
-        want = [os.path.splitext(os.path.basename(b))[0] for b in holdout_bags]
+        want = holdout_patterns(holdout_bags)
         missing = [w for w in want if not fnmatch.filter(stems.values(), w)]
         if missing:
             raise ValueError('holdout bags not in the dataset: %s' % sorted(missing))
-        hold = [f for f in files if any(fnmatch.fnmatchcase(stems[f], w) for w in want)]
+        hold = [f for f in files if is_holdout(stems[f], want)]
     elif holdout_fraction > 0 and len(files) >= 2:
         k = max(1, int(round(holdout_fraction * len(files))))
         k = min(k, len(files) - 1)

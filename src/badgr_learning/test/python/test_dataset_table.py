@@ -44,3 +44,19 @@ def test_several_plans_are_merged(tmp_path, capsys):
     out = capsys.readouterr()
     assert "| offroad_thick (1) | IMU | 20 | 3 | 4 | train |" in out.out
     assert "| total | | 30 | 4 | 6 | |" in out.out and "match no run" not in out.err
+
+
+def test_holdout_rows_follow_the_trainers_shell_patterns():
+    # default_model.yaml names its holdout worlds as `offroad_s6_*`: every split of that run is holdout, as
+    # split_by_bag holds them out; a bare prefix (no pattern) matches no file there, so it marks none here.
+    plan = {"runs": [{"name": "offroad_s6", "world": "offroad", "seed": 6, "detector": "imu"},
+                     {"name": "offroad_s60", "world": "offroad", "seed": 60, "detector": "imu"},
+                     {"name": "urban_s1", "world": "urban", "seed": 1, "detector": "lidar"}]}
+    files = ["offroad_s6_2026-01-01-00-00-00_1_0.h5", "offroad_s6_2026-01-01-00-00-00_1_1.h5",
+             "offroad_s60_2026-01-01-00-10-00_2_0.h5", "urban_s1_2026-01-01-00-20-00_3_0.h5"]
+    manifest = {"files": [{"file": f, "steps": 10, "stats": {}} for f in files]}
+    text, _ = dt.table(manifest, plan, holdout=["offroad_s6_*", "urban_s1"])
+    lines = text.splitlines()
+    assert lines[2] == "| offroad (6) | IMU | 20 | 0 | 0 | holdout |"
+    assert lines[3] == "| offroad (60) | IMU | 10 | 0 | 0 | train |"   # offroad_s6_* does not match s60_
+    assert lines[4] == "| urban (1) | LIDAR | 10 | 0 | 0 | train |"    # `urban_s1` is no stem of its files
