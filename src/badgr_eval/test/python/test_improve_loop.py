@@ -350,7 +350,8 @@ def test_shipped_example_loop_is_valid_with_a_dataset(setup):
 
 
 def test_shipped_one_round_loop_is_the_one_that_ran(setup):
-    # results/archive/improve_offroad_round1: 2 x 10 min in 5-min chunks, 2000 steps, 2 runs and 2 episodes at a time
+    # results/archive/improve_offroad_round1: 2 x 10 min in 5-min chunks, 2000 steps, 2 runs and 2 episodes
+    # at a time
     tmp, _ = setup
     here = os.path.join(HERE, "..", "..", "loops", "offroad_1round.yaml")
     cfg = config.load(here, overrides={"data": str(tmp / "data")})
