@@ -2,9 +2,9 @@
 # world seeds no collection used (urban 102, offroad_dense 102) and on a world type no collection used
 # (offroad_forest, a forest of 130-179 trees; badgr_sim README), against the LIDAR and naive policies.
 # The training worlds and seeds are listed in badgr_planner/models/default/README.md.
-# `badgr` runs models/default, the 84-world model since commit 54282f7; results/archive/generalisation was measured
-# before it (its badgr row: the model of commit 50963aa; badgr_mirror: the 64-world model);
-# results/generalisation with it (`--methods badgr`).
+# `badgr` runs models/default, the 84-world model since commit 54282f7; results/archive/generalisation was
+# measured before it (its badgr row: the model of commit 50963aa; badgr_mirror: the 64-world model);
+# results/generalisation with it (`--methods badgr`; its LIDAR and naive rows are the archive's).
 # Pairs from `rosrun badgr_eval pairs --world W --seed S -n 3` (obstacles or tall/thick grass across each
 # straight line, the first 4 m ahead of each start clear). 3 pairs x 2 runs per world and method.
 #   rosrun badgr_eval run $(rospack find badgr_eval)/experiments/generalisation.yaml --out DIR --bags
