@@ -9,7 +9,7 @@ is generated into a scratch folder with `--jobs` processes, as `rosrun badgr_lea
 sim_s_per_wall_s (sim seconds of all worlds per wall second: the aggregate real-time factor),
 labelled_steps_per_s (kept 4 Hz dataset steps per wall second), jobs, camera, and the machine's load.
 
-    python bench/generate.py [--jobs 2] [--worlds 4] [--seconds 120] [--camera pinhole|fisheye]
+    python bench/generate.py [--jobs 2] [--worlds 2] [--seconds 300] [--camera pinhole|fisheye]
 """
 import argparse
 import json
@@ -30,8 +30,9 @@ from badgr_learning.generate.plan import parse_plan  # noqa: E402
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--worlds", type=int, default=4, help="world runs (urban, offroad alternating)")
-    ap.add_argument("--seconds", type=float, default=120.0, help="sim seconds per world run")
+    ap.add_argument("--worlds", type=int, default=2, help="world runs (urban, offroad alternating)")
+    ap.add_argument("--seconds", type=float, default=300.0,
+                    help="sim seconds per world run (300: a collection plan's world)")
     ap.add_argument("--camera", default="pinhole", choices=("pinhole", "fisheye"))
     args = ap.parse_args()
     try:

@@ -83,11 +83,15 @@ def _job(args):
 
 
 def _pool(jobs):
-    """A pool of `jobs` fresh processes (spawn: no GL or thread state inherited), one thread each."""
+    """A pool of `jobs` processes, one thread each, one world each (a fresh renderer per world). Forked
+    after the detectors' binding is imported here: a spawned child would take the sys.path that catkin's
+    devel-space packages rewrite and find badgr_drivers' source package, without the built binding; no GL
+    context exists in this process (worlds render only in the children)."""
     import multiprocessing
+    import badgr_drivers.cores  # noqa: F401  (inherited by the children)
     for k, v in ONE_THREAD_ENV.items():
         os.environ.setdefault(k, v)
-    return multiprocessing.get_context('spawn').Pool(jobs, maxtasksperchild=1)
+    return multiprocessing.get_context('fork').Pool(jobs, maxtasksperchild=1)
 
 
 def generate(plan, out_dir, jobs=1, shard=None, progress=True, log=print):
