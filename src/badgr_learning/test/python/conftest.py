@@ -11,6 +11,10 @@ if SRC not in sys.path:  # tests also run from a plain checkout with only badgr_
     sys.path.insert(0, SRC)
 
 
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: runs several trainings (left out by scripts/test --fast)")
+
+
 @pytest.fixture
 def msgs():
     """badgr_msgs (needs the workspace built and sourced)."""

@@ -39,6 +39,7 @@ def test_seed_config_is_one_thread_and_the_seed():
     assert cfg['seed'] == 0 and cfg['threads'] == 0  # the caller's config is not changed
 
 
+@pytest.mark.slow  # seven training processes (about a minute)
 def test_seeds_side_by_side_summary_skip_and_extend(tmp_path, data_dir):
     out = str(tmp_path / 'runs')
     # 2 steps of seeds 0 and 1, two processes at once
@@ -94,6 +95,7 @@ def test_seeds_side_by_side_summary_skip_and_extend(tmp_path, data_dir):
     assert S.seed_state(str(tmp_path / 'empty'), S.seed_config(T.load_config(), 0)) == 'new'
 
 
+@pytest.mark.slow  # a training process
 def test_a_failed_seed_is_named_and_the_others_finish(tmp_path, data_dir):
     out = str(tmp_path / 'runs')
     # seed 1's folder holds a checkpoint that is not one: its process fails, seed 0 trains

@@ -1,0 +1,136 @@
+"""recipe: the schema's refusals, and a recipe from bags to the TorchScript model, resumed stage by stage."""
+
+import json
+import os
+
+import pytest
+import torch
+import yaml
+from learning_fixtures import tiny_train_config
+
+from badgr_learning import recipe as R
+from badgr_learning import recipe_config as RC
+
+
+def _write(tmp_path, doc, name='recipe.yaml'):
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return str(p)
+
+
+@pytest.mark.parametrize('stages, needle', [
+    ([{'name': 'd', 'kind': 'collect', 'path': 'x'}], "kind 'collect': one of generate"),
+    ([{'name': 'd', 'kind': 'dataset'}], 'stage d: missing key path'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x', 'plan': 'p'}], 'stage d: unknown key plan'),
+    ([{'name': 'D', 'kind': 'dataset', 'path': 'x'}], 'stage D: name: letters a-z'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x'}, {'name': 'd', 'kind': 'dataset', 'path': 'y'}],
+     'stage d: name: a second stage'),
+    ([{'name': 't', 'kind': 'train', 'data': 'd'}, {'name': 'd', 'kind': 'dataset', 'path': 'x'}],
+     'stage t: data d: not an earlier stage of kind generate or dataset or export'),
+    ([{'name': 'b', 'kind': 'bags', 'path': 'x'}, {'name': 't', 'kind': 'train', 'data': 'b'}],
+     'stage t: data b: not an earlier stage'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x'}, {'name': 't', 'kind': 'train', 'data': 'd',
+                                                      'seeds': [0, 0]}], 'stage t: seeds: distinct'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x'}, {'name': 't', 'kind': 'train', 'data': 'd'},
+      {'name': 'm', 'kind': 'model', 'train': 't', 'seed': 3}], "seed 3: not one of stage t's seeds"),
+    ([{'name': 'g', 'kind': 'generate', 'plan': 'p', 'jobs': 0}], 'stage g: jobs: an integer >= 1'),
+])
+def test_bad_recipes_are_refused_naming_the_stage_and_key(tmp_path, stages, needle):
+    with pytest.raises(RC.RecipeError, match=needle.replace('(', r'\(')):
+        RC.load(_write(tmp_path, {'name': 'x', 'stages': stages}))
+    assert R.main([_write(tmp_path, {'name': 'x', 'stages': stages}), '--out', str(tmp_path / 'o')]) == 2
+
+
+def test_paths_are_relative_to_the_recipe_or_found_by_package(tmp_path):
+    base = str(tmp_path / 'recipes')
+    assert RC.resolve('plans/p.yaml', base) == os.path.join(base, 'plans', 'p.yaml')
+    assert RC.resolve('/abs/p.yaml', base) == '/abs/p.yaml'
+    pytest.importorskip('rospkg')
+    try:
+        here = RC.resolve('$(find badgr_learning)/config/train.yaml', base)
+    except RC.RecipeError:
+        pytest.skip('badgr_learning is not on ROS_PACKAGE_PATH (workspace not sourced)')
+    assert os.path.isfile(here)
+    with pytest.raises(RC.RecipeError, match='no_such_pkg'):
+        RC.resolve('$(find no_such_pkg)/x.yaml', base)
+
+
+def _recipe(tmp_path, bags, finetune_steps=2):
+    train_cfg = tmp_path / 'tiny.yaml'
+    train_cfg.write_text(yaml.safe_dump(tiny_train_config()))
+    return _write(tmp_path, {'name': 'tiny', 'stages': [
+        {'name': 'bags', 'kind': 'bags', 'path': bags},
+        {'name': 'data', 'kind': 'export', 'bags': 'bags', 'settings': {'bumpy_threshold_radps': 0.12}},
+        {'name': 'base', 'kind': 'train', 'data': 'data', 'config': ['tiny.yaml'], 'seeds': [0, 1]},
+        {'name': 'tuned', 'kind': 'train', 'data': 'data', 'config': ['tiny.yaml'], 'init': 'base',
+         'overrides': {'steps': finetune_steps, 'horizon': 6}},
+        {'name': 'model', 'kind': 'model', 'train': 'tuned'}]})
+
+
+@pytest.mark.slow  # trains four times (about a minute)
+def test_a_recipe_from_bags_to_the_model_resumes_stage_by_stage(tmp_path, synthetic_bags):
+    out = str(tmp_path / 'out')
+    logs = []
+    recipe = RC.load(_recipe(tmp_path, synthetic_bags))
+    summary = R.Recipe(recipe, out, jobs=2, log=logs.append).run()
+    assert [s['this_run'] for s in summary['stages']] == ['ran'] * 5
+    # every stage's manifest: its inputs (with their sha256) and its outputs' sha256
+    data = json.load(open(os.path.join(out, 'data.stage.json')))
+    assert data['status'] == 'done' and data['inputs']['settings']['bumpy_threshold_radps'] == 0.12
+    assert [os.path.basename(b['path']) for b in data['inputs']['bags']] == ['bag0.bag', 'bag1.bag']
+    assert len(data['outputs']['files']) == 2
+    assert all(len(f['sha256']) == 64 for f in data['outputs']['files'])
+    base = json.load(open(os.path.join(out, 'base.stage.json')))
+    assert sorted(base['outputs']['seeds']) == ['0', '1']
+    tuned = json.load(open(os.path.join(out, 'tuned.stage.json')))
+    # the fine-tune starts from base's first seed's weights, at its own H 6
+    assert tuned['inputs']['init'] == base['outputs']['seeds']['0']['model_state']
+    assert tuned['inputs']['config']['horizon'] == 6 and tuned['inputs']['config']['steps'] == 2
+    # the model stage's TorchScript file runs on the contract's shapes: 1 image, 5 sequences of H 6
+    model = summary['model']
+    meta = json.load(open(model['model_json']['path']))
+    assert meta['horizon'] == 6 and model['traced_vs_eager_max_abs'] <= 1e-5
+    net = torch.jit.load(model['model_pt']['path'])
+    img = torch.zeros(1, meta['image_height'], meta['image_width'], 3, dtype=torch.uint8)
+    coll, bumpy, pos = net(img, torch.full((5, 6, 2), 1.0))
+    assert tuple(coll.shape) == (5, 6) and tuple(pos.shape) == (5, 6, 2)
+    assert json.load(open(os.path.join(out, 'recipe.json')))['model'] == model
+
+    # a rerun does nothing: every stage done with the same inputs and intact outputs
+    logs.clear()
+    summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags)), out, log=logs.append).run()
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 5
+    assert sum('skipped' in m for m in logs) == 5
+
+    # a changed fine-tune: bags, export and base are kept, tuned and model run again
+    summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags, finetune_steps=3)), out,
+                       log=logs.append).run()
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 3 + ['ran'] * 2
+    assert json.load(open(os.path.join(out, 'tuned', 'seed_0', 'metrics.json')))['step'] == 3
+
+    # a damaged output is noticed: the model stage runs again
+    with open(summary['model']['model_pt']['path'], 'ab') as f:
+        f.write(b'x')
+    logs.clear()
+    summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags, finetune_steps=3)), out,
+                       log=logs.append).run()
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran']
+    assert any('changed (sha256)' in m for m in logs)
+    assert R.main([_recipe(tmp_path, synthetic_bags, finetune_steps=3), '--out', out, '--check']) == 0
+
+
+@pytest.mark.slow  # trains three times
+def test_an_interrupted_stage_resumes(tmp_path, synthetic_bags, monkeypatch):
+    out = str(tmp_path / 'out')
+
+    def interrupted(run, out_dir):
+        raise KeyboardInterrupt
+    monkeypatch.setattr(R, 'export_model', interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags)), out, log=lambda m: None).run()
+    assert json.load(open(os.path.join(out, 'model.stage.json')))['status'] == 'running'
+    monkeypatch.undo()
+    logs = []
+    summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags)), out, log=logs.append).run()
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran']
+    assert any('model (model): was interrupted' in m for m in logs)
