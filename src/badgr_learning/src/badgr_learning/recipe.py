@@ -4,9 +4,10 @@ and outputs' sha256; a rerun skips a finished stage whose inputs are unchanged a
 intact, resumes an interrupted one, and starts one over whose inputs changed), then DIR/recipe.json.
 
 Stage kinds (the schema: badgr_learning.recipe_config): generate (`generate PLAN`, world by world),
-dataset (an existing dataset), bags + export, train (one or several seeds, from scratch or fine-tuning
-with init; resumed from each seed's checkpoint), model (the chosen seed's weights exported again as the
-TorchScript model.pt + model.json, checked against eager, with its metrics, in DIR/<stage>/)."""
+dataset (an existing dataset), bags + export, merge (data stages joined into one dataset), train (one or
+several seeds, from scratch or fine-tuning with init; resumed from each seed's checkpoint), model (the
+chosen seed's weights exported again as the TorchScript model.pt + model.json, checked against eager, with
+its metrics, in DIR/<stage>/)."""
 import argparse
 import glob
 import os
@@ -62,7 +63,8 @@ class Recipe:
 
     def _run_generate(self, st, ctx):
         from badgr_learning.generate.cli import main as generate_main
-        args = [st['plan'], '--out', ctx.work_dir, '--jobs', str(st.get('jobs') or self.jobs or 1)]
+        jobs = st.get('jobs') or self.jobs or os.cpu_count() or 1
+        args = [st['plan'], '--out', ctx.work_dir, '--jobs', str(jobs)]
         rc = generate_main(args + ['--no-progress'])
         if rc != 0:
             raise StageFailed('stage %s: generate %s exited %d' % (st['name'], ' '.join(args), rc))
@@ -96,6 +98,14 @@ class Recipe:
         if res['failed']:
             raise StageFailed('stage %s: export failed: %s' % (st['name'], '; '.join(
                 r['error'] for r in res['failed'])))
+        return dataset_refs(ctx.work_dir)
+
+    def _inputs_merge(self, st):
+        return {'data': [self.outputs[d] for d in st['data']]}
+
+    def _run_merge(self, st, ctx):
+        from badgr_learning.dataset_merge import merge_datasets
+        merge_datasets([d['dir'] for d in ctx.inputs['data']], ctx.work_dir)
         return dataset_refs(ctx.work_dir)
 
     # ---- training

@@ -7,6 +7,7 @@ it resolved (relative to the recipe file, or `$(find PKG)/...` as in roslaunch).
       - {name: data, kind: dataset, path: DATASET_DIR}           # or an existing dataset
       - {name: bags, kind: bags, path: BAG_DIR}                  # or recorded bags ...
       - {name: data, kind: export, bags: bags, settings: {bumpy_threshold_radps: 0.12}}  # ... exported
+      - {name: all, kind: merge, data: [urban, offroad]}         # data stages joined into one dataset
       - name: base                      # train: from scratch, or fine-tune with `init`
         kind: train
         data: data                      # a generate / dataset / export stage
@@ -26,10 +27,11 @@ KINDS = {
     'dataset': {'required': ('path',), 'optional': ()},
     'bags': {'required': ('path',), 'optional': ()},
     'export': {'required': ('bags',), 'optional': ('settings', 'jobs')},
+    'merge': {'required': ('data',), 'optional': ()},
     'train': {'required': ('data',), 'optional': ('config', 'overrides', 'seeds', 'init')},
     'model': {'required': ('train',), 'optional': ('seed',)},
 }
-DATA_KINDS = ('generate', 'dataset', 'export')
+DATA_KINDS = ('generate', 'dataset', 'export', 'merge')
 NAME = re.compile(r'^[a-z0-9_]+$')
 FIND = re.compile(r'\$\(find ([A-Za-z0-9_]+)\)')
 
@@ -93,6 +95,12 @@ def _stage(st, i, seen, base, where):
             out[k] = resolve(out[k], base)
     if kind == 'export':
         _ref(out, 'bags', ('bags',), seen, at)
+    if kind == 'merge':
+        out['data'] = [str(d) for d in _list(out['data'], 'data', at)]
+        if len(out['data']) < 2 or len(set(out['data'])) != len(out['data']):
+            raise RecipeError('%s: data: two or more distinct data stages' % at)
+        for d in out['data']:
+            _ref(dict(data=d), 'data', DATA_KINDS, seen, at)
     if kind == 'train':
         _ref(out, 'data', DATA_KINDS, seen, at)
         out['config'] = [resolve(c, base) for c in _list(out.get('config', []), 'config', at)]

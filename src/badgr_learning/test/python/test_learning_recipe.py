@@ -134,3 +134,29 @@ def test_an_interrupted_stage_resumes(tmp_path, synthetic_bags, monkeypatch):
     summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags)), out, log=logs.append).run()
     assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran']
     assert any('model (model): was interrupted' in m for m in logs)
+
+
+def test_merge_joins_datasets_and_refuses_a_name_twice(tmp_path, synthetic_bags):
+    from badgr_learning.dataset import dataset_files
+    from badgr_learning.dataset_merge import merge_datasets
+    from badgr_learning.export import export
+    a, b = str(tmp_path / 'a'), str(tmp_path / 'b')
+    ma = export([os.path.join(synthetic_bags, 'bag0.bag')], a, jobs=1, progress=False)['manifest']
+    mb = export([os.path.join(synthetic_bags, 'bag1.bag')], b, jobs=1, progress=False)['manifest']
+    # as a recipe: two dataset stages and their merge (no training)
+    out = str(tmp_path / 'out')
+    recipe = RC.load(_write(tmp_path, {'name': 'm', 'stages': [
+        {'name': 'a', 'kind': 'dataset', 'path': a}, {'name': 'b', 'kind': 'dataset', 'path': b},
+        {'name': 'ab', 'kind': 'merge', 'data': ['a', 'b']}]}))
+    R.Recipe(recipe, out, log=lambda m: None).run()
+    merged = os.path.join(out, 'ab')
+    assert [os.path.basename(f) for f in dataset_files(merged)] == ['bag0.h5', 'bag1.h5']
+    assert os.path.samefile(os.path.join(merged, 'bag0.h5'), os.path.join(a, 'bag0.h5'))  # linked
+    m = json.load(open(os.path.join(merged, 'manifest.json')))
+    assert m['total_steps'] == ma['total_steps'] + mb['total_steps']
+    assert [f['file'] for f in m['files']] == ['bag0.h5', 'bag1.h5'] and len(m['merged_from']) == 2
+    with pytest.raises(ValueError, match='bag0.h5 is in both'):
+        merge_datasets([a, a], str(tmp_path / 'twice'))
+    with pytest.raises(RC.RecipeError, match='data: two or more distinct'):
+        RC.load(_write(tmp_path, {'name': 'm', 'stages': [
+            {'name': 'a', 'kind': 'dataset', 'path': a}, {'name': 'ab', 'kind': 'merge', 'data': ['a']}]}))
