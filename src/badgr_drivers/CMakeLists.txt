@@ -65,11 +65,14 @@ set_source_files_properties(src/core/lidar_collision.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # The cores for Python (badgr_drivers._cores, wrapped by badgr_drivers.cores): one compile unit, no ROS.
-pybind11_add_module(${PROJECT_NAME}_cores_py MODULE src/python/cores.cpp)
+# (add_library and pybind11_extension rather than pybind11_add_module: catkin_lint knows the target; no LTO.)
+add_library(${PROJECT_NAME}_cores_py MODULE src/python/cores.cpp)
 target_include_directories(${PROJECT_NAME}_cores_py SYSTEM PRIVATE ${Python3_INCLUDE_DIRS} ${pybind11_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_cores_py PRIVATE ${PROJECT_NAME}_core pybind11::module)
+pybind11_extension(${PROJECT_NAME}_cores_py)  # no lib prefix, the interpreter's suffix (.cpython-311-...so)
 set_target_properties(${PROJECT_NAME}_cores_py PROPERTIES OUTPUT_NAME _cores
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
-target_link_libraries(${PROJECT_NAME}_cores_py PRIVATE ${PROJECT_NAME}_core)
 
 # Thin ROS shells, shared by the nodelets and the nodes.
 add_library(${PROJECT_NAME}_ros

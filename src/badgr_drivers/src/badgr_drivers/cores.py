@@ -61,7 +61,7 @@ class LidarCollisionEvents:
         self.core = LidarCollision(LidarCollisionConfig.from_dict(params))
 
     def add_scan(self, angle_min_rad, angle_increment_rad, range_min_m, range_max_m, ranges):
-        """The LidarCollisionResult of one scan, or None for an unusable one (the nodelet publishes nothing)."""
+        """The LidarCollisionResult of one scan; None for an unusable one (the nodelet publishes nothing)."""
         r = self.core.process(angle_min_rad, angle_increment_rad, range_min_m, range_max_m, ranges)
         return r if r.usable else None
 

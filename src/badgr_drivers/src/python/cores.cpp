@@ -23,6 +23,8 @@
 
 namespace py = pybind11;
 namespace bd = badgr_drivers;
+/** @brief A scan's ranges as C-contiguous float32 (other dtypes and sequences converted). */
+using Float32Array = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
 namespace {
 
@@ -72,7 +74,8 @@ void bindConfig(py::module_& m, const char* type, const char* doc) {
          "type raises TypeError, an invalid config ValueError with validate()'s message.")
       .def("to_dict", &toDict<Config>, "The parameters as a dict (keys as from_dict reads them).")
       .def("validate", &Config::validate, "'' when valid, else the first failed check.")
-      .def("__repr__", [type](const Config& c) { return std::string(type) + std::string(py::repr(toDict(c))); });
+      .def("__repr__",
+           [type](const Config& c) { return std::string(type) + std::string(py::repr(toDict(c))); });
 }
 
 }  // namespace
@@ -125,7 +128,7 @@ PYBIND11_MODULE(_cores, m) {
       .def(
           "process",
           [](bd::LidarCollision& core, double angle_min_rad, double angle_increment_rad, double range_min_m,
-             double range_max_m, const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges) {
+             double range_max_m, const Float32Array& ranges) {
             if (ranges.ndim() != 1) throw std::invalid_argument("ranges must be one-dimensional");
             bd::LidarScanView view;
             view.angle_min_rad = angle_min_rad;
@@ -203,7 +206,7 @@ PYBIND11_MODULE(_cores, m) {
         return scale;
       },
       py::arg("units"), "The scale of the profile's imu/accel_units ('mps2' 1, 'g' 9.80665).");
-  py::class_<bd::ImuMounting>(m, "ImuMounting", "How the IMU is mounted (v_base = rotation * v_imu) and its units.")
+  py::class_<bd::ImuMounting>(m, "ImuMounting", "The IMU's mounting (v_base = rotation * v_imu), units.")
       .def(py::init<>())
       .def_static("from_rpy", &bd::ImuMounting::fromRpy, py::arg("roll_rad"), py::arg("pitch_rad"),
                   py::arg("yaw_rad"), py::arg("accel_scale") = 1.0)
@@ -224,12 +227,13 @@ PYBIND11_MODULE(_cores, m) {
       .def_readonly("t_s", &bd::ImuSample::t_s)
       .def_readonly("accel_mps2", &bd::ImuSample::accel_mps2)
       .def_readonly("gyro_radps", &bd::ImuSample::gyro_radps);
-  py::class_<bd::ImuConditioner>(m, "ImuConditioner", "Mounting, units and the gravity check of the IMU shells.")
+  py::class_<bd::ImuConditioner>(m, "ImuConditioner", "Mounting, units, gravity check (IMU shells).")
       .def(py::init<const bd::ImuMounting&, const bd::GravityCheckConfig&>(), py::arg("mounting"),
            py::arg("check"))
       .def(
           "add",
-          [](bd::ImuConditioner& c, double t_s, const Eigen::Vector3d& raw_accel, const Eigen::Vector3d& raw_gyro) {
+          [](bd::ImuConditioner& c, double t_s, const Eigen::Vector3d& raw_accel,
+             const Eigen::Vector3d& raw_gyro) {
             return std::vector<bd::ImuSample>(c.add(t_s, raw_accel, raw_gyro));
           },
           py::arg("t_s"), py::arg("raw_accel"), py::arg("raw_gyro"))
@@ -238,7 +242,7 @@ PYBIND11_MODULE(_cores, m) {
       .def("reset", &bd::ImuConditioner::reset);
 
   // ---- decimation ----
-  py::class_<bd::PublishGrid>(m, "PublishGrid", "When a stream of samples publishes, at rate_hz of sample time.")
+  py::class_<bd::PublishGrid>(m, "PublishGrid", "When a stream publishes, at rate_hz of sample time.")
       .def(py::init([](double rate_hz) {
              const std::string err = bd::PublishGrid::rateError(rate_hz);
              if (!err.empty()) throw std::invalid_argument(err);
@@ -248,7 +252,7 @@ PYBIND11_MODULE(_cores, m) {
       .def("due", &bd::PublishGrid::due, py::arg("t_s"))
       .def("reset", &bd::PublishGrid::reset)
       .def_property_readonly("period", &bd::PublishGrid::period);
-  py::class_<bd::SeverestSince>(m, "SeverestSince", "The most severe IMU collision state since the last message.")
+  py::class_<bd::SeverestSince>(m, "SeverestSince", "The most severe IMU state since the last message.")
       .def(py::init<>())
       .def("offer", &bd::SeverestSince::offer, py::arg("result"))
       .def("take", &bd::SeverestSince::take, py::arg("latest"))

@@ -41,7 +41,7 @@ struct ImuCollisionConfig {
 
   std::string validate() const;
 
-  /** @brief f(name, &ImuCollisionConfig::field) for each ROS parameter (the shell's readConfig, the binding). */
+  /** @brief f(name, &ImuCollisionConfig::field) for each ROS parameter (the shell's readConfig, binding). */
   template <typename F>
   static void forEachParam(F&& f) {
     using C = ImuCollisionConfig;
