@@ -7,7 +7,8 @@ A plan of `--worlds` runs (urban and offroad alternating, seeds 1, 2, ...) of `-
 is generated into a scratch folder with `--jobs` processes, as `rosrun badgr_learning generate` does it
 (process start, world build, renderer, labelling and the HDF5 files included). Keys:
 sim_s_per_wall_s (sim seconds of all worlds per wall second: the aggregate real-time factor),
-labelled_steps_per_s (kept 4 Hz dataset steps per wall second), jobs, camera, and the machine's load.
+labelled_steps_per_s (kept 4 Hz dataset steps per wall second), jobs, camera, sim_s_per_cpu_s (per CPU
+second of the workers: an idle core's figure) and the machine's load.
 
     python bench/generate.py [--jobs 2] [--worlds 2] [--seconds 300] [--camera pinhole|fisheye]
 """
@@ -25,6 +26,13 @@ sys.path.insert(0, os.path.join(ROOT, "src", "badgr_learning", "src"))
 
 from badgr_learning.generate import runner  # noqa: E402
 from badgr_learning.generate.plan import parse_plan  # noqa: E402
+
+
+def _cpu_s():
+    """User + system CPU seconds of this process and its finished children (the worker processes)."""
+    import resource
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 def main():
@@ -48,8 +56,10 @@ def main():
     try:
         load0 = os.getloadavg()[0]
         t0 = time.perf_counter()
+        cpu0 = _cpu_s()
         res = runner.generate(plan, out, jobs=args.jobs, progress=False, log=lambda m: None)
         wall = time.perf_counter() - t0
+        cpu = _cpu_s() - cpu0
         if res["failed"]:
             sys.exit("bench/generate: %s" % "; ".join(f["error"] for f in res["failed"]))
         gen = res["generated"]
@@ -61,6 +71,10 @@ def main():
             "labelled_steps_per_s": round(steps / wall, 1),
             "jobs": args.jobs, "camera": args.camera, "worlds": len(gen), "sim_seconds": round(sim_s, 1),
             "wall_s": round(wall, 2), "labelled_steps": steps,
+            # sim seconds per CPU second of this process and its workers: what one idle core gives (on a
+            # shared machine the wall figures drop with the load average; jobs x this is an idle machine's
+            # aggregate if the jobs scale)
+            "sim_s_per_cpu_s": round(sim_s / cpu, 2), "cpu_s": round(cpu, 1),
             # one world's loop alone (its own process; start-up and file writing excluded)
             "world_sim_s_per_wall_s": [round(x, 2) for x in sorted(per_world)],
             "frames_rendered": sum(g["summary"]["frames_rendered"] for g in gen),

@@ -225,3 +225,19 @@ def test_bytes_needed_by_hand():
     run = _plan(URBAN, duration_s=100.0).runs[0]
     # (100 s x 4 Hz + 1) steps x 96 x 128 x 3 B + 64 MiB = 401 x 36864 + 67108864
     assert runner.bytes_needed(run, ExportSettings()) == 401 * 36864 + 67108864
+
+
+def test_verify_against_a_kept_manifest_needs_no_files(generated, scripted, tmp_path, capsys):
+    kept = str(tmp_path / 'plan.manifest.json')
+    shutil.copy(os.path.join(generated[0], 'manifest.json'), kept)
+    plan_file = str(tmp_path / 'plan.yaml')
+    with open(plan_file, 'w') as f:
+        json.dump({'duration_s': DURATION_S, 'worlds': [URBAN]}, f)
+    scratch = str(tmp_path / 'scratch')
+    assert generate_main([plan_file, '--out', scratch, '--verify', '--manifest', kept]) == 0
+    m = json.load(open(kept))
+    m['files'][0]['sha256'] = '0' * 64     # a manifest another machine kind (or code) made
+    json.dump(m, open(kept, 'w'))
+    capsys.readouterr()
+    assert generate_main([plan_file, '--out', scratch, '--verify', '--manifest', kept]) == 1
+    assert 'urban_s1.h5: regenerated sha256' in capsys.readouterr().err

@@ -1,4 +1,5 @@
-"""`rosrun badgr_learning generate PLAN.yaml --out DATASET_DIR [--jobs J] [--shard K/N] [--verify]`: the
+"""`rosrun badgr_learning generate PLAN.yaml --out DATASET_DIR [--jobs J] [--shard K/N] [--verify [--manifest
+FILE]]`: the
 command line of the generator (badgr_learning.generate.runner does the work). Exit status 0 when every
 world is generated (or skipped, finished before) or verified; 1 when a world failed or verification found
 a difference; 2 on a bad plan or argument."""
@@ -21,6 +22,9 @@ def main(argv=None):
                     'machines')
     ap.add_argument('--verify', action='store_true', help='regenerate every world of the plan (shard) and '
                     'compare with the manifest and the files; writes nothing into DATASET_DIR')
+    ap.add_argument('--manifest', metavar='FILE',
+                    help='with --verify: compare the regenerated files with this manifest (e.g. one '
+                    'committed beside the plan) instead of DATASET_DIR\'s files')
     ap.add_argument('--no-progress', action='store_true', help='no progress bar')
     args = ap.parse_args(argv)
     try:
@@ -34,10 +38,12 @@ def main(argv=None):
         return 2
     from badgr_learning.generate import runner
     if args.verify:
-        if not os.path.isdir(args.out):
+        if args.manifest:
+            os.makedirs(args.out, exist_ok=True)
+        elif not os.path.isdir(args.out):
             print('generate: error: --verify: no dataset folder %s' % args.out, file=sys.stderr)
             return 2
-        problems = runner.verify(plan, args.out, jobs=args.jobs, shard=shard)
+        problems = runner.verify(plan, args.out, jobs=args.jobs, shard=shard, manifest_path=args.manifest)
         for p in problems:
             print('MISMATCH: %s' % p, file=sys.stderr)
         print('generate --verify: %s' % ('%d problem(s)' % len(problems) if problems else

@@ -149,11 +149,20 @@ def generate(plan, out_dir, jobs=1, shard=None, progress=True, log=print):
             'failed': [r for r in results if r['status'] == 'failed'], 'manifest': man}
 
 
-def verify(plan, out_dir, jobs=1, shard=None, log=print):
+def verify(plan, out_dir, jobs=1, shard=None, log=print, manifest_path=None):
     """Check every run of the plan (shard) against the manifest: its file's sha256 as stored, and the file
-    regenerated from the plan into a scratch folder byte-identical. Returns the list of problems."""
+    regenerated from the plan into a scratch folder byte-identical. With manifest_path (a manifest kept
+    elsewhere, e.g. committed beside its plan) only the regenerated files are compared with it, and
+    out_dir is just the scratch space. Returns the list of problems."""
     runs = shard_runs(plan.runs, shard) if shard else list(plan.runs)
-    files = M.entries(M.load(out_dir, shard))
+    if manifest_path:
+        from badgr_learning.fileio import read_json
+        m = read_json(manifest_path)
+        if not isinstance(m, dict) or 'files' not in m:
+            return ['%s: not a dataset manifest' % manifest_path]
+        files = M.entries(m)
+    else:
+        files = M.entries(M.load(out_dir, shard))
     problems = []
     todo = []
     for r in runs:
@@ -164,7 +173,7 @@ def verify(plan, out_dir, jobs=1, shard=None, log=print):
         if e.get('source_sha256') != r.digest(plan):
             problems.append('%s: the manifest entry was made from another plan entry' % r.name)
             continue
-        why = M.compare(e, os.path.join(out_dir, e['file']))
+        why = None if manifest_path else M.compare(e, os.path.join(out_dir, e['file']))
         if why:
             problems.append(why)
         todo.append(r)
