@@ -1,16 +1,17 @@
 #!/usr/bin/env python3
 """Training throughput of badgr_learning.train (windows per second), on CPU and on a GPU if present.
 
-    python bench/train.py [--steps 120] [--batch 32] [--threads 1]
+    python bench/train.py [--steps 120] [--batch 32]
 
 Writes a synthetic dataset (2 files x 1000 steps of random images of the training config's size, commands
 uniform in its action limits, an episode every 50 steps ending in a collision) and runs the real training
-loop (DataLoader over H = 8 windows, 50/50 sampler, model, losses, L2, Adam) for --steps steps per device.
-samples_per_s is the median of the logged rates after the first 20 steps (warm-up), with --threads torch
-threads (1, the training default); on a machine with several cores the run is repeated with one thread per
-core (cpu_all_threads). The CPU run is repeated with `bf16_autocast` (cpu_bf16, bf16_samples_per_s, and
-bf16_over_fp32 measured in the same process; faster only on a CPU with AVX512-BF16 / AMX, whose presence
-is reported as cpu_native_bf16). Last line: one JSON object.
+loop (DataLoader over H = 8 windows, 50/50 sampler, model, losses, L2, Adam) for --steps steps per run.
+A run's rate is the median of its logged rates after the first 20 steps (warm-up). In one process, one
+after the other: samples_per_s_1t (1 torch thread, the training default; also samples_per_s),
+samples_per_s_2t (2 threads), and samples_per_s_2x1t: `train --seeds 0,1` (two 1-thread processes side
+by side), the sum of the two seeds' rates. bf16_autocast is run (bf16_samples_per_s, bf16_over_fp32) only
+where the CPU has AVX512-BF16 / AMX (cpu_native_bf16); elsewhere train refuses it and the JSON says why
+(bf16). Last line: one JSON object.
 """
 
 import argparse
@@ -31,7 +32,9 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 import torch  # noqa: E402
 
 from badgr_learning import schema  # noqa: E402
+from badgr_learning import seeds as S  # noqa: E402
 from badgr_learning import train as T  # noqa: E402
+from badgr_learning.cpu import NATIVE_BF16_FLAGS, native_bf16  # noqa: E402
 
 
 def make_dataset(d, files=2, steps=1000):
@@ -58,56 +61,67 @@ def make_dataset(d, files=2, steps=1000):
             schema.write(f, images, arrays, {'dt': 0.25, 'rate_hz': 4.0})
 
 
-def cpu_native_bf16():
-    try:
-        with open('/proc/cpuinfo') as f:
-            flags = next((ln.split(':', 1)[1].split() for ln in f if ln.startswith('flags')), [])
-    except OSError:
-        return None
-    return bool({'avx512_bf16', 'amx_bf16'} & set(flags))
+def bench_config(device, steps, batch, threads, bf16=False):
+    return T.load_config(overrides={'steps': steps, 'batch_size': batch, 'device': device, 'log_every': 10,
+                                    'eval_every': 10 ** 9, 'checkpoint_every': 10 ** 9, 'progress': False,
+                                    'threads': threads, 'holdout_fraction': 0.5, 'bf16_autocast': bf16})
+
+
+def median_rate(run_dir):
+    """The median of a run's logged training rates after the first 20 steps."""
+    rows = [r for r in csv.DictReader(open(os.path.join(run_dir, 'log.csv'))) if r['split'] == 'train']
+    return statistics.median(float(r['samples_per_s']) for r in rows if int(r['step']) > 20)
 
 
 def run(data, out, device, steps, batch, threads, bf16=False):
-    cfg = T.load_config(overrides={'steps': steps, 'batch_size': batch, 'device': device, 'log_every': 10,
-                                   'eval_every': 10 ** 9, 'checkpoint_every': 10 ** 9, 'progress': False,
-                                   'threads': threads, 'holdout_fraction': 0.5, 'bf16_autocast': bf16})
     t = time.time()
-    T.train(data, out, cfg)
-    wall = time.time() - t
-    rows = [r for r in csv.DictReader(open(os.path.join(out, 'log.csv'))) if r['split'] == 'train']
-    rates = [float(r['samples_per_s']) for r in rows if int(r['step']) > 20]
-    return {'samples_per_s': round(statistics.median(rates), 1), 'steps': steps, 'batch_size': batch,
-            'run_wall_s': round(wall, 1)}
+    T.train(data, out, bench_config(device, steps, batch, threads, bf16))
+    return {'samples_per_s': round(median_rate(out), 1), 'steps': steps, 'batch_size': batch,
+            'threads': threads, 'run_wall_s': round(time.time() - t, 1)}
+
+
+def run_seeds(data, out, steps, batch, seeds=(0, 1)):
+    """`train --seeds`: one 1-thread process per seed, all at once; the seeds' rates summed."""
+    t = time.time()
+    summary = S.train_seeds(data, out, bench_config('cpu', steps, batch, 1), list(seeds), jobs=len(seeds),
+                            log=lambda msg: None)
+    if summary['failed']:
+        raise RuntimeError('bench train --seeds: seeds %s failed (logs in %s)' % (summary['failed'], out))
+    rates = [median_rate(os.path.join(out, 'seed_%d' % k)) for k in seeds]
+    return {'samples_per_s': round(sum(rates), 1), 'per_seed': [round(r, 1) for r in rates],
+            'steps': steps, 'batch_size': batch, 'run_wall_s': round(time.time() - t, 1)}
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--steps', type=int, default=120)
     ap.add_argument('--batch', type=int, default=32)
-    ap.add_argument('--threads', type=int, default=1, help='torch threads on CPU (the config default, 1)')
     args = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix='badgr-bench-train-')
     try:
         data = os.path.join(tmp, 'data')
         make_dataset(data)
         result = {'bench': 'train', 'torch': torch.__version__, 'cpus': os.cpu_count(),
-                  'torch_threads': args.threads or torch.get_num_threads(), 'load_average_1min_start':
-                  round(os.getloadavg()[0], 2)}
-        cpu = run(data, os.path.join(tmp, 'cpu'), 'cpu', args.steps, args.batch, args.threads)
-        result['cpu'] = cpu
-        result['samples_per_s'] = cpu['samples_per_s']
-        cpu_bf16 = run(data, os.path.join(tmp, 'cpu_bf16'), 'cpu', args.steps, args.batch, args.threads, True)
-        result['cpu_bf16'] = cpu_bf16
-        result['bf16_samples_per_s'] = cpu_bf16['samples_per_s']
-        result['bf16_over_fp32'] = round(cpu_bf16['samples_per_s'] / cpu['samples_per_s'], 3)
-        result['cpu_native_bf16'] = cpu_native_bf16()
-        if (os.cpu_count() or 1) > 1 and args.threads == 1:
-            # the same with torch's default threads (all cores), for comparison
-            allc = run(data, os.path.join(tmp, 'cpu_all'), 'cpu', args.steps, args.batch, os.cpu_count())
-            allc['threads'] = os.cpu_count()
-            result['cpu_all_threads'] = allc
+                  'load_average_1min_start': round(os.getloadavg()[0], 2)}
+        for threads in (1, 2):
+            r = run(data, os.path.join(tmp, 'cpu_%dt' % threads), 'cpu', args.steps, args.batch, threads)
+            result['cpu_%dt' % threads] = r
+            result['samples_per_s_%dt' % threads] = r['samples_per_s']
+        result['samples_per_s'] = result['samples_per_s_1t']
+        seeds = run_seeds(data, os.path.join(tmp, 'seeds'), args.steps, args.batch)
+        result['cpu_2x1t'] = seeds
+        result['samples_per_s_2x1t'] = seeds['samples_per_s']
+        result['cpu_native_bf16'] = native_bf16()
+        if result['cpu_native_bf16']:
+            cpu_bf16 = run(data, os.path.join(tmp, 'cpu_bf16'), 'cpu', args.steps, args.batch, 1, True)
+            result['cpu_bf16'] = cpu_bf16
+            result['bf16_samples_per_s'] = cpu_bf16['samples_per_s']
+            result['bf16_over_fp32'] = round(cpu_bf16['samples_per_s'] / result['samples_per_s_1t'], 3)
+        else:
+            result['bf16'] = ('not run: emulated on this CPU (no %s flag), where train refuses '
+                              'bf16_autocast' % ' or '.join(NATIVE_BF16_FLAGS))
         if torch.cuda.is_available():
-            gpu = run(data, os.path.join(tmp, 'gpu'), 'cuda', args.steps, args.batch, args.threads)
+            gpu = run(data, os.path.join(tmp, 'gpu'), 'cuda', args.steps, args.batch, 1)
             gpu['device_name'] = torch.cuda.get_device_name(0)
             result['gpu'] = gpu
             result['gpu_samples_per_s'] = gpu['samples_per_s']
