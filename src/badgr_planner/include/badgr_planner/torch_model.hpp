@@ -17,7 +17,7 @@ namespace badgr_planner {
 
 struct TorchModelSettings {
   std::string model_path;           ///< model.pt; model.json must sit beside it
-  int num_threads = 2;              ///< intra-op threads (at::set_num_threads) [-]
+  int num_threads = 2;              ///< intra-op threads (at::set_num_threads) [-]; no inter-op pool (1)
   bool profiling_executor = false;  ///< TorchScript profiling executor (false measured faster here)
   /// Run torch::jit::optimize_for_inference (freeze + MKLDNN conversion) after loading. A module that
   /// went through optimize_for_inference in Python cannot be saved and loaded again (its MKLDNN
@@ -25,6 +25,10 @@ struct TorchModelSettings {
   bool optimize_for_inference = true;
   int warmup_iterations = 3;  ///< forward passes at load time [-]
   int warmup_samples = 4096;  ///< N of the warm-up passes [-]
+  /// Keep freed memory in the heap (glibc mallopt: no mmap below 32 MB, no trimming): each forward
+  /// allocates the same ~30 MB of buffers, and memory returned to the kernel comes back as page faults
+  /// on every step. Process-wide; the memory stays with the process.
+  bool retain_heap = true;
   /// Forward precision: auto = bf16 where the CPU has it natively, else fp32 (choosePrecision). The model
   /// file is unchanged: bf16 runs the fp32 TorchScript graph under LibTorch's CPU autocast.
   Precision precision = Precision::kAuto;
@@ -49,6 +53,9 @@ class TorchModel : public EventModel {
   const PrecisionChoice& precision() const { return precision_; }
   /// This CPU's features, as LibTorch's cpuinfo reports them.
   static CpuCapabilities detectCpu();
+  /// The best fp32 matrix-product rate of `reps` n x n x n products through LibTorch, now, on this
+  /// machine at the current thread setting [GFLOP/s]: the FLOP bound's rate, timed beside the step.
+  static double matmulGflops(int n = 1024, int reps = 3);
   /// The LibTorch version this binary was built with.
   static std::string torchVersion();
 

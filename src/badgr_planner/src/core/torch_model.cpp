@@ -6,7 +6,11 @@
 #include <torch/script.h>
 #include <torch/version.h>
 
+#include <malloc.h>
+
+#include <chrono>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -20,6 +24,42 @@ struct TorchModel::Impl {
 std::string TorchModel::torchVersion() {
   return TORCH_VERSION;
 }
+
+double TorchModel::matmulGflops(int n, int reps) {
+  c10::InferenceMode guard;
+  const at::Tensor a = torch::randn({n, n}), b = torch::randn({n, n});
+  at::Tensor c = torch::mm(a, b);  // warm: the output buffer and the BLAS threads
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < std::max(1, reps); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    at::mm_out(c, a, b);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return 2.0 * n * n * static_cast<double>(n) / best / 1e9;
+}
+
+namespace {
+/// One inter-op thread: the planner runs one forward at a time, and TorchScript's inter-op pool only
+/// competes with the intra-op threads. Settable once per process, before any inter-op work.
+void singleInteropThread() {
+  static const bool once = [] {
+    try {
+      at::set_num_interop_threads(1);
+    } catch (const c10::Error&) {
+      // the pool was started (or sized) by someone else in this process: keep theirs
+    }
+    return true;
+  }();
+  (void)once;
+}
+
+/// glibc: allocations up to 32 MB (its largest mmap threshold) from the heap, and the heap never
+/// trimmed, so the forward's buffers reuse pages already faulted in (see retain_heap).
+void retainHeap() {
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
+}  // namespace
 
 CpuCapabilities TorchModel::detectCpu() {
   CpuCapabilities caps;
@@ -65,6 +105,8 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
   checkMetadata(meta_, want_, ModelMetadata::pathFor(settings.model_path));
   if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
   at::set_num_threads(settings.num_threads);
+  singleInteropThread();
+  if (settings.retain_heap) retainHeap();
   const CpuCapabilities caps = settings.capabilities ? *settings.capabilities : detectCpu();
   precision_ = choosePrecision(settings.precision, caps);
   torch::jit::getProfilingMode() = settings.profiling_executor;

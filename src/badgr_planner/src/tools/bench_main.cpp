@@ -3,9 +3,10 @@
 //        [--profiling 0] [--image img.u8 (uint8 [h, w, 3],
 //        model.json's image size; default random pixels)] [--goal_x 20]
 //        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)]
-//        [--precision auto|fp32|bf16 (default auto)].
+//        [--precision auto|fp32|bf16 (default auto)] [--bound_every 10] [--retain_heap 1].
 //        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
-//        max).
+//        max), and the fp32 matmul rate (1024^3 products through LibTorch, one after every bound_every-th
+//        step, so the FLOP bound's rate is measured beside the steps under the same load: max and p50).
 #include "badgr_planner/mppi_planner.hpp"
 #include "badgr_planner/torch_model.hpp"
 #include "badgr_planner/tool_args.hpp"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     ts.num_threads = static_cast<int>(args.num("threads", 2));
     ts.profiling_executor = args.num("profiling", 0) != 0;
     ts.optimize_for_inference = args.num("optimize", 1) != 0;
+    ts.retain_heap = args.num("retain_heap", 1) != 0;
     ts.precision = bp::precisionFromString(args.str("precision", "auto"));
     bp::OptimizerSettings os;
     os.num_samples = static_cast<int>(args.num("samples", 4096));
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     ts.warmup_samples = os.num_samples;
     const int iters = static_cast<int>(args.num("iters", 200));
     const int warmup = static_cast<int>(args.num("warmup", 20));
+    const int bound_every = std::max(1, static_cast<int>(args.num("bound_every", 10)));
     // The model's contract (model.json): image size, dt, action limits; H: --horizon, else the model's.
     bp::ModelExpectation want = bp::ModelExpectation::of(bp::ModelMetadata::forModel(ts.model_path));
     want.horizon = static_cast<int>(args.num("horizon", want.horizon));
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
     obs.image = image.data();
     obs.image_height = want.image_height;
     obs.image_width = want.image_width;
-    std::vector<double> total, model_ms, rest, ess;
+    std::vector<double> total, model_ms, rest, ess, gflops;
     for (int i = 0; i < warmup + iters; ++i) {
       const auto r = planner.step(obs, goal);
       if (i < warmup) continue;
@@ -65,13 +68,15 @@ int main(int argc, char** argv) {
       total.push_back(r.total_ms);
       model_ms.push_back(r.model_ms);
       rest.push_back(r.total_ms - r.model_ms);
+      if ((i - warmup) % bound_every == 0) gflops.push_back(bp::TorchModel::matmulGflops(1024, 1));
     }
     std::printf(
         "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
         "\"cpp_non_model_ms_p50\": %.3f, \"samples\": %d, \"horizon\": %d, \"iters\": %d, \"threads\": %d, "
         "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, "
         "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f, \"precision\": \"%s\", \"native\": %s, "
-        "\"precision_reason\": \"%s\"}\n",
+        "\"precision_reason\": \"%s\", \"sgemm_gflops_max\": %.2f, \"sgemm_gflops_p50\": %.2f, "
+        "\"sgemm_samples\": %zu, \"retain_heap\": %d}\n",
         bp::percentile(total, 0.5), bp::percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), bp::percentile(model_ms, 0.5),
         bp::percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
@@ -79,7 +84,8 @@ int main(int argc, char** argv) {
         ts.optimize_for_inference ? 1 : 0, reduction.c_str(), os.gamma, bp::percentile(ess, 0.5),
         *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()),
         bp::toString(precision.precision).c_str(), precision.native ? "true" : "false",
-        precision.reason.c_str());
+        precision.reason.c_str(), *std::max_element(gflops.begin(), gflops.end()),
+        bp::percentile(gflops, 0.5), gflops.size(), ts.retain_heap ? 1 : 0);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());
