@@ -241,3 +241,30 @@ def test_verify_against_a_kept_manifest_needs_no_files(generated, scripted, tmp_
     capsys.readouterr()
     assert generate_main([plan_file, '--out', scratch, '--verify', '--manifest', kept]) == 1
     assert 'urban_s1.h5: regenerated sha256' in capsys.readouterr().err
+
+
+SMOKE = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'config', 'generate_smoke')
+
+
+def test_committed_smoke_manifest_is_the_smoke_plans():
+    """config/generate_smoke.manifest.json has one entry per run of generate_smoke.yaml, made from that
+    run's plan entry (a plan edited without regenerating its manifest fails here)."""
+    from badgr_learning.generate.plan import load_plan
+    from badgr_learning.settings import ExportSettings
+    plan = load_plan(SMOKE + '.yaml')
+    with open(SMOKE + '.manifest.json') as f:
+        files = M.entries(json.load(f))
+    assert sorted(files) == sorted(M.file_name(r) for r in plan.runs)
+    for r in plan.runs:
+        e = files[M.file_name(r)]
+        assert e['source_sha256'] == r.digest(plan) and e['settings_sha256'] == ExportSettings().digest()
+        assert e['steps'] > 0 and len(e['sha256']) == 64
+
+
+@pytest.mark.slow
+def test_bound_cores_regenerate_the_committed_smoke_manifest(tmp_path):
+    """generate --verify --manifest: the smoke plan (2 x 60 s, the real detectors) regenerates the committed
+    files byte for byte (this machine kind: 2-core AMD EPYC, Mesa llvmpipe)."""
+    pytest.importorskip('badgr_drivers.cores')
+    assert generate_main([SMOKE + '.yaml', '--out', str(tmp_path / 'scratch'), '--verify', '--manifest',
+                          SMOKE + '.manifest.json', '--jobs', '2']) == 0
