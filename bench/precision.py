@@ -23,16 +23,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 
 import torch  # noqa: E402
 
-
-def cpu_flags():
-    try:
-        with open('/proc/cpuinfo') as f:
-            for line in f:
-                if line.startswith('flags'):
-                    return set(line.split(':', 1)[1].split())
-    except OSError:
-        pass
-    return set()
+from badgr_learning.cpu import cpu_flags  # noqa: E402
 
 
 def timed(fn, img, acts, reps):
