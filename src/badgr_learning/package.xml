@@ -8,8 +8,9 @@
   <license>MIT</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <exec_depend>badgr_drivers</exec_depend>   <!-- the robot profiles (config/robots/) the collector and export read -->
+  <exec_depend>badgr_drivers</exec_depend>   <!-- the robot profiles (config/robots/) the collector and export read; generate its detectors (badgr_drivers.cores) -->
   <exec_depend>badgr_msgs</exec_depend>
+  <exec_depend>badgr_sim</exec_depend>   <!-- generate runs the simulator in-process -->
   <exec_depend>genpy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
