@@ -12,6 +12,7 @@ add_message_files(
   CollectorStatus.msg
   Collision.msg
   Heading.msg
+  LockstepTick.msg
   Plan.msg
   SimGroundTruth.msg
 )

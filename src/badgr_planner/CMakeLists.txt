@@ -62,11 +62,12 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${GEOGRA
 badgr_system_include_directories(${catkin_INCLUDE_DIRS})
 
 # ROS-free core: optimizer, critics, LIDAR model + recovery, naive policy, geodesy, watchdog, rate monitor,
-# model metadata, the planner settings.
+# lockstep gate, model metadata, the planner settings.
 add_library(${PROJECT_NAME}_core
   src/core/critics.cpp
   src/core/geodesy.cpp
   src/core/lidar_model.cpp
+  src/core/lockstep_gate.cpp
   src/core/model_metadata.cpp
   src/core/mppi_planner.cpp
   src/core/optimizer.cpp
@@ -125,6 +126,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_geodesy.cpp
     test/test_watchdog.cpp
     test/test_lidar_model.cpp
+    test/test_lockstep_gate.cpp
     test/test_metadata.cpp
     test/test_planner_settings.cpp
     test/test_recovery.cpp

@@ -2,7 +2,10 @@
   <!-- BADGR deployment (Algorithm 2): the robot (simulated Jackal, or a real Jackal's adapters), the event
        detectors (for evaluation: they do not steer) and the planner driving to one GPS goal.
          roslaunch badgr navigate.launch goal:=37.91502,-122.33439 policy:=badgr world:=urban
-       The planner stops within 2 m of the goal and publishes planner/plan with goal_reached = true. -->
+       The planner stops within 2 m of the goal and publishes planner/plan with goal_reached = true.
+       lockstep:=true (sim only): the simulator stops at the end of every control period (1 / rate) until the
+       planner has answered for it, and its command takes effect latency_s of sim time later; the run is as
+       fast as the machine computes it (rtf 0) and a rerun with the same seeds is identical. -->
   <arg name="goal" default="" doc="GPS goal 'lat,lon' [deg] (give it); empty: the planner waits for planner/set_goal"/>
   <arg name="policy" default="badgr" doc="badgr (learned model) | lidar (LIDAR baseline) | naive (straight at the goal)"/>
   <arg name="model" default="$(find badgr_planner)/models/default/model.pt" doc="model.pt of policy badgr (model.json beside it)"/>
@@ -16,7 +19,10 @@
   <arg name="alpha_pos" default="1.0" doc="weight of the goal-direction reward term"/>
   <arg name="alpha_bumpy" default="1.0" doc="weight of the bumpiness reward term"/>
   <arg name="rate" default="4.0" doc="planner control rate [Hz]"/>
-  <arg name="rtf" default="1.0" doc="sim: cap on the real-time factor; 0 = as fast as possible"/>
+  <arg name="lockstep" default="false" doc="sim only: true = the sim waits for the planner every control period (1 / rate); false = real time"/>
+  <arg name="latency_s" default="0.05" doc="lockstep: sim time from the end of a period to its command taking effect [s]"/>
+  <arg name="lockstep_timeout_s" default="10.0" doc="lockstep: wall time the sim waits for one answer before it ends with an error [s]"/>
+  <arg name="rtf" default="$(eval 0.0 if arg('lockstep') else 1.0)" doc="sim: cap on the real-time factor; 0 = as fast as possible (the default in lockstep, 1 in real time)"/>
   <arg name="camera_model" default="pinhole" doc="sim camera: pinhole | fisheye (170 deg, the paper's); the model must have been trained on the same camera"/>
   <arg name="detector" default="lidar" doc="collision detector for evaluation: lidar | imu | both"/>
   <arg name="detectors" default="true" doc="start the event detectors"/>
@@ -29,6 +35,7 @@
 
   <arg name="_check_robot" value="$(eval robot in ('sim', 'jackal') or ERROR_robot_must_be_sim_or_jackal)"/>
   <arg name="_sim" value="$(eval robot == 'sim')"/>
+  <arg name="_check_lockstep" value="$(eval robot == 'sim' or not lockstep or ERROR_lockstep_needs_robot_sim)"/>
 
   <group if="$(arg _sim)">
     <include file="$(find badgr_sim)/launch/sim.launch">
@@ -40,6 +47,10 @@
       <arg name="start_y" value="$(eval start.split(',')[1].strip() if start else '')"/>
       <arg name="start_yaw" value="$(eval start.split(',')[2].strip() if start else '')"/>
       <arg name="camera_model" value="$(arg camera_model)"/>
+      <arg name="lockstep" value="$(arg lockstep)"/>
+      <arg name="lockstep_period_s" value="$(eval 1.0 / float(rate))"/>
+      <arg name="latency_s" value="$(arg latency_s)"/>
+      <arg name="lockstep_timeout_s" value="$(arg lockstep_timeout_s)"/>
     </include>
     <include if="$(arg detectors)" file="$(find badgr_drivers)/launch/detectors.launch">
       <arg name="robot" value="sim"/>
@@ -56,6 +67,7 @@
     <arg name="model" value="$(arg model)"/>
     <arg name="goal" value="$(arg goal)"/>
     <arg name="rate" value="$(arg rate)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="alpha_pos" value="$(arg alpha_pos)"/>
     <arg name="alpha_bumpy" value="$(arg alpha_bumpy)"/>
     <arg name="seed" value="$(arg planner_seed)"/>

@@ -10,6 +10,10 @@
   <arg name="start_y" default="" doc="start y in the world frame [m]; empty = the world's start"/>
   <arg name="start_yaw" default="" doc="start yaw, ENU [rad]; empty = the world's start"/>
   <arg name="start_paused" default="false" doc="start paused (use sim/pause and sim/step)"/>
+  <arg name="lockstep" default="false" doc="true: wait for a planner (lockstep true) at every tick; false: real time"/>
+  <arg name="lockstep_period_s" default="0.25" doc="lockstep: sim time between ticks, the planner's control period [s]"/>
+  <arg name="latency_s" default="0.05" doc="lockstep: sim time from a tick to its command taking effect [s]"/>
+  <arg name="lockstep_timeout_s" default="10.0" doc="lockstep: wall time to wait for one answer before the sim ends with an error [s]"/>
   <arg name="camera_rate" default="10.0" doc="camera frame rate [Hz]"/>
   <arg name="camera_width" default="160" doc="image width [px]"/>
   <arg name="camera_height" default="120" doc="image height [px]"/>
@@ -40,6 +44,10 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
     <arg name="start_paused" value="$(arg start_paused)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_period_s" value="$(arg lockstep_period_s)"/>
+    <arg name="latency_s" value="$(arg latency_s)"/>
+    <arg name="lockstep_timeout_s" value="$(arg lockstep_timeout_s)"/>
     <arg name="camera_rate" value="$(arg camera_rate)"/>
     <arg name="camera_width" value="$(arg camera_width)"/>
     <arg name="camera_height" value="$(arg camera_height)"/>

@@ -2,6 +2,8 @@
 # released code (see README); launch args override policy, model, goal, rate, seed, alpha_pos, alpha_bumpy.
 rate: 4.0                     # control rate [Hz]; 10 Hz supported (the warm start shifts by the elapsed time);
                               # a throttled warning when the achieved rate (ROS time) is below 0.9 x this
+lockstep: false               # true: no timer; one step per tick of a simulator in lockstep (sim/lockstep),
+                              # answered on cmd_vel_stamped (launch arg lockstep; badgr_sim README)
 goal_radius_m: 2.0            # goal reached within this distance: stop and report [m]
 max_goal_distance_m: 10000.0  # goals farther from the robot's fix are refused [m]
 # Optimizer (Algorithm 2): N sequences of H steps, one iteration per control step.

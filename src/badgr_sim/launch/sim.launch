@@ -1,7 +1,9 @@
 <launch>
   <!-- The simulated Jackal (MuJoCo). Publishes camera/image_raw, camera/camera_info, scan, imu/data,
        odometry/filtered, navsat/fix, compass/heading, tf, tf_static, /clock and sim/ground_truth/state;
-       listens to cmd_vel; serves sim/reset, sim/pause, sim/step. Sim time: /use_sim_time is set true. -->
+       listens to cmd_vel; serves sim/reset, sim/pause, sim/step. Sim time: /use_sim_time is set true.
+       lockstep:=true: stops every lockstep_period_s of sim time, publishes sim/lockstep and waits for the
+       planner's cmd_vel_stamped of that tick (instead of cmd_vel); the command takes effect latency_s later. -->
   <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
   <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
   <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
@@ -11,6 +13,11 @@
   <arg name="start_y" default="" doc="start y in the world frame [m]; empty = the world's start"/>
   <arg name="start_yaw" default="" doc="start yaw, ENU [rad]; empty = the world's start"/>
   <arg name="start_paused" default="false" doc="start paused (use sim/pause and sim/step)"/>
+  <arg name="lockstep" default="false" doc="true: wait for the planner at every tick (sim/lockstep, cmd_vel_stamped); false: real time"/>
+  <arg name="lockstep_period_s" default="0.25" doc="lockstep: sim time between ticks, the planner's control period [s]"/>
+  <arg name="latency_s" default="0.05" doc="lockstep: sim time from a tick to its command taking effect, in [0, 1] [s]"/>
+  <arg name="lockstep_timeout_s" default="10.0" doc="lockstep: wall time to wait for one answer before the node ends with an error [s]"/>
+  <arg name="lockstep_start_timeout_s" default="120.0" doc="lockstep: the same for the first answer (the planner loads its model) [s]"/>
   <arg name="camera_rate" default="10.0" doc="camera frame rate [Hz]"/>
   <arg name="camera_width" default="160" doc="image width [px]"/>
   <arg name="camera_height" default="120" doc="image height [px]"/>
@@ -42,6 +49,11 @@
     <param name="start_y" value="$(arg start_y)"/>
     <param name="start_yaw" value="$(arg start_yaw)"/>
     <param name="start_paused" value="$(arg start_paused)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_period_s" value="$(arg lockstep_period_s)" type="double"/>
+    <param name="latency_s" value="$(arg latency_s)" type="double"/>
+    <param name="lockstep_timeout_s" value="$(arg lockstep_timeout_s)" type="double"/>
+    <param name="lockstep_start_timeout_s" value="$(arg lockstep_start_timeout_s)" type="double"/>
     <param name="camera_rate_hz" value="$(arg camera_rate)"/>
     <param name="camera_width" value="$(arg camera_width)"/>
     <param name="camera_height" value="$(arg camera_height)"/>

@@ -1,5 +1,6 @@
 /**
- * @brief The ROS shell of the planner: inputs, watchdog, GPS goal, control timer, outputs.
+ * @brief The ROS shell of the planner: inputs, watchdog, GPS goal, control timer (or the lockstep ticks of
+ * a simulator), outputs.
  * Shared by the nodelet badgr_planner/PlannerNodelet and the node planner_node.
  */
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_PLANNER_ROS_HPP_
@@ -8,6 +9,7 @@
 #include "badgr_planner/conversions.hpp"
 #include "badgr_planner/geodesy.hpp"
 #include "badgr_planner/lidar_model.hpp"
+#include "badgr_planner/lockstep_gate.hpp"
 #include "badgr_planner/mppi_planner.hpp"
 #include "badgr_planner/planner_settings.hpp"
 #include "badgr_planner/rate_monitor.hpp"
@@ -15,10 +17,12 @@
 #include "badgr_planner/watchdog.hpp"
 
 #include <badgr_msgs/Heading.h>
+#include <badgr_msgs/LockstepTick.h>
 #include <badgr_msgs/Plan.h>
 #include <badgr_msgs/SetGoal.h>
 #include <badgr_planner/PlannerConfig.h>
 #include <dynamic_reconfigure/server.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
@@ -54,8 +58,21 @@ class PlannerRos {
   void headingCallback(const badgr_msgs::HeadingConstPtr& msg);
   bool setGoal(badgr_msgs::SetGoal::Request& req, badgr_msgs::SetGoal::Response& res);
   void reconfigure(badgr_planner::PlannerConfig& config, uint32_t level);
-  /// One control step (the timer): inputs -> goal test -> plan (or the naive action) -> cmd_vel + Plan.
+  /// The timer of real-time mode: one control step at the ROS time now.
   void control(const ros::TimerEvent& event);
+  /// Lockstep: a simulator's tick (its period ends; the newest stamp of each input published in it).
+  void tickCallback(const badgr_msgs::LockstepTickConstPtr& msg);
+  /// Lockstep: an input message arrived (under input_mutex_; before any validity filter).
+  void lockstepReceived(const std::string& input, const ros::Time& stamp);
+  /// Lockstep: runs the step of the pending tick once its inputs are in and every connection is up.
+  void lockstepPoll();
+  /// Lockstep: the input subscriptions and the simulator's cmd_vel_stamped subscription are connected.
+  bool lockstepConnected() const;
+  /// One control step at ROS time now (timer) or at the tick's time (lockstep): inputs -> goal test -> plan
+  /// (or the naive action) -> cmd_vel + Plan (+ cmd_vel_stamped in lockstep).
+  void step(const ros::Time& now);
+  /// cmd_vel, and in lockstep cmd_vel_stamped stamped with the step's time: the answer the sim waits for.
+  void publishCommand(double linear_mps, double angular_radps);
   /// The inputs of one step, copied under the input lock.
   struct StepInputs {
     GeoPoint fix, goal;
@@ -93,6 +110,11 @@ class PlannerRos {
 
   ros::Subscriber image_sub_, scan_sub_, odom_sub_, fix_sub_, heading_sub_;
   ros::Publisher cmd_pub_, plan_pub_, markers_pub_;
+  ros::Subscriber tick_sub_;         ///< lockstep only
+  ros::Publisher cmd_stamped_pub_;   ///< lockstep only
+  std::optional<LockstepGate> gate_;  ///< lockstep only (guarded by input_mutex_)
+  geometry_msgs::TwistStampedConstPtr last_answer_;  ///< lockstep: sent again for a repeated tick
+  ros::Time step_time_;              ///< ROS time of the running step (stamps its stop Plans)
   ros::ServiceServer goal_srv_;
   ros::Timer timer_;
   std::unique_ptr<dynamic_reconfigure::Server<badgr_planner::PlannerConfig>> reconfigure_;

@@ -35,6 +35,9 @@ struct PlannerSettings {
   std::string model_path;                ///< model.pt (policy badgr)
   std::string goal;                      ///< "lat,lon" or empty (then planner/set_goal)
   double rate_hz = 4.0;                  ///< control rate [Hz]
+  /// false: plan on a timer at rate_hz of ROS time; true: plan once per tick of a simulator in lockstep
+  /// (sim/lockstep), on the inputs the tick names, and answer on cmd_vel_stamped (lockstep_gate.hpp)
+  bool lockstep = false;
   double goal_radius_m = 2.0;            ///< reached within this distance [m]
   double max_goal_distance_m = 10000.0;  ///< farther goals are refused [m]
   double max_age_camera_s = 0.5;         ///< [s]

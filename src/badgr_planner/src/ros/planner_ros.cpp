@@ -50,6 +50,7 @@ void readParameters(const ParamReader& p, PlannerSettings* s) {
   p("model", &s->model_path);
   p("goal", &s->goal);
   p("rate", &s->rate_hz);
+  p("lockstep", &s->lockstep);
   p("goal_radius_m", &s->goal_radius_m);
   p("max_goal_distance_m", &s->max_goal_distance_m);
   p("max_age_camera_s", &s->max_age_camera_s);
@@ -203,12 +204,22 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
     reconfigure_->setCallback(
         [this](badgr_planner::PlannerConfig& c, uint32_t level) { reconfigure(c, level); });
   }
-  timer_ = nh_.createTimer(ros::Duration(1.0 / s.rate_hz), &PlannerRos::control, this);
-  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz, "
+  if (s.lockstep) {
+    // No timer: the simulator's tick paces the steps (it waits for cmd_vel_stamped before going on).
+    std::vector<std::string> inputs{"odometry", "gps", "heading"};
+    if (needs_image) inputs.push_back("camera");
+    if (needs_scan) inputs.push_back("scan");
+    gate_.emplace(inputs);
+    cmd_stamped_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel_stamped", 1);
+    tick_sub_ = nh_.subscribe("sim/lockstep", 1, &PlannerRos::tickCallback, this);
+  } else {
+    timer_ = nh_.createTimer(ros::Duration(1.0 / s.rate_hz), &PlannerRos::control, this);
+  }
+  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz%s, "
            "goal %s",
            s.policy.c_str(), s.optimizer.num_samples, s.optimizer.horizon,
            s.reward.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma,
-           s.rate_hz,
+           s.rate_hz, s.lockstep ? " in lockstep with the simulator's ticks" : "",
            s.goal.empty() ? "none (call planner/set_goal)" : s.goal.c_str());
 }
 
@@ -229,36 +240,96 @@ void PlannerRos::reconfigure(badgr_planner::PlannerConfig& c, uint32_t /*level*/
 }
 
 void PlannerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(input_mutex_);
-  image_ = msg;
-  watchdog_.stamp("camera", msg->header.stamp.toSec());
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    image_ = msg;
+    watchdog_.stamp("camera", msg->header.stamp.toSec());
+    lockstepReceived("camera", msg->header.stamp);
+  }
+  lockstepPoll();
 }
 
 void PlannerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(input_mutex_);
-  scan_ = msg;
-  watchdog_.stamp("scan", msg->header.stamp.toSec());
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    scan_ = msg;
+    watchdog_.stamp("scan", msg->header.stamp.toSec());
+    lockstepReceived("scan", msg->header.stamp);
+  }
+  lockstepPoll();
 }
 
 void PlannerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(input_mutex_);
-  watchdog_.stamp("odometry", msg->header.stamp.toSec());
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    watchdog_.stamp("odometry", msg->header.stamp.toSec());
+    lockstepReceived("odometry", msg->header.stamp);
+  }
+  lockstepPoll();
 }
 
 void PlannerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
-  // A fix without a position solution, or with invalid numbers, does not count as fresh.
+  // A fix without a position solution, or with invalid numbers, does not count as fresh (but it has
+  // arrived: a lockstep tick naming it waits for no other).
   const GeoPoint p{msg->latitude, msg->longitude};
-  if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX || !validateCoordinate(p).empty()) return;
-  std::lock_guard<std::mutex> lock(input_mutex_);
-  fix_ = p;
-  watchdog_.stamp("gps", msg->header.stamp.toSec());
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    lockstepReceived("gps", msg->header.stamp);
+    if (msg->status.status >= sensor_msgs::NavSatStatus::STATUS_FIX && validateCoordinate(p).empty()) {
+      fix_ = p;
+      watchdog_.stamp("gps", msg->header.stamp.toSec());
+    }
+  }
+  lockstepPoll();
 }
 
 void PlannerRos::headingCallback(const badgr_msgs::HeadingConstPtr& msg) {
-  if (!std::isfinite(msg->heading_rad)) return;
-  std::lock_guard<std::mutex> lock(input_mutex_);
-  heading_rad_ = msg->heading_rad;
-  watchdog_.stamp("heading", msg->header.stamp.toSec());
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    lockstepReceived("heading", msg->header.stamp);
+    if (std::isfinite(msg->heading_rad)) {
+      heading_rad_ = msg->heading_rad;
+      watchdog_.stamp("heading", msg->header.stamp.toSec());
+    }
+  }
+  lockstepPoll();
+}
+
+void PlannerRos::lockstepReceived(const std::string& input, const ros::Time& stamp) {
+  if (gate_) gate_->received(input, stamp.toSec());
+}
+
+void PlannerRos::tickCallback(const badgr_msgs::LockstepTickConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    const auto kind = gate_->tick(msg->header.stamp.toSec(), {{"camera", msg->image_stamp.toSec()},
+                                                              {"scan", msg->scan_stamp.toSec()},
+                                                              {"odometry", msg->odom_stamp.toSec()},
+                                                              {"gps", msg->fix_stamp.toSec()},
+                                                              {"heading", msg->heading_stamp.toSec()}});
+    if (kind == LockstepGate::Tick::kRepeat && last_answer_) cmd_stamped_pub_.publish(last_answer_);
+    if (kind != LockstepGate::Tick::kNew) return;
+  }
+  lockstepPoll();
+}
+
+bool PlannerRos::lockstepConnected() const {
+  // Until every connection is up a message could be lost (published before the link existed): the first
+  // answer waits for them, so that every rerun plans on the same messages from the first period on.
+  for (const ros::Subscriber* sub : {&image_sub_, &scan_sub_, &odom_sub_, &fix_sub_, &heading_sub_})
+    if (*sub && sub->getNumPublishers() == 0) return false;
+  return cmd_stamped_pub_.getNumSubscribers() > 0;
+}
+
+void PlannerRos::lockstepPoll() {
+  if (!gate_) return;
+  std::optional<double> tick_s;
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    if (!lockstepConnected()) return;
+    tick_s = gate_->take();
+  }
+  if (tick_s) step(ros::Time(*tick_s));
 }
 
 std::string PlannerRos::checkGoal(const GeoPoint& goal) const {
@@ -315,14 +386,31 @@ badgr_msgs::PlanPtr PlannerRos::newPlan(const ros::Time& stamp) const {
   return plan;
 }
 
+void PlannerRos::publishCommand(double linear_mps, double angular_radps) {
+  auto cmd = boost::make_shared<geometry_msgs::Twist>();
+  cmd->linear.x = linear_mps;
+  cmd->angular.z = angular_radps;
+  if (gate_) {
+    auto answer = boost::make_shared<geometry_msgs::TwistStamped>();
+    answer->header.stamp = step_time_;
+    answer->twist = *cmd;
+    last_answer_ = answer;
+    cmd_pub_.publish(cmd);
+    cmd_stamped_pub_.publish(answer);
+    return;
+  }
+  cmd_pub_.publish(cmd);
+}
+
 void PlannerRos::stop(const std::string& why, bool error, uint8_t state) {
-  cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
-  // A Plan also while stopped: a monitor reads the state and the reason without parsing rosout.
-  auto plan = newPlan(ros::Time::now());
+  // A Plan also while stopped: a monitor reads the state and the reason without parsing rosout. It goes
+  // out before the command: in lockstep the command lets the simulator go on.
+  auto plan = newPlan(step_time_);
   plan->state = state;
   plan->stop_reason = why;
   plan->goal_reached = state == badgr_msgs::Plan::STATE_GOAL_REACHED;
   plan_pub_.publish(plan);
+  publishCommand(0.0, 0.0);
   if (state == badgr_msgs::Plan::STATE_GOAL_REACHED) return;
   if (error)
     ROS_ERROR_THROTTLE(2.0, "planner: stopped: %s", why.c_str());
@@ -342,9 +430,11 @@ void PlannerRos::checkRate(double step_wall_ms) {
                       achieved, settings_.rate_hz, rate_.lastIntervalS(), step_wall_ms);
 }
 
-void PlannerRos::control(const ros::TimerEvent& /*event*/) {
+void PlannerRos::control(const ros::TimerEvent& /*event*/) { step(ros::Time::now()); }
+
+void PlannerRos::step(const ros::Time& now) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ros::Time now = ros::Time::now();
+  step_time_ = now;
   rate_.tick(now.toSec());
   checkRate(last_step_wall_ms_);
   struct StepTimer {  // records this step's wall time for the next rate check, however it returns
@@ -371,13 +461,10 @@ void PlannerRos::control(const ros::TimerEvent& /*event*/) {
     stop(std::string("model error: ") + e.what(), true);
     return;
   }
-  auto cmd = boost::make_shared<geometry_msgs::Twist>();
-  cmd->linear.x = action(0);
-  cmd->angular.z = action(1);
-  cmd_pub_.publish(cmd);
   plan->planning_time_ms = static_cast<float>(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   plan_pub_.publish(plan);
+  publishCommand(action(0), action(1));
 }
 
 bool PlannerRos::takeInputs(const ros::Time& now, StepInputs* in) {
@@ -414,11 +501,11 @@ void PlannerRos::stopAtGoal(double distance_m, const badgr_msgs::PlanPtr& plan) 
     std::lock_guard<std::mutex> lock(input_mutex_);
     goal_reached_ = true;
   }
-  cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
   plan->goal_reached = true;
   plan->state = badgr_msgs::Plan::STATE_GOAL_REACHED;
   plan->stop_reason = "goal reached";
   plan_pub_.publish(plan);
+  publishCommand(0.0, 0.0);
   ROS_INFO("planner: goal reached (%.2f m <= %.2f m); stopped", distance_m, settings_.goal_radius_m);
 }
 

@@ -9,6 +9,7 @@ import math
 from dataclasses import dataclass, field, fields
 
 from . import world as W
+from .lockstep import Lockstep, LockstepError
 from .simulator import ConfigError, SimConfig
 
 
@@ -31,6 +32,13 @@ class NodeSettings:
     auto_reset_on_flip: bool = False
     publish_ground_truth: bool = True
     start_paused: bool = False
+    # lockstep with a planner (badgr_sim.lockstep): stop every lockstep_period_s of sim time until the planner
+    # answers; its command takes effect latency_s of sim time later
+    lockstep: bool = False
+    lockstep_period_s: float = 0.25      # the planner's control period (navigate.launch: 1 / rate) [s]
+    latency_s: float = 0.05              # sim time from a tick to its command taking effect [s]
+    lockstep_timeout_s: float = 10.0     # wall time to wait for one answer before ending with an error [s]
+    lockstep_start_timeout_s: float = 120.0  # the same for the first answer (the planner loads its model) [s]
 
 
 def parse_rtf(raw):
@@ -64,13 +72,39 @@ def read(params):
         world_seed = int(params.get("world_seed", config.seed))
     except (TypeError, ValueError):
         raise SettingsError("world_seed must be an integer, got %r" % (params.get("world_seed"),))
-    return NodeSettings(config=config, world=str(params.get("world", "urban")), world_seed=world_seed,
+    lockstep = _lockstep(params, config)
+    return NodeSettings(**lockstep, config=config, world=str(params.get("world", "urban")),
+                        world_seed=world_seed,
                         caller_dir=str(params.get("caller_dir", "")), start=start,
                         save_world=str(params.get("save_world", "") or ""),
                         rtf=parse_rtf(params.get("rtf", 1.0)),
                         auto_reset_on_flip=bool(params.get("auto_reset_on_flip", False)),
                         publish_ground_truth=bool(params.get("publish_ground_truth", True)),
                         start_paused=bool(params.get("start_paused", False)))
+
+
+def _lockstep(params, config):
+    """The lockstep parameters (NodeSettings' lockstep fields), checked against each other and the sim's
+    control period (``config``); SettingsError naming the parameter."""
+    defaults = NodeSettings(config=config)
+    out = {"lockstep": bool(params.get("lockstep", False))}
+    for key in ("lockstep_period_s", "latency_s", "lockstep_timeout_s", "lockstep_start_timeout_s"):
+        raw = params.get(key, getattr(defaults, key))
+        try:
+            out[key] = float(raw)
+        except (TypeError, ValueError):
+            raise SettingsError("%s must be a number, got %r" % (key, raw))
+    for key in ("lockstep_timeout_s", "lockstep_start_timeout_s"):
+        if not (out[key] > 0 and math.isfinite(out[key])):
+            raise SettingsError("%s must be > 0 [s of wall time], got %r" % (key, out[key]))
+    if out["lockstep"]:
+        if bool(params.get("start_paused", False)):
+            raise SettingsError("start_paused cannot be used with lockstep (the planner paces the simulator)")
+        try:
+            Lockstep(out["lockstep_period_s"], out["latency_s"], config.control_period_s)
+        except LockstepError as e:
+            raise SettingsError(str(e))
+    return out
 
 
 def build_world(settings):

@@ -1,8 +1,11 @@
 """The sim node's ROS shell: wraps badgr_sim.Simulator and publishes what a Jackal publishes, plus /clock and
 sim ground truth (the one module of the package that imports rospy; ``nodes/sim_node`` runs ``main``).
 
-Single-threaded stepping loop; callbacks only store the latest command or queue a request. The parameters
-are read by ``node_settings`` (ROS-free). See the package README for topics, services and parameters.
+Single-threaded stepping loop; callbacks only store the latest command or queue a request. In real time the
+loop follows the wall clock (the rtf cap); in lockstep (``~lockstep``) it stops at every tick of
+``badgr_sim.lockstep``, publishes sim/lockstep and waits for the planner's cmd_vel_stamped of that tick.
+The parameters are read by ``node_settings`` (ROS-free). See the package README for topics, services and
+parameters.
 """
 import math
 import threading
@@ -11,9 +14,9 @@ import warnings
 
 import rospy
 import rospy.impl.simtime
-from badgr_msgs.msg import Heading, SimGroundTruth
+from badgr_msgs.msg import Heading, LockstepTick, SimGroundTruth
 from badgr_msgs.srv import ResetRobot, ResetRobotResponse, StepSim, StepSimResponse
-from geometry_msgs.msg import TransformStamped, Twist
+from geometry_msgs.msg import TransformStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, NavSatFix, NavSatStatus
@@ -25,6 +28,7 @@ from . import glsetup
 glsetup.choose_backend()
 from . import node_settings as NS  # noqa: E402
 from . import world as W  # noqa: E402
+from .lockstep import Lockstep  # noqa: E402
 from .simulator import Simulator, sensor_frames  # noqa: E402
 
 
@@ -72,9 +76,23 @@ class SimNode:
         self.step_requests = []
         self.cmd = None
         self.was_flipped = False
+        self.settings = settings
+        # lockstep: the planner's answer for the tick waited on (guarded by answer_cv)
+        self.lockstep = Lockstep(settings.lockstep_period_s, settings.latency_s,
+                                 self.sim.control_period_s) if settings.lockstep else None
+        self.answer_cv = threading.Condition()
+        self.waiting_for = None          # the tick's stamp (rospy.Time)
+        self.answer = None               # (linear, angular) of that tick
+        self.published = {}              # LockstepTick field -> stamp of the newest message published
         self._make_messages()
         self._make_publishers()
-        rospy.Subscriber("cmd_vel", Twist, self._on_cmd, queue_size=1)
+        if self.lockstep:
+            self.pub_tick = rospy.Publisher("sim/lockstep", LockstepTick, queue_size=None)
+            rospy.Subscriber("cmd_vel_stamped", TwistStamped, self._on_answer, queue_size=5)
+            rospy.loginfo("badgr_sim: lockstep: a tick every %g s of sim time, commands %g s after it",
+                          settings.lockstep_period_s, settings.latency_s)
+        else:
+            rospy.Subscriber("cmd_vel", Twist, self._on_cmd, queue_size=1)
         rospy.Service("sim/reset", ResetRobot, self._on_reset)
         rospy.Service("sim/pause", SetBool, self._on_pause)
         rospy.Service("sim/step", StepSim, self._on_step)
@@ -186,10 +204,12 @@ class SimNode:
             t.transform.translation.x, t.transform.translation.y = s.x, s.y
             t.transform.rotation = m.pose.pose.orientation
             self.pub_tf.publish(self.m_tf)
+            self.published["odom_stamp"] = m.header.stamp
         for s in r.scan if n(self.pub_scan) else ():
             self.m_scan.header.stamp = _stamp(s.stamp)
             self.m_scan.ranges = s.ranges.tolist()
             self.pub_scan.publish(self.m_scan)
+            self.published["scan_stamp"] = self.m_scan.header.stamp
         for s in r.image if n(self.pub_image) or n(self.pub_info) else ():
             st = _stamp(s.stamp)
             self.m_image.header.stamp = st
@@ -197,16 +217,19 @@ class SimNode:
             self.pub_image.publish(self.m_image)
             self.m_info.header.stamp = st
             self.pub_info.publish(self.m_info)
+            self.published["image_stamp"] = st
         for s in r.gps if n(self.pub_fix) else ():
             m = self.m_fix
             m.header.stamp = _stamp(s.stamp)
             m.latitude, m.longitude, m.altitude = s.latitude_deg, s.longitude_deg, s.altitude_m
             m.position_covariance = [s.variance_m2, 0, 0, 0, s.variance_m2, 0, 0, 0, 4 * s.variance_m2]
             self.pub_fix.publish(m)
+            self.published["fix_stamp"] = m.header.stamp
         for s in r.compass if n(self.pub_heading) else ():
             self.m_heading.header.stamp = _stamp(s.stamp)
             self.m_heading.heading_rad, self.m_heading.variance_rad2 = s.heading_rad, s.variance_rad2
             self.pub_heading.publish(self.m_heading)
+            self.published["heading_stamp"] = self.m_heading.header.stamp
         for g in r.ground_truth:
             if self.publish_ground_truth and n(self.pub_gt):
                 m = self.m_gt
@@ -254,7 +277,16 @@ class SimNode:
             self.was_flipped = False
         return ResetRobotResponse(True, "robot placed at (%.2f, %.2f, %.2f)" % (x, y, yaw), x, y, yaw)
 
+    def _on_answer(self, msg):
+        with self.answer_cv:
+            w = self.waiting_for
+            if w is not None and self.answer is None and abs((msg.header.stamp - w).to_sec()) < 1e-6:
+                self.answer = (msg.twist.linear.x, msg.twist.angular.z)
+                self.answer_cv.notify()
+
     def _on_pause(self, req):
+        if self.lockstep:
+            return SetBoolResponse(False, "lockstep: the planner paces the simulator (no pause)")
         self.paused = bool(req.data)
         return SetBoolResponse(True, "paused" if self.paused else "running")
 
@@ -297,6 +329,69 @@ class SimNode:
         return True
 
     def spin(self):
+        try:
+            if self.lockstep:
+                self._spin_lockstep()
+            else:
+                self._spin_real_time()
+        finally:
+            self.sim.close()
+
+    def _spin_lockstep(self):
+        """Step to each tick, wait there for the planner's answer, set each command once its latency has
+        passed; the rtf cap (if any) still holds the pace down. SystemExit when the planner does not answer
+        within lockstep_timeout_s of wall time (lockstep_start_timeout_s for the first answer)."""
+        ls = self.lockstep
+        pace = _Pace(self)
+        self._publish_clock_only()
+        first = True
+        while not rospy.is_shutdown():
+            t = self.sim.time
+            if ls.at_tick(t):
+                cmd = self._await_answer(t, first)
+                if cmd is None:
+                    break
+                first = False
+                ls.answered(t, cmd)
+                pace.reset()
+            due = ls.due(t)
+            if due is not None:
+                with self.lock:
+                    self.sim.set_cmd(*due)
+            self._one()
+            pace.after_step()
+
+    def _await_answer(self, t, first):
+        """Publish the tick at sim time t and wait for the planner's command for it: (linear, angular), or
+        None at shutdown. The tick goes out again every second of wall time (the planner may not have been
+        connected yet; it answers a repeated tick again)."""
+        tick = LockstepTick()
+        tick.header.stamp = _stamp(t)
+        for field, stamp in self.published.items():
+            setattr(tick, field, stamp)
+        s = self.settings
+        limit = s.lockstep_start_timeout_s if first else s.lockstep_timeout_s
+        t0 = time.monotonic()
+        with self.answer_cv:
+            self.waiting_for, self.answer = tick.header.stamp, None
+        while not rospy.is_shutdown():
+            self.pub_tick.publish(tick)
+            resend = time.monotonic() + 1.0
+            with self.answer_cv:
+                while self.answer is None and time.monotonic() < min(resend, t0 + limit):
+                    self.answer_cv.wait(min(resend, t0 + limit) - time.monotonic())
+                if self.answer is not None:
+                    self.waiting_for = None
+                    return self.answer
+            if time.monotonic() >= t0 + limit:
+                why = ("badgr_sim: lockstep: no answer from the planner (cmd_vel_stamped) for the tick "
+                       "at sim time %.2f s within %g s of wall time (%s): is the planner running?"
+                       % (t, limit, "lockstep_start_timeout_s" if first else "lockstep_timeout_s"))
+                rospy.logfatal(why)
+                raise SystemExit(why)
+        return None
+
+    def _spin_real_time(self):
         wall0, sim0 = time.monotonic(), self.sim.time
         next_poll = wall0 + 1.0
         self._publish_clock_only()
@@ -324,11 +419,34 @@ class SimNode:
                     time.sleep(lag)
                 elif lag < -0.5:          # far behind the cap: do not try to catch up in a burst
                     wall0, sim0 = time.monotonic(), self.sim.time
-        self.sim.close()
 
     def _publish_clock_only(self):
         self.m_clock.clock = _stamp(self.sim.time)
         self.pub_clock.publish(self.m_clock)
+
+
+class _Pace:
+    """The rtf cap in lockstep: after each step, sleep while sim time runs ahead of rtf x wall time since the
+    last reset (a tick's wait resets it; the planner's time is never made up for). ~rtf is polled live."""
+
+    def __init__(self, node):
+        self.node = node
+        self.next_poll = time.monotonic() + 1.0
+        self.reset()
+
+    def reset(self):
+        self.wall0, self.sim0 = time.monotonic(), self.node.sim.time
+
+    def after_step(self):
+        node = self.node
+        if time.monotonic() >= self.next_poll:
+            self.next_poll = time.monotonic() + 1.0
+            if node._poll_rtf():
+                self.reset()
+        if node.rtf > 0:
+            lag = self.wall0 + (node.sim.time - self.sim0) / node.rtf - time.monotonic()
+            if lag > 0:
+                time.sleep(lag)
 
 
 def read_settings():

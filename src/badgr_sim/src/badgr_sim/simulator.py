@@ -129,6 +129,16 @@ class SimConfig:
         geo.LocalTangentPlane(self.gps_origin_lat_deg, self.gps_origin_lon_deg)
         return self
 
+    @property
+    def steps_per_control(self):
+        """Physics steps in one control period (one step() call) [-]."""
+        return max(1, int(round(1.0 / (self.control_rate_hz * self.timestep_s))))
+
+    @property
+    def control_period_s(self):
+        """Sim time of one step() call: whole physics steps, nearest 1 / control_rate_hz [s]."""
+        return self.steps_per_control * self.timestep_s
+
     @classmethod
     def from_dict(cls, d):
         known = {f.name: f for f in fields(cls)}
@@ -177,8 +187,8 @@ class Simulator:
         m.actuator_forcerange[:, 1] = c.wheel_torque_nm
         self.data = mujoco.MjData(m)
         self.ltp = geo.LocalTangentPlane(c.gps_origin_lat_deg, c.gps_origin_lon_deg, c.gps_origin_alt_m)
-        self._steps_per_control = max(1, int(round(1.0 / (c.control_rate_hz * c.timestep_s))))
-        self.control_period_s = self._steps_per_control * c.timestep_s
+        self._steps_per_control = c.steps_per_control
+        self.control_period_s = c.control_period_s
         self._root_qpos = m.jnt_qposadr[m.joint("root").id]
         self._root_dof = m.jnt_dofadr[m.joint("root").id]
         self._wheel_dof = np.array([m.jnt_dofadr[m.joint("wheel_" + n).id] for n in self.WHEELS])
