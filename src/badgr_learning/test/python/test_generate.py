@@ -268,3 +268,21 @@ def test_bound_cores_regenerate_the_committed_smoke_manifest(tmp_path):
     pytest.importorskip('badgr_drivers.cores')
     assert generate_main([SMOKE + '.yaml', '--out', str(tmp_path / 'scratch'), '--verify', '--manifest',
                           SMOKE + '.manifest.json', '--jobs', '2']) == 0
+
+
+def test_shards_into_one_folder_merge_into_one_manifest(scripted, tmp_path, capsys):
+    d = str(tmp_path / 'ds')
+    plan_file = str(tmp_path / 'plan.yaml')
+    with open(plan_file, 'w') as f:
+        json.dump({'duration_s': DURATION_S / 2, 'worlds': [URBAN, EMPTY]}, f)
+    assert generate_main([plan_file, '--out', d, '--shard', '1/2', '--no-progress']) == 0
+    # shard 1 of 2 holds run 1 (empty_s2) only: its own manifest; merging before shard 0 ran fails
+    assert sorted(os.listdir(d)) == ['empty_s2.h5', 'manifest.shard-1-of-2.json']
+    assert generate_main([plan_file, '--out', d, '--merge']) == 1
+    assert 'MISSING: urban_s1: in no shard manifest' in capsys.readouterr().err
+    assert generate_main([plan_file, '--out', d, '--shard', '0/2', '--no-progress']) == 0
+    assert generate_main([plan_file, '--out', d, '--merge']) == 0
+    merged = M.load(d)
+    assert [e['file'] for e in merged['files']] == ['empty_s2.h5', 'urban_s1.h5']
+    shards = [M.load(d, (k, 2))['files'][0] for k in (0, 1)]
+    assert merged['total_steps'] == sum(e['steps'] for e in shards)

@@ -1,5 +1,5 @@
 """`rosrun badgr_learning generate PLAN.yaml --out DATASET_DIR [--jobs J] [--shard K/N] [--verify [--manifest
-FILE]]`: the
+FILE]] [--merge]`: the
 command line of the generator (badgr_learning.generate.runner does the work). Exit status 0 when every
 world is generated (or skipped, finished before) or verified; 1 when a world failed or verification found
 a difference; 2 on a bad plan or argument."""
@@ -25,6 +25,8 @@ def main(argv=None):
     ap.add_argument('--manifest', metavar='FILE',
                     help='with --verify: compare the regenerated files with this manifest (e.g. one '
                     'committed beside the plan) instead of DATASET_DIR\'s files')
+    ap.add_argument('--merge', action='store_true', help='join the shard manifests in DATASET_DIR (the '
+                    'shards of this plan, run with --shard K/N into one folder) into manifest.json')
     ap.add_argument('--no-progress', action='store_true', help='no progress bar')
     args = ap.parse_args(argv)
     try:
@@ -37,6 +39,15 @@ def main(argv=None):
         print('generate: error: --jobs must be >= 1', file=sys.stderr)
         return 2
     from badgr_learning.generate import runner
+    if args.merge:
+        from badgr_learning.generate import manifest as M
+        merged, problems = M.merge(args.out, plan, runner.plan_dict(plan))
+        for p in problems:
+            print('MISSING: %s' % p, file=sys.stderr)
+        if merged is not None:
+            print('generate --merge: %d files, %d steps in %s'
+                  % (len(merged['files']), merged['total_steps'], os.path.join(args.out, M.NAME)))
+        return 1 if problems else 0
     if args.verify:
         if args.manifest:
             os.makedirs(args.out, exist_ok=True)

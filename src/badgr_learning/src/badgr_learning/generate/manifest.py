@@ -2,10 +2,12 @@
 their provenance and stats) plus each file's sha256 and run, and the plan's sha256. Written after every
 finished world (atomically, sorted by file, no times), so an interrupted run resumes where it stopped.
 
+`merge(out_dir, plan, plan_dict)`: the shards' manifests of one folder joined into manifest.json.
 `done(manifest, run, plan, out_dir)`: a run is finished when its entry has the run's spec digest and its
 file on disk still has the entry's sha256. `compare(entry, path)`: None, or why a file differs from its
 entry (`generate --verify`).
 """
+import glob
 import os
 
 from badgr_learning import __version__, schema
@@ -66,3 +68,31 @@ def compare(entry, path):
     if got != entry['sha256']:
         return '%s: sha256 %s, manifest %s' % (os.path.basename(path), got[:12], entry['sha256'][:12])
     return None
+
+
+def merge(out_dir, plan, plan_dict):
+    """Join the shard manifests (manifest.shard-K-of-N.json) in out_dir into manifest.json. Returns (the
+    merged manifest or None, problems): every run of the plan must have an entry made from its plan entry
+    and a file with the entry's sha256; on any problem nothing is written."""
+    entries_by_file = {}
+    for path in sorted(glob.glob(os.path.join(out_dir, 'manifest.shard-*-of-*.json'))):
+        m = read_json(path)
+        if isinstance(m, dict):
+            entries_by_file.update(entries(m))
+    problems = []
+    for run in plan.runs:
+        e = entries_by_file.get(file_name(run))
+        if e is None:
+            problems.append('%s: in no shard manifest of %s' % (run.name, out_dir))
+        elif e.get('source_sha256') != run.digest(plan):
+            problems.append('%s: its shard entry was made from another plan entry' % run.name)
+        else:
+            why = compare(e, os.path.join(out_dir, e['file']))
+            if why:
+                problems.append(why)
+    if problems:
+        return None, problems
+    manifest = {'format': schema.MANIFEST_FORMAT, 'version': schema.VERSION, 'files': []}
+    for run in plan.runs:
+        manifest = store(out_dir, manifest, entries_by_file[file_name(run)], plan_dict)
+    return manifest, []
