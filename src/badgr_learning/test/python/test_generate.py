@@ -286,3 +286,46 @@ def test_shards_into_one_folder_merge_into_one_manifest(scripted, tmp_path, caps
     assert [e['file'] for e in merged['files']] == ['empty_s2.h5', 'urban_s1.h5']
     shards = [M.load(d, (k, 2))['files'][0] for k in (0, 1)]
     assert merged['total_steps'] == sum(e['steps'] for e in shards)
+
+
+class FlipAt3s(ScriptedDetectors):
+    """ScriptedDetectors that also report one flip (Collision kind FLIP) in the first scan after 3 s."""
+
+    def __init__(self, *a, **kw):
+        super().__init__(*a, **kw)
+        self.flipped = False
+
+    def scan(self, t, ranges):
+        if t >= 3.0 and not self.flipped:
+            self.flipped = True
+            self.on_collision(t, True, 4)
+            return
+        super().scan(t, ranges)
+
+
+def test_a_flip_resets_the_robot_to_a_random_pose_and_the_run_goes_on(monkeypatch, tmp_path):
+    monkeypatch.setattr(D, 'RunDetectors', FlipAt3s)
+    res = runner.generate(_plan(EMPTY, duration_s=8.0), str(tmp_path / 'ds'), jobs=1, progress=False,
+                          log=lambda m: None)
+    assert not res['failed'], res['failed']
+    g = res['generated'][0]
+    # one flip, one sim/reset done in-process; the collector waits for fresh inputs and drives on
+    assert g['summary']['flips'] == 1 and g['summary']['sim_resets'] == 1
+    with h5py.File(str(tmp_path / 'ds' / 'empty_s2.h5'), 'r') as f:
+        st = f['stamp'][:]
+        # steps before 3 s and after the reset are kept; none between the flip and the next DRIVING
+        assert (st < 3.0).any() and (st > 3.5).any()
+        assert f['episode'][:].max() >= 1
+
+
+def test_fisheye_camera_renders_the_image_circle(scripted, tmp_path):
+    plan = parse_plan({'duration_s': 3.0, 'camera': 'fisheye', 'worlds': [EMPTY]}, 'test plan')
+    res = runner.generate(plan, str(tmp_path / 'ds'), jobs=1, progress=False, log=lambda m: None)
+    assert not res['failed'], res['failed']
+    with h5py.File(str(tmp_path / 'ds' / 'empty_s2.h5'), 'r') as f:
+        img = f['image'][0]
+        # 170-degree equidistant fisheye across the 160 px width (stored resized to 128): the image circle
+        # (r = 80 px at 85 deg) leaves the corners black (r = hypot(80, 60) = 100 px: 106 deg), centre lit
+        assert img[0, 0].max() == 0 and img[-1, -1].max() == 0
+        assert img[48, 64].max() > 0
+        assert json.loads(f.attrs['generate'])['run']['camera'] == 'fisheye'
