@@ -25,6 +25,16 @@
 
 namespace badgr_drivers {
 
+/** @brief Reads ~publish_rate_hz (default 20 Hz); throws std::invalid_argument naming the node outside
+ *         [0.1, 1000] Hz. */
+inline double readPublishRate(const ros::NodeHandle& pnh) {
+  double rate = 20.0;
+  loadParam(pnh, "publish_rate_hz", &rate);
+  const std::string err = PublishGrid::rateError(rate);
+  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
+  return rate;
+}
+
 /**
  * @brief A detector's live thresholds: a dynamic_reconfigure server of Live (the YAML parameters' names, so
  *        it starts from the values just read). Each change is copied into the core's config and applied

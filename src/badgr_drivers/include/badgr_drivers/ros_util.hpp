@@ -14,8 +14,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "badgr_drivers/core/publish_grid.hpp"
-
 namespace badgr_drivers {
 
 /** @brief Logs a warning the first time each cause occurs (per instance) and counts the rest silently. */
@@ -91,16 +89,6 @@ Config readParams(const ros::NodeHandle& pnh) {
   Config c;
   Config::forEachParam([&](const char* name, auto field) { loadParam(pnh, name, &(c.*field)); });
   return validated(pnh, c);
-}
-
-/** @brief Reads ~publish_rate_hz (default 20 Hz); throws std::invalid_argument naming the node outside
- *         [0.1, 1000] Hz. */
-inline double readPublishRate(const ros::NodeHandle& pnh) {
-  double rate = 20.0;
-  loadParam(pnh, "publish_rate_hz", &rate);
-  const std::string err = PublishGrid::rateError(rate);
-  if (!err.empty()) throw std::invalid_argument(pnh.getNamespace() + ": " + err);
-  return rate;
 }
 
 /**
