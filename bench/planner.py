@@ -1,11 +1,18 @@
 #!/usr/bin/env python3
-"""Planning-step latency of the MPPI planner at N 4096, H 8: C++ core (badgr_planner_bench, LibTorch) at the
-precision `auto` picks (bf16 on a CPU with AVX512-BF16 / AMX-BF16, else fp32) and at fp32, and the Python
-reference (torch eager), in the same run, against the lower bound from the model's FLOPs at the machine's
-measured matmul rate at that precision; the decisions of bf16 against fp32 on recorded planner inputs; and
-how the step scales with N and H.
+"""Planning-step latency of the MPPI planner at N 4096 and the shipped model's H (model.json, 12): C++ core
+(badgr_planner_bench, LibTorch) at the precision `auto` picks (bf16 on a CPU with AVX512-BF16 / AMX-BF16, else
+fp32) and at fp32, and the Python reference (torch eager), in the same run, against the lower bound from the
+model's FLOPs at the machine's measured matmul rate at that precision; the decisions of bf16 against fp32 on
+recorded planner inputs; and how the step scales with N and H.
 
     python bench/planner.py [--iters 200] [--threads 2] [--precision auto|fp32|bf16] [--inputs NPZ]
+                            [--horizon H] [--repeats 3]
+
+The fp32 bound's rate is timed inside the C++ run, beside the steps (a 1024^3 product after every 10th step,
+the best of them), so a CPU shared with other work slows bound and step alike; the fp32 run is repeated
+`--repeats` times and `cpp_over_bound` is the median of the runs' step p50 / bound (`cpp_over_bound_min`,
+`cpp_over_bound_runs`: the others). The model is exported as the planner ships it (badgr_learning's
+export_torchscript: planning_module.PlanningModule, traced and frozen).
 
 A full step is sampling + model + reward + update. The latency model is the paper's architecture
 (badgr_learning.model.BadgrModel) with seeded random weights: latency does not depend on the weights. The
@@ -14,7 +21,7 @@ badgr_planner's test data; a whole episode with `rosrun badgr_planner planner_in
 `agreement` is the fraction of steps whose executed angular command is within 0.02 rad/s of fp32's, for the
 precision used (1 when that is fp32); `agreement_bf16` always measures bf16 (emulated, so slow, on a CPU
 without it; null with `bf16_error` on a CPU oneDNN cannot run bf16 on, below AVX512). `scaling`: C++ p50
-at N 1024, 4096, 16384 (H 8) and at H 16 (N 4096), and the exponent of time against N x H fitted to them.
+at N 1024, 4096, 16384 (at H) and at 2H (N 4096), and the exponent of time against N x H fitted to them.
 Prints one JSON object as its last line.
 """
 import argparse
@@ -33,7 +40,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_planner', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 
-from badgr_learning.model import BadgrModel, ShippedModel, export_torchscript  # noqa: E402
+from badgr_learning.model import BadgrModel, ShippedModel, export_torchscript, model_horizon  # noqa: E402
 from badgr_learning.train import load_config  # noqa: E402
 from badgr_planner.reference import ReferencePlanner  # noqa: E402
 from badgr_planner.tools import find_tool  # noqa: E402
@@ -100,6 +107,10 @@ def main():
     ap.add_argument('--iters', type=int, default=200)
     ap.add_argument('--threads', type=int, default=2)
     ap.add_argument('--samples', type=int, default=4096)
+    shipped = os.path.join(ROOT, 'src', 'badgr_planner', 'models', 'default', 'model.pt')
+    ap.add_argument('--horizon', type=int, default=model_horizon(shipped),
+                    help="H of the latency model (default: the shipped model's, model.json)")
+    ap.add_argument('--repeats', type=int, default=3, help='fp32 C++ runs, each with its own bound')
     ap.add_argument('--precision', default='auto', choices=['auto', 'fp32', 'bf16'])
     recorded = os.path.join(ROOT, 'src', 'badgr_planner', 'test', 'data', 'offroad_thick_grass_inputs.npz')
     ap.add_argument('--inputs', default=recorded,
@@ -107,9 +118,14 @@ def main():
     ap.add_argument('--scaling-iters', type=int, default=20)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    N = args.samples
+    N, H = args.samples, args.horizon
     torch.manual_seed(0)
-    model = BadgrModel.from_config(load_config()).eval()  # the training defaults' size, H and limits
+    # the training defaults' size and limits at H (the weights do not depend on H: the LSTM steps over the
+    # actions, so one set of weights serves H and 2H)
+    base = BadgrModel.from_config(load_config()).eval()
+    model = BadgrModel(dataclasses.replace(base.config, horizon=H)).eval()
+    model.load_state_dict(base.state_dict())
+    flops = model_flops(model, N)
     with tempfile.TemporaryDirectory() as d:
         export_torchscript(model, d, config={'source': 'bench/planner.py'})
         with open(os.path.join(d, 'model.json')) as f:
@@ -118,21 +134,25 @@ def main():
                 '--threads', str(args.threads)]
         cpp = run_json(tool + ['--iters', str(args.iters), '--samples', str(N),
                                '--precision', args.precision])
-        fp32 = cpp if cpp['precision'] == 'fp32' else run_json(
-            tool + ['--iters', str(args.iters), '--samples', str(N), '--precision', 'fp32'])
-        # H 16: the same weights (they do not depend on H: the LSTM steps over the actions), model.json's H 16
-        long = BadgrModel(dataclasses.replace(model.config, horizon=16)).eval()
+        runs = [cpp] if cpp['precision'] == 'fp32' else []
+        while len(runs) < max(1, args.repeats):
+            runs.append(run_json(tool + ['--iters', str(args.iters), '--samples', str(N),
+                                         '--precision', 'fp32']))
+        ratios = [r['cpp_ms_p50'] / (flops / (r['sgemm_gflops_max'] * 1e9) * 1000) for r in runs]
+        fp32 = runs[int(np.argsort(ratios)[len(ratios) // 2])]  # the median run
+        long = BadgrModel(dataclasses.replace(model.config, horizon=2 * H)).eval()
         long.load_state_dict(model.state_dict())
-        d16 = os.path.join(d, 'h16')
-        export_torchscript(long, d16, config={'source': 'bench/planner.py'})
+        d2 = os.path.join(d, 'h2')
+        export_torchscript(long, d2, config={'source': 'bench/planner.py'})
+        sweep = ((1024, H), (4096, H), (16384, H), (4096, 2 * H))
         scaling = {}
-        for n, h in ((1024, 8), (4096, 8), (16384, 8), (4096, 16)):
-            path = os.path.join(d16 if h == 16 else d, 'model.pt')
+        for n, h in sweep:
+            path = os.path.join(d2 if h == 2 * H else d, 'model.pt')
             r = run_json([tool[0], '--model', path] + tool[3:] + [
                 '--iters', str(args.scaling_iters), '--warmup', '3', '--samples', str(n),
                 '--precision', cpp['precision']])
             scaling['N%d_H%d' % (n, h)] = round(r['cpp_ms_p50'], 2)
-        nh = np.log([n * h for n, h in ((1024, 8), (4096, 8), (16384, 8), (4096, 16))])
+        nh = np.log([n * h for n, h in sweep])
         scaling['exponent_vs_NH'] = round(float(np.polyfit(nh, np.log(list(scaling.values())), 1)[0]), 3)
     bf16 = agreement('bf16', args.inputs, args.threads)
     used = bf16['agreement'] if cpp['precision'] == 'bf16' else 1.0
@@ -150,10 +170,11 @@ def main():
             py_ms.append(1000 * (time.perf_counter() - t))
     py50, py99 = percentiles(py_ms)
 
-    gflops = matmul_gflops()
-    rate = matmul_gflops(torch.bfloat16) if cpp['precision'] == 'bf16' else gflops
-    flops = model_flops(model, N)
+    gflops = matmul_gflops()  # this process's own rate, after the C++ runs (for the record)
+    fp32_rate = float(fp32['sgemm_gflops_max'])
+    rate = matmul_gflops(torch.bfloat16) if cpp['precision'] == 'bf16' else fp32_rate
     bound_ms = flops / (rate * 1e9) * 1000
+    fp32_bound_ms = flops / (fp32_rate * 1e9) * 1000
     load = os.getloadavg()[0]
     result = {
         'cpp_ms_p50': round(cpp['cpp_ms_p50'], 2), 'cpp_ms_p99': round(cpp['cpp_ms_p99'], 2),
@@ -167,12 +188,19 @@ def main():
         'bf16_collision_within_0p02': bf16.get('collision_within_tolerance'),
         'bf16_native': bf16.get('native'), 'bf16_error': bf16.get('error'), 'scaling': scaling,
         'python_ms_p50': round(py50, 2), 'python_ms_p99': round(py99, 2),
-        'flop_bound_ms': round(bound_ms, 2), 'model_gflop': round(flops / 1e9, 3),
-        'sgemm_gflops': round(gflops, 1), 'matmul_gflops_at_precision': round(rate, 1),
+        'flop_bound_ms': round(bound_ms, 2), 'fp32_flop_bound_ms': round(fp32_bound_ms, 2),
+        'model_gflop': round(flops / 1e9, 3),
+        'sgemm_gflops': round(gflops, 1), 'sgemm_gflops_in_run': round(fp32_rate, 1),
+        'matmul_gflops_at_precision': round(rate, 1),
         'speedup_vs_python': round(py50 / cpp['cpp_ms_p50'], 2),
-        'cpp_over_bound': round(cpp['cpp_ms_p50'] / bound_ms, 2),
+        # at the precision used: the fp32 runs' median, or the bf16 run against the bf16 matmul rate
+        'cpp_over_bound': round(float(np.median(ratios)) if cpp['precision'] == 'fp32'
+                                else cpp['cpp_ms_p50'] / bound_ms, 2),
+        'cpp_fp32_over_bound': round(float(np.median(ratios)), 2),
+        'cpp_fp32_over_bound_min': round(min(ratios), 2),
+        'cpp_fp32_over_bound_runs': [round(x, 2) for x in ratios],
         'samples': N, 'horizon': contract['horizon'], 'threads': args.threads, 'iters': args.iters,
-        'load_avg_1min': round(load, 2), 'torch': torch.__version__,
+        'repeats': len(runs), 'load_avg_1min': round(load, 2), 'torch': torch.__version__,
     }
     print(json.dumps(result))
 
