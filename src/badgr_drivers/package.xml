@@ -19,6 +19,7 @@
   <depend>tf2_ros</depend>
   <build_depend>pybind11-dev</build_depend>  <!-- the cores for Python (badgr_drivers._cores) -->
   <exec_depend>python3-numpy</exec_depend>   <!-- badgr_drivers._cores takes scans as numpy arrays -->
+  <exec_depend>python3-yaml</exec_depend>    <!-- badgr_drivers.params reads the thresholds and profiles -->
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-rospkg-modules</exec_depend>
   <exec_depend>rosgraph</exec_depend>        <!-- relabel_supervisor: the master's system state -->
@@ -30,7 +31,6 @@
   <test_depend>badgr_sim</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-yaml</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

@@ -18,9 +18,9 @@ import time
 
 import rosbag
 import rospkg
-import yaml
 
 from badgr_drivers import cores
+from badgr_drivers.params import detector_params
 
 
 def load(bag_path):
@@ -48,11 +48,7 @@ def main():
     args = ap.parse_args()
     pkg = rospkg.RosPack().get_path('badgr_drivers')
     msgs, duration_s = load(os.path.join(pkg, 'test', 'bags', 'wall_urban.bag'))
-    with open(os.path.join(pkg, 'config', 'detectors.yaml')) as f:
-        thresholds = yaml.safe_load(f)
-    with open(os.path.join(pkg, 'config', 'robots', 'sim.yaml')) as f:
-        profile = yaml.safe_load(f)
-    params = {name: dict(thresholds[name], **profile) for name in thresholds}
+    params, imu_profile = detector_params('sim')
     n_imu = sum(1 for k, _ in msgs if k == 'imu')
     n_scan = sum(1 for k, _ in msgs if k == 'scan')
 
@@ -61,8 +57,8 @@ def main():
     wall0, cpu0 = time.perf_counter(), time.process_time()
     for _ in range(args.reps):
         lidar = cores.LidarCollisionEvents(params['lidar_collision_detector'])
-        imu = cores.ImuCollisionEvents(params['imu_collision_detector'], profile['imu'])
-        bump = cores.BumpinessEvents(params['bumpiness_labeller'], profile['imu'])
+        imu = cores.ImuCollisionEvents(params['imu_collision_detector'], imu_profile)
+        bump = cores.BumpinessEvents(params['bumpiness_labeller'], imu_profile)
         for kind, v in msgs:
             c = time.process_time()
             if kind == 'imu':

@@ -21,11 +21,11 @@ import tempfile
 import pytest
 import rosbag
 import rospkg
-import yaml
 from badgr_msgs.msg import Collision
 from badgr_msgs.ports import free_port, own_master_env
 
 from badgr_drivers import cores
+from badgr_drivers.params import detector_params
 
 pytestmark = pytest.mark.slow
 
@@ -46,19 +46,10 @@ def to_ns(t_s):
     return int(sec) * 1000000000 + nsec
 
 
-def detector_params():
-    """Each detector's private parameters as detectors.launch loads them: thresholds, then the profile."""
-    with open(os.path.join(PKG, 'config', 'detectors.yaml')) as f:
-        thresholds = yaml.safe_load(f)
-    with open(os.path.join(PKG, 'config', 'robots', 'sim.yaml')) as f:
-        profile = yaml.safe_load(f)
-    return {name: dict(thresholds[name], **profile) for name in thresholds}, profile['imu']
-
-
 def bound_events(bag_path, cmd_shift_s=0.0):
     """(LIDAR [(ns, kind)], IMU [(ns, kind)], bumpiness [(ns, bumpy)]) of the bound cores; cmd_shift_s moves
     each command's arrival (and date) against the other messages."""
-    params, imu = detector_params()
+    params, imu = detector_params('sim')
     lidar = cores.LidarCollisionEvents(params['lidar_collision_detector'])
     imu_coll = cores.ImuCollisionEvents(params['imu_collision_detector'], imu)
     bump = cores.BumpinessEvents(params['bumpiness_labeller'], imu)

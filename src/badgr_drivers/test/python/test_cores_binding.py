@@ -108,3 +108,13 @@ def test_command_dated_no_earlier_than_the_newest_imu_sample():
     # 1.005 - 0.995 = 0.01 s old < cmd_timeout_s 1.0: in force (dated -10 it would have timed out: 0)
     assert ev.core.result.commanded_speed_mps == 1.0
     assert not ev.add_odometry(1.0, float('nan'))
+
+
+def test_detector_params_as_detectors_launch_loads_them():
+    from badgr_drivers.params import detector_params
+    params, imu = detector_params('sim')
+    lidar = params['lidar_collision_detector']
+    assert lidar['trip_distance_m'] == 0.2 and lidar['laser_x_m'] == 0.12  # thresholds, then the profile
+    assert params['imu_collision_detector']['publish_rate_hz'] == 20.0
+    assert imu['gravity_check_s'] == 1.0
+    assert cores.LidarCollisionConfig.from_dict(lidar).laser_offset_x_m == 0.12
