@@ -26,8 +26,9 @@ struct TorchModelSettings {
   int warmup_iterations = 3;  ///< forward passes at load time [-]
   int warmup_samples = 4096;  ///< N of the warm-up passes [-]
   /// Keep freed memory in the heap (glibc mallopt: no mmap below 32 MB, no trimming): each forward
-  /// allocates the same ~30 MB of buffers, and memory returned to the kernel comes back as page faults
-  /// on every step. Process-wide; the memory stays with the process.
+  /// allocates the same ~30 MB of buffers, and memory given back to the kernel returns as page faults.
+  /// glibc's adaptive threshold keeps most of it already; this keeps all of it from the first step
+  /// (measured: 0-47 page faults per step against 0-229 without). Process-wide; the memory stays.
   bool retain_heap = true;
   /// Forward precision: auto = bf16 where the CPU has it natively, else fp32 (choosePrecision). The model
   /// file is unchanged: bf16 runs the fp32 TorchScript graph under LibTorch's CPU autocast.
