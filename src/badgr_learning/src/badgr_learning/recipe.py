@@ -189,10 +189,18 @@ def export_model(run, out_dir):
 
 
 def stage_states(recipe, out_dir):
-    """(stage, kind, recorded status) per stage, from the manifests only (no hashing): for --check."""
+    """(stage, kind, recorded status) per stage, from the manifests only (no hashing, so a stage whose
+    inputs changed still shows its recorded status): for --check."""
     runner = StageRunner(out_dir, log=lambda msg: None)
-    return [(st['name'], st['kind'], (runner.manifest(st['name']) or {}).get('status', 'not started'))
-            for st in recipe['stages']]
+    states = []
+    for st in recipe['stages']:
+        m = runner.manifest(st['name']) or {}
+        status = m.get('status', 'not started')
+        recorded_kind = (m.get('inputs') or {}).get('kind', st['kind'])
+        if recorded_kind != st['kind']:
+            status = 'holds the %s stage of another recipe' % recorded_kind
+        states.append((st['name'], st['kind'], status))
+    return states
 
 
 def main(argv=None):

@@ -117,6 +117,12 @@ def test_a_recipe_from_bags_to_the_model_resumes_stage_by_stage(tmp_path, synthe
     assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran']
     assert any('changed (sha256)' in m for m in logs)
     assert R.main([_recipe(tmp_path, synthetic_bags, finetune_steps=3), '--out', out, '--check']) == 0
+    assert [s[2] for s in R.stage_states(recipe, out)] == ['done'] * 5
+    other = RC.load(_write(tmp_path, {'name': 'o', 'stages': [
+        {'name': 'data', 'kind': 'dataset', 'path': 'x'}, {'name': 'new', 'kind': 'dataset', 'path': 'y'}]},
+        name='other.yaml'))
+    assert [s[2] for s in R.stage_states(other, out)] == ['holds the export stage of another recipe',
+                                                          'not started']
 
 
 @pytest.mark.slow  # trains three times
