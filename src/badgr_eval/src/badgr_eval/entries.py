@@ -14,7 +14,7 @@ POLICIES = ("badgr", "lidar", "naive")
 WORLD_KEYS = {"name", "type", "seed", "world"}
 METHOD_KEYS = {"name", "policy", "model", "planner", "rtf"}
 #: planner parameters the runner owns (set from the method's policy/model and from the episode).
-PLANNER_RESERVED = ("policy", "model", "goal", "seed")
+PLANNER_RESERVED = ("policy", "model", "goal", "seed", "lockstep")
 
 
 # ----------------------------------------------------------------------------------------------- detectors
@@ -96,7 +96,7 @@ def planner_overrides(where, over, planner=None, error=ExperimentError):
     for k, v in over.items():
         if k in PLANNER_RESERVED:
             S.fail("%s.%s" % (where, k), "set by the runner (use the method's policy/model, the experiment's "
-                   "seed)", error)
+                   "seed and lockstep)", error)
         if planner is not None and k not in planner:
             S.fail("%s.%s" % (where, k), "not a parameter in badgr_planner/config/planner.yaml", error)
         if isinstance(v, (dict, list)):

@@ -23,6 +23,7 @@ from badgr_eval import procs
 from badgr_eval import provenance
 from badgr_eval.outcome import EpisodeMonitor
 from badgr_eval.rtf_guard import RtfGuard
+from badgr_eval.stamp_order import GROUND_TRUTH, PLAN, StampOrder
 from badgr_learning.fileio import write_json_atomic
 from badgr_msgs import ports
 
@@ -46,6 +47,9 @@ def launch_command(spec, port):
            "policy:=%s" % m["policy"], "rtf:=%g" % spec["rtf"],
            "detectors:=%s" % ("true" if spec["detectors"] else "false"), "detector:=%s" % spec["detector"],
            "output:=log"]
+    if spec.get("lockstep"):
+        # the sim waits for the planner every period; rtf:=0 above (the experiment's in lockstep)
+        cmd += ["lockstep:=true", "latency_s:=%g" % spec["latency_s"]]
     if m.get("model"):
         cmd.append("model:=%s" % m["model"])
     for k, v in sorted(spec.get("launch_args", {}).items()):
@@ -68,6 +72,9 @@ class Episode:
         self.lock = threading.Lock()
         self.errors = []            # planner / sim ERROR and FATAL lines from /rosout
         self.stopped = False
+        # wall time [s, monotonic] when the monitor's episode started (first plan) and ended (an outcome):
+        # rtf_achieved = the episode's sim time over the wall time between them
+        self.wall_start = self.wall_end = None
         # what ended the episode if a process did: {"died": [(name, pid, code), ...]} or {"launch_exited":
         # True}; the record's reason is built from it once every process has ended (failure_reason_final)
         self.death = None
@@ -201,29 +208,38 @@ class Episode:
         rospy.init_node("badgr_eval_episode", anonymous=True, disable_signals=True)
         mon = self.mon
 
-        def gt(m):
+        def gt_in(stamp, m):
+            mon.on_ground_truth(stamp, m.pose.position.x, m.pose.position.y, bool(m.in_contact),
+                                m.contact_geom, int(m.terrain), bool(m.flipped))
+
+        def plan_in(stamp, m):
+            mon.on_plan(stamp if stamp > 0 else mon.t, goal_reached=bool(m.goal_reached),
+                        state=int(getattr(m, "state", 0)), stop_reason=getattr(m, "stop_reason", ""),
+                        rate_hz=float(getattr(m, "rate_hz", 0.0)), goal_distance_m=m.goal_distance_m)
+
+        feeds = {GROUND_TRUTH: gt_in, PLAN: plan_in,
+                 "bumpiness": lambda stamp, m: mon.on_bumpiness(stamp, m.angular_speed_radps),
+                 "collision": lambda stamp, m: mon.on_collision_event(stamp, bool(m.collision))}
+        # lockstep: in sim-time order whatever thread delivers first (a rerun sees the same sequence)
+        order = (StampOrder(lambda stream, stamp, m: feeds[stream](stamp, m)) if spec.get("lockstep")
+                 else None)
+
+        def feed(stream, m):
             with self.lock:
-                mon.on_ground_truth(m.header.stamp.to_sec(), m.pose.position.x, m.pose.position.y,
-                                    bool(m.in_contact), m.contact_geom, int(m.terrain), bool(m.flipped))
+                if order:
+                    order.add(stream, m.header.stamp.to_sec(), m)
+                else:
+                    feeds[stream](m.header.stamp.to_sec(), m)
+                self._note_wall()
 
         def plan(m):
-            stamp = m.header.stamp.to_sec()
-            rate = float(getattr(m, "rate_hz", 0.0))
-            with self.lock:
-                mon.on_plan(stamp if stamp > 0 else mon.t, goal_reached=bool(m.goal_reached),
-                            state=int(getattr(m, "state", 0)), stop_reason=getattr(m, "stop_reason", ""),
-                            rate_hz=rate, goal_distance_m=m.goal_distance_m)
-                new_rtf = self.rtf_guard.on_plan(stamp, rate) if self.rtf_guard else None
-            if new_rtf is not None:
-                rospy.set_param("/sim/rtf", new_rtf)
-
-        def bump(m):
-            with self.lock:
-                mon.on_bumpiness(m.header.stamp.to_sec(), m.angular_speed_radps)
-
-        def coll(m):
-            with self.lock:
-                mon.on_collision_event(m.header.stamp.to_sec(), bool(m.collision))
+            feed(PLAN, m)
+            if self.rtf_guard:
+                with self.lock:
+                    new_rtf = self.rtf_guard.on_plan(m.header.stamp.to_sec(),
+                                                     float(getattr(m, "rate_hz", 0.0)))
+                if new_rtf is not None:
+                    rospy.set_param("/sim/rtf", new_rtf)
 
         def log(m):
             if not m.msg.startswith(("planner:", "sim:")) and m.level < Log.ERROR:
@@ -232,12 +248,16 @@ class Episode:
                 if m.level >= Log.ERROR:
                     level = "FATAL" if m.level >= Log.FATAL else "ERROR"
                     self.errors.append(("%s %s: %s" % (level, m.name, m.msg))[:300])
-                mon.on_log(m.header.stamp.to_sec() or mon.t, m.msg)
+                if not order:       # lockstep: Plan.state says it, in order (a log line is out of order)
+                    mon.on_log(m.header.stamp.to_sec() or mon.t, m.msg)
 
-        subs = [rospy.Subscriber("sim/ground_truth/state", SimGroundTruth, gt, queue_size=200),
+        subs = [rospy.Subscriber("sim/ground_truth/state", SimGroundTruth, lambda m: feed(GROUND_TRUTH, m),
+                                 queue_size=200),
                 rospy.Subscriber("planner/plan", Plan, plan, queue_size=50),
-                rospy.Subscriber("events/bumpiness", Bumpiness, bump, queue_size=100),
-                rospy.Subscriber("events/collision", Collision, coll, queue_size=50),
+                rospy.Subscriber("events/bumpiness", Bumpiness, lambda m: feed("bumpiness", m),
+                                 queue_size=100),
+                rospy.Subscriber("events/collision", Collision, lambda m: feed("collision", m),
+                                 queue_size=50),
                 rospy.Subscriber("/rosout_agg", Log, log, queue_size=200)]
         next_died_check = 0.0
         while True:
@@ -272,6 +292,20 @@ class Episode:
             s.unregister()
         return self._record(t0, guard_s)
 
+    def _note_wall(self):
+        """Marks the wall time of the monitor's start and outcome (under self.lock)."""
+        if self.wall_start is None and self.mon.t_start is not None:
+            self.wall_start = time.monotonic()
+        if self.wall_end is None and self.mon.outcome is not None:
+            self.wall_end = time.monotonic()
+
+    def rtf_achieved(self):
+        """The episode's sim time over its wall time (first plan to outcome), or None without both."""
+        sim_s = self.mon.sim_time_s()
+        if self.wall_start is None or self.wall_end is None or not self.wall_end > self.wall_start:
+            return None
+        return round(sim_s / (self.wall_end - self.wall_start), 2) if sim_s > 0 else None
+
     def _record(self, t0, guard_s):
         spec = self.spec
         with self.lock:
@@ -285,6 +319,9 @@ class Episode:
         rec["rtf_changes"] = [list(c) for c in guard.changes] if guard else []
         rec["rtf_final"] = guard.rtf if guard else spec["rtf"]
         rec["command"] = " ".join(self.cmd or [])
+        rec["lockstep"] = bool(spec.get("lockstep", False))
+        rec["latency_s"] = spec.get("latency_s") if rec["lockstep"] else None
+        rec["rtf_achieved"] = self.rtf_achieved()
         if rec.get("provenance"):
             # the runner's block (badgr_eval.provenance) dated when this episode ended
             rec["provenance"] = dict(rec["provenance"], date_utc=provenance.utc_now())

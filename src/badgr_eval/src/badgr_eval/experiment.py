@@ -20,7 +20,7 @@ PLANNER_LAUNCH_ARGS = ("rate", "alpha_pos", "alpha_bumpy")
 
 TOP_KEYS = {"name", "description", "worlds", "methods", "runs", "sim_time_cap_s", "rtf", "goal_radius_m",
             "gps_allowance_m", "seed", "detectors", "detector", "trapped_window_s", "trapped_distance_m",
-            "stale_error_s"}
+            "stale_error_s", "lockstep", "latency_s"}
 PAIR_KEYS = {"start", "goal", "note"}
 
 DEFAULTS = {
@@ -35,7 +35,11 @@ DEFAULTS = {
     "trapped_window_s": 20.0,     # trapped: less than trapped_distance_m of displacement in this window [s]
     "trapped_distance_m": 0.5,
     "stale_error_s": 10.0,        # error: the planner stopped for stale inputs this long [s of sim time]
+    "lockstep": False,            # true: the sim waits for the planner every control period (no rtf)
+    "latency_s": None,            # lockstep: command latency [s of sim time]; None = LOCKSTEP_LATENCY_S
 }
+#: latency_s of a lockstep experiment that sets none: navigate.launch's default [s of sim time]
+LOCKSTEP_LATENCY_S = 0.05
 
 
 def _xy(where, v, n):
@@ -111,6 +115,11 @@ def validate(raw, base_dir=".", default_name="experiment", sim=None, planner=Non
     if planner is None:
         planner = planner_defaults()
     exp = settings(raw, default_name, sim, planner)
+    if exp["lockstep"]:
+        for i, m in enumerate(raw["methods"] if isinstance(raw["methods"], list) else []):
+            if isinstance(m, dict) and "rtf" in m:
+                S.fail("methods[%d].rtf" % i, "not used with lockstep: true (the planner paces the "
+                       "simulator); remove it")
     exp["worlds"] = E.worlds("worlds", raw["worlds"], base_dir, extra_keys=("pairs",),
                              each=lambda where, w, entry: world_with_pairs(where, w, entry, check_free))
     exp["methods"] = E.methods("methods", raw["methods"], base_dir, planner=planner, default_rtf=exp["rtf"])
@@ -128,6 +137,9 @@ def settings(raw, default_name, sim, planner):
     exp["runs"] = S.number("runs", exp["runs"], lo=1, integer=True)
     exp["sim_time_cap_s"] = S.number("sim_time_cap_s", exp["sim_time_cap_s"], lo=0, lo_open=True)
     exp["rtf"] = S.number("rtf", exp["rtf"], lo=0)
+    exp["lockstep"], exp["latency_s"] = lockstep(raw)
+    if exp["lockstep"]:
+        exp["rtf"] = 0.0      # as fast as the machine computes: the sim waits for the planner instead
     exp["seed"] = S.number("seed", exp["seed"], lo=0, integer=True)
     for k in ("trapped_window_s", "trapped_distance_m", "stale_error_s"):
         exp[k] = S.number(k, exp[k], lo=0, lo_open=True)
@@ -144,6 +156,25 @@ def settings(raw, default_name, sim, planner):
     exp["gps_allowance_m"] = S.number("gps_allowance_m", exp["gps_allowance_m"], lo=0)
     exp["planner_rate_hz"] = float(planner.get("rate", 4.0))
     return exp
+
+
+def lockstep(raw):
+    """(lockstep, latency_s) of an experiment: lockstep true or false (default false); latency_s in [0, 1] s
+    with lockstep (default LOCKSTEP_LATENCY_S), None without. rtf has no meaning in lockstep: refused."""
+    on = raw.get("lockstep", DEFAULTS["lockstep"])
+    if not isinstance(on, bool):
+        S.fail("lockstep", "expected true or false, got %r" % (on,))
+    latency = raw.get("latency_s")
+    if not on:
+        if latency is not None:
+            S.fail("latency_s", "only used with lockstep: true (in real time the planner's own delay "
+                   "applies)")
+        return False, None
+    if "rtf" in raw:
+        S.fail("rtf", "not used with lockstep: true (the planner paces the simulator); remove it")
+    if latency is None:
+        latency = LOCKSTEP_LATENCY_S
+    return True, S.number("latency_s", latency, lo=0, hi=1.0)
 
 
 def world_with_pairs(where, w, entry, check_free=True):

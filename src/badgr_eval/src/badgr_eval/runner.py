@@ -95,6 +95,7 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, b
         "noise_seed": ep["noise_seed"], "planner_seed": ep["planner_seed"], "rtf": method["rtf"],
         "sim_time_cap_s": exp["sim_time_cap_s"], "goal_radius_m": exp["goal_radius_m"],
         "gps_allowance_m": exp["gps_allowance_m"], "planner_rate_target_hz": target_rate,
+        "lockstep": exp["lockstep"], "latency_s": exp["latency_s"],
         "provenance": dict(provenance[method["name"]]) if provenance else None,
     }
     return {
@@ -107,7 +108,7 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, b
         "trapped_window_s": exp["trapped_window_s"], "trapped_distance_m": exp["trapped_distance_m"],
         "stale_error_s": exp["stale_error_s"], "detectors": exp["detectors"], "detector": exp["detector"],
         "launch_args": launch_args, "override_file": override_file, "keep_logs": keep_logs,
-        "record": record,
+        "lockstep": exp["lockstep"], "latency_s": exp["latency_s"], "record": record,
     }
 
 
