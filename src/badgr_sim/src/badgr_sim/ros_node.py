@@ -351,6 +351,8 @@ class SimNode:
                 cmd = self._await_answer(t, first)
                 if cmd is None:
                     break
+                if first:
+                    self._await_subscribers()
                 first = False
                 ls.answered(t, cmd)
                 pace.reset()
@@ -390,6 +392,30 @@ class SimNode:
                 rospy.logfatal(why)
                 raise SystemExit(why)
         return None
+
+    def _await_subscribers(self, limit_s=10.0):
+        """Before the first period: wait until every subscriber the master knows for this node's topics is
+        connected (the planner's own check counts a link before its handshake ends; a monitor or detector
+        may still be connecting): a message of the first period reaches them all on every rerun. After
+        limit_s of wall time it goes on with a warning naming the topics."""
+        pubs = [p for p in vars(self).values() if isinstance(p, rospy.Publisher)]
+        t0 = time.monotonic()
+        while not rospy.is_shutdown():
+            try:
+                _, _, (_, subscribed, _) = rospy.get_master().getSystemState()
+            except Exception as e:   # noqa: B902 (the master's XML-RPC: socket errors of several kinds)
+                rospy.logwarn("badgr_sim: lockstep: cannot read the master's subscribers (%s)", e)
+                return
+            wanted = {topic: len(nodes) for topic, nodes in subscribed}
+            short = sorted(p.resolved_name for p in pubs
+                           if p.get_num_connections() < wanted.get(p.resolved_name, 0))
+            if not short:
+                return
+            if time.monotonic() - t0 > limit_s:
+                rospy.logwarn("badgr_sim: lockstep: starting with subscribers of %s not connected after %g s",
+                              ", ".join(short), limit_s)
+                return
+            time.sleep(0.05)
 
     def _spin_real_time(self):
         wall0, sim0 = time.monotonic(), self.sim.time
