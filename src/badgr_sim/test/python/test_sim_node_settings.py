@@ -78,3 +78,25 @@ def test_save_world_path_is_taken_against_caller_dir(tmp_path):
     assert NS.save_world_path(NS.read({})) == ""
     s = NS.read({"save_world": "out/w.yaml", "caller_dir": str(tmp_path)})
     assert NS.save_world_path(s) == str(tmp_path / "out" / "w.yaml")
+
+
+def test_lockstep_is_off_by_default_with_the_planners_period():
+    s = NS.read({})
+    assert (s.lockstep, s.lockstep_period_s, s.latency_s) == (False, 0.25, 0.05)
+    assert (s.lockstep_timeout_s, s.lockstep_start_timeout_s) == (10.0, 120.0)
+    s = NS.read({"lockstep": True, "lockstep_period_s": "0.1", "latency_s": 0})
+    assert (s.lockstep, s.lockstep_period_s, s.latency_s) == (True, 0.1, 0.0)
+
+
+@pytest.mark.parametrize("params, needle", [
+    # the control period is 1 / 100 Hz = 0.01 s: a tick cannot come more often
+    ({"lockstep": True, "lockstep_period_s": 0.005}, "lockstep_period_s must be >= the sim's control period"),
+    ({"lockstep": True, "latency_s": 1.5}, "latency_s must be in [0, 1]"),
+    ({"lockstep": True, "start_paused": True}, "start_paused cannot be used with lockstep"),
+    ({"lockstep_timeout_s": 0}, "lockstep_timeout_s must be > 0"),
+    ({"latency_s": "soon"}, "latency_s must be a number"),
+])
+def test_bad_lockstep_values_are_refused(params, needle):
+    with pytest.raises(NS.SettingsError) as e:
+        NS.read(params)
+    assert needle in str(e.value)
