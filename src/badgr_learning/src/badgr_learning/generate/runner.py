@@ -83,15 +83,20 @@ def _job(args):
 
 
 def _pool(jobs):
-    """A pool of `jobs` processes, one thread each, one world each (a fresh renderer per world). Forked
-    after the detectors' binding is imported here: a spawned child would take the sys.path that catkin's
-    devel-space packages rewrite and find badgr_drivers' source package, without the built binding; no GL
-    context exists in this process (worlds render only in the children)."""
+    """A pool of `jobs` spawned processes (no GL or thread state inherited: the caller may have rendered),
+    one thread each, one world each (a fresh renderer per world).
+
+    A spawned child takes this process's sys.path, in which catkin's devel-space packages have put their
+    source folders first once imported: the child would then find a package's source folder (badgr_drivers
+    without its built binding) before its devel-space shim. PYTHONPATH's entries go first again, the order
+    a fresh interpreter of this environment has."""
     import multiprocessing
-    import badgr_drivers.cores  # noqa: F401  (inherited by the children)
+    import sys
+    env_path = [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]
+    sys.path[:] = env_path + [p for p in sys.path if p not in env_path]
     for k, v in ONE_THREAD_ENV.items():
         os.environ.setdefault(k, v)
-    return multiprocessing.get_context('fork').Pool(jobs, maxtasksperchild=1)
+    return multiprocessing.get_context('spawn').Pool(jobs, maxtasksperchild=1)
 
 
 def generate(plan, out_dir, jobs=1, shard=None, progress=True, log=print):
