@@ -21,11 +21,21 @@ def profile_path(robot='sim'):
     return robot
 
 
+def thresholds(config=None):
+    """{detector name: its thresholds}: config/detectors.yaml (or the YAML at ``config``)."""
+    if config is None:
+        config = os.path.join(rospkg.RosPack().get_path('badgr_drivers'), 'config', 'detectors.yaml')
+    return _load(config)
+
+
+def merged(thresholds_by_detector, profile):
+    """{detector name: its parameters}: each detector's thresholds, then the profile's keys over them (the
+    order detectors.launch loads them in). The one merge rule: the in-process generator uses it too."""
+    return {name: dict(thresholds_by_detector.get(name, {}), **profile) for name in DETECTORS}
+
+
 def detector_params(robot='sim', config=None):
     """{detector name: its parameters} (the names of DETECTORS) and the profile's `imu` section, as
     detectors.launch gives them: config (default config/detectors.yaml), then the profile's keys."""
-    if config is None:
-        config = os.path.join(rospkg.RosPack().get_path('badgr_drivers'), 'config', 'detectors.yaml')
-    thresholds, profile = _load(config), _load(profile_path(robot))
-    params = {name: dict(thresholds.get(name, {}), **profile) for name in DETECTORS}
-    return params, profile.get('imu', {})
+    profile = _load(profile_path(robot))
+    return merged(thresholds(config), profile), profile.get('imu', {})

@@ -4,48 +4,29 @@ publish handed to two sinks.
 
 `RunDetectors(detector, profile)`: `detector` lidar | imu | both as `collect.launch detector:=`; the
 thresholds are badgr_drivers' config/detectors.yaml, then the robot profile (footprint, laser pose, IMU
-mounting), loaded into each detector's parameters as detectors.launch does. The bumpiness labeller always
+mounting), merged by badgr_drivers.params.merged as detectors.launch loads them. The bumpiness labeller always
 runs. Each published message calls `on_collision(stamp_s, collision, kind)` or
 `on_bumpiness(stamp_s, angular_speed_radps, bumpy)` (kind: badgr_msgs/Collision KIND_*).
 """
-import os
-
 import numpy as np
 
 from badgr_learning.collector.state_machine import KIND_CLOSE, KIND_NONE
-from badgr_learning.profile import profile_dir
-
-SECTIONS = {'lidar': 'lidar_collision_detector', 'imu': 'imu_collision_detector',
-            'bumpiness': 'bumpiness_labeller'}
-
-
-def thresholds():
-    """badgr_drivers/config/detectors.yaml: {section: parameters} (the profile's directory's parent)."""
-    import yaml
-    path = os.path.join(os.path.dirname(profile_dir()), 'detectors.yaml')
-    with open(path) as f:
-        return yaml.safe_load(f)
-
-
-def detector_params(section, profile, config=None):
-    """One detector's ROS parameters as detectors.launch loads them: its thresholds, then the profile."""
-    config = config if config is not None else thresholds()
-    return dict(config[section], **profile)
 
 
 class RunDetectors:
     """The collision detector(s) and the bumpiness labeller of one run (see the module docstring)."""
 
     def __init__(self, detector, profile, on_collision, on_bumpiness, config=None):
+        """``config``: {detector name: thresholds} (default badgr_drivers' config/detectors.yaml)."""
         from badgr_drivers import cores
-        config = config if config is not None else thresholds()
+        from badgr_drivers.params import merged, thresholds
+        params = merged(config if config is not None else thresholds(), profile)
         self.on_collision, self.on_bumpiness = on_collision, on_bumpiness
-        self.lidar = cores.LidarCollisionEvents(detector_params(SECTIONS['lidar'], profile, config)) \
+        self.lidar = cores.LidarCollisionEvents(params['lidar_collision_detector']) \
             if detector in ('lidar', 'both') else None
-        self.imu = cores.ImuCollisionEvents(detector_params(SECTIONS['imu'], profile, config),
-                                            profile['imu']) if detector in ('imu', 'both') else None
-        self.bump = cores.BumpinessEvents(detector_params(SECTIONS['bumpiness'], profile, config),
-                                          profile['imu'])
+        self.imu = cores.ImuCollisionEvents(params['imu_collision_detector'], profile['imu']) \
+            if detector in ('imu', 'both') else None
+        self.bump = cores.BumpinessEvents(params['bumpiness_labeller'], profile['imu'])
         self._scan_geometry = None
 
     def set_scan_geometry(self, angle_min_rad, angle_increment_rad, range_min_m, range_max_m):
