@@ -39,7 +39,9 @@ def check_plan(model, image, executed, goal, constants, planner):
     import torch
     acts = torch.cat([torch.as_tensor(executed, dtype=torch.float32)[None], constants], 0)
     with torch.no_grad():
-        coll, bump, pos = model(image.expand(acts.shape[0], -1, -1, -1), acts)
+        # one image for all sequences, as the planner calls it: the shipped PlanningModule encodes image [1]
+        # once (a batch of images fails in its step-0 GEMM, shaped for one)
+        coll, bump, pos = model(image[:1], acts)
         r = planner.reward(coll, bump, pos, acts, goal)
     return float(r[0]), r[1:].numpy(), coll[0].numpy()
 
