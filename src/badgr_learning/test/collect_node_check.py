@@ -139,18 +139,26 @@ class TestCollectorNode(unittest.TestCase):
         drive = p.cmds_since(t0)
         self.assertGreater(len(drive), 5)
         self.assertTrue(all(0.75 <= v <= 1.25 and -1.0 <= w <= 1.0 for _, v, w in drive), drive)
-        # 20 Hz commands, each random-walk value held dt_s = 0.25 s = 5 ticks. Receipt times here jitter
-        # by tens of ms on a loaded machine, so: no change within 3 ticks (0.15 s) of the last, and the
-        # median gap 0.25 s (a sample-and-hold bug changes every tick; the hold itself is exact in the
-        # state-machine pytest).
+        # 20 Hz commands, each random-walk value held dt_s = 0.25 s = 5 ticks of the collector's timer.
+        # Counted in received commands (one per tick), not in receipt times: on a loaded machine a ROS
+        # timer's ticks come late and its grid re-anchors, so wall gaps stretch to whole ticks past 0.25 s,
+        # and receipt jitters by tens of ms. A sample-and-hold bug changes every tick (runs of 1; a stalled
+        # tick can make 2 or 3), a doubled hold gives runs of 10; the exact 5 ticks, a late first tick
+        # included, is in the state-machine pytest.
         t0 = time.monotonic()
         time.sleep(2.0)
         drive = [c for c in p.cmds_since(t0) if c[1] > 0.0]
-        changes = [t for (t, v, w), (_, v0, w0) in zip(drive[1:], drive) if (v, w) != (v0, w0)]
-        gaps = sorted(b - a for a, b in zip(changes, changes[1:]))
-        self.assertGreaterEqual(len(gaps), 4, changes)
-        self.assertGreater(gaps[0], 0.15, gaps)
-        self.assertAlmostEqual(gaps[len(gaps) // 2], 0.25, delta=0.03)
+        runs, n = [], 1
+        for (_, v, w), (_, v0, w0) in zip(drive[1:], drive):
+            if (v, w) == (v0, w0):
+                n += 1
+            else:
+                runs.append(n)
+                n = 1
+        runs = sorted(runs[1:])     # the first run began before the window
+        self.assertGreaterEqual(len(runs), 4, runs)
+        self.assertGreaterEqual(runs[0], 2, runs)
+        self.assertIn(runs[len(runs) // 2], (4, 5), runs)
         self.assertGreater(len(drive), 30)                  # ~40 in 2 s at 20 Hz
 
         # Collision -> back up (reverse at 0.5 m/s) -> turn in place -> drive again.

@@ -84,6 +84,57 @@ def test_waits_for_every_input_then_drives_within_limits():
     assert h.m.distance_m == pytest.approx(np.sum(v[:-1]) * DT, rel=1e-6)
 
 
+def _held_runs(tick_period_s, first_late_s, jitter_s, seconds=10.0, seed=3):
+    """Run lengths (in ticks) of each held random-walk command while driving, the ticks at 20 Hz on the
+    caller's clock with uniform jitter, and the tick that enters DRIVING (the grid's anchor) late by
+    first_late_s, as a ROS timer's first callback can be."""
+    m = CollectorStateMachine(CollectorConfig(), rng=seed, tick_period_s=tick_period_s)
+    rng = np.random.default_rng(seed)
+    cmds = []
+    for i in range(1, int(round(seconds / DT))):
+        t = i * DT + (first_late_s if i == 1 else rng.uniform(-jitter_s, jitter_s))
+        m.on_collision(t, False, 0)
+        m.on_bumpiness(t)
+        m.on_odometry(t, 0.01 * i, 0.0, 0.0)
+        m.on_imu(t, 0.0)
+        v, w = m.update(t)
+        if i == 1:
+            assert m.state == State.DRIVING          # the first tick with every input enters DRIVING
+        cmds.append((v, w))
+    runs, n = [], 1
+    for a, b in zip(cmds, cmds[1:]):
+        if a == b:
+            n += 1
+        else:
+            runs.append(n)
+            n = 1
+    return runs  # the last, unfinished run left out
+
+
+@pytest.mark.parametrize("first_late_s", [0.0, 0.004, 0.02])
+def test_each_command_is_held_five_ticks_when_the_first_tick_is_late(first_late_s):
+    # dt_s 0.25 s at 20 Hz: 5 ticks per command, whatever the anchor's lateness (below half a tick) and a
+    # +-5 ms jitter of every later tick.
+    runs = _held_runs(DT, first_late_s, 0.005)
+    assert len(runs) >= 35 and set(runs) == {5}, runs
+
+
+def test_without_the_tick_period_a_late_anchor_makes_uneven_holds():
+    # The failure the tolerance removes (tick_period_s None: the grid accepts only 1e-6 s early). With the
+    # grid anchored 4 ms late, the first hold waits a tick more (6), and ticks that jitter +-5 ms around the
+    # grid points then hold commands 4, 5 or 6 ticks; with the tick period every hold is 5.
+    assert _held_runs(None, 0.004, 0.0)[:2] == [6, 5]
+    uneven = _held_runs(None, 0.004, 0.005)
+    assert {4, 6} <= set(uneven), uneven
+    assert set(_held_runs(DT, 0.004, 0.0)) == {5}
+
+
+def test_tick_period_must_be_positive():
+    for bad in (0.0, -0.05, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="tick_period_s"):
+            CollectorStateMachine(CollectorConfig(), tick_period_s=bad)
+
+
 def test_collision_backs_up_turns_and_resumes():
     h = Harness()
     drive(h, 1.0)

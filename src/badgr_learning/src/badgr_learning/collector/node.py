@@ -36,7 +36,8 @@ class Collector:
             seed = int(np.random.SeedSequence().entropy % (2 ** 31))
         self.seed = seed
         self.lock = threading.Lock()
-        self.machine = CollectorStateMachine(machine_cfg, walk_cfg, rng=seed)
+        self.machine = CollectorStateMachine(machine_cfg, walk_cfg, rng=seed,
+                                             tick_period_s=1.0 / self.node_cfg["rate_hz"])
         topics = self.node_cfg["topics"]
         self.cmd_pub = rospy.Publisher(topics["cmd_vel"], Twist, queue_size=1)
         self.status_pub = rospy.Publisher("collector/status", CollectorStatus, queue_size=10, latch=True)

@@ -140,7 +140,14 @@ def _wrap(a):
 class CollectorStateMachine:
     """Random-walk data collection with reset manoeuvres. See the module docstring."""
 
-    def __init__(self, config=None, walk_config=None, rng=None):
+    def __init__(self, config=None, walk_config=None, rng=None, tick_period_s=None):
+        """tick_period_s: the caller's update() period [s] (1 / the node's rate_hz). A tick up to half of it
+        before a hold-grid time counts as on the grid, so a late first tick (the grid is anchored there) does
+        not make every later one fall just short and hold each command a tick too long. None: ticks exactly
+        on the grid (1e-6 s of float rounding)."""
+        if tick_period_s is not None and not (math.isfinite(tick_period_s) and tick_period_s > 0):
+            raise ValueError("tick_period_s must be a finite number > 0, got %r" % (tick_period_s,))
+        self.grid_tolerance_s = 0.5 * tick_period_s if tick_period_s else 1e-6
         self.config = (config or CollectorConfig()).validated()
         self.rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
         self.walk = RandomWalk(walk_config or RandomWalkConfig(), self.rng)
@@ -365,7 +372,7 @@ class CollectorStateMachine:
             if self._stuck(t):
                 self._start_reset(t, "stuck (odometry watchdog)")
             else:
-                if t >= self.next_walk_t - 1e-6:     # 1e-6 s: float times on the hold grid
+                if t >= self.next_walk_t - self.grid_tolerance_s:
                     # One new command per hold period, on a fixed grid; after a pause restart the grid.
                     self._walk_cmd = self.walk.step()
                     self.next_walk_t += self.walk.config.dt_s

@@ -77,7 +77,8 @@ class WorldRun:
         self.settings = settings
         node, walk_cfg, machine_cfg = split_params(collector_params(run, profile, plan.collector))
         self.node = node
-        self.machine = CollectorStateMachine(machine_cfg, walk_cfg, rng=int(run.seed))
+        self.machine = CollectorStateMachine(machine_cfg, walk_cfg, rng=int(run.seed),
+                                             tick_period_s=1.0 / node['rate_hz'])
         self.sim = Simulator(W.generate(run.world, run.seed), sim_config(run, plan.sim))
         self.progress = progress
         self.s = Streams()
