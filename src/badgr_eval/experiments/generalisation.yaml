@@ -11,7 +11,8 @@
 name: generalisation
 runs: 2
 sim_time_cap_s: 120
-rtf: 2
+lockstep: true                 # the sim waits for the planner every control period (as fast as the machine computes)
+latency_s: 0.05                # the planner's command takes effect 0.05 s of sim time after its observation
 detectors: true
 detector: both
 worlds:
@@ -34,6 +35,6 @@ worlds:
       - {start: [13.5, 12.5, -2.481], goal: [-13.5, -8.5]}  # 34.2 m; line: dirt 33%, tall_grass 67%; obstacles on it: tree_47; free route 35.7 m
       - {start: [11.9, 0.7, 2.6], goal: [-12.7, 15.5]}  # 28.7 m; line: dirt 52%, grass 6%, tall_grass 32%, thick_grass 10%; obstacles on it: tree_4, tree_47, tree_61, tree_65; free route 30.9 m
 methods:
-  - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1
+  - {name: badgr, policy: badgr}
   - {name: lidar, policy: lidar}
   - {name: naive, policy: naive}

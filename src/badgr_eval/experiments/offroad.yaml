@@ -7,7 +7,8 @@
 name: offroad
 runs: 5
 sim_time_cap_s: 120
-rtf: 2
+lockstep: true                 # the sim waits for the planner every control period (as fast as the machine computes)
+latency_s: 0.05                # the planner's command takes effect 0.05 s of sim time after its observation
 detectors: true
 detector: imu
 worlds:
@@ -20,6 +21,6 @@ worlds:
       - {start: [-15.1, -0.3, -0.199], goal: [18.7, -7.1]}  # 34.5 m; line: dirt 41%, grass 19%, thick_grass 40%; obstacles on it: tree_24, rock_7, rock_14; free route 39.4 m
       - {start: [14.9, 14.3, -2.058], goal: [0.5, -12.9]}  # 30.8 m; line: dirt 43%, grass 24%, tall_grass 13%, thick_grass 19%; obstacles on it: tree_9, tree_51, tree_54; free route 33.3 m
 methods:
-  - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
+  - {name: badgr, policy: badgr}
   - {name: lidar, policy: lidar}
   - {name: naive, policy: naive}

@@ -6,7 +6,8 @@
 name: urban
 runs: 5
 sim_time_cap_s: 120
-rtf: 2
+lockstep: true                 # the sim waits for the planner every control period (as fast as the machine computes)
+latency_s: 0.05                # the planner's command takes effect 0.05 s of sim time after its observation
 detectors: true
 detector: lidar
 worlds:
@@ -19,7 +20,7 @@ worlds:
       - {start: [11.1, -9.7, 2.554], goal: [-14.7, 7.5]}  # 31.0 m; line: concrete 40%, grass 60%; obstacles on it: building_3, bush_5, pole_10; paved route 38.9 m
       - {start: [-10.7, 7.9, -0.45], goal: [12.1, -3.1]}  # 25.3 m; line: concrete 43%, grass 57%; obstacles on it: bush_8, bush_9, pole_7; paved route 31.3 m
 methods:
-  - {name: badgr, policy: badgr, rtf: 1}          # the learned planner keeps its 4 Hz only at rtf 1 (2 jobs, 2 cores)
-  - {name: badgr_no_bumpy, policy: badgr, rtf: 1, planner: {alpha_bumpy: 0.0}}
+  - {name: badgr, policy: badgr}
+  - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}
   - {name: lidar, policy: lidar}
   - {name: naive, policy: naive}
