@@ -247,7 +247,10 @@ class Camera:
     pinhole: camera "front" (camera_fovy_deg). fisheye: the equidistant model r = f theta (theta: angle from
     the optical axis; f = half the width / half of camera_fisheye_fov_deg), resampled with OpenCV from five
     90-degree cube faces ("front_<face>", model.FISHEYE_FACES) at the same pose; pixels beyond half the field
-    of view are black, as outside a lens's image circle."""
+    of view are black, as outside a lens's image circle. The fisheye draws each face's part that the image
+    samples (FisheyeLayout) into its own viewport of one offscreen buffer, reads the buffer once and remaps
+    it with fixed-point maps: the picture of rendering the five whole faces and remapping them (see
+    FisheyeLayout)."""
 
     def __init__(self, config, model):
         self.config = config
@@ -256,42 +259,35 @@ class Camera:
         self.renderer = None
         self._scene_option = None
         self._rgb = None
-        self._faces = None
-        self._maps = None
+        self._fish = None
 
     def _ensure_renderer(self):
         if self.renderer is None:
             c = self.config
-            if self.fisheye:
-                self._maps, size = fisheye_maps(c.camera_width, c.camera_height, c.camera_fisheye_fov_deg)
-                h = w = size
-                self._faces = np.zeros((len(M.FISHEYE_FACES), size, size, 3), np.uint8)
-            else:
-                h, w = c.camera_height, c.camera_width
-            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, w)
-            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, h)
-            self.renderer = mujoco.Renderer(self.model, h, w)
             opt = mujoco.MjvOption()
             opt.geomgroup[:] = 0
             for g in (M.GROUP_OBSTACLE, M.GROUP_TALL_GRASS, M.GROUP_ROBOT, M.GROUP_VISUAL_GROUND):
                 opt.geomgroup[g] = 1
             opt.sitegroup[:] = 0
             self._scene_option = opt
+            if self.fisheye:
+                self._fish = FisheyeRenderer(self.model, FisheyeLayout(
+                    c.camera_width, c.camera_height, c.camera_fisheye_fov_deg), opt)
+                self.renderer = self._fish
+                return
+            h, w = c.camera_height, c.camera_width
+            self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, w)
+            self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, h)
+            self.renderer = mujoco.Renderer(self.model, h, w)
             self._rgb = np.zeros((h, w, 3), np.uint8)
 
     def render(self, data):
         """uint8 [height, width, 3]."""
         self._ensure_renderer()
-        if not self.fisheye:
-            self.renderer.update_scene(data, camera="front", scene_option=self._scene_option)
-            return self.renderer.render(out=self._rgb).copy()
-        import cv2
-        for k, (name, _, _) in enumerate(M.FISHEYE_FACES):
-            self.renderer.update_scene(data, camera="front_" + name, scene_option=self._scene_option)
-            self.renderer.render(out=self._faces[k])
-        atlas = self._faces.reshape(-1, self._faces.shape[2], 3)   # faces stacked top to bottom
-        return cv2.remap(atlas, self._maps[0], self._maps[1], cv2.INTER_LINEAR,
-                         borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+        if self.fisheye:
+            return self._fish.render(data)
+        self.renderer.update_scene(data, camera="front", scene_option=self._scene_option)
+        return self.renderer.render(out=self._rgb).copy()
 
     def intrinsics(self):
         """(fx, fy, cx, cy) [px]; fisheye: f of r = f theta."""
@@ -310,6 +306,7 @@ class Camera:
         if self.renderer is not None:
             self.renderer.close()
             self.renderer = None
+            self._fish = None
 
 
 def fisheye_focal(width, fov_deg):
@@ -353,3 +350,215 @@ def fisheye_maps(width, height, fov_deg):
         my = np.where(take, k * size + fv, my)
         best = np.where(take, c, best)
     return (mx.astype(np.float32), my.astype(np.float32)), size
+
+
+class FisheyeLayout:
+    """Where the fisheye samples its cube faces, and one offscreen buffer holding only those parts.
+
+    fisheye_maps gives, per fisheye pixel, its bilinear sample in the atlas of whole faces (size x size px each,
+    stacked top to bottom). Each face is drawn only over ``crops[k] = (x0, y0, w, h)``: the pixel rectangle (in
+    the face image, row 0 at the top) that those samples and their bilinear neighbours fall in; a face no sample
+    falls in is not drawn. The crops sit side by side in a buffer of ``buffer_size`` (width, height) px, at
+    ``origins[k]`` (left, bottom) in OpenGL's window coordinates; ``map1, map2`` (cv2.convertMaps' CV_16SC2
+    pair, the fixed-point form cv2.remap makes of float maps itself) sample that buffer as glReadPixels returns
+    it, bottom row first. Drawing a crop with the face's frustum narrowed to it puts the same pixel centres
+    where the whole face puts them, so the remapped image is the one from the five whole faces."""
+
+    def __init__(self, width, height, fov_deg):
+        import cv2
+        (mx, my), size = fisheye_maps(width, height, fov_deg)
+        self.width, self.height, self.face_size = width, height, size
+        inside = mx >= 0
+        # the samples as cv2.remap takes them: 1/32 px (INTER_TAB_SIZE) fixed point
+        qx = np.round(mx.astype(np.float64) * 32) / 32
+        qy = np.round(my.astype(np.float64) * 32) / 32
+        face = np.where(inside, np.floor(qy / size).astype(int), -1)
+        fy = qy - face * size
+        n = len(M.FISHEYE_FACES)
+        self.crops, self.origins = [None] * n, [None] * n
+        for k in range(n):
+            sel = face == k
+            if not sel.any():
+                continue
+            x0, y0 = int(np.floor(qx[sel].min())), int(np.floor(fy[sel].min()))
+            x1 = min(size - 1, int(np.floor(qx[sel].max())) + 1)     # the bilinear neighbour, inclusive
+            y1 = min(size - 1, int(np.floor(fy[sel].max())) + 1)
+            self.crops[k] = (x0, y0, x1 - x0 + 1, y1 - y0 + 1)
+        # shelves, left to right: a new row once a row would pass 3 face widths (so at most 3 x 2 faces)
+        row_w = row_h = bottom = buf_w = 0
+        for k in range(n):
+            if self.crops[k] is None:
+                continue
+            w, h = self.crops[k][2:]
+            if row_w and row_w + w > 3 * size:
+                bottom, row_w, row_h = bottom + row_h, 0, 0
+            self.origins[k] = (row_w, bottom)
+            row_w, row_h = row_w + w, max(row_h, h)
+            buf_w = max(buf_w, row_w)
+        self.buffer_size = (-(-buf_w // 4) * 4, bottom + row_h)   # rows of whole 4-byte words for glReadPixels
+        wx = np.full(mx.shape, -10.0)
+        wy = np.full(mx.shape, -10.0)
+        for k in range(n):
+            if self.crops[k] is None:
+                continue
+            x0, y0, w, h = self.crops[k]
+            ox, oy = self.origins[k]
+            sel = face == k
+            # face pixel (u, v), v down from the face's top row, is buffer pixel (ox + u - x0, row
+            # oy + y0 + h - 1 - v counted from the bottom)
+            wx[sel] = ox + (mx[sel] - x0)
+            wy[sel] = oy + (y0 + h - 1) - (my[sel] - k * size)
+        self.map1, self.map2 = cv2.convertMaps(wx.astype(np.float32), wy.astype(np.float32), cv2.CV_16SC2)
+
+    def frustum(self, k, near):
+        """(center, halfwidth, bottom, top) at distance ``near`` of face k's 90-degree frustum narrowed to its
+        crop (MuJoCo's mjvGLCamera frustum fields)."""
+        x0, y0, w, h = self.crops[k]
+        s = float(self.face_size)
+        left, right = near * (2.0 * x0 / s - 1.0), near * (2.0 * (x0 + w) / s - 1.0)
+        top, bottom = near * (1.0 - 2.0 * y0 / s), near * (1.0 - 2.0 * (y0 + h) / s)
+        return 0.5 * (left + right), 0.5 * (right - left), bottom, top
+
+
+class FisheyeRenderer:
+    """The fisheye's offscreen renderer (MuJoCo's low-level mjv/mjr API): one mjv_updateScene per frame (the
+    geoms do not depend on the camera), then per face its camera and lights (mjv_updateCamera,
+    mjv_makeLights: what mjv_updateScene does for that camera), its frustum narrowed to its crop, the geoms
+    whose bounding spheres reach into that frustum (SceneGeoms: the others draw no pixel there) and
+    mjr_render into the crop's viewport; one mjr_readPixels of the buffer and one cv2.remap."""
+
+    def __init__(self, model, layout, scene_option, max_geom=10000, cull=True):
+        self.model, self.layout, self.scene_option = model, layout, scene_option
+        bw, bh = layout.buffer_size
+        model.vis.global_.offwidth = max(model.vis.global_.offwidth, bw)
+        model.vis.global_.offheight = max(model.vis.global_.offheight, bh)
+        self._gl = mujoco.GLContext(bw, bh)
+        self._gl.make_current()
+        self._con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100.value)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
+        self._scene = mujoco.MjvScene(model=model, maxgeom=max_geom)
+        self._geoms = SceneGeoms(self._scene) if cull else None
+        near = model.vis.map.znear * model.stat.extent
+        far = model.vis.map.zfar * model.stat.extent
+        self._faces = []
+        for k, (name, _, _) in enumerate(M.FISHEYE_FACES):
+            if layout.crops[k] is None:
+                continue
+            cam = mujoco.MjvCamera()
+            cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+            cam.fixedcamid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "front_" + name)
+            if cam.fixedcamid < 0:
+                raise ValueError('the model has no fisheye face camera "front_%s" (camera_faces)' % name)
+            ox, oy = layout.origins[k]
+            self._faces.append((k, cam, mujoco.MjrRect(ox, oy, *layout.crops[k][2:]),
+                                _frustum_planes(layout.frustum(k, 1.0), near, far)))
+        self._frustum = {}
+        self._buffer = np.zeros((bh, bw, 3), np.uint8)
+        self._read_rect = mujoco.MjrRect(0, 0, bw, bh)
+
+    def render(self, data):
+        import cv2
+        m, scn, con, geoms = self.model, self._scene, self._con, self._geoms
+        self._gl.make_current()
+        mujoco.mjv_updateScene(m, data, self.scene_option, None, self._faces[0][1],
+                               mujoco.mjtCatBit.mjCAT_ALL.value, scn)
+        if geoms is not None:
+            geoms.keep_all()
+        for i, (k, cam, rect, planes) in enumerate(self._faces):
+            if i:
+                mujoco.mjv_updateCamera(m, data, cam, scn)
+                mujoco.mjv_makeLights(m, data, scn)
+            for eye in scn.camera:
+                fr = self._frustum.get((k, eye.frustum_near))
+                if fr is None:
+                    fr = self._frustum[(k, eye.frustum_near)] = self.layout.frustum(k, eye.frustum_near)
+                eye.frustum_center, eye.frustum_width, eye.frustum_bottom, eye.frustum_top = fr
+            if geoms is not None:
+                # the face's frustum planes in the world: camera axes x right, y up, z backward (cam_xmat)
+                R = data.cam_xmat[cam.fixedcamid].reshape(3, 3) * np.array([1.0, 1.0, -1.0])
+                normals = planes[:, :3] @ R.T
+                geoms.select(normals, planes[:, 3] - normals @ data.cam_xpos[cam.fixedcamid])
+            mujoco.mjr_render(rect, scn, con)
+        mujoco.mjr_readPixels(self._buffer, None, self._read_rect, con)
+        return cv2.remap(self._buffer, self.layout.map1, self.layout.map2, cv2.INTER_LINEAR,
+                         borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+
+    def close(self):
+        if self._con is not None:
+            self._gl.make_current()
+            self._con.free()
+            self._con = None
+            self._gl.free()
+            self._gl = None
+            self._geoms = None
+
+
+def _frustum_planes(frustum, near, far):
+    """[6, 4] planes (n, d) of a frustum given at distance 1 as (center, halfwidth, bottom, top), in camera
+    axes x right, y up, z forward: a point p is inside where n . p + d >= 0 for every row, n of unit length."""
+    c, hw, b, t = frustum
+    left, right = c - hw, c + hw
+    rows = [(1.0, 0.0, -left, 0.0), (-1.0, 0.0, right, 0.0), (0.0, 1.0, -b, 0.0), (0.0, -1.0, t, 0.0),
+            (0.0, 0.0, 1.0, -near), (0.0, 0.0, -1.0, far)]
+    planes = np.array(rows)
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    return planes
+
+
+class SceneGeoms:
+    """The geoms of an mjvScene as one numpy record array over MuJoCo's own buffer (mjvGeom as in MuJoCo's
+    mjvisualize.h, checked against the bindings' fields before use), so a face can hand mjr_render only the
+    geoms that can reach it: ``keep_all`` copies the scene's geoms after mjv_updateScene, ``select`` writes
+    back, in their order, those whose bounding sphere (modelrbound) is not wholly outside every plane given;
+    geoms without a bounding sphere (planes, decor: modelrbound 0) always stay. mjr_render draws the geoms
+    in the buffer's order, so those drawn keep their order and their pixels."""
+
+    DTYPE = np.dtype({"names": ["type", "objid", "size", "pos", "modelrbound"],
+                      "formats": [np.int32, np.int32, (np.float32, 3), (np.float32, 3), np.float32],
+                      "offsets": [0, 12, 40, 52, 248], "itemsize": 256})
+    MARGIN_M = 1e-3            # beyond float32 rounding of positions and planes
+
+    def __init__(self, scene):
+        import ctypes
+        self.scene = scene
+        g = scene.geoms
+        stride = g[1].pos.ctypes.data - g[0].pos.ctypes.data
+        base = g[0].pos.ctypes.data - self.DTYPE.fields["pos"][1]
+        if stride != self.DTYPE.itemsize or g[0].size.ctypes.data != base + self.DTYPE.fields["size"][1]:
+            raise RuntimeError("mjvGeom's layout is not the one SceneGeoms knows (stride %d)" % stride)
+        buf = (ctypes.c_char * (stride * scene.maxgeom)).from_address(base)
+        self._raw = np.frombuffer(buf, np.uint8).reshape(scene.maxgeom, stride)
+        self._rec = self._raw.view(self.DTYPE).reshape(scene.maxgeom)
+        self._wrappers = g
+        self._checked = -1
+        self._all = None
+
+    def _check(self, n):
+        """The record view agrees with the bindings' fields for the first n geoms (once per scene size)."""
+        rec = self._rec[:n]
+        for i in range(n):
+            w = self._wrappers[i]
+            if (rec["type"][i] != w.type or rec["objid"][i] != w.objid or rec["modelrbound"][i] != w.modelrbound
+                    or not np.array_equal(rec["pos"][i], w.pos) or not np.array_equal(rec["size"][i], w.size)):
+                raise RuntimeError("mjvGeom's layout is not the one SceneGeoms knows (geom %d)" % i)
+        self._checked = n
+
+    def keep_all(self):
+        n = self.scene.ngeom
+        if n != self._checked:
+            self._check(n)
+        self._all = self._raw[:n].copy()
+        rec = self._all.view(self.DTYPE).reshape(n)
+        self._pos = rec["pos"].astype(np.float64)
+        r = rec["modelrbound"].astype(np.float64)
+        self._always = r <= 0
+        self._reach = r * (1.0 + 1e-6) + self.MARGIN_M
+
+    def select(self, normals, offsets):
+        """Keep the geoms whose spheres reach into {p : normals @ p + offsets >= 0}."""
+        d = self._pos @ normals.T + offsets
+        keep = np.flatnonzero(self._always | (d >= -self._reach[:, None]).all(axis=1))
+        m = keep.size
+        self._raw[:m] = self._all[keep]
+        self.scene.ngeom = m
+        return m
