@@ -42,12 +42,7 @@ int main(int argc, char** argv) {
   for (auto& s : pool)
     for (float& r : s) r = range(rng);
   badgr_drivers::LidarCollision lidar{badgr_drivers::LidarCollisionConfig()};
-  badgr_drivers::LidarScanView v;
-  v.angle_min_rad = -M_PI;
-  v.angle_increment_rad = 2.0 * M_PI / 360.0;
-  v.range_min_m = 0.05;
-  v.range_max_m = 12.0;
-  v.size = 360;
+  badgr_drivers::LidarScanView v(-M_PI, 2.0 * M_PI / 360.0, 0.05, 12.0, nullptr, 360);
   const int rounds = 5;
   const int64_t per_round = std::max<int64_t>(64, scans / rounds);
   const int64_t per_reference_round = std::max<int64_t>(64, per_round / 4);

@@ -130,13 +130,8 @@ PYBIND11_MODULE(_cores, m) {
           [](bd::LidarCollision& core, double angle_min_rad, double angle_increment_rad, double range_min_m,
              double range_max_m, const Float32Array& ranges) {
             if (ranges.ndim() != 1) throw std::invalid_argument("ranges must be one-dimensional");
-            bd::LidarScanView view;
-            view.angle_min_rad = angle_min_rad;
-            view.angle_increment_rad = angle_increment_rad;
-            view.range_min_m = range_min_m;
-            view.range_max_m = range_max_m;
-            view.ranges = ranges.data();
-            view.size = static_cast<std::size_t>(ranges.size());
+            const bd::LidarScanView view(angle_min_rad, angle_increment_rad, range_min_m, range_max_m,
+                                         ranges.data(), static_cast<std::size_t>(ranges.size()));
             return core.process(view);
           },
           py::arg("angle_min_rad"), py::arg("angle_increment_rad"), py::arg("range_min_m"),

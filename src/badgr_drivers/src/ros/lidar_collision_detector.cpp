@@ -34,13 +34,8 @@ LidarCollisionDetector::LidarCollisionDetector(ros::NodeHandle nh, ros::NodeHand
 
 void LidarCollisionDetector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {
   std::lock_guard<std::mutex> lock(mutex_);
-  LidarScanView view;
-  view.angle_min_rad = scan->angle_min;
-  view.angle_increment_rad = scan->angle_increment;
-  view.range_min_m = scan->range_min;
-  view.range_max_m = scan->range_max;
-  view.ranges = scan->ranges.data();
-  view.size = scan->ranges.size();
+  const LidarScanView view(scan->angle_min, scan->angle_increment, scan->range_min, scan->range_max,
+                           scan->ranges.data(), scan->ranges.size());
   const LidarCollisionResult r = core_.process(view);
 
   if (r.issues & LIDAR_ISSUE_EMPTY)

@@ -24,14 +24,8 @@ struct Scan {
   double range_max = 12.0;
 
   badgr_drivers::LidarScanView view() const {
-    badgr_drivers::LidarScanView v;
-    v.angle_min_rad = angle_min;
-    v.angle_increment_rad = increment;
-    v.range_min_m = range_min;
-    v.range_max_m = range_max;
-    v.ranges = ranges.data();
-    v.size = ranges.size();
-    return v;
+    return badgr_drivers::LidarScanView(angle_min, increment, range_min, range_max, ranges.data(),
+                                        ranges.size());
   }
 
   // A straight wall distance_m ahead of the laser, seen by beams first..last:

@@ -116,13 +116,7 @@ TEST(LidarCollisionCached, SameAsReferenceOnRandomScansWithChangingGeometry) {
     const double range_min = (u(rng) < 0.2) ? 0.0 : 0.05;
     const double range_max = (u(rng) < 0.2) ? 5.0 : 12.0;
     const std::vector<float> ranges = randomRanges(&rng, g.size, range_min, range_max);
-    LidarScanView v;
-    v.angle_min_rad = g.angle_min;
-    v.angle_increment_rad = g.increment;
-    v.range_min_m = range_min;
-    v.range_max_m = range_max;
-    v.ranges = ranges.data();
-    v.size = ranges.size();
+    LidarScanView v(g.angle_min, g.increment, range_min, range_max, ranges.data(), ranges.size());
     const LidarCollisionResult cached = detector.process(v);
     const LidarCollisionResult reference = lidarCollisionReference(detector.config(), v);
     ASSERT_TRUE(sameResult(cached, reference)) << "scan " << k << ", " << g.size << " beams";

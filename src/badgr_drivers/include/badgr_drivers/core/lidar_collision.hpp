@@ -50,6 +50,17 @@ struct LidarCollisionConfig {
 
 /** @brief A view of one scan (REP 117 semantics for the special values). */
 struct LidarScanView {
+  LidarScanView() = default;
+  /** @brief The view of one scan, its fields in sensor_msgs/LaserScan's order (the ranges are not copied). */
+  LidarScanView(double angle_min, double angle_increment, double range_min, double range_max,
+                const float* ranges_begin, std::size_t count)
+      : angle_min_rad(angle_min),
+        angle_increment_rad(angle_increment),
+        range_min_m(range_min),
+        range_max_m(range_max),
+        ranges(ranges_begin),
+        size(count) {}
+
   double angle_min_rad = 0.0;
   double angle_increment_rad = 0.0;
   double range_min_m = 0.0;
