@@ -7,6 +7,8 @@ The library loop drives a collector-like random walk (new command every 0.25 s) 
 (160x120 at 10 Hz), LIDAR (360 beams at 10 Hz), IMU (100 Hz), odometry and ground truth (50 Hz), GPS and
 compass. real_time_factor is sim seconds per wall second; cpu_real_time_factor per CPU second of this
 process (what an idle core gives: on a shared machine the wall figure drops with the load average).
+The *_fisheye keys are the same loop with the 170-degree fisheye camera; camera_*_fps are frames per wall
+second and camera_*_ms_cpu CPU milliseconds per frame, in --world and (_offroad) the offroad world.
 
     python bench/sim.py [--world urban] [--seconds 30] [--node]
 
@@ -68,6 +70,23 @@ def per_second(fn, n):
     return n / (time.perf_counter() - t0)
 
 
+def frame_rates(world, n=100, **cfg):
+    """(frames per wall second, CPU ms per frame) of the camera, along a short drive (frames of different
+    poses); the renderer is made on the first frame, before the timing."""
+    sim = Simulator(world, SimConfig(**cfg))
+    sim.render()
+    wall = cpu = 0.0
+    for _ in range(n):
+        for _ in range(5):
+            sim.step((1.0, 0.3))
+        c0, t0 = time.process_time(), time.perf_counter()
+        sim.render()
+        wall += time.perf_counter() - t0
+        cpu += time.process_time() - c0
+    sim.close()
+    return n / wall, 1e3 * cpu / n
+
+
 def component_rates(world):
     sim = Simulator(world, SimConfig())
     m, d = sim.model, sim.data
@@ -82,6 +101,17 @@ def component_rates(world):
     fisheye = per_second(fish.render, 100)
     fish.close()
     return physics, camera, lidar, fisheye
+
+
+def camera_rates(worlds):
+    """{key: value} of frame_rates for the pinhole and the fisheye in each (suffix, world)."""
+    out = {}
+    for suffix, world in worlds:
+        for key, cfg in (("camera", {}), ("camera_fisheye", {"camera_model": "fisheye"})):
+            fps, ms = frame_rates(world, **cfg)
+            out["%s_drive_fps%s" % (key, suffix)] = round(fps, 1)
+            out["%s_ms_cpu%s" % (key, suffix)] = round(ms, 3)
+    return out
 
 
 def node_rtf(world_name, seconds):
@@ -129,18 +159,28 @@ def main():
     ap.add_argument("--node", action="store_true", help="also measure the ROS node")
     args = ap.parse_args()
     world = W.generate(args.world, 0)
+    offroad_world = W.generate("offroad", 0)
+    load0 = os.getloadavg()[0]
     rtf, rtf_cpu = library_rtf(world, args.seconds)
-    offroad, offroad_cpu = library_rtf(W.generate("offroad", 0), args.seconds)
+    offroad, offroad_cpu = library_rtf(offroad_world, args.seconds)
+    fish, fish_cpu = library_rtf(world, args.seconds, camera_model="fisheye")
+    fish_off, fish_off_cpu = library_rtf(offroad_world, args.seconds, camera_model="fisheye")
     physics, camera, lidar, fisheye = component_rates(world)
+    cameras = camera_rates([("", world), ("_offroad", offroad_world)])
     result = {"world": args.world, "real_time_factor": round(rtf, 2),
               "real_time_factor_offroad": round(offroad, 2),
               # sim seconds per CPU second of this process: the wall-clock factor on an otherwise idle core
               "cpu_real_time_factor": round(rtf_cpu, 2),
               "cpu_real_time_factor_offroad": round(offroad_cpu, 2),
+              "real_time_factor_fisheye": round(fish, 2),
+              "real_time_factor_offroad_fisheye": round(fish_off, 2),
+              "cpu_real_time_factor_fisheye": round(fish_cpu, 2),
+              "cpu_real_time_factor_offroad_fisheye": round(fish_off_cpu, 2),
               "load_average_1min": round(os.getloadavg()[0], 2),
+              "load_average_1min_start": round(load0, 2),
               "physics_steps_per_s": round(physics), "physics_real_time_factor": round(physics * 0.005, 1),
               "camera_fps": round(camera, 1), "camera_fisheye_fps": round(fisheye, 1),
-              "lidar_scans_per_s": round(lidar, 1),
+              "lidar_scans_per_s": round(lidar, 1), **cameras,
               "camera": "160x120", "lidar_beams": 360, "sim_seconds": args.seconds,
               "machine": "%s %s, %d cores" % (platform.machine(), platform.system(), os.cpu_count())}
     if args.node:

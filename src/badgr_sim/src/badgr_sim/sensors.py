@@ -355,49 +355,59 @@ def fisheye_maps(width, height, fov_deg):
 class FisheyeLayout:
     """Where the fisheye samples its cube faces, and one offscreen buffer holding only those parts.
 
-    fisheye_maps gives, per fisheye pixel, its bilinear sample in the atlas of whole faces (size x size px each,
-    stacked top to bottom). Each face is drawn only over ``crops[k] = (x0, y0, w, h)``: the pixel rectangle (in
-    the face image, row 0 at the top) that those samples and their bilinear neighbours fall in; a face no sample
-    falls in is not drawn. The crops sit side by side in a buffer of ``buffer_size`` (width, height) px, at
-    ``origins[k]`` (left, bottom) in OpenGL's window coordinates; ``map1, map2`` (cv2.convertMaps' CV_16SC2
-    pair, the fixed-point form cv2.remap makes of float maps itself) sample that buffer as glReadPixels returns
-    it, bottom row first. Drawing a crop with the face's frustum narrowed to it puts the same pixel centres
-    where the whole face puts them, so the remapped image is the one from the five whole faces."""
+    fisheye_maps gives, per fisheye pixel, its bilinear sample in the atlas of whole faces (size x size px
+    each, stacked top to bottom). Face k is drawn only over ``crops[k] = (x0, y0, w, h)``: the pixel
+    rectangle (in the face image, row 0 at the top) that its samples and their bilinear neighbours fall in
+    (None: no sample falls in that face, which is not drawn). The crops sit in rows in a buffer of
+    ``buffer_size`` (width, height) px, at ``origins[k]`` (left, bottom) in OpenGL's window coordinates;
+    ``map1, map2`` (cv2.convertMaps' CV_16SC2 pair: the 1/32 px fixed point cv2.remap makes of float maps
+    itself) sample that buffer as glReadPixels returns it, bottom row first. A crop drawn with the face's
+    frustum narrowed to it (``frustum``) has its pixel centres where the whole face has them, so the image
+    is the one remapped from the five whole faces."""
+
+    TAB = 32                   # cv2.remap's INTER_TAB_SIZE: samples at 1/32 px
 
     def __init__(self, width, height, fov_deg):
-        import cv2
         (mx, my), size = fisheye_maps(width, height, fov_deg)
         self.width, self.height, self.face_size = width, height, size
-        inside = mx >= 0
-        # the samples as cv2.remap takes them: 1/32 px (INTER_TAB_SIZE) fixed point
-        qx = np.round(mx.astype(np.float64) * 32) / 32
-        qy = np.round(my.astype(np.float64) * 32) / 32
-        face = np.where(inside, np.floor(qy / size).astype(int), -1)
-        fy = qy - face * size
+        T = self.TAB
+        # the samples in cv2.remap's fixed point (it rounds float maps so itself: cv2.convertMaps)
+        ix = np.rint(mx.astype(np.float64) * T).astype(np.int64)
+        iy = np.rint(my.astype(np.float64) * T).astype(np.int64)
+        face = np.where(mx >= 0, iy // (T * size), -1)
+        fy = iy - face * (T * size)
         n = len(M.FISHEYE_FACES)
         self.crops, self.origins = [None] * n, [None] * n
         for k in range(n):
             sel = face == k
             if not sel.any():
                 continue
-            x0, y0 = int(np.floor(qx[sel].min())), int(np.floor(fy[sel].min()))
-            x1 = min(size - 1, int(np.floor(qx[sel].max())) + 1)     # the bilinear neighbour, inclusive
-            y1 = min(size - 1, int(np.floor(fy[sel].max())) + 1)
+            # the samples' pixels and, where their weight is not 0, their right and lower neighbours
+            x0, y0 = int((ix[sel] // T).min()), int((fy[sel] // T).min())
+            x1 = min(size - 1, int((-(-ix[sel] // T)).max()))     # ceil
+            y1 = min(size - 1, int((-(-fy[sel] // T)).max()))
             self.crops[k] = (x0, y0, x1 - x0 + 1, y1 - y0 + 1)
-        # shelves, left to right: a new row once a row would pass 3 face widths (so at most 3 x 2 faces)
+        # shelves, left to right: a new row once a row would pass 3 face widths (so at most 3 x 2 faces).
+        # A crop keeps the parity of its place in the whole face, in x and in OpenGL's y (up from the
+        # face's bottom row: size - y0 - h): the rasterizer shades 2 x 2 pixel quads, and a quad shifted by
+        # one pixel takes other texture derivatives (a ground texel's level differs then, up to 13 grey).
         row_w = row_h = bottom = buf_w = 0
         for k in range(n):
             if self.crops[k] is None:
                 continue
-            w, h = self.crops[k][2:]
-            if row_w and row_w + w > 3 * size:
+            x0, y0, w, h = self.crops[k]
+            left = row_w + (row_w - x0) % 2
+            if row_w and left + w > 3 * size:
                 bottom, row_w, row_h = bottom + row_h, 0, 0
-            self.origins[k] = (row_w, bottom)
-            row_w, row_h = row_w + w, max(row_h, h)
+                left = x0 % 2
+            low = bottom + (bottom - (size - y0 - h)) % 2
+            self.origins[k] = (left, low)
+            row_w, row_h = left + w, max(row_h, low + h - bottom)
             buf_w = max(buf_w, row_w)
-        self.buffer_size = (-(-buf_w // 4) * 4, bottom + row_h)   # rows of whole 4-byte words for glReadPixels
-        wx = np.full(mx.shape, -10.0)
-        wy = np.full(mx.shape, -10.0)
+        # rows of whole 4-byte words, glReadPixels' default packing
+        self.buffer_size = (-(-buf_w // 4) * 4, bottom + row_h)
+        bx = np.full(mx.shape, -10 * T)
+        by = np.full(mx.shape, -10 * T)
         for k in range(n):
             if self.crops[k] is None:
                 continue
@@ -405,10 +415,12 @@ class FisheyeLayout:
             ox, oy = self.origins[k]
             sel = face == k
             # face pixel (u, v), v down from the face's top row, is buffer pixel (ox + u - x0, row
-            # oy + y0 + h - 1 - v counted from the bottom)
-            wx[sel] = ox + (mx[sel] - x0)
-            wy[sel] = oy + (y0 + h - 1) - (my[sel] - k * size)
-        self.map1, self.map2 = cv2.convertMaps(wx.astype(np.float32), wy.astype(np.float32), cv2.CV_16SC2)
+            # oy + y0 + h - 1 - v from the bottom): in fixed point the same samples with the same weights
+            bx[sel] = ix[sel] + T * (ox - x0)
+            by[sel] = T * (oy + y0 + h - 1) - fy[sel]
+        # cv2.convertMaps' CV_16SC2 pair: whole pixels, and the index of the 1/32 fractions' weights
+        self.map1 = np.stack([bx // T, by // T], axis=-1).astype(np.int16)
+        self.map2 = ((by & (T - 1)) * T + (bx & (T - 1))).astype(np.uint16)
 
     def frustum(self, k, near):
         """(center, halfwidth, bottom, top) at distance ``near`` of face k's 90-degree frustum narrowed to its
@@ -424,8 +436,9 @@ class FisheyeRenderer:
     """The fisheye's offscreen renderer (MuJoCo's low-level mjv/mjr API): one mjv_updateScene per frame (the
     geoms do not depend on the camera), then per face its camera and lights (mjv_updateCamera,
     mjv_makeLights: what mjv_updateScene does for that camera), its frustum narrowed to its crop, the geoms
-    whose bounding spheres reach into that frustum (SceneGeoms: the others draw no pixel there) and
-    mjr_render into the crop's viewport; one mjr_readPixels of the buffer and one cv2.remap."""
+    whose bounding spheres reach into that frustum (SceneGeoms; the others draw no pixel there: ``cull``
+    False draws every geom in every face, the same picture) and mjr_render into the crop's viewport; one
+    mjr_readPixels of the buffer and one cv2.remap."""
 
     def __init__(self, model, layout, scene_option, max_geom=10000, cull=True):
         self.model, self.layout, self.scene_option = model, layout, scene_option
@@ -440,7 +453,7 @@ class FisheyeRenderer:
         self._geoms = SceneGeoms(self._scene) if cull else None
         near = model.vis.map.znear * model.stat.extent
         far = model.vis.map.zfar * model.stat.extent
-        self._faces = []
+        self._faces, planes, ids = [], [], []
         for k, (name, _, _) in enumerate(M.FISHEYE_FACES):
             if layout.crops[k] is None:
                 continue
@@ -450,11 +463,22 @@ class FisheyeRenderer:
             if cam.fixedcamid < 0:
                 raise ValueError('the model has no fisheye face camera "front_%s" (camera_faces)' % name)
             ox, oy = layout.origins[k]
-            self._faces.append((k, cam, mujoco.MjrRect(ox, oy, *layout.crops[k][2:]),
-                                _frustum_planes(layout.frustum(k, 1.0), near, far)))
+            self._faces.append((k, cam, mujoco.MjrRect(ox, oy, *layout.crops[k][2:])))
+            planes.append(_frustum_planes(layout.frustum(k, 1.0), near, far))
+            ids.append(cam.fixedcamid)
+        self._planes = np.stack(planes)           # [faces, 6, 4] in each face camera's axes
+        self._cam_ids = np.array(ids)
         self._frustum = {}
         self._buffer = np.zeros((bh, bw, 3), np.uint8)
         self._read_rect = mujoco.MjrRect(0, 0, bw, bh)
+
+    def face_planes(self, data):
+        """(normals [faces, 6, 3], offsets [faces, 6]) of the faces' frustums in the world frame."""
+        # camera axes: x right, y up, z backward (cam_xmat's columns); the planes' z is forward
+        R = data.cam_xmat[self._cam_ids].reshape(-1, 3, 3) * np.array([1.0, 1.0, -1.0])
+        normals = np.einsum("fpj,fij->fpi", self._planes[:, :, :3], R)
+        offsets = self._planes[:, :, 3] - np.einsum("fpi,fi->fp", normals, data.cam_xpos[self._cam_ids])
+        return normals, offsets
 
     def render(self, data):
         import cv2
@@ -463,8 +487,8 @@ class FisheyeRenderer:
         mujoco.mjv_updateScene(m, data, self.scene_option, None, self._faces[0][1],
                                mujoco.mjtCatBit.mjCAT_ALL.value, scn)
         if geoms is not None:
-            geoms.keep_all()
-        for i, (k, cam, rect, planes) in enumerate(self._faces):
+            reach = geoms.load().reaching(*self.face_planes(data))
+        for i, (k, cam, rect) in enumerate(self._faces):
             if i:
                 mujoco.mjv_updateCamera(m, data, cam, scn)
                 mujoco.mjv_makeLights(m, data, scn)
@@ -474,10 +498,7 @@ class FisheyeRenderer:
                     fr = self._frustum[(k, eye.frustum_near)] = self.layout.frustum(k, eye.frustum_near)
                 eye.frustum_center, eye.frustum_width, eye.frustum_bottom, eye.frustum_top = fr
             if geoms is not None:
-                # the face's frustum planes in the world: camera axes x right, y up, z backward (cam_xmat)
-                R = data.cam_xmat[cam.fixedcamid].reshape(3, 3) * np.array([1.0, 1.0, -1.0])
-                normals = planes[:, :3] @ R.T
-                geoms.select(normals, planes[:, 3] - normals @ data.cam_xpos[cam.fixedcamid])
+                geoms.keep(reach[:, i])
             mujoco.mjr_render(rect, scn, con)
         mujoco.mjr_readPixels(self._buffer, None, self._read_rect, con)
         return cv2.remap(self._buffer, self.layout.map1, self.layout.map2, cv2.INTER_LINEAR,
@@ -495,7 +516,7 @@ class FisheyeRenderer:
 
 def _frustum_planes(frustum, near, far):
     """[6, 4] planes (n, d) of a frustum given at distance 1 as (center, halfwidth, bottom, top), in camera
-    axes x right, y up, z forward: a point p is inside where n . p + d >= 0 for every row, n of unit length."""
+    axes x right, y up, z forward: a point p is inside where n . p + d >= 0 for every row (|n| = 1)."""
     c, hw, b, t = frustum
     left, right = c - hw, c + hw
     rows = [(1.0, 0.0, -left, 0.0), (-1.0, 0.0, right, 0.0), (0.0, 1.0, -b, 0.0), (0.0, -1.0, t, 0.0),
@@ -507,11 +528,12 @@ def _frustum_planes(frustum, near, far):
 
 class SceneGeoms:
     """The geoms of an mjvScene as one numpy record array over MuJoCo's own buffer (mjvGeom as in MuJoCo's
-    mjvisualize.h, checked against the bindings' fields before use), so a face can hand mjr_render only the
-    geoms that can reach it: ``keep_all`` copies the scene's geoms after mjv_updateScene, ``select`` writes
-    back, in their order, those whose bounding sphere (modelrbound) is not wholly outside every plane given;
-    geoms without a bounding sphere (planes, decor: modelrbound 0) always stay. mjr_render draws the geoms
-    in the buffer's order, so those drawn keep their order and their pixels."""
+    mjvisualize.h, checked against the bindings' fields before use), so that a face hands mjr_render only
+    the geoms that can reach it: ``load`` copies the scene's geoms after mjv_updateScene, ``reaching``
+    tells which of them have a bounding sphere (modelrbound) not wholly outside a frustum's planes, and
+    ``keep`` writes back, in their order, a subset of them as the scene's geoms. Geoms without a bounding
+    sphere (planes, decor: modelrbound 0) always reach. mjr_render draws the scene's geoms in order, so
+    those drawn keep their order and their pixels."""
 
     DTYPE = np.dtype({"names": ["type", "objid", "size", "pos", "modelrbound"],
                       "formats": [np.int32, np.int32, (np.float32, 3), (np.float32, 3), np.float32],
@@ -525,7 +547,8 @@ class SceneGeoms:
         stride = g[1].pos.ctypes.data - g[0].pos.ctypes.data
         base = g[0].pos.ctypes.data - self.DTYPE.fields["pos"][1]
         if stride != self.DTYPE.itemsize or g[0].size.ctypes.data != base + self.DTYPE.fields["size"][1]:
-            raise RuntimeError("mjvGeom's layout is not the one SceneGeoms knows (stride %d)" % stride)
+            raise RuntimeError("mjvGeom's layout (MuJoCo %s) is not the one SceneGeoms knows (stride %d): "
+                               "FisheyeRenderer(cull=False) works without it" % (mujoco.__version__, stride))
         buf = (ctypes.c_char * (stride * scene.maxgeom)).from_address(base)
         self._raw = np.frombuffer(buf, np.uint8).reshape(scene.maxgeom, stride)
         self._rec = self._raw.view(self.DTYPE).reshape(scene.maxgeom)
@@ -538,12 +561,16 @@ class SceneGeoms:
         rec = self._rec[:n]
         for i in range(n):
             w = self._wrappers[i]
-            if (rec["type"][i] != w.type or rec["objid"][i] != w.objid or rec["modelrbound"][i] != w.modelrbound
-                    or not np.array_equal(rec["pos"][i], w.pos) or not np.array_equal(rec["size"][i], w.size)):
-                raise RuntimeError("mjvGeom's layout is not the one SceneGeoms knows (geom %d)" % i)
+            same = (rec["type"][i] == w.type and rec["objid"][i] == w.objid
+                    and rec["modelrbound"][i] == w.modelrbound
+                    and np.array_equal(rec["pos"][i], w.pos) and np.array_equal(rec["size"][i], w.size))
+            if not same:
+                raise RuntimeError("mjvGeom's layout (MuJoCo %s) is not the one SceneGeoms knows (geom %d): "
+                                   "FisheyeRenderer(cull=False) works without it" % (mujoco.__version__, i))
         self._checked = n
 
-    def keep_all(self):
+    def load(self):
+        """Take the scene's geoms as they are now (after mjv_updateScene); returns self."""
         n = self.scene.ngeom
         if n != self._checked:
             self._check(n)
@@ -553,12 +580,18 @@ class SceneGeoms:
         r = rec["modelrbound"].astype(np.float64)
         self._always = r <= 0
         self._reach = r * (1.0 + 1e-6) + self.MARGIN_M
+        return self
 
-    def select(self, normals, offsets):
-        """Keep the geoms whose spheres reach into {p : normals @ p + offsets >= 0}."""
-        d = self._pos @ normals.T + offsets
-        keep = np.flatnonzero(self._always | (d >= -self._reach[:, None]).all(axis=1))
-        m = keep.size
-        self._raw[:m] = self._all[keep]
-        self.scene.ngeom = m
-        return m
+    def reaching(self, normals, offsets):
+        """[geoms, frustums] bool: the loaded geom's sphere is not wholly outside any plane of the frustum
+        (normals [frustums, planes, 3] of unit length, offsets [frustums, planes]: inside where
+        normal . p + offset >= 0)."""
+        d = np.einsum("gi,fpi->gfp", self._pos, normals) + offsets
+        return self._always[:, None] | (d >= -self._reach[:, None, None]).all(axis=2)
+
+    def keep(self, mask):
+        """The scene's geoms := the loaded geoms where mask, in their order; returns how many."""
+        keep = np.flatnonzero(mask)
+        self._raw[:keep.size] = self._all[keep]
+        self.scene.ngeom = keep.size
+        return keep.size
