@@ -12,6 +12,7 @@ catkin_install_python(PROGRAMS "${BADGR_EVAL_NODES}" DESTINATION ${CATKIN_PACKAG
 # scripts/experiments and scripts/self_improvement are bash (catkin_install_python's devel wrapper would
 # run them with Python); demo.py (make demo) and ess.py (the planner's effective sample size) are Python.
 install(PROGRAMS scripts/experiments scripts/self_improvement DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/publish_results.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # sourced by both
 catkin_install_python(PROGRAMS scripts/demo.py scripts/ess.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY experiments DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

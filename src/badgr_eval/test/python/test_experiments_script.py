@@ -30,6 +30,8 @@ def _exe(path, text):
 def tree(tmp_path):
     (tmp_path / "pkg" / "scripts").mkdir(parents=True)
     shutil.copy(SCRIPT, str(tmp_path / "pkg" / "scripts" / "experiments"))
+    shutil.copy(os.path.join(os.path.dirname(SCRIPT), "publish_results.sh"),
+                str(tmp_path / "pkg" / "scripts"))
     exp = tmp_path / "pkg" / "experiments"
     (exp / "results" / "urban").mkdir(parents=True)
     (exp / "results" / "urban" / "fig_old.png").write_text("from an earlier run")
