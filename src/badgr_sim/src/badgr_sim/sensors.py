@@ -5,6 +5,7 @@ simulator spawns one per sensor from the noise seed, ``simulator.NOISE_STREAMS``
 or read more or less often, never changes another's noise. Per-run errors (gyro bias, wheel calibration,
 compass bias, the GPS's wandering bias) are drawn when the sensor is made. No ROS here.
 """
+import contextlib
 import math
 from dataclasses import dataclass, field
 from typing import List
@@ -278,7 +279,8 @@ class Camera:
             h, w = c.camera_height, c.camera_width
             self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, w)
             self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, h)
-            self.renderer = mujoco.Renderer(self.model, h, w)
+            with hidden_hfields_small(self.model, opt):
+                self.renderer = mujoco.Renderer(self.model, h, w)
             self._rgb = np.zeros((h, w, 3), np.uint8)
 
     def render(self, data):
@@ -307,6 +309,26 @@ class Camera:
             self.renderer.close()
             self.renderer = None
             self._fish = None
+
+
+@contextlib.contextmanager
+def hidden_hfields_small(model, scene_option):
+    """While an MjrContext is made: heightfields that no geom shown with ``scene_option`` draws (the
+    physics ground, model.GROUP_PHYSICS_GROUND, is hidden from the camera) at 2 x 2 samples, then their
+    sizes back. mjr_makeContext turns every heightfield into a display list of its triangles (0.65-0.97 s
+    CPU at 401 x 401 samples, nearly all of a renderer's start) that such a camera never calls."""
+    shown = np.asarray(scene_option.geomgroup, bool)
+    hf = model.geom_type == mujoco.mjtGeom.mjGEOM_HFIELD
+    drawn = set(model.geom_dataid[hf & shown[np.clip(model.geom_group, 0, shown.size - 1)]].tolist())
+    hide = np.array([i for i in range(model.nhfield) if i not in drawn], int)
+    nrow, ncol = model.hfield_nrow[hide].copy(), model.hfield_ncol[hide].copy()
+    try:
+        model.hfield_nrow[hide] = np.minimum(nrow, 2)
+        model.hfield_ncol[hide] = np.minimum(ncol, 2)
+        yield
+    finally:
+        model.hfield_nrow[hide] = nrow
+        model.hfield_ncol[hide] = ncol
 
 
 def fisheye_focal(width, fov_deg):
@@ -447,7 +469,8 @@ class FisheyeRenderer:
         model.vis.global_.offheight = max(model.vis.global_.offheight, bh)
         self._gl = mujoco.GLContext(bw, bh)
         self._gl.make_current()
-        self._con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100.value)
+        with hidden_hfields_small(model, scene_option):
+            self._con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100.value)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
         self._scene = mujoco.MjvScene(model=model, maxgeom=max_geom)
         self._geoms = SceneGeoms(self._scene) if cull else None

@@ -2,7 +2,9 @@
 drawn: five whole 90-degree cube faces, each from its own mujoco.Renderer pass, stacked into one atlas and
 remapped with float maps (fisheye_maps). The fast path draws only the sampled part of each face, hands each
 face only the geoms that can reach it, reads one buffer and remaps it in fixed point: the same picture up
-to a grey level at a few edge pixels. The published intrinsics stay those of r = f theta."""
+to a grey level at a few edge pixels. The published intrinsics stay those of r = f theta. Both cameras'
+renderers start without uploading the heightfield they never draw."""
+import contextlib
 import math
 
 import cv2
@@ -11,6 +13,7 @@ import numpy as np
 import pytest
 
 from badgr_sim import model as M
+from badgr_sim import sensors as S
 from badgr_sim import world as W
 from badgr_sim.sensors import FisheyeLayout, FisheyeRenderer, SceneGeoms, fisheye_maps
 from badgr_sim.simulator import SimConfig, Simulator
@@ -215,3 +218,48 @@ def test_scene_geoms_reads_mujocos_geom_buffer():
         assert [wrappers[i].objid for i in range(scene.ngeom)] == [o for o, k in zip(objids, keep) if k]
     finally:
         sim.close()
+
+
+@pytest.mark.parametrize('camera_model', ['pinhole', 'fisheye'])
+def test_the_renderers_start_without_the_hidden_heightfield_and_draw_the_same(camera_model):
+    """The camera never draws the physics heightfield (its group is hidden): the renderer's context is made
+    with it at 2 x 2 samples (hidden_hfields_small), and its pictures are those of a context made with the
+    whole heightfield; the model gets its sizes back."""
+    world = W.generate('offroad', 0)
+    sim = Simulator(world, SimConfig(camera_model=camera_model))
+    full = Simulator(world, SimConfig(camera_model=camera_model))
+    try:
+        sizes = (sim.model.hfield_nrow.copy(), sim.model.hfield_ncol.copy())
+        assert sizes[0].min() > 100
+        made = []
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(S, 'hidden_hfields_small',
+                       lambda model, option: made.append(1) or contextlib.nullcontext())
+            full.render()                                   # its context: the whole heightfield
+        assert made == [1]
+        real, small = S.hidden_hfields_small, []
+
+        @contextlib.contextmanager
+        def recorded(model, option):
+            with real(model, option):
+                small.append(model.hfield_nrow.copy())
+                yield
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(S, 'hidden_hfields_small', recorded)
+            sim.render()
+        assert len(small) == 1 and (small[0] == 2).all()
+        assert np.array_equal(sim.model.hfield_nrow, sizes[0])
+        assert np.array_equal(sim.model.hfield_ncol, sizes[1])
+        for _ in range(3):
+            drive(sim, 10)
+            drive(full, 10)
+            assert np.array_equal(sim.render(), full.render())
+        # a heightfield in a group the camera shows stays whole while a context is made
+        opt = mujoco.MjvOption()
+        opt.geomgroup[:] = 1
+        with S.hidden_hfields_small(sim.model, opt):
+            assert np.array_equal(sim.model.hfield_nrow, sizes[0])
+        assert np.array_equal(sim.model.hfield_nrow, sizes[0])
+    finally:
+        sim.close()
+        full.close()
