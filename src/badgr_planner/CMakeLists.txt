@@ -38,6 +38,9 @@ if(NOT TORCH_FOUND_RC EQUAL 0)
 endif()
 set(Torch_DIR "${TORCH_CMAKE_PREFIX}/Torch")
 find_package(Torch REQUIRED)
+# at::parallel_for is inline OpenMP in the wheel's ATen (its backend): the operator library compiles with it.
+# At run time the process has one libgomp.so.1, the one torch loaded first.
+find_package(OpenMP REQUIRED)
 
 catkin_python_setup()
 
@@ -45,7 +48,7 @@ generate_dynamic_reconfigure_options(cfg/Planner.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_torch
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_torch ${PROJECT_NAME}_ops
   CATKIN_DEPENDS badgr_drivers badgr_msgs cv_bridge dynamic_reconfigure geometry_msgs nav_msgs nodelet roscpp sensor_msgs
     visualization_msgs
   DEPENDS EIGEN3
@@ -79,9 +82,15 @@ add_library(${PROJECT_NAME}_core
 )
 target_link_libraries(${PROJECT_NAME}_core ${GEOGRAPHICLIB_LIBRARY})
 
+# The planner's TorchScript operators (badgr::action_lstm, what model.pt's PlanningModule calls): a shared
+# library registered when it loads; linked by the planner, loaded from Python by torch.ops.load_library
+# (badgr_learning.planning_module.load_ops). ATen headers only, no torch/script.h.
+add_library(${PROJECT_NAME}_ops SHARED src/core/action_lstm_op.cpp)
+target_link_libraries(${PROJECT_NAME}_ops ${TORCH_LIBRARIES} OpenMP::OpenMP_CXX)
+
 # The learned model: the only translation unit that includes torch/script.h.
 add_library(${PROJECT_NAME}_torch src/core/torch_model.cpp)
-target_link_libraries(${PROJECT_NAME}_torch ${PROJECT_NAME}_core ${TORCH_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_torch ${PROJECT_NAME}_core ${PROJECT_NAME}_ops ${TORCH_LIBRARIES})
 
 # ROS class, nodelet and node.
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/planner_ros.cpp)
@@ -102,10 +111,11 @@ target_link_libraries(${PROJECT_NAME}_replay ${PROJECT_NAME}_torch ${PROJECT_NAM
 add_executable(${PROJECT_NAME}_agreement src/tools/agreement_main.cpp)
 target_link_libraries(${PROJECT_NAME}_agreement ${PROJECT_NAME}_torch ${PROJECT_NAME}_core)
 
-badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_torch ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
+badgr_strict_warnings(${PROJECT_NAME}_core ${PROJECT_NAME}_ops ${PROJECT_NAME}_torch ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
   planner_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay ${PROJECT_NAME}_agreement)
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${PROJECT_NAME}_torch
+  ${PROJECT_NAME}_ops
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -185,7 +185,11 @@ def load_for_inference(path):
     that torch.jit.save writes but torch.jit.load cannot read back ("required keyword attribute 'value' is
     undefined", torch 2.13), so every consumer optimises after loading (C++:
     torch::jit::optimize_for_inference(module), torch/csrc/jit/api/module.h).
+    The planning module calls badgr_planner's operator badgr::action_lstm: its library is loaded first
+    (planning_module.load_ops; FileNotFoundError naming the library and what to do when it is not built).
     """
+    from badgr_learning.planning_module import load_ops
+    load_ops()
     with warnings.catch_warnings():
         warnings.filterwarnings('ignore', category=DeprecationWarning, module=r'torch\.jit.*')
         return torch.jit.optimize_for_inference(torch.jit.load(path, map_location='cpu'))

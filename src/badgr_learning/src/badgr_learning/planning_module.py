@@ -2,7 +2,14 @@
 for the planner's step, one image and N action sequences, on a CPU.
 
 The same weights and the same arithmetic up to rounding (export_torchscript checks it against the eager
-ShippedModel within 1e-5), arranged so the step costs little more than its matrix products:
+ShippedModel within 1e-5). forward: the CNN encodes the one image (ATen), then one operator,
+badgr::action_lstm of badgr_planner's libbadgr_planner_ops.so (load_ops), runs everything per sequence:
+the action MLP, the LSTM and the heads, all H steps of a few sequences at a time with their state in the
+L1 cache (register-blocked products over packed weights, the gates' sigmoids with a vectorised exp, on all
+intra-op threads). The action normalisation is folded into the first action layer.
+
+forward_aten, the pure-ATen form of the same forward (the reference the operator is tested against, and
+what model.pt ran before the operator), arranged so the step costs little more than its matrix products:
 - time-major buffers: step t reads one contiguous row block [h_(t-1) | x_t | 1 | 0] of N x 88 floats and
   multiplies it by the stacked [W_hh; W_ih; bias] in one GEMM (K 88), writing the gates into one buffer
   reused by every step (the hidden states land in the next step's block, where the heads read them);
@@ -15,11 +22,59 @@ ShippedModel within 1e-5), arranged so the step costs little more than its matri
 - the heads run once over all N x H hidden states ([N*H, units], a view of the buffer, no copy);
 - oneDNN's LSTM is not used: at N 4096 its whole-sequence gate workspace (N*H*4*units floats, 50 MB at
   H 12) does not fit the cache.
+Still ~6 passes per step over [N, 4U] and [N, U] buffers out of the cache and ~170 small parallel ops per
+forward: 2.6-3x the step's FLOP bound at N 4096, H 12, where the operator gives <= 2x
+(src/badgr_planner/README.md).
 """
+
+import os
 
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
+
+
+OPS_LIBRARY = 'libbadgr_planner_ops.so'
+OPS_LIBRARY_ENV = 'BADGR_PLANNER_OPS'
+
+
+def _ops_loaded():
+    try:
+        torch.ops.badgr.action_lstm
+    except (AttributeError, RuntimeError):
+        return False
+    return True
+
+
+def ops_library_path():
+    """badgr_planner's operator library: $BADGR_PLANNER_OPS if set, else the first lib/libbadgr_planner_ops.so
+    under CMAKE_PREFIX_PATH (the workspace's devel or install space once its setup is sourced), else the
+    first one on LD_LIBRARY_PATH. FileNotFoundError naming what to do when none is found."""
+    explicit = os.environ.get(OPS_LIBRARY_ENV)
+    if explicit:
+        if not os.path.isfile(explicit):
+            raise FileNotFoundError('%s=%s: no such file' % (OPS_LIBRARY_ENV, explicit))
+        return explicit
+    dirs = [os.path.join(p, 'lib') for p in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep) if p]
+    dirs += [p for p in os.environ.get('LD_LIBRARY_PATH', '').split(os.pathsep) if p]
+    for d in dirs:
+        path = os.path.join(d, OPS_LIBRARY)
+        if os.path.isfile(path):
+            return path
+    raise FileNotFoundError(
+        'the planning model (model.pt, PlanningModule) runs badgr::action_lstm, an operator of '
+        'badgr_planner\'s %s, which was not found (%s unset; not in lib/ under CMAKE_PREFIX_PATH nor on '
+        'LD_LIBRARY_PATH): build the workspace (scripts/build) and source devel/setup.bash (scripts/env.sh)'
+        % (OPS_LIBRARY, OPS_LIBRARY_ENV))
+
+
+def load_ops():
+    """Register badgr_planner's TorchScript operators (badgr::action_lstm) in this process, once: needed
+    before tracing a PlanningModule or loading a model.pt that holds one (load_for_inference calls it)."""
+    if not _ops_loaded():
+        torch.ops.load_library(ops_library_path())
+        if not _ops_loaded():
+            raise RuntimeError('%s loaded but registered no badgr::action_lstm' % ops_library_path())
 
 
 def _gate_rows(units):
@@ -30,10 +85,12 @@ def _gate_rows(units):
 
 class PlanningModule(nn.Module):
     """forward(image uint8 [1, H, W, 3], actions [N, H, 2]) -> (collision_prob [N, H], bumpy_prob [N, H],
-    position [N, H, 2]), as ShippedModel(model); H is the model's horizon (fixed at export)."""
+    position [N, H, 2]), as ShippedModel(model); H is the model's horizon (fixed at export). One image for
+    all N sequences: an image batch other than 1 is refused (by the operator, so also in the traced file)."""
 
     def __init__(self, model):
         super().__init__()
+        load_ops()
         self.model = model
         units, lstm = model.lstm_units, model.lstm
         self.units, self.horizon, self.inputs = units, model.horizon, lstm.input_size
@@ -50,10 +107,28 @@ class PlanningModule(nn.Module):
             w[:, units + self.inputs] = lstm.bias_ih_l0 + lstm.bias_hh_l0
             w = w[rows] * scale
             head1 = 2.0 * model.head1.weight
+            # the operator's action layer takes the actions as they come: (a - mid) / half folded into act1
+            act1_w = model.act1.weight / model.action_half
+            act1_b = model.act1.bias - act1_w @ model.action_mid
         self.register_buffer('w_t', w.t().contiguous())  # [width, 4U]
         self.register_buffer('head1_w', head1.contiguous())
+        self.register_buffer('act1_w', act1_w.contiguous())
+        self.register_buffer('act1_b', act1_b.contiguous())
 
     def forward(self, image, actions):
+        m, lstm = self.model, self.model.lstm
+        h0, c0 = m.encode(image)  # [1, U] each: one image for all sequences
+        y = torch.ops.badgr.action_lstm(
+            actions, self.act1_w, self.act1_b, m.act2.weight, m.act2.bias, h0, c0, lstm.weight_ih_l0,
+            lstm.weight_hh_l0, lstm.bias_ih_l0, lstm.bias_hh_l0, m.head1.weight, m.head1.bias, m.head2.weight,
+            m.head2.bias)
+        return torch.sigmoid(y[..., 0]), torch.sigmoid(y[..., 1]), y[..., 2:4]
+
+    def forward_aten(self, image, actions):
+        """The same outputs in ATen ops only (the reference of forward; eager, not what model.pt holds)."""
+        if image.shape[0] != 1:
+            raise ValueError('PlanningModule encodes one image for all N action sequences: image batch '
+                             'must be 1, got %d' % image.shape[0])
         m, units, steps, k, width = self.model, self.units, self.horizon, self.inputs, self.width
         h0, c0 = m.encode(image)  # [1, U] each: one image for all sequences
         n = actions.shape[0]

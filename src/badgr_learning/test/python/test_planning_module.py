@@ -1,13 +1,24 @@
-"""PlanningModule (what model.pt runs) gives ShippedModel's outputs: eager, traced, frozen and optimised."""
+"""PlanningModule (what model.pt runs) gives ShippedModel's outputs: eager, traced, frozen and optimised; its
+operator badgr::action_lstm (badgr_planner's libbadgr_planner_ops) against ATen: the module's own ATen
+form (forward_aten) and a plain LSTMCell loop at sizes that exercise every tail of its blocking."""
 
 import math
+import os
+import subprocess
+import sys
 import warnings
 
 import pytest
 import torch
 
 from badgr_learning.model import BadgrModel, ModelConfig, ShippedModel, export_torchscript, load_for_inference
+from badgr_learning import planning_module
 from badgr_learning.planning_module import PlanningModule, _gate_rows
+
+
+@pytest.fixture(autouse=True, scope='module')
+def _ops():
+    planning_module.load_ops()  # torch.ops.badgr.* below (PlanningModule loads them itself)
 
 
 def _model(horizon, seed=0):
@@ -43,12 +54,132 @@ def test_gate_identities_hand_arithmetic():
 
 
 @pytest.mark.parametrize('horizon', [1, 8, 12])
-@pytest.mark.parametrize('n', [1, 5, 300])
+@pytest.mark.parametrize('n', [1, 5, 13, 300])
 def test_eager_matches_shipped_model(horizon, n):
+    # N 13: two register blocks of 6 rows and a tail of 1 (the operator takes 12 rows at a time)
     m = _model(horizon)
     img, acts = _inputs(n, horizon)
+    pm = PlanningModule(m)
     with torch.no_grad():
-        assert _max_diff(PlanningModule(m)(img, acts), ShippedModel(m)(img, acts)) <= 1e-5
+        ref = ShippedModel(m)(img, acts)
+        assert _max_diff(pm(img, acts), ref) <= 1e-5
+        assert _max_diff(pm.forward_aten(img, acts), ref) <= 1e-5
+        assert _max_diff(pm(img, acts), pm.forward_aten(img, acts)) <= 1e-5
+
+
+def _linear(x, w, b):
+    return x @ w.t() + b
+
+
+def _action_lstm_aten(x, in1_w, in1_b, in2_w, in2_b, h0, c0, w_ih, w_hh, b_ih, b_hh, out1_w, out1_b, out2_w,
+                      out2_b):
+    """badgr::action_lstm's definition (badgr_planner/ops.hpp) in plain ATen, step by step."""
+    n, steps = x.shape[:2]
+    h, c = h0.expand(n, -1), c0.expand(n, -1)
+    ys = []
+    for t in range(steps):
+        z = _linear(torch.relu(_linear(x[:, t], in1_w, in1_b)), in2_w, in2_b)
+        i, f, g, o = (_linear(z, w_ih, b_ih) + _linear(h, w_hh, b_hh)).chunk(4, 1)
+        c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+        h = torch.sigmoid(o) * torch.tanh(c)
+        ys.append(_linear(torch.relu(_linear(h, out1_w, out1_b)), out2_w, out2_b))
+    return torch.stack(ys, 1)
+
+
+def _op_args(n, steps, din, d1, inputs, units, m1, out, seed=0, scale=1.0):
+    g = torch.Generator().manual_seed(seed)
+
+    def r(*shape):
+        return scale * (2 * torch.rand(*shape, generator=g) - 1)
+    return (r(n, steps, din), r(d1, din), r(d1), r(inputs, d1), r(inputs), r(1, units), r(1, units),
+            r(4 * units, inputs), r(4 * units, units), r(4 * units), r(4 * units), r(m1, units), r(m1),
+            r(out, m1), r(out))
+
+
+@pytest.mark.parametrize('sizes', [
+    # N, H, Din, D1, I, U, M, O: the model's; then sizes off every multiple the kernels use (16 columns per
+    # weight tile, 8 units per vector, 6 rows per block, 12 per group)
+    (300, 12, 2, 16, 16, 64, 32, 4),
+    (13, 5, 3, 20, 5, 13, 17, 3),
+    (7, 1, 1, 1, 1, 1, 1, 1),
+    (25, 3, 4, 33, 18, 40, 48, 20),
+])
+def test_operator_matches_a_plain_lstm(sizes):
+    # weights up to 1.5: saturated and open gates both occur, outputs up to ~40; against the definition in
+    # float64: float32's rounding, as ATen's (which lands 2e-6 to 5e-5 from it here)
+    args = _op_args(*sizes, scale=1.5)
+    with torch.no_grad():
+        got, ref = torch.ops.badgr.action_lstm(*args), _action_lstm_aten(*[a.double() for a in args])
+    assert got.dtype == torch.float32 and got.shape == ref.shape == (sizes[0], sizes[1], sizes[7])
+    assert float((got.double() - ref).abs().max()) <= 5e-6 * max(1.0, float(ref.abs().max()))
+
+
+def test_operator_keeps_nan_and_refuses_bad_shapes():
+    args = list(_op_args(12, 4, 2, 16, 16, 64, 32, 4))
+    args[0] = args[0].clone()
+    args[0][3, 2, 0] = float('nan')  # sequence 3 from step 2 on
+    with torch.no_grad():
+        y = torch.ops.badgr.action_lstm(*args)
+    assert torch.isnan(y[3, 2:]).all() and torch.isfinite(y[3, :2]).all()
+    assert torch.isfinite(y[torch.arange(12) != 3]).all()
+    bad = list(args)
+    bad[5] = bad[5].expand(2, -1)  # h0 for two images
+    with pytest.raises(RuntimeError, match=r'one initial state for all N sequences.*image batch of 2'):
+        torch.ops.badgr.action_lstm(*bad)
+    bad = list(args)
+    bad[7] = bad[7][:, :15]  # w_ih with one input too few
+    with pytest.raises(RuntimeError, match=r'w_ih has shape \[256, 15\], expected \[256, 16\]'):
+        torch.ops.badgr.action_lstm(*bad)
+    with pytest.raises(RuntimeError, match='x must be float32'):
+        torch.ops.badgr.action_lstm(args[0].double(), *args[1:])
+
+
+def test_scalar_kernel_matches(tmp_path):
+    # the fallback for CPUs without AVX2/FMA, forced in a fresh process (the choice is made once)
+    code = ('import torch\n'
+            'from badgr_learning.planning_module import load_ops\n'
+            'load_ops()\n'
+            'a = torch.load(%r)\n'
+            'print(torch.ops.badgr.action_lstm_kernel())\n'
+            'torch.save(torch.ops.badgr.action_lstm(*a), %r)\n')
+    args = _op_args(13, 5, 3, 20, 5, 13, 17, 3, scale=1.5)
+    torch.save(args, str(tmp_path / 'args.pt'))
+    env = dict(os.environ, BADGR_ACTION_LSTM_KERNEL='scalar')
+    out = subprocess.run([sys.executable, '-c', code % (str(tmp_path / 'args.pt'), str(tmp_path / 'y.pt'))],
+                         env=env, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ['scalar']
+    with torch.no_grad():
+        ref = _action_lstm_aten(*[a.double() for a in args])
+        got = torch.load(str(tmp_path / 'y.pt')).double()
+        assert float((got - ref).abs().max()) <= 5e-6 * float(ref.abs().max())
+
+
+def test_image_batch_refused():
+    m = _model(8)
+    img, acts = _inputs(5, 8)
+    pm = PlanningModule(m)
+    two = img.expand(2, -1, -1, -1)
+    with torch.no_grad():
+        with pytest.raises(RuntimeError, match='image batch of 2'):
+            pm(two, acts)
+        with pytest.raises(ValueError, match='image batch must be 1, got 2'):
+            pm.forward_aten(two, acts)
+        with warnings.catch_warnings():
+            warnings.filterwarnings('ignore', category=torch.jit.TracerWarning)
+            traced = torch.jit.trace(pm, (img, acts), check_trace=False)
+        with pytest.raises(RuntimeError, match='image batch of 2'):
+            traced(two, acts)
+
+
+def test_ops_library_not_found_says_what_to_do(monkeypatch):
+    monkeypatch.delenv(planning_module.OPS_LIBRARY_ENV, raising=False)
+    monkeypatch.setenv('CMAKE_PREFIX_PATH', '')
+    monkeypatch.setenv('LD_LIBRARY_PATH', '')
+    with pytest.raises(FileNotFoundError, match=r'libbadgr_planner_ops\.so.*scripts/build'):
+        planning_module.ops_library_path()
+    monkeypatch.setenv(planning_module.OPS_LIBRARY_ENV, '/nonexistent/libbadgr_planner_ops.so')
+    with pytest.raises(FileNotFoundError, match='no such file'):
+        planning_module.ops_library_path()
 
 
 def test_exported_module_matches_eager_at_the_planners_n(tmp_path):
@@ -64,5 +195,6 @@ def test_exported_module_matches_eager_at_the_planners_n(tmp_path):
         for _ in range(2):
             got = loaded(img, acts)
         assert _max_diff(got, ShippedModel(m)(img, acts)) <= 1e-5
-    # the trace holds no oneDNN LSTM: the step is the module's own GEMMs (one per step) and gates
-    assert 'aten::lstm' not in str(torch.jit.load(str(tmp_path / 'model.pt')).graph)
+    # the trace holds no oneDNN LSTM: the per-sequence part is the planner's one operator
+    graph = str(torch.jit.load(str(tmp_path / 'model.pt')).graph)
+    assert 'aten::lstm' not in graph and graph.count('badgr::action_lstm') == 1

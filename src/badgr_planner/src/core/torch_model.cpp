@@ -1,7 +1,10 @@
 #include "badgr_planner/torch_model.hpp"
 
+#include "badgr_planner/ops.hpp"
+
 #include <ATen/Parallel.h>
 #include <ATen/autocast_mode.h>
+#include <ATen/core/dispatch/Dispatcher.h>
 #include <ATen/cpu/Utils.h>
 #include <torch/script.h>
 #include <torch/version.h>
@@ -51,6 +54,15 @@ void singleInteropThread() {
     return true;
   }();
   (void)once;
+}
+
+/// model.pt's PlanningModule calls badgr::action_lstm, registered by libbadgr_planner_ops when it loads
+/// (this library links it: naming the operator through it keeps the link).
+void requireOps() {
+  const std::string name = ops::actionLstmName();
+  if (!c10::Dispatcher::singleton().findSchema({name, ""}))
+    throw std::runtime_error("the TorchScript operator " + name +
+                             " is not registered: libbadgr_planner_ops (badgr_planner) was not loaded");
 }
 
 /// glibc: allocations up to 32 MB (its largest mmap threshold) from the heap, and the heap never
@@ -110,11 +122,15 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
   const CpuCapabilities caps = settings.capabilities ? *settings.capabilities : detectCpu();
   precision_ = choosePrecision(settings.precision, caps);
   torch::jit::getProfilingMode() = settings.profiling_executor;
+  requireOps();
   try {
     impl_->module = torch::jit::load(settings.model_path, torch::kCPU);
   } catch (const c10::Error& e) {
-    throw std::runtime_error("cannot load TorchScript model " + settings.model_path + ": " +
-                             e.what_without_backtrace());
+    std::string what = e.what_without_backtrace();
+    if (what.find("badgr::") != std::string::npos)
+      what += " (a badgr:: operator this build's libbadgr_planner_ops does not register: a model.pt exported "
+              "by another version of badgr_learning's PlanningModule?)";
+    throw std::runtime_error("cannot load TorchScript model " + settings.model_path + ": " + what);
   }
   impl_->module.eval();
   if (settings.optimize_for_inference) {
