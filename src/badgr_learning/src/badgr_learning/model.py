@@ -21,6 +21,12 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from badgr_learning import planning_module
+
+# model.pt calls badgr_planner's operator badgr::action_lstm: registered here when the workspace has it
+# built, so that any torch.jit.load after this import finds it (load_for_inference insists, with the reason)
+planning_module.load_ops(required=False)
+
 MODEL_FORMAT = 'badgr-model'
 MODEL_VERSION = 1
 
@@ -188,8 +194,7 @@ def load_for_inference(path):
     The planning module calls badgr_planner's operator badgr::action_lstm: its library is loaded first
     (planning_module.load_ops; FileNotFoundError naming the library and what to do when it is not built).
     """
-    from badgr_learning.planning_module import load_ops
-    load_ops()
+    planning_module.load_ops()
     with warnings.catch_warnings():
         warnings.filterwarnings('ignore', category=DeprecationWarning, module=r'torch\.jit.*')
         return torch.jit.optimize_for_inference(torch.jit.load(path, map_location='cpu'))
@@ -220,7 +225,6 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
     The saved file is loaded back both plain and optimised for inference and checked against the eager
     ShippedModel for N = 1, 7 and trace_n; returns the max abs difference of any output.
     """
-    from badgr_learning.planning_module import PlanningModule
     model = model.cpu().eval()
     shipped = ShippedModel(model).eval()
     g = torch.Generator().manual_seed(0)
@@ -236,7 +240,8 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
         # traced module is checked against eager below instead
         warnings.filterwarnings('ignore', category=torch.jit.TracerWarning)
         warnings.filterwarnings('ignore', category=DeprecationWarning, module=r'torch\.jit.*')
-        traced = torch.jit.trace(PlanningModule(model).eval(), (img, acts(trace_n)), check_trace=False)
+        traced = torch.jit.trace(planning_module.PlanningModule(model).eval(), (img, acts(trace_n)),
+                                 check_trace=False)
         frozen = torch.jit.freeze(traced.eval())
         torch.jit.save(frozen, tmp_pt)
         strip_debug_info(tmp_pt)

@@ -68,13 +68,23 @@ def ops_library_path():
         % (OPS_LIBRARY, OPS_LIBRARY_ENV))
 
 
-def load_ops():
+def load_ops(required=True):
     """Register badgr_planner's TorchScript operators (badgr::action_lstm) in this process, once: needed
-    before tracing a PlanningModule or loading a model.pt that holds one (load_for_inference calls it)."""
-    if not _ops_loaded():
-        torch.ops.load_library(ops_library_path())
+    before tracing a PlanningModule or loading a model.pt that holds one (load_for_inference calls it;
+    importing badgr_learning.model tries it, required=False, so that a plain torch.jit.load after that
+    import works too). Returns whether they are registered; raises when not and `required`."""
+    if _ops_loaded():
+        return True
+    try:
+        path = ops_library_path()
+        torch.ops.load_library(path)
         if not _ops_loaded():
-            raise RuntimeError('%s loaded but registered no badgr::action_lstm' % ops_library_path())
+            raise RuntimeError('%s loaded but registered no badgr::action_lstm' % path)
+    except (OSError, RuntimeError):
+        if required:
+            raise
+        return False
+    return True
 
 
 def _gate_rows(units):

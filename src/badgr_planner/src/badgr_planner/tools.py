@@ -1,4 +1,5 @@
-"""The package's C++ tools (badgr_planner_bench, _replay, _agreement) as built by this workspace."""
+"""The package's C++ tools (badgr_planner_bench, _replay, _agreement) and its TorchScript operator library
+(libbadgr_planner_ops.so, what the shipped model.pt calls) as built by this workspace."""
 import os
 
 
@@ -11,3 +12,23 @@ def find_tool(name):
             return path
     raise FileNotFoundError('%s not found under CMAKE_PREFIX_PATH: build the workspace and source its setup'
                             % name)
+
+
+def load_ops():
+    """Register the package's TorchScript operators (badgr::action_lstm, called by model.pt's planning
+    module) in this Python process before a plain torch.jit.load of model.pt: lib/libbadgr_planner_ops.so
+    in the devel or install space on CMAKE_PREFIX_PATH (badgr_learning's load_for_inference does the same
+    for itself). FileNotFoundError naming what to do when it is not built."""
+    import torch
+    try:
+        torch.ops.badgr.action_lstm
+        return
+    except (AttributeError, RuntimeError):
+        pass
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
+        path = os.path.join(prefix, 'lib', 'libbadgr_planner_ops.so')
+        if prefix and os.path.isfile(path):
+            torch.ops.load_library(path)
+            return
+    raise FileNotFoundError('libbadgr_planner_ops.so (the operator model.pt calls) not found under '
+                            'CMAKE_PREFIX_PATH: build the workspace and source its setup')

@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from badgr_planner.reference import ReferencePlanner, unicycle_model
-from badgr_planner.tools import find_tool
+from badgr_planner.tools import find_tool, load_ops
 
 
 def _const_model(coll=0.0, bump=0.0):
@@ -154,6 +154,7 @@ def test_cpp_and_python_choose_the_same_action(goal, filter_init, plan_linear, g
         cpp_rewards = raw[2 * H:2 * H + N]
         cpp_actions = raw[2 * H + N:].reshape(N, H, 2)
 
+        load_ops()  # model.pt calls badgr::action_lstm
         model = torch.jit.load(model_path)
         model = torch.jit.optimize_for_inference(model)
         p = ReferencePlanner(model, num_samples=N, horizon=H, gamma=gamma, filter_init=filter_init,
