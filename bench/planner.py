@@ -199,6 +199,7 @@ def main():
         'cpp_fp32_over_bound': round(float(np.median(ratios)), 2),
         'cpp_fp32_over_bound_min': round(min(ratios), 2),
         'cpp_fp32_over_bound_runs': [round(x, 2) for x in ratios],
+        'action_lstm_kernel': fp32.get('action_lstm_kernel'),
         'samples': N, 'horizon': contract['horizon'], 'threads': args.threads, 'iters': args.iters,
         'repeats': len(runs), 'load_avg_1min': round(load, 2), 'torch': torch.__version__,
     }

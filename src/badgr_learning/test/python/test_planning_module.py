@@ -130,8 +130,15 @@ def test_operator_keeps_nan_and_refuses_bad_shapes():
     bad[7] = bad[7][:, :15]  # w_ih with one input too few
     with pytest.raises(RuntimeError, match=r'w_ih has shape \[256, 15\], expected \[256, 16\]'):
         torch.ops.badgr.action_lstm(*bad)
-    with pytest.raises(RuntimeError, match='x must be float32'):
-        torch.ops.badgr.action_lstm(args[0].double(), *args[1:])
+    with pytest.raises(RuntimeError, match='x must be a floating-point tensor, got Long'):
+        torch.ops.badgr.action_lstm(args[0].long(), *args[1:])
+    # other floating types are computed in fp32 (bf16 autocast hands it bf16 states): the same as converting
+    with torch.no_grad():
+        half = [a.bfloat16() if i in (5, 6) else a for i, a in enumerate(args)]
+        conv = [a.bfloat16().float() if i in (5, 6) else a for i, a in enumerate(args)]
+        got = torch.ops.badgr.action_lstm(*half)
+        assert got.dtype == torch.float32
+        assert torch.equal(torch.nan_to_num(got), torch.nan_to_num(torch.ops.badgr.action_lstm(*conv)))
 
 
 def test_scalar_kernel_matches(tmp_path):

@@ -5,12 +5,13 @@
  *
  * badgr::action_lstm(x, in1_w, in1_b, in2_w, in2_b, h0, c0, w_ih, w_hh, b_ih, b_hh, out1_w, out1_b,
  *                    out2_w, out2_b) -> y
- * For N sequences of H steps, x [N, H, Din] float32, with one initial state for all of them (h0, c0 [1, U]):
+ * For N sequences of H steps, x [N, H, Din], with one initial state for all of them (h0, c0 [1, U]):
  * per step t, z_t = in2(relu(in1(x_t))), (h_t, c_t) = LSTMCell(z_t, (h_(t-1), c_(t-1))) with PyTorch's
  * gate order i, f, g, o and weights, y_t = out2(relu(out1(h_t))); returns y [N, H, O]. Linear layers are
- * (weight [out, in], bias [out]), as torch.nn.Linear. The same result as those ATen ops up to rounding,
- * computed block by block of sequences (all H steps of a few sequences at a time, with the state in the
- * L1 cache: one pass, no [N, 4U] gate buffers) on all intra-op threads.
+ * (weight [out, in], bias [out]), as torch.nn.Linear. Computed in float32 (inputs of another floating
+ * type are converted: under bf16 autocast it still runs fp32); y is float32. The same result as those ATen
+ * ops up to rounding, computed block by block of sequences (all H steps of a few sequences at a time, with
+ * the state in the L1 cache: one pass, no [N, 4U] gate buffers) on all intra-op threads.
  */
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_OPS_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_OPS_HPP_

@@ -5,9 +5,10 @@
 // parallel ops per forward. Here each thread takes a group of 12 sequences at a time and runs all H steps
 // of it: action MLP, gate product, gate elementwise work, head MLP, with every intermediate in a few KB of
 // scratch in its L1 cache; only x and y touch memory. The products are register-blocked (6 rows x 16
-// columns of FMA accumulators over weights packed once per call); the gates' sigmoids use a vectorised exp
-// (degree-6 polynomial, ~1e-7 relative) and a Newton-refined reciprocal in the AVX2+FMA kernels, std::exp
-// and std::tanh in the scalar fallback for CPUs without AVX2/FMA (chosen at run time).
+// columns of FMA accumulators over weights packed once per call, the gates' scale factors folded in); the
+// gates' sigmoids use a vectorised 2^x (degree-6 polynomial, ~1e-7 relative) and a Newton-refined
+// reciprocal in the AVX2+FMA kernels, std::exp2 and std::tanh in the scalar fallback for CPUs without
+// AVX2/FMA (chosen at run time).
 #include "badgr_planner/ops.hpp"
 
 #include <ATen/Parallel.h>
@@ -65,10 +66,17 @@ Packed pack(const float* w, int out, int in, const float* bias0, const float* bi
 // ---- kernels ----------------------------------------------------------------------------------------
 // C[r][0..16) = bias + sum_k A[r][k] B[k][0..16) for r < MR (relu: max(., 0)).
 using TileFn = void (*)(int K, const float* A, int lda, const float* B, const float* bias, float* C, int ldc);
-// One LSTM cell for `rows` rows: G [rows][4U] the pre-activations of i, f, 2g, o (g's doubled, so that
-// tanh(g) = 2 sigmoid(2g) - 1 comes out of one sigmoid over all of G, overwritten), c [rows][U] in place,
-// h out.
+// One LSTM cell for `rows` rows: G [rows][4U] the gates' pre-activations i, f, g, o scaled by kGateScale
+// (the packed weights carry it): sigmoid(x) = 1 / (1 + 2^(-x log2 e)) and tanh(g) = 2 sigmoid(2g) - 1, so
+// one pass of 1 / (1 + 2^G) over all of G (overwritten) gives i, f, o and (tanh(g) + 1) / 2; c [rows][U]
+// in place, h out.
 using CellFn = void (*)(int rows, int U, float* G, int ldg, float* c, int ldc, float* h, int ldh);
+
+constexpr float kLog2e = 1.44269504088896341f;
+/// The factor on gate q's (0..3: i, f, g, o) weights and bias.
+float gateScale(int q) {
+  return q == 2 ? -2.0f * kLog2e : -kLog2e;
+}
 
 template <int MR, bool RELU>
 void tileScalar(int K, const float* A, int lda, const float* B, const float* bias, float* C, int ldc) {
@@ -86,8 +94,9 @@ void tileScalar(int K, const float* A, int lda, const float* B, const float* bia
   }
 }
 
-float sigmoidScalar(float x) {
-  return 1.0f / (1.0f + std::exp(-x));
+/// 1 / (1 + 2^t): sigmoid(x) for t = -x log2 e.
+float sigmoid2Scalar(float t) {
+  return 1.0f / (1.0f + std::exp2(t));
 }
 
 void cellScalar(int rows, int U, float* G, int ldg, float* c, int ldc, float* h, int ldh) {
@@ -96,8 +105,8 @@ void cellScalar(int rows, int U, float* G, int ldg, float* c, int ldc, float* h,
     float* cr = c + static_cast<size_t>(r) * ldc;
     float* hr = h + static_cast<size_t>(r) * ldh;
     for (int j = 0; j < U; ++j) {
-      const float i = sigmoidScalar(g[j]), f = sigmoidScalar(g[U + j]), gg = std::tanh(0.5f * g[2 * U + j]),
-                  o = sigmoidScalar(g[3 * U + j]);
+      const float i = sigmoid2Scalar(g[j]), f = sigmoid2Scalar(g[U + j]),
+                  gg = 2.0f * sigmoid2Scalar(g[2 * U + j]) - 1.0f, o = sigmoid2Scalar(g[3 * U + j]);
       cr[j] = f * cr[j] + i * gg;
       hr[j] = o * std::tanh(cr[j]);
     }
@@ -136,23 +145,20 @@ BADGR_AVX2 void tileAvx2(int K, const float* A, int lda, const float* B, const f
   }
 }
 
-// exp(x), x clamped to [-87, 88] (NaN kept): x = n ln2 + r, |r| <= ln2 / 2 (n rounded by the shifter trick,
-// r in two parts, Cody and Waite), e^r by a degree-6 near-minimax polynomial (9.6e-8 relative in float,
-// fitted here), times 2^n made in the exponent bits of the shifted n.
-BADGR_AVX2 inline __m256 expAvx2(__m256 x) {
-  x = _mm256_min_ps(_mm256_set1_ps(88.0f), _mm256_max_ps(_mm256_set1_ps(-87.0f), x));
+// 2^t, t clamped to [-126, 126] (NaN kept): t = n + r, n = round(t) by the shifter trick, |r| <= 1/2
+// (exact), 2^r by a degree-6 near-minimax polynomial (9.6e-8 relative in float, fitted here), times 2^n
+// made in the exponent bits of the shifted n.
+BADGR_AVX2 inline __m256 exp2Avx2(__m256 t) {
+  t = _mm256_min_ps(_mm256_set1_ps(126.0f), _mm256_max_ps(_mm256_set1_ps(-126.0f), t));
   const __m256 shifter = _mm256_set1_ps(12582912.0f + 127.0f);  // 1.5 * 2^23 + the exponent bias
-  // round(x log2 e) + 127 in its low mantissa bits
-  const __m256 nb = _mm256_fmadd_ps(x, _mm256_set1_ps(1.44269504088896341f), shifter);
-  const __m256 n = _mm256_sub_ps(nb, shifter);
-  __m256 r = _mm256_fnmadd_ps(n, _mm256_set1_ps(0.693359375f), x);
-  r = _mm256_fnmadd_ps(n, _mm256_set1_ps(-2.12194440e-4f), r);
-  __m256 p = _mm256_set1_ps(0.0013836845755577087f);
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.008374815806746483f));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.04166822507977486f));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.16666419804096222f));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.49999991059303284f));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f));
+  const __m256 nb = _mm256_add_ps(t, shifter);                   // round(t) + 127 in its low mantissa bits
+  const __m256 r = _mm256_sub_ps(t, _mm256_sub_ps(nb, shifter));
+  __m256 p = _mm256_set1_ps(0.0001534581242594868f);
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.0013399930903688073f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.009618489071726799f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.05550328642129898f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.24022646248340607f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.6931471824645996f));
   p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f));
   return _mm256_mul_ps(p, _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_castps_si256(nb), 23)));
 }
@@ -164,8 +170,9 @@ BADGR_AVX2 inline __m256 reciprocalAvx2(__m256 d) {
   return _mm256_fmadd_ps(r, _mm256_fnmadd_ps(d, r, _mm256_set1_ps(1.0f)), r);
 }
 
-BADGR_AVX2 inline __m256 sigmoidAvx2(__m256 x) {
-  return reciprocalAvx2(_mm256_add_ps(_mm256_set1_ps(1.0f), expAvx2(_mm256_sub_ps(_mm256_setzero_ps(), x))));
+/// 1 / (1 + 2^t): sigmoid(x) for t = -x log2 e.
+BADGR_AVX2 inline __m256 sigmoid2Avx2(__m256 t) {
+  return reciprocalAvx2(_mm256_add_ps(_mm256_set1_ps(1.0f), exp2Avx2(t)));
 }
 
 BADGR_AVX2 void cellAvx2(int rows, int U, float* G, int ldg, float* c, int ldc, float* h, int ldh) {
@@ -175,10 +182,11 @@ BADGR_AVX2 void cellAvx2(int rows, int U, float* G, int ldg, float* c, int ldc, 
   for (int r = 0; r < rows; ++r) {
     float* g = G + static_cast<size_t>(r) * ldg;
 #pragma GCC unroll 4
-    for (int j = 0; j < vec; j += 8) _mm256_storeu_ps(g + j, sigmoidAvx2(_mm256_loadu_ps(g + j)));
-    for (int j = vec; j < width; ++j) g[j] = sigmoidScalar(g[j]);
+    for (int j = 0; j < vec; j += 8) _mm256_storeu_ps(g + j, sigmoid2Avx2(_mm256_loadu_ps(g + j)));
+    for (int j = vec; j < width; ++j) g[j] = sigmoid2Scalar(g[j]);
   }
   const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
+  const __m256 c_scale = _mm256_set1_ps(-2.0f * kLog2e);  // tanh(c) = 2 sigmoid(2c) - 1
   const int uvec = U / 8 * 8;
   for (int r = 0; r < rows; ++r) {
     const float* g = G + static_cast<size_t>(r) * ldg;
@@ -189,7 +197,7 @@ BADGR_AVX2 void cellAvx2(int rows, int U, float* G, int ldg, float* c, int ldc, 
       const __m256 cn = _mm256_fmadd_ps(_mm256_loadu_ps(g + U + j), _mm256_loadu_ps(cr + j),
                                         _mm256_mul_ps(_mm256_loadu_ps(g + j), gg));
       _mm256_storeu_ps(cr + j, cn);
-      const __m256 tc = _mm256_fmsub_ps(two, sigmoidAvx2(_mm256_add_ps(cn, cn)), one);  // tanh(c)
+      const __m256 tc = _mm256_fmsub_ps(two, sigmoid2Avx2(_mm256_mul_ps(cn, c_scale)), one);  // tanh(c)
       _mm256_storeu_ps(hr + j, _mm256_mul_ps(_mm256_loadu_ps(g + 3 * U + j), tc));
     }
     for (int j = uvec; j < U; ++j) {
@@ -301,13 +309,15 @@ void runGroup(const Model& m, const Kernels& k, int64_t n0, int rows, Scratch& s
   }
 }
 
+/// t as a contiguous float32 tensor of `shape`: other floating types are converted (the operator computes
+/// in fp32; under bf16 autocast the encoder hands it bf16 states), anything else refused.
 at::Tensor floats(const at::Tensor& t, const char* what, std::initializer_list<int64_t> shape) {
   TORCH_CHECK(t.device().is_cpu(), "badgr::action_lstm: ", what, " must be a CPU tensor");
-  TORCH_CHECK(t.scalar_type() == at::kFloat, "badgr::action_lstm: ", what, " must be float32, got ",
-              t.scalar_type());
+  TORCH_CHECK(at::isFloatingType(t.scalar_type()), "badgr::action_lstm: ", what,
+              " must be a floating-point tensor, got ", t.scalar_type());
   TORCH_CHECK(t.sizes() == at::IntArrayRef(shape), "badgr::action_lstm: ", what, " has shape ", t.sizes(),
               ", expected ", at::IntArrayRef(shape));
-  return t.contiguous();
+  return t.scalar_type() == at::kFloat ? t.contiguous() : t.to(at::kFloat).contiguous();
 }
 
 at::Tensor actionLstm(const at::Tensor& x, const at::Tensor& in1_w, const at::Tensor& in1_b,
@@ -348,13 +358,13 @@ at::Tensor actionLstm(const at::Tensor& x, const at::Tensor& in1_w, const at::Te
   m.in1 = pack(in1w.data_ptr<float>(), static_cast<int>(d1), m.din, in1b.data_ptr<float>(), nullptr);
   m.in2 = pack(in2w.data_ptr<float>(), m.in, static_cast<int>(d1), in2b.data_ptr<float>(), nullptr);
   {
-    // [W_hh | W_ih]: the gate product's A row is [h | z]; g's rows doubled (exact), see CellFn
+    // [W_hh | W_ih]: the gate product's A row is [h | z]; each gate's rows scaled, see CellFn
     const int K = m.U + m.in;
     std::vector<float> cat(static_cast<size_t>(g4) * K), bias(g4);
     const float* hh = whh.data_ptr<float>();
     const float* ih = wih.data_ptr<float>();
     for (int64_t n = 0; n < g4; ++n) {
-      const float scale = n >= 2 * m.U && n < 3 * m.U ? 2.0f : 1.0f;
+      const float scale = gateScale(static_cast<int>(n / m.U));
       for (int k = 0; k < m.U; ++k) cat[n * K + k] = scale * hh[n * m.U + k];
       for (int k = 0; k < m.in; ++k) cat[n * K + m.U + k] = scale * ih[n * m.in + k];
       bias[n] = scale * (bih.data_ptr<float>()[n] + bhh.data_ptr<float>()[n]);

@@ -6,8 +6,10 @@
 //        [--precision auto|fp32|bf16 (default auto)] [--bound_every 10] [--retain_heap 1].
 //        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
 //        max), and the fp32 matmul rate (1024^3 products through LibTorch, one after every bound_every-th
-//        step, so the FLOP bound's rate is measured beside the steps under the same load: max and p50).
+//        step, so the FLOP bound's rate is measured beside the steps under the same load: max and p50), and
+//        the kernel badgr::action_lstm runs on this CPU (avx2_fma or scalar; model.pt's operator).
 #include "badgr_planner/mppi_planner.hpp"
+#include "badgr_planner/ops.hpp"
 #include "badgr_planner/torch_model.hpp"
 #include "badgr_planner/tool_args.hpp"
 
@@ -76,7 +78,7 @@ int main(int argc, char** argv) {
         "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, "
         "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f, \"precision\": \"%s\", \"native\": %s, "
         "\"precision_reason\": \"%s\", \"sgemm_gflops_max\": %.2f, \"sgemm_gflops_p50\": %.2f, "
-        "\"sgemm_samples\": %zu, \"retain_heap\": %d}\n",
+        "\"sgemm_samples\": %zu, \"retain_heap\": %d, \"action_lstm_kernel\": \"%s\"}\n",
         bp::percentile(total, 0.5), bp::percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), bp::percentile(model_ms, 0.5),
         bp::percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
@@ -85,7 +87,8 @@ int main(int argc, char** argv) {
         *std::min_element(ess.begin(), ess.end()), *std::max_element(ess.begin(), ess.end()),
         bp::toString(precision.precision).c_str(), precision.native ? "true" : "false",
         precision.reason.c_str(), *std::max_element(gflops.begin(), gflops.end()),
-        bp::percentile(gflops, 0.5), gflops.size(), ts.retain_heap ? 1 : 0);
+        bp::percentile(gflops, 0.5), gflops.size(), ts.retain_heap ? 1 : 0,
+        bp::ops::actionLstmKernel().c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());
