@@ -18,7 +18,8 @@ def load_ops():
     """Register the package's TorchScript operators (badgr::action_lstm, called by model.pt's planning
     module) in this Python process before a plain torch.jit.load of model.pt: lib/libbadgr_planner_ops.so
     in the devel or install space on CMAKE_PREFIX_PATH (badgr_learning's load_for_inference does the same
-    for itself). FileNotFoundError naming what to do when it is not built."""
+    for itself; importing badgr_planner.reference tries this). FileNotFoundError naming what to do when it
+    is not built."""
     import torch
     try:
         torch.ops.badgr.action_lstm
