@@ -15,6 +15,9 @@ from badgr_learning.fileio import sha256_file
 LEARNED_POLICIES = ("badgr",)
 #: the run-level keys of a block; "method" and "date_utc" are the episode's own
 RUN_KEYS = ("git", "experiment_sha256", "lockstep", "latency_s", "cpu")
+#: results folders, relative to the checkout's top: what runs write (`make experiments` publishes one
+#: experiment's folder before the next starts), not code, so a change there does not make the tree dirty
+RESULTS_PATHS = ("src/badgr_eval/experiments/results",)
 
 
 def utc_now():
@@ -29,12 +32,14 @@ def _git(repo_dir, *args):
 
 def git_state(repo_dir=None):
     """{"commit", "dirty"} of the checkout holding ``repo_dir`` (default: this module's); dirty: a tracked
-    file differs from the commit (untracked files do not count, as with `git describe --dirty`). Outside a
-    checkout (an installed package) or without git: both None and a "reason"."""
+    file differs from the commit (untracked files do not count, as with `git describe --dirty`; nor do the
+    results folders, RESULTS_PATHS). Outside a checkout (an installed package) or without git: both None
+    and a "reason"."""
     repo_dir = repo_dir or os.path.dirname(os.path.abspath(__file__))
     try:
         commit = _git(repo_dir, "rev-parse", "HEAD").strip()
-        dirty = bool(_git(repo_dir, "status", "--porcelain", "--untracked-files=no").strip())
+        dirty = bool(_git(repo_dir, "status", "--porcelain", "--untracked-files=no", "--", ":(top)",
+                          *[":(top,exclude)%s" % p for p in RESULTS_PATHS]).strip())
     except (OSError, subprocess.SubprocessError) as e:
         return {"commit": None, "dirty": None,
                 "reason": "unknown: not a git checkout (%s)" % type(e).__name__}

@@ -56,6 +56,25 @@ def test_git_state_commit_and_dirty_tree(tmp_path):
     assert P.git_state(str(repo)) == {"commit": head, "dirty": True}
 
 
+def test_a_published_results_folder_does_not_make_the_tree_dirty(tmp_path):
+    # `make experiments` publishes results/urban before offroad runs: offroad's code is still the commit's.
+    repo = tmp_path / "repo"
+    res = repo / P.RESULTS_PATHS[0] / "urban"
+    code = repo / "src" / "badgr_eval" / "src"
+    res.mkdir(parents=True)
+    code.mkdir(parents=True)
+    (res / "summary.json").write_text("{}\n")
+    (code / "x.py").write_text("1\n")
+    _git(repo, "init", "-q")
+    _git(repo, "add", ".")
+    _git(repo, "-c", "user.email=t@t", "-c", "user.name=t", "commit", "-q", "-m", "one")
+    (res / "summary.json").write_text('{"new": 1}\n')
+    (res / "gone.md").write_text("x\n")
+    assert P.git_state(str(code))["dirty"] is False           # asked from a subfolder, as the module does
+    (code / "x.py").write_text("2\n")
+    assert P.git_state(str(code))["dirty"] is True
+
+
 def test_git_state_outside_a_checkout_is_unknown(tmp_path):
     g = P.git_state(str(tmp_path))
     assert g["commit"] is None and g["dirty"] is None and g["reason"].startswith("unknown")
