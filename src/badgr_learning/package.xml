@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>badgr_drivers</exec_depend>   <!-- the robot profiles (config/robots/) the collector and export read; generate its detectors (badgr_drivers.cores) -->
   <exec_depend>badgr_msgs</exec_depend>
+  <exec_depend>badgr_planner</exec_depend>   <!-- libbadgr_planner_ops: the operator badgr::action_lstm that model.pt (PlanningModule) calls, to export and load it -->
   <exec_depend>badgr_sim</exec_depend>   <!-- generate runs the simulator in-process -->
   <exec_depend>genpy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
