@@ -41,7 +41,7 @@ max_age_gps_s: 1.5
 max_age_heading_s: 1.0
 # Learned model (policy badgr); its image size comes from model.json (images of another size are resized,
 # area interpolation)
-num_threads: 2                # LibTorch intra-op threads
+num_threads: 2                # threads of the model forward (its operator; the rest on one)
 profiling_executor: false     # TorchScript profiling executor (false measured faster and steadier)
 precision: auto               # model forward: auto (bf16 where the CPU has AVX512-BF16 or AMX-BF16, else fp32;
                               # logged at load) | fp32 | bf16 (forced: emulated, slower, on a CPU without it)

@@ -27,6 +27,13 @@ std::string actionLstmName();
 /// Which kernel action_lstm runs on this CPU: "avx2_fma" or "scalar".
 std::string actionLstmKernel();
 
+/// The threads action_lstm runs on, process-wide (Python: torch.ops.badgr.set_action_lstm_threads): n >= 1,
+/// or 0 (the default) for ATen's intra-op setting (at::get_num_threads()). Independent of ATen's, so that
+/// the rest of a forward can run on one thread (TorchModel does: no small op waiting for a second thread
+/// to wake on a shared CPU) while the operator, nearly all of the work, runs on several.
+void setActionLstmThreads(int n);
+int actionLstmThreads();
+
 }  // namespace ops
 }  // namespace badgr_planner
 

@@ -53,7 +53,7 @@ struct PlannerSettings {
   OptimizerSettings optimizer;  ///< its horizon and dt_s are set by resolve()
   RewardSettings reward;
   int seed = -1;        ///< -1: random seed
-  int num_threads = 2;  ///< LibTorch intra-op threads
+  int num_threads = 2;  ///< threads of the model forward (model.pt's operator; TorchModelSettings)
   bool profiling_executor = false;
   Precision precision = Precision::kAuto;  ///< the learned model's forward (precision.hpp)
   LidarModelSettings lidar;                ///< its dt_s is set by resolve()

@@ -17,7 +17,13 @@ namespace badgr_planner {
 
 struct TorchModelSettings {
   std::string model_path;           ///< model.pt; model.json must sit beside it
-  int num_threads = 2;              ///< intra-op threads (at::set_num_threads) [-]; no inter-op pool (1)
+  int num_threads = 2;              ///< intra-op threads [-]; no inter-op pool (1)
+  /// ATen's intra-op threads when model.pt calls badgr::action_lstm [-]: the operator, nearly all of the
+  /// work, runs on num_threads; the rest of the forward (the CNN on one image, a few small ops) on these.
+  /// 1: none of those ~15 small parallel ops waits for a second thread to wake, which on a CPU shared with
+  /// other work cost up to a scheduler time slice each (measured: 170 against 40 ms a forward). A model
+  /// without the operator runs wholly on num_threads.
+  int aten_threads = 1;
   bool profiling_executor = false;  ///< TorchScript profiling executor (false measured faster here)
   /// Run torch::jit::optimize_for_inference (freeze + MKLDNN conversion) after loading. A module that
   /// went through optimize_for_inference in Python cannot be saved and loaded again (its MKLDNN
@@ -55,8 +61,11 @@ class TorchModel : public EventModel {
   /// This CPU's features, as LibTorch's cpuinfo reports them.
   static CpuCapabilities detectCpu();
   /// The best fp32 matrix-product rate of `reps` n x n x n products through LibTorch, now, on this
-  /// machine at the current thread setting [GFLOP/s]: the FLOP bound's rate, timed beside the step.
-  static double matmulGflops(int n = 1024, int reps = 3);
+  /// machine on `threads` intra-op threads (0: the current setting, restored after) [GFLOP/s]: the FLOP
+  /// bound's rate, timed beside the step.
+  static double matmulGflops(int n = 1024, int reps = 3, int threads = 0);
+  /// Whether the loaded model.pt calls badgr::action_lstm (then ATen runs on aten_threads).
+  bool fused() const { return fused_; }
   /// The LibTorch version this binary was built with.
   static std::string torchVersion();
 
@@ -66,6 +75,7 @@ class TorchModel : public EventModel {
   ModelMetadata meta_;
   ModelExpectation want_;
   PrecisionChoice precision_;
+  bool fused_ = false;
 };
 
 }  // namespace badgr_planner

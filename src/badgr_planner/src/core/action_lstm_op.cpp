@@ -18,6 +18,7 @@
 #include <torch/library.h>
 
 #include <immintrin.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <atomic>
@@ -246,6 +247,8 @@ const Kernels& kernels() {
 
 // ---- the operator -----------------------------------------------------------------------------------
 
+std::atomic<int> g_threads{0};  // setActionLstmThreads
+
 struct Model {
   int64_t N = 0, H = 0;
   int din = 0, U = 0, in = 0, out = 0;
@@ -391,18 +394,23 @@ at::Tensor actionLstm(const at::Tensor& x, const at::Tensor& in1_w, const at::Te
 
   const Kernels& k = kernels();
   const int64_t group = kMr * kPanels, groups = (m.N + group - 1) / group;
-  // Groups handed out one at a time from a shared counter: a thread that the OS (or other work on a shared
-  // CPU) holds back takes fewer, instead of the others waiting at the end for its fixed share.
+  const int set = g_threads.load();
+  const int64_t want = at::in_parallel_region() ? 1 : set > 0 ? set : at::get_num_threads();
+  const int threads = static_cast<int>(std::max<int64_t>(1, std::min(want, groups)));
+  // allocated here, so that nothing in the region throws
+  std::vector<Scratch> scratch(static_cast<size_t>(threads), Scratch(m));
+  // One OpenMP region (the pool ATen's parallel_for uses) of `threads`, whatever ATen's own setting: the
+  // groups are handed out one at a time from a shared counter, so a thread that the OS (or other work on a
+  // shared CPU) holds back takes fewer, instead of the others waiting at the end for its fixed share.
   std::atomic<int64_t> next{0};
-  const int64_t threads = std::max<int64_t>(1, std::min<int64_t>(at::get_num_threads(), groups));
-  at::parallel_for(0, threads, 1, [&](int64_t begin, int64_t end) {
-    if (begin >= end) return;
-    Scratch s(m);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    Scratch& s = scratch[static_cast<size_t>(omp_get_thread_num())];
     for (int64_t g = next.fetch_add(1); g < groups; g = next.fetch_add(1)) {
       const int64_t n0 = g * group;
       runGroup(m, k, n0, static_cast<int>(std::min(group, m.N - n0)), s);
     }
-  });
+  }
   return y;
 }
 
@@ -416,12 +424,22 @@ std::string actionLstmKernel() {
   return kernels().name;
 }
 
+void setActionLstmThreads(int n) {
+  TORCH_CHECK(n >= 0, "badgr::action_lstm: threads must be >= 0 (0: ATen's intra-op setting), got ", n);
+  g_threads.store(n);
+}
+
+int actionLstmThreads() {
+  return g_threads.load();
+}
+
 TORCH_LIBRARY(badgr, m) {
   m.def(
       "action_lstm(Tensor x, Tensor in1_w, Tensor in1_b, Tensor in2_w, Tensor in2_b, Tensor h0, Tensor c0, "
       "Tensor w_ih, Tensor w_hh, Tensor b_ih, Tensor b_hh, Tensor out1_w, Tensor out1_b, Tensor out2_w, "
       "Tensor out2_b) -> Tensor");
   m.def("action_lstm_kernel() -> str", [] { return std::string(kernels().name); });
+  m.def("set_action_lstm_threads(int n) -> ()", [](int64_t n) { setActionLstmThreads(static_cast<int>(n)); });
 }
 
 TORCH_LIBRARY_IMPL(badgr, CPU, m) {

@@ -28,8 +28,14 @@ std::string TorchModel::torchVersion() {
   return TORCH_VERSION;
 }
 
-double TorchModel::matmulGflops(int n, int reps) {
+double TorchModel::matmulGflops(int n, int reps, int threads) {
   c10::InferenceMode guard;
+  const int was = at::get_num_threads();
+  if (threads > 0) at::set_num_threads(threads);
+  struct Restore {
+    int threads;
+    ~Restore() { at::set_num_threads(threads); }
+  } restore{was};
   const at::Tensor a = torch::randn({n, n}), b = torch::randn({n, n});
   at::Tensor c = torch::mm(a, b);  // warm: the output buffer and the BLAS threads
   double best = std::numeric_limits<double>::infinity();
@@ -116,6 +122,7 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
   meta_ = ModelMetadata::forModel(settings.model_path);
   checkMetadata(meta_, want_, ModelMetadata::pathFor(settings.model_path));
   if (settings.num_threads < 1) throw std::runtime_error("num_threads must be >= 1");
+  if (settings.aten_threads < 1) throw std::runtime_error("aten_threads must be >= 1");
   at::set_num_threads(settings.num_threads);
   singleInteropThread();
   if (settings.retain_heap) retainHeap();
@@ -140,6 +147,13 @@ TorchModel::TorchModel(const TorchModelSettings& settings, const ModelExpectatio
       throw std::runtime_error("optimize_for_inference failed on " + settings.model_path + ": " +
                                e.what_without_backtrace());
     }
+  }
+  // The operator on num_threads, the rest of the forward on aten_threads (see TorchModelSettings).
+  fused_ = impl_->module.get_method("forward").graph()->toString().find(ops::actionLstmName()) !=
+           std::string::npos;
+  if (fused_) {
+    ops::setActionLstmThreads(settings.num_threads);
+    at::set_num_threads(settings.aten_threads);
   }
   // Warm up at the planner's N: the first passes of a TorchScript graph compile and allocate.
   std::vector<std::uint8_t> image(static_cast<size_t>(want_.image_height) * want_.image_width * 3, 127);

@@ -3,11 +3,13 @@
 //        [--profiling 0] [--image img.u8 (uint8 [h, w, 3],
 //        model.json's image size; default random pixels)] [--goal_x 20]
 //        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)]
-//        [--precision auto|fp32|bf16 (default auto)] [--bound_every 10] [--retain_heap 1].
+//        [--precision auto|fp32|bf16 (default auto)] [--bound_every 10] [--retain_heap 1]
+//        [--aten_threads 1 (ATen's threads beside model.pt's operator)].
 //        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
-//        max), and the fp32 matmul rate (1024^3 products through LibTorch, one after every bound_every-th
-//        step, so the FLOP bound's rate is measured beside the steps under the same load: max and p50), and
-//        the kernel badgr::action_lstm runs on this CPU (avx2_fma or scalar; model.pt's operator).
+//        max), the fp32 matmul rate (1024^3 products through LibTorch on --threads threads, one after every
+//        bound_every-th step, so the FLOP bound's rate is measured beside the steps under the same load: max
+//        and p50), the kernel badgr::action_lstm runs on this CPU (avx2_fma or scalar; model.pt's
+//        operator), ATen's threads and whether the model calls the operator (fused).
 #include "badgr_planner/mppi_planner.hpp"
 #include "badgr_planner/ops.hpp"
 #include "badgr_planner/torch_model.hpp"
@@ -27,6 +29,7 @@ int main(int argc, char** argv) {
     bp::TorchModelSettings ts;
     ts.model_path = args.str("model");
     ts.num_threads = static_cast<int>(args.num("threads", 2));
+    ts.aten_threads = static_cast<int>(args.num("aten_threads", ts.aten_threads));
     ts.profiling_executor = args.num("profiling", 0) != 0;
     ts.optimize_for_inference = args.num("optimize", 1) != 0;
     ts.retain_heap = args.num("retain_heap", 1) != 0;
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
     bp::applyContract(want, &os);
     auto model = std::make_unique<bp::TorchModel>(ts, want);
     const bp::PrecisionChoice precision = model->precision();
+    const bool fused = model->fused();
     bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
     const std::string reduction = args.str("horizon_reduction", "mean");
     planner.reward().setHorizonReduction(bp::horizonReductionFromString(reduction));
@@ -70,7 +74,8 @@ int main(int argc, char** argv) {
       total.push_back(r.total_ms);
       model_ms.push_back(r.model_ms);
       rest.push_back(r.total_ms - r.model_ms);
-      if ((i - warmup) % bound_every == 0) gflops.push_back(bp::TorchModel::matmulGflops(1024, 1));
+      if ((i - warmup) % bound_every == 0)
+        gflops.push_back(bp::TorchModel::matmulGflops(1024, 1, ts.num_threads));
     }
     std::printf(
         "{\"cpp_ms_p50\": %.3f, \"cpp_ms_p99\": %.3f, \"cpp_ms_mean\": %.3f, \"cpp_model_ms_p50\": %.3f, "
@@ -78,7 +83,8 @@ int main(int argc, char** argv) {
         "\"profiling\": %d, \"optimize_for_inference\": %d, \"horizon_reduction\": \"%s\", \"gamma\": %.3f, "
         "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f, \"precision\": \"%s\", \"native\": %s, "
         "\"precision_reason\": \"%s\", \"sgemm_gflops_max\": %.2f, \"sgemm_gflops_p50\": %.2f, "
-        "\"sgemm_samples\": %zu, \"retain_heap\": %d, \"action_lstm_kernel\": \"%s\"}\n",
+        "\"sgemm_samples\": %zu, \"retain_heap\": %d, \"action_lstm_kernel\": \"%s\", \"aten_threads\": %d, "
+        "\"fused\": %s}\n",
         bp::percentile(total, 0.5), bp::percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), bp::percentile(model_ms, 0.5),
         bp::percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
@@ -88,7 +94,8 @@ int main(int argc, char** argv) {
         bp::toString(precision.precision).c_str(), precision.native ? "true" : "false",
         precision.reason.c_str(), *std::max_element(gflops.begin(), gflops.end()),
         bp::percentile(gflops, 0.5), gflops.size(), ts.retain_heap ? 1 : 0,
-        bp::ops::actionLstmKernel().c_str());
+        bp::ops::actionLstmKernel().c_str(), fused ? ts.aten_threads : ts.num_threads,
+        fused ? "true" : "false");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());
