@@ -12,7 +12,8 @@ The fp32 bound's rate is timed inside the C++ run, beside the steps (a 1024^3 pr
 the best of them), so a CPU shared with other work slows bound and step alike; the fp32 run is repeated
 `--repeats` times and `cpp_over_bound` is the median of the runs' step p50 / bound (`cpp_over_bound_min`,
 `cpp_over_bound_runs`: the others). The model is exported as the planner ships it (badgr_learning's
-export_torchscript: planning_module.PlanningModule, traced and frozen).
+export_torchscript: planning_module.PlanningModule, traced and frozen: the CNN, then badgr_planner's fused
+operator badgr::action_lstm; `action_lstm_kernel`: the kernel it ran, avx2_fma or scalar).
 
 A full step is sampling + model + reward + update. The latency model is the paper's architecture
 (badgr_learning.model.BadgrModel) with seeded random weights: latency does not depend on the weights. The
