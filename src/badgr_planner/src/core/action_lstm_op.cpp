@@ -17,8 +17,10 @@
 #include <c10/util/Exception.h>
 #include <torch/library.h>
 
-#include <immintrin.h>
 #include <omp.h>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -212,11 +214,7 @@ bool haveAvx2Fma() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
-#else
-bool haveAvx2Fma() {
-  return false;
-}
-#endif
+#endif  // x86: elsewhere the scalar kernels only
 
 struct Kernels {
   TileFn tile[2][kMr + 1] = {};  // [relu][rows]
