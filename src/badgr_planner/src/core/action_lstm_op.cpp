@@ -69,7 +69,7 @@ Packed pack(const float* w, int out, int in, const float* bias0, const float* bi
 // ---- kernels ----------------------------------------------------------------------------------------
 // C[r][0..16) = bias + sum_k A[r][k] B[k][0..16) for r < MR (relu: max(., 0)).
 using TileFn = void (*)(int K, const float* A, int lda, const float* B, const float* bias, float* C, int ldc);
-// One LSTM cell for `rows` rows: G [rows][4U] the gates' pre-activations i, f, g, o scaled by kGateScale
+// One LSTM cell for `rows` rows: G [rows][4U] the gates' pre-activations i, f, g, o scaled by gateScale
 // (the packed weights carry it): sigmoid(x) = 1 / (1 + 2^(-x log2 e)) and tanh(g) = 2 sigmoid(2g) - 1, so
 // one pass of 1 / (1 + 2^G) over all of G (overwritten) gives i, f, o and (tanh(g) + 1) / 2; c [rows][U]
 // in place, h out.
