@@ -55,6 +55,8 @@ def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=None, warm_s
     from badgr_sim import world as W
     rec = R.load(record_path)
     path = resolve_model(rec, model)
+    from badgr_learning.planning_module import load_ops
+    load_ops()  # model.pt calls badgr::action_lstm (libbadgr_planner_ops): a clear error if it is not built
     net = torch.jit.load(path, map_location="cpu")
     meta = model_checks.model_meta(path)
     world = W.load(R.world_path(rec, record_path))
