@@ -27,64 +27,12 @@ forward: 2.6-3x the step's FLOP bound at N 4096, H 12, where the operator gives 
 (src/badgr_planner/README.md).
 """
 
-import os
-
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
-
-OPS_LIBRARY = 'libbadgr_planner_ops.so'
-OPS_LIBRARY_ENV = 'BADGR_PLANNER_OPS'
-
-
-def _ops_loaded():
-    try:
-        torch.ops.badgr.action_lstm
-    except (AttributeError, RuntimeError):
-        return False
-    return True
-
-
-def ops_library_path():
-    """badgr_planner's operator library: $BADGR_PLANNER_OPS if set, else the first lib/libbadgr_planner_ops.so
-    under CMAKE_PREFIX_PATH (the workspace's devel or install space once its setup is sourced), else the
-    first one on LD_LIBRARY_PATH. FileNotFoundError naming what to do when none is found."""
-    explicit = os.environ.get(OPS_LIBRARY_ENV)
-    if explicit:
-        if not os.path.isfile(explicit):
-            raise FileNotFoundError('%s=%s: no such file' % (OPS_LIBRARY_ENV, explicit))
-        return explicit
-    dirs = [os.path.join(p, 'lib') for p in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep) if p]
-    dirs += [p for p in os.environ.get('LD_LIBRARY_PATH', '').split(os.pathsep) if p]
-    for d in dirs:
-        path = os.path.join(d, OPS_LIBRARY)
-        if os.path.isfile(path):
-            return path
-    raise FileNotFoundError(
-        'the planning model (model.pt, PlanningModule) runs badgr::action_lstm, an operator of '
-        'badgr_planner\'s %s, which was not found (%s unset; not in lib/ under CMAKE_PREFIX_PATH nor on '
-        'LD_LIBRARY_PATH): build the workspace (scripts/build) and source devel/setup.bash (scripts/env.sh)'
-        % (OPS_LIBRARY, OPS_LIBRARY_ENV))
-
-
-def load_ops(required=True):
-    """Register badgr_planner's TorchScript operators (badgr::action_lstm) in this process, once: needed
-    before tracing a PlanningModule or loading a model.pt that holds one (load_for_inference calls it;
-    importing badgr_learning.model tries it, required=False, so that a plain torch.jit.load after that
-    import works too). Returns whether they are registered; raises when not and `required`."""
-    if _ops_loaded():
-        return True
-    try:
-        path = ops_library_path()
-        torch.ops.load_library(path)
-        if not _ops_loaded():
-            raise RuntimeError('%s loaded but registered no badgr::action_lstm' % path)
-    except (OSError, RuntimeError):
-        if required:
-            raise
-        return False
-    return True
+# badgr_planner owns the operator library and its loader (one finder); re-exported for this package's callers
+from badgr_planner.tools import OPS_LIBRARY, OPS_LIBRARY_ENV, load_ops, ops_library_path  # noqa: F401
 
 
 def _gate_rows(units):

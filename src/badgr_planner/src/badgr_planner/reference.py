@@ -22,10 +22,7 @@ MAX_GAMMA = 1e6  # as the C++ core's kMaxGamma
 
 # The reference runs model.pt, which calls this package's operator badgr::action_lstm: registered here when
 # the workspace has it built, so that a torch.jit.load after this import finds it (tools.load_ops insists).
-try:
-    tools.load_ops()
-except (OSError, RuntimeError):
-    pass
+tools.load_ops(required=False)
 
 
 def unicycle_model(coll=0.0, bump=0.0, dt=0.25):

@@ -14,22 +14,57 @@ def find_tool(name):
                             % name)
 
 
-def load_ops():
-    """Register the package's TorchScript operators (badgr::action_lstm, called by model.pt's planning
-    module) in this Python process before a plain torch.jit.load of model.pt: lib/libbadgr_planner_ops.so
-    in the devel or install space on CMAKE_PREFIX_PATH (badgr_learning's load_for_inference does the same
-    for itself; importing badgr_planner.reference tries this). FileNotFoundError naming what to do when it
-    is not built."""
+OPS_LIBRARY = 'libbadgr_planner_ops.so'
+OPS_LIBRARY_ENV = 'BADGR_PLANNER_OPS'
+
+
+def _ops_loaded():
     import torch
     try:
         torch.ops.badgr.action_lstm
-        return
     except (AttributeError, RuntimeError):
-        pass
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
-        path = os.path.join(prefix, 'lib', 'libbadgr_planner_ops.so')
-        if prefix and os.path.isfile(path):
-            torch.ops.load_library(path)
-            return
-    raise FileNotFoundError('libbadgr_planner_ops.so (the operator model.pt calls) not found under '
-                            'CMAKE_PREFIX_PATH: build the workspace and source its setup')
+        return False
+    return True
+
+
+def ops_library_path():
+    """The package's operator library: $BADGR_PLANNER_OPS if set, else the first lib/libbadgr_planner_ops.so
+    under CMAKE_PREFIX_PATH (the workspace's devel or install space once its setup is sourced), else the
+    first one on LD_LIBRARY_PATH. FileNotFoundError naming what to do when none is found."""
+    explicit = os.environ.get(OPS_LIBRARY_ENV)
+    if explicit:
+        if not os.path.isfile(explicit):
+            raise FileNotFoundError('%s=%s: no such file' % (OPS_LIBRARY_ENV, explicit))
+        return explicit
+    dirs = [os.path.join(p, 'lib') for p in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep) if p]
+    dirs += [p for p in os.environ.get('LD_LIBRARY_PATH', '').split(os.pathsep) if p]
+    for d in dirs:
+        path = os.path.join(d, OPS_LIBRARY)
+        if os.path.isfile(path):
+            return path
+    raise FileNotFoundError(
+        'the planning model (model.pt, PlanningModule) runs badgr::action_lstm, an operator of '
+        'badgr_planner\'s %s, which was not found (%s unset; not in lib/ under CMAKE_PREFIX_PATH nor on '
+        'LD_LIBRARY_PATH): build the workspace (scripts/build) and source devel/setup.bash (scripts/env.sh)'
+        % (OPS_LIBRARY, OPS_LIBRARY_ENV))
+
+
+def load_ops(required=True):
+    """Register the package's TorchScript operators (badgr::action_lstm, called by model.pt's planning
+    module) in this process, once: needed before tracing a PlanningModule or a plain torch.jit.load of a
+    model.pt that holds one (badgr_learning's load_for_inference calls it; importing badgr_learning.model or
+    badgr_planner.reference tries it, required=False). Returns whether they are registered; raises when not
+    and `required`."""
+    if _ops_loaded():
+        return True
+    try:
+        import torch
+        path = ops_library_path()
+        torch.ops.load_library(path)
+        if not _ops_loaded():
+            raise RuntimeError('%s loaded but registered no badgr::action_lstm' % path)
+    except (OSError, RuntimeError):
+        if required:
+            raise
+        return False
+    return True
