@@ -4,7 +4,7 @@
        listens to cmd_vel; serves sim/reset, sim/pause, sim/step. Sim time: /use_sim_time is set true.
        lockstep:=true: stops every lockstep_period_s of sim time, publishes sim/lockstep and waits for the
        planner's cmd_vel_stamped of that tick (instead of cmd_vel); the command takes effect latency_s later. -->
-  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
+  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass | paved_v, or a world YAML file"/>
   <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
   <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
   <arg name="noise_seed" default="$(arg seed)" doc="seed of the sensor noise (IMU, GPS, compass, LIDAR, odometry)"/>

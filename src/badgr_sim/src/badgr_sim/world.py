@@ -33,7 +33,7 @@ TERRAIN_NAMES = {v: k for k, v in TERRAIN_IDS.items()}
 DEFAULT_ROUGHNESS_M = {"concrete": 0.0, "grass": 0.02, "tall_grass": 0.006, "thick_grass": 0.008,
                        "dirt": 0.006}
 
-TEST_WORLDS = ("empty", "wall", "tall_grass", "grass_concrete", "thick_grass")
+TEST_WORLDS = ("empty", "wall", "tall_grass", "grass_concrete", "thick_grass", "paved_v")
 GENERATED_WORLDS = ("urban", "offroad", "offroad_dense", "offroad_thick", "offroad_forest")
 WORLD_TYPES = GENERATED_WORLDS + TEST_WORLDS
 
@@ -108,8 +108,40 @@ def _test_world(kind, seed):
         w = _base_world("thick_grass", seed, (16.0, 12.0), "concrete")
         w["terrain"]["regions"].append({"class": "thick_grass", "shape": "box", "center": [4.0, 0.0],
                                         "size": [4.0, 8.0], "yaw": 0.0})
+    elif kind == "paved_v":
+        w = _paved_v(seed)
     else:
         raise WorldError("unknown test world %r" % kind)
+    return w
+
+
+#: paved_v's layout (doc/experiments.md, "The rostest world"): start and goal on the x axis, each leg of the V
+#: a concrete box this wide at +-PAVED_V_YAW_RAD, reaching this far behind the start and past the goal
+PAVED_V_HALF_SPAN_M = 8.0
+PAVED_V_YAW_RAD = math.pi / 6
+PAVED_V_WIDTH_M = 2.5
+PAVED_V_OVERHANG_M = 1.5
+
+
+def _paved_v(seed):
+    """A 24 x 14 m bumpy-grass world with a paved V: from the start (-8, 0), facing along the first leg
+    (30 deg), to the goal (8, 0) by way of the apex (0, 8 tan 30 deg = 4.62); no obstacles but the perimeter.
+    Each leg is a 2.5 m wide concrete box on the line from its end point to the apex, 1.5 m longer than that
+    at the end point and 1.25 tan 30 deg = 0.72 m longer past the apex, where its outer corner meets the other
+    leg's (a mitred V). The paved route along the centre lines is 2 x 8 / cos 30 deg = 18.48 m, 2 / sqrt(3) =
+    1.155 times the 16 m straight line, which crosses 11 m of grass (|x| < 8 - 1.25 / sin 30 deg = 5.5 m)."""
+    w = _base_world("paved_v", seed, (24.0, 14.0), "grass")
+    half, yaw, width = PAVED_V_HALF_SPAN_M, PAVED_V_YAW_RAD, PAVED_V_WIDTH_M
+    leg = half / math.cos(yaw)                     # end point to apex along a centre line [m]
+    mitre = 0.5 * width * math.tan(yaw)            # past the apex to close the outer corner [m]
+    length = PAVED_V_OVERHANG_M + leg + mitre
+    mid = 0.5 * (leg + mitre - PAVED_V_OVERHANG_M)  # the box centre's distance from the end point [m]
+    c, s = math.cos(yaw), math.sin(yaw)
+    for sign in (-1.0, 1.0):                       # the western leg (from the start), then the eastern one
+        w["terrain"]["regions"].append({"class": "concrete", "shape": "box",
+                                        "center": [sign * (half - mid * c), mid * s],
+                                        "size": [length, width], "yaw": -sign * yaw})
+    w["start"] = {"x": -half, "y": 0.0, "yaw": yaw}
     return w
 
 
