@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace bp = badgr_planner;
 
@@ -30,6 +31,33 @@ float reward(const OneStep& s, double alpha_pos, double alpha_bum, Eigen::Vector
   Eigen::VectorXf r;
   bp::RewardFunction::paper(alpha_pos, alpha_bum).evaluate(s.p, s.a, goal, r);
   return r(0);
+}
+
+/// The goal term's shape: the released code's sigmoid form with that centre and scale.
+bp::GoalAngleShape sigmoidShape(double center = 0.4, double scale = 100.0) {
+  bp::GoalAngleShape g;
+  g.form = bp::GoalAngleForm::kSigmoid;
+  g.sigmoid_center = center;
+  g.sigmoid_scale = scale;
+  return g;
+}
+
+/// R of one step with alpha_pos 1, alpha_bum 0 and the goal term of that shape (through the settings, as the
+/// node builds it); goal straight ahead at 10 m.
+float shapedReward(const OneStep& s, const bp::GoalAngleShape& shape) {
+  bp::RewardSettings settings;
+  settings.alpha_bumpy = 0.0;
+  settings.goal_angle = shape;
+  Eigen::VectorXf r;
+  bp::RewardFunction::fromSettings(settings, 1.0, 2.0).evaluate(s.p, s.a, Eigen::Vector2f(10.0f, 0.0f), r);
+  return r(0);
+}
+
+/// One step 2 m out at deg degrees off the goal (straight ahead), with that collision probability.
+OneStep atDegrees(double deg, float coll = 0.0f) {
+  const double rad = deg * 3.14159265358979323846 / 180.0;
+  return OneStep(coll, 0.0f, static_cast<float>(2.0 * std::cos(rad)),
+                 static_cast<float>(2.0 * std::sin(rad)));
 }
 
 /// Two sequences of H = 3 without bumpiness at (1, 1) in every step (45 deg off a goal straight ahead):
@@ -154,4 +182,96 @@ TEST(Critics, RejectsMismatchedSizes) {
   Eigen::VectorXf r;
   EXPECT_THROW(bp::RewardFunction::paper(1, 1).evaluate(p, a, Eigen::Vector2f(1, 0), r),
                std::invalid_argument);
+}
+
+TEST(GoalAngleCritic, DefaultIsTheLinearForm) {
+  // The defaults: linear (today's numbers), with the sigmoid's centre 0.4 and scale 100 ready for a switch.
+  const bp::GoalAngleShape g;
+  EXPECT_EQ(g.form, bp::GoalAngleForm::kLinear);
+  EXPECT_DOUBLE_EQ(g.sigmoid_center, 0.4);
+  EXPECT_DOUBLE_EQ(g.sigmoid_scale, 100.0);
+  EXPECT_EQ(bp::RewardSettings().goal_angle.form, bp::GoalAngleForm::kLinear);
+  // Linear through the settings equals paper(): 45 deg costs 0.25, 90 deg 0.5, 180 deg 1.
+  EXPECT_NEAR(shapedReward(atDegrees(45.0), g), -0.25f, 1e-6);
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 0, 2), g), -0.5f, 1e-6);
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, -2, 0), g), -1.0f, 1e-6);
+  EXPECT_EQ(shapedReward(atDegrees(45.0), g), reward(atDegrees(45.0), 1.0, 0.0));
+}
+
+TEST(GoalAngleCritic, SigmoidFormHandArithmetic) {
+  // The released code's goal term, R_pos = sigmoid(100 (angle / pi - 0.4)) with p_coll 0 (H = 1, alpha_pos 1,
+  // alpha_bum 0, so R = -R_pos), by hand with sigmoid(x) = 1 / (1 + e^-x):
+  //   0 deg:   a = 0,    x = -40: 1 / (1 + e^40) = 4.25e-18 (0 to float precision)
+  //   45 deg:  a = 0.25, x = -15: 1 / (1 + e^15) = 1 / 3269018 = 3.059e-7
+  //   60 deg:  a = 1/3,  x = -6.667: 1 / (1 + e^6.667) = 1 / (1 + 785.8) = 1.271e-3 (linear: 0.333)
+  //   72 deg:  a = 0.4,  x = 0: 0.5, the step
+  //   90 deg:  a = 0.5,  x = 10: 1 / (1 + e^-10) = 1 / (1 + 4.540e-5) = 0.9999546
+  //   180 deg: a = 1,    x = 60: 1 / (1 + 8.8e-27) = 1 (in float)
+  const bp::GoalAngleShape g = sigmoidShape();
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 2, 0), g), 0.0f, 1e-9);
+  EXPECT_NEAR(shapedReward(atDegrees(45.0), g), -3.059e-7f, 1e-9);
+  EXPECT_NEAR(shapedReward(atDegrees(60.0), g), -1.271e-3f, 1e-7);
+  // 72 deg through float cos/sin/atan2: a within ~1e-7 of 0.4, x within ~1e-5 of 0, R_pos within 3e-6 of 0.5
+  EXPECT_NEAR(shapedReward(atDegrees(72.0), g), -0.5f, 1e-5);
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 0, 2), g), -0.9999546f, 1e-6);
+  EXPECT_FLOAT_EQ(shapedReward(OneStep(0.0f, 0.0f, -2, 0), g), -1.0f);
+  // Gated by the collision as the linear term: p_coll 0.5 at 90 deg, R = -(0.5 + (0.5 * 0.9999546 + 0.5))
+  // = -1.4999773.
+  EXPECT_NEAR(shapedReward(OneStep(0.5f, 0.0f, 0, 2), g), -1.4999773f, 1e-6);
+  // Standing still (position (0, 0): scored as 90 deg, a = 0.5) costs as much as 90 deg: 0.9999546.
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 0, 0), g), -0.9999546f, 1e-6);
+  // The released code's default centre 0.6 (108 deg): 90 deg, x = 100 (0.5 - 0.6) = -10, 1 / (1 + e^10)
+  // = 4.540e-5; 108 deg the step, 0.5.
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 0, 2), sigmoidShape(0.6)), -4.540e-5f, 1e-8);
+  EXPECT_NEAR(shapedReward(atDegrees(108.0), sigmoidShape(0.6)), -0.5f, 1e-5);
+  // A gentler scale: 10 at centre 0.4, 90 deg: x = 1, 1 / (1 + e^-1) = 1 / 1.3678794 = 0.7310586.
+  EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 0, 2), sigmoidShape(0.4, 10.0)), -0.7310586f, 1e-6);
+  // The extremes of the accepted range saturate to 0 or 1, never NaN: centre 1, scale 1000 at 0 deg
+  // (x = -1000, e^1000 overflows to inf: 1 / inf = 0) and centre 0 at 180 deg (x = 1000: 1).
+  EXPECT_EQ(shapedReward(OneStep(0.0f, 0.0f, 2, 0), sigmoidShape(1.0, 1000.0)), 0.0f);
+  EXPECT_EQ(shapedReward(OneStep(0.0f, 0.0f, -2, 0), sigmoidShape(0.0, 1000.0)), -1.0f);
+}
+
+TEST(GoalAngleCritic, SigmoidFormIsPerStepOverTheHorizon) {
+  // threeSteps() at 45 deg in every step, sigmoid form (centre 0.4, scale 100): R_pos per step is
+  // (1 - p_coll) 3.059e-7 + p_coll, so nearly p_coll. Mean over H = 3:
+  //   sequence 0: coll 0.6 + pos (0.6 + 2.4 * 3.059e-7) = 1.2000007; / 3 = 0.4000002 (linear: 0.6)
+  //   sequence 1: coll 1 + pos (1 + 2 * 3.059e-7) = 2.0000006; / 3 = 0.6666669 (linear: 0.8333)
+  const bp::Predictions p = threeSteps();
+  const bp::ActionBatch a = bp::ActionBatch::Zero(2, 6);
+  bp::RewardSettings settings;
+  settings.alpha_bumpy = 0.0;
+  settings.goal_angle = sigmoidShape();
+  Eigen::VectorXf r;
+  bp::RewardFunction::fromSettings(settings, 1.0, 2.0).evaluate(p, a, Eigen::Vector2f(5, 0), r);
+  EXPECT_NEAR(r(0), -0.4000002f, 1e-6);
+  EXPECT_NEAR(r(1), -0.6666669f, 1e-6);
+}
+
+TEST(GoalAngleCritic, RefusesABadShapeAndKeepsItsOwn) {
+  EXPECT_EQ(bp::goalAngleFormFromString("linear"), bp::GoalAngleForm::kLinear);
+  EXPECT_EQ(bp::goalAngleFormFromString("sigmoid"), bp::GoalAngleForm::kSigmoid);
+  EXPECT_EQ(bp::toString(bp::GoalAngleForm::kSigmoid), "sigmoid");
+  EXPECT_EQ(bp::toString(bp::GoalAngleForm::kLinear), "linear");
+  try {
+    bp::goalAngleFormFromString("step");
+    ADD_FAILURE() << "goal_angle_form 'step' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "goal_angle_form must be 'linear' or 'sigmoid' (got 'step')");
+  }
+  EXPECT_THROW(
+      {
+        bp::GoalAngleCritic refused(1.0, sigmoidShape(-0.1));
+        (void)refused;
+      },
+      std::invalid_argument);
+  bp::GoalAngleCritic critic(1.0, sigmoidShape(0.6, 50.0));
+  EXPECT_THROW(critic.setShape(sigmoidShape(0.4, 0.5)), std::invalid_argument);  // scale below 1
+  EXPECT_THROW(critic.setShape(sigmoidShape(std::nan(""), 100.0)), std::invalid_argument);
+  // The refused shapes changed nothing: centre 0.6, scale 50 still.
+  EXPECT_EQ(critic.shape().form, bp::GoalAngleForm::kSigmoid);
+  EXPECT_DOUBLE_EQ(critic.shape().sigmoid_center, 0.6);
+  EXPECT_DOUBLE_EQ(critic.shape().sigmoid_scale, 50.0);
+  critic.setShape(bp::GoalAngleShape());
+  EXPECT_EQ(critic.shape().form, bp::GoalAngleForm::kLinear);
 }

@@ -113,6 +113,8 @@ TEST(PlannerSettings, EachPartRefusesABadValueByName) {
        "invalid optimizer settings: beta must be in [0, 1]"},
       {[](bp::PlannerSettings& s) { s.reward.alpha_bumpy = -1.0; },
        "invalid reward settings: alpha_bumpy must be finite and >= 0 (got -1)"},
+      {[](bp::PlannerSettings& s) { s.reward.goal_angle.sigmoid_scale = 0.0; },
+       "invalid reward settings: goal_sigmoid_scale must be in [1, 1000] (got 0)"},
       {[](bp::PlannerSettings& s) { s.lidar.footprint_margin_m = -0.1; },
        "lidar model: footprint_margin_m must be >= 0"},
       {[](bp::PlannerSettings& s) { s.recovery.backup_mps = 0.0; },
@@ -137,6 +139,51 @@ TEST(RewardSettings, NamesEveryBadWeight) {
   EXPECT_NE(err.find("action_smoothness_weight must be finite and >= 0"), std::string::npos) << err;
   EXPECT_EQ(err.find("alpha_bumpy"), std::string::npos) << err;  // the good ones are not named
   EXPECT_THROW(bp::RewardFunction::fromSettings(r, 1.0, 2.0), std::invalid_argument);
+}
+
+TEST(RewardSettings, NamesEveryBadGoalTermValue) {
+  // The sigmoid's centre and scale are checked whatever the form (a live switch to sigmoid would meet them).
+  bp::RewardSettings r;
+  r.goal_angle.sigmoid_center = 1.5;
+  r.goal_angle.sigmoid_scale = 2000.0;
+  std::string err = errorOf([&] { r.validate(); });
+  EXPECT_NE(err.find("invalid reward settings: "), std::string::npos) << err;
+  EXPECT_NE(err.find("goal_sigmoid_center must be in [0, 1] (angle / pi; got 1.5)"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("goal_sigmoid_scale must be in [1, 1000] (got 2000)"), std::string::npos) << err;
+  EXPECT_EQ(err.find("alpha_pos"), std::string::npos) << err;
+  EXPECT_THROW(bp::RewardFunction::fromSettings(r, 1.0, 2.0), std::invalid_argument);
+  r = bp::RewardSettings();
+  r.goal_angle.form = bp::GoalAngleForm::kSigmoid;
+  r.goal_angle.sigmoid_center = std::nan("");
+  err = errorOf([&] { r.validate(); });
+  EXPECT_NE(err.find("goal_sigmoid_center must be in [0, 1]"), std::string::npos) << err;
+  EXPECT_EQ(err.find("goal_sigmoid_scale"), std::string::npos) << err;
+  r.goal_angle.sigmoid_center = -0.01;
+  EXPECT_NE(errorOf([&] { r.validate(); }).find("got -0.01"), std::string::npos);
+  // The ends of the ranges are accepted.
+  r.goal_angle.sigmoid_center = 0.0;
+  r.goal_angle.sigmoid_scale = 1.0;
+  EXPECT_EQ(errorOf([&] { r.validate(); }), "");
+  r.goal_angle.sigmoid_center = 1.0;
+  r.goal_angle.sigmoid_scale = 1000.0;
+  EXPECT_EQ(errorOf([&] { r.validate(); }), "");
+}
+
+TEST(RewardSettings, FromSettingsSetsTheGoalTermShape) {
+  bp::RewardSettings r;
+  auto linear = bp::RewardFunction::fromSettings(r, 1.0, 2.0);
+  ASSERT_NE(linear.goalAngle(), nullptr);
+  EXPECT_EQ(linear.goalAngle()->shape().form, bp::GoalAngleForm::kLinear);
+  r.goal_angle.form = bp::GoalAngleForm::kSigmoid;
+  r.goal_angle.sigmoid_center = 0.6;
+  r.goal_angle.sigmoid_scale = 30.0;
+  auto f = bp::RewardFunction::fromSettings(r, 1.0, 2.0);
+  ASSERT_NE(f.goalAngle(), nullptr);
+  EXPECT_EQ(f.goalAngle()->shape().form, bp::GoalAngleForm::kSigmoid);
+  EXPECT_DOUBLE_EQ(f.goalAngle()->shape().sigmoid_center, 0.6);
+  EXPECT_DOUBLE_EQ(f.goalAngle()->shape().sigmoid_scale, 30.0);
+  EXPECT_EQ(f.goalAngle(), f.find("goal_angle"));
 }
 
 TEST(RewardSettings, FromSettingsSetsWeightsAndReduction) {

@@ -6,6 +6,8 @@
  * The paper: R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum] with
  *   R_coll = p_coll,  R_pos = (1 - p_coll) angle(p_pos, p_goal) / pi + p_coll,
  *   R_bum = (1 - p_coll) p_bum + p_coll.
+ * goal_angle_form sigmoid (the authors' released code) replaces angle / pi in R_pos by
+ *   sigmoid(scale (angle / pi - center)), per step, with the same collision gating.
  */
 #ifndef SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_CRITICS_HPP_
 #define SRC_BADGR_PLANNER_INCLUDE_BADGR_PLANNER_CRITICS_HPP_
@@ -15,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,34 @@ enum class HorizonReduction {
 
 /// Parses "mean" / "sum"; throws std::invalid_argument otherwise.
 HorizonReduction horizonReductionFromString(const std::string& name);
+
+/// How the goal term R_pos depends on the angle to the goal (`goal_angle_form`).
+enum class GoalAngleForm {
+  kLinear,   ///< the paper's equation: angle / pi (the default)
+  kSigmoid,  ///< the authors' released code: sigmoid(scale (angle / pi - center)), a step at center * 180 deg
+};
+
+/// Parses "linear" / "sigmoid"; throws std::invalid_argument otherwise.
+GoalAngleForm goalAngleFormFromString(const std::string& name);
+/// "linear" / "sigmoid".
+std::string toString(GoalAngleForm form);
+
+/// The goal term's form and its sigmoid's centre and scale (the parameters goal_angle_form,
+/// goal_sigmoid_center, goal_sigmoid_scale). The centre and scale are checked whatever the form, so that a
+/// live switch to sigmoid never meets a bad value.
+struct GoalAngleShape {
+  static constexpr double kMinScale = 1.0;     ///< = cfg/Planner.cfg's range
+  static constexpr double kMaxScale = 1000.0;  ///< = cfg/Planner.cfg's range
+  GoalAngleForm form = GoalAngleForm::kLinear;
+  double sigmoid_center = 0.4;   ///< angle / pi of the step, [0, 1] (0.4: 72 deg) [-]
+  double sigmoid_scale = 100.0;  ///< steepness, [kMinScale, kMaxScale] (100: 0.1 to 0.9 within 68-76 deg) [-]
+  /// Writes "name must be ... (got x); " into err for each bad value; returns whether all were good.
+  bool check(std::ostream& err) const;
+  /// Throws std::invalid_argument naming every bad value.
+  void validate() const;
+  /// The term of an angle in units of pi (a in [0, 1]): a (linear) or sigmoid(scale (a - center)), in [0, 1].
+  float of(float a) const;
+};
 
 /// Everything a critic may read, and the cost array it adds into.
 struct CriticData {
@@ -63,17 +94,25 @@ class CollisionCritic : public Critic {
   RowMatrixXf terms(const CriticData& data) const override;
 };
 
-/// R_pos = (1 - p_coll) angle(p_pos, p_goal) / pi + p_coll (weight alpha_pos).
+/// R_pos = (1 - p_coll) f(angle(p_pos, p_goal) / pi) + p_coll (weight alpha_pos), f of the shape: the
+/// identity (linear, the paper) or sigmoid(scale (a - center)) (the released code).
 class GoalAngleCritic : public Critic {
  public:
-  explicit GoalAngleCritic(double weight) : Critic("goal_angle", weight) {}
+  /// Throws std::invalid_argument on a bad shape.
+  explicit GoalAngleCritic(double weight, const GoalAngleShape& shape = GoalAngleShape());
   RowMatrixXf terms(const CriticData& data) const override;
+  const GoalAngleShape& shape() const { return shape_; }
+  /// Validates first: a bad shape throws std::invalid_argument and the current one is kept.
+  void setShape(const GoalAngleShape& shape);
   /**
    * @brief Unsigned angle between two vectors in [0, pi]. When either is exactly the zero vector (a
    * predicted position of (0, 0): the robot has not moved) the angle is undefined and scores pi / 2 (0.5
    * after / pi): neither towards nor away from the goal, so standing still is never "perfectly aimed".
    */
   static float angle(float ax, float ay, float bx, float by);
+
+ private:
+  GoalAngleShape shape_;
 };
 
 /// R_bum = (1 - p_coll) p_bum + p_coll (weight alpha_bum).
@@ -114,7 +153,9 @@ struct RewardSettings {
   double action_magnitude_weight = 0.0;   ///< [-] (0 = off)
   double action_smoothness_weight = 0.0;  ///< [-] (0 = off)
   HorizonReduction horizon_reduction = HorizonReduction::kMean;  ///< mean (released code) | sum (paper)
-  /// Throws std::invalid_argument naming every weight that is negative or not finite.
+  GoalAngleShape goal_angle;              ///< R_pos: linear (paper, default) | sigmoid (released code)
+  /// Throws std::invalid_argument naming every weight that is negative or not finite, and every bad
+  /// value of the goal term's shape.
   void validate() const;
 };
 
@@ -126,6 +167,8 @@ class RewardFunction {
   void add(std::unique_ptr<Critic> critic) { critics_.push_back(std::move(critic)); }
   /// Returns the critic of that name or nullptr.
   Critic* find(const std::string& name);
+  /// The goal-angle critic (to change its shape), or nullptr when there is none.
+  GoalAngleCritic* goalAngle();
   const std::vector<std::unique_ptr<Critic>>& critics() const { return critics_; }
   /// rewards: N (resized). Critics with weight 0 are skipped. kMean divides the summed cost by H.
   void evaluate(const Predictions& predictions, const ActionBatch& actions, const Eigen::Vector2f& goal,
@@ -136,7 +179,7 @@ class RewardFunction {
   static RewardFunction paper(double alpha_pos, double alpha_bumpy, double action_magnitude_weight = 0.0,
                               double action_smoothness_weight = 0.0, double angular_max = 1.0,
                               double angular_range = 2.0);
-  /// paper() with the weights and horizon reduction of settings (validated first).
+  /// paper() with the weights, goal-term shape and horizon reduction of settings (validated first).
   static RewardFunction fromSettings(const RewardSettings& settings, double angular_max,
                                      double angular_range);
 

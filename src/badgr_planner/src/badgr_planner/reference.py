@@ -9,6 +9,8 @@ The optimizer is BADGR's (Kahn et al.), after Nagabandi et al. 2019:
     eps_h ~ N(0, (sigma * half range)^2), then a~ clipped to the limits
     R = -sum_t [R_coll + alpha_pos R_pos + alpha_bum R_bum (+ optional terms)]  (horizon_reduction sum)
     R = -(1/H) sum_t [...]                                      (horizon_reduction mean, the released code)
+    R_pos = (1 - p_coll) f(angle / pi) + p_coll per step, with f(a) = a (goal_angle_form linear, the paper)
+            or f(a) = sigmoid(scale (a - center)) (goal_angle_form sigmoid, the released code)
     a^ = sum_n exp(gamma (R_n - max R)) a~_n / sum_n exp(gamma (R_n - max R))
 """
 
@@ -19,10 +21,24 @@ import torch
 from badgr_planner import tools
 
 MAX_GAMMA = 1e6  # as the C++ core's kMaxGamma
+GOAL_SIGMOID_SCALE_RANGE = (1.0, 1000.0)  # as GoalAngleShape's kMinScale, kMaxScale
 
 # The reference runs model.pt, which calls this package's operator badgr::action_lstm: registered here when
 # the workspace has it built, so that a torch.jit.load after this import finds it (tools.load_ops insists).
 tools.load_ops(required=False)
+
+
+def goal_angle_errors(form, center, scale):
+    """The goal term's bad values, named as the C++ reward settings name them ('' if none)."""
+    err = ''
+    if form not in ('linear', 'sigmoid'):
+        err += "goal_angle_form must be 'linear' or 'sigmoid' (got '%s'); " % (form,)
+    if not 0.0 <= center <= 1.0:  # NaN fails too
+        err += 'goal_sigmoid_center must be in [0, 1] (angle / pi; got %g); ' % center
+    lo, hi = GOAL_SIGMOID_SCALE_RANGE
+    if not lo <= scale <= hi:
+        err += 'goal_sigmoid_scale must be in [%g, %g] (got %g); ' % (lo, hi, scale)
+    return err
 
 
 def unicycle_model(coll=0.0, bump=0.0, dt=0.25):
@@ -47,7 +63,8 @@ class ReferencePlanner:
                  action_low=(0.75, -1.0), action_high=(1.25, 1.0), planned=(False, True),
                  fixed_action=(0.8, 0.0), filter_init='zero', alpha_pos=1.0, alpha_bumpy=1.0,
                  action_magnitude_weight=0.0, action_smoothness_weight=0.0, horizon_reduction='mean', dt=0.25,
-                 seed=0, constant_samples=0):
+                 seed=0, constant_samples=0, goal_angle_form='linear', goal_sigmoid_center=0.4,
+                 goal_sigmoid_scale=100.0):
         if not 0.0 <= beta <= 1.0:
             raise ValueError('beta must be in [0, 1]')
         if not (math.isfinite(gamma) and 0.0 < gamma <= MAX_GAMMA):
@@ -56,6 +73,9 @@ class ReferencePlanner:
             raise ValueError("filter_init must be 'zero' or 'previous'")
         if horizon_reduction not in ('mean', 'sum'):
             raise ValueError("horizon_reduction must be 'mean' or 'sum'")
+        err = goal_angle_errors(goal_angle_form, float(goal_sigmoid_center), float(goal_sigmoid_scale))
+        if err:
+            raise ValueError('invalid reward settings: ' + err)
         if not any(planned):
             raise ValueError('at least one action dimension must be planned')
         if not (math.isfinite(dt) and dt > 0.0):
@@ -75,6 +95,9 @@ class ReferencePlanner:
         self.filter_init = filter_init
         self.horizon_reduction = horizon_reduction
         self.alpha_pos, self.alpha_bumpy = float(alpha_pos), float(alpha_bumpy)
+        self.goal_angle_form = goal_angle_form
+        self.goal_sigmoid_center = float(goal_sigmoid_center)
+        self.goal_sigmoid_scale = float(goal_sigmoid_scale)
         self.w_mag, self.w_smooth = float(action_magnitude_weight), float(action_smoothness_weight)
         self.generator = torch.Generator().manual_seed(int(seed))
         self.reset()
@@ -140,13 +163,17 @@ class ReferencePlanner:
         return a
 
     def reward(self, coll, bump, pos, actions, goal):
-        """The paper's reward per sequence [N]; goal (x, y) in the robot frame."""
+        """The paper's reward per sequence [N] (R_pos of goal_angle_form); goal (x, y) in the robot frame."""
         gx, gy = float(goal[0]), float(goal[1])
         px, py = pos[..., 0], pos[..., 1]
         angle = torch.atan2((px * gy - py * gx).abs(), px * gx + py * gy) / math.pi
         # A zero vector (position exactly (0, 0), or the goal at the robot) has no direction: 0.5 (pi / 2).
         undefined = ((px == 0) & (py == 0)) | (gx == 0.0 and gy == 0.0)
         angle = torch.where(undefined, torch.full_like(angle, 0.5), angle)
+        if self.goal_angle_form == 'sigmoid':  # per step, as the linear term; float32 as the C++ core
+            x = torch.tensor(self.goal_sigmoid_scale, dtype=torch.float32) * (
+                angle - torch.tensor(self.goal_sigmoid_center, dtype=torch.float32))
+            angle = 1.0 / (1.0 + torch.exp(-x))
         r_coll = coll
         r_pos = (1.0 - coll) * angle + coll
         r_bum = (1.0 - coll) * bump + coll

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <stdexcept>
 
@@ -26,6 +27,52 @@ void CollisionCritic::score(CriticData& data) const {
   addWeighted(data.predictions.collision, weight_, data.costs);
 }
 
+GoalAngleForm goalAngleFormFromString(const std::string& name) {
+  if (name == "linear") return GoalAngleForm::kLinear;
+  if (name == "sigmoid") return GoalAngleForm::kSigmoid;
+  throw std::invalid_argument("goal_angle_form must be 'linear' or 'sigmoid' (got '" + name + "')");
+}
+
+std::string toString(GoalAngleForm form) {
+  return form == GoalAngleForm::kSigmoid ? "sigmoid" : "linear";
+}
+
+bool GoalAngleShape::check(std::ostream& err) const {
+  bool good = true;
+  if (!(sigmoid_center >= 0.0 && sigmoid_center <= 1.0)) {  // NaN fails too
+    err << "goal_sigmoid_center must be in [0, 1] (angle / pi; got " << sigmoid_center << "); ";
+    good = false;
+  }
+  if (!(sigmoid_scale >= kMinScale && sigmoid_scale <= kMaxScale)) {
+    err << "goal_sigmoid_scale must be in [" << kMinScale << ", " << kMaxScale << "] (got " << sigmoid_scale
+        << "); ";
+    good = false;
+  }
+  return good;
+}
+
+void GoalAngleShape::validate() const {
+  std::ostringstream err;
+  if (!check(err)) throw std::invalid_argument("invalid goal-angle term: " + err.str());
+}
+
+float GoalAngleShape::of(float a) const {
+  if (form == GoalAngleForm::kLinear) return a;
+  // 1 / (1 + exp(-x)) saturates to exactly 0 or 1 in float (exp overflows to inf or underflows to 0),
+  // never NaN, for any x the validated centre and scale give (|x| <= 1000).
+  const float x = static_cast<float>(sigmoid_scale) * (a - static_cast<float>(sigmoid_center));
+  return 1.0f / (1.0f + std::exp(-x));
+}
+
+GoalAngleCritic::GoalAngleCritic(double weight, const GoalAngleShape& shape) : Critic("goal_angle", weight) {
+  setShape(shape);
+}
+
+void GoalAngleCritic::setShape(const GoalAngleShape& shape) {
+  shape.validate();
+  shape_ = shape;
+}
+
 float GoalAngleCritic::angle(float ax, float ay, float bx, float by) {
   if ((ax == 0.0f && ay == 0.0f) || (bx == 0.0f && by == 0.0f)) return 0.5f * kPi;
   // atan2(|a x b|, a . b) is accurate at 0 and pi, unlike acos of the normalised dot product.
@@ -42,7 +89,8 @@ RowMatrixXf GoalAngleCritic::terms(const CriticData& data) const {
     const float* pc = p.collision.row(n).data();
     float* o = out.row(n).data();
     for (int h = 0; h < H; ++h) {
-      const float a = angle(pos[2 * h], pos[2 * h + 1], gx, gy) / kPi;
+      // Per step, as the linear term: the sigmoid of each step's angle, gated by that step's p_coll.
+      const float a = shape_.of(angle(pos[2 * h], pos[2 * h + 1], gx, gy) / kPi);
       o[h] = (1.0f - pc[h]) * a + pc[h];
     }
   }
@@ -92,6 +140,7 @@ void RewardSettings::validate() const {
                                                     {"action_smoothness_weight", action_smoothness_weight}};
   for (const auto& [name, w] : weights)
     if (!(w >= 0.0) || !std::isfinite(w)) err << name << " must be finite and >= 0 (got " << w << "); ";
+  goal_angle.check(err);
   const std::string msg = err.str();
   if (!msg.empty()) throw std::invalid_argument("invalid reward settings: " + msg);
 }
@@ -100,6 +149,10 @@ Critic* RewardFunction::find(const std::string& name) {
   for (auto& c : critics_)
     if (c->name() == name) return c.get();
   return nullptr;
+}
+
+GoalAngleCritic* RewardFunction::goalAngle() {
+  return dynamic_cast<GoalAngleCritic*>(find("goal_angle"));
 }
 
 void RewardFunction::evaluate(const Predictions& predictions, const ActionBatch& actions,
@@ -137,6 +190,7 @@ RewardFunction RewardFunction::fromSettings(const RewardSettings& settings, doub
   settings.validate();
   RewardFunction r = paper(settings.alpha_pos, settings.alpha_bumpy, settings.action_magnitude_weight,
                            settings.action_smoothness_weight, angular_max, angular_range);
+  r.goalAngle()->setShape(settings.goal_angle);
   r.setHorizonReduction(settings.horizon_reduction);
   return r;
 }

@@ -45,6 +45,15 @@ class ParamReader {
   const ros::NodeHandle& pnh_;
 };
 
+/// "linear" or "sigmoid (center 0.4 = 72 deg, scale 100)", for the log.
+std::string goalTermText(const GoalAngleShape& g) {
+  if (g.form == GoalAngleForm::kLinear) return "linear";
+  std::ostringstream out;
+  out << "sigmoid (center " << g.sigmoid_center << " = " << g.sigmoid_center * 180.0 << " deg, scale "
+      << g.sigmoid_scale << ")";
+  return out.str();
+}
+
 void readParameters(const ParamReader& p, PlannerSettings* s) {
   p("policy", &s->policy);
   p("model", &s->model_path);
@@ -82,6 +91,9 @@ void readParameters(const ParamReader& p, PlannerSettings* s) {
   RewardSettings& r = s->reward;
   p("horizon_reduction", &r.horizon_reduction, horizonReductionFromString, "mean");
   p("alpha_pos", &r.alpha_pos);
+  p("goal_angle_form", &r.goal_angle.form, goalAngleFormFromString, toString(r.goal_angle.form));
+  p("goal_sigmoid_center", &r.goal_angle.sigmoid_center);
+  p("goal_sigmoid_scale", &r.goal_angle.sigmoid_scale);
   p("alpha_bumpy", &r.alpha_bumpy);
   p("action_magnitude_weight", &r.action_magnitude_weight);
   p("action_smoothness_weight", &r.action_smoothness_weight);
@@ -215,10 +227,11 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   } else {
     timer_ = nh_.createTimer(ros::Duration(1.0 / s.rate_hz), &PlannerRos::control, this);
   }
-  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, gamma %.1f, %.1f Hz%s, "
-           "goal %s",
+  ROS_INFO("planner: policy %s, %d samples x %d steps, cost %s over the horizon, goal term %s, gamma %.1f, "
+           "%.1f Hz%s, goal %s",
            s.policy.c_str(), s.optimizer.num_samples, s.optimizer.horizon,
-           s.reward.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed", s.optimizer.gamma,
+           s.reward.horizon_reduction == HorizonReduction::kMean ? "averaged" : "summed",
+           goalTermText(s.reward.goal_angle).c_str(), s.optimizer.gamma,
            s.rate_hz, s.lockstep ? " in lockstep with the simulator's ticks" : "",
            s.goal.empty() ? "none (call planner/set_goal)" : s.goal.c_str());
 }
@@ -230,13 +243,29 @@ void PlannerRos::reconfigure(badgr_planner::PlannerConfig& c, uint32_t /*level*/
   r.find("bumpy")->setWeight(c.alpha_bumpy);
   r.find("action_magnitude")->setWeight(c.action_magnitude_weight);
   r.find("action_smoothness")->setWeight(c.action_smoothness_weight);
+  GoalAngleCritic* goal = r.goalAngle();
+  try {
+    GoalAngleShape shape;
+    shape.form = goalAngleFormFromString(c.goal_angle_form);
+    shape.sigmoid_center = c.goal_sigmoid_center;
+    shape.sigmoid_scale = c.goal_sigmoid_scale;
+    goal->setShape(shape);
+  } catch (const std::invalid_argument& e) {
+    // The shape in use is kept, and reported back as the live configuration.
+    ROS_ERROR("planner: rejected reconfigure: %s", e.what());
+    c.goal_angle_form = toString(goal->shape().form);
+    c.goal_sigmoid_center = goal->shape().sigmoid_center;
+    c.goal_sigmoid_scale = goal->shape().sigmoid_scale;
+  }
   try {
     planner_->optimizer().setSampling(c.sigma, c.beta, c.gamma);
   } catch (const std::invalid_argument& e) {
     ROS_ERROR("planner: rejected reconfigure: %s", e.what());
   }
-  ROS_INFO("planner: alpha_pos %.3f alpha_bumpy %.3f gamma %.2f beta %.2f sigma %.2f", c.alpha_pos,
-           c.alpha_bumpy, c.gamma, c.beta, c.sigma);
+  ROS_INFO("planner: alpha_pos %.3f (goal term %s, sigmoid center %.3f scale %.1f) alpha_bumpy %.3f "
+           "gamma %.2f beta %.2f sigma %.2f",
+           c.alpha_pos, c.goal_angle_form.c_str(), c.goal_sigmoid_center, c.goal_sigmoid_scale, c.alpha_bumpy,
+           c.gamma, c.beta, c.sigma);
 }
 
 void PlannerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg) {

@@ -4,6 +4,7 @@
 //   [--sigma s] [--beta b] [--gamma g] [--alpha_pos a] [--alpha_bumpy a]
 //   [--goal_x m] [--goal_y m] [--plan_linear 0|1] [--filter_init zero|previous]
 //   [--horizon_reduction mean|sum] [--constant_samples K]
+//   [--goal_angle_form linear|sigmoid] [--goal_sigmoid_center c] [--goal_sigmoid_scale s]
 //   [--elapsed s (time since the last step: the warm-start shift is elapsed / dt steps; default the
 //   model's dt)]
 // Inputs are raw little-endian arrays: image uint8 [h, w, 3] (model.json's image size),
@@ -41,13 +42,17 @@ int main(int argc, char** argv) {
     ts.warmup_samples = 8;
     ts.num_threads = static_cast<int>(args.num("threads", 2));
     auto model = std::make_unique<bp::TorchModel>(ts, want);
-    bp::MppiPlanner planner(
-        os, std::move(model),
-        bp::RewardFunction::paper(args.num("alpha_pos", 1.0), args.num("alpha_bumpy", 1.0),
-                                  args.num("action_magnitude_weight", 0.0),
-                                  args.num("action_smoothness_weight", 0.0)));
-    planner.reward().setHorizonReduction(
-        bp::horizonReductionFromString(args.str("horizon_reduction", "mean")));
+    bp::RewardSettings rs;  // the planner's defaults, validated as the node validates them
+    rs.alpha_pos = args.num("alpha_pos", rs.alpha_pos);
+    rs.alpha_bumpy = args.num("alpha_bumpy", rs.alpha_bumpy);
+    rs.action_magnitude_weight = args.num("action_magnitude_weight", rs.action_magnitude_weight);
+    rs.action_smoothness_weight = args.num("action_smoothness_weight", rs.action_smoothness_weight);
+    rs.horizon_reduction = bp::horizonReductionFromString(args.str("horizon_reduction", "mean"));
+    rs.goal_angle.form = bp::goalAngleFormFromString(args.str("goal_angle_form", "linear"));
+    rs.goal_angle.sigmoid_center = args.num("goal_sigmoid_center", rs.goal_angle.sigmoid_center);
+    rs.goal_angle.sigmoid_scale = args.num("goal_sigmoid_scale", rs.goal_angle.sigmoid_scale);
+    // The yaw-rate terms' units as paper()'s defaults (the reference's limits -1..1 rad/s).
+    bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::fromSettings(rs, 1.0, 2.0));
     const auto image = bp::readBinary<std::uint8_t>(
         args.str("image"), static_cast<size_t>(want.image_height) * want.image_width * 3);
     const auto eps_v = bp::readBinary<float>(args.str("eps"), static_cast<size_t>(N) * H * 2);

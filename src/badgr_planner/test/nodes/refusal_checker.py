@@ -83,6 +83,10 @@ class PlannerRefuses(unittest.TestCase):
             (('_policy:=lidar', '_precision:=int8'), 'slower than fp32'),
             # each part of the settings refuses its own bad value, by name
             (('_policy:=lidar', '_alpha_bumpy:=-1.0'), 'alpha_bumpy must be finite and >= 0'),
+            (('_policy:=lidar', '_goal_angle_form:=step'), "goal_angle_form must be 'linear' or 'sigmoid'"),
+            (('_policy:=lidar', '_goal_angle_form:=sigmoid', '_goal_sigmoid_scale:=0.0'),
+             'goal_sigmoid_scale must be in [1, 1000] (got 0)'),
+            (('_policy:=lidar', '_goal_sigmoid_center:=1.5'), 'goal_sigmoid_center must be in [0, 1]'),
             (('_policy:=lidar', '_recovery_backup_mps:=0.0'), 'recovery_backup_mps must be > 0'),
             (('_policy:=naive', '_naive_gain:=0.0'), 'naive_gain must be finite and > 0'),
             (('_policy:=lidar', '_rate:=60.0'), 'rate must be in (0, 50] Hz'),
