@@ -23,6 +23,9 @@ loss_weights:                # multipliers of the per-head losses
 bumpy_pos_weight: 0.2        # pos_weight of the bumpy cross-entropy (original code)
 l2_kernel: 1.0e-2            # loss += 0.5 * l2_kernel * sum(w^2) over kernels (no biases)
 balance_collision: true      # 50/50 windows with / without a collision label
+balance_bumpy: false         # true: half the draws train the bumpy head alone, 50/50 all-bumpy windows
+                             # against the rest (the original code's bumpy network); the other half
+                             # collision and position
 mirror_prob: 0.0             # training windows mirrored left <-> right (image flipped, yaw rate and lateral
                              # position negated) with this probability; 0: none, as the original code
 bf16_autocast: false         # forward and losses under torch.autocast(bfloat16) on the training device;

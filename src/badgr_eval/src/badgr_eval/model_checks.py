@@ -129,3 +129,28 @@ def arc_check(model, world, start, commands, meta, **kw):
                      'collision_max': float(coll[k].max()), 'bumpy_mean': float(bump[k].mean()),
                      'contact': contact, 'terrains': terrains})
     return rows
+
+
+def edge_check(model, world, meta, offset_m=0.8, commands=None, late_steps=4):
+    """Does the bumpy head depend on the actions where they decide the terrain? On `grass_concrete` (concrete
+    for x < 0, grass for x >= 0) the robot drives north 0.8 m from the edge, once on concrete (x = -offset,
+    grass on its right) and once on grass (x = +offset, concrete on its left), from y = -4 m. Per command
+    (default 0.8 m/s at -1 .. 1 rad/s) and side: the ground truth's terrain over the last ``late_steps`` steps
+    of the horizon and the predicted bumpy mean there. Returns {'concrete': rows, 'grass': rows}, each row
+    {'command', 'late_terrains', 'late_bumpy', 'crosses'} (crosses: the late steps are on the other
+    terrain than the start)."""
+    from badgr_sim import world as W
+    commands = commands or [(0.8, w) for w in (-1.0, -0.5, 0.0, 0.5, 1.0)]
+    out = {}
+    for side, x, own in (('concrete', -offset_m, W.CONCRETE), ('grass', offset_m, W.GRASS)):
+        rows = []
+        truths = [drive_arc(world, (x, -4.0, math.pi / 2), c, int(meta['horizon']), warm_s=0.5)
+                  for c in commands]
+        _, bump, _ = predict(model, truths[0][0], commands, meta)
+        for k, c in enumerate(commands):
+            late = truths[k][3][-late_steps:]
+            rows.append({'command': list(c), 'late_terrains': late,
+                         'late_bumpy': float(bump[k, -late_steps:].mean()),
+                         'crosses': all(t != own for t in late)})
+        out[side] = rows
+    return out

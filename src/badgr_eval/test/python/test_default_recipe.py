@@ -50,6 +50,11 @@ def test_the_full_recipe_matches_the_shipped_model():
     for k in ('steps', 'holdout_bags'):
         last.pop(k)
         shipped['config'].pop(k)
+    # options the trainer gained after the shipped model was trained: at the default that is the old
+    # behaviour (balance_bumpy false: the collision sampler alone)
+    newer = {'balance_bumpy': False}
+    for k, v in newer.items():
+        assert k not in shipped['config'] and last.pop(k) == v
     assert last == shipped['config']
     assert sum(c['steps'] for c in cfgs.values()) == 12000 + 8000 + 5000 + 5000 + 5000
     assert (cfgs['base']['horizon'], cfgs['h12']['horizon'], cfgs['base']['keep_best']) == (8, 12, True)

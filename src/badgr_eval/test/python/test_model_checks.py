@@ -108,3 +108,21 @@ def test_a_tree_on_the_left_reads_as_one_on_the_right(model, worlds):
         assert towards['collision_max'] > 0.5 and away['collision_max'] < 0.1, rows
         into[side] = towards['collision_max']
     assert abs(into[+1] - into[-1]) < 0.2, into
+
+
+def test_bumpiness_depends_on_the_turn_at_a_terrain_edge(model, worlds):
+    # 0.8 m from the edge of grass_concrete, driving along it: only the hard turn toward the other terrain
+    # (w -1 from concrete, +1 from grass) reaches it over the horizon's last 4 steps (ground truth). The bumpy
+    # head must read that turn bumpier (from concrete) or smoother (from grass) than every arc that stays.
+    # The shipped model: 0.069 against at most 0.019 from concrete, 0.575 against at least 0.699 from grass
+    # (models/default/README.md); issue #28 asks for far more (>= 0.4 and <= 0.3: doc/experiments.md).
+    net, meta = model
+    r = mc.edge_check(net, worlds['grass_concrete'], meta)
+    for side, sign in (('concrete', +1), ('grass', -1)):
+        rows = r[side]
+        cross = [x for x in rows if x['crosses']]
+        stay = [x for x in rows if not any(t != rows[2]['late_terrains'][0] for t in x['late_terrains'])]
+        assert [x['command'][1] for x in cross] == [-1.0 if side == 'concrete' else 1.0], rows
+        assert len(stay) >= 3, rows
+        for s in stay:
+            assert sign * (cross[0]['late_bumpy'] - s['late_bumpy']) > 0, (side, rows)

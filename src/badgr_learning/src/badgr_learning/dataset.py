@@ -1,4 +1,4 @@
-"""Horizon windows cut at load time from the exported HDF5 files, the 50/50 collision sampler, bag splits.
+"""Horizon windows cut at load time from the exported HDF5 files, the 50/50 samplers, bag splits.
 
 A window starts at any stored step t of an episode and covers actions t..t+H-1. Output h (0-based) is the
 state after executing actions 0..h, so its labels are: collision_h / bumpy_h = the labels of step t+h
@@ -158,6 +158,13 @@ class WindowDataset(Dataset):
             last = self.ep_last[t]
             self.has_collision[t] = bool(self.collision[t:min(t + h, last + 1)].any()) or \
                 (self.ep_collided[t] and t + h - 1 > last)
+        # window t is bumpy at every one of its H steps, all inside its episode (the original code's
+        # rebalance key for the bumpy model: all-bumpy horizons against the rest)
+        bumpy = self.bumpy.astype(bool)
+        run = np.zeros(n + 1, np.int64)   # run[t]: consecutive bumpy steps from t on, within t's episode
+        for t in range(n - 1, -1, -1):
+            run[t] = (run[t + 1] + 1 if t + 1 <= self.ep_last[t] else 1) if bumpy[t] else 0
+        self.all_bumpy = run[:n] >= h
 
     def __len__(self):
         return len(self.episode)
@@ -202,15 +209,48 @@ class WindowDataset(Dataset):
                 'position_mask': pos_ok.astype(np.float32), 'done': done.astype(np.float32)}
 
     def __getitem__(self, t):
+        # t: a step index, or (index, stream) from HeadBalancedSampler: a collision-stream window trains
+        # collision and position only, a bumpy-stream window bumpy only (the original code's two networks,
+        # each on its own rebalanced draws)
+        stream = None
+        if isinstance(t, (tuple, list)):
+            t, stream = t
         t = int(t)
         # torch's RNG: seeded by the training seed, distinct per DataLoader worker
         w = self.window(t, torch.rand(self.horizon, 2, dtype=torch.float64).numpy())
+        if stream == BUMPY_STREAM:
+            w['collision_mask'] = np.zeros_like(w['collision_mask'])
+            w['position_mask'] = np.zeros_like(w['position_mask'])
+        elif stream == COLLISION_STREAM:
+            w['bumpy_mask'] = np.zeros_like(w['bumpy_mask'])
+        elif stream is not None:
+            raise ValueError('unknown sampling stream %r' % (stream,))
         image = self._image(t)
         if self.mirror_prob and float(torch.rand(1)) < self.mirror_prob:
             image, w = mirror(image, w)
         out = {k: torch.from_numpy(v) for k, v in w.items()}
         out['image'] = torch.from_numpy(np.ascontiguousarray(image))
         return out
+
+
+COLLISION_STREAM, BUMPY_STREAM = 0, 1
+
+
+def _draw(rng, pos, neg, n, frac):
+    """n indices, each from pos with probability frac (else from neg), with replacement; one class empty:
+    all from the other."""
+    if len(pos) == 0:
+        frac = 0.0
+    elif len(neg) == 0:
+        frac = 1.0
+    take_pos = rng.random(n) < frac
+    out = np.empty(n, np.int64)
+    npos = int(take_pos.sum())
+    if npos:
+        out[take_pos] = pos[rng.integers(0, len(pos), npos)]
+    if n - npos:
+        out[~take_pos] = neg[rng.integers(0, len(neg), n - npos)]
+    return out
 
 
 class BalancedCollisionSampler(Sampler):
@@ -240,16 +280,34 @@ class BalancedCollisionSampler(Sampler):
 
     def __iter__(self):
         rng = np.random.default_rng([self.seed, self.epoch, self.rank])
-        frac = self.positive_fraction
-        if len(self.pos) == 0:
-            frac = 0.0
-        elif len(self.neg) == 0:
-            frac = 1.0
-        take_pos = rng.random(self.num_samples) < frac
-        out = np.empty(self.num_samples, np.int64)
-        npos = int(take_pos.sum())
-        if npos:
-            out[take_pos] = self.pos[rng.integers(0, len(self.pos), npos)]
-        if self.num_samples - npos:
-            out[~take_pos] = self.neg[rng.integers(0, len(self.neg), self.num_samples - npos)]
+        out = _draw(rng, self.pos, self.neg, self.num_samples, self.positive_fraction)
         return iter(out[self.start:].tolist())
+
+
+class HeadBalancedSampler(BalancedCollisionSampler):
+    """The original code's balancing in one multi-head network: it trained a collision (and position)
+    network on 50/50 draws of windows with / without a collision and a bumpy network on 50/50 draws of
+    all-bumpy windows / the rest. Here each draw belongs to one of two streams (bumpy_fraction of them to
+    the bumpy one): the collision stream draws 50/50 on the collision label (or uniformly when `has_collision`
+    is all False, balance_collision off) and trains collision and position; the bumpy stream draws 50/50
+    on `all_bumpy` and trains bumpy alone (WindowDataset masks the other heads). Yields (index, stream).
+    Seeding, epochs and resuming as BalancedCollisionSampler."""
+
+    def __init__(self, has_collision, all_bumpy, num_samples, seed=0, rank=0, bumpy_fraction=0.5):
+        super().__init__(has_collision, num_samples, seed=seed, rank=rank)
+        all_bumpy = np.asarray(all_bumpy, bool)
+        if len(all_bumpy) != len(self.pos) + len(self.neg):
+            raise ValueError('all_bumpy has %d windows, has_collision %d'
+                             % (len(all_bumpy), len(self.pos) + len(self.neg)))
+        if not 0.0 < bumpy_fraction < 1.0:
+            raise ValueError('bumpy_fraction must be in (0, 1), got %r' % bumpy_fraction)
+        self.bpos, self.bneg = np.nonzero(all_bumpy)[0], np.nonzero(~all_bumpy)[0]
+        self.bumpy_fraction = float(bumpy_fraction)
+
+    def __iter__(self):
+        rng = np.random.default_rng([self.seed, self.epoch, self.rank, 1])
+        n = self.num_samples
+        stream = (rng.random(n) < self.bumpy_fraction).astype(np.int64)   # 1: BUMPY_STREAM
+        idx = np.where(stream == BUMPY_STREAM, _draw(rng, self.bpos, self.bneg, n, 0.5),
+                       _draw(rng, self.pos, self.neg, n, self.positive_fraction))
+        return iter(list(zip(idx[self.start:].tolist(), stream[self.start:].tolist())))

@@ -19,7 +19,8 @@ import numpy as np
 import torch
 
 from badgr_learning.cpu import require_native_bf16
-from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, dataset_files, split_by_bag
+from badgr_learning.dataset import (BalancedCollisionSampler, HeadBalancedSampler, WindowDataset,
+                                    dataset_files, split_by_bag)
 from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
 from badgr_learning.profile import default_action_limits
 from badgr_learning.runlog import Checkpoints, RunLog
@@ -44,6 +45,9 @@ DEFAULTS = {
     'bumpy_pos_weight': 0.2,        # weighted cross-entropy for bumpy (ORIGINAL_CODE.md)
     'l2_kernel': 1.0e-2,            # 0.5 * l2 * sum(w^2) over kernels, added to the loss
     'balance_collision': True,      # 50/50 windows with / without a collision label
+    'balance_bumpy': False,         # true: half the draws train the bumpy head alone, 50/50 all-bumpy
+                                    # windows against the rest (the original code's bumpy network); the
+                                    # other half collision and position (dataset.HeadBalancedSampler)
     'mirror_prob': 0.0,             # training windows mirrored left <-> right (image flipped, yaw rate and
                                     # lateral position negated) with this probability; 0: none, as the
                                     # original code
@@ -333,8 +337,12 @@ def _optimise(model, opt, ds, cfg, rt, step, log, judge, ckpt):
     net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
     steps_per_epoch = max(1, min(len(ds), 100000) // cfg['batch_size'])
     labels = ds.has_collision if cfg['balance_collision'] else np.zeros(len(ds), bool)
-    sampler = BalancedCollisionSampler(labels, steps_per_epoch * cfg['batch_size'], seed=cfg['seed'],
-                                       rank=rt['rank'])
+    if cfg['balance_bumpy']:
+        sampler = HeadBalancedSampler(labels, ds.all_bumpy, steps_per_epoch * cfg['batch_size'],
+                                      seed=cfg['seed'], rank=rt['rank'])
+    else:
+        sampler = BalancedCollisionSampler(labels, steps_per_epoch * cfg['batch_size'], seed=cfg['seed'],
+                                           rank=rt['rank'])
     loader = torch.utils.data.DataLoader(ds, batch_size=cfg['batch_size'], sampler=sampler,
                                          num_workers=cfg['num_workers'], drop_last=True,
                                          persistent_workers=cfg['num_workers'] > 0)

@@ -1,4 +1,4 @@
-"""Horizon windows (done masks, sticky collision, random actions after done), the 50/50 sampler, splits."""
+"""Horizon windows (done masks, sticky collision, random actions after done), the 50/50 samplers, splits."""
 
 import numpy as np
 import pytest
@@ -6,7 +6,8 @@ import torch
 
 from learning_fixtures import LIMITS, write_h5
 
-from badgr_learning.dataset import BalancedCollisionSampler, WindowDataset, mirror, split_by_bag
+from badgr_learning.dataset import (BUMPY_STREAM, COLLISION_STREAM, BalancedCollisionSampler,
+                                    HeadBalancedSampler, WindowDataset, mirror, split_by_bag)
 
 
 @pytest.fixture
@@ -93,6 +94,54 @@ def test_balanced_sampler_is_50_50():
     assert set(BalancedCollisionSampler(np.zeros(5, bool), 100)) <= set(range(5))
     # distinct ranks draw different streams
     assert list(BalancedCollisionSampler(has, 100, seed=3, rank=1)) != list(s)[:100]
+
+
+def test_all_bumpy_flags_by_hand(tmp_path):
+    # H 3. episode 0: bumpy 1 1 1 1 0 -> windows 0, 1 are bumpy at all 3 steps; 2 holds the smooth step
+    # 4; 3, 4 run past the end. episode 1: 1 1 1 (exactly H) -> only window 5; later ones run past the end.
+    p = write_h5(str(tmp_path / 'b.h5'), [{'collision': [0] * 5, 'bumpy': [1, 1, 1, 1, 0]},
+                                          {'collision': [0] * 3, 'bumpy': [1, 1, 1]}])
+    d = WindowDataset([p], horizon=3, **LIMITS)
+    np.testing.assert_array_equal(d.all_bumpy, [1, 1, 0, 0, 0, 1, 0, 0])
+
+
+def test_head_balanced_sampler_streams_are_50_50_on_their_own_labels():
+    n = 2000
+    has = np.zeros(n, bool)
+    has[:20] = True           # 1 % collision windows
+    allb = np.zeros(n, bool)
+    allb[1000:1100] = True    # 5 % all-bumpy windows
+    s = HeadBalancedSampler(has, allb, 40000, seed=3)
+    draws = list(s)
+    idx = np.asarray([i for i, _ in draws])
+    stream = np.asarray([k for _, k in draws])
+    # binomial std for 40000 draws: 0.0025; for each stream's 20000: 0.0035; 0.02 is > 5 std
+    assert set(stream.tolist()) == {COLLISION_STREAM, BUMPY_STREAM}
+    assert abs((stream == BUMPY_STREAM).mean() - 0.5) < 0.02
+    assert abs(has[idx[stream == COLLISION_STREAM]].mean() - 0.5) < 0.02
+    assert abs(allb[idx[stream == BUMPY_STREAM]].mean() - 0.5) < 0.02
+    # each stream balances only its own label: the bumpy stream draws collisions at their base rate
+    assert has[idx[stream == BUMPY_STREAM]].mean() < 0.03
+    s.set_epoch(0, start=1000)
+    assert list(s) == draws[1000:]
+    with pytest.raises(ValueError, match='all_bumpy'):
+        HeadBalancedSampler(has, allb[:10], 10)
+    # one class empty: the stream draws from the other
+    drawn = {i for i, k in HeadBalancedSampler(has, np.zeros(n, bool), 200) if k == BUMPY_STREAM}
+    assert drawn and drawn <= set(range(n))
+
+
+def test_stream_masks_the_other_heads(ds):
+    plain = ds[(0, COLLISION_STREAM)]
+    np.testing.assert_array_equal(plain['bumpy_mask'].numpy(), [0] * 8)
+    np.testing.assert_array_equal(plain['collision_mask'].numpy(), [1] * 8)   # window 0 of episode 0: sticky
+    assert plain['position_mask'].sum() == 4
+    b = ds[(6, BUMPY_STREAM)]
+    np.testing.assert_array_equal(b['bumpy_mask'].numpy(), [1, 1, 1, 0, 0, 0, 0, 0])
+    assert b['collision_mask'].sum() == 0 and b['position_mask'].sum() == 0
+    np.testing.assert_array_equal(b['bumpy'].numpy(), [1, 1, 0, 0, 0, 0, 0, 0])
+    with pytest.raises(ValueError, match='stream'):
+        ds[(0, 7)]
 
 
 def test_split_by_bag(tmp_path):

@@ -217,6 +217,27 @@ def test_keep_best_exports_the_lowest_holdout_loss(tmp_path, data_dir):
     assert os.path.exists(os.path.join(run2, 'checkpoints', 'best.pt'))
 
 
+def test_balance_bumpy_trains_each_head_on_its_own_stream(tmp_path, data_dir, monkeypatch):
+    # balance_bumpy: the trainer draws through HeadBalancedSampler; every batch holds both streams, and the
+    # losses see only their own stream's windows (the bumpy stream's collision and position masked)
+    seen = []
+    real = T.HeadBalancedSampler
+
+    class Spy(real):
+        def __iter__(self):
+            out = list(super().__iter__())
+            seen.extend(k for _, k in out)
+            return iter(out)
+
+    monkeypatch.setattr(T, 'HeadBalancedSampler', Spy)
+    out = tmp_path / 'run'
+    cfg = _cfg(tmp_path, balance_bumpy=True)
+    assert T.main(['--data', data_dir, '--out', str(out), '--config', cfg]) == 0
+    assert seen and 0.2 < np.mean(seen) < 0.8
+    with open(out / 'model.json') as f:
+        assert json.load(f)['config']['balance_bumpy'] is True
+
+
 def test_training_flushes_denormals_and_restores(monkeypatch):
     # 1e-39 is a float32 denormal (smallest normal 1.18e-38): flushed to 0 inside training only
     def tiny():
