@@ -29,7 +29,7 @@ TERRAIN_NAMES = {0: 'concrete', 1: 'grass', 2: 'tall_grass', 3: 'thick_grass', 4
 
 
 class PathTerrain:
-    """The ground-truth path from the first plan on: its length per terrain class (badgr_eval.outcome's rule)."""
+    """The ground-truth path from the first plan on, metres per terrain class (as badgr_eval.outcome)."""
 
     def __init__(self, step_m=0.1):
         self.step_m = step_m
@@ -64,7 +64,8 @@ class SimTerrain(unittest.TestCase):
         timeout = rospy.get_param('~timeout_s', 90.0)
         true_radius = rospy.get_param('~true_radius_m', 3.0)
         path = PathTerrain(float(rospy.get_param('~path_step_m', 0.1)))
-        st = {'contact': None, 'reached': None, 'pose': None, 'planning': False, 'plans': 0, 'min_dist': math.inf}
+        st = {'contact': None, 'reached': None, 'pose': None, 'planning': False, 'plans': 0,
+              'min_dist': math.inf}
         lock = threading.Lock()
 
         def gt(m):
@@ -103,8 +104,8 @@ class SimTerrain(unittest.TestCase):
         self.assertIsNone(st['contact'], 'collided with %r' % (st['contact'],) + ctx)
         self.assertIsNotNone(st['reached'], 'goal not reached in %.0f s of sim time' % timeout + ctx)
         x, y, _ = st['reached']
-        self.assertLess(math.hypot(x - gx, y - gy), true_radius, 'goal reported at (%.2f, %.2f), true distance '
-                        'over %.1f m' % (x, y, true_radius) + ctx)
+        self.assertLess(math.hypot(x - gx, y - gy), true_radius,
+                        'goal reported at (%.2f, %.2f), over %.1f m from it' % (x, y, true_radius) + ctx)
         self.assertGreaterEqual(share, min_fraction, '%.3f of the path on terrain %d %s, required >= %.2f'
                                 % (share, terrain, TERRAIN_NAMES.get(terrain, ''), min_fraction) + ctx)
 

@@ -6,7 +6,7 @@ Hand arithmetic used below (tan 30 = 1 / sqrt(3), sin 30 = 1 / 2, cos 30 = sqrt(
   apex            (0, 8 / sqrt(3)) = (0, 4.6188)
   leg             8 / cos 30 = 16 / sqrt(3) = 9.2376 m from each end point to the apex
   paved route     2 x 9.2376 = 18.475 m along the centre lines, 18.475 / 16 = 2 / sqrt(3) = 1.1547
-  a leg's edges   1.25 m either side of its centre line: 1.25 / cos 30 = 1.4434 m above or below it at a fixed x
+  a leg's edges   1.25 m either side of its centre line: at a fixed x, 1.25 / cos 30 = 1.4434 m above or below
   outer corner    (0, 4.6188 + 1.4434) = (0, 6.0622); inner corner (0, 4.6188 - 1.4434) = (0, 3.1754)
   shortest paved  a point robot cutting the inner corner: 2 x sqrt(8^2 + 3.1754^2) = 17.214 m (1.076 x 16)
   straight line   y = 0 is within 1.25 m of the western centre line while (x + 8) sin 30 <= 1.25, i.e.
@@ -60,12 +60,12 @@ def test_legs_are_concrete_with_grass_beside_them(world, terrain):
         for f in np.linspace(0.0, 1.0, 93):
             assert cls(world, terrain, *along(end, APEX, f)) == W.CONCRETE, (end, f)
         # at mid-leg, 1.1 m either side of the centre line is concrete, 1.5 m is grass
-        # (the normal to a leg is (-sin 30, cos 30) = (-0.5, 0.866) for the western one, mirrored for the eastern)
+        # (the western leg's normal is (-sin 30, cos 30) = (-0.5, 0.866), the eastern one's (0.5, 0.866))
         mx, my = along(end, APEX, 0.5)
         nx, ny = (-0.5 if end == START else 0.5), SQRT3 / 2
         for d, want in ((1.1, W.CONCRETE), (-1.1, W.CONCRETE), (1.5, W.GRASS), (-1.5, W.GRASS)):
             assert cls(world, terrain, mx + d * nx, my + d * ny) == want, (end, d)
-        # 1.5 m behind the end point along the leg (x -+ 1.5 cos 30, y - 1.5 sin 30) is still concrete
+        # a leg reaches 1.5 m behind its end point: 1.4 m behind (x -+ 1.4 cos 30, y - 0.7) is concrete
         bx = end[0] + (-1.0 if end == START else 1.0) * 1.4 * SQRT3 / 2
         assert cls(world, terrain, bx, -0.7) == W.CONCRETE
 
@@ -83,8 +83,8 @@ def test_straight_line_crosses_grass(world, terrain):
     assert cls(world, terrain, 0.0, 0.0) == W.GRASS           # the straight line's midpoint
     xs = np.round(np.arange(-8.0, 8.0 + 1e-9, 0.1), 1)
     line = np.array([cls(world, terrain, x, 0.0) for x in xs])
-    paved = np.abs(xs) >= 5.5 + 0.1                           # within 1.25 m of a centre line: |x| >= 5.5
-    grass = np.abs(xs) <= 5.5 - 0.1
+    paved = np.abs(xs) >= 5.6                                 # within 1.25 m of a centre line: |x| >= 5.5
+    grass = np.abs(xs) <= 5.4
     assert (line[paved] == W.CONCRETE).all() and (line[grass] == W.GRASS).all()
     assert np.mean(line == W.GRASS) == pytest.approx(11.0 / 16.0, abs=0.02)
 
@@ -138,7 +138,7 @@ def shortest_on(terrain, cid, p, q, res=0.1):
 
 def test_perimeter_and_nothing_else(world):
     obstacles = world["obstacles"]
-    assert sorted(o["name"] for o in obstacles) == ["perimeter_e", "perimeter_n", "perimeter_s", "perimeter_w"]
+    assert sorted(o["name"] for o in obstacles) == ["perimeter_%s" % d for d in "ensw"]
     faces = {}
     for o in obstacles:
         (x, y, _), (hx, hy, _) = o["pos"], o["size"]
