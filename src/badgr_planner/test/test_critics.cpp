@@ -36,7 +36,7 @@ float reward(const OneStep& s, double alpha_pos, double alpha_bum, Eigen::Vector
 /// The goal term's shape: the released code's sigmoid form with that centre and scale.
 bp::GoalAngleShape sigmoidShape(double center = 0.4, double scale = 100.0) {
   bp::GoalAngleShape g;
-  g.form = bp::GoalAngleForm::kSigmoid;
+  g.form = bp::GoalAngleForm::kSigmoidForm;
   g.sigmoid_center = center;
   g.sigmoid_scale = scale;
   return g;
@@ -187,10 +187,10 @@ TEST(Critics, RejectsMismatchedSizes) {
 TEST(GoalAngleCritic, DefaultIsTheLinearForm) {
   // The defaults: linear (today's numbers), with the sigmoid's centre 0.4 and scale 100 ready for a switch.
   const bp::GoalAngleShape g;
-  EXPECT_EQ(g.form, bp::GoalAngleForm::kLinear);
+  EXPECT_EQ(g.form, bp::GoalAngleForm::kLinearForm);
   EXPECT_DOUBLE_EQ(g.sigmoid_center, 0.4);
   EXPECT_DOUBLE_EQ(g.sigmoid_scale, 100.0);
-  EXPECT_EQ(bp::RewardSettings().goal_angle.form, bp::GoalAngleForm::kLinear);
+  EXPECT_EQ(bp::RewardSettings().goal_angle.form, bp::GoalAngleForm::kLinearForm);
   // Linear through the settings equals paper(): 45 deg costs 0.25, 90 deg 0.5, 180 deg 1.
   EXPECT_NEAR(shapedReward(atDegrees(45.0), g), -0.25f, 1e-6);
   EXPECT_NEAR(shapedReward(OneStep(0.0f, 0.0f, 0, 2), g), -0.5f, 1e-6);
@@ -249,10 +249,10 @@ TEST(GoalAngleCritic, SigmoidFormIsPerStepOverTheHorizon) {
 }
 
 TEST(GoalAngleCritic, RefusesABadShapeAndKeepsItsOwn) {
-  EXPECT_EQ(bp::goalAngleFormFromString("linear"), bp::GoalAngleForm::kLinear);
-  EXPECT_EQ(bp::goalAngleFormFromString("sigmoid"), bp::GoalAngleForm::kSigmoid);
-  EXPECT_EQ(bp::toString(bp::GoalAngleForm::kSigmoid), "sigmoid");
-  EXPECT_EQ(bp::toString(bp::GoalAngleForm::kLinear), "linear");
+  EXPECT_EQ(bp::goalAngleFormFromString("linear"), bp::GoalAngleForm::kLinearForm);
+  EXPECT_EQ(bp::goalAngleFormFromString("sigmoid"), bp::GoalAngleForm::kSigmoidForm);
+  EXPECT_EQ(bp::toString(bp::GoalAngleForm::kSigmoidForm), "sigmoid");
+  EXPECT_EQ(bp::toString(bp::GoalAngleForm::kLinearForm), "linear");
   try {
     bp::goalAngleFormFromString("step");
     ADD_FAILURE() << "goal_angle_form 'step' was accepted";
@@ -269,9 +269,9 @@ TEST(GoalAngleCritic, RefusesABadShapeAndKeepsItsOwn) {
   EXPECT_THROW(critic.setShape(sigmoidShape(0.4, 0.5)), std::invalid_argument);  // scale below 1
   EXPECT_THROW(critic.setShape(sigmoidShape(std::nan(""), 100.0)), std::invalid_argument);
   // The refused shapes changed nothing: centre 0.6, scale 50 still.
-  EXPECT_EQ(critic.shape().form, bp::GoalAngleForm::kSigmoid);
+  EXPECT_EQ(critic.shape().form, bp::GoalAngleForm::kSigmoidForm);
   EXPECT_DOUBLE_EQ(critic.shape().sigmoid_center, 0.6);
   EXPECT_DOUBLE_EQ(critic.shape().sigmoid_scale, 50.0);
   critic.setShape(bp::GoalAngleShape());
-  EXPECT_EQ(critic.shape().form, bp::GoalAngleForm::kLinear);
+  EXPECT_EQ(critic.shape().form, bp::GoalAngleForm::kLinearForm);
 }

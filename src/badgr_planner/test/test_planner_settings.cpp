@@ -154,7 +154,7 @@ TEST(RewardSettings, NamesEveryBadGoalTermValue) {
   EXPECT_EQ(err.find("alpha_pos"), std::string::npos) << err;
   EXPECT_THROW(bp::RewardFunction::fromSettings(r, 1.0, 2.0), std::invalid_argument);
   r = bp::RewardSettings();
-  r.goal_angle.form = bp::GoalAngleForm::kSigmoid;
+  r.goal_angle.form = bp::GoalAngleForm::kSigmoidForm;
   r.goal_angle.sigmoid_center = std::nan("");
   err = errorOf([&] { r.validate(); });
   EXPECT_NE(err.find("goal_sigmoid_center must be in [0, 1]"), std::string::npos) << err;
@@ -174,13 +174,13 @@ TEST(RewardSettings, FromSettingsSetsTheGoalTermShape) {
   bp::RewardSettings r;
   auto linear = bp::RewardFunction::fromSettings(r, 1.0, 2.0);
   ASSERT_NE(linear.goalAngle(), nullptr);
-  EXPECT_EQ(linear.goalAngle()->shape().form, bp::GoalAngleForm::kLinear);
-  r.goal_angle.form = bp::GoalAngleForm::kSigmoid;
+  EXPECT_EQ(linear.goalAngle()->shape().form, bp::GoalAngleForm::kLinearForm);
+  r.goal_angle.form = bp::GoalAngleForm::kSigmoidForm;
   r.goal_angle.sigmoid_center = 0.6;
   r.goal_angle.sigmoid_scale = 30.0;
   auto f = bp::RewardFunction::fromSettings(r, 1.0, 2.0);
   ASSERT_NE(f.goalAngle(), nullptr);
-  EXPECT_EQ(f.goalAngle()->shape().form, bp::GoalAngleForm::kSigmoid);
+  EXPECT_EQ(f.goalAngle()->shape().form, bp::GoalAngleForm::kSigmoidForm);
   EXPECT_DOUBLE_EQ(f.goalAngle()->shape().sigmoid_center, 0.6);
   EXPECT_DOUBLE_EQ(f.goalAngle()->shape().sigmoid_scale, 30.0);
   EXPECT_EQ(f.goalAngle(), f.find("goal_angle"));

@@ -34,8 +34,8 @@ HorizonReduction horizonReductionFromString(const std::string& name);
 
 /// How the goal term R_pos depends on the angle to the goal (`goal_angle_form`).
 enum class GoalAngleForm {
-  kLinear,   ///< the paper's equation: angle / pi (the default)
-  kSigmoid,  ///< the authors' released code: sigmoid(scale (angle / pi - center)), a step at center * 180 deg
+  kLinearForm,   ///< the paper's equation: angle / pi (the default)
+  kSigmoidForm,  ///< the released code: sigmoid(scale (angle / pi - center)), a step at center * 180 deg
 };
 
 /// Parses "linear" / "sigmoid"; throws std::invalid_argument otherwise.
@@ -49,7 +49,7 @@ std::string toString(GoalAngleForm form);
 struct GoalAngleShape {
   static constexpr double kMinScale = 1.0;     ///< = cfg/Planner.cfg's range
   static constexpr double kMaxScale = 1000.0;  ///< = cfg/Planner.cfg's range
-  GoalAngleForm form = GoalAngleForm::kLinear;
+  GoalAngleForm form = GoalAngleForm::kLinearForm;
   double sigmoid_center = 0.4;   ///< angle / pi of the step, [0, 1] (0.4: 72 deg) [-]
   double sigmoid_scale = 100.0;  ///< steepness, [kMinScale, kMaxScale] (100: 0.1 to 0.9 within 68-76 deg) [-]
   /// Writes "name must be ... (got x); " into err for each bad value; returns whether all were good.

@@ -28,13 +28,13 @@ void CollisionCritic::score(CriticData& data) const {
 }
 
 GoalAngleForm goalAngleFormFromString(const std::string& name) {
-  if (name == "linear") return GoalAngleForm::kLinear;
-  if (name == "sigmoid") return GoalAngleForm::kSigmoid;
+  if (name == "linear") return GoalAngleForm::kLinearForm;
+  if (name == "sigmoid") return GoalAngleForm::kSigmoidForm;
   throw std::invalid_argument("goal_angle_form must be 'linear' or 'sigmoid' (got '" + name + "')");
 }
 
 std::string toString(GoalAngleForm form) {
-  return form == GoalAngleForm::kSigmoid ? "sigmoid" : "linear";
+  return form == GoalAngleForm::kSigmoidForm ? "sigmoid" : "linear";
 }
 
 bool GoalAngleShape::check(std::ostream& err) const {
@@ -57,7 +57,7 @@ void GoalAngleShape::validate() const {
 }
 
 float GoalAngleShape::of(float a) const {
-  if (form == GoalAngleForm::kLinear) return a;
+  if (form == GoalAngleForm::kLinearForm) return a;
   // 1 / (1 + exp(-x)) saturates to exactly 0 or 1 in float (exp overflows to inf or underflows to 0),
   // never NaN, for any x the validated centre and scale give (|x| <= 1000).
   const float x = static_cast<float>(sigmoid_scale) * (a - static_cast<float>(sigmoid_center));

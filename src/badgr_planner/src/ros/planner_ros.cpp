@@ -47,7 +47,7 @@ class ParamReader {
 
 /// "linear" or "sigmoid (center 0.4 = 72 deg, scale 100)", for the log.
 std::string goalTermText(const GoalAngleShape& g) {
-  if (g.form == GoalAngleForm::kLinear) return "linear";
+  if (g.form == GoalAngleForm::kLinearForm) return "linear";
   std::ostringstream out;
   out << "sigmoid (center " << g.sigmoid_center << " = " << g.sigmoid_center * 180.0 << " deg, scale "
       << g.sigmoid_scale << ")";
