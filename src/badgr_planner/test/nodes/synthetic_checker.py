@@ -3,7 +3,8 @@
 
 It plays a robot at the sim's GPS origin heading east (ENU yaw 0) and checks: it drives towards the goal
 (turns left for a goal to the north), turns away from a wall in the scan, validates planner/set_goal,
-stops on stale inputs, stops at the goal, and publishes candidate markers.
+stops on stale inputs, stops at the goal, and publishes candidate markers; the goal term's form changes
+live through dynamic_reconfigure, and a bad form is refused with the one in use kept.
 """
 import math
 import sys
@@ -11,6 +12,7 @@ import threading
 import time
 import unittest
 
+import dynamic_reconfigure.client
 import rospy
 import rostest
 from badgr_msgs.msg import Heading, Plan
@@ -197,6 +199,28 @@ class PlannerSynthetic(unittest.TestCase):
         t0 = rospy.Time.now()
         self.wait_for(lambda: self.cmds[-1][0] > t0 and self.cmds[-1][1].linear.x == 0.0
                       and self.cmds[-1][1].angular.z == 0.0, 5.0, 'a zero cmd_vel at the goal')
+
+    def test_6_goal_form_is_live(self):
+        client = dynamic_reconfigure.client.Client('planner', timeout=30.0)
+        c = client.get_configuration(timeout=10.0)
+        # planner.yaml's defaults: the linear form, the sigmoid's centre 0.4 and scale 100 ready
+        self.assertEqual((c['goal_angle_form'], c['goal_sigmoid_center'], c['goal_sigmoid_scale']),
+                         ('linear', 0.4, 100.0))
+        c = client.update_configuration({'goal_angle_form': 'sigmoid', 'goal_sigmoid_center': 0.6})
+        self.assertEqual((c['goal_angle_form'], c['goal_sigmoid_center'], c['goal_sigmoid_scale']),
+                         ('sigmoid', 0.6, 100.0))
+        # A form that is neither is refused whole: the shape in use (read back from the critic) is reported.
+        c = client.update_configuration({'goal_angle_form': 'step', 'goal_sigmoid_center': 0.3})
+        self.assertEqual((c['goal_angle_form'], c['goal_sigmoid_center'], c['goal_sigmoid_scale']),
+                         ('sigmoid', 0.6, 100.0))
+        c = client.update_configuration({'goal_angle_form': 'linear', 'goal_sigmoid_center': 0.4})
+        self.assertEqual((c['goal_angle_form'], c['goal_sigmoid_center']), ('linear', 0.4))
+        # Still planning after the changes: a goal to the north is still turned to.
+        lat, lon = offset(20.0, 0.0)
+        self.assertTrue(self.set_goal(lat, lon).accepted)
+        n0 = len(self.plans)
+        self.wait_for(lambda: len(self.plans) >= n0 + 4, 20.0, 'four plans')
+        self.assertEqual(self.plans[-1].state, Plan.STATE_PLANNING)
 
 
 if __name__ == '__main__':
