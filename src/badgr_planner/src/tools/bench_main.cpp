@@ -4,7 +4,8 @@
 //        model.json's image size; default random pixels)] [--goal_x 20]
 //        [--goal_y 5] [--gamma 50] [--horizon_reduction mean|sum] [--horizon H (default: model.json's)]
 //        [--precision auto|fp32|bf16 (default auto)] [--bound_every 10] [--retain_heap 1]
-//        [--aten_threads 1 (ATen's threads beside model.pt's operator)].
+//        [--aten_threads 1 (ATen's threads beside model.pt's operator)]
+//        [--goal_angle_form linear|sigmoid] [--goal_sigmoid_center 0.4] [--goal_sigmoid_scale 100].
 //        Prints one JSON object, with the effective sample size (sum w)^2 / sum w^2 of the updates (p50, min,
 //        max), the fp32 matmul rate (1024^3 products through LibTorch on --threads threads, one after every
 //        bound_every-th step, so the FLOP bound's rate is measured beside the steps under the same load: max
@@ -51,6 +52,11 @@ int main(int argc, char** argv) {
     bp::MppiPlanner planner(os, std::move(model), bp::RewardFunction::paper(1.0, 1.0));
     const std::string reduction = args.str("horizon_reduction", "mean");
     planner.reward().setHorizonReduction(bp::horizonReductionFromString(reduction));
+    bp::GoalAngleShape goal_shape;
+    goal_shape.form = bp::goalAngleFormFromString(args.str("goal_angle_form", "linear"));
+    goal_shape.sigmoid_center = args.num("goal_sigmoid_center", goal_shape.sigmoid_center);
+    goal_shape.sigmoid_scale = args.num("goal_sigmoid_scale", goal_shape.sigmoid_scale);
+    planner.reward().goalAngle()->setShape(goal_shape);  // validated
     planner.optimizer().seed(3);
     std::vector<std::uint8_t> image(static_cast<size_t>(want.image_height) * want.image_width * 3);
     const std::string image_path = args.str("image", "-");
@@ -84,7 +90,7 @@ int main(int argc, char** argv) {
         "\"ess_p50\": %.2f, \"ess_min\": %.2f, \"ess_max\": %.2f, \"precision\": \"%s\", \"native\": %s, "
         "\"precision_reason\": \"%s\", \"sgemm_gflops_max\": %.2f, \"sgemm_gflops_p50\": %.2f, "
         "\"sgemm_samples\": %zu, \"retain_heap\": %d, \"action_lstm_kernel\": \"%s\", \"aten_threads\": %d, "
-        "\"fused\": %s}\n",
+        "\"fused\": %s, \"goal_angle_form\": \"%s\"}\n",
         bp::percentile(total, 0.5), bp::percentile(total, 0.99),
         std::accumulate(total.begin(), total.end(), 0.0) / total.size(), bp::percentile(model_ms, 0.5),
         bp::percentile(rest, 0.5), os.num_samples, os.horizon, iters, ts.num_threads,
@@ -95,7 +101,7 @@ int main(int argc, char** argv) {
         precision.reason.c_str(), *std::max_element(gflops.begin(), gflops.end()),
         bp::percentile(gflops, 0.5), gflops.size(), ts.retain_heap ? 1 : 0,
         bp::ops::actionLstmKernel().c_str(), fused ? ts.aten_threads : ts.num_threads,
-        fused ? "true" : "false");
+        fused ? "true" : "false", bp::toString(goal_shape.form).c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "badgr_planner_bench: %s\n", e.what());
