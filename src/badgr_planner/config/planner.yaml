@@ -32,7 +32,7 @@ fixed_angular_radps: 0.0      # angular velocity when plan_angular is false [rad
 alpha_pos: 1.0
 goal_angle_form: linear       # R_pos of the angle to the goal: linear (the paper: angle / pi) | sigmoid (the
                               # released code: sigmoid(scale (angle / pi - center)), ~0 inside the cone of
-                              # center * 180 deg, ~1 outside; README "Reward")
+                              # center * 180 deg, ~1 outside; README "The goal term")
 goal_sigmoid_center: 0.4      # sigmoid form: angle / pi of the step, [0, 1] (0.4: 72 deg) [-]
 goal_sigmoid_scale: 100.0     # sigmoid form: steepness, [1, 1000] (100: 0.1 to 0.9 within 68-76 deg) [-]
 alpha_bumpy: 1.0
