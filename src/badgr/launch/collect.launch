@@ -5,7 +5,7 @@
        The collector is required: when `duration` (sim / robot time) is reached it exits and the whole
        launch ends; the recorder closes its open split on the way out (Ctrl-C does the same). -->
   <arg name="robot" default="sim" doc="robot profile: sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal, through its adapter) | generic | the path of a profile YAML (its drivers running)"/>
-  <arg name="world" default="urban" doc="sim world: urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML"/>
+  <arg name="world" default="urban" doc="sim world: urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass | paved_v, or a world YAML"/>
   <arg name="seed" default="0" doc="seed of the world, the sensor noise and the collector's random walk"/>
   <arg name="detector" default="lidar" doc="collision detector: lidar (the paper's choice in urban areas) | imu (off-road) | both"/>
   <arg name="duration" default="0" doc="collection time [s of sim / robot time]; 0 = until stopped"/>

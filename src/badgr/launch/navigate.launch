@@ -10,7 +10,7 @@
   <arg name="policy" default="badgr" doc="badgr (learned model) | lidar (LIDAR baseline) | naive (straight at the goal)"/>
   <arg name="model" default="$(find badgr_planner)/models/default/model.pt" doc="model.pt of policy badgr (model.json beside it)"/>
   <arg name="robot" default="sim" doc="sim (MuJoCo simulated Jackal) | jackal (a real Clearpath Jackal)"/>
-  <arg name="world" default="urban" doc="sim world: urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML"/>
+  <arg name="world" default="urban" doc="sim world: urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass | paved_v, or a world YAML"/>
   <arg name="seed" default="0" doc="default of world_seed, noise_seed and planner_seed"/>
   <arg name="world_seed" default="$(arg seed)" doc="sim: seed of a generated world"/>
   <arg name="noise_seed" default="$(arg seed)" doc="sim: seed of the sensor noise"/>

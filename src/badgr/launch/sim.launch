@@ -1,7 +1,7 @@
 <launch>
   <!-- The simulated Jackal, headless by default: `roslaunch badgr sim.launch world:=offroad seed:=3 rtf:=10`.
        Forwards every argument to badgr_sim/launch/sim.launch (see src/badgr_sim/README.md). -->
-  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass, or a world YAML file"/>
+  <arg name="world" default="urban" doc="urban | offroad | offroad_dense | offroad_thick | offroad_forest | empty | wall | tall_grass | grass_concrete | thick_grass | paved_v, or a world YAML file"/>
   <arg name="seed" default="0" doc="default of world_seed and noise_seed"/>
   <arg name="world_seed" default="$(arg seed)" doc="seed of a generated world (urban, offroad, test worlds' noise)"/>
   <arg name="noise_seed" default="$(arg seed)" doc="seed of the sensor noise (IMU, GPS, compass, LIDAR, odometry)"/>

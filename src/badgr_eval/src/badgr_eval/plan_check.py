@@ -69,7 +69,10 @@ def run(bag_path, model_path, every_s=1.0, last_s=None, n_constants=41, margin=0
                            alpha_bumpy=float(cfg["alpha_bumpy"]),
                            action_magnitude_weight=float(cfg["action_magnitude_weight"]),
                            action_smoothness_weight=float(cfg["action_smoothness_weight"]),
-                           horizon_reduction=cfg["horizon_reduction"])
+                           horizon_reduction=cfg["horizon_reduction"],
+                           goal_angle_form=cfg["goal_angle_form"],
+                           goal_sigmoid_center=float(cfg["goal_sigmoid_center"]),
+                           goal_sigmoid_scale=float(cfg["goal_sigmoid_scale"]))
     consts = constant_sequences(H, n_constants, cfg)
     ws = consts[:, 0, 1].numpy()
     rows = []
