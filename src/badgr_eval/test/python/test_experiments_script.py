@@ -1,6 +1,7 @@
 """scripts/experiments (`make experiments`): it writes exactly results/<experiment>/ per committed YAML
 (summary, figures, experiment.yaml, records; nothing left of the previous content), none for a shard or a
 failed run. Run on a copy of the script in a scratch tree, with `rosrun` and `rospack` stubbed."""
+import json
 import os
 import shutil
 import stat
@@ -16,7 +17,9 @@ yaml="$3"; out="$5"
 case "$yaml" in *fail.yaml) exit 1;; esac
 mkdir -p "$out/records" "$out/work"
 echo '{}' > "$out/summary.json"; echo '# s' > "$out/summary.md"; cp "$yaml" "$out/experiment.yaml"
-touch "$out/fig_w.png"; echo '{"episode": "e1"}' > "$out/records/e1.json"; echo log > "$out/work/x.log"
+touch "$out/fig_w.png"
+printf '{"episode": "e1", "command": "world:=%s/worlds/w.yaml"}' "$out" > "$out/records/e1.json"
+echo log > "$out/work/x.log"
 echo "$@" > "$out/args"
 """
 
@@ -58,6 +61,9 @@ def test_writes_exactly_the_canonical_folder(tree):
         "experiment.yaml", "fig_w.png", "records", "summary.json", "summary.md"]
     assert os.listdir(str(res / "urban" / "records")) == ["e1.json"]
     assert sorted(os.listdir(str(res))) == ["urban"]                            # no staging folder left
+    # the run directory's path (this machine's) is scrubbed from the published record
+    with open(str(res / "urban" / "records" / "e1.json")) as f:
+        assert json.load(f) == {"episode": "e1", "command": "world:=RUN/worlds/w.yaml"}
 
 
 def test_a_failed_run_writes_no_folder_the_others_run_and_the_status_says_so(tree):
