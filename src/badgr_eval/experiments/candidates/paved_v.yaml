@@ -27,5 +27,7 @@ worlds:
 methods:
   - {name: badgr, policy: badgr}   # shipped model, commit cb5b576: 10/10 goal, 0/10 >= 90 % concrete (0.18-0.37): straight across (doc/measurements.md)
   - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}   # the same: 10/10 goal, 10/10 >= 30 % grass (0.66-0.83)
+  - {name: badgr_sigmoid, policy: badgr, planner: {goal_angle_form: sigmoid}}   # the released code's goal term
+  - {name: badgr_sigmoid_no_bumpy, policy: badgr, planner: {goal_angle_form: sigmoid, alpha_bumpy: 0.0}}
   # - {name: badgr_candidate, policy: badgr, model: $BADGR_CANDIDATE_MODEL}
   # - {name: badgr_candidate_no_bumpy, policy: badgr, model: $BADGR_CANDIDATE_MODEL, planner: {alpha_bumpy: 0.0}}
