@@ -3,6 +3,7 @@
 # start (-8, 0) to the goal (8, 0) by way of the apex (0, 4.62). The paved route along the centre lines is 18.48 m,
 # 1.155 x the 16 m straight line (which is on grass for |x| < 5.5 m, 69 % of it); no obstacles. The start faces
 # along the first leg (30 deg), so nothing forces the robot off the pavement at t = 0.
+# Pair 0 is the issue's test; pair 1 (doc/experiments.md's "harder second test") starts facing the goal.
 # It passes when BADGR keeps >= 90 % of its ground-truth path on concrete in >= 9 of the 10 runs and BADGR w/o the
 # bumpy cost has >= 30 % on grass in >= 9 of 10: the records' terrain_fraction (records/*.json; the summary's
 # terrain_fraction_success is only the mean over the runs that reached the goal). Run, then list the runs:
@@ -24,6 +25,7 @@ worlds:
     seed: 0
     pairs:
       - {start: [-8.0, 0.0, 0.5236], goal: [8.0, 0.0]}  # 16.0 m; line: concrete 31%, grass 69%; no obstacles; paved route 18.5 m
+      - {start: [-8.0, 0.0, 0.0], goal: [8.0, 0.0]}  # the harder one: facing the goal (as pairs.py sets a start), so keeping to the pavement takes a 30 deg turn left
 methods:
   - {name: badgr, policy: badgr}   # shipped model, commit cb5b576: 10/10 goal, 0/10 >= 90 % concrete (0.18-0.37): straight across (doc/measurements.md)
   - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}   # the same: 10/10 goal, 10/10 >= 30 % grass (0.66-0.83)
