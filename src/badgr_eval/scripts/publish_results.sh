@@ -12,10 +12,11 @@ publish() {
   cp "$run/summary.json" "$run/summary.md" "$run/experiment.yaml" "$run"/fig_*.png "$tmp/"
   cp "$run"/records/*.json "$tmp/records/"
   # no machine paths in a committed folder: the run directory becomes RUN, the checkout REPO, home ~
-  local maps=(--map "$(cd "$run" && pwd)=RUN" --map "$(readlink -f "$run")=RUN" --map "$HOME=~")
+  local maps=(--map "$(cd "$run" && pwd)=RUN" --map "$(readlink -f "$run")=RUN")
+  case "${HOME:-}" in /?*) maps+=(--map "$HOME=~");; esac
   local repo
   repo="$(git -C "$(dirname "$dst")" rev-parse --show-toplevel 2>/dev/null || true)"
-  [ -n "$repo" ] && maps+=(--map "$repo=REPO")
+  if [ -n "$repo" ]; then maps+=(--map "$repo=REPO"); fi
   python3 -m badgr_eval.scrub "$tmp" "${maps[@]}" >/dev/null
   rm -rf "$dst"
   mv "$tmp" "$dst"
