@@ -308,6 +308,8 @@ class HeadBalancedSampler(BalancedCollisionSampler):
         rng = np.random.default_rng([self.seed, self.epoch, self.rank, 1])
         n = self.num_samples
         stream = (rng.random(n) < self.bumpy_fraction).astype(np.int64)   # 1: BUMPY_STREAM
-        idx = np.where(stream == BUMPY_STREAM, _draw(rng, self.bpos, self.bneg, n, 0.5),
-                       _draw(rng, self.pos, self.neg, n, self.positive_fraction))
+        bumpy = stream == BUMPY_STREAM
+        idx = np.empty(n, np.int64)   # each stream draws only its own share
+        idx[bumpy] = _draw(rng, self.bpos, self.bneg, int(bumpy.sum()), 0.5)
+        idx[~bumpy] = _draw(rng, self.pos, self.neg, int((~bumpy).sum()), self.positive_fraction)
         return iter(list(zip(idx[self.start:].tolist(), stream[self.start:].tolist())))
