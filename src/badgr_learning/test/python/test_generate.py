@@ -134,6 +134,122 @@ def test_committed_plans_parse():
     assert paper.camera == 'fisheye'
 
 
+def test_original_form_keeps_its_digest_and_file_name():
+    """A run of the original entry form ({world, seeds}) has the spec, digest and file name it had before
+    the world_seed / world_file / seed / name forms (a long generation resumes across that change)."""
+    plan = parse_plan({'duration_s': 2160, 'camera': 'fisheye', 'export': {'bumpy_threshold_radps': 0.12},
+                       'worlds': [{'world': 'offroad_dense', 'seeds': [3, 250], 'detector': 'imu'}]}, 'pin')
+    r = plan.runs[0]
+    assert r.spec(plan)['run'] == {'name': 'offroad_dense_s3', 'world': 'offroad_dense', 'seed': 3,
+                                   'detector': 'imu', 'duration_s': 2160.0, 'camera': 'fisheye'}
+    assert M.file_name(r) == 'offroad_dense_s3.h5'
+    assert r.digest(plan) == 'a33b5f808aacd2ab85591aadd86d1fe7d3b16021f5876c52dc8eee9bd23c834c'
+    assert plan.runs[1].digest(plan) == '037ae1b8aabdf859c7c5494e12c56361913d66bd9a88a4ef476e1fe99fd6425b'
+    from badgr_learning.fileio import sha256_json
+    assert sha256_json(runner.plan_dict(plan)) == \
+        '3fdbc6bd3f29f9d61ba4923326a6106b213127fd1049b8094dd1261f286cd4b2'
+
+
+def _world_file(tmp_path, kind='empty', seed=2, name='mine.yaml'):
+    from badgr_sim import world as W
+    path = tmp_path / name
+    W.save(W.generate(kind, seed), str(path))
+    return path
+
+
+def test_plan_runs_of_one_world_with_their_own_seeds(tmp_path):
+    _world_file(tmp_path, 'offroad_dense', 9)
+    plan = parse_plan({'duration_s': 60, 'worlds': [
+        {'world': 'offroad_dense', 'world_seed': 9, 'seeds': '0-2', 'detector': 'imu'},
+        {'world_file': 'mine.yaml', 'seeds': [0, 1]},
+        {'name': 'r01_mine_c00', 'world_file': 'mine.yaml', 'seed': 2000, 'duration_s': 30}]},
+        'test plan', str(tmp_path))
+    assert [r.name for r in plan.runs] == ['offroad_dense_w9_s0', 'offroad_dense_w9_s1', 'offroad_dense_w9_s2',
+                                           'mine_s0', 'mine_s1', 'r01_mine_c00']
+    a, b = plan.runs[:2]
+    assert (a.world_seed, a.seed, b.world_seed, b.seed) == (9, 0, 9, 1) and a.digest(plan) != b.digest(plan)
+    f = plan.runs[5]
+    assert f.world_file == str(tmp_path / 'mine.yaml') and f.world == 'mine' and f.seed == 2000
+    assert f.duration_s == 30.0
+    # the spec names the world file by its name and content, not by where it lies
+    run = f.spec(plan)['run']
+    assert run['world_file'] == 'mine.yaml' and len(run['world_sha256']) == 64 and 'world_seed' not in run
+    moved = tmp_path / 'moved'
+    moved.mkdir()
+    shutil.copy(str(tmp_path / 'mine.yaml'), str(moved / 'mine.yaml'))
+    again = parse_plan({'duration_s': 60, 'worlds': [
+        {'name': 'r01_mine_c00', 'world_file': 'mine.yaml', 'seed': 2000, 'duration_s': 30}]},
+        'test plan', str(moved))
+    assert again.runs[0].digest(again) == f.digest(plan)
+
+
+@pytest.mark.parametrize('entry, message', [
+    ({'world': 'urban', 'world_file': 'mine.yaml', 'seeds': [1]}, "give world .* or world_file .*, not both"),
+    ({'seeds': [1]}, "give world .* or world_file .*, not neither"),
+    ({'world_file': 'nope.yaml', 'seeds': [1]}, "world_file .*nope.yaml: No such file"),
+    ({'world_file': 'bad.yaml', 'seeds': [1]}, "world_file .*bad.yaml: not a world description: "),
+    ({'world_file': 'mine.yaml', 'world_seed': 3, 'seeds': [1]}, "world_seed: a world YAML carries its own"),
+    ({'world': 'urban', 'world_seed': -1, 'seeds': [1]}, "world_seed must be an integer >= 0"),
+    ({'world': 'urban', 'seeds': [1], 'seed': 1}, "give seeds .* or seed .*, not both"),
+    ({'world': 'urban'}, "give seeds .* or seed .*, not neither"),
+    ({'world': 'urban', 'seed': 'x'}, "seed must be an integer >= 0"),
+    ({'world': 'urban', 'name': 'a', 'seeds': [1, 2]}, "name names one run: give seed"),
+    ({'world': 'urban', 'name': 'a/b', 'seed': 1}, "name: use letters, digits"),
+])
+def test_plan_entry_forms_errors_name_the_key(tmp_path, entry, message):
+    _world_file(tmp_path)
+    (tmp_path / 'bad.yaml').write_text('name: x\n')
+    with pytest.raises(PlanError, match=r'test plan: worlds\[0\]: ' + message):
+        parse_plan({'worlds': [entry]}, 'test plan', str(tmp_path))
+
+
+def test_two_runs_named_alike_are_refused(tmp_path):
+    with pytest.raises(PlanError, match=r'worlds\[1\]: run a is listed twice'):
+        parse_plan({'worlds': [{'world': 'urban', 'name': 'a', 'seed': 1},
+                               {'world': 'offroad', 'name': 'a', 'seed': 2}]}, 'test plan')
+
+
+def _arrays(path):
+    with h5py.File(path, 'r') as f:
+        return {k: f[k][:] for k in ('stamp', 'image', 'commands', 'position', 'collision')}, json.loads(f.attrs['generate'])
+
+
+def test_a_world_file_or_world_seed_is_the_world_and_the_seed_only_the_walk(scripted, tmp_path):
+    """empty seed 2 three ways: the original form, its world saved as a YAML driven with seed 2, the world
+    type with world_seed 2 and seed 2: the same data. With seed 3 in the same world: another random walk."""
+    _world_file(tmp_path)
+    plan = parse_plan({'duration_s': 4.0, 'worlds': [
+        EMPTY, {'world_file': 'mine.yaml', 'seed': 2}, {'world': 'empty', 'world_seed': 2, 'seeds': [2, 3]}]},
+        'test plan', str(tmp_path))
+    d = str(tmp_path / 'ds')
+    res = runner.generate(plan, d, jobs=1, progress=False, log=lambda m: None)
+    assert not res['failed'], res['failed']
+    assert sorted(os.listdir(d)) == ['empty_s2.h5', 'empty_w2_s2.h5', 'empty_w2_s3.h5', 'manifest.json',
+                                     'mine_s2.h5']
+    ref, spec = _arrays(os.path.join(d, 'empty_s2.h5'))
+    assert 'world_file' not in spec['run'] and 'world_seed' not in spec['run']
+    for name in ('mine_s2.h5', 'empty_w2_s2.h5'):
+        got, spec = _arrays(os.path.join(d, name))
+        for k in ref:
+            np.testing.assert_array_equal(got[k], ref[k], err_msg='%s %s' % (name, k))
+    other, spec = _arrays(os.path.join(d, 'empty_w2_s3.h5'))
+    assert spec['run']['world_seed'] == 2 and spec['run']['seed'] == 3
+    assert other['position'].shape != ref['position'].shape or not np.array_equal(other['position'], ref['position'])
+    # the manifest entries carry the run as its spec says, file names distinct
+    runs = {e['file']: e['run'] for e in res['manifest']['files']}
+    assert runs['mine_s2.h5']['world_file'] == 'mine.yaml'
+
+
+def test_a_world_file_changed_after_the_plan_was_read_fails_that_run(scripted, tmp_path):
+    _world_file(tmp_path)
+    plan = parse_plan({'duration_s': 2.0, 'worlds': [{'world_file': 'mine.yaml', 'seed': 1}]}, 'test plan',
+                      str(tmp_path))
+    _world_file(tmp_path, 'wall', 0)
+    res = runner.generate(plan, str(tmp_path / 'ds'), jobs=1, progress=False, log=lambda m: None)
+    assert len(res['failed']) == 1 and 'world file' in res['failed'][0]['error'] \
+        and 'changed since the plan was read' in res['failed'][0]['error']
+
+
 # ---------------------------------------------------------------------------------------------- the files
 def test_dataset_is_read_by_the_trainers_loader(generated):
     from badgr_learning.dataset import WindowDataset, dataset_files

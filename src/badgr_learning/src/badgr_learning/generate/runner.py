@@ -5,7 +5,6 @@ check before each, a progress bar with ETA, worlds in parallel processes of one 
 Each world is one process's job (`run_world`): its file and manifest entry, or a failure naming it; the
 other worlds go on. The manifest is written by the parent after each finished world.
 """
-import dataclasses
 import os
 import shutil
 import tempfile
@@ -27,7 +26,7 @@ class DiskSpaceError(OSError):
 
 def plan_dict(plan):
     """The plan as data (its runs and overrides): what the manifest's plan_sha256 hashes."""
-    return {'runs': [dataclasses.asdict(r) for r in plan.runs], 'sim': plan.sim, 'collector': plan.collector,
+    return {'runs': [r.run_dict() for r in plan.runs], 'sim': plan.sim, 'collector': plan.collector,
             'export': plan.export}
 
 

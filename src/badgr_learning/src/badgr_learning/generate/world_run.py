@@ -71,7 +71,6 @@ class WorldRun:
     second."""
 
     def __init__(self, run, plan, settings, profile, make_detectors, progress=None):
-        from badgr_sim import world as W
         from badgr_sim.simulator import Simulator
         self.run_spec = run
         self.settings = settings
@@ -79,7 +78,7 @@ class WorldRun:
         self.node = node
         self.machine = CollectorStateMachine(machine_cfg, walk_cfg, rng=int(run.seed),
                                              tick_period_s=1.0 / node['rate_hz'])
-        self.sim = Simulator(W.generate(run.world, run.seed), sim_config(run, plan.sim))
+        self.sim = Simulator(run.world_description(), sim_config(run, plan.sim))
         self.progress = progress
         self.s = Streams()
         self.frames = []               # per image entry: uint8 [h, w, 3] at the export size, or None
