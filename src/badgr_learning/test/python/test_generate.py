@@ -164,8 +164,8 @@ def test_plan_runs_of_one_world_with_their_own_seeds(tmp_path):
         {'world_file': 'mine.yaml', 'seeds': [0, 1]},
         {'name': 'r01_mine_c00', 'world_file': 'mine.yaml', 'seed': 2000, 'duration_s': 30}]},
         'test plan', str(tmp_path))
-    assert [r.name for r in plan.runs] == ['offroad_dense_w9_s0', 'offroad_dense_w9_s1', 'offroad_dense_w9_s2',
-                                           'mine_s0', 'mine_s1', 'r01_mine_c00']
+    assert [r.name for r in plan.runs] == ['offroad_dense_w9_s0', 'offroad_dense_w9_s1',
+                                           'offroad_dense_w9_s2', 'mine_s0', 'mine_s1', 'r01_mine_c00']
     a, b = plan.runs[:2]
     assert (a.world_seed, a.seed, b.world_seed, b.seed) == (9, 0, 9, 1) and a.digest(plan) != b.digest(plan)
     f = plan.runs[5]
@@ -211,7 +211,8 @@ def test_two_runs_named_alike_are_refused(tmp_path):
 
 def _arrays(path):
     with h5py.File(path, 'r') as f:
-        return {k: f[k][:] for k in ('stamp', 'image', 'commands', 'position', 'collision')}, json.loads(f.attrs['generate'])
+        arrays = {k: f[k][:] for k in ('stamp', 'image', 'commands', 'position', 'collision')}
+        return arrays, json.loads(f.attrs['generate'])
 
 
 def test_a_world_file_or_world_seed_is_the_world_and_the_seed_only_the_walk(scripted, tmp_path):
@@ -234,7 +235,8 @@ def test_a_world_file_or_world_seed_is_the_world_and_the_seed_only_the_walk(scri
             np.testing.assert_array_equal(got[k], ref[k], err_msg='%s %s' % (name, k))
     other, spec = _arrays(os.path.join(d, 'empty_w2_s3.h5'))
     assert spec['run']['world_seed'] == 2 and spec['run']['seed'] == 3
-    assert other['position'].shape != ref['position'].shape or not np.array_equal(other['position'], ref['position'])
+    assert other['position'].shape != ref['position'].shape or \
+        not np.array_equal(other['position'], ref['position'])
     # the manifest entries carry the run as its spec says, file names distinct
     runs = {e['file']: e['run'] for e in res['manifest']['files']}
     assert runs['mine_s2.h5']['world_file'] == 'mine.yaml'

@@ -179,8 +179,8 @@ def _entry_world(e, where, base_dir):
     except OSError as ex:
         raise PlanError('%s: world_file %s: %s' % (where, path, ex.strerror))
     except (ValueError, KeyError, TypeError, yaml.YAMLError) as ex:   # WorldError, a bad field
-        raise PlanError('%s: world_file %s: not a world description: %s' % (where, path,
-                                                                             ' '.join(str(ex).split())))
+        raise PlanError('%s: world_file %s: not a world description: %s'
+                        % (where, path, ' '.join(str(ex).split())))
     stem = os.path.splitext(os.path.basename(path))[0]
     return stem, None, path, sha256_file(path)
 
@@ -212,7 +212,8 @@ def _entry_runs(e, where, camera, default_duration, base_dir):
             name = '%s_w%d_s%d' % (world, world_seed, seed)
         else:
             name = '%s_s%d' % (world, seed)
-        runs.append(WorldRun(name, world, seed, detector, duration, camera, world_seed, world_file, world_sha))
+        runs.append(WorldRun(name, world, seed, detector, duration, camera, world_seed, world_file,
+                             world_sha))
     return runs
 
 
