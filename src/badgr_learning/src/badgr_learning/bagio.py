@@ -132,6 +132,7 @@ class Streams:
         self.status_t, self.status = [], []        # [state]
         self.offsets = {}                          # stream -> [header stamp - record time] [s]
         self.headerless = set()                    # streams whose messages have no header (Twist cmd_vel)
+        self.camera_info = None                    # the first CameraInfo beside the image topic, or None
 
     def finish(self):
         """Lists -> sorted numpy arrays (bag order is by record time; header order may differ)."""
@@ -292,6 +293,19 @@ class BagReader:
         self.close()
 
 
+def camera_info_topic(topic_info, image_topic):
+    """The sensor_msgs/CameraInfo topic of an image topic: `camera_info` beside it (image_transport's
+    convention: /camera/image_raw -> /camera/camera_info, /camera/image_raw/compressed too); None if the
+    bag has none."""
+    ns = image_topic.rstrip('/')
+    for _ in range(2):
+        ns = ns.rsplit('/', 1)[0]
+        t = ns + '/camera_info'
+        if topic_info.get(t) == 'sensor_msgs/CameraInfo':
+            return t
+    return None
+
+
 def read_streams(path, topics, required, time_source='bag'):
     """Read one bag into Streams. Raises BagError with the bag and topic named on any problem."""
     with BagReader(path) as bag:
@@ -302,6 +316,9 @@ def read_streams(path, topics, required, time_source='bag'):
         s.topics = resolved
         s.image_type = topic_info[resolved['image']] if 'image' in resolved else None
         by_topic = {t: k for k, t in resolved.items()}
+        info_topic = camera_info_topic(topic_info, resolved['image']) if 'image' in resolved else None
+        if info_topic:
+            by_topic[info_topic] = 'camera_info'
         current = None
         try:
             for topic, data, pytype, tb in bag.messages(list(by_topic)):
@@ -320,6 +337,13 @@ def read_streams(path, topics, required, time_source='bag'):
                     s.image_bag_t.append(tb)
                     s.image_t.append(th if time_source == 'header' else tb)
                     s.offsets.setdefault(stream, []).append(th - tb)
+                    continue
+                if stream == 'camera_info':
+                    if s.camera_info is None:   # the first one: the lens does not change within a bag
+                        msg = pytype()
+                        msg.deserialize(data)
+                        s.camera_info = {'topic': topic, 'distortion_model': msg.distortion_model,
+                                         'width': int(msg.width), 'fx': float(msg.K[0])}
                     continue
                 msg = pytype()
                 msg.deserialize(data)

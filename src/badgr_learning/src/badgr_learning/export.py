@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from badgr_learning import __version__, schema
+from badgr_learning import __version__, camera, schema
 from badgr_learning.bagio import BagError, decode_image, read_streams
 from badgr_learning.fileio import sha256_file, write_json_atomic
 from badgr_learning.labels import apply_time_base, label_streams, low_yield_warning
@@ -46,11 +46,24 @@ def export_bag(bag_path, out_path, settings, sha256=None):
     images = np.empty((n, h, w, 3), np.uint8)
     for j, i in enumerate(arrays.pop('image_index')):
         images[j] = decode_image(s.image_pytype, s.image_raw[i], h, w, name)
-    write_file(out_path, images, arrays, settings, stats, {
-        'source_bag': name, 'source_sha256': sha256, 'source_duration_s': float(s.duration_s),
-        'source_messages': int(s.message_count), 'source_topics': json.dumps(s.topics, sort_keys=True),
-        'image_encoding_in': s.image_type or ''})
+    attrs = {'source_bag': name, 'source_sha256': sha256, 'source_duration_s': float(s.duration_s),
+             'source_messages': int(s.message_count), 'source_topics': json.dumps(s.topics, sort_keys=True),
+             'image_encoding_in': s.image_type or ''}
+    cam = bag_camera(s)
+    if cam is not None:
+        attrs['camera'] = json.dumps(cam, sort_keys=True)
+    write_file(out_path, images, arrays, settings, stats, attrs)
     return stats
+
+
+def bag_camera(streams):
+    """The camera of a bag (badgr_learning.camera) from its first CameraInfo beside the image topic; None
+    without one, or when its distortion_model says nothing about the lens (the file then counts as
+    pinhole)."""
+    info = streams.camera_info
+    if info is None:
+        return None
+    return camera.from_camera_info(info['distortion_model'], info['width'], info['fx'])
 
 
 def write_file(out_path, images, arrays, settings, stats, source_attrs):
@@ -136,6 +149,8 @@ def write_manifest(out_dir):
                           'source_sha256': str(f.attrs['source_sha256']),
                           'settings_sha256': str(f.attrs['settings_sha256']),
                           'stats': json.loads(f.attrs['stats']), 'steps': int(f['stamp'].shape[0])})
+            if 'camera' in f.attrs:   # the bag's CameraInfo (absent: no CameraInfo, counts as pinhole)
+                files[-1]['camera'] = json.loads(f.attrs['camera'])
     manifest = {'format': schema.MANIFEST_FORMAT, 'version': schema.VERSION,
                 'software': 'badgr_learning %s' % __version__, 'files': files,
                 'total_steps': sum(f['steps'] for f in files)}

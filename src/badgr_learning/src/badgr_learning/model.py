@@ -21,6 +21,7 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from badgr_learning import camera as cameras
 from badgr_learning import planning_module
 
 # model.pt calls badgr_planner's operator badgr::action_lstm: registered here when the workspace has it
@@ -168,11 +169,13 @@ def l2_kernels(model):
     return s
 
 
-def model_metadata(model, config=None, manifest_sha256=None, dt=0.25):
+def model_metadata(model, config=None, manifest_sha256=None, dt=0.25, camera=None):
+    """model.json's fields; camera: the training dataset's (badgr_learning.camera; None: pinhole)."""
     return {
         'format': MODEL_FORMAT, 'version': MODEL_VERSION,
         'image_height': model.image_height, 'image_width': model.image_width, 'image_channels': 3,
         'image_encoding': 'rgb8', 'horizon': model.horizon, 'dt': dt,
+        'camera': cameras.normalise(camera) if camera is not None else dict(cameras.PINHOLE),
         'action_names': ['linear', 'angular'],
         'action_low': [float(v) for v in (model.action_mid - model.action_half).tolist()],
         'action_high': [float(v) for v in (model.action_mid + model.action_half).tolist()],
@@ -218,9 +221,9 @@ def strip_debug_info(path):
 
 
 def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.25, trace_n=64,
-                       check_tol=1e-5):
+                       check_tol=1e-5, camera=None):
     """Write out_dir/model.pt (planning_module.PlanningModule traced with N = trace_n, frozen) and
-    out_dir/model.json.
+    out_dir/model.json (camera: the training dataset's, badgr_learning.camera; None: pinhole).
 
     The saved file is loaded back both plain and optimised for inference and checked against the eager
     ShippedModel for N = 1, 7 and trace_n; returns the max abs difference of any output.
@@ -261,7 +264,7 @@ def export_torchscript(model, out_dir, config=None, manifest_sha256=None, dt=0.2
         os.remove(tmp_pt)
         raise RuntimeError('traced model differs from eager by %.3g > %.1g' % (worst, check_tol))
     os.replace(tmp_pt, os.path.join(out_dir, 'model.pt'))
-    meta = model_metadata(model, config, manifest_sha256, dt)
+    meta = model_metadata(model, config, manifest_sha256, dt, camera)
     with open(os.path.join(out_dir, 'model.json'), 'w') as f:
         json.dump(meta, f, indent=1, sort_keys=True)
         f.write('\n')
@@ -272,6 +275,13 @@ def model_horizon(model_path):
     """H of a model.pt, from the model.json beside it (the contract the planner reads too)."""
     path = os.path.join(os.path.dirname(os.path.abspath(model_path)), 'model.json')
     return int(load_metadata_checked(path, {})['horizon'])
+
+
+def model_camera(meta):
+    """The camera a model was trained on (badgr_learning.camera) from its model.json (a dict): its
+    `camera`, pinhole without one (every model made before it was recorded, models/default included)."""
+    return cameras.normalise(meta['camera'], 'model.json camera') if meta.get('camera') is not None \
+        else dict(cameras.PINHOLE)
 
 
 def load_metadata_checked(path, expect):

@@ -177,7 +177,8 @@ def export_model(run, out_dir):
     model = BadgrModel.from_config(meta['config'])
     model.load_state_dict(torch.load(run['model_state']['path'], map_location='cpu', weights_only=True))
     worst = export_torchscript(model, out_dir, config=meta['config'],
-                               manifest_sha256=meta.get('dataset_manifest_sha256'), dt=meta['dt'])
+                               manifest_sha256=meta.get('dataset_manifest_sha256'), dt=meta['dt'],
+                               camera=meta.get('camera'))
     src = os.path.dirname(run['model_state']['path'])
     for name in MODEL_FILES[2:]:
         if os.path.exists(os.path.join(src, name)):

@@ -18,6 +18,7 @@ import time
 import numpy as np
 import torch
 
+from badgr_learning.camera import dataset_camera
 from badgr_learning.cpu import require_native_bf16
 from badgr_learning.dataset import (BalancedCollisionSampler, HeadBalancedSampler, WindowDataset,
                                     dataset_files, split_by_bag)
@@ -253,6 +254,8 @@ def _train(data_dir, out_dir, cfg, init, resume):
     rt = _runtime(cfg)
     files = dataset_files(data_dir)
     train_files, hold_files = split_by_bag(files, cfg['holdout_fraction'], cfg['holdout_bags'], cfg['seed'])
+    # one camera per model (ValueError naming each camera and a file of it); model.json records it
+    cam = dataset_camera(data_dir, files)
     kw = dict(horizon=cfg['horizon'], action_low=cfg['action_low'], action_high=cfg['action_high'],
               preload_images=cfg['preload_images'])
     ds = WindowDataset(train_files, mirror_prob=cfg['mirror_prob'], **kw)
@@ -283,7 +286,7 @@ def _train(data_dir, out_dir, cfg, init, resume):
         log.close()
         torch.save(model.state_dict(), os.path.join(out_dir, 'model_state.pt'))
         export_torchscript(copy.deepcopy(model).cpu(), out_dir, config=cfg,
-                           manifest_sha256=_manifest_sha(data_dir), dt=cfg['dt'])
+                           manifest_sha256=_manifest_sha(data_dir), dt=cfg['dt'], camera=cam)
     if rt['world'] > 1:
         dist.barrier()
         dist.destroy_process_group()
@@ -453,6 +456,7 @@ def main(argv=None):
         os.makedirs(args.out, exist_ok=True)
         if args.seeds is not None:
             from badgr_learning import seeds
+            dataset_camera(args.data, dataset_files(args.data))   # refused once here, not once per seed
             summary = seeds.train_seeds(args.data, args.out, cfg, seeds.parse_seeds(args.seeds),
                                         init=args.init, jobs=args.jobs or None)
             print(json.dumps(summary['mean'], default=_nan_as_null))
