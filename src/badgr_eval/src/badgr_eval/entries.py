@@ -12,7 +12,7 @@ DETECTORS = ("lidar", "imu", "both")
 POLICIES = ("badgr", "lidar", "naive")
 #: the keys of every world entry; an experiment adds pairs, a loop the collection's detector
 WORLD_KEYS = {"name", "type", "seed", "world"}
-METHOD_KEYS = {"name", "policy", "model", "planner", "rtf"}
+METHOD_KEYS = {"name", "policy", "model", "planner", "rtf", "camera"}
 #: planner parameters the runner owns (set from the method's policy/model and from the episode).
 PLANNER_RESERVED = ("policy", "model", "goal", "seed", "lockstep")
 
@@ -104,10 +104,21 @@ def planner_overrides(where, over, planner=None, error=ExperimentError):
     return dict(over)
 
 
+def camera(where, v, error=ExperimentError):
+    """A method's sim camera: one of badgr_learning.camera.CAMERAS (pinhole | fisheye), navigate.launch's
+    camera_model; None: the model's (runner.method_camera)."""
+    from badgr_learning.camera import CAMERAS
+    if v is not None and v not in CAMERAS:
+        S.fail(where, "expected one of %s, got %r" % (", ".join(CAMERAS), v), error)
+    return v
+
+
 def method(where, m, base_dir, planner=None, default_rtf=None, error=ExperimentError):
-    """A method entry: its policy (POLICIES), name (default: the policy), model, planner overrides and rtf
-    (default ``default_rtf``: a heavier policy may need a lower rtf than the baselines to keep its rate).
-    Returns ``{"name", "policy", "model", "planner", "rtf"}`` (model None: the policy's default)."""
+    """A method entry: its policy (POLICIES), name (default: the policy), model, planner overrides, rtf
+    (default ``default_rtf``: a heavier policy may need a lower rtf than the baselines to keep its rate) and
+    camera (the sim's; None: the model's, pinhole for the other policies).
+    Returns ``{"name", "policy", "model", "planner", "rtf", "camera"}`` (model None: the policy's
+    default)."""
     S.mapping(where, m, METHOD_KEYS, error)
     if m.get("policy") not in POLICIES:
         S.fail(where + ".policy", "expected one of %s, got %r" % (", ".join(POLICIES), m.get("policy")),
@@ -116,7 +127,8 @@ def method(where, m, base_dir, planner=None, default_rtf=None, error=ExperimentE
     return {"name": S.name(where + ".name", m.get("name", m["policy"]), error), "policy": m["policy"],
             "model": None if model is None else model_path(where + ".model", model, base_dir, error),
             "planner": planner_overrides(where + ".planner", m.get("planner"), planner, error),
-            "rtf": default_rtf if rtf is None else S.number(where + ".rtf", rtf, lo=0, error=error)}
+            "rtf": default_rtf if rtf is None else S.number(where + ".rtf", rtf, lo=0, error=error),
+            "camera": camera(where + ".camera", m.get("camera"), error)}
 
 
 def methods(where, items, base_dir, planner=None, default_rtf=None, error=ExperimentError):

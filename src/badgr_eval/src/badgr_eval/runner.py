@@ -62,17 +62,52 @@ def method_provenance(exp, exp_path, repo_dir=None):
     return blocks
 
 
-def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, bags=False, provenance=None):
+def method_camera(m):
+    """The sim camera of a method (navigate.launch's camera_model): the experiment's ``camera:``, else the
+    model's (its model.json ``camera``; pinhole without one) for policy badgr, else pinhole. ExperimentError
+    when the experiment's camera is not the model's: a model trained on one camera drives badly on the
+    other. A model without a readable model.json is left to the planner to refuse."""
+    from badgr_learning.camera import PINHOLE
+    from badgr_learning.fileio import read_json
+    from badgr_learning.model import model_camera
+    if m["policy"] not in P.LEARNED_POLICIES:
+        return m.get("camera") or PINHOLE["model"]
+    path = os.path.join(os.path.dirname(m["model"] or X.default_model()), "model.json")
+    meta = read_json(path)
+    if not isinstance(meta, dict):
+        return m.get("camera") or PINHOLE["model"]
+    try:
+        trained = model_camera(meta)["model"]
+    except ValueError as e:
+        raise X.ExperimentError("method %s: %s: %s" % (m["name"], path, e))
+    if m.get("camera") and m["camera"] != trained:
+        raise X.ExperimentError("method %s: camera %s, but its model was trained on the %s camera (%s): "
+                                "drop camera: or give a model trained on %s images"
+                                % (m["name"], m["camera"], trained, path, m["camera"]))
+    return trained
+
+
+def method_cameras(exp):
+    """{method name: its sim camera} (method_camera), every method checked before any episode runs."""
+    return {m["name"]: method_camera(m) for m in exp["methods"]}
+
+
+def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, bags=False, provenance=None,
+               cameras=None):
     """The worker's SPEC of one episode; with ``bags`` navigate.launch records DIR/bags/<episode>.bag;
-    ``provenance`` ({method name: block}, method_provenance) goes into the record (None without it)."""
+    ``provenance`` ({method name: block}, method_provenance) goes into the record (None without it);
+    ``cameras`` ({method name: camera}, method_cameras; None: method_camera of this episode's method) is the
+    sim's camera_model."""
     from badgr_sim.geo import LocalTangentPlane
     method = next(m for m in exp["methods"] if m["name"] == ep["method"])
+    camera = cameras[method["name"]] if cameras else method_camera(method)
     world = next(w for w in exp["worlds"] if w["name"] == ep["world"])
     work = os.path.abspath(os.path.join(out_dir, "work", ep["id"]))
     if os.path.isdir(work):
         shutil.rmtree(work)
     os.makedirs(work)
     launch_args = {k: v for k, v in method["planner"].items() if k in X.PLANNER_LAUNCH_ARGS}
+    launch_args["camera_model"] = camera
     override = {k: v for k, v in method["planner"].items() if k not in X.PLANNER_LAUNCH_ARGS}
     if bags:
         bag_dir = os.path.abspath(os.path.join(out_dir, "bags"))
@@ -95,7 +130,7 @@ def build_spec(exp, ep, out_dir, world_files, run_token, sim, keep_logs=False, b
         "noise_seed": ep["noise_seed"], "planner_seed": ep["planner_seed"], "rtf": method["rtf"],
         "sim_time_cap_s": exp["sim_time_cap_s"], "goal_radius_m": exp["goal_radius_m"],
         "gps_allowance_m": exp["gps_allowance_m"], "planner_rate_target_hz": target_rate,
-        "lockstep": exp["lockstep"], "latency_s": exp["latency_s"],
+        "lockstep": exp["lockstep"], "latency_s": exp["latency_s"], "camera": camera,
         "provenance": dict(provenance[method["name"]]) if provenance else None,
     }
     return {
@@ -211,6 +246,7 @@ def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_lo
     or all); returns (records run now, skipped count)."""
     sim = X.sim_settings()
     exp = X.load(exp_path, sim=sim)
+    cameras = method_cameras(exp)    # a camera that is not its model's: refused before anything runs
     out_dir = os.path.abspath(out_dir)
     world_files = prepare(exp, out_dir, exp_path)
     eps = X.select_methods(X.episodes(exp), exp, methods)
@@ -224,7 +260,8 @@ def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_lo
     runner = Runner(jobs)
     runner.install_signals()
     prov = method_provenance(exp, exp_path)
-    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags, prov) for e in todo]
+    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags, prov, cameras)
+             for e in todo]
     records = runner.run(specs, progress=progress)
     runner.cleanup()
     if summarize:

@@ -46,14 +46,17 @@ def test_methods(tmp_path, monkeypatch):
     ms = E.methods("m", [{"policy": "naive"}, {"name": "b", "policy": "badgr", "model": "$SI_MODELS/x.pt",
                                                "planner": {"gamma": 10}, "rtf": 0.5}],
                    str(tmp_path), planner={"gamma": 50.0}, default_rtf=2.0)
-    assert ms == [{"name": "naive", "policy": "naive", "model": None, "planner": {}, "rtf": 2.0},
+    assert ms == [{"name": "naive", "policy": "naive", "model": None, "planner": {}, "rtf": 2.0,
+                   "camera": None},
                   {"name": "b", "policy": "badgr", "model": "/models/x.pt", "planner": {"gamma": 10},
-                   "rtf": 0.5}]
+                   "rtf": 0.5, "camera": None}]
+    assert E.method("m", {"policy": "badgr", "camera": "fisheye"}, ".")["camera"] == "fisheye"
     # planner=None (a loop reading its target experiment): parameter names are not checked
     assert E.method("m", {"policy": "lidar", "planner": {"anything": 1}}, ".")["planner"] == {"anything": 1}
     for bad, key in [({"policy": "teleport"}, "m[0].policy"), ({"policy": "naive", "planner": {"seed": 1}},
                                                                "m[0].planner.seed"),
-                     ({"policy": "naive", "model": "$NOPE_NOT_SET/m.pt"}, "m[0].model")]:
+                     ({"policy": "naive", "model": "$NOPE_NOT_SET/m.pt"}, "m[0].model"),
+                     ({"policy": "badgr", "camera": "spherical"}, "m[0].camera")]:
         with pytest.raises(ExperimentError) as e:
             E.methods("m", [bad], ".", planner={"gamma": 50.0})
         assert str(e.value).startswith(key + ": "), str(e.value)
