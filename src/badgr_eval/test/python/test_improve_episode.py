@@ -1,6 +1,7 @@
-"""One real round of the improve loop on a tiny configuration: collect_many on the `wall` test world
-(2 chunks of 30 s of sim time), export, `train --init` from the shipped default model for 4 steps on the
-starting data (one exported synthetic bag) + one new bag, holdout = the other new bag, then the runner on
+"""One real round of the improve loop on a tiny configuration, once per collect.via: generate (the default)
+or collect_many + export on the `wall` test world (2 chunks of 30 s of sim time), `train --init` from the
+shipped default model for 4 steps on the starting data (one exported synthetic bag) + one new dataset
+file, holdout = the other new file, then the runner on
 a 1-pair 1-run experiment (the learned planner on `empty`), keep or reject. Asserted: every stage done with
 its files, the holdout taken from the new place, keep / reject consistent with the episode records, and a
 rerun skipping every stage. Nothing about wall time or the episodes' outcomes (they depend on the load).
@@ -39,8 +40,8 @@ collect:
   worlds: [{type: wall, seed: 0, detector: lidar}]
   sim_time_s: 60
   chunk_s: 30
-  rtf: 4
   min_free_gb: 1
+  %(ros)s
 export: {jobs: 1}
 train:
   overrides: {horizon: %(horizon)d, steps: 4, batch_size: 8, eval_every: 1000, checkpoint_every: 1000,
@@ -49,8 +50,8 @@ evaluate: {experiment: experiment.yaml}
 """
 
 
-@pytest.fixture(scope="module")
-def loop(tmp_path_factory, experiment_yaml):
+@pytest.fixture(scope="module", params=["generate", "ros"])
+def loop(request, tmp_path_factory, experiment_yaml):
     from badgr_eval.improve import config, loop as L
     from badgr_learning import export as E
     from badgr_learning.synthetic import write_synthetic_bag
@@ -59,13 +60,14 @@ def loop(tmp_path_factory, experiment_yaml):
     write_synthetic_bag(str(root / "bags" / "synthetic_old.bag"), duration_s=8.0, collisions=[(3.0, 3.5)])
     E.export([str(root / "bags")], str(root / "data"), jobs=1, progress=False)
     (root / "experiment.yaml").write_text(experiment_yaml(**EXPERIMENT))
-    (root / "loop.yaml").write_text(LOOP % {"model": MODEL, "horizon": HORIZON})
+    ros = "via: ros\n  rtf: 4" if request.param == "ros" else "via: generate"
+    (root / "loop.yaml").write_text(LOOP % {"model": MODEL, "horizon": HORIZON, "ros": ros})
     cfg = config.load(str(root / "loop.yaml"))
     config.check_experiment(cfg)
     out = root / "out"
     lp = L.Loop(cfg, str(out), loop_path=str(root / "loop.yaml"))
     summary = lp.run()
-    return {"root": root, "out": out, "summary": summary, "loop": lp, "cfg": cfg}
+    return {"root": root, "out": out, "summary": summary, "loop": lp, "cfg": cfg, "via": request.param}
 
 
 def outcomes(d):
@@ -80,9 +82,13 @@ def test_round_runs_every_stage(loop):
               "round_01/evaluate", "round_01/decide"):
         assert lp.runner.manifest(k)["status"] == "done", k
     col = lp.runner.manifest("round_01/collect")["outputs"]
-    runs = [os.path.basename(os.path.dirname(b["path"])) for b in col["bags"]]
+    if loop["via"] == "ros":
+        runs = [os.path.basename(os.path.dirname(b["path"])) for b in col["bags"]]
+        assert all(b["size"] > 0 for b in col["bags"])
+    else:   # generate's files straight into the loop's dataset folder
+        runs = [os.path.splitext(os.path.basename(f["path"]))[0] for f in col["files"]]
+        assert all(os.path.dirname(f["path"]) == str(out / "dataset") for f in col["files"])
     assert runs == ["r01_wall_0_c00", "r01_wall_0_c01"]
-    assert all(b["size"] > 0 for b in col["bags"])
     files = lp.runner.manifest("round_01/export")["outputs"]["files"]
     assert len(files) == 2 and all(f["round"] == 1 for f in files)
     assert all((out / "dataset" / f["file"]).is_file() for f in files)

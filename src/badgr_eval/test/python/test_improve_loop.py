@@ -57,6 +57,15 @@ class Fakes:
     def collect(self, loop, rnd, ctx):
         self.calls.append((rnd, "collect", ctx.resume))
         self._maybe_kill(rnd, "collect", ctx)
+        if ctx.inputs.get("via") == "generate":     # generate: one file per run in the loop's dataset folder
+            os.makedirs(ctx.inputs["dataset_dir"], exist_ok=True)
+            files = []
+            for run in ctx.inputs["plan"]:
+                p = os.path.join(ctx.inputs["dataset_dir"], run["name"] + ".h5")
+                with open(p, "w") as f:
+                    f.write("generated %s seed %d" % (run["name"], run["seed"]))
+                files.append(file_ref(p))
+            return {"files": files, "sim_time_s": 60.0 * len(files)}
         bags = []
         for run in ctx.inputs["plan"]:
             p = os.path.join(ctx.work_dir, run["name"] + ".bag")
@@ -68,6 +77,11 @@ class Fakes:
     def export(self, loop, rnd, ctx):
         self.calls.append((rnd, "export", ctx.resume))
         self._maybe_kill(rnd, "export", ctx)
+        if "generated" in ctx.inputs:       # generate's files, passed through
+            files = [{"file": os.path.basename(g["path"]), "round": e["round"], "steps": 40, "collisions": 3,
+                      "source_sha256": "d" + g["path"][-12:], "settings_sha256": "x", "sha256": g["sha256"]}
+                     for e in ctx.inputs["generated"] for g in e["files"]]
+            return {"files": files, "failed": []}
         files = [{"file": os.path.basename(b["path"])[:-4] + ".h5", "round": e["round"], "steps": 40,
                   "collisions": 3, "source_sha256": "s" + b["path"][-12:], "settings_sha256": "x"}
                  for e in ctx.inputs["bags"] for b in e["bags"]]
@@ -142,8 +156,10 @@ def run(tmp_path, raw, fakes, out="out", disk_free=10 ** 12):
 SUCCESS = {"starting model": 2, "model of round 1": 3, "model of round 2": 1}
 
 
-def test_two_rounds_keep_better_reject_worse(setup):
+@pytest.mark.parametrize("via", ["generate", "ros"])
+def test_two_rounds_keep_better_reject_worse(setup, via):
     tmp, raw = setup
+    raw["collect"]["via"] = via
     f = Fakes(SUCCESS)
     s, loop = run(tmp, raw, f)
     assert f.called() == [(0, "evaluate")] + [(r, st) for r in (1, 2)
@@ -157,10 +173,27 @@ def test_two_rounds_keep_better_reject_worse(setup):
     m2 = loop.runner.manifest("round_02/train")
     assert m2["inputs"]["init"]["path"].endswith("round_01/train/model.pt")
     assert m2["inputs"]["config"]["holdout_bags"] == ["r02_wall_0_c01"]
-    assert r2["data_added"] == {"bags": 2, "sim_time_s": 120.0, "files": 2, "steps": 80, "collisions": 6,
-                                "holdout_files": ["r02_wall_0_c01.h5"]}
-    # export of round 2 sees both rounds' bags (export itself skips the old ones)
-    assert [e["round"] for e in loop.runner.manifest("round_02/export")["inputs"]["bags"]] == [1, 2]
+    chunks = {"bags": 2} if via == "ros" else {"generated_runs": 2}
+    assert r2["data_added"] == dict(chunks, sim_time_s=120.0, files=2, steps=80, collisions=6,
+                                    holdout_files=["r02_wall_0_c01.h5"])
+    # export of round 2 sees both rounds' bags (export itself skips the old ones) or generated files
+    exp_in = loop.runner.manifest("round_02/export")["inputs"]
+    assert [e["round"] for e in exp_in["bags" if via == "ros" else "generated"]] == [1, 2]
+    col_in = loop.runner.manifest("round_02/collect")["inputs"]
+    if via == "generate":
+        # generate labels as it writes: the collect stage's inputs hold the camera and the export settings;
+        # the train stage's loop files their content's sha256
+        assert (col_in["via"], col_in["camera"], col_in["settings"]) == ("generate", "pinhole", None)
+        assert col_in["dataset_dir"] == str(tmp / "out" / "dataset")
+        assert all("rtf" not in p for p in col_in["plan"])
+        assert sorted(os.listdir(str(tmp / "out" / "dataset"))) == [
+            "r01_wall_0_c00.h5", "r01_wall_0_c01.h5", "r02_wall_0_c00.h5", "r02_wall_0_c01.h5"]
+        assert all(len(lf["sha256"]) == 64 for lf in m2["inputs"]["loop_files"])
+    else:
+        assert set(col_in) == {"plan"} and all(p["rtf"] == 4.0 for p in col_in["plan"])
+        assert all("sha256" not in lf for lf in m2["inputs"]["loop_files"])
+    assert ("| %s | 2 (120 s of sim time) |" % ("bags" if via == "ros" else "generated runs")) in \
+        (tmp / "out" / "round_02" / "report.md").read_text()
     assert (r2["success_before"]["successes"], r2["success_after"]["successes"]) == (3, 1)
     out = tmp / "out"
     for p in ("summary.json", "summary.md", "loop.yaml", "round_01/report.json", "round_01/report.md",
@@ -258,14 +291,28 @@ def test_missing_output_file_reruns_the_stage(setup):
     assert f.called() == [(2, "train")]      # same model content again: its evaluation is still valid
 
 
-def test_disk_check_refuses_before_collecting(setup):
+@pytest.mark.parametrize("via", ["generate", "ros"])
+def test_disk_check_refuses_before_collecting(setup, via):
     tmp, raw = setup
     f = Fakes(SUCCESS)
-    raw["collect"]["min_free_gb"] = 2.0
+    raw["collect"].update(min_free_gb=2.0, via=via)
     with pytest.raises(Refused) as e:
         run(tmp, raw, f, disk_free=1.5 * 1024 ** 3)
     assert "collect.min_free_gb" in str(e.value) and "1.5 GB free" in str(e.value)
+    assert ("bags" if via == "ros" else "generate's bound") in str(e.value)
     assert f.called() == [(0, "evaluate")]
+
+
+def test_generate_disk_bound_by_hand(setup):
+    tmp, raw = setup
+    raw["collect"].update(worlds=[{"type": "wall"}, {"type": "empty"}], sim_time_s=100, chunk_s=50)
+    _, cfg = make(tmp, raw)
+    # 2 worlds x 2 chunks of 50 s: (50 s x 4 Hz + 1) steps x 96 x 128 x 3 B each, plus generate's 64 MiB
+    assert L.dataset_bytes_bound(cfg) == 4 * 201 * 36864 + 64 * 1024 ** 2
+    # 1 h of one world: 530.8 MB at most, against 960 MB of bags (16 MB per sim minute)
+    raw["collect"].update(worlds=[{"type": "wall"}], sim_time_s=3600, chunk_s=300)
+    _, cfg = make(tmp, raw)
+    assert L.dataset_bytes_bound(cfg) == 12 * 1201 * 36864 + 64 * 1024 ** 2
 
 
 def test_decide_by_hand():
@@ -284,10 +331,11 @@ def test_pick_holdout():
     assert pick_holdout(["a", "b"], 0.9) == ["b"]               # leaves one to train on
 
 
-def test_collect_plan_chunks_and_seeds(setup):
+@pytest.mark.parametrize("via", ["generate", "ros"])
+def test_collect_plan_chunks_and_seeds(setup, via):
     tmp, raw = setup
     raw["collect"] = {"worlds": [{"type": "wall"}, {"type": "urban", "seed": 3, "detector": "imu"}],
-                      "sim_time_s": 700, "chunk_s": 300, "seed": 5}
+                      "sim_time_s": 700, "chunk_s": 300, "seed": 5, "via": via}
     _, cfg = make(tmp, raw)
     plan = L.collect_plan(cfg, 2)
     # ceil(700 / 300) = 3 chunks of 233.333 s per world; seeds 5 + 1000 * 2 + 0..5
@@ -295,6 +343,34 @@ def test_collect_plan_chunks_and_seeds(setup):
                                          "r02_urban_3_c00", "r02_urban_3_c01", "r02_urban_3_c02"]
     assert [p["seed"] for p in plan] == list(range(2005, 2011))
     assert plan[0]["duration"] == pytest.approx(233.333) and plan[3]["detector"] == "imu"
+    assert plan[3]["world_spec"] == {"type": "urban", "seed": 3}
+    # rtf is collect_many's (collect.launch's cap); generate runs at machine speed
+    assert all(("rtf" in p) == (via == "ros") for p in plan)
+
+
+def test_generate_plan_is_a_valid_plan_of_the_rounds_chunks(setup):
+    """The collect stage's generate plan: every chunk a run named as the chunk, in its world (type +
+    world_seed, or the world YAML) with the chunk's own seed, the loop's camera and export settings."""
+    from badgr_eval.improve import stages
+    from badgr_learning.generate.plan import parse_plan
+    from badgr_sim import world as W
+    tmp, raw = setup
+    W.save(W.generate("empty", 4), str(tmp / "mine.yaml"))
+    (tmp / "settings.yaml").write_text("bumpy_threshold_radps: 0.12\nstuck_onset_s: 0.7\n")
+    raw["collect"] = {"worlds": [{"type": "wall", "seed": 2, "detector": "imu"}, {"world": "mine.yaml"}],
+                      "sim_time_s": 50, "chunk_s": 20, "seed": 7, "camera": "fisheye"}
+    raw["export"] = {"settings": "settings.yaml"}
+    _, cfg = make(tmp, raw)
+    plan = parse_plan(stages.generate_plan(cfg, L.collect_plan(cfg, 1)), "improve plan")
+    # 3 chunks of 16.667 s per world, seeds 7 + 1000 + 0..5
+    assert [r.name for r in plan.runs] == ["r01_wall_2_c00", "r01_wall_2_c01", "r01_wall_2_c02",
+                                           "r01_mine_c00", "r01_mine_c01", "r01_mine_c02"]
+    assert [r.seed for r in plan.runs] == list(range(1007, 1013))
+    assert {(r.world, r.world_seed, r.detector) for r in plan.runs[:3]} == {("wall", 2, "imu")}
+    assert {(r.world_file, r.world_seed, r.detector) for r in plan.runs[3:]} == \
+        {(str(tmp / "mine.yaml"), None, "lidar")}
+    assert plan.camera == "fisheye" and plan.runs[0].duration_s == pytest.approx(16.667)
+    assert plan.export == {"bumpy_threshold_radps": 0.12, "stuck_onset_s": 0.7}
 
 
 @pytest.mark.parametrize("edit, needle", [
@@ -307,6 +383,11 @@ def test_collect_plan_chunks_and_seeds(setup):
         {"format": "badgr-dataset-manifest", "total_steps": 0, "files": []})), "data: the dataset"),
     (lambda r, t: os.remove(str(t / "data" / "manifest.json")), "data: "),
     (lambda r, t: r["collect"].update(chunk_s=60), "collect.chunk_s: a round must collect at least 2"),
+    (lambda r, t: r["collect"].update(via="rosbag"), "collect.via: expected one of generate | ros"),
+    (lambda r, t: r["collect"].update(camera="thermal"), "collect.camera: expected one of pinhole | fisheye"),
+    (lambda r, t: r["collect"].update(rtf=4), "collect.rtf: only for collect.via ros"),
+    (lambda r, t: r["collect"].update(mb_per_sim_min=16), "collect.mb_per_sim_min: only for collect.via ros"),
+    (lambda r, t: r["collect"].update(via="ros", chunk_s=20), "collect.chunk_s: must be >= 30 s"),
     (lambda r, t: r["collect"]["worlds"][0].update(detector="sonar"), "collect.worlds[0].detector"),
     (lambda r, t: r["collect"].update(hours=3), "collect.hours: unknown key"),
     (lambda r, t: r["train"]["overrides"].update(stepz=3), "train.overrides: unknown config keys"),
@@ -329,6 +410,16 @@ def test_bad_input_is_one_line_naming_the_key_exit_2(setup, edit, needle, capsys
     assert len(err) == 1 and err[0].startswith("badgr_eval improve: error: ") and needle in err[0]
 
 
+def test_generate_collects_chunks_shorter_than_collect_manys_bound(setup):
+    tmp, raw = setup
+    raw["collect"].update(sim_time_s=40, chunk_s=20)
+    _, cfg = make(tmp, raw)
+    assert cfg["collect"]["via"] == "generate" and cfg["collect"]["chunks"] == 2
+    raw["collect"].update(via="ros", rtf=4, mb_per_sim_min=16, sim_time_s=60, chunk_s=30)
+    _, cfg = make(tmp, raw)
+    assert (cfg["collect"]["rtf"], cfg["collect"]["mb_per_sim_min"]) == (4, 16)
+
+
 def test_command_line_data_overrides_the_yaml(setup, tmp_path, monkeypatch):
     tmp, raw = setup
     shutil.copytree(str(tmp / "data"), str(tmp / "data2"))
@@ -346,6 +437,7 @@ def test_shipped_example_loop_is_valid_with_a_dataset(setup):
     here = os.path.join(HERE, "..", "..", "loops", "offroad.yaml")
     cfg = config.load(here, overrides={"data": str(tmp / "data")})
     assert cfg["collect"]["chunks"] == 4 and cfg["evaluate"]["methods"] == ["badgr"]
+    assert (cfg["collect"]["via"], cfg["collect"]["camera"]) == ("generate", "pinhole")
     assert cfg["train_config"]["steps"] == 3000 and cfg["export"]["settings"].endswith("export_settings.yaml")
 
 

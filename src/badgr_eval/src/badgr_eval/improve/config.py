@@ -14,17 +14,29 @@ from badgr_eval.improve.errors import LoopError
 from badgr_eval.schema import ExperimentError
 
 TOP_KEYS = {"name", "description", "model", "data", "rounds", "collect", "export", "train", "evaluate"}
-COLLECT_KEYS = {"worlds", "sim_time_s", "chunk_s", "rtf", "jobs", "min_free_gb", "mb_per_sim_min", "seed"}
+COLLECT_KEYS = {"worlds", "sim_time_s", "chunk_s", "rtf", "jobs", "min_free_gb", "mb_per_sim_min", "seed",
+                "via", "camera"}
+#: how the collect stage collects: generate (the simulator in-process, badgr_learning's generate) or ros
+#: (collect_many: collect.launch runs and bags, then export; the path of a real robot)
+VIAS = ("generate", "ros")
+CAMERAS = ("pinhole", "fisheye")
+#: collect keys that only a ROS collection uses
+ROS_ONLY = {"rtf": "collect.launch's real-time factor cap (generate runs the simulator at machine speed)",
+            "mb_per_sim_min": "the bag size estimate (generate's disk check bounds its HDF5 files by the "
+                              "export settings' image size and rate)"}
 EXPORT_KEYS = {"settings", "jobs"}
 TRAIN_KEYS = {"config", "overrides", "holdout_fraction"}
 EVAL_KEYS = {"experiment", "methods", "metric", "jobs"}
 METRICS = ("success", "success_gt")
 #: collect_many counts a run complete within 30 s of its duration: a shorter chunk would never count
+#: (a ROS collection's bound; generate runs any duration)
 MIN_CHUNK_S = 30.0
 
 DEFAULTS = {
     "rounds": 1,
-    "collect": {"sim_time_s": 3600.0,    # per target world and round [s of sim time]
+    "collect": {"via": "generate",       # generate (in-process simulator) | ros (collect_many + export)
+                "camera": "pinhole",     # the sim camera: pinhole | fisheye (the 170-degree one)
+                "sim_time_s": 3600.0,    # per target world and round [s of sim time]
                 "chunk_s": 300.0,        # one collect_many run (one bag split) per chunk [s of sim time]
                 "rtf": 4.0,              # cap on the sim's real-time factor during collection
                 "jobs": 1,               # collect_many runs side by side
@@ -94,16 +106,24 @@ def validate(raw, base_dir=".", default_name="loop", check_model=True, check_dat
 
 
 def collect_section(raw, base_dir):
-    """collect: the target worlds (world entries plus the collection's detector, default lidar), the sim
-    time per world and round in ``chunks`` of at most chunk_s, at least 2 chunks a round (one is held out)."""
+    """collect: how (via generate | ros), the target worlds (world entries plus the collection's detector,
+    default lidar), the camera, the sim time per world and round in ``chunks`` of at most chunk_s, at least 2
+    chunks a round (one is held out). rtf and mb_per_sim_min are a ROS collection's: refused with generate."""
     c = _section("collect", raw)
+    if c["via"] not in VIAS:
+        _fail("collect.via", "expected one of %s, got %r" % (" | ".join(VIAS), c["via"]))
+    if c["camera"] not in CAMERAS:
+        _fail("collect.camera", "expected one of %s, got %r" % (" | ".join(CAMERAS), c["camera"]))
+    if c["via"] == "generate":
+        for k in sorted(set(raw) & set(ROS_ONLY)):
+            _fail("collect.%s" % k, "only for collect.via ros: %s; drop it or set via: ros" % ROS_ONLY[k])
     for k in ("sim_time_s", "chunk_s", "rtf"):
         c[k] = _num("collect.%s" % k, c[k], lo=0, lo_open=True)
     c["jobs"] = _num("collect.jobs", c["jobs"], lo=1, integer=True)
     c["seed"] = _num("collect.seed", c["seed"], lo=0, integer=True)
     c["min_free_gb"] = _num("collect.min_free_gb", c["min_free_gb"], lo=0)
     c["mb_per_sim_min"] = _num("collect.mb_per_sim_min", c["mb_per_sim_min"], lo=0)
-    if c["chunk_s"] < MIN_CHUNK_S:
+    if c["via"] == "ros" and c["chunk_s"] < MIN_CHUNK_S:
         _fail("collect.chunk_s", "must be >= %g s (collect_many counts a run complete within %g s), got %g"
               % (MIN_CHUNK_S, MIN_CHUNK_S, c["chunk_s"]))
 

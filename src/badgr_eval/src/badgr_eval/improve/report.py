@@ -12,12 +12,14 @@ def round_report(r, kept, reason, current, candidate, methods, metric, collected
     new = [f for f in exported["files"] if f["round"] == r]
     before = success_of(current["eval"], methods, metric)
     after = success_of(candidate["eval"], methods, metric)
+    # a ROS collection's bags, or the runs generate wrote (one file each)
+    chunks = {"bags": len(collected["bags"])} if "bags" in collected else \
+        {"generated_runs": len(collected["files"])}
     return {
         "round": r, "kept": kept, "reason": reason, "metric": metric, "methods": methods,
-        "data_added": {"bags": len(collected["bags"]), "sim_time_s": collected.get("sim_time_s"),
-                       "files": len(new), "steps": sum(f["steps"] for f in new),
-                       "collisions": sum(f.get("collisions", 0) for f in new),
-                       "holdout_files": holdout},
+        "data_added": dict(chunks, sim_time_s=collected.get("sim_time_s"),
+                           files=len(new), steps=sum(f["steps"] for f in new),
+                           collisions=sum(f.get("collisions", 0) for f in new), holdout_files=holdout),
         "holdout": trained.get("metrics", {}),
         "success_before": {"model": current["model"]["path"], "from_round": current["round"],
                            "successes": before[0], "episodes": before[1], "errors": before[2]},
@@ -46,11 +48,12 @@ def report_md(r):
     col, bumpy, pos = h.get("collision") or {}, h.get("bumpy") or {}, h.get("position") or {}
     d = r["data_added"]
     b, a = r["success_before"], r["success_after"]
+    chunks = ("bags", d["bags"]) if "bags" in d else ("generated runs", d["generated_runs"])
     lines = [
         "# Round %d: %s" % (r["round"], "kept" if r["kept"] else "rejected"), "",
         r["reason"], "",
         "| data added | |", "|---|---|",
-        "| bags | %d (%s s of sim time) |" % (d["bags"], _fmt(d["sim_time_s"], "%.0f")),
+        "| %s | %d (%s s of sim time) |" % (chunks + (_fmt(d["sim_time_s"], "%.0f"),)),
         "| dataset files, steps, collisions | %d, %d, %d |" % (d["files"], d["steps"], d["collisions"]),
         "| holdout (the new place) | %s |" % ", ".join(d["holdout_files"]), "",
         "| holdout metric | value |", "|---|---|",

@@ -1,7 +1,8 @@
 """The improve loop's four real stages, each ``fn(loop, round, ctx) -> outputs`` (a JSON-able dict whose
-file references the stage engine checks): collect (collect_many), export (badgr_learning.export), train
-(`train --init` / `--resume` as a subprocess) and evaluate (the experiment runner). Imported lazily by the
-loop; tests replace them with small callables."""
+file references the stage engine checks): collect (badgr_learning's generate as a subprocess, or
+collect_many with collect.via ros), export (generate's files passed through, or badgr_learning.export of the
+bags), train (`train --init` / `--resume` as a subprocess) and evaluate (the experiment runner). Imported
+lazily by the loop; tests replace them with small callables."""
 import copy
 import glob
 import os
@@ -12,6 +13,7 @@ import yaml
 
 from badgr_eval import entries as E
 from badgr_eval import procs
+from badgr_eval import schema as S
 from badgr_eval.improve.errors import StageError
 from badgr_learning.fileio import read_json
 from badgr_learning.stage_engine import file_ref
@@ -34,6 +36,59 @@ def _bags_of(run_dir):
 
 
 def collect_stage(loop, rnd, ctx):
+    """The round's collection: generate (default) or collect_many (collect.via ros)."""
+    if loop.cfg["collect"]["via"] == "generate":
+        return generate_collect(loop, rnd, ctx)
+    return ros_collect(loop, rnd, ctx)
+
+
+def generate_plan(cfg, runs):
+    """generate's plan of the round's runs (loop.collect_plan): one entry per chunk, named as the chunk,
+    with its own random-walk / noise seed in the entry's world (type + world_seed, or its world YAML); the
+    loop's camera; the loop's export settings file as the plan's export overrides."""
+    settings = cfg["export"]["settings"]
+    export = S.read_yaml(settings, StageError) if settings else {}
+    if not isinstance(export, dict):
+        raise StageError("collect: export.settings %s: expected a mapping of export settings" % settings)
+    worlds = []
+    for run in runs:
+        spec = run["world_spec"]
+        e = {"name": run["name"], "seed": run["seed"], "detector": run["detector"],
+             "duration_s": run["duration"]}
+        if isinstance(spec, str):
+            e["world_file"] = spec
+        else:
+            e.update(world=spec["type"], world_seed=spec["seed"])
+        worlds.append(e)
+    return {"camera": cfg["collect"]["camera"], "worlds": worlds, "export": export or {}}
+
+
+def generate_collect(loop, rnd, ctx):
+    """generate on the round's plan (resumable by itself: a finished run is skipped) straight into the
+    loop's dataset folder; no bags. Outputs: the round's files (file references), their sim time, the plan."""
+    from badgr_learning.generate import manifest as M
+    out = ctx.inputs["dataset_dir"]
+    os.makedirs(out, exist_ok=True)
+    plan_path = os.path.join(ctx.work_dir, "plan.yaml")
+    with open(plan_path, "w") as f:
+        yaml.safe_dump(generate_plan(loop.cfg, ctx.inputs["plan"]), f, sort_keys=False)
+    cmd = [sys.executable, "-c",
+           "import sys; from badgr_learning.generate.cli import main; sys.exit(main(sys.argv[1:]))",
+           plan_path, "--out", out, "--jobs", str(loop.cfg["collect"]["jobs"]), "--no-progress"]
+    _run_tool("collect", "generate", cmd, os.path.join(ctx.work_dir, "generate.log"), ctx)
+    entries = M.entries(M.load(out))
+    files, sim_s = [], 0.0
+    for run in ctx.inputs["plan"]:
+        e = entries.get(run["name"] + ".h5")
+        if e is None:
+            raise StageError("collect: generate wrote no %s.h5 into %s (log: %s)"
+                             % (run["name"], out, os.path.join(ctx.work_dir, "generate.log")))
+        files.append(file_ref(os.path.join(out, e["file"])))
+        sim_s += float(e["run"]["duration_s"])
+    return {"files": files, "sim_time_s": round(sim_s, 1), "plan": file_ref(plan_path)}
+
+
+def ros_collect(loop, rnd, ctx):
     """collect_many on the round's plan (resumable by itself), each world saved once as a YAML."""
     from badgr_sim import world as W
     import rospkg
@@ -48,7 +103,8 @@ def collect_stage(loop, rnd, ctx):
             W.save(world, wpath + ".tmp")
             os.replace(wpath + ".tmp", wpath)
         # a world YAML: collect_many's seed then varies only the random walk and the sensor noise
-        runs.append({k: run[k] for k in ("name", "seed", "detector", "duration", "rtf")})
+        runs.append({k: run[k] for k in ("name", "seed", "detector", "duration", "rtf", "camera_model")
+                     if k in run})
         runs[-1]["world"] = wpath
     plan_path = os.path.join(work, "plan.yaml")
     with open(plan_path, "w") as f:
@@ -65,7 +121,39 @@ def collect_stage(loop, rnd, ctx):
     return {"bags": bags, "sim_time_s": round(sim_s, 1), "plan": file_ref(plan_path)}
 
 
+def _dataset_file(f, rnd):
+    """The export stage's record of one dataset file of round rnd (its manifest entry ``f``)."""
+    return {"file": f["file"], "round": rnd, "steps": f["steps"],
+            "collisions": f["stats"].get("collisions", 0), "source_sha256": f["source_sha256"],
+            "settings_sha256": f["settings_sha256"]}
+
+
 def export_stage(loop, rnd, ctx):
+    """The dataset files of every round so far: generate's passed through, or the bags exported."""
+    if "generated" in ctx.inputs:
+        return generated_files(loop, rnd, ctx)
+    return export_bags(loop, rnd, ctx)
+
+
+def generated_files(loop, rnd, ctx):
+    """generate's files (labelled as they were written) passed through from the dataset's manifest, with
+    each file's sha256 (a generated file's source_sha256 is its plan entry's digest, not its content)."""
+    from badgr_learning.generate import manifest as M
+    out = ctx.inputs["dataset_dir"]
+    entries = M.entries(M.load(out))
+    files = []
+    for col in ctx.inputs["generated"]:
+        for ref in col["files"]:
+            e = entries.get(os.path.basename(ref["path"]))
+            if e is None:
+                raise StageError("export: %s is not in %s" % (ref["path"], os.path.join(out, M.NAME)))
+            files.append(dict(_dataset_file(e, col["round"]), sha256=e["sha256"]))
+    ctx.log("export: %d generated files (labelled by generate), %d steps" % (
+        len(files), sum(f["steps"] for f in files)))
+    return {"files": files, "failed": []}
+
+
+def export_bags(loop, rnd, ctx):
     """Export every bag collected so far into DIR/dataset: export skips those already exported with the same
     settings (so only the new bags are exported) and relabels all when the settings changed."""
     from badgr_learning import export as X
@@ -88,9 +176,7 @@ def export_stage(loop, rnd, ctx):
     for f in res["manifest"]["files"]:
         stem = os.path.splitext(f["file"])[0]
         if stem in round_of:
-            files.append({"file": f["file"], "round": round_of[stem], "steps": f["steps"],
-                          "collisions": f["stats"].get("collisions", 0), "source_sha256": f["source_sha256"],
-                          "settings_sha256": f["settings_sha256"]})
+            files.append(_dataset_file(f, round_of[stem]))
     return {"files": files, "failed": [r["error"] for r in res["failed"]],
             "manifest": file_ref(os.path.join(out, "manifest.json"))}
 

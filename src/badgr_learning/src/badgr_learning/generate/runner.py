@@ -30,10 +30,15 @@ def plan_dict(plan):
             'export': plan.export}
 
 
+def images_bytes(duration_s, settings):
+    """Every label step's image of duration_s of sim time, uncompressed [bytes]: a file's upper bound."""
+    steps = int(duration_s * settings.rate_hz) + 1
+    return steps * settings.image_height * settings.image_width * 3
+
+
 def bytes_needed(run, settings):
     """Upper bound of a run's file: every label step's image uncompressed, plus the margin."""
-    steps = int(run.duration_s * settings.rate_hz) + 1
-    return steps * settings.image_height * settings.image_width * 3 + DISK_MARGIN_BYTES
+    return images_bytes(run.duration_s, settings) + DISK_MARGIN_BYTES
 
 
 def check_disk(out_dir, run, settings):
