@@ -5,7 +5,8 @@ file, holdout = the other new file, then the runner on
 a 1-pair 1-run experiment (the learned planner on `empty`), keep or reject. Asserted: every stage done with
 its files, the holdout taken from the new place, keep / reject consistent with the episode records, and a
 rerun skipping every stage. Nothing about wall time or the episodes' outcomes (they depend on the load).
-Measured on the 2-core VM: 82 s at a load average of ~1, 4 min 47 s at 6.7."""
+Measured on the 2-core VM (ros alone): 82 s at a load average of ~1, 4 min 47 s at 6.7; at a load of
+5.6-6.3, generate 54 s, ros 98 s."""
 import json
 import os
 import shutil
