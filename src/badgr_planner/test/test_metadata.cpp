@@ -125,3 +125,50 @@ TEST(ModelExpectation, OfAModelIsItsContract) {
   EXPECT_DOUBLE_EQ(want.action_low[1], -1.0);
   EXPECT_DOUBLE_EQ(want.action_high[0], 1.25);
 }
+
+TEST(ModelMetadata, CameraDefaultsToPinholeAndIsParsed) {
+  const auto plain = bp::ModelMetadata::load(write("cam0.json", kGood));
+  EXPECT_EQ(plain.camera_model, "pinhole");  // no "camera": every model made before it was recorded
+  EXPECT_EQ(plain.camera_fov_deg, 0.0);
+  const auto fish = bp::ModelMetadata::load(
+      write("cam1.json", replace(kGood, "\"dt\": 0.25,", "\"dt\": 0.25, \"camera\": {\"model\": \"fisheye\", "
+                                                         "\"fov_deg\": 170},")));
+  EXPECT_EQ(fish.camera_model, "fisheye");
+  EXPECT_DOUBLE_EQ(fish.camera_fov_deg, 170.0);
+  const auto null = bp::ModelMetadata::load(
+      write("cam2.json", replace(kGood, "\"dt\": 0.25,", "\"dt\": 0.25, \"camera\": null,")));
+  EXPECT_EQ(null.camera_model, "pinhole");
+  const std::string bad =
+      replace(kGood, "\"dt\": 0.25,", "\"dt\": 0.25, \"camera\": {\"model\": \"spherical\"},");
+  const std::string why = errorOf(bad);
+  EXPECT_NE(why.find("camera model is 'spherical', expected 'pinhole' or 'fisheye'"), std::string::npos)
+      << why;
+}
+
+TEST(ModelMetadata, TheShippedDefaultModelIsPinhole) {
+  // models/default/model.json has no camera: it was trained on the pinhole sim
+  std::string here = __FILE__;
+  here = here.substr(0, here.find_last_of('/'));
+  const auto m = bp::ModelMetadata::load(here + "/../models/default/model.json");
+  EXPECT_EQ(m.camera_model, "pinhole");
+}
+
+TEST(CameraMismatch, NamesBothCamerasOrPasses) {
+  EXPECT_EQ(bp::cameraOfDistortionModel("equidistant"), "fisheye");
+  EXPECT_EQ(bp::cameraOfDistortionModel("plumb_bob"), "pinhole");
+  EXPECT_EQ(bp::cameraOfDistortionModel("rational_polynomial"), "pinhole");
+  EXPECT_EQ(bp::cameraOfDistortionModel(""), "");
+  bp::ModelMetadata fish;
+  fish.camera_model = "fisheye";
+  fish.camera_fov_deg = 170.0;
+  bp::ModelMetadata pin;  // pinhole: the default
+  EXPECT_EQ(bp::cameraMismatch(fish, "m/model.json", "equidistant"), "");
+  EXPECT_EQ(bp::cameraMismatch(pin, "m/model.json", "plumb_bob"), "");
+  EXPECT_EQ(bp::cameraMismatch(fish, "m/model.json", ""), "");  // says nothing about the lens: not refused
+  const std::string a = bp::cameraMismatch(fish, "m/model.json", "plumb_bob");
+  EXPECT_NE(a.find("trained on a fisheye camera (170 deg) (m/model.json)"), std::string::npos) << a;
+  EXPECT_NE(a.find("distortion_model 'plumb_bob' (pinhole)"), std::string::npos) << a;
+  const std::string b = bp::cameraMismatch(pin, "m/model.json", "equidistant");
+  EXPECT_NE(b.find("trained on a pinhole camera (m/model.json)"), std::string::npos) << b;
+  EXPECT_NE(b.find("'equidistant' (fisheye)"), std::string::npos) << b;
+}

@@ -25,6 +25,10 @@ struct ModelMetadata {
   std::vector<std::string> outputs;  ///< must be ["collision_prob", "bumpy_prob", "position"]
   std::string torch_version;
   std::string dataset_manifest_sha256;  ///< empty when null
+  /// The camera the model was trained on (model.json "camera": {"model", "fov_deg"}): "pinhole" or
+  /// "fisheye"; "pinhole" without the field (every model made before it, models/default included).
+  std::string camera_model = "pinhole";
+  double camera_fov_deg = 0.0;  ///< across the image width [deg]; 0 when model.json does not say
 
   /// Reads and checks the fixed fields; throws std::runtime_error naming the file and the field.
   static ModelMetadata load(const std::string& path);
@@ -47,6 +51,16 @@ struct ModelExpectation {
   /// The contract of meta itself: image size, H, dt and action limits.
   static ModelExpectation of(const ModelMetadata& meta);
 };
+
+/// The camera model a sensor_msgs/CameraInfo distortion_model describes: "equidistant" -> "fisheye",
+/// "plumb_bob" / "rational_polynomial" -> "pinhole"; "" when it says nothing about the lens (empty, other).
+std::string cameraOfDistortionModel(const std::string& distortion_model);
+
+/// Empty if a camera whose CameraInfo says distortion_model can feed the model of meta (the same camera
+/// model, or a distortion model that says nothing about the lens); else the one-line error naming the
+/// model's camera (and model.json at path) and the camera's.
+std::string cameraMismatch(const ModelMetadata& meta, const std::string& path,
+                           const std::string& distortion_model);
 
 /// Throws std::runtime_error listing every field of meta that disagrees with want.
 void checkMetadata(const ModelMetadata& meta, const ModelExpectation& want, const std::string& path);

@@ -25,6 +25,7 @@
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -52,6 +53,11 @@ class PlannerRos {
 
  private:
   void imageCallback(const sensor_msgs::ImageConstPtr& msg);
+  /// Policy badgr: the first CameraInfo's distortion_model against the model's camera (cameraMismatch):
+  /// a mismatch is logged once as an error and every later step stops with it (no motion, ever).
+  void cameraInfoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
+  /// Under input_mutex_: a camera_info publisher is connected but its first message is not checked yet.
+  bool cameraInfoPending() const;
   void scanCallback(const sensor_msgs::LaserScanConstPtr& msg);
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);
   void fixCallback(const sensor_msgs::NavSatFixConstPtr& msg);
@@ -109,6 +115,10 @@ class PlannerRos {
   Watchdog watchdog_;
 
   ros::Subscriber image_sub_, scan_sub_, odom_sub_, fix_sub_, heading_sub_;
+  ros::Subscriber camera_info_sub_;  ///< policy badgr only: the camera's lens against the model's
+  std::optional<ModelMetadata> model_meta_;  ///< policy badgr: model.json (its camera)
+  bool camera_checked_ = false;      ///< the first CameraInfo was checked (guarded by input_mutex_)
+  std::string camera_refusal_;       ///< non-empty: the camera is not the model's (guarded by input_mutex_)
   ros::Publisher cmd_pub_, plan_pub_, markers_pub_;
   ros::Subscriber tick_sub_;         ///< lockstep only
   ros::Publisher cmd_stamped_pub_;   ///< lockstep only

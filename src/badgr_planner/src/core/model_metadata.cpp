@@ -74,6 +74,14 @@ ModelMetadata ModelMetadata::load(const std::string& path) {
   m.torch_version = tree.get<std::string>("torch_version", "");
   m.dataset_manifest_sha256 = tree.get<std::string>("dataset_manifest_sha256", "");
   if (m.dataset_manifest_sha256 == "null") m.dataset_manifest_sha256.clear();
+  const auto camera = tree.get_child_optional("camera");
+  if (camera && !(camera->empty() && camera->data() == "null")) {  // null: as absent, pinhole
+    m.camera_model = required<std::string>(*camera, "model", path + " camera");
+    if (m.camera_model != "pinhole" && m.camera_model != "fisheye")
+      throw std::runtime_error("model metadata " + path + ": camera model is '" + m.camera_model +
+                               "', expected 'pinhole' or 'fisheye'");
+    m.camera_fov_deg = camera->get<double>("fov_deg", 0.0);
+  }
   if (m.image_channels != 3 || m.image_encoding != "rgb8")
     throw std::runtime_error("model metadata " + path + ": image must be 3-channel rgb8");
   if (m.action_names != std::vector<std::string>{"linear", "angular"})
@@ -106,6 +114,26 @@ ModelExpectation ModelExpectation::of(const ModelMetadata& meta) {
   e.action_low = meta.action_low;
   e.action_high = meta.action_high;
   return e;
+}
+
+std::string cameraOfDistortionModel(const std::string& distortion_model) {
+  if (distortion_model == "equidistant") return "fisheye";
+  if (distortion_model == "plumb_bob" || distortion_model == "rational_polynomial") return "pinhole";
+  return "";
+}
+
+std::string cameraMismatch(const ModelMetadata& meta, const std::string& path,
+                           const std::string& distortion_model) {
+  const std::string camera = cameraOfDistortionModel(distortion_model);
+  if (camera.empty() || camera == meta.camera_model) return "";
+  std::ostringstream err;
+  err << "the model was trained on a " << meta.camera_model << " camera";
+  if (meta.camera_fov_deg > 0.0) err << " (" << meta.camera_fov_deg << " deg)";
+  err << " (" << path << "), but camera/camera_info says distortion_model '" << distortion_model << "' ("
+      << camera << "): refusing to drive; run the " << meta.camera_model
+      << " camera (sim: camera_model:=" << meta.camera_model << ") or a model trained on " << camera
+      << " images";
+  return err.str();
 }
 
 void checkMetadata(const ModelMetadata& meta, const ModelExpectation& want, const std::string& path) {

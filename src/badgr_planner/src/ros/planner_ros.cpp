@@ -167,6 +167,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
                tm->metadata().dataset_manifest_sha256.empty()
                    ? "unknown"
                    : tm->metadata().dataset_manifest_sha256.c_str());
+      model_meta_ = tm->metadata();
       if (tm->precision().native)
         ROS_INFO("planner: model precision %s", tm->precision().reason.c_str());
       else  // the reason names the CPU's missing features
@@ -205,6 +206,10 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   plan_pub_ = nh_.advertise<badgr_msgs::Plan>("planner/plan", 1);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner/candidates", 1);
   if (needs_image) image_sub_ = nh_.subscribe("camera/image_raw", 1, &PlannerRos::imageCallback, this);
+  // The model's camera against the camera's own description (a fisheye model on a pinhole camera, or the
+  // reverse, would drive badly without any other sign): checked on the first CameraInfo.
+  if (needs_image && model_meta_)
+    camera_info_sub_ = nh_.subscribe("camera/camera_info", 1, &PlannerRos::cameraInfoCallback, this);
   if (needs_scan) scan_sub_ = nh_.subscribe("scan", 1, &PlannerRos::scanCallback, this);
   odom_sub_ = nh_.subscribe("odometry/filtered", 5, &PlannerRos::odomCallback, this);
   fix_sub_ = nh_.subscribe("navsat/fix", 5, &PlannerRos::fixCallback, this);
@@ -276,6 +281,30 @@ void PlannerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg) {
     lockstepReceived("camera", msg->header.stamp);
   }
   lockstepPoll();
+}
+
+void PlannerRos::cameraInfoCallback(const sensor_msgs::CameraInfoConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    if (camera_checked_) return;  // the lens does not change: the first message decides
+    camera_checked_ = true;
+    const std::string path = ModelMetadata::pathFor(settings_.model_path);
+    camera_refusal_ = cameraMismatch(*model_meta_, path, msg->distortion_model);
+    if (!camera_refusal_.empty())
+      ROS_ERROR("planner: %s", camera_refusal_.c_str());
+    else if (cameraOfDistortionModel(msg->distortion_model).empty())
+      ROS_WARN("planner: camera/camera_info distortion_model '%s' says nothing about the lens: the "
+               "model's %s camera is not checked",
+               msg->distortion_model.c_str(), model_meta_->camera_model.c_str());
+    else
+      ROS_INFO("planner: camera %s (distortion_model %s), the model's", model_meta_->camera_model.c_str(),
+               msg->distortion_model.c_str());
+  }
+  lockstepPoll();  // a tick may have waited for this check
+}
+
+bool PlannerRos::cameraInfoPending() const {
+  return camera_info_sub_ && !camera_checked_ && camera_info_sub_.getNumPublishers() > 0;
 }
 
 void PlannerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg) {
@@ -355,7 +384,8 @@ void PlannerRos::lockstepPoll() {
   std::optional<double> tick_s;
   {
     std::lock_guard<std::mutex> lock(input_mutex_);
-    if (!lockstepConnected()) return;
+    // a step waits for the camera check too, so that every rerun's first step is the same
+    if (!lockstepConnected() || cameraInfoPending()) return;
     tick_s = gate_->take();
   }
   if (tick_s) step(ros::Time(*tick_s));
@@ -498,6 +528,14 @@ void PlannerRos::step(const ros::Time& now) {
 
 bool PlannerRos::takeInputs(const ros::Time& now, StepInputs* in) {
   std::lock_guard<std::mutex> lock(input_mutex_);
+  if (!camera_refusal_.empty()) {  // logged once as an error when it was found; never any motion after it
+    stop("camera mismatch: " + camera_refusal_, false);
+    return false;
+  }
+  if (cameraInfoPending()) {
+    stop("waiting for the first camera/camera_info (the model's camera is checked against it)", false);
+    return false;
+  }
   if (!goal_) {
     stop("no goal (set ~goal or call planner/set_goal)", false);
     return false;
