@@ -16,26 +16,15 @@ import threading
 import time
 import unittest
 
-import rospkg
 import rospy
 import rostest
 from badgr_msgs.msg import Heading, Plan
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
+from refusal_checker import LIMITS, PKG, planner_exe   # beside this file: the planner_node runs' own
 from sensor_msgs.msg import CameraInfo, Image, NavSatFix, NavSatStatus
 
-PKG = rospkg.RosPack().get_path('badgr_planner')
 LAT0, LON0 = 37.915021, -122.334439
-LIMITS = ('_linear_min_mps:=0.75', '_linear_max_mps:=1.25', '_angular_min_radps:=-1.0',
-          '_angular_max_radps:=1.0')
-
-
-def planner_exe():
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
-        path = os.path.join(prefix, 'lib', 'badgr_planner', 'planner_node')
-        if prefix and os.access(path, os.X_OK):
-            return path
-    raise AssertionError('planner_node not found under CMAKE_PREFIX_PATH')
 
 
 class Camera:
