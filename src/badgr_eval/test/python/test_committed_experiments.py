@@ -42,3 +42,42 @@ def test_generalisation_uses_no_training_world():
         kinds.add(src["type"])
         assert src["seed"] not in trained.get(src["type"], set()), src
     assert "offroad_forest" in kinds
+
+
+def _generate_plan_worlds():
+    """(world type, world seed) of every run of every committed generate plan (badgr_learning config/)."""
+    from badgr_learning.generate.plan import load_plan
+    cfg = os.path.join(X.package_path("badgr_learning"), "config")
+    worlds = {}
+    for path in sorted(glob.glob(os.path.join(cfg, "generate_*.yaml"))):
+        for run in load_plan(path).runs:
+            seed = run.world_seed if getattr(run, "world_seed", None) is not None else run.seed
+            worlds.setdefault((run.world, seed), os.path.basename(path))
+    return worlds
+
+
+def test_reported_and_validation_worlds_are_in_no_plan_and_in_place_worlds_are(monkeypatch, tmp_path):
+    # models are chosen on validation worlds and reported on test worlds that no committed plan collects
+    # in; the in-place experiments test where the general model's plans collected (issue #28)
+    planned = _generate_plan_worlds()
+    assert planned
+    paths = [p for p in FILES if "/results/" not in p]
+    checked = 0
+    for path in paths:
+        with open(path) as f:
+            text = f.read()
+        for var in set(re.findall(r"\$(BADGR_[A-Z0-9_]+_MODEL)", text)):
+            monkeypatch.setenv(var, X.default_model())
+        monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
+        exp = X.load(path)
+        for w in exp["worlds"]:
+            src = w.get("source") or {}
+            if "type" not in src or "seed" not in src:
+                continue            # a world file of a test world (e.g. paved_v), not a generated type
+            key = (src["type"], src["seed"])
+            if exp["name"].endswith("_inplace"):
+                assert key in planned, (path, key)
+            else:
+                assert key not in planned, (path, key, planned.get(key))
+            checked += 1
+    assert checked >= 10
