@@ -23,7 +23,7 @@
   <arg name="latency_s" default="0.05" doc="lockstep: sim time from the end of a period to its command taking effect [s]"/>
   <arg name="lockstep_timeout_s" default="10.0" doc="lockstep: wall time the sim waits for one answer before it ends with an error [s]"/>
   <arg name="rtf" default="$(eval 0.0 if arg('lockstep') else 1.0)" doc="sim: cap on the real-time factor; 0 = as fast as possible (the default in lockstep, 1 in real time)"/>
-  <arg name="camera_model" default="pinhole" doc="sim camera: pinhole | fisheye (170 deg, the paper's); the model must have been trained on the same camera"/>
+  <arg name="camera_model" default="pinhole" doc="sim camera: pinhole | fisheye (170 deg, the paper's); the model must have been trained on the same camera (model.json camera, pinhole without one): policy badgr refuses to drive on the other one (badgr_planner README), badgr_eval passes the model's"/>
   <arg name="detector" default="lidar" doc="collision detector for evaluation: lidar | imu | both"/>
   <arg name="detectors" default="true" doc="start the event detectors"/>
   <arg name="planner_config" default="$(find badgr_planner)/config/planner.yaml" doc="planner parameters (YAML)"/>
