@@ -83,3 +83,23 @@ def test_a_shard_writes_no_canonical_folder(tree):
 def test_an_unknown_experiment_is_refused(tree):
     p = run(tree, "nope")
     assert p.returncode == 2 and "no experiment" in p.stdout
+
+
+def test_publish_scrubs_the_extra_folders_it_is_given(tmp_path):
+    # self_improvement publishes with --map OUT=SELF_IMPROVEMENT_OUT: its models' paths leave no trace
+    run_dir, models = tmp_path / "run", tmp_path / "made" / "models"
+    (run_dir / "records").mkdir(parents=True)
+    for f in ("summary.json", "summary.md", "experiment.yaml", "fig_w.png"):
+        (run_dir / f).write_text("{}" if f.endswith(".json") else "x")
+    (run_dir / "records" / "e1.json").write_text(json.dumps(
+        {"model": "%s/zero_shot/model.pt" % models, "world": "%s/worlds/w.yaml" % run_dir}))
+    dst = tmp_path / "results" / "self_improvement"
+    dst.parent.mkdir()
+    lib = os.path.join(os.path.dirname(SCRIPT), "publish_results.sh")
+    p = subprocess.run(["bash", "-c", '. "$0"; publish "$1" "$2" --map "$3=SELF_IMPROVEMENT_OUT"', lib,
+                        str(run_dir), str(dst), str(tmp_path / "made")],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    assert p.returncode == 0, p.stdout
+    with open(str(dst / "records" / "e1.json")) as f:
+        assert json.load(f) == {"model": "SELF_IMPROVEMENT_OUT/models/zero_shot/model.pt",
+                                "world": "RUN/worlds/w.yaml"}
