@@ -28,8 +28,8 @@ from badgr_learning.model import load_for_inference, load_metadata_checked, mode
 
 # model.json keys every member must share (the planner's contract); `camera` compared normalised
 # (absent = pinhole, as the planner reads it)
-CONTRACT_KEYS = ('version', 'image_height', 'image_width', 'image_channels', 'image_encoding', 'horizon', 'dt',
-                 'action_names', 'action_low', 'action_high', 'outputs', 'camera')
+CONTRACT_KEYS = ('version', 'image_height', 'image_width', 'image_channels', 'image_encoding', 'horizon',
+                 'dt', 'action_names', 'action_low', 'action_high', 'outputs', 'camera')
 MEMBER_METRICS = 'member_metrics.json'
 
 
@@ -77,7 +77,8 @@ def member_paths(source):
                        if m and os.path.isfile(os.path.join(source, name, 'model.pt')))
         if seeds:
             return [os.path.join(source, name, 'model.pt') for _, name in seeds]
-        raise EnsembleError('%s: no model.pt in it (nor in seed_<k>/ folders of a train --seeds run)' % source)
+        raise EnsembleError('%s: no model.pt in it (nor in seed_<k>/ folders of a train --seeds run)'
+                            % source)
     raise EnsembleError('%s: no such model.pt or train output folder' % source)
 
 
@@ -232,14 +233,16 @@ def build_ensemble(sources, out_dir, caution=0.0, trace_n=64, check_tol=1e-5, fo
                                                % (tuple(x.shape), x.dtype, tuple(y.shape), n))
                         worst = max(worst, float((x.double() - y).abs().max()))
             if worst > check_tol:
-                raise RuntimeError('traced ensemble differs from its members by %.3g > %.1g' % (worst, check_tol))
+                raise RuntimeError('traced ensemble differs from its members by %.3g > %.1g'
+                                   % (worst, check_tol))
         except BaseException:
             os.remove(tmp_pt)
             raise
     os.replace(tmp_pt, out_pt)
     write_json_atomic(os.path.join(out_dir, 'model.json'), ensemble_metadata(members, out_dir, caution),
                       sort_keys=True)
-    metrics = [read_json(os.path.join(os.path.dirname(os.path.abspath(p)), 'metrics.json')) for p, _ in members]
+    metrics = [read_json(os.path.join(os.path.dirname(os.path.abspath(p)), 'metrics.json'))
+               for p, _ in members]
     mm = os.path.join(out_dir, MEMBER_METRICS)
     if any(m is not None for m in metrics):
         write_json_atomic(mm, {'ensemble': len(members), 'members': [
@@ -253,10 +256,11 @@ def build_ensemble(sources, out_dir, caution=0.0, trace_n=64, check_tol=1e-5, fo
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='ensemble', description=__doc__.splitlines()[0])
     ap.add_argument('--model', action='extend', nargs='+', required=True, metavar='RUN_OR_PT',
-                    help='members: model.pt files (model.json beside), train output folders, or train --seeds '
-                         'folders (every seed_<k>); 2 or more in all')
+                    help='members: model.pt files (model.json beside), train output folders, or '
+                         'train --seeds folders (every seed_<k>); 2 or more in all')
     ap.add_argument('--caution', type=float, default=0.0, metavar='K',
-                    help='collision_prob = clamp(mean + K * std, 0, 1) over the members (default 0: the mean)')
+                    help='collision_prob = clamp(mean + K * std, 0, 1) over the members '
+                         '(default 0: the mean)')
     ap.add_argument('--out', required=True, metavar='DIR', help='where model.pt and model.json go')
     ap.add_argument('--force', action='store_true', help='replace an existing DIR/model.pt')
     args = ap.parse_args(argv)

@@ -1,6 +1,7 @@
 """ensemble: training seeds' models as one model.pt. Its outputs are the members' own mean (and mean + K std
 for the collision) within 1e-5; a member whose contract is not the others' is one error naming the field and
-both values; the C++ planner (badgr_planner_replay) loads it and plans with it as the Python reference does."""
+both values; the C++ planner (badgr_planner_replay) loads it and plans with it as the Python reference
+does."""
 
 import json
 import os
@@ -55,7 +56,8 @@ def members(tmp_path_factory):
 
 def _inputs(n, seed, config=SMALL):
     g = torch.Generator().manual_seed(seed)
-    img = torch.randint(0, 256, (1, config.image_height, config.image_width, 3), dtype=torch.uint8, generator=g)
+    img = torch.randint(0, 256, (1, config.image_height, config.image_width, 3), dtype=torch.uint8,
+                        generator=g)
     r = torch.rand(n, config.horizon, 2, generator=g)
     return img, torch.stack([0.75 + 0.5 * r[..., 0], -1 + 2 * r[..., 1]], -1)
 
@@ -126,8 +128,8 @@ def test_model_json_records_the_members(tmp_path, members):
             assert os.path.normpath(os.path.join(out, m['model'])) == os.path.normpath(p)
         assert [m['metrics'] and m['metrics']['collision_auc'] for m in meta['members']] == [0.9, 0.91, None]
         mm = json.load(open(os.path.join(out, 'member_metrics.json')))
-        assert mm['ensemble'] == 3 and [m['metrics'] and m['metrics']['step'] for m in mm['members']] == [10, 11,
-                                                                                                         None]
+        assert mm['ensemble'] == 3
+        assert [m['metrics'] and m['metrics']['step'] for m in mm['members']] == [10, 11, None]
     finally:
         for p in members[:2]:
             os.remove(os.path.join(os.path.dirname(p), 'metrics.json'))
@@ -225,7 +227,7 @@ def test_the_cpp_planner_plans_with_it_as_the_reference_does(tmp_path, members):
     np.testing.assert_allclose(cpp_rewards, p.rewards.numpy(), rtol=1e-5, atol=1e-4)
     np.testing.assert_allclose(cpp_mean, p.mean.numpy(), atol=1e-4)
     assert abs(float(a[1]) - cpp_mean[0, 1]) < 1e-4
-    # not degenerate: the rewards differ between samples (the model's outputs reach the step) and more than one
-    # sample counts in the update
+    # not degenerate: the rewards differ between samples (the model's outputs reach the step) and more than
+    # one sample counts in the update
     assert float(np.ptp(cpp_rewards)) > 1e-2
     assert float((p.weights > 1e-3).sum()) >= 2
