@@ -6,7 +6,7 @@ model's FLOPs at the machine's measured matmul rate at that precision; the decis
 recorded planner inputs; and how the step scales with N and H.
 
     python bench/planner.py [--iters 200] [--threads 2] [--precision auto|fp32|bf16] [--inputs NPZ]
-                            [--horizon H] [--repeats 3]
+                            [--horizon H] [--repeats 3] [--model MODEL_PT]
 
 The fp32 bound's rate is timed inside the C++ run, beside the steps (a 1024^3 product after every 10th step,
 the best of them), so a CPU shared with other work slows bound and step alike; the fp32 run is repeated
@@ -16,7 +16,11 @@ export_torchscript: planning_module.PlanningModule, traced and frozen: the CNN, 
 operator badgr::action_lstm; `action_lstm_kernel`: the kernel it ran, avx2_fma or scalar).
 
 A full step is sampling + model + reward + update. The latency model is the paper's architecture
-(badgr_learning.model.BadgrModel) with seeded random weights: latency does not depend on the weights. The
+(badgr_learning.model.BadgrModel) with seeded random weights: latency does not depend on the weights.
+`--model MODEL_PT` times a given model.pt instead (a trained one, or an ensemble of `rosrun badgr_learning
+ensemble`) at its model.json's H (`--horizon` is then refused), its bound the architecture's FLOPs times
+model.json's `ensemble` (1 without it), the Python reference with that model.pt (optimised for inference, as
+the planner loads it), and `scaling` at N 1024, 4096, 16384 only (a 2H model is not exported from it). The
 agreement uses the shipped model on the recorded inputs (default: the 12 thick-grass steps of
 badgr_planner's test data; a whole episode with `rosrun badgr_planner planner_inputs EPISODE.bag OUT.npz`).
 `agreement` is the fraction of steps whose executed angular command is within 0.02 rad/s of fp32's, for the
@@ -42,6 +46,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_planner', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'badgr_learning', 'src'))
 
 from badgr_learning.model import BadgrModel, ShippedModel, export_torchscript, model_horizon  # noqa: E402
+from badgr_learning.model import load_for_inference, load_metadata_checked  # noqa: E402
 from badgr_learning.train import load_config  # noqa: E402
 from badgr_planner.reference import ReferencePlanner  # noqa: E402
 from badgr_planner.tools import find_tool  # noqa: E402
@@ -109,8 +114,11 @@ def main():
     ap.add_argument('--threads', type=int, default=2)
     ap.add_argument('--samples', type=int, default=4096)
     shipped = os.path.join(ROOT, 'src', 'badgr_planner', 'models', 'default', 'model.pt')
-    ap.add_argument('--horizon', type=int, default=model_horizon(shipped),
+    ap.add_argument('--horizon', type=int, default=None,
                     help="H of the latency model (default: the shipped model's, model.json)")
+    ap.add_argument('--model', metavar='MODEL_PT',
+                    help='time this model.pt (model.json beside it; an ensemble too) instead of the '
+                         'random-weight latency model')
     ap.add_argument('--repeats', type=int, default=3, help='fp32 C++ runs, each with its own bound')
     ap.add_argument('--precision', default='auto', choices=['auto', 'fp32', 'bf16'])
     recorded = os.path.join(ROOT, 'src', 'badgr_planner', 'test', 'data', 'offroad_thick_grass_inputs.npz')
@@ -119,20 +127,34 @@ def main():
     ap.add_argument('--scaling-iters', type=int, default=20)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    N, H = args.samples, args.horizon
+    if args.model and args.horizon is not None:
+        ap.error('--horizon: a given --model runs at its own H (model.json)')
+    N, H = args.samples, model_horizon(args.model or shipped) if args.horizon is None else args.horizon
     torch.manual_seed(0)
-    # the training defaults' size and limits at H (the weights do not depend on H: the LSTM steps over the
-    # actions, so one set of weights serves H and 2H)
-    base = BadgrModel.from_config(load_config()).eval()
-    model = BadgrModel(dataclasses.replace(base.config, horizon=H)).eval()
-    model.load_state_dict(base.state_dict())
-    flops = model_flops(model, N)
+    if args.model:
+        meta = load_metadata_checked(
+            os.path.join(os.path.dirname(os.path.abspath(args.model)), 'model.json'), {})
+        # the architecture of one member at the model's size and H (weights do not change the FLOPs)
+        model = BadgrModel.from_config(meta).eval()
+        members = int(meta.get('ensemble') or 1)
+    else:
+        # the training defaults' size and limits at H (the weights do not depend on H: the LSTM steps over
+        # the actions, so one set of weights serves H and 2H)
+        base = BadgrModel.from_config(load_config()).eval()
+        model = BadgrModel(dataclasses.replace(base.config, horizon=H)).eval()
+        model.load_state_dict(base.state_dict())
+        members = 1
+    flops = members * model_flops(model, N)
     with tempfile.TemporaryDirectory() as d:
-        export_torchscript(model, d, config={'source': 'bench/planner.py'})
-        with open(os.path.join(d, 'model.json')) as f:
-            contract = json.load(f)  # the model's image size and H, as the planner reads them
-        tool = [find_tool('badgr_planner_bench'), '--model', os.path.join(d, 'model.pt'),
-                '--threads', str(args.threads)]
+        if args.model:
+            model_pt = os.path.abspath(args.model)
+            contract = meta
+        else:
+            export_torchscript(model, d, config={'source': 'bench/planner.py'})
+            model_pt = os.path.join(d, 'model.pt')
+            with open(os.path.join(d, 'model.json')) as f:
+                contract = json.load(f)  # the model's image size and H, as the planner reads them
+        tool = [find_tool('badgr_planner_bench'), '--model', model_pt, '--threads', str(args.threads)]
         cpp = run_json(tool + ['--iters', str(args.iters), '--samples', str(N),
                                '--precision', args.precision])
         runs = [cpp] if cpp['precision'] == 'fp32' else []
@@ -141,14 +163,16 @@ def main():
                                          '--precision', 'fp32']))
         ratios = [r['cpp_ms_p50'] / (flops / (r['sgemm_gflops_max'] * 1e9) * 1000) for r in runs]
         fp32 = runs[int(np.argsort(ratios)[len(ratios) // 2])]  # the median run
-        long = BadgrModel(dataclasses.replace(model.config, horizon=2 * H)).eval()
-        long.load_state_dict(model.state_dict())
+        sweep = ((1024, H), (4096, H), (16384, H))
         d2 = os.path.join(d, 'h2')
-        export_torchscript(long, d2, config={'source': 'bench/planner.py'})
-        sweep = ((1024, H), (4096, H), (16384, H), (4096, 2 * H))
+        if not args.model:
+            long = BadgrModel(dataclasses.replace(model.config, horizon=2 * H)).eval()
+            long.load_state_dict(model.state_dict())
+            export_torchscript(long, d2, config={'source': 'bench/planner.py'})
+            sweep += ((4096, 2 * H),)
         scaling = {}
         for n, h in sweep:
-            path = os.path.join(d2 if h == 2 * H else d, 'model.pt')
+            path = os.path.join(d2, 'model.pt') if h == 2 * H else model_pt
             r = run_json([tool[0], '--model', path] + tool[3:] + [
                 '--iters', str(args.scaling_iters), '--warmup', '3', '--samples', str(n),
                 '--precision', cpp['precision']])
@@ -159,7 +183,8 @@ def main():
     used = bf16['agreement'] if cpp['precision'] == 'bf16' else 1.0
 
     # Python reference: the same step (sampling, model, reward, update) in torch eager.
-    planner = ReferencePlanner(ShippedModel(model).eval(), num_samples=N, seed=1,
+    py_model = load_for_inference(model_pt) if args.model else ShippedModel(model).eval()
+    planner = ReferencePlanner(py_model, num_samples=N, seed=1,
                                horizon=contract['horizon'], dt=contract['dt'],
                                action_low=contract['action_low'], action_high=contract['action_high'])
     img = torch.randint(0, 256, (1, contract['image_height'], contract['image_width'], 3), dtype=torch.uint8)
@@ -203,6 +228,7 @@ def main():
         'action_lstm_kernel': fp32.get('action_lstm_kernel'),
         'samples': N, 'horizon': contract['horizon'], 'threads': args.threads, 'iters': args.iters,
         'repeats': len(runs), 'load_avg_1min': round(load, 2), 'torch': torch.__version__,
+        'model': os.path.basename(os.path.dirname(model_pt)) if args.model else None, 'members': members,
     }
     print(json.dumps(result))
 

@@ -270,6 +270,10 @@ def main(argv=None):
         print('ensemble: error: %s' % e, file=sys.stderr)
         return 2
     meta = read_json(os.path.join(args.out, 'model.json'))
+    shas = [m['model_sha256'] for m in meta['members']]
+    if len(set(shas)) < len(shas):
+        print('ensemble: warning: the same model.pt more than once (members %s): copies never disagree'
+              % ', '.join(str(i + 1) for i, s in enumerate(shas) if shas.count(s) > 1), file=sys.stderr)
     print('ensemble: %d members, caution %g -> %s (traced vs members %.2g)'
           % (meta['ensemble'], meta['caution'], os.path.join(args.out, 'model.pt'), worst))
     return 0
