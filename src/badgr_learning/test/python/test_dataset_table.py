@@ -60,3 +60,28 @@ def test_holdout_rows_follow_the_trainers_shell_patterns():
     assert lines[2] == "| offroad (6) | IMU | 20 | 0 | 0 | holdout |"
     assert lines[3] == "| offroad (60) | IMU | 10 | 0 | 0 | train |"   # offroad_s6_* does not match s60_
     assert lines[4] == "| urban (1) | LIDAR | 10 | 0 | 0 | train |"    # `urban_s1` is no stem of its files
+
+
+def test_seed_ranges():
+    assert dt.seed_ranges([8, 1, 2, 3, 5, 7, 3]) == "1-3, 5, 7-8"
+    assert dt.seed_ranges([200]) == "200"
+
+
+def test_by_type_groups_generated_runs_by_world_type_and_sums_hours():
+    # generate records each file's run; world_seed (several runs of one world) counts the world's seed
+    def entry(name, world, seed, steps, coll, bumpy, dur=300.0, **run):
+        return {"file": name + ".h5", "steps": steps, "stats": {"collisions": coll, "bumpy": bumpy},
+                "run": dict(dict(name=name, world=world, seed=seed, detector="lidar" if world == "urban" else
+                                 "imu", duration_s=dur, camera="fisheye"), **run)}
+    manifest = {"files": [entry("urban_s200", "urban", 200, 900, 10, 450),
+                          entry("urban_s201", "urban", 201, 900, 12, 450),
+                          entry("urban_s203", "urban", 203, 1800, 20, 900, dur=600.0),
+                          entry("offroad_dense_w9_s0", "offroad_dense", 0, 1440, 5, 144, dur=480.0,
+                                world_seed=9)]}
+    text, unmatched = dt.by_type(manifest, holdout=["urban_s203"])
+    lines = text.splitlines()
+    assert unmatched == []
+    # 3600 labelled steps x 0.25 s = 0.25 h of urban; 1200 s of sim = 0.33 h; bumpy 1800 / 3600
+    assert lines[2] == "| offroad_dense | 9 | IMU | fisheye 170 deg | 1 | 0.1 | 0.1 | 5 | 0.10 | 0 |"
+    assert lines[3] == "| urban | 200-201, 203 | LIDAR | fisheye 170 deg | 3 | 0.3 | 0.2 | 42 | 0.50 | 1 |"
+    assert lines[4] == "| total | | | | 4 | 0.5 | 0.3 | 47 | 0.39 | 1 |"   # 1944 bumpy of 5040 steps
