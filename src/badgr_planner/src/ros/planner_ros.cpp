@@ -384,8 +384,11 @@ void PlannerRos::lockstepPoll() {
   std::optional<double> tick_s;
   {
     std::lock_guard<std::mutex> lock(input_mutex_);
-    // a step waits for the camera check too, so that every rerun's first step is the same
-    if (!lockstepConnected() || cameraInfoPending()) return;
+    // A step with an image waits for the camera check too, so that every rerun's first driving step is
+    // the same (the sim publishes camera_info with each image, before the tick). Without an image (the tick
+    // at sim time 0, before the sim has rendered) it answers at once: it stops for want of inputs, and the
+    // sim, waiting for that answer, could never publish the camera_info the step would wait for.
+    if (!lockstepConnected() || (image_ && cameraInfoPending())) return;
     tick_s = gate_->take();
   }
   if (tick_s) step(ros::Time(*tick_s));
