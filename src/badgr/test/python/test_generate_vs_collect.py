@@ -13,6 +13,7 @@ others); both must label some steps bumpy and some not. That the labels themselv
 label-equivalence test (one bag through the bound cores and through the nodelets: identical events).
 """
 import glob
+import json
 import math
 import os
 import subprocess
@@ -63,4 +64,10 @@ def test_generate_label_rates_agree_with_a_ros_collection(tmp_path):
     with h5py.File(ros_file, 'r') as a, h5py.File(gen_file, 'r') as b:
         assert sorted(a.keys()) == sorted(b.keys())
         assert all((a[k].dtype, a[k].shape[1:]) == (b[k].dtype, b[k].shape[1:]) for k in a.keys())
-        assert sorted(set(b.attrs) - {'generate'}) == sorted(a.attrs)
+        # export keeps the bag's CameraInfo as `camera`; generate's file names its camera in `generate`
+        # (the run and the sim overrides): the same camera either way (badgr_learning.camera)
+        assert sorted(set(b.attrs) - {'generate'}) == sorted(set(a.attrs) - {'camera'})
+        from badgr_learning import camera as C
+        assert C.same(C.normalise(json.loads(a.attrs['camera'])),
+                      C.from_generate_spec(json.loads(b.attrs['generate']))), \
+            (a.attrs['camera'], b.attrs['generate'])
