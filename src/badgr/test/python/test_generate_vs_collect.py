@@ -4,13 +4,15 @@
 for 120 s of sim time at rtf 2, its bags are exported; `generate` runs the same world, seed and duration
 in-process, with the detectors' bound cores. The two runs are the same random process but not the same
 sample path (ROS delivers messages with latencies the in-process run does not have, so the trajectories
-part after the first collision), so
-their label rates are compared within sampling error: the kept fraction of the 4 Hz grid within 0.15,
-collisions per kept step within 3 Poisson standard errors (+ 0.005); the files' arrays and attributes are
-export's. The bumpy fraction is not compared: it is the share of the path on rough terrain, so once the
-paths part it follows which terrain each drove on (0.60 against 0.35 on one fresh clone, within 0.15 on
-others); both must label some steps bumpy and some not. That the labels themselves are the same is the
-label-equivalence test (one bag through the bound cores and through the nodelets: identical events).
+part after the first collision), so their label rates are compared within sampling error: the kept
+fraction of the 4 Hz grid while driving (the steps of resets and collisions left out: how many there are
+follows the path, 0.56 of the whole grid against 0.88 on one fresh clone, 12 collisions against 4) within
+0.15, collisions per kept step within 3 Poisson standard errors (+ 0.005); the files' arrays and
+attributes are export's. The bumpy fraction is not compared: it is the share of the path on rough
+terrain, so once the paths part it follows which terrain each drove on (0.60 against 0.35 on one fresh
+clone, within 0.15 on others); both must label some steps bumpy and some not. That the labels themselves
+are the same is the label-equivalence test (one bag through the bound cores and through the nodelets:
+identical events).
 """
 import glob
 import json
@@ -25,9 +27,11 @@ WORLD, SEED, DURATION_S, DETECTOR = 'offroad', 1, 120.0, 'imu'
 
 
 def _rates(entries):
-    grid = sum(e['stats']['grid_steps'] for e in entries)
-    steps = sum(e['stats']['steps'] for e in entries)
-    return {'kept': steps / grid, 'steps': steps,
+    def total(k):
+        return sum(e['stats'][k] for e in entries)
+    steps = total('steps')
+    driving = total('grid_steps') - total('dropped_not_driving') - total('dropped_in_collision')
+    return {'kept': steps / max(driving, 1), 'steps': steps,
             'collisions': sum(e['stats']['collisions'] for e in entries),
             'bumpy': sum(e['stats']['bumpy'] for e in entries) / max(steps, 1)}
 
