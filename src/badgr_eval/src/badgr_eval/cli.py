@@ -174,9 +174,11 @@ def improve_main(argv=None):
         for k in keys:
             m = sr.manifest(k)
             print("%-20s %s" % (k, m["status"] if m else "to do"))
-        print("%s: valid; %d rounds, %d collection chunks of %.0f s per round"
-              % (args.loop, cfg["rounds"], cfg["collect"]["chunks"] * len(cfg["collect"]["worlds"]),
-                 cfg["collect"]["sim_time_s"] / cfg["collect"]["chunks"]), file=sys.stderr)
+        c = cfg["collect"]
+        via = "generate (camera %s)" % c["camera"] if c["via"] == "generate" else "ros (collect_many)"
+        print("%s: valid; %d rounds, %d collection chunks of %.0f s per round, collected through %s into %s"
+              % (args.loop, cfg["rounds"], c["chunks"] * len(c["worlds"]), c["sim_time_s"] / c["chunks"], via,
+                 os.path.join(args.out, "round_NN", "collect")), file=sys.stderr)
         return 0
 
     def on_term(signum, frame):

@@ -131,3 +131,26 @@ def test_rerun_skips_every_stage_and_a_lost_file_is_regenerated_alone(ran):
     log = (ran["out"] / "round_01" / "collect" / "generate.log").read_text()
     assert "generate: 1 generated, 1 skipped" in log
     assert json.load(open(str(ds / "manifest.json")))["files"] == before["files"]
+
+
+def test_check_lists_the_stages_and_where_collection_goes(ran, capsys):
+    from badgr_eval import cli
+    import yaml
+    # --check checks the model: the shipped one (H 12) stands in for the fakes' start.pt
+    raw = yaml.safe_load((ran["root"] / "loop.yaml").read_text())
+    raw["model"] = os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "default", "model.pt")
+    raw["train"] = {"overrides": {"horizon": 12}}
+    files = ran["loop"].runner.manifest("round_01/collect")["outputs"]["files"]
+    raw["data"] = os.path.dirname(files[0]["path"])     # the round's own labelled files as the start data
+    (ran["root"] / "exp_check.yaml").write_text(
+        "name: t\nruns: 1\nworlds:\n  - {type: wall, seed: 0, pairs: [{start: [0, 0, 0], goal: [5, 0]}]}\n"
+        "methods:\n  - {name: badgr, policy: badgr}\n")
+    raw["evaluate"] = {"experiment": "exp_check.yaml"}
+    (ran["root"] / "loop_check.yaml").write_text(yaml.safe_dump(raw))
+    capsys.readouterr()
+    assert cli.improve_main([str(ran["root"] / "loop_check.yaml"), "--out", str(ran["out"]), "--check"]) == 0
+    out, err = capsys.readouterr()
+    assert [ln.split() for ln in out.splitlines() if ln.startswith("round_01/collect")] == \
+        [["round_01/collect", "done"]]
+    assert ("collected through generate (camera pinhole) into %s"
+            % os.path.join(str(ran["out"]), "round_NN", "collect")) in err, err

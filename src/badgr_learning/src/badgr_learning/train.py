@@ -18,6 +18,7 @@ import time
 import numpy as np
 import torch
 
+from badgr_learning import camera as C
 from badgr_learning.camera import dataset_camera
 from badgr_learning.cpu import require_native_bf16
 from badgr_learning.dataset import (BalancedCollisionSampler, HeadBalancedSampler, WindowDataset,
@@ -208,6 +209,30 @@ def _ddp_env():
     return ws, int(os.environ.get('RANK', '0')), int(os.environ.get('LOCAL_RANK', '0'))
 
 
+def init_camera(init):
+    """The camera of an --init model: its model.json's (beside model.pt / model_state.pt, or in the run dir
+    above checkpoints/), pinhole for a model.json without one; None when no model.json is found."""
+    d = init if os.path.isdir(init) else (os.path.dirname(init) or '.')
+    up = os.path.abspath(d)
+    dirs = [d] + ([os.path.dirname(up)] if os.path.basename(up) == 'checkpoints' else [])
+    for cand in dirs:
+        p = os.path.join(cand, 'model.json')
+        if os.path.exists(p):
+            with open(p) as f:
+                meta = json.load(f)
+            return C.normalise(meta['camera'], '%s: camera' % p) if meta.get('camera') else dict(C.PINHOLE)
+    return None
+
+
+def check_init_camera(init, cam):
+    """ValueError when the --init model saw another camera than the dataset's (a fine-tune would mix them)."""
+    got = init_camera(init)
+    if got is not None and not C.same(got, cam):
+        raise ValueError('--init %s: the model was trained on the %s camera, the dataset is %s: fine-tuning '
+                         'across cameras mixes two lenses in one model'
+                         % (init, C.describe(got), C.describe(cam)))
+
+
 def load_init_weights(model, init):
     """--init: a run dir, model.pt (model_state.pt beside it), a model_state.pt or a checkpoint."""
     path = init
@@ -263,6 +288,7 @@ def _train(data_dir, out_dir, cfg, init, resume):
     hold = WindowDataset(hold_files, **kw) if hold_files else None   # holdout as recorded, never mirrored
     model = BadgrModel.from_config(cfg)
     if init:
+        check_init_camera(init, cam)
         load_init_weights(model, init)
     model.to(rt['device'])
     opt = torch.optim.Adam(model.parameters(), lr=cfg['lr'])
@@ -456,7 +482,9 @@ def main(argv=None):
         os.makedirs(args.out, exist_ok=True)
         if args.seeds is not None:
             from badgr_learning import seeds
-            dataset_camera(args.data, dataset_files(args.data))   # refused once here, not once per seed
+            cam = dataset_camera(args.data, dataset_files(args.data))   # refused once here, not per seed
+            if args.init:
+                check_init_camera(args.init, cam)
             summary = seeds.train_seeds(args.data, args.out, cfg, seeds.parse_seeds(args.seeds),
                                         init=args.init, jobs=args.jobs or None)
             print(json.dumps(summary['mean'], default=_nan_as_null))

@@ -127,6 +127,34 @@ def test_a_dataset_mixing_cameras_is_refused_in_one_line(tmp_path, capsys):
     assert C.same({'model': 'pinhole'}, {'model': 'pinhole', 'fov_deg': 90.0})
 
 
+def test_fine_tuning_across_cameras_is_refused(tmp_path, capsys):
+    pin = _generated(str(tmp_path / 'pin'), ['urban_s1', 'urban_s2'], camera='pinhole')
+    fish = _generated(str(tmp_path / 'fish'), ['urban_s3', 'urban_s4'])
+    cfg = tmp_path / 'cfg.yaml'
+    cfg.write_text(yaml.safe_dump(tiny_train_config(steps=2, eval_every=1, checkpoint_every=1)))
+    run = str(tmp_path / 'run_pin')
+    assert T.main(['--data', pin, '--out', run, '--config', str(cfg)]) == 0
+    assert T.init_camera(run) == {'model': 'pinhole', 'fov_deg': 106.26}
+    assert T.init_camera(os.path.join(run, 'checkpoints', 'last.pt')) == T.init_camera(run)
+    assert T.init_camera(str(tmp_path)) is None            # no model.json: nothing to check against
+    capsys.readouterr()
+    for init in (run, os.path.join(run, 'model.pt'), os.path.join(run, 'checkpoints', 'last.pt')):
+        out = str(tmp_path / 'ft')
+        assert T.main(['--data', fish, '--out', out, '--config', str(cfg), '--init', init]) == 2
+        err = capsys.readouterr().err
+        assert 'trained on the pinhole 106.26 deg camera, the dataset is fisheye 170 deg' in err, err
+        assert not os.path.exists(os.path.join(out, 'model.json'))
+        assert T.main(['--data', fish, '--out', out, '--config', str(cfg), '--init', init,
+                       '--seeds', '0,1']) == 2
+        assert 'trained on the pinhole' in capsys.readouterr().err
+        assert not os.path.exists(os.path.join(out, 'seed_0'))
+    # the same camera fine-tunes
+    pin2 = _generated(str(tmp_path / 'pin2'), ['urban_s5', 'urban_s6'], camera='pinhole')
+    out = str(tmp_path / 'ft_pin')
+    assert T.main(['--data', pin2, '--out', out, '--config', str(cfg), '--init', run]) == 0
+    assert json.load(open(os.path.join(out, 'model.json')))['camera']['model'] == 'pinhole'
+
+
 def _append_camera_info(bag_path, distortion_model, fx, width=160, height=120):
     import genpy
     import rosbag
