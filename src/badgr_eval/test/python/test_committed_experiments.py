@@ -21,8 +21,11 @@ FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(E
 def test_committed_experiment_loads(path, monkeypatch, tmp_path):
     # candidate models are named by environment variables (the commands in each YAML train them)
     with open(path) as f:
-        for var in set(re.findall(r"\$(BADGR_[A-Z0-9_]+_MODEL)", f.read())):
+        text = f.read()
+        for var in set(re.findall(r"\$\{?(BADGR_[A-Z0-9_]+_MODEL)", text)):
             monkeypatch.setenv(var, X.default_model())
+        for var in set(re.findall(r"\$\{?(BADGR_[A-Z0-9_]+_RUN)", text)):   # a recipe's output folder
+            monkeypatch.setenv(var, str(tmp_path))
     monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
     exp = X.load(path)
     assert exp["worlds"] and exp["methods"]
@@ -66,8 +69,10 @@ def test_reported_and_validation_worlds_are_in_no_plan_and_in_place_worlds_are(m
     for path in paths:
         with open(path) as f:
             text = f.read()
-        for var in set(re.findall(r"\$(BADGR_[A-Z0-9_]+_MODEL)", text)):
+        for var in set(re.findall(r"\$\{?(BADGR_[A-Z0-9_]+_MODEL)", text)):
             monkeypatch.setenv(var, X.default_model())
+        for var in set(re.findall(r"\$\{?(BADGR_[A-Z0-9_]+_RUN)", text)):
+            monkeypatch.setenv(var, str(tmp_path))
         monkeypatch.setenv("SELF_IMPROVEMENT_MODELS", str(tmp_path))
         exp = X.load(path)
         for w in exp["worlds"]:

@@ -7,7 +7,8 @@ Stage kinds (the schema: badgr_learning.recipe_config): generate (`generate PLAN
 dataset (an existing dataset), bags + export, merge (data stages joined into one dataset), train (one or
 several seeds, from scratch or fine-tuning with init; resumed from each seed's checkpoint), model (the
 chosen seed's weights exported again as the TorchScript model.pt + model.json, checked against eager, with
-its metrics, in DIR/<stage>/)."""
+its metrics, in DIR/<stage>/), ensemble (every seed of a train stage as one model.pt, badgr_learning.ensemble:
+a candidate beside the model, judged in closed loop like any other)."""
 import argparse
 import glob
 import os
@@ -152,6 +153,22 @@ class Recipe:
     def _run_model(self, st, ctx):
         return export_model(ctx.inputs['run'], ctx.work_dir)
 
+    def _inputs_ensemble(self, st):
+        seeds = self.outputs[st['train']]['seeds']
+        return {'train': st['train'], 'caution': st['caution'],
+                'members': [{'model': seeds[k]['model'], 'model_json': seeds[k]['model_json']}
+                            for k in sorted(seeds, key=int)]}
+
+    def _run_ensemble(self, st, ctx):
+        from badgr_learning.ensemble import MEMBER_METRICS, build_ensemble
+        worst = build_ensemble([m['model']['path'] for m in ctx.inputs['members']], ctx.work_dir,
+                               caution=ctx.inputs['caution'], force=True)
+        out = {name.replace('.', '_'): file_ref(os.path.join(ctx.work_dir, name))
+               for name in ('model.pt', 'model.json', MEMBER_METRICS)
+               if os.path.exists(os.path.join(ctx.work_dir, name))}
+        out['traced_vs_members_max_abs'] = worst
+        return out
+
     def _summary(self):
         stages = []
         for st in self.recipe['stages']:
@@ -160,8 +177,10 @@ class Recipe:
                            'inputs_sha256': m.get('inputs_sha256'),
                            'this_run': 'ran' if st['name'] in self.runner.ran else 'skipped'})
         models = [self.outputs[st['name']] for st in self.recipe['stages'] if st['kind'] == 'model']
+        ensembles = {st['name']: self.outputs[st['name']] for st in self.recipe['stages']
+                     if st['kind'] == 'ensemble'}
         summary = {'recipe': self.recipe['name'], 'recipe_file': file_ref(self.recipe['path']),
-                   'stages': stages, 'model': models[-1] if models else None}
+                   'stages': stages, 'model': models[-1] if models else None, 'ensembles': ensembles}
         write_json_atomic(os.path.join(self.out_dir, 'recipe.json'), summary, sort_keys=True)
         return summary
 

@@ -16,6 +16,7 @@ it resolved (relative to the recipe file, or `$(find PKG)/...` as in roslaunch).
         seeds: [0]                      # several: side by side (train --seeds); default [0]
         init: base                      # optional: an earlier train stage (its first seed) or a model path
       - {name: model, kind: model, train: base}   # the TorchScript model of a train stage, checked
+      - {name: ens, kind: ensemble, train: base, caution: 0.0}   # the seeds' models as one (a candidate)
 """
 import os
 import re
@@ -30,6 +31,7 @@ KINDS = {
     'merge': {'required': ('data',), 'optional': ()},
     'train': {'required': ('data',), 'optional': ('config', 'overrides', 'seeds', 'init')},
     'model': {'required': ('train',), 'optional': ('seed',)},
+    'ensemble': {'required': ('train',), 'optional': ('caution',)},
 }
 DATA_KINDS = ('generate', 'dataset', 'export', 'merge')
 NAME = re.compile(r'^[a-z0-9_]+$')
@@ -120,6 +122,15 @@ def _stage(st, i, seen, base, where):
         _ref(out, 'train', ('train',), seen, at)
         if 'seed' in out and int(out['seed']) not in seen[out['train']]['seeds']:
             raise RecipeError('%s: seed %s: not one of stage %s\'s seeds' % (at, out['seed'], out['train']))
+    if kind == 'ensemble':
+        _ref(out, 'train', ('train',), seen, at)
+        if len(seen[out['train']]['seeds']) < 2:
+            raise RecipeError('%s: train %s: an ensemble needs a train stage of two or more seeds'
+                              % (at, out['train']))
+        c = out.get('caution', 0.0)
+        if isinstance(c, bool) or not isinstance(c, (int, float)) or not c >= 0.0 or c == float('inf'):
+            raise RecipeError('%s: caution: a number >= 0 (collision = clamp(mean + caution x std))' % at)
+        out['caution'] = float(c)
     for k in ('jobs',):
         if k in out and (not isinstance(out[k], int) or out[k] < 1):
             raise RecipeError('%s: %s: an integer >= 1' % (at, k))

@@ -34,6 +34,13 @@ def _write(tmp_path, doc, name='recipe.yaml'):
     ([{'name': 'd', 'kind': 'dataset', 'path': 'x'}, {'name': 't', 'kind': 'train', 'data': 'd'},
       {'name': 'm', 'kind': 'model', 'train': 't', 'seed': 3}], "seed 3: not one of stage t's seeds"),
     ([{'name': 'g', 'kind': 'generate', 'plan': 'p', 'jobs': 0}], 'stage g: jobs: an integer >= 1'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x'}, {'name': 't', 'kind': 'train', 'data': 'd'},
+      {'name': 'e', 'kind': 'ensemble', 'train': 't'}], 'stage e: train t: an ensemble needs .* two or more'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x'},
+      {'name': 't', 'kind': 'train', 'data': 'd', 'seeds': [0, 1]},
+      {'name': 'e', 'kind': 'ensemble', 'train': 't', 'caution': -1}], 'stage e: caution: a number >= 0'),
+    ([{'name': 'd', 'kind': 'dataset', 'path': 'x'}, {'name': 'e', 'kind': 'ensemble', 'train': 'd'}],
+     'stage e: train d: not an earlier stage of kind train'),
 ])
 def test_bad_recipes_are_refused_naming_the_stage_and_key(tmp_path, stages, needle):
     with pytest.raises(RC.RecipeError, match=needle.replace('(', r'\(')):
@@ -64,7 +71,8 @@ def _recipe(tmp_path, bags, finetune_steps=2):
         {'name': 'base', 'kind': 'train', 'data': 'data', 'config': ['tiny.yaml'], 'seeds': [0, 1]},
         {'name': 'tuned', 'kind': 'train', 'data': 'data', 'config': ['tiny.yaml'], 'init': 'base',
          'overrides': {'steps': finetune_steps, 'horizon': 6}},
-        {'name': 'model', 'kind': 'model', 'train': 'tuned'}]})
+        {'name': 'model', 'kind': 'model', 'train': 'tuned'},
+        {'name': 'ens', 'kind': 'ensemble', 'train': 'base', 'caution': 1.5}]})
 
 
 @pytest.mark.slow  # trains four times (about a minute)
@@ -73,7 +81,7 @@ def test_a_recipe_from_bags_to_the_model_resumes_stage_by_stage(tmp_path, synthe
     logs = []
     recipe = RC.load(_recipe(tmp_path, synthetic_bags))
     summary = R.Recipe(recipe, out, jobs=2, log=logs.append).run()
-    assert [s['this_run'] for s in summary['stages']] == ['ran'] * 5
+    assert [s['this_run'] for s in summary['stages']] == ['ran'] * 6
     # every stage's manifest: its inputs (with their sha256) and its outputs' sha256
     data = json.load(open(os.path.join(out, 'data.stage.json')))
     assert data['status'] == 'done' and data['inputs']['settings']['bumpy_threshold_radps'] == 0.12
@@ -95,17 +103,30 @@ def test_a_recipe_from_bags_to_the_model_resumes_stage_by_stage(tmp_path, synthe
     coll, bumpy, pos = net(img, torch.full((5, 6, 2), 1.0))
     assert tuple(coll.shape) == (5, 6) and tuple(pos.shape) == (5, 6, 2)
     assert json.load(open(os.path.join(out, 'recipe.json')))['model'] == model
+    # the ensemble stage: base's two seeds as one model.pt, the mean and the caution of their collision heads
+    ens = summary['ensembles']['ens']
+    ens_meta = json.load(open(ens['model_json']['path']))
+    assert ens_meta['ensemble'] == 2 and ens_meta['caution'] == 1.5
+    assert ens['traced_vs_members_max_abs'] <= 1e-5
+    assert [m['model_sha256'] for m in ens_meta['members']] == [
+        base['outputs']['seeds'][k]['model']['sha256'] for k in ('0', '1')]
+    members = [torch.jit.load(base['outputs']['seeds'][k]['model']['path']) for k in ('0', '1')]
+    img0 = torch.zeros(1, ens_meta['image_height'], ens_meta['image_width'], 3, dtype=torch.uint8)
+    acts = torch.full((3, ens_meta['horizon'], 2), 0.5)
+    c = torch.stack([m(img0, acts)[0] for m in members])
+    want = (c.mean(0) + 1.5 * c.std(0)).clamp(0.0, 1.0)
+    assert torch.allclose(torch.jit.load(ens['model_pt']['path'])(img0, acts)[0], want, atol=1e-5)
 
     # a rerun does nothing: every stage done with the same inputs and intact outputs
     logs.clear()
     summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags)), out, log=logs.append).run()
-    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 5
-    assert sum('skipped' in m for m in logs) == 5
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 6
+    assert sum('skipped' in m for m in logs) == 6
 
     # a changed fine-tune: bags, export and base are kept, tuned and model run again
     summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags, finetune_steps=3)), out,
                        log=logs.append).run()
-    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 3 + ['ran'] * 2
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 3 + ['ran'] * 2 + ['skipped']
     assert json.load(open(os.path.join(out, 'tuned', 'seed_0', 'metrics.json')))['step'] == 3
 
     # a damaged output is noticed: the model stage runs again
@@ -114,10 +135,10 @@ def test_a_recipe_from_bags_to_the_model_resumes_stage_by_stage(tmp_path, synthe
     logs.clear()
     summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags, finetune_steps=3)), out,
                        log=logs.append).run()
-    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran']
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran', 'skipped']
     assert any('changed (sha256)' in m for m in logs)
     assert R.main([_recipe(tmp_path, synthetic_bags, finetune_steps=3), '--out', out, '--check']) == 0
-    assert [s[2] for s in R.stage_states(recipe, out)] == ['done'] * 5
+    assert [s[2] for s in R.stage_states(recipe, out)] == ['done'] * 6
     other = RC.load(_write(tmp_path, {'name': 'o', 'stages': [
         {'name': 'data', 'kind': 'dataset', 'path': 'x'}, {'name': 'new', 'kind': 'dataset', 'path': 'y'}]},
         name='other.yaml'))
@@ -138,7 +159,7 @@ def test_an_interrupted_stage_resumes(tmp_path, synthetic_bags, monkeypatch):
     monkeypatch.undo()
     logs = []
     summary = R.Recipe(RC.load(_recipe(tmp_path, synthetic_bags)), out, log=logs.append).run()
-    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran']
+    assert [s['this_run'] for s in summary['stages']] == ['skipped'] * 4 + ['ran', 'ran']  # ens: not reached
     assert any('model (model): was interrupted' in m for m in logs)
 
 

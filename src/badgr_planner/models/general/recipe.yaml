@@ -21,3 +21,7 @@ stages:
       - $(find badgr_learning)/config/mirror.yaml
     overrides: {steps: 30000}
   - {name: model, kind: model, train: train}
+  # candidates beside seed 0's model: the three seeds as one (mean probabilities), and with their disagreement
+  # as caution (collision = clamp(mean + 1 x std)); judged on the validation worlds (candidates/val_general.yaml)
+  - {name: ensemble, kind: ensemble, train: train}
+  - {name: ensemble_caution, kind: ensemble, train: train, caution: 1.0}
