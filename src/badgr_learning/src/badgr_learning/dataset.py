@@ -96,6 +96,64 @@ def mirror(image, window):
     return image[:, ::-1], w
 
 
+def _image_shapes(files):
+    """(images, height, width, channels) of each file's image dataset, from the HDF5 metadata alone."""
+    import h5py
+    shapes = []
+    for path in files:
+        with h5py.File(path, 'r') as f:
+            shapes.append(tuple(f['image'].shape))
+    return shapes
+
+
+def _image_array(files):
+    shapes = _image_shapes(files)
+    if not shapes:
+        return np.zeros((0, 1, 1, 3), np.uint8)
+    if len({s[1:] for s in shapes}) > 1:
+        raise ValueError('dataset files of several image sizes: %s' % sorted({s[1:] for s in shapes}))
+    return np.empty((sum(s[0] for s in shapes),) + shapes[0][1:], np.uint8)
+
+
+def image_bytes(files):
+    """Bytes the files' images take uncompressed: what preload_images holds in memory for them."""
+    return sum(int(np.prod(s)) for s in _image_shapes(files))
+
+
+def memory_available():
+    """MemAvailable of /proc/meminfo [bytes]; None where the system has no such file."""
+    try:
+        with open('/proc/meminfo') as f:
+            for line in f:
+                if line.startswith('MemAvailable:'):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return None
+
+
+PRELOAD_FRACTION = 0.8   # preloading may take at most this share of the memory available
+
+
+def check_preload(files, processes=1, available=None):
+    """ValueError when preload_images would hold the files' images (x processes training side by side) in
+    more than PRELOAD_FRACTION of the memory available: a clear refusal instead of the OOM killer."""
+    avail = memory_available() if available is None else available
+    if avail is None:
+        return
+    need = image_bytes(files) * processes
+    if need > PRELOAD_FRACTION * avail:
+        times = ' x %d processes' % processes if processes > 1 else ''
+        raise ValueError('preload_images: the images of %d files take %s uncompressed%s, more than %d %% of '
+                         'the %s of memory available: set preload_images: false (each image is then read '
+                         'from its file when drawn)' % (len(files), _size(need / processes), times,
+                                                        round(100 * PRELOAD_FRACTION), _size(avail)))
+
+
+def _size(n_bytes):
+    return '%.1f GB' % (n_bytes / 1e9) if n_bytes >= 1e9 else '%.1f MB' % (n_bytes / 1e6)
+
+
 class WindowDataset(Dataset):
     """H-step windows over a set of dataset files.
 
@@ -120,9 +178,10 @@ class WindowDataset(Dataset):
         self.preload = preload_images
         self._h5 = {}
         cols = {k: [] for k in PER_STEP_KEYS}
-        self.images = [] if preload_images else None
+        # preloaded images go straight into one array (no second copy while joining the files' arrays)
+        self.images = _image_array(self.files) if preload_images else None
         file_of, local = [], []
-        ep_offset = 0
+        ep_offset = at = 0
         for fi, path in enumerate(self.files):
             with h5py.File(path, 'r') as f:
                 n = f['stamp'].shape[0]
@@ -132,8 +191,9 @@ class WindowDataset(Dataset):
                         v = v.astype(np.int64) + ep_offset
                     cols[k].append(v)
                 ep_offset = int(cols['episode'][-1].max()) + 1 if n else ep_offset
-                if preload_images:
-                    self.images.append(f['image'][:])
+                if preload_images and n:
+                    f['image'].read_direct(self.images, np.s_[0:n], np.s_[at:at + n])
+                at += n
                 file_of.append(np.full(n, fi, np.int32))
                 local.append(np.arange(n, dtype=np.int64))
         if not file_of or not sum(len(x) for x in file_of):
@@ -142,7 +202,6 @@ class WindowDataset(Dataset):
             setattr(self, k, np.concatenate(cols[k]))
         self.file_of = np.concatenate(file_of)
         self.local = np.concatenate(local)
-        self.images = np.concatenate(self.images) if preload_images else None
         n = len(self.episode)
         # last global index of each step's episode (episodes are contiguous within a file)
         self.ep_last = np.empty(n, np.int64)

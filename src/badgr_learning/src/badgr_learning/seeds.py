@@ -109,6 +109,9 @@ def train_seeds(data_dir, out_dir, cfg, seeds, init=None, jobs=None, log=None):
         with open(cfg_path, 'w') as f:
             yaml.safe_dump(scfg, f, sort_keys=True)
         todo.append((seed, run_dir, _command(data_dir, run_dir, cfg_path, init, state == 'resume'), state))
+    if todo and cfg.get('preload_images', True):   # each process side by side holds its own images
+        from badgr_learning.dataset import check_preload, dataset_files
+        check_preload(dataset_files(data_dir), processes=min(jobs, len(todo)))
     results.update(_run_all(todo, jobs, log))
     summary = summarise(out_dir, seeds, results)
     write_json_atomic(os.path.join(out_dir, 'seeds.json'), summary, sort_keys=True)

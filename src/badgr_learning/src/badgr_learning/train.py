@@ -22,7 +22,7 @@ from badgr_learning import camera as C
 from badgr_learning.camera import dataset_camera
 from badgr_learning.cpu import require_native_bf16
 from badgr_learning.dataset import (BalancedCollisionSampler, HeadBalancedSampler, WindowDataset,
-                                    dataset_files, split_by_bag)
+                                    check_preload, dataset_files, split_by_bag)
 from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
 from badgr_learning.profile import default_action_limits
 from badgr_learning.runlog import Checkpoints, RunLog
@@ -281,6 +281,8 @@ def _train(data_dir, out_dir, cfg, init, resume):
     train_files, hold_files = split_by_bag(files, cfg['holdout_fraction'], cfg['holdout_bags'], cfg['seed'])
     # one camera per model (ValueError naming each camera and a file of it); model.json records it
     cam = dataset_camera(data_dir, files)
+    if cfg['preload_images']:
+        check_preload(train_files + hold_files)    # a clear refusal, not the OOM killer
     kw = dict(horizon=cfg['horizon'], action_low=cfg['action_low'], action_high=cfg['action_high'],
               preload_images=cfg['preload_images'])
     ds = WindowDataset(train_files, mirror_prob=cfg['mirror_prob'], **kw)

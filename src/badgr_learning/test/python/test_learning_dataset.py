@@ -186,6 +186,33 @@ def test_lazy_images_match_preloaded_in_worker_processes(tmp_path):
     np.testing.assert_array_equal(batch['image'][3].numpy(), eager[3]['image'].numpy())
 
 
+def test_preloaded_images_of_several_files_are_each_steps_own(tmp_path):
+    from badgr_learning.dataset import image_bytes
+    a = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0] * 4 + [1]}], image_fill=lambda i: 10 + i)
+    b = write_h5(str(tmp_path / 'b.h5'), [{'collision': [0, 0, 1]}], image_fill=lambda i: 100 + i)
+    d = WindowDataset([a, b], horizon=2, **LIMITS)
+    assert d.images.shape[0] == 8 and d.images.dtype == np.uint8
+    assert d.images[:, 0, 0, 0].tolist() == [10, 11, 12, 13, 14, 100, 101, 102]
+    lazy = WindowDataset([a, b], horizon=2, **LIMITS, preload_images=False)
+    for t in (0, 4, 5, 7):
+        np.testing.assert_array_equal(d[t]['image'].numpy(), lazy[t]['image'].numpy())
+    assert image_bytes([a, b]) == d.images.nbytes
+
+
+def test_preloading_more_than_the_memory_is_refused(tmp_path):
+    from badgr_learning.dataset import check_preload, image_bytes
+    a = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0] * 9 + [1]}])
+    need = image_bytes([a])                       # 10 images of 96 x 128 x 3 bytes
+    assert need == 10 * 96 * 128 * 3
+    check_preload([a], available=need / 0.79)      # fits in 80 % of what is available
+    with pytest.raises(ValueError, match=r'the images of 1 files take 0\.4 MB uncompressed, more than 80 % '
+                                         r'of the 0\.4 MB of memory available: set preload_images: false'):
+        check_preload([a], available=need)
+    with pytest.raises(ValueError, match=r'x 3 processes'):
+        check_preload([a], processes=3, available=2 * need)   # three processes side by side need 3 x
+    check_preload([a], processes=3, available=4 * need)
+
+
 def _left_arc(tmp_path, name='arc.h5'):
     # a left arc (+0.4 rad/s) drifting to +y, ending in a collision; the image's left half bright, the
     # right half dark, so a flip shows

@@ -108,3 +108,19 @@ def test_a_failed_seed_is_named_and_the_others_finish(tmp_path, data_dir):
     summary = json.load(open(os.path.join(out, 'seeds.json')))
     assert [e['status'] for e in summary['seeds']] == ['trained', 'failed'] and summary['failed'] == [1]
     assert 'Traceback' in open(os.path.join(out, 'seed_1', 'train.log')).read()
+
+
+def test_seeds_preloading_more_than_the_memory_are_refused(tmp_path, data_dir, monkeypatch, capsys):
+    from badgr_learning import dataset as D
+    need = D.image_bytes(D.dataset_files(data_dir))
+    monkeypatch.setattr(D, 'memory_available', lambda: 2 * need)   # one copy fits, two do not
+    out = str(tmp_path / 'runs')
+    capsys.readouterr()
+    assert T.main(['--data', data_dir, '--out', out, '--config', _cfg(tmp_path), '--steps', '1',
+                   '--seeds', '0,1', '--jobs', '2']) == 2
+    err = capsys.readouterr().err
+    assert 'x 2 processes' in err and 'set preload_images: false' in err, err
+    assert not os.path.exists(os.path.join(out, 'seed_0', 'train.log'))   # no seed started
+    # one at a time fits
+    assert T.main(['--data', data_dir, '--out', out, '--config', _cfg(tmp_path), '--steps', '1',
+                   '--seeds', '0', '--jobs', '1']) == 0

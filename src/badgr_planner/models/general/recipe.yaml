@@ -19,7 +19,9 @@ stages:
       - $(find badgr_learning)/config/general_holdout.yaml
       - $(find badgr_learning)/config/horizon12.yaml
       - $(find badgr_learning)/config/mirror.yaml
-    overrides: {steps: 30000}
+    # the images (96 x 128 x 3 at 4 Hz: ~40 GB uncompressed for 74 h) are read from their files when drawn,
+    # not preloaded (three seeds side by side would hold three copies; train refuses what does not fit)
+    overrides: {steps: 30000, preload_images: false}
   - {name: model, kind: model, train: train}
   # candidates beside seed 0's model: the three seeds as one (mean probabilities), and with their disagreement
   # as caution (collision = clamp(mean + 1 x std)); judged on the validation worlds (candidates/val_general.yaml)
