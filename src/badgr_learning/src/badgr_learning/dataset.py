@@ -132,6 +132,30 @@ def memory_available():
     return None
 
 
+def open_file_budget(n_files, reserve=256):
+    """How many dataset files one process may hold open to read images from (preload_images false): all of
+    them where the open-files limit allows, raising the soft limit towards the hard one if need be (the
+    common default soft limit, 1024, is under the general model's ~1000 files plus the process's own);
+    else what the limit leaves after `reserve` for everything else, at least 16 (then the least recently
+    drawn file is closed to open another)."""
+    try:
+        import resource
+    except ImportError:        # not a POSIX system: no limit to read
+        return max(1, n_files)
+    soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
+    want = n_files + reserve
+    if soft != resource.RLIM_INFINITY and soft < want:
+        new = want if hard == resource.RLIM_INFINITY else min(want, hard)
+        try:
+            resource.setrlimit(resource.RLIMIT_NOFILE, (new, hard))
+            soft = new
+        except (ValueError, OSError):
+            pass
+    if soft == resource.RLIM_INFINITY:
+        return max(1, n_files)
+    return max(1, min(n_files, max(16, soft - reserve)))
+
+
 PRELOAD_FRACTION = 0.8   # preloading may take at most this share of the memory available
 
 
@@ -176,7 +200,8 @@ class WindowDataset(Dataset):
             raise ValueError('mirror_prob needs an angular range symmetric about 0 (got [%g, %g] rad/s): '
                              'a mirrored window negates the yaw rate' % (self.low[1], self.high[1]))
         self.preload = preload_images
-        self._h5 = {}
+        self._h5 = {}     # file index -> open handle, least recently drawn first
+        self._max_open = open_file_budget(len(self.files)) if not preload_images else 0
         cols = {k: [] for k in PER_STEP_KEYS}
         # preloaded images go straight into one array (no second copy while joining the files' arrays)
         self.images = _image_array(self.files) if preload_images else None
@@ -232,10 +257,14 @@ class WindowDataset(Dataset):
         if self.preload:
             return self.images[i]
         fi = int(self.file_of[i])
-        if fi not in self._h5:  # opened lazily per process (h5py handles do not survive fork)
+        f = self._h5.pop(fi, None)
+        if f is None:  # opened lazily per process (h5py handles do not survive fork)
             import h5py
-            self._h5[fi] = h5py.File(self.files[fi], 'r')
-        return self._h5[fi]['image'][int(self.local[i])]
+            if len(self._h5) >= self._max_open:      # the least recently drawn file makes room
+                self._h5.pop(next(iter(self._h5))).close()
+            f = h5py.File(self.files[fi], 'r')
+        self._h5[fi] = f                             # most recently drawn last
+        return f['image'][int(self.local[i])]
 
     def window(self, t, rand_actions=None):
         """Arrays of window t. rand_actions [H,2] in [0,1) fills the actions after done."""

@@ -199,6 +199,41 @@ def test_preloaded_images_of_several_files_are_each_steps_own(tmp_path):
     assert image_bytes([a, b]) == d.images.nbytes
 
 
+def test_lazy_images_keep_at_most_the_open_file_budget_open(tmp_path):
+    files = [write_h5(str(tmp_path / ('f%d.h5' % k)), [{'collision': [0, 0, 1]}],
+                      image_fill=lambda i, k=k: 10 * k + i) for k in range(3)]
+    d = WindowDataset(files, horizon=2, **LIMITS, preload_images=False)
+    assert d._max_open == 3                  # the test process's limit holds every file open
+    d._max_open = 2                          # as under a low open-files limit
+    seen = []
+    for t in (0, 3, 6, 1, 4, 7, 2):          # the three files in turn: every draw past two opens one
+        seen.append(int(d[t]['image'][0, 0, 0]))
+        assert len(d._h5) <= 2
+    assert seen == [0, 10, 20, 1, 11, 21, 2]
+    assert list(d._h5) == [2, 0]             # least recently drawn first
+
+
+def test_the_open_file_budget_raises_the_soft_limit_or_stays_under_it():
+    import resource
+    import subprocess
+    import sys
+    if resource.getrlimit(resource.RLIMIT_NOFILE)[1] < 400:
+        pytest.skip('the hard open-files limit is under the 400 this test sets soft limits below')
+    code = '''
+import resource, sys
+from badgr_learning.dataset import open_file_budget
+soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
+resource.setrlimit(resource.RLIMIT_NOFILE, (64, hard))
+print(open_file_budget(100), resource.getrlimit(resource.RLIMIT_NOFILE)[0])
+resource.setrlimit(resource.RLIMIT_NOFILE, (64, 300))      # a hard limit under 100 + 256
+print(open_file_budget(100), resource.getrlimit(resource.RLIMIT_NOFILE)[0])
+'''
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert out[:2] == ['100', '356']          # raised to what 100 files and the reserve need
+    assert out[2:] == ['44', '300']           # raised to the hard limit; 300 - 256 files open at once
+
+
 def test_preloading_more_than_the_memory_is_refused(tmp_path):
     from badgr_learning.dataset import check_preload, image_bytes
     a = write_h5(str(tmp_path / 'a.h5'), [{'collision': [0] * 9 + [1]}])
