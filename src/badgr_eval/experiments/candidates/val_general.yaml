@@ -7,6 +7,7 @@
 # output folder:
 #   rosrun badgr_learning recipe $(rospack find badgr_planner)/models/general/recipe.yaml --out DATA/general
 #   BADGR_GENERAL_RUN=DATA/general rosrun badgr_eval run experiments/candidates/val_general.yaml --out DIR --jobs 2
+#   rosrun badgr_eval rank DIR --reference badgr      # every candidate against it, the declared rule's choice
 #   rosrun badgr_eval compare DIR DIR --method-a general_ensemble --method-b badgr --out DIR/compare_ensemble
 # The winner is shipped into models/general; the reported tables then run once, for it alone.
 name: val_general

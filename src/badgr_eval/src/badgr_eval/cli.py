@@ -201,6 +201,31 @@ def improve_main(argv=None):
     return 0
 
 
+def rank_main(argv=None):
+    ap = argparse.ArgumentParser(prog="rosrun badgr_eval rank",
+                                 description="Rank every method of one run directory against a reference "
+                                 "on identical episodes (compare's paired success difference, McNemar's p, "
+                                 "paired time to goal; per world type too) by a declared rule, and name the "
+                                 "chosen one; rank.json and rank.md.")
+    ap.add_argument("dir", help="run directory (DIR/records/*.json) holding the candidates and the reference")
+    ap.add_argument("--reference", default="badgr", help="the reference method (default: badgr, the "
+                    "shipped model)")
+    ap.add_argument("--out", default=None, help="where to write rank.json and rank.md (default: DIR)")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the bootstrap resampling")
+    args = ap.parse_args(argv)
+    from badgr_eval import compare as C
+    if not os.path.isdir(args.dir):
+        print("badgr_eval rank: error: %s is not a directory" % args.dir, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        _, md = C.write_rank(args.dir, args.out or args.dir, args.reference, args.seed)
+    except ValueError as e:
+        print("badgr_eval rank: error: %s" % e, file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(md)
+    return 0
+
+
 def compare_main(argv=None):
     ap = argparse.ArgumentParser(prog="rosrun badgr_eval compare",
                                  description="Compare two methods or two models on the same episodes "

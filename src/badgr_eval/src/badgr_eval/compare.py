@@ -201,3 +201,116 @@ def _mean(v):
 
 def _fmt(v, nd):
     return "-" if v is None else "%.*f" % (nd, v)
+
+
+# ------------------------------------------------------------------------------------------------ ranking
+#: the declared order of candidates, and when the top one replaces the reference
+RANK_RULE = ("success (more first), then collisions (fewer first), then the paired time-to-goal difference "
+             "against the reference (shorter first); the top candidate is chosen when it reaches the goal "
+             "more often than the reference on the same episodes, or as often and faster (the paired time "
+             "difference's 95 % interval below 0), else the reference is kept")
+
+
+def world_type(world):
+    """'urban' of 'urban_103', 'offroad_dense' of 'offroad_dense_104' (a generated world's name), else
+    the name itself (a world file's)."""
+    head, _, tail = world.rpartition("_")
+    return head if head and tail.isdigit() else world
+
+
+def rank(records, reference, seed=0):
+    """Every other method of one run directory's records against ``reference`` on identical episodes (the
+    paired comparison of ``compare``), per world type too, ranked by RANK_RULE; {'reference', 'rule',
+    'rows': [...], 'chosen'}."""
+    have = methods_of(records)
+    if reference not in have:
+        raise CompareError("no method %r among %s" % (reference, ", ".join(have) or "none"))
+    cands = [m for m in have if m != reference]
+    if not cands:
+        raise CompareError("only the reference %r: nothing to rank" % reference)
+    types = sorted({world_type(r["world"]) for r in records})
+    rows = []
+    for m in cands:
+        c = compare(records, records, m, reference, seed)
+        mine = [r for r in records if r["method"] == m]
+        row = {"method": m, "episodes": c["episodes"], "success": c["success"]["a"],
+               "reference_success": c["success"]["b"], "difference": c["success"]["difference"],
+               "difference_ci95": c["success"]["difference_ci95"],
+               "mcnemar_exact_p": c["success"]["mcnemar_exact_p"],
+               "collisions": sum(1 for r in mine if r["outcome"] == "collision"),
+               "trapped": sum(1 for r in mine if r["outcome"] == "trapped"),
+               "time_difference_s": c["time_to_goal"]["difference_mean_s"],
+               "time_difference_ci95_s": c["time_to_goal"]["difference_ci95_s"],
+               "by_type": {}}
+        for t in types:
+            sub = [r for r in records if world_type(r["world"]) == t]
+            ct = compare(sub, sub, m, reference, seed)
+            row["by_type"][t] = {"episodes": ct["episodes"], "success": ct["success"]["a"],
+                                 "reference_success": ct["success"]["b"],
+                                 "difference_ci95": ct["success"]["difference_ci95"]}
+        agg = S.aggregate([r for r in mine if r["outcome"] != "error"])
+        row["bumpiness_mean"] = agg["bumpiness_mean"]
+        row["terrain_fraction_success"] = agg["terrain_fraction_success"]
+        rows.append(row)
+    inf = float("inf")
+    rows.sort(key=lambda r: (-r["success"], r["collisions"],
+                             r["time_difference_s"] if r["time_difference_s"] is not None else inf))
+    for i, r in enumerate(rows):
+        r["rank"] = i + 1
+    top = rows[0]
+    faster = top["time_difference_ci95_s"] is not None and top["time_difference_ci95_s"][1] is not None \
+        and top["time_difference_ci95_s"][1] < 0
+    better = top["success"] > top["reference_success"] or (top["success"] == top["reference_success"]
+                                                           and faster)
+    chosen = top["method"] if better else reference
+    ref = [r for r in records if r["method"] == reference and r["outcome"] != "error"]
+    return {"reference": reference, "rule": RANK_RULE, "types": types, "rows": rows, "chosen": chosen,
+            "reference_row": {"success": rows[0]["reference_success"], "episodes": rows[0]["episodes"],
+                              "collisions": sum(1 for r in ref if r["outcome"] == "collision"),
+                              "trapped": sum(1 for r in ref if r["outcome"] == "trapped"),
+                              "bumpiness_mean": S.aggregate(ref)["bumpiness_mean"] if ref else None}}
+
+
+def rank_markdown(rk, run_dir):
+    types = rk["types"]
+    lines = ["# Ranking against %s (%s)" % (rk["reference"], run_dir), "",
+             "Each candidate against the reference on the same episodes (world, pair, run, noise seed); "
+             "differences are candidate - reference. Rule: %s." % rk["rule"], "",
+             "| rank | method | reached goal | %s | collisions | trapped | success difference (95 %%) | p | "
+             "time to goal difference [s] (95 %%) | bumpiness [rad/s] |" % " | ".join(types),
+             "|---|---|---|%s---|---|---|---|---|---|" % ("---|" * len(types))]
+    ref = rk["reference_row"]
+    lines.append("| - | %s (reference) | %d/%d | %s | %d | %d | - | - | - | %s |" % (
+        rk["reference"], ref["success"], ref["episodes"],
+        " | ".join("%d/%d" % (rk["rows"][0]["by_type"][t]["reference_success"],
+                              rk["rows"][0]["by_type"][t]["episodes"]) for t in types),
+        ref["collisions"], ref["trapped"], _fmt(ref["bumpiness_mean"], 3)))
+    for r in rk["rows"]:
+        ci, tci = r["difference_ci95"], r["time_difference_ci95_s"] or [None, None]
+        lines.append("| %d | %s | %d/%d | %s | %d | %d | %s (%s to %s) | %s | %s (%s to %s) | %s |" % (
+            r["rank"], r["method"], r["success"], r["episodes"],
+            " | ".join("%d/%d" % (r["by_type"][t]["success"], r["by_type"][t]["episodes"]) for t in types),
+            r["collisions"], r["trapped"], _fmt(r["difference"], 3), _fmt(ci[0], 3), _fmt(ci[1], 3),
+            _fmt(r["mcnemar_exact_p"], 4), _fmt(r["time_difference_s"], 1), _fmt(tci[0], 1),
+            _fmt(tci[1], 1), _fmt(r["bumpiness_mean"], 3)))
+    lines += ["", "Chosen: **%s**%s." % (rk["chosen"], " (the reference stays: the top candidate reaches "
+                                         "the goal no more often, nor as often and faster)"
+                                         if rk["chosen"] == rk["reference"] else "")]
+    return "\n".join(lines) + "\n"
+
+
+def write_rank(run_dir, out_dir, reference, seed=0):
+    """rank() of a run directory's records into out_dir/rank.json and rank.md; returns (ranking, markdown)."""
+    from badgr_learning.fileio import write_json_atomic
+    recs, _ = S.load_records([run_dir])
+    if not recs:
+        raise CompareError("%s holds no episode records (DIR/records/*.json)" % run_dir)
+    rk = rank(recs, reference, seed)
+    rk["dir"] = os.path.abspath(run_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    write_json_atomic(os.path.join(out_dir, "rank.json"), rk)
+    md = rank_markdown(rk, run_dir)
+    with open(os.path.join(out_dir, "rank.md.tmp"), "w") as f:
+        f.write(md)
+    os.replace(os.path.join(out_dir, "rank.md.tmp"), os.path.join(out_dir, "rank.md"))
+    return rk, md

@@ -145,3 +145,57 @@ def test_command_refuses_with_one_line_and_exit_2(tmp_path, capsys):
     (tmp_path / "empty").mkdir()
     assert cli.compare_main([da, str(tmp_path / "empty")]) == 2
     assert "empty holds no episode records" in capsys.readouterr().err
+
+
+def _typed(method, outcomes, ttg=30.0):
+    """Records of one method on 12 episodes: urban_103 (episodes 0-5) and offroad_dense_103 (6-11), pairs
+    0-1 x runs 0-2 each; outcomes[i] its end ('goal', 'collision', 'trapped'), ttg its time to goal."""
+    out = []
+    for i, o in enumerate(outcomes):
+        world = "urban_103" if i < 6 else "offroad_dense_103"
+        pair, run = divmod(i % 6, 3)
+        out.append({"episode": "%s__p%02d__%s__r%02d" % (world, pair, method, run), "method": method,
+                    "world": world, "world_digest": world, "pair": pair, "run": run,
+                    "noise_seed": 1000 * run + 1, "start": {"x": float(pair)}, "goal": {"x": 20.0},
+                    "outcome": o,
+                    "time_to_goal_s": (ttg(i) if callable(ttg) else ttg) if o == "goal" else None,
+                    "bumpiness_mean_radps": 0.1 if o == "goal" else None})
+    return out
+
+
+G, X, T = "goal", "collision", "trapped"
+
+
+def test_rank_orders_by_success_then_collisions_and_chooses_by_the_declared_rule(tmp_path, capsys):
+    ref = _typed("badgr", [G] * 6 + [X, X, X, T, T, T])              # 6/12: urban only
+    a = _typed("a", [G] * 6 + [G, G, G, X, X, X])                    # 9/12, 3 collisions
+    b = _typed("b", [G] * 6 + [G, G, G, X, T, T])                    # 9/12, 1 collision: above a
+    c = _typed("c", [G] * 6 + [X] * 6, ttg=25.0)                     # 6/12, 5 s faster where both arrive
+    rk = C.rank(ref + a + b + c, "badgr")
+    assert [(r["rank"], r["method"], r["success"], r["collisions"], r["trapped"]) for r in rk["rows"]] == [
+        (1, "b", 9, 1, 2), (2, "a", 9, 3, 0), (3, "c", 6, 6, 0)]
+    top = rk["rows"][0]
+    assert top["difference"] == 0.25 and top["reference_success"] == 6          # (3 - 0) / 12
+    assert top["by_type"] == {
+        "offroad_dense": {"episodes": 6, "success": 3, "reference_success": 0,
+                          "difference_ci95": top["by_type"]["offroad_dense"]["difference_ci95"]},
+        "urban": {"episodes": 6, "success": 6, "reference_success": 6,
+                  "difference_ci95": top["by_type"]["urban"]["difference_ci95"]}}
+    assert rk["rows"][2]["time_difference_s"] == -5.0 and rk["chosen"] == "b"
+    assert C.world_type("offroad_dense_103") == "offroad_dense" and C.world_type("paved_v") == "paved_v"
+    # equal success: chosen only when faster with the whole interval below 0; else the reference stays
+    assert C.rank(ref + c, "badgr")["chosen"] == "c"
+    same = _typed("same", [G] * 6 + [X] * 6, ttg=lambda i: 30.0 + (1.0 if i % 2 else -1.0))
+    assert C.rank(ref + same, "badgr")["chosen"] == "badgr"
+    # the command: rank.json and rank.md beside the records; refusals in one line, exit 2
+    d = write_dir(tmp_path / "run", ref + a + b + c)
+    assert cli.rank_main([d]) == 0
+    md = open(os.path.join(d, "rank.md")).read()
+    assert "| - | badgr (reference) | 6/12 | 0/6 | 6/6 | 3 | 3 |" in md
+    assert "| 1 | b | 9/12 | 3/6 | 6/6 | 1 | 2 | 0.250 (" in md and "Chosen: **b**." in md
+    assert json.load(open(os.path.join(d, "rank.json")))["chosen"] == "b"
+    assert md in capsys.readouterr().out
+    assert cli.rank_main([d, "--reference", "lidar"]) == 2
+    assert "badgr_eval rank: error: no method 'lidar' among a, b, badgr, c" in capsys.readouterr().err
+    assert cli.rank_main([write_dir(tmp_path / "alone", ref)]) == 2
+    assert "only the reference 'badgr': nothing to rank" in capsys.readouterr().err
