@@ -9,10 +9,10 @@ catkin_package()
 # one needs no change.
 file(GLOB BADGR_EVAL_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
 catkin_install_python(PROGRAMS "${BADGR_EVAL_NODES}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# scripts/experiments and scripts/self_improvement are bash (catkin_install_python's devel wrapper would
+# scripts/experiments, self_improvement and general_model are bash (catkin_install_python's devel wrapper would
 # run them with Python); demo.py (make demo) and ess.py (the planner's effective sample size) are Python.
-install(PROGRAMS scripts/experiments scripts/self_improvement DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(FILES scripts/publish_results.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # sourced by both
+install(PROGRAMS scripts/experiments scripts/self_improvement scripts/general_model DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/publish_results.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # sourced by all three
 catkin_install_python(PROGRAMS scripts/demo.py scripts/ess.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY experiments DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,88 @@
+"""scripts/general_model's ship stage: the method rank chose is mapped to its model folder through the
+validation experiment's own method list (val_general.yaml, ${BADGR_GENERAL_RUN} expanded), and exactly that
+folder's files go into models/general with the data table; nothing is shipped when rank keeps the shipped
+model; stages refuse to run before the one they need. Run on a copy of the script in a scratch tree, with
+`rosrun` and `rospack` stubbed."""
+import json
+import os
+import shutil
+import stat
+import subprocess
+
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
+VAL = os.path.join(HERE, "..", "..", "experiments", "candidates", "val_general.yaml")
+
+# `rosrun badgr_learning dataset_table DATA --by-type --config X`: prints a table naming its data folder
+FAKE_ROSRUN = """#!/usr/bin/env bash
+case "$2" in dataset_table) echo "| table of $3 |";; *) echo "unexpected rosrun $*" >&2; exit 3;; esac
+"""
+
+
+def _exe(path, text):
+    path.write_text(text)
+    path.chmod(path.stat().st_mode | stat.S_IXUSR)
+
+
+@pytest.fixture
+def tree(tmp_path):
+    pkg = tmp_path / "pkg"
+    (pkg / "scripts").mkdir(parents=True)
+    for f in ("general_model", "publish_results.sh"):
+        shutil.copy(os.path.join(SCRIPTS, f), str(pkg / "scripts" / f))
+    (pkg / "experiments" / "candidates").mkdir(parents=True)
+    shutil.copy(VAL, str(pkg / "experiments" / "candidates" / "val_general.yaml"))
+    (tmp_path / "planner" / "models" / "general").mkdir(parents=True)
+    (tmp_path / "bin").mkdir()
+    _exe(tmp_path / "bin" / "rosrun", FAKE_ROSRUN)
+    _exe(tmp_path / "bin" / "rospack", '#!/usr/bin/env bash\necho "%s/${2#badgr_}"\n' % tmp_path)
+    out = tmp_path / "out"
+    for sub in ("train/seed_0", "train/seed_1", "train/seed_2", "ensemble", "ensemble_caution"):
+        d = out / sub
+        d.mkdir(parents=True)
+        (d / "model.pt").write_text("weights of " + sub)
+        (d / "model.json").write_text('{"of": "%s"}' % sub)
+    (out / "ensemble" / "member_metrics.json").write_text("{}")
+    (out / "select").mkdir()
+    return tmp_path
+
+
+def run(tree, *args):
+    env = dict(os.environ, PATH="%s:%s" % (tree / "bin", os.environ["PATH"]))
+    return subprocess.run([str(tree / "pkg" / "scripts" / "general_model")] + list(args), env=env,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+
+
+def _ranked(tree, chosen):
+    (tree / "out" / "select" / "rank.json").write_text(json.dumps({"reference": "badgr", "chosen": chosen}))
+
+
+@pytest.mark.parametrize("chosen, folder", [("general_s1", "train/seed_1"), ("general_ensemble", "ensemble")])
+def test_ship_copies_the_chosen_candidates_folder(tree, chosen, folder):
+    _ranked(tree, chosen)
+    p = run(tree, "--out", str(tree / "out"), "ship")
+    assert p.returncode == 0, p.stdout
+    dst = tree / "planner" / "models" / "general"
+    assert (dst / "model.pt").read_text() == "weights of " + folder
+    assert json.loads((dst / "model.json").read_text()) == {"of": folder}
+    assert (dst / "member_metrics.json").exists() == (folder == "ensemble")
+    assert (dst / "data_table.md").read_text().strip() == "| table of %s |" % (tree / "out" / "data")
+
+
+def test_ship_leaves_models_general_alone_when_rank_keeps_the_shipped_model(tree):
+    _ranked(tree, "badgr")
+    p = run(tree, "--out", str(tree / "out"), "ship")
+    assert p.returncode == 0 and "rank keeps the shipped model" in p.stdout, p.stdout
+    assert os.listdir(str(tree / "planner" / "models" / "general")) == []
+
+
+def test_stages_refuse_without_the_stage_before_and_unknown_stages(tree):
+    p = run(tree, "--out", str(tree / "out"), "ship")                     # no rank.json yet
+    assert p.returncode == 2 and "select/rank.json is missing: run stage select first" in p.stdout
+    p = run(tree, "--out", str(tree / "out"), "select")                   # no recipe.json
+    assert p.returncode == 2 and "recipe.json is missing: run stage recipe first" in p.stdout
+    p = run(tree, "--out", str(tree / "out"), "train")
+    assert p.returncode == 2 and "unknown stage train (recipe select ship)" in p.stdout
+    assert run(tree).returncode == 2                                      # usage
