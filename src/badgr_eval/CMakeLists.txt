@@ -11,7 +11,7 @@ file(GLOB BADGR_EVAL_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
 catkin_install_python(PROGRAMS "${BADGR_EVAL_NODES}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # scripts/experiments, self_improvement and general_model are bash (catkin_install_python's devel wrapper would
 # run them with Python); demo.py (make demo) and ess.py (the planner's effective sample size) are Python.
-install(PROGRAMS scripts/experiments scripts/self_improvement scripts/general_model DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/experiments scripts/general_model scripts/self_improvement DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/publish_results.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # sourced by all three
 catkin_install_python(PROGRAMS scripts/demo.py scripts/ess.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
