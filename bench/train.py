@@ -9,7 +9,9 @@ loop (DataLoader over H = 8 windows, 50/50 sampler, model, losses, L2, Adam) for
 A run's rate is the median of its logged rates after the first 20 steps (warm-up). In one process, one
 after the other: samples_per_s_1t (1 torch thread, the training default; also samples_per_s),
 samples_per_s_2t (2 threads), and samples_per_s_2x1t: `train --seeds 0,1` (two 1-thread processes side
-by side), the sum of the two seeds' rates. bf16_autocast is run (bf16_samples_per_s, bf16_over_fp32) only
+by side), the sum of the two seeds' rates; samples_per_s_1t_lazy (1 thread, preload_images false: each
+image read from its HDF5 file when drawn, as the general model trains) and lazy_over_preloaded. --runs picks
+some of them (1t,2t,2x1t,lazy). bf16_autocast is run (bf16_samples_per_s, bf16_over_fp32) only
 where the CPU has AVX512-BF16 / AMX (cpu_native_bf16); elsewhere train refuses it and the JSON says why
 (bf16). Last line: one JSON object.
 """
@@ -61,10 +63,11 @@ def make_dataset(d, files=2, steps=1000):
             schema.write(f, images, arrays, {'dt': 0.25, 'rate_hz': 4.0})
 
 
-def bench_config(device, steps, batch, threads, bf16=False):
+def bench_config(device, steps, batch, threads, bf16=False, lazy=False):
     return T.load_config(overrides={'steps': steps, 'batch_size': batch, 'device': device, 'log_every': 10,
                                     'eval_every': 10 ** 9, 'checkpoint_every': 10 ** 9, 'progress': False,
-                                    'threads': threads, 'holdout_fraction': 0.5, 'bf16_autocast': bf16})
+                                    'threads': threads, 'holdout_fraction': 0.5, 'bf16_autocast': bf16,
+                                    'preload_images': not lazy})
 
 
 def median_rate(run_dir):
@@ -73,9 +76,9 @@ def median_rate(run_dir):
     return statistics.median(float(r['samples_per_s']) for r in rows if int(r['step']) > 20)
 
 
-def run(data, out, device, steps, batch, threads, bf16=False):
+def run(data, out, device, steps, batch, threads, bf16=False, lazy=False):
     t = time.time()
-    T.train(data, out, bench_config(device, steps, batch, threads, bf16))
+    T.train(data, out, bench_config(device, steps, batch, threads, bf16, lazy))
     return {'samples_per_s': round(median_rate(out), 1), 'steps': steps, 'batch_size': batch,
             'threads': threads, 'run_wall_s': round(time.time() - t, 1)}
 
@@ -96,7 +99,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--steps', type=int, default=120)
     ap.add_argument('--batch', type=int, default=32)
+    ap.add_argument('--runs', default='1t,2t,2x1t,lazy', help='which runs (default: all of 1t,2t,2x1t,lazy)')
     args = ap.parse_args()
+    runs = set(args.runs.split(','))
+    if not runs <= {'1t', '2t', '2x1t', 'lazy'}:
+        ap.error('--runs: a comma-separated subset of 1t,2t,2x1t,lazy')
     tmp = tempfile.mkdtemp(prefix='badgr-bench-train-')
     try:
         data = os.path.join(tmp, 'data')
@@ -104,15 +111,25 @@ def main():
         result = {'bench': 'train', 'torch': torch.__version__, 'cpus': os.cpu_count(),
                   'load_average_1min_start': round(os.getloadavg()[0], 2)}
         for threads in (1, 2):
+            if '%dt' % threads not in runs:
+                continue
             r = run(data, os.path.join(tmp, 'cpu_%dt' % threads), 'cpu', args.steps, args.batch, threads)
             result['cpu_%dt' % threads] = r
             result['samples_per_s_%dt' % threads] = r['samples_per_s']
-        result['samples_per_s'] = result['samples_per_s_1t']
-        seeds = run_seeds(data, os.path.join(tmp, 'seeds'), args.steps, args.batch)
-        result['cpu_2x1t'] = seeds
-        result['samples_per_s_2x1t'] = seeds['samples_per_s']
+        if '1t' in runs:
+            result['samples_per_s'] = result['samples_per_s_1t']
+        if 'lazy' in runs:
+            r = run(data, os.path.join(tmp, 'cpu_1t_lazy'), 'cpu', args.steps, args.batch, 1, lazy=True)
+            result['cpu_1t_lazy'] = r
+            result['samples_per_s_1t_lazy'] = r['samples_per_s']
+            if '1t' in runs:
+                result['lazy_over_preloaded'] = round(r['samples_per_s'] / result['samples_per_s_1t'], 3)
+        if '2x1t' in runs:
+            seeds = run_seeds(data, os.path.join(tmp, 'seeds'), args.steps, args.batch)
+            result['cpu_2x1t'] = seeds
+            result['samples_per_s_2x1t'] = seeds['samples_per_s']
         result['cpu_native_bf16'] = native_bf16()
-        if result['cpu_native_bf16']:
+        if result['cpu_native_bf16'] and '1t' in runs:
             cpu_bf16 = run(data, os.path.join(tmp, 'cpu_bf16'), 'cpu', args.steps, args.batch, 1, True)
             result['cpu_bf16'] = cpu_bf16
             result['bf16_samples_per_s'] = cpu_bf16['samples_per_s']
