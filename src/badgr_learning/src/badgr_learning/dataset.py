@@ -216,6 +216,9 @@ class WindowDataset(Dataset):
                         v = v.astype(np.int64) + ep_offset
                     cols[k].append(v)
                 ep_offset = int(cols['episode'][-1].max()) + 1 if n else ep_offset
+                if f['image'].shape[0] != n:
+                    raise ValueError('%s: %d images for %d steps'
+                                     % (os.path.basename(path), f['image'].shape[0], n))
                 if preload_images and n:
                     f['image'].read_direct(self.images, np.s_[0:n], np.s_[at:at + n])
                 at += n

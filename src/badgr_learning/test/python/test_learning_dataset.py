@@ -197,6 +197,16 @@ def test_preloaded_images_of_several_files_are_each_steps_own(tmp_path):
     for t in (0, 4, 5, 7):
         np.testing.assert_array_equal(d[t]['image'].numpy(), lazy[t]['image'].numpy())
     assert image_bytes([a, b]) == d.images.nbytes
+    import h5py
+    for h in lazy._h5.values():                  # the lazy reader's handles, before writing to b
+        h.close()
+    with h5py.File(b, 'a') as f:                 # a damaged file: an image short of its steps
+        img = f['image'][:-1]
+        del f['image']
+        f['image'] = img
+    for preload in (True, False):
+        with pytest.raises(ValueError, match=r'b\.h5: 2 images for 3 steps'):
+            WindowDataset([a, b], horizon=2, **LIMITS, preload_images=preload)
 
 
 def test_lazy_images_keep_at_most_the_open_file_budget_open(tmp_path):
