@@ -104,6 +104,10 @@ def test_a_planner_that_stops_answering_ends_the_lockstep_episode_with_an_error(
     (ep,) = X.episodes(exp)
     spec = runner.build_spec(exp, ep, out, files, run.token, sim)
     spec["launch_args"]["lockstep_timeout_s"] = 3.0
+    # the rtf cap holds sim time to wall time, so the episode (17 m, about 20 s) outlasts the wait below
+    # (each /clock read is a rostopic process): uncapped, the naive policy reached the goal before the
+    # planner was frozen on one loaded fresh clone
+    spec["rtf"] = 1.0
     result = {}
     worker = threading.Thread(target=lambda: result.update(rec=run.run_one(spec)))
     worker.start()
