@@ -232,13 +232,12 @@ def rank(records, reference, seed=0):
     rows = []
     for m in cands:
         c = compare(records, records, m, reference, seed)
-        mine = [r for r in records if r["method"] == m]
+        agg = S.aggregate([r for r in records if r["method"] == m and r["outcome"] != "error"])
         row = {"method": m, "episodes": c["episodes"], "success": c["success"]["a"],
                "reference_success": c["success"]["b"], "difference": c["success"]["difference"],
                "difference_ci95": c["success"]["difference_ci95"],
                "mcnemar_exact_p": c["success"]["mcnemar_exact_p"],
-               "collisions": sum(1 for r in mine if r["outcome"] == "collision"),
-               "trapped": sum(1 for r in mine if r["outcome"] == "trapped"),
+               "collisions": agg["collision"], "trapped": agg["trapped"],
                "time_difference_s": c["time_to_goal"]["difference_mean_s"],
                "time_difference_ci95_s": c["time_to_goal"]["difference_ci95_s"],
                "by_type": {}}
@@ -248,7 +247,6 @@ def rank(records, reference, seed=0):
             row["by_type"][t] = {"episodes": ct["episodes"], "success": ct["success"]["a"],
                                  "reference_success": ct["success"]["b"],
                                  "difference_ci95": ct["success"]["difference_ci95"]}
-        agg = S.aggregate([r for r in mine if r["outcome"] != "error"])
         row["bumpiness_mean"] = agg["bumpiness_mean"]
         row["terrain_fraction_success"] = agg["terrain_fraction_success"]
         rows.append(row)
@@ -263,12 +261,11 @@ def rank(records, reference, seed=0):
     better = top["success"] > top["reference_success"] or (top["success"] == top["reference_success"]
                                                            and faster)
     chosen = top["method"] if better else reference
-    ref = [r for r in records if r["method"] == reference and r["outcome"] != "error"]
+    ref = S.aggregate([r for r in records if r["method"] == reference and r["outcome"] != "error"])
     return {"reference": reference, "rule": RANK_RULE, "types": types, "rows": rows, "chosen": chosen,
             "reference_row": {"success": rows[0]["reference_success"], "episodes": rows[0]["episodes"],
-                              "collisions": sum(1 for r in ref if r["outcome"] == "collision"),
-                              "trapped": sum(1 for r in ref if r["outcome"] == "trapped"),
-                              "bumpiness_mean": S.aggregate(ref)["bumpiness_mean"] if ref else None}}
+                              "collisions": ref["collision"], "trapped": ref["trapped"],
+                              "bumpiness_mean": ref["bumpiness_mean"]}}
 
 
 def rank_markdown(rk, run_dir):

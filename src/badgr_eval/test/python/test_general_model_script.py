@@ -80,9 +80,12 @@ def test_ship_leaves_models_general_alone_when_rank_keeps_the_shipped_model(tree
 
 def test_stages_refuse_without_the_stage_before_and_unknown_stages(tree):
     p = run(tree, "--out", str(tree / "out"), "ship")                     # no rank.json yet
-    assert p.returncode == 2 and "select/rank.json is missing: run stage select first" in p.stdout
+    assert p.returncode == 2 and "general_model: %s/select/rank.json is missing: run stage select first" % (
+        tree / "out") in p.stdout
     p = run(tree, "--out", str(tree / "out"), "select")                   # no recipe.json
     assert p.returncode == 2 and "recipe.json is missing: run stage recipe first" in p.stdout
     p = run(tree, "--out", str(tree / "out"), "train")
     assert p.returncode == 2 and "unknown stage train (recipe select ship)" in p.stdout
-    assert run(tree).returncode == 2                                      # usage
+    p = run(tree)                                                         # usage: the header, uncommented
+    assert p.returncode == 2 and "general_model --out DIR [STAGE...]" in p.stdout, p.stdout
+    assert "set -euo pipefail" not in p.stdout and not p.stdout.startswith("#")
