@@ -1,6 +1,8 @@
 """scripts/dataset_table: per-run sums of an export manifest, holdout rows from the training config."""
+import json
 import os
 
+import h5py
 from learning_fixtures import load_executable
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -85,3 +87,23 @@ def test_by_type_groups_generated_runs_by_world_type_and_sums_hours():
     assert lines[2] == "| offroad_dense | 9 | IMU | fisheye 170 deg | 1 | 0.1 | 0.1 | 5 | 0.10 | 0 |"
     assert lines[3] == "| urban | 200-201, 203 | LIDAR | fisheye 170 deg | 3 | 0.3 | 0.2 | 42 | 0.50 | 1 |"
     assert lines[4] == "| total | | | | 4 | 0.5 | 0.3 | 47 | 0.39 | 1 |"   # 1944 bumpy of 5040 steps
+
+
+def test_label_settings_name_the_thresholds_each_file_was_labelled_with(tmp_path):
+    # generate's files record their detectors' thresholds; an older file says it does not
+    imu = {"imu_collision_detector": {"impact_speed_drop_mps": 0.3, "impact_window_s": 0.1,
+                                      "stall_speed_ratio": 0.3, "stall_time_s": 0.7, "flip_tilt_rad": 1.0472,
+                                      "quiet_window_s": 0.5},
+           "bumpiness_labeller": {"threshold_radps": 0.1}}
+    for name, det in (("offroad_s1", imu), ("offroad_s2", imu), ("urban_s1", None)):
+        with h5py.File(str(tmp_path / (name + ".h5")), "w") as h:
+            h.attrs["settings"] = json.dumps({"bumpy_threshold_radps": 0.12, "stuck_onset_s": 0.0})
+            if det is not None:
+                h.attrs["detectors"] = json.dumps(det)
+    manifest = {"files": [{"file": n + ".h5"} for n in ("offroad_s1", "offroad_s2", "urban_s1")]}
+    assert dt.label_settings(str(tmp_path), manifest) == [
+        "- labels: bumpy_threshold_radps 0.12; stuck_onset_s 0.0 (3 files, e.g. offroad_s1.h5)",
+        "- detectors: imu_collision_detector impact_speed_drop_mps 0.3, impact_window_s 0.1, "
+        "stall_speed_ratio 0.3, stall_time_s 0.7, flip_tilt_rad 1.0472 (2 files, e.g. offroad_s1.h5)",
+        "- detectors: not recorded in the file (badgr_drivers config/detectors.yaml of the commit that made "
+        "it) (1 files, e.g. urban_s1.h5)"]

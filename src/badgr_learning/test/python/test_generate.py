@@ -271,7 +271,7 @@ def test_schema_equals_exports(generated, data_dir):
         assert sorted(a.keys()) == sorted(b.keys())
         for k in a.keys():
             assert (a[k].dtype, a[k].shape[1:]) == (b[k].dtype, b[k].shape[1:]), k
-        assert sorted(set(b.attrs) - {'generate'}) == sorted(a.attrs)
+        assert sorted(set(b.attrs) - {'generate', 'detectors'}) == sorted(a.attrs)
         assert b.attrs['format'] == schema.FORMAT and b.attrs['dt'] == 0.25
         stats = json.loads(b.attrs['stats'])
         assert stats['steps'] == b['stamp'].shape[0] > 0
@@ -366,7 +366,8 @@ SMOKE = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'co
 
 def test_committed_smoke_manifest_is_the_smoke_plans():
     """config/generate_smoke.manifest.json has one entry per run of generate_smoke.yaml, made from that
-    run's plan entry (a plan edited without regenerating its manifest fails here)."""
+    run's plan entry and the detector thresholds of config/detectors.yaml (a plan or threshold edited without
+    regenerating its manifest fails here)."""
     from badgr_learning.generate.plan import load_plan
     from badgr_learning.settings import ExportSettings
     plan = load_plan(SMOKE + '.yaml')
@@ -377,6 +378,9 @@ def test_committed_smoke_manifest_is_the_smoke_plans():
         e = files[M.file_name(r)]
         assert e['source_sha256'] == r.digest(plan) and e['settings_sha256'] == ExportSettings().digest()
         assert e['steps'] > 0 and len(e['sha256']) == 64
+        # the thresholds it was labelled with: badgr_drivers' detectors.yaml, for the run's detector only
+        assert e['detectors'] == D.detector_thresholds(r.detector)
+        assert set(e['detectors']) == {'bumpiness_labeller', r.detector + '_collision_detector'}
 
 
 @pytest.mark.slow

@@ -13,6 +13,17 @@ import numpy as np
 from badgr_learning.collector.state_machine import KIND_CLOSE, KIND_NONE
 
 
+def detector_thresholds(detector, config=None):
+    """{section: thresholds} of what a run with ``detector`` runs (its collision detector(s) and the
+    bumpiness labeller), from ``config`` (default badgr_drivers' config/detectors.yaml): what a file
+    records as the thresholds it was labelled with."""
+    from badgr_drivers.params import thresholds
+    config = config if config is not None else thresholds()
+    names = {'lidar': ['lidar_collision_detector'], 'imu': ['imu_collision_detector'],
+             'both': ['lidar_collision_detector', 'imu_collision_detector']}[detector]
+    return {n: dict(config[n]) for n in names + ['bumpiness_labeller']}
+
+
 class RunDetectors:
     """The collision detector(s) and the bumpiness labeller of one run (see the module docstring)."""
 

@@ -55,7 +55,8 @@ def check_disk(out_dir, run, settings):
 def run_world(run, plan, out_dir, progress=None):
     """Generate one run's file in out_dir. Returns its manifest entry and the run's summary."""
     import cv2
-    from badgr_learning.generate.detectors import RunDetectors
+    from badgr_drivers.params import thresholds
+    from badgr_learning.generate.detectors import RunDetectors, detector_thresholds
     from badgr_learning.generate.world_run import WorldRun
     from badgr_learning.generate.writer import write_run
     from badgr_learning.profile import load_profile
@@ -64,11 +65,14 @@ def run_world(run, plan, out_dir, progress=None):
     settings = ExportSettings.from_dict(plan.export)
     check_disk(out_dir, run, settings)
     profile = load_profile('sim')
+    config = thresholds()
     wr = WorldRun(run, plan, settings, profile,
-                  lambda on_c, on_b: RunDetectors(run.detector, profile, on_c, on_b), progress=progress)
+                  lambda on_c, on_b: RunDetectors(run.detector, profile, on_c, on_b, config=config),
+                  progress=progress)
     t0 = time.monotonic()
     streams, frames, summary = wr.run()
-    entry = write_run(os.path.join(out_dir, M.file_name(run)), run, plan, streams, frames, settings)
+    entry = write_run(os.path.join(out_dir, M.file_name(run)), run, plan, streams, frames, settings,
+                      detectors=detector_thresholds(run.detector, config))
     summary['wall_s'] = time.monotonic() - t0
     return entry, summary
 

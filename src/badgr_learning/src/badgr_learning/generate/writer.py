@@ -3,7 +3,8 @@
 The labels are badgr_learning.labels' `label_streams` on the streams the run recorded (the same function
 export applies to a bag's); the file is written by export's `write_file`, with the run in place of a bag:
 `source_bag` is the run's name, `source_sha256` the sha256 of its spec (plan entry and overrides),
-`generate` the spec itself (JSON).
+`generate` the spec itself (JSON), `detectors` the thresholds its detectors ran with (JSON,
+{section of badgr_drivers' config/detectors.yaml: values}; also in the manifest entry).
 """
 import json
 import os
@@ -37,15 +38,21 @@ def label_run(streams, frames, settings):
     return images, arrays, stats
 
 
-def write_run(out_path, run, plan, streams, frames, settings):
-    """Label and write one run's file; returns its manifest entry (export's keys, plus sha256 and run)."""
+def write_run(out_path, run, plan, streams, frames, settings, detectors=None):
+    """Label and write one run's file; returns its manifest entry (export's keys, plus sha256, run and the
+    detectors' thresholds where given)."""
     images, arrays, stats = label_run(streams, frames, settings)
     spec = run.spec(plan)
-    write_file(out_path, images, arrays, settings, stats, {
-        'source_bag': run.name, 'source_sha256': run.digest(plan),
-        'source_duration_s': float(streams.duration_s), 'source_messages': int(streams.message_count),
-        'source_topics': json.dumps(streams.topics, sort_keys=True), 'image_encoding_in': 'rgb8',
-        'generate': json.dumps(spec, sort_keys=True)})
-    return {'file': os.path.basename(out_path), 'source_bag': run.name, 'source_sha256': run.digest(plan),
-            'settings_sha256': settings.digest(), 'stats': stats, 'steps': int(len(arrays['stamp'])),
-            'sha256': sha256_file(out_path), 'run': spec['run']}
+    attrs = {'source_bag': run.name, 'source_sha256': run.digest(plan),
+             'source_duration_s': float(streams.duration_s), 'source_messages': int(streams.message_count),
+             'source_topics': json.dumps(streams.topics, sort_keys=True), 'image_encoding_in': 'rgb8',
+             'generate': json.dumps(spec, sort_keys=True)}
+    if detectors is not None:
+        attrs['detectors'] = json.dumps(detectors, sort_keys=True)
+    write_file(out_path, images, arrays, settings, stats, attrs)
+    entry = {'file': os.path.basename(out_path), 'source_bag': run.name, 'source_sha256': run.digest(plan),
+             'settings_sha256': settings.digest(), 'stats': stats, 'steps': int(len(arrays['stamp'])),
+             'sha256': sha256_file(out_path), 'run': spec['run']}
+    if detectors is not None:
+        entry['detectors'] = detectors
+    return entry
