@@ -97,6 +97,20 @@ def test_model_paths_expand_environment_variables(tmp_path, monkeypatch):
         X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
 
 
+def test_model_paths_substitute_find_as_roslaunch(tmp_path):
+    # a model shipped in a package, named as a launch file names it
+    import rospkg
+    text = "worlds:\n  - type: wall\n    pairs: [{start: [0, 0, 0], goal: [-4, 0]}]\n" \
+           "methods: [{policy: badgr, model: '$(find badgr_planner)/models/general/model.pt'}]\n"
+    (tmp_path / "e.yaml").write_text(text)
+    exp = X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
+    assert exp["methods"][0]["model"] == os.path.join(rospkg.RosPack().get_path("badgr_planner"), "models",
+                                                      "general", "model.pt")
+    (tmp_path / "e.yaml").write_text(text.replace("badgr_planner", "no_such_pkg"))
+    with pytest.raises(X.ExperimentError, match=r"methods\[0\].model: .*no ROS package no_such_pkg"):
+        X.load(str(tmp_path / "e.yaml"), sim=SIM, planner=PLANNER)
+
+
 def test_load_prefixes_the_file_name(tmp_path):
     (tmp_path / "e.yaml").write_text("worlds: 3\nmethods: []\n")
     with pytest.raises(X.ExperimentError, match=r"e.yaml: worlds: expected a non-empty list"):
