@@ -23,6 +23,7 @@ from badgr_learning.camera import dataset_camera
 from badgr_learning.cpu import require_native_bf16
 from badgr_learning.dataset import (BalancedCollisionSampler, HeadBalancedSampler, WindowDataset,
                                     check_preload, dataset_files, split_by_bag)
+from badgr_learning.fileio import read_json
 from badgr_learning.model import BadgrModel, export_torchscript, l2_kernels, losses
 from badgr_learning.profile import default_action_limits
 from badgr_learning.runlog import Checkpoints, RunLog
@@ -241,6 +242,11 @@ def load_init_weights(model, init):
     elif path.endswith('model.pt'):
         path = os.path.join(os.path.dirname(path) or '.', 'model_state.pt')
     if not os.path.exists(path):
+        meta = os.path.join(os.path.dirname(path) or '.', 'model.json')
+        if os.path.exists(meta) and 'ensemble' in read_json(meta):
+            raise FileNotFoundError('--init %s: an ensemble of %d models (model.json members) has no weights '
+                                    'of its own to fine-tune: fine-tune a member (its run dir or model.pt)'
+                                    % (init, read_json(meta)['ensemble']))
         raise FileNotFoundError('--init %s: no weights at %s (model_state.pt is written beside model.pt)'
                                 % (init, path))
     state = torch.load(path, map_location='cpu', weights_only=True)

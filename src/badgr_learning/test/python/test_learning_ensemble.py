@@ -231,3 +231,13 @@ def test_the_cpp_planner_plans_with_it_as_the_reference_does(tmp_path, members):
     # one sample counts in the update
     assert float(np.ptp(cpp_rewards)) > 1e-2
     assert float((p.weights > 1e-3).sum()) >= 2
+
+
+def test_train_init_from_an_ensemble_says_to_fine_tune_a_member(tmp_path, members):
+    from badgr_learning.train import load_init_weights
+    out = str(tmp_path / 'ens')
+    build_ensemble(members, out)
+    model = BadgrModel(SMALL)
+    for init in (out, os.path.join(out, 'model.pt')):
+        with pytest.raises(FileNotFoundError, match=r'an ensemble of 3 models .* fine-tune a member'):
+            load_init_weights(model, init)
