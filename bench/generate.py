@@ -3,7 +3,8 @@
 detectors on (badgr_drivers.cores: LIDAR collision in urban worlds, IMU collision in off-road ones, the
 bumpiness labeller in both). Prints one JSON object as its last line.
 
-A plan of `--worlds` runs (urban and offroad alternating, seeds 1, 2, ...) of `--seconds` sim seconds each
+A plan of `--worlds` runs (`--kinds`: the world types and detectors they cycle through, default urban with
+the LIDAR detector and offroad with the IMU one; seeds 1, 2, ...) of `--seconds` sim seconds each
 is generated into a scratch folder with `--jobs` processes, as `rosrun badgr_learning generate` does it
 (process start, world build, renderer, labelling and the HDF5 files included). Keys:
 sim_s_per_wall_s (sim seconds of all worlds per wall second: the aggregate real-time factor),
@@ -11,6 +12,7 @@ labelled_steps_per_s (kept 4 Hz dataset steps per wall second), jobs, camera, si
 second of the workers: an idle core's figure) and the machine's load.
 
     python bench/generate.py [--jobs 2] [--worlds 2] [--seconds 300] [--camera pinhole|fisheye]
+                             [--kinds urban:lidar,offroad:imu]
 """
 import argparse
 import json
@@ -42,14 +44,19 @@ def main():
     ap.add_argument("--seconds", type=float, default=300.0,
                     help="sim seconds per world run (300: a collection plan's world)")
     ap.add_argument("--camera", default="pinhole", choices=("pinhole", "fisheye"))
+    ap.add_argument("--kinds", default="urban:lidar,offroad:imu",
+                    help="the world types and detectors the runs cycle through, WORLD:DETECTOR,...")
     args = ap.parse_args()
     try:
         import badgr_drivers.cores  # noqa: F401  (the detectors: the benchmark runs with them on)
     except ImportError as e:
         sys.exit("bench/generate: the detectors' binding badgr_drivers.cores is not built (%s): "
                  "scripts/build" % e)
-    kinds = [("urban", "lidar"), ("offroad", "imu")]
-    worlds = [{"world": kinds[i % 2][0], "seeds": [1 + i // 2], "detector": kinds[i % 2][1]}
+    kinds = [tuple(k.split(":")) for k in args.kinds.split(",")]
+    if any(len(k) != 2 for k in kinds):
+        sys.exit("bench/generate: --kinds: expected WORLD:DETECTOR,..., got %r" % args.kinds)
+    worlds = [{"world": kinds[i % len(kinds)][0], "seeds": [1 + i // len(kinds)],
+               "detector": kinds[i % len(kinds)][1]}
               for i in range(args.worlds)]
     plan = parse_plan({"camera": args.camera, "duration_s": args.seconds, "worlds": worlds}, "bench plan")
     out = tempfile.mkdtemp(prefix="badgr-bench-generate-")
@@ -69,7 +76,8 @@ def main():
         result = {
             "sim_s_per_wall_s": round(sim_s / wall, 2),
             "labelled_steps_per_s": round(steps / wall, 1),
-            "jobs": args.jobs, "camera": args.camera, "worlds": len(gen), "sim_seconds": round(sim_s, 1),
+            "jobs": args.jobs, "camera": args.camera, "kinds": args.kinds, "worlds": len(gen),
+            "sim_seconds": round(sim_s, 1),
             "wall_s": round(wall, 2), "labelled_steps": steps,
             # sim seconds per CPU second of this process and its workers: what one idle core gives (on a
             # shared machine the wall figures drop with the load average; jobs x this is an idle machine's

@@ -43,11 +43,14 @@ def _yaml(path):
 def sim_config(run, overrides):
     """The SimConfig sim.launch gives (config/sim.yaml over the defaults), the plan's overrides, the run's
     seed and camera. The simulator's own camera schedule is off (the run renders the frames it keeps), and
-    so is its ground truth (nothing of a dataset comes from it)."""
+    so is its ground truth (nothing of a dataset comes from it), and its LIDAR where no detector reads it
+    (detector imu: the scans only feed the LIDAR collision detector; each sensor has its own noise stream,
+    so the other sensors' samples, and the file, are the same either way)."""
     from badgr_sim.simulator import SimConfig
     d = _yaml(_package_file(SIM_PACKAGE, 'config', 'sim.yaml'))
     d.update(overrides)
-    d.update(seed=run.seed, camera_model=run.camera, camera_enabled=False, ground_truth_enabled=False)
+    d.update(seed=run.seed, camera_model=run.camera, camera_enabled=False, ground_truth_enabled=False,
+             lidar_enabled=run.detector in ('lidar', 'both'))
     return SimConfig.from_dict(d)
 
 
