@@ -78,8 +78,7 @@ def main(argv=None):
 
     def rows_of_record(path):
         rec = R.load(path)
-        with open(R.world_path(rec, path)) as f:
-            row = analyse(rec, yaml.safe_load(f), fovs, a.camera_x_m)
+        row = analyse(rec, R.load_world(rec, path), fovs, a.camera_x_m)
         return [row] if row else []
     rows = R.rows_of("collisions", a.records, rows_of_record, (OSError, KeyError, ValueError, yaml.YAMLError))
     if rows is None:

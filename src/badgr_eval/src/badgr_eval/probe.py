@@ -52,14 +52,13 @@ def probe(record_path, model=None, back_m=(1.6, 2.4, 3.2), commands=None, warm_s
     ``commands`` [(v, w), ...] default to N_COMMANDS over the planner's limits at its fixed speed, which is
     also the speed of the straight warm-up."""
     import torch
-    from badgr_sim import world as W
     rec = R.load(record_path)
     path = resolve_model(rec, model)
     from badgr_learning.planning_module import load_ops
     load_ops()  # model.pt calls badgr::action_lstm (libbadgr_planner_ops): a clear error if it is not built
     net = torch.jit.load(path, map_location="cpu")
     meta = model_checks.model_meta(path)
-    world = W.load(R.world_path(rec, record_path))
+    world = R.load_world(rec, record_path)
     planner = X.planner_defaults()
     commands = list(commands or model_checks.constant_commands(N_COMMANDS, planner))
     warm_cmd = (float(planner["fixed_linear_mps"]), 0.0)

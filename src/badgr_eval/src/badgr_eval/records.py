@@ -1,8 +1,10 @@
-"""Episode records read back by the diagnosis tools (`collisions`, `probe`): one record, the world file it
-names, the tools' comma-separated number options and their loop over record files.
+"""Episode records read back by the diagnosis tools (`collisions`, `probe`): one record, the world it
+ran in, the tools' comma-separated number options and their loop over record files.
 
 A record is DIR/records/<episode>.json of `run`; its ``world_file`` is absolute or relative to DIR (the
-runner saves DIR/worlds/<world>.yaml and names it so).
+runner saves DIR/worlds/<world>.yaml and names it so). A published folder (experiments/results/) keeps the
+records without worlds/: a generated world (``world_source`` type and seed) is then built again and
+checked against the record's ``world_digest``.
 """
 import argparse
 import json
@@ -23,6 +25,27 @@ def world_path(record, record_path):
     if os.path.isabs(f):
         return f
     return os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(record_path))), f)
+
+
+def load_world(record, record_path):
+    """The world description the record ran in: its world file, else (a published folder keeps no
+    worlds/) the generated world of its ``world_source`` when that has the record's ``world_digest``.
+    OSError naming the file when neither is there; ValueError when the rebuilt world is another."""
+    from badgr_eval.experiment import world_digest
+    from badgr_sim import world as W
+    path = world_path(record, record_path)
+    if os.path.exists(path):
+        return W.load(path)
+    src = record.get("world_source") or {}
+    if "type" not in src or "seed" not in src:
+        raise OSError("no world file %s, and the record's world (%s) is not a generated one to build again"
+                      % (path, src.get("world", "?")))
+    world = W.generate(src["type"], src["seed"])
+    if record.get("world_digest") and world_digest(world) != record["world_digest"]:
+        raise ValueError("no world file %s, and %s seed %s built today is not the world the episode ran in "
+                         "(digest %s, the record's %s): badgr_sim's generator changed since"
+                         % (path, src["type"], src["seed"], world_digest(world), record["world_digest"]))
+    return world
 
 
 def number_list(text):

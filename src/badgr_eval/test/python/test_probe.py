@@ -36,3 +36,28 @@ def test_format_rows_one_block_per_pose():
            "true_end": [1.0, -0.8], "pred_end": [1.1, -0.7], "bumpy_mean": 0.1}
     text = format_rows([row, dict(row, command=[0.8, 1.0], contact=False)])
     assert text.count("before the end") == 1 and "0.8, -1.0      yes" in text and "0.8, +1.0      no" in text
+
+
+def test_a_published_record_without_its_world_file_gets_the_generated_world_back(tmp_path):
+    # experiments/results/ keeps records/ but no worlds/: a generated world is built again, checked
+    import json
+    from badgr_eval import records as R
+    from badgr_eval.experiment import world_digest
+    from badgr_sim import world as W
+    world = W.generate("offroad_dense", 9)
+    rec = {"world_file": "worlds/offroad_dense_9.yaml", "world_source": {"type": "offroad_dense", "seed": 9},
+           "world_digest": world_digest(world)}
+    (tmp_path / "records").mkdir()
+    path = str(tmp_path / "records" / "e.json")
+    with open(path, "w") as f:
+        json.dump(rec, f)
+    assert R.load_world(rec, path) == world
+    # a saved world file wins when there is one
+    (tmp_path / "worlds").mkdir()
+    W.save(W.generate("wall", 0), str(tmp_path / "worlds" / "offroad_dense_9.yaml"))
+    assert R.load_world(rec, path) == W.generate("wall", 0)
+    (tmp_path / "worlds" / "offroad_dense_9.yaml").unlink()
+    with pytest.raises(ValueError, match="not the world the episode ran in"):
+        R.load_world(dict(rec, world_digest="0123456789ab"), path)
+    with pytest.raises(OSError, match="not a generated one"):
+        R.load_world(dict(rec, world_source={"world": "w/mine.yaml"}), path)
