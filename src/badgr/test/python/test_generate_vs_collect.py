@@ -69,8 +69,9 @@ def test_generate_label_rates_agree_with_a_ros_collection(tmp_path):
         assert sorted(a.keys()) == sorted(b.keys())
         assert all((a[k].dtype, a[k].shape[1:]) == (b[k].dtype, b[k].shape[1:]) for k in a.keys())
         # export keeps the bag's CameraInfo as `camera`; generate's file names its camera in `generate`
-        # (the run and the sim overrides): the same camera either way (badgr_learning.camera)
-        assert sorted(set(b.attrs) - {'generate'}) == sorted(set(a.attrs) - {'camera'})
+        # (the run and the sim overrides): the same camera either way (badgr_learning.camera); generate's file
+        # also records its detectors' thresholds (`detectors`)
+        assert sorted(set(b.attrs) - {'generate', 'detectors'}) == sorted(set(a.attrs) - {'camera'})
         from badgr_learning import camera as C
         assert C.same(C.normalise(json.loads(a.attrs['camera'])),
                       C.from_generate_spec(json.loads(b.attrs['generate']))), \

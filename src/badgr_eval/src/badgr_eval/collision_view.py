@@ -78,7 +78,7 @@ def main(argv=None):
 
     def rows_of_record(path):
         rec = R.load(path)
-        row = analyse(rec, R.load_world(rec, path), fovs, a.camera_x_m)
+        row = analyse(rec, R.load_world(rec, path, validate=False), fovs, a.camera_x_m)
         return [row] if row else []
     rows = R.rows_of("collisions", a.records, rows_of_record, (OSError, KeyError, ValueError, yaml.YAMLError))
     if rows is None:

@@ -27,15 +27,20 @@ def world_path(record, record_path):
     return os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(record_path))), f)
 
 
-def load_world(record, record_path):
-    """The world description the record ran in: its world file, else (a published folder keeps no
-    worlds/) the generated world of its ``world_source`` when that has the record's ``world_digest``.
+def load_world(record, record_path, validate=True):
+    """The world description the record ran in: its world file (checked by badgr_sim unless not
+    ``validate``: `collisions` reads only its obstacles), else (a published folder keeps no worlds/) the
+    generated world of its ``world_source`` when that has the record's ``world_digest``.
     OSError naming the file when neither is there; ValueError when the rebuilt world is another."""
     from badgr_eval.experiment import world_digest
     from badgr_sim import world as W
     path = world_path(record, record_path)
     if os.path.exists(path):
-        return W.load(path)
+        if validate:
+            return W.load(path)
+        import yaml
+        with open(path) as f:
+            return yaml.safe_load(f)
     src = record.get("world_source") or {}
     if "type" not in src or "seed" not in src:
         raise OSError("no world file %s, and the record's world (%s) is not a generated one to build again"
