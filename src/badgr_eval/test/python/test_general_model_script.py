@@ -46,6 +46,13 @@ def tree(tmp_path):
         (d / "model.json").write_text('{"of": "%s"}' % sub)
     (out / "ensemble" / "member_metrics.json").write_text("{}")
     (out / "select").mkdir()
+    for st in ("urban", "offroad", "data"):
+        (out / st).mkdir()
+        (out / st / "manifest.json").write_text('{"files": [], "of": "%s"}' % st)
+    (out / "recipe.json").write_text(json.dumps({"stages": [
+        {"stage": "urban", "kind": "generate"}, {"stage": "offroad", "kind": "generate"},
+        {"stage": "data", "kind": "merge"}, {"stage": "train", "kind": "train"}],
+        "model": {"dir": str(out / "model")}}))
     return tmp_path
 
 
@@ -78,14 +85,32 @@ def test_ship_leaves_models_general_alone_when_rank_keeps_the_shipped_model(tree
     assert os.listdir(str(tree / "planner" / "models" / "general")) == []
 
 
+def test_keep_copies_the_seeds_manifests_and_recipe_without_machine_paths(tree):
+    p = run(tree, "--out", str(tree / "out"), "keep")
+    assert p.returncode == 0, p.stdout
+    kept = tree / "planner" / "models" / "general" / "run"
+    for k in range(3):
+        assert (kept / "seeds" / ("seed_%d" % k) / "model.pt").read_text() == "weights of train/seed_%d" % k
+    # the generate stages' manifests, not the merge's
+    assert sorted(os.listdir(str(kept / "manifests"))) == ["offroad.manifest.json", "urban.manifest.json"]
+    assert json.loads((kept / "manifests" / "urban.manifest.json").read_text())["of"] == "urban"
+    assert json.loads((kept / "recipe.json").read_text())["model"]["dir"] == "BADGR_GENERAL_RUN/model"
+    assert run(tree, "--out", str(tree / "out"), "keep").returncode == 0      # again: replaced, not nested
+    assert sorted(os.listdir(str(kept))) == ["manifests", "recipe.json", "seeds"]
+
+
 def test_stages_refuse_without_the_stage_before_and_unknown_stages(tree):
     p = run(tree, "--out", str(tree / "out"), "ship")                     # no rank.json yet
     assert p.returncode == 2 and "general_model: %s/select/rank.json is missing: run stage select first" % (
         tree / "out") in p.stdout
-    p = run(tree, "--out", str(tree / "out"), "select")                   # no recipe.json
+    (tree / "out" / "recipe.json").unlink()
+    for stage in ("keep", "select"):                                      # no recipe.json
+        p = run(tree, "--out", str(tree / "out"), stage)
+        assert p.returncode == 2 and "recipe.json is missing: run stage recipe first" in p.stdout
+    p = run(tree, "--out", str(tree / "out"), "select")
     assert p.returncode == 2 and "recipe.json is missing: run stage recipe first" in p.stdout
     p = run(tree, "--out", str(tree / "out"), "train")
-    assert p.returncode == 2 and "unknown stage train (recipe select ship)" in p.stdout
+    assert p.returncode == 2 and "unknown stage train (recipe keep select ship)" in p.stdout
     p = run(tree)                                                         # usage: the header, uncommented
     assert p.returncode == 2 and "general_model --out DIR [STAGE...]" in p.stdout, p.stdout
     assert "set -euo pipefail" not in p.stdout and not p.stdout.startswith("#")
