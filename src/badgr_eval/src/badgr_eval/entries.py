@@ -4,7 +4,6 @@ or a world YAML), methods (a policy, its model, planner overrides) and detectors
 is refused with the same message in either file.
 """
 import os
-import re
 
 from badgr_eval import schema as S
 from badgr_eval.schema import ExperimentError
@@ -77,24 +76,17 @@ def load_world(where, source, error=ExperimentError):
 
 
 # ------------------------------------------------------------------------------------------------ methods
-#: roslaunch's package substitution, $(find PKG)
-FIND = re.compile(r"\$\(find ([A-Za-z0-9_]+)\)")
-
-
 def model_path(where, v, base_dir, error=ExperimentError):
     """A method's model: $(find PKG) as roslaunch substitutes it (a model shipped in a package, e.g.
     $(find badgr_planner)/models/general/model.pt), $VAR / ${VAR} expanded (models made outside the
     repository, e.g. experiments/self_improvement/), then a path relative to ``base_dir``."""
     if not isinstance(v, str):
         S.fail(where, "expected a path, got %r" % (v,), error)
+    from badgr_learning.recipe_config import substitute_find
 
-    def find(m):
-        import rospkg
-        try:
-            return rospkg.RosPack().get_path(m.group(1))
-        except rospkg.ResourceNotFound:
-            S.fail(where, "%r: no ROS package %s (source the workspace)" % (v, m.group(1)), error)
-    expanded = os.path.expandvars(FIND.sub(find, v))
+    def missing(pkg):
+        S.fail(where, "%r: no ROS package %s (source the workspace)" % (v, pkg), error)
+    expanded = os.path.expandvars(substitute_find(v, missing))
     if "$" in expanded:
         S.fail(where, "%r: environment variable not set" % v, error)
     return S.path(where, expanded, base_dir, must_exist=False, error=error)

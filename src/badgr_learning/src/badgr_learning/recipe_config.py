@@ -42,16 +42,23 @@ class RecipeError(ValueError):
     """A recipe that cannot be run: one line naming the file, the stage and the key."""
 
 
-def resolve(path, base_dir):
-    """`$(find PKG)` replaced by the package's folder (rospkg), then relative to base_dir."""
+def substitute_find(text, on_missing=None):
+    """``text`` with each `$(find PKG)` replaced by the package's folder (rospkg), as roslaunch does; a
+    package that is not found calls ``on_missing(pkg)``, which raises (default: RecipeError)."""
     def find(m):
         import rospkg
         try:
             return rospkg.RosPack().get_path(m.group(1))
         except rospkg.ResourceNotFound:
+            if on_missing is not None:
+                on_missing(m.group(1))
             raise RecipeError('$(find %s): no such package on ROS_PACKAGE_PATH' % m.group(1))
-    path = FIND.sub(find, str(path))
-    return os.path.normpath(os.path.join(base_dir, os.path.expanduser(path)))
+    return FIND.sub(find, str(text))
+
+
+def resolve(path, base_dir):
+    """`$(find PKG)` replaced by the package's folder (rospkg), then relative to base_dir."""
+    return os.path.normpath(os.path.join(base_dir, os.path.expanduser(substitute_find(path))))
 
 
 def load(path):

@@ -242,11 +242,12 @@ def load_init_weights(model, init):
     elif path.endswith('model.pt'):
         path = os.path.join(os.path.dirname(path) or '.', 'model_state.pt')
     if not os.path.exists(path):
-        meta = os.path.join(os.path.dirname(path) or '.', 'model.json')
-        if os.path.exists(meta) and 'ensemble' in read_json(meta):
+        meta_path = os.path.join(os.path.dirname(path) or '.', 'model.json')
+        meta = read_json(meta_path) if os.path.exists(meta_path) else {}
+        if 'ensemble' in meta:
             raise FileNotFoundError('--init %s: an ensemble of %d models (model.json members) has no weights '
                                     'of its own to fine-tune: fine-tune a member (its run dir or model.pt)'
-                                    % (init, read_json(meta)['ensemble']))
+                                    % (init, meta['ensemble']))
         raise FileNotFoundError('--init %s: no weights at %s (model_state.pt is written beside model.pt)'
                                 % (init, path))
     state = torch.load(path, map_location='cpu', weights_only=True)
