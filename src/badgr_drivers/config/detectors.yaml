@@ -15,10 +15,10 @@ imu_collision_detector:
   impact_window_s: 0.1
   impact_speed_drop_mps: 0.3
   impact_hold_s: 1.0
-  quiet_window_s: 0.5
-  quiet_gyro_radps: 0.0
-  quiet_accel_mps2: 0.3
-  moving_gyro_radps: 0.15
+  quiet_window_s: 1.0         # stuck from the IMU: commanded, and over this window ...
+  quiet_gyro_radps: 0.06      # ... mean |w| below this [rad/s] (0: rule off) ...
+  quiet_accel_mps2: 0.0       # ... and mean gravity-free |a| below this [m/s^2] (0: not read) ...
+  moving_gyro_radps: 0.15     # ... after a window with mean |w| above this [rad/s] (0: no drop needed)
   stall_speed_ratio: 0.3
   stall_time_s: 0.7
   odom_timeout_s: 0.5

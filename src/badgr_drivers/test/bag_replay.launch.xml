@@ -4,6 +4,8 @@
   <arg name="variant" default="nodelet" doc="nodelet (detectors.launch) | node (executables) | jackal (adapter, Jackal names)"/>
   <arg name="expect" doc="checks of bag_checker.py"/>
   <arg name="rate" default="2.0" doc="playback rate"/>
+  <arg name="imu_quiet_rule" default="true"
+       doc="false: the IMU detector without its quiet rule (quiet_gyro_radps 0), as in urban areas"/>
   <arg name="_bag_file" value="$(find badgr_drivers)/test/bags/$(arg bag).bag"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -26,6 +28,8 @@
     <arg name="detector" value="both"/>
     <arg name="relay_camera" value="false"/>
   </include>
+  <!-- after the detectors' parameters are loaded: this one wins -->
+  <param unless="$(arg imu_quiet_rule)" name="/imu_collision_detector/quiet_gyro_radps" value="0.0"/>
 
   <!-- The Jackal variant replays the bag under a real Jackal's topic names. -->
   <node unless="$(eval variant == 'jackal')" pkg="rosbag" type="play" name="player"

@@ -12,8 +12,8 @@ namespace badgr_drivers {
 
 std::string ImuCollisionConfig::validate() const {
   std::ostringstream drop;
-  drop << "moving_gyro_radps (" << moving_gyro_radps << ") must be >= quiet_gyro_radps (" << quiet_gyro_radps
-       << "): a drop goes from moving to quiet";
+  drop << "moving_gyro_radps (" << moving_gyro_radps << ") must be 0 (no drop required) or >= "
+       << "quiet_gyro_radps (" << quiet_gyro_radps << "): a drop goes from moving to quiet";
   return ConfigCheck()
       .in("flip_tilt_rad", flip_tilt_rad, 0.1, M_PI, "in [0.1, pi]")
       .in("tilt_window_s", tilt_window_s, 0.01, 10.0, "in [0.01, 10]")
@@ -25,9 +25,10 @@ std::string ImuCollisionConfig::validate() const {
       .in("impact_hold_s", impact_hold_s, 0.0, 10.0, "in [0, 10]")
       .in("quiet_window_s", quiet_window_s, 0.05, 10.0, "in [0.05, 10]")
       .in("quiet_gyro_radps", quiet_gyro_radps, 0.0, 10.0, "in [0, 10] (0 disables the quiet rule)")
-      .in("quiet_accel_mps2", quiet_accel_mps2, 0.0, 100.0, "in [0, 100]")
-      .in("moving_gyro_radps", moving_gyro_radps, 0.0, 10.0, "in [0, 10]")
-      .require(!(quiet_gyro_radps > 0.0 && moving_gyro_radps < quiet_gyro_radps), drop.str())
+      .in("quiet_accel_mps2", quiet_accel_mps2, 0.0, 100.0, "in [0, 100] (0: the accelerometer is not read)")
+      .in("moving_gyro_radps", moving_gyro_radps, 0.0, 10.0, "in [0, 10] (0: no drop required)")
+      .require(!(quiet_gyro_radps > 0.0 && moving_gyro_radps > 0.0 && moving_gyro_radps < quiet_gyro_radps),
+               drop.str())
       .in("stall_speed_ratio", stall_speed_ratio, 0.0, 1.0, "in [0, 1] (0 disables the stall rule)")
       .in("stall_time_s", stall_time_s, 0.0, 10.0, "in [0, 10]")
       .in("odom_timeout_s", odom_timeout_s, 0.01, 10.0, "in [0.01, 10]")

@@ -68,9 +68,16 @@ bool quietRule(const CommandInForce& cmd, double active_for_s, const ImuWindowSt
                const ImuCollisionConfig& c) {
   if (c.quiet_gyro_radps <= 0.0 || cmd.dir == 0 || active_for_s < c.quiet_window_s || w.quiet_samples < 3)
     return false;
-  const bool still = w.gyro_quiet_radps < c.quiet_gyro_radps && w.accel_quiet_mps2 < c.quiet_accel_mps2;
-  // The "sudden drop": moving over the window before; once reported it holds while the IMU stays quiet.
-  return still && (was_stuck || (w.before_samples >= 3 && w.gyro_before_radps > c.moving_gyro_radps));
+  // quiet_accel_mps2 0: the accelerometer is not read (wheels spinning against an obstacle shake the body
+  // as much as driving does).
+  const bool still = w.gyro_quiet_radps < c.quiet_gyro_radps &&
+                     (c.quiet_accel_mps2 <= 0.0 || w.accel_quiet_mps2 < c.quiet_accel_mps2);
+  // The "sudden drop" (moving_gyro_radps > 0): moving over the window before, itself commanded in the same
+  // direction (turning in place before driving off on smooth ground is no drop); once reported it holds
+  // while the IMU stays quiet. moving_gyro_radps 0: quiet over a whole commanded window is enough.
+  if (c.moving_gyro_radps <= 0.0 || was_stuck) return still;
+  return still && active_for_s >= 2.0 * c.quiet_window_s && w.before_samples >= 3 &&
+         w.gyro_before_radps > c.moving_gyro_radps;
 }
 
 bool impactRule(const CommandInForce& cmd, double drop_mps, double dyn_accel_mps2, double t_s, bool stuck,

@@ -22,13 +22,22 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
   const std::string odom_topic = topicParam(pnh, "topics/odometry", "odometry/filtered");
   const std::string cmd_topic = topicParam(pnh, "topics/cmd_executed", "cmd_vel");
   const ImuCollisionConfig& c = core_.config();
+  char quiet[160] = "quiet rule off";
+  if (c.quiet_gyro_radps > 0.0) {
+    char accel[48] = "";
+    char drop[64] = "";
+    if (c.quiet_accel_mps2 > 0.0)
+      std::snprintf(accel, sizeof(accel), " & |a| < %.2f m/s^2", c.quiet_accel_mps2);
+    if (c.moving_gyro_radps > 0.0)
+      std::snprintf(drop, sizeof(drop), " after |w| > %.3f", c.moving_gyro_radps);
+    std::snprintf(quiet, sizeof(quiet), "quiet |w| < %.3f rad/s%s over %.2f s%s", c.quiet_gyro_radps, accel,
+                  c.quiet_window_s, drop);
+  }
   ROS_INFO(
-      "[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, quiet |w| < %.3f rad/s & |a| "
-      "< %.2f m/s^2 "
-      "over %.2f s, stall < %.2f x cmd for %.2f s, flip > %.3f rad",
-      pnh.getNamespace().c_str(), imu_->rateHz(), c.impact_speed_drop_mps, c.impact_window_s,
-      c.quiet_gyro_radps, c.quiet_accel_mps2, c.quiet_window_s, c.stall_speed_ratio, c.stall_time_s,
-      c.flip_tilt_rad);
+      "[%s] IMU collision at %.1f Hz: impact: speed drop > %.2f m/s in %.2f s, %s, stall < %.2f x cmd "
+      "for %.2f s, flip > %.3f rad",
+      pnh.getNamespace().c_str(), imu_->rateHz(), c.impact_speed_drop_mps, c.impact_window_s, quiet,
+      c.stall_speed_ratio, c.stall_time_s, c.flip_tilt_rad);
   ROS_INFO("[%s] inputs %s, %s, %s; %s", pnh.getNamespace().c_str(), nh.resolveName(imu_->topic()).c_str(),
            nh.resolveName(odom_topic).c_str(), nh.resolveName(cmd_topic).c_str(), imu_->describe().c_str());
   live_.serve(pnh, &mutex_, &core_, [](ImuCollisionLiveConfig& live, ImuCollisionConfig& k, auto copy) {

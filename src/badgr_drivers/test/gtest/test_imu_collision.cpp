@@ -157,40 +157,63 @@ TEST(ImuCollision, ImpactIntegratesOverTheWindow) {
 }
 
 TEST(ImuCollision, QuietAfterMovingIsStuck) {
-  ImuCollisionConfig c;
-  c.quiet_gyro_radps = 0.05;  // the rule is off by default (see README)
-  Feed f(c);
-  f.drive(64, 1.0, 1.0, 0.5);  // grass: |w| = 0.5 rad/s
-  // Stuck against a tree: wheels spin (odometry 1 m/s) but the IMU goes quiet.
-  f.drive(19, 1.0, 1.0, 0.0);
-  // quiet window 0.5 s = 32 samples: 13 grass samples left, mean |w| = 13 * 0.5 / 32 = 0.203 > 0.05
+  Feed f;  // defaults: quiet |w| < 0.06 over 1 s (64 samples), after |w| > 0.15; the accelerometer not read
+  f.drive(128, 1.0, 1.0, 0.5);  // grass: |w| = 0.5 rad/s
+  // Pinned against a tree: wheels spin (odometry 1 m/s), the body shakes (|a - g| about 0.6 m/s^2 in the
+  // sim), but it no longer turns: |w| 0.03 rad/s.
+  const Vector3d shaking(0.6, 0.0, kG);
+  f.drive(57, 1.0, 1.0, 0.03, shaking);
+  // 7 grass samples left in the window: mean |w| = (7 * 0.5 + 57 * 0.03) / 64 = 0.0814 > 0.06
   EXPECT_FALSE(f.det.result().stuck_quiet);
-  EXPECT_NEAR(f.det.result().angular_speed_radps, 13 * 0.5 / 32, 1e-12);
-  f.drive(13, 1.0, 1.0, 0.0);
-  // 32 quiet samples: mean 0; the window before averaged 0.5 > moving 0.15
+  EXPECT_NEAR(f.det.result().angular_speed_radps, (7 * 0.5 + 57 * 0.03) / 64, 1e-12);
+  f.drive(3, 1.0, 1.0, 0.03, shaking);
+  // 4 grass samples left: (4 * 0.5 + 60 * 0.03) / 64 = 0.0594 < 0.06; the window before averaged 0.5
   EXPECT_TRUE(f.det.result().stuck_quiet);
+  EXPECT_FALSE(f.det.result().stalled);  // odometry reads the spinning wheels as 1 m/s
   EXPECT_TRUE(f.det.result().collision);
   EXPECT_EQ(f.det.result().kind, ImuEventKind::STUCK);
-  f.drive(128, 1.0, 1.0, 0.0);  // stays stuck while quiet and commanded
+  f.drive(256, 1.0, 1.0, 0.03, shaking);  // stays stuck while quiet and commanded
   EXPECT_TRUE(f.det.result().stuck_quiet);
   f.drive(1, 0.0, 0.0, 0.0);  // command stops: no longer "commanded to move"
   EXPECT_FALSE(f.det.result().stuck_quiet);
 }
 
 TEST(ImuCollision, SmoothGroundWithoutADropIsNotStuck) {
-  ImuCollisionConfig c;
-  c.quiet_gyro_radps = 0.05;
-  Feed f(c);
+  Feed f;
   f.drive(256, 1.0, 1.0, 0.02);  // quiet all along, but never "moving" before: no drop
   EXPECT_FALSE(f.det.result().stuck_quiet);
   EXPECT_FALSE(f.det.result().collision);
 }
 
-TEST(ImuCollision, QuietRuleIsOffByDefault) {
+TEST(ImuCollision, TurningInPlaceThenSmoothGroundIsNotStuck) {
+  // test/bags/tall_grass.bag: turning in place at 1 rad/s (no linear command), then straight on concrete at
+  // |w| 0.02: the |w| drops, but the window before was no drive.
   Feed f;
-  f.drive(64, 1.0, 1.0, 0.5);
-  f.drive(64, 1.0, 1.0, 0.0);
+  f.drive(128, 0.0, 0.0, 1.0);
+  for (int k = 0; k < 256; ++k) {
+    f.drive(1, 1.0, 1.0, 0.02);
+    ASSERT_FALSE(f.det.result().stuck_quiet) << "sample " << k;
+  }
+}
+
+TEST(ImuCollision, QuietRuleOffAtZero) {
+  ImuCollisionConfig c;
+  c.quiet_gyro_radps = 0.0;
+  Feed f(c);
+  f.drive(128, 1.0, 1.0, 0.5);
+  f.drive(128, 1.0, 1.0, 0.0);
   EXPECT_FALSE(f.det.result().stuck_quiet);
+  EXPECT_FALSE(f.det.result().collision);
+}
+
+TEST(ImuCollision, QuietWithoutADropWhenMovingIsZero) {
+  ImuCollisionConfig c;
+  c.moving_gyro_radps = 0.0;  // no drop needed: quiet over one commanded window is stuck
+  Feed f(c);
+  f.drive(63, 1.0, 1.0, 0.02);
+  EXPECT_FALSE(f.det.result().stuck_quiet);  // commanded for 63 / 64 of the window
+  f.drive(2, 1.0, 1.0, 0.02);
+  EXPECT_TRUE(f.det.result().stuck_quiet);
 }
 
 TEST(ImuCollision, OdometryStall) {
@@ -247,7 +270,8 @@ TEST(ImuCollisionConfig, InvalidIsRejected) {
         c.quiet_gyro_radps = 0.05;
         c.moving_gyro_radps = 0.01;
       },
-      "moving_gyro_radps (0.01) must be >= quiet_gyro_radps (0.05): a drop goes from moving to quiet");
+      "moving_gyro_radps (0.01) must be 0 (no drop required) or >= quiet_gyro_radps (0.05): a drop goes from "
+      "moving to quiet");
   expectRejected<ImuCollision>([](C& c) { c.stall_speed_ratio = 1.5; },
                                "stall_speed_ratio must be in [0, 1] (0 disables the stall rule), got 1.5");
   expectRejected<ImuCollision>([](C& c) { c.flip_tilt_rad = std::nan(""); },

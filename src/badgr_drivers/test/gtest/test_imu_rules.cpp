@@ -27,10 +27,21 @@ CommandInForce forward(double speed_mps) {
   c.dir = 1;
   return c;
 }
+
+// The quiet rule's thresholds, window 0.5 s.
+ImuCollisionConfig quietConfig(double gyro_radps, double accel_mps2, double moving_radps) {
+  ImuCollisionConfig c;
+  c.quiet_gyro_radps = gyro_radps;
+  c.quiet_accel_mps2 = accel_mps2;
+  c.moving_gyro_radps = moving_radps;
+  c.quiet_window_s = 0.5;
+  return c;
+}
 }  // namespace
 
 TEST(ImuRules, WindowStatsSplitsByAge) {
   ImuCollisionConfig c;  // tilt 0.5 s, quiet 0.5 s (before: 0.5 to 1 s)
+  c.quiet_window_s = 0.5;
   std::deque<ImuWindowSample> s;
   // Ages at t = 1.0: 0.75, 0.25, 0.0625, 0.
   s.push_back({0.25, Vector3d(0, 0, 8.0), 0.4, 1.0, -0.5});
@@ -95,25 +106,59 @@ TEST(ImuRules, StallRuleNeedsStallTime) {
 }
 
 TEST(ImuRules, QuietRuleWantsADropAfterAWholeWindow) {
-  ImuCollisionConfig c;
-  c.quiet_gyro_radps = 0.05;  // quiet |w| < 0.05, |a| < 0.3; moving before > 0.15; window 0.5 s
+  ImuCollisionConfig c = quietConfig(0.05, 0.3, 0.15);  // quiet |w| < 0.05, |a| < 0.3; moving before > 0.15
   ImuWindowStats w;
   w.quiet_samples = 3;
   w.gyro_quiet_radps = 0.01;
   w.accel_quiet_mps2 = 0.1;
   w.before_samples = 3;
   w.gyro_before_radps = 0.5;
-  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 0.5, w, false, c));
-  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.49, w, false, c));  // commanded < one window
-  EXPECT_FALSE(badgr_drivers::quietRule(CommandInForce(), 0.5, w, false, c));  // not commanded
+  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 1.0, w, false, c));
+  // the window before must be commanded too: turning in place (no linear command) then driving off on
+  // smooth ground drops |w| without anything holding the robot
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.99, w, false, c));
+  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 0.5, w, true, c));  // ... once stuck one window holds
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.49, w, true, c));  // commanded < one window
+  EXPECT_FALSE(badgr_drivers::quietRule(CommandInForce(), 1.0, w, false, c));  // not commanded
   w.gyro_before_radps = 0.1;  // 0.1 <= 0.15: no drop ...
-  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.5, w, false, c));
-  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 0.5, w, true, c));  // ... but already stuck: holds
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 1.0, w, false, c));
+  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 1.0, w, true, c));  // ... but already stuck: holds
   w.accel_quiet_mps2 = 0.3;  // 0.3 is not < 0.3
-  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.5, w, true, c));
-  c.quiet_gyro_radps = 0.0;  // off by default
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 1.0, w, true, c));
+  c.quiet_gyro_radps = 0.0;  // off
   w.accel_quiet_mps2 = 0.1;
-  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.5, w, true, c));
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 1.0, w, true, c));
+}
+
+TEST(ImuRules, QuietRuleWithoutTheAccelerometer) {
+  // quiet_accel_mps2 0: a robot pinned against a tree shakes from its spinning wheels (|a| as when driving),
+  // but it no longer turns: the gyro alone decides.
+  ImuCollisionConfig c = quietConfig(0.06, 0.0, 0.15);
+  ImuWindowStats w;
+  w.quiet_samples = w.before_samples = 3;
+  w.gyro_quiet_radps = 0.03;  // the simulator's pinned robot: 0.023-0.043 rad/s
+  w.accel_quiet_mps2 = 0.65;  // and 0.53-0.96 m/s^2
+  w.gyro_before_radps = 0.3;
+  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 1.0, w, false, c));
+  w.gyro_quiet_radps = 0.06;  // 0.06 is not < 0.06
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 1.0, w, false, c));
+  c.quiet_accel_mps2 = 0.3;  // read again: 0.65 is not quiet
+  w.gyro_quiet_radps = 0.03;
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 1.0, w, false, c));
+}
+
+TEST(ImuRules, QuietRuleWithoutADrop) {
+  // moving_gyro_radps 0: quiet over one whole commanded window is stuck, whatever came before.
+  const ImuCollisionConfig c = quietConfig(0.06, 0.0, 0.0);
+  EXPECT_EQ(c.validate(), "");
+  ImuWindowStats w;
+  w.quiet_samples = 3;
+  w.gyro_quiet_radps = 0.03;
+  w.before_samples = 0;  // nothing before (the window began with the command)
+  EXPECT_TRUE(badgr_drivers::quietRule(forward(1.0), 0.5, w, false, c));
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.49, w, false, c));  // still commanded < one window
+  w.quiet_samples = 2;  // too few samples to tell
+  EXPECT_FALSE(badgr_drivers::quietRule(forward(1.0), 0.5, w, false, c));
 }
 
 TEST(ImuRules, ImpactRuleHoldsAndLatchesItsPeak) {

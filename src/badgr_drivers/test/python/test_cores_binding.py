@@ -31,7 +31,8 @@ def test_config_type_and_range_errors_as_the_shells_give_them():
     assert str(e.value) == 'BumpinessConfig: window_s must be in (0, 60], got 0'
     bad = cores.ImuCollisionConfig()
     bad.quiet_gyro_radps, bad.moving_gyro_radps = 0.2, 0.1
-    assert bad.validate().startswith('moving_gyro_radps (0.1) must be >= quiet_gyro_radps (0.2)')
+    assert bad.validate().startswith(
+        'moving_gyro_radps (0.1) must be 0 (no drop required) or >= quiet_gyro_radps (0.2)')
     with pytest.raises(ValueError):
         cores.ImuCollision(bad)
     with pytest.raises(ValueError, match='publish_rate_hz must be in'):

@@ -28,11 +28,12 @@ struct ImuCollisionConfig {
   double impact_window_s = 0.1;        ///< window over which the gravity-free x acceleration is integrated
   double impact_speed_drop_mps = 0.3;  ///< speed lost within the window that counts as an impact (0: off)
   double impact_hold_s = 1.0;          ///< impact reported this long, or while stuck, whichever is longer
-  // Stuck from the IMU: commanded to move, but angular velocity and linear acceleration have dropped.
-  double quiet_window_s = 0.5;      ///< window over which the IMU must stay quiet
-  double quiet_gyro_radps = 0.0;    ///< mean |w| below this is quiet (0, the default, disables the rule)
-  double quiet_accel_mps2 = 0.3;    ///< mean gravity-free |a| below this is quiet
-  double moving_gyro_radps = 0.15;  ///< the "drop": mean |w| over the window before was above this
+  // Stuck from the IMU: commanded to move, but the angular velocity (and, if set, the linear acceleration)
+  // has dropped: the robot pinned against a tree with its wheels spinning, which odometry reads as motion.
+  double quiet_window_s = 1.0;      ///< window over which the IMU must stay quiet
+  double quiet_gyro_radps = 0.06;   ///< mean |w| below this is quiet (0 disables the rule)
+  double quiet_accel_mps2 = 0.0;    ///< mean gravity-free |a| below this is quiet (0: not read)
+  double moving_gyro_radps = 0.15;  ///< the "drop": mean |w| over the window before above this (0: none)
   // Stuck from odometry: commanded to move but the measured speed stays far below it.
   double stall_speed_ratio = 0.3;  ///< |odometry speed| below ratio * |command| is stalled (0 disables)
   double stall_time_s = 0.7;       ///< stalled this long before reporting

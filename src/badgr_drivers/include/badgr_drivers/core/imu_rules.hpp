@@ -87,9 +87,10 @@ bool stallRule(const CommandInForce& cmd, bool odom_fresh, double odom_mps, doub
 
 /**
  * @brief Quiet rule (IMU): commanded for a whole quiet window (active_for_s), the IMU quiet over it (mean
- *        |w| and gravity-free |a| below the quiet thresholds, >= 3 samples) after moving over the window
- *        before (>= 3 samples above moving_gyro_radps), or still quiet once reported (was_stuck).
- *        quiet_gyro_radps 0 disables it.
+ *        |w| below quiet_gyro_radps and, if quiet_accel_mps2 > 0, gravity-free |a| below it; >= 3 samples)
+ *        after moving over the window before (mean |w| above moving_gyro_radps, >= 3 samples, the command in
+ *        force for both windows), or still quiet once reported (was_stuck). moving_gyro_radps 0: no drop
+ *        needed. quiet_gyro_radps 0 disables it.
  */
 bool quietRule(const CommandInForce& cmd, double active_for_s, const ImuWindowStats& w, bool was_stuck,
                const ImuCollisionConfig& c);

@@ -40,16 +40,18 @@ def _yaml(path):
         return yaml.safe_load(f) or {}
 
 
-def sim_config(run, overrides):
+def sim_config(run, overrides, ground_truth=False):
     """The SimConfig sim.launch gives (config/sim.yaml over the defaults), the plan's overrides, the run's
     seed and camera. The simulator's own camera schedule is off (the run renders the frames it keeps), and
-    so is its ground truth (nothing of a dataset comes from it), and its LIDAR where no detector reads it
-    (detector imu: the scans only feed the LIDAR collision detector; each sensor has its own noise stream,
-    so the other sensors' samples, and the file, are the same either way)."""
+    so is its ground truth unless asked for (nothing of a dataset comes from it: generate.truth checks the
+    labels with it), and its LIDAR where no detector reads it (detector imu: the scans only feed the LIDAR
+    collision detector; each sensor has its own noise stream, so the other sensors' samples, and the file,
+    are the same either way)."""
     from badgr_sim.simulator import SimConfig
     d = _yaml(_package_file(SIM_PACKAGE, 'config', 'sim.yaml'))
     d.update(overrides)
-    d.update(seed=run.seed, camera_model=run.camera, camera_enabled=False, ground_truth_enabled=False,
+    d.update(seed=run.seed, camera_model=run.camera, camera_enabled=False,
+             ground_truth_enabled=bool(ground_truth),
              lidar_enabled=run.detector in ('lidar', 'both'))
     return SimConfig.from_dict(d)
 
@@ -71,9 +73,12 @@ class WorldRun:
     settings: the export settings (label rate, image size, required streams); detectors: a factory
     (on_collision, on_bumpiness) -> an object with imu_sample, command, odometry, scan and
     set_scan_geometry (generate.detectors.RunDetectors). progress(sim_s) is called about once per sim
-    second."""
+    second. ground_truth: the simulator's ground truth is on (each control period's samples reach
+    `on_ground_truth(samples)`; default: ignored); render False keeps no frames (image entries without
+    pixels): both for label checks, never for a dataset."""
 
-    def __init__(self, run, plan, settings, profile, make_detectors, progress=None):
+    def __init__(self, run, plan, settings, profile, make_detectors, progress=None, ground_truth=False,
+                 render=True):
         from badgr_sim.simulator import Simulator
         self.run_spec = run
         self.settings = settings
@@ -81,7 +86,8 @@ class WorldRun:
         self.node = node
         self.machine = CollectorStateMachine(machine_cfg, walk_cfg, rng=int(run.seed),
                                              tick_period_s=1.0 / node['rate_hz'])
-        self.sim = Simulator(run.world_description(), sim_config(run, plan.sim))
+        self.sim = Simulator(run.world_description(), sim_config(run, plan.sim, ground_truth))
+        self.render = render
         self.progress = progress
         self.s = Streams()
         self.frames = []               # per image entry: uint8 [h, w, 3] at the export size, or None
@@ -117,6 +123,8 @@ class WorldRun:
     def _readings(self, r):
         """One control period's samples, in the order the simulator produced each kind."""
         s, m, det = self.s, self.machine, self.det
+        if r.ground_truth:
+            self.on_ground_truth(r.ground_truth)
         mounting = self.node['imu_mounting']
         for i in r.imu:
             det.imu_sample(i.stamp, i.linear_acceleration, i.angular_velocity)
@@ -137,6 +145,9 @@ class WorldRun:
         for c in r.compass:
             s.heading_t.append(c.stamp)
             s.heading.append(c.heading_rad)
+
+    def on_ground_truth(self, samples):
+        """One control period's badgr_sim GroundTruth samples (only with ground_truth on)."""
 
     def _tick(self, t, prev_state, next_status_t):
         """The collector's control tick at t: command, status, a requested sim reset."""
@@ -199,7 +210,7 @@ class WorldRun:
                     # the status in effect at t_k is this tick's or (t_k a rounding below the tick's
                     # sim time) the previous one: a frame whenever either is DRIVING
                     driving = State.DRIVING in (before, state)
-                    self.frames.append(self._frame() if driving else None)
+                    self.frames.append(self._frame() if driving and self.render else None)
             if self.progress is not None and t >= next_progress:
                 self.progress(t)
                 next_progress += 1.0
