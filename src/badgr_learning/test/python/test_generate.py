@@ -326,6 +326,22 @@ def test_resume_skips_finished_worlds(generated, scripted, tmp_path):
     assert [g['run'] for g in res['generated']] == ['urban_s1']
 
 
+def test_resume_regenerates_a_file_labelled_with_other_thresholds(generated):
+    """A finished file whose entry records other detector thresholds than badgr_drivers' detectors.yaml
+    has now (the quiet rule switched on, say) is not done; one that records none is kept."""
+    plan = _plan(URBAN)
+    run = plan.runs[0]
+    man = M.load(generated[0], None)
+    now = D.detector_thresholds(run.detector)
+    assert M.entries(man)['urban_s1.h5']['detectors'] == now
+    assert M.done(man, run, plan, generated[0], now)
+    other = {k: dict(v) for k, v in now.items()}
+    other['bumpiness_labeller']['threshold_radps'] = 0.2
+    assert not M.done(man, run, plan, generated[0], other)
+    legacy = {'files': [{k: v for k, v in M.entries(man)['urban_s1.h5'].items() if k != 'detectors'}]}
+    assert M.done(legacy, run, plan, generated[0], other)
+
+
 def test_disk_space_is_checked_before_each_world(scripted, tmp_path, monkeypatch):
     import collections
     usage = collections.namedtuple('usage', 'total used free')

@@ -52,10 +52,15 @@ def file_name(run):
     return run.name + '.h5'
 
 
-def done(manifest, run, plan, out_dir):
-    """True if run's file is finished: its entry has the run's digest and the file still its sha256."""
+def done(manifest, run, plan, out_dir, detectors=None):
+    """True if run's file is finished: its entry has the run's digest, the file still its sha256, and (given
+    ``detectors``, the thresholds the run would be labelled with now) the entry records the same thresholds.
+    An entry that records none (files made before the record existed) is kept: its thresholds are unknown,
+    and a regeneration must then be asked for by removing the file."""
     e = entries(manifest).get(file_name(run))
     if e is None or e.get('source_sha256') != run.digest(plan):
+        return False
+    if detectors is not None and 'detectors' in e and e['detectors'] != detectors:
         return False
     return compare(e, os.path.join(out_dir, e['file'])) is None
 

@@ -113,7 +113,8 @@ def generate(plan, out_dir, jobs=1, shard=None, progress=True, log=print):
     os.makedirs(out_dir, exist_ok=True)
     runs = shard_runs(plan.runs, shard) if shard else list(plan.runs)
     man = M.load(out_dir, shard)
-    skipped = [r for r in runs if M.done(man, r, plan, out_dir)]
+    from badgr_learning.generate.detectors import detector_thresholds
+    skipped = [r for r in runs if M.done(man, r, plan, out_dir, detector_thresholds(r.detector))]
     todo = [r for r in runs if r not in skipped]
     results = []
     bar = None
