@@ -58,9 +58,18 @@ class Recipe:
 
     # ---- data
     def _inputs_generate(self, st):
+        """The plan (file and content) and the thresholds its detectors label with: a threshold changed in
+        badgr_drivers' detectors.yaml restarts the stage (generate then regenerates the files it labels
+        differently and skips the rest)."""
         import yaml
+        from badgr_learning.generate.detectors import detector_thresholds
+        from badgr_learning.generate.plan import load_plan
         with open(st['plan']) as f:
-            return {'plan': file_ref(st['plan']), 'plan_content': yaml.safe_load(f)}
+            content = yaml.safe_load(f)
+        thresholds = {}
+        for detector in sorted({r.detector for r in load_plan(st['plan']).runs}):
+            thresholds.update(detector_thresholds(detector))
+        return {'plan': file_ref(st['plan']), 'plan_content': content, 'detectors': thresholds}
 
     def _run_generate(self, st, ctx):
         from badgr_learning.generate.cli import main as generate_main

@@ -187,3 +187,24 @@ def test_merge_joins_datasets_and_refuses_a_name_twice(tmp_path, synthetic_bags)
     with pytest.raises(RC.RecipeError, match='data: two or more distinct'):
         RC.load(_write(tmp_path, {'name': 'm', 'stages': [
             {'name': 'a', 'kind': 'dataset', 'path': a}, {'name': 'ab', 'kind': 'merge', 'data': ['a']}]}))
+
+
+def test_a_generate_stage_depends_on_its_detectors_thresholds(tmp_path, monkeypatch):
+    """A generate stage's inputs hold the thresholds of the detectors its plan uses (imu: the IMU collision
+    detector and the bumpiness labeller), so a threshold changed in detectors.yaml restarts the stage."""
+    from badgr_learning.generate import detectors as D
+    plan = tmp_path / 'plan.yaml'
+    plan.write_text(yaml.safe_dump({'duration_s': 10, 'worlds': [
+        {'world': 'offroad', 'seeds': [1], 'detector': 'imu'}]}))
+    st = {'name': 'g', 'kind': 'generate', 'plan': str(plan)}
+    inputs = R.Recipe._inputs_generate(None, st)
+    assert inputs['detectors'] == D.detector_thresholds('imu')
+    assert set(inputs['detectors']) == {'imu_collision_detector', 'bumpiness_labeller'}
+    real = D.detector_thresholds
+
+    def quiet_off(detector, config=None):
+        out = real(detector, config)
+        out['imu_collision_detector']['quiet_gyro_radps'] = 0.0
+        return out
+    monkeypatch.setattr(D, 'detector_thresholds', quiet_off)
+    assert R.Recipe._inputs_generate(None, st) != inputs
