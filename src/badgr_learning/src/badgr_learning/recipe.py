@@ -53,8 +53,18 @@ class Recipe:
             inputs = dict(getattr(self, '_inputs_' + kind)(st), kind=kind)
             fn = getattr(self, '_run_' + kind)
             self.outputs[st['name']] = self.runner.run(st['name'], inputs, lambda ctx, st=st: fn(st, ctx),
+                                                       wipe_on_change=self._wipe_on_change(st, inputs),
                                                        label='%s (%s)' % (st['name'], kind))
         return self._summary()
+
+    def _wipe_on_change(self, st, inputs):
+        """Whether a stage whose inputs changed starts from an empty folder: always, except a generate stage
+        whose plan is the one recorded (only its detectors' thresholds changed). Its files are then the same
+        runs, and generate itself regenerates the ones labelled with other thresholds and keeps the rest."""
+        if st['kind'] != 'generate':
+            return True
+        recorded = (self.runner.manifest(st['name']) or {}).get('inputs') or {}
+        return recorded.get('plan_content') != inputs['plan_content']
 
     # ---- data
     def _inputs_generate(self, st):

@@ -208,3 +208,19 @@ def test_a_generate_stage_depends_on_its_detectors_thresholds(tmp_path, monkeypa
         return out
     monkeypatch.setattr(D, 'detector_thresholds', quiet_off)
     assert R.Recipe._inputs_generate(None, st) != inputs
+
+
+def test_a_generate_stage_keeps_its_files_when_only_thresholds_changed(tmp_path):
+    """Inputs changed: a stage starts from an empty folder, except a generate stage with the recorded plan
+    (only the thresholds differ: generate regenerates what they label differently and keeps the rest)."""
+    rec = R.Recipe({'name': 'r', 'stages': []}, str(tmp_path))
+    plan = {'duration_s': 10, 'worlds': [{'world': 'offroad', 'seeds': [1], 'detector': 'imu'}]}
+    st = {'name': 'g', 'kind': 'generate', 'plan': 'p.yaml'}
+    new = {'plan_content': plan, 'detectors': {'imu_collision_detector': {'quiet_gyro_radps': 0.06}}}
+    assert rec._wipe_on_change(st, new)                                  # nothing recorded
+    (tmp_path / 'g.stage.json').write_text(json.dumps({'inputs': {'plan_content': plan}}))
+    assert not rec._wipe_on_change(st, new)                              # same plan: keep the files
+    other = dict(plan, duration_s=20)
+    (tmp_path / 'g.stage.json').write_text(json.dumps({'inputs': {'plan_content': other}}))
+    assert rec._wipe_on_change(st, new)                                  # another plan: start empty
+    assert rec._wipe_on_change({'name': 'g', 'kind': 'merge'}, new)      # other kinds: always
