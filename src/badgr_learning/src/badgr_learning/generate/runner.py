@@ -113,8 +113,11 @@ def generate(plan, out_dir, jobs=1, shard=None, progress=True, log=print):
     os.makedirs(out_dir, exist_ok=True)
     runs = shard_runs(plan.runs, shard) if shard else list(plan.runs)
     man = M.load(out_dir, shard)
+    from badgr_drivers.params import thresholds
     from badgr_learning.generate.detectors import detector_thresholds
-    skipped = [r for r in runs if M.done(man, r, plan, out_dir, detector_thresholds(r.detector))]
+    config = thresholds()      # detectors.yaml read once, not once per run
+    now = {d: detector_thresholds(d, config) for d in {r.detector for r in runs}}
+    skipped = [r for r in runs if M.done(man, r, plan, out_dir, now[r.detector])]
     todo = [r for r in runs if r not in skipped]
     results = []
     bar = None
