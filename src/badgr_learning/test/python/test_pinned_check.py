@@ -1,11 +1,13 @@
 """scripts/pinned_check: windows where odometry drove on while GPS stood still, by hand on a file written
-here (4 Hz, one episode; 1 m/s along x the whole time, GPS following it except for a 20 s stretch)."""
+here (4 Hz, one episode; 0.9 m/s along x the whole time, GPS following it except for a 20 s stretch). GPS
+moves 0.225 m a step, so the 1.5-m bound falls between 6 steps (1.35 m) and 7 (1.575 m), never on one."""
 import json
 import os
 
 import h5py
 import numpy as np
 
+from badgr_sim.geo import LocalTangentPlane
 from learning_fixtures import load_executable
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -15,13 +17,13 @@ LAT0, LON0 = 37.915021, -122.334439
 
 def _file(path, n=240, pinned=(80, 160), collision_at=None, episodes=None):
     t = np.arange(n) * 0.25
-    x = t * 1.0                                      # odometry: 1 m/s along x throughout
+    x = t * 0.9                                      # odometry: 0.9 m/s along x throughout
     gx = x.copy()
     a, b = pinned
     gx[a:b] = gx[a]                                  # GPS stands still for (b - a) steps
     gx[b:] = gx[b:] - (gx[b] - gx[a])
-    m_per_deg_lon = pc.M_PER_DEG * np.cos(np.radians(LAT0))
-    gps = np.stack([np.full(n, LAT0), LON0 + gx / m_per_deg_lon, np.zeros(n)], 1)
+    lat, lon, _ = LocalTangentPlane(LAT0, LON0).to_geodetic(gx, np.zeros(n))
+    gps = np.stack([np.broadcast_to(lat, (n,)), lon, np.zeros(n)], 1)
     coll = np.zeros(n, np.float32)
     if collision_at is not None:
         coll[collision_at] = 1
@@ -40,8 +42,8 @@ def test_a_stretch_with_gps_still_and_odometry_driving_is_counted_once(tmp_path,
     assert pc.main([str(tmp_path), "--window-s", "10", "--odom-m", "5", "--gps-m", "1.5"]) == 0
     out = capsys.readouterr().out.strip().splitlines()
     js = json.loads(out[-1])
-    # a window of 10 s (steps i..i+40) is pinned when GPS moved <= 1.5 m (6 of its 0.25-m steps) while
-    # odometry moved 10 m; GPS stands still from step 80 to 160, so windows start at 74..126 and cover
+    # a window of 10 s (steps i..i+40) is pinned when GPS moved <= 1.5 m (6 of its 0.225-m steps) while
+    # odometry moved 9 m; GPS stands still from step 80 to 160, so windows start at 74..126 and cover
     # steps 74..166
     mask = pc.pinned_mask(*[np.asarray(h5py.File(str(tmp_path / "offroad_dense_s1.h5"), "r")[k])
                             for k in ("stamp", "episode", "position", "gps")])
