@@ -47,6 +47,10 @@ ImuCollisionDetector::ImuCollisionDetector(ros::NodeHandle nh, ros::NodeHandle p
     copy(live.min_cmd_speed_mps, k.min_cmd_speed_mps);
     copy(live.stall_speed_ratio, k.stall_speed_ratio);
     copy(live.stall_time_s, k.stall_time_s);
+    copy(live.quiet_window_s, k.quiet_window_s);
+    copy(live.quiet_gyro_radps, k.quiet_gyro_radps);
+    copy(live.quiet_accel_mps2, k.quiet_accel_mps2);
+    copy(live.moving_gyro_radps, k.moving_gyro_radps);
     copy(live.flip_tilt_rad, k.flip_tilt_rad);
   });
   pub_ = nh.advertise<badgr_msgs::Collision>("events/collision", 100);

@@ -312,6 +312,35 @@ class SyntheticTest(unittest.TestCase):
         bump.update_configuration({'threshold_radps': 0.15})
         wait_for(lambda: self.latest(self.bump).bumpy, 5.0, 'bumpy again at 0.15')
 
+    def test_8_imu_quiet_rule_live(self):
+        # Commanded and turning (|w| 0.5 rad/s, odometry at the command: no stall), then the gyro falls to
+        # 0.02 rad/s with odometry still at the command (wheels spinning against an obstacle): stuck by the
+        # quiet rule (defaults: mean |w| < 0.06 over 1 s after a window above 0.15).
+        self.feeder.set(accel=(0.0, 0.0, G), gyro=(0.0, 0.0, 0.5), cmd=1.0, odom=1.0, paused=False,
+                        stamp_offset=0.0)
+        wait_for(lambda: self.latest(self.imu).commanded_speed_mps > 0.9 and
+                 self.latest(self.imu).angular_speed_radps > 0.4, 5.0, 'commanded and turning')
+        t0 = rospy.get_time()
+        wait_for(lambda: rospy.get_time() - t0 >= 2.2, 5.0, 'two windows commanded')
+        self.assertFalse(self.latest(self.imu).collision)
+        self.feeder.set(gyro=(0.02, 0.0, 0.0))
+        wait_for(lambda: self.latest(self.imu).collision, 5.0, 'quiet rule to report stuck')
+        m = self.latest(self.imu)
+        self.assertEqual(m.kind, Collision.KIND_STUCK)
+        self.assertAlmostEqual(m.body_speed_mps, 1.0, places=5)   # odometry says moving: not the stall rule
+        self.assertLess(m.angular_speed_radps, 0.06)
+        imu = dynamic_reconfigure.client.Client('/imu_collision', timeout=10)
+        # A drop threshold below the quiet one is rejected, and the live values go back to those in force.
+        kept = imu.update_configuration({'moving_gyro_radps': 0.03})
+        self.assertAlmostEqual(kept['moving_gyro_radps'], 0.15, places=6)
+        wait_for(lambda: self.count_logs('[/imu_collision] reconfigure rejected') >= 1, 10.0,
+                 'the rejection to be logged')
+        # The rule switched off live: the report clears while the gyro stays quiet.
+        imu.update_configuration({'quiet_gyro_radps': 0.0})
+        wait_for(lambda: not self.latest(self.imu).collision, 5.0, 'quiet rule off: stuck to clear')
+        imu.update_configuration({'quiet_gyro_radps': 0.06})
+        self.feeder.set(cmd=0.0, odom=0.0, gyro=(0.0, 0.0, 0.0))
+
 
 if __name__ == '__main__':
     rostest.rosrun('badgr_drivers', 'synthetic_checker', SyntheticTest)
