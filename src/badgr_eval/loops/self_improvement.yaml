@@ -11,7 +11,7 @@ data: DATASET_DIR                 # replaced by --data
 rounds: 1
 collect:
   via: generate
-  camera: pinhole                 # the initial model's camera
+  camera: fisheye                 # the initial model's camera (generate_initial_urban.yaml)
   worlds:
     - {type: offroad_dense, seed: 9, detector: imu}
   sim_time_s: 12000               # 3 h 20 min
