@@ -90,20 +90,27 @@ def test_by_type_groups_generated_runs_by_world_type_and_sums_hours():
 
 
 def test_label_settings_name_the_thresholds_each_file_was_labelled_with(tmp_path):
-    # generate's files record their detectors' thresholds; an older file says it does not
+    # generate's files record their detectors' thresholds; an older file says it does not; a file labelled
+    # without the quiet rule (quiet_gyro_radps 0) is a set of its own
     imu = {"imu_collision_detector": {"impact_speed_drop_mps": 0.3, "impact_window_s": 0.1,
                                       "stall_speed_ratio": 0.3, "stall_time_s": 0.7, "flip_tilt_rad": 1.0472,
-                                      "quiet_window_s": 0.5},
+                                      "quiet_gyro_radps": 0.06, "quiet_window_s": 1.0, "moving_gyro_radps": 0.15,
+                                      "quiet_accel_mps2": 0.0, "impact_hold_s": 1.0},
            "bumpiness_labeller": {"threshold_radps": 0.1}}
-    for name, det in (("offroad_s1", imu), ("offroad_s2", imu), ("urban_s1", None)):
+    no_quiet = {"imu_collision_detector": dict(imu["imu_collision_detector"], quiet_gyro_radps=0.0),
+                "bumpiness_labeller": {"threshold_radps": 0.1}}
+    for name, det in (("offroad_s1", imu), ("offroad_s2", imu), ("offroad_s3", no_quiet), ("urban_s1", None)):
         with h5py.File(str(tmp_path / (name + ".h5")), "w") as h:
             h.attrs["settings"] = json.dumps({"bumpy_threshold_radps": 0.12, "stuck_onset_s": 0.0})
             if det is not None:
                 h.attrs["detectors"] = json.dumps(det)
-    manifest = {"files": [{"file": n + ".h5"} for n in ("offroad_s1", "offroad_s2", "urban_s1")]}
+    manifest = {"files": [{"file": n + ".h5"} for n in ("offroad_s1", "offroad_s2", "offroad_s3", "urban_s1")]}
+    common = ("imu_collision_detector impact_speed_drop_mps 0.3, impact_window_s 0.1, stall_speed_ratio 0.3, "
+              "stall_time_s 0.7, flip_tilt_rad 1.0472, quiet_gyro_radps %s, quiet_window_s 1, "
+              "moving_gyro_radps 0.15, quiet_accel_mps2 0")
     assert dt.label_settings(str(tmp_path), manifest) == [
-        "- labels: bumpy_threshold_radps 0.12; stuck_onset_s 0.0 (3 files, e.g. offroad_s1.h5)",
-        "- detectors: imu_collision_detector impact_speed_drop_mps 0.3, impact_window_s 0.1, "
-        "stall_speed_ratio 0.3, stall_time_s 0.7, flip_tilt_rad 1.0472 (2 files, e.g. offroad_s1.h5)",
+        "- labels: bumpy_threshold_radps 0.12; stuck_onset_s 0.0 (4 files, e.g. offroad_s1.h5)",
+        "- detectors: %s (2 files, e.g. offroad_s1.h5)" % (common % "0.06"),
+        "- detectors: %s (1 files, e.g. offroad_s3.h5)" % (common % "0"),
         "- detectors: not recorded in the file (badgr_drivers config/detectors.yaml of the commit that made "
         "it) (1 files, e.g. urban_s1.h5)"]
