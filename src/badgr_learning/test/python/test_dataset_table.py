@@ -92,10 +92,11 @@ def test_by_type_groups_generated_runs_by_world_type_and_sums_hours():
 def test_label_settings_name_the_thresholds_each_file_was_labelled_with(tmp_path):
     # generate's files record their detectors' thresholds; an older file says it does not; a file labelled
     # without the quiet rule (quiet_gyro_radps 0) is a set of its own
-    imu = {"imu_collision_detector": {"impact_speed_drop_mps": 0.3, "impact_window_s": 0.1,
-                                      "stall_speed_ratio": 0.3, "stall_time_s": 0.7, "flip_tilt_rad": 1.0472,
-                                      "quiet_gyro_radps": 0.06, "quiet_window_s": 1.0, "moving_gyro_radps": 0.15,
-                                      "quiet_accel_mps2": 0.0, "impact_hold_s": 1.0},
+    quiet = {"quiet_gyro_radps": 0.06, "quiet_window_s": 1.0, "moving_gyro_radps": 0.15,
+             "quiet_accel_mps2": 0.0}
+    imu = {"imu_collision_detector": dict(quiet, impact_speed_drop_mps=0.3, impact_window_s=0.1,
+                                          stall_speed_ratio=0.3, stall_time_s=0.7, flip_tilt_rad=1.0472,
+                                          impact_hold_s=1.0),
            "bumpiness_labeller": {"threshold_radps": 0.1}}
     no_quiet = {"imu_collision_detector": dict(imu["imu_collision_detector"], quiet_gyro_radps=0.0),
                 "bumpiness_labeller": {"threshold_radps": 0.1}}
@@ -104,7 +105,8 @@ def test_label_settings_name_the_thresholds_each_file_was_labelled_with(tmp_path
             h.attrs["settings"] = json.dumps({"bumpy_threshold_radps": 0.12, "stuck_onset_s": 0.0})
             if det is not None:
                 h.attrs["detectors"] = json.dumps(det)
-    manifest = {"files": [{"file": n + ".h5"} for n in ("offroad_s1", "offroad_s2", "offroad_s3", "urban_s1")]}
+    names = ("offroad_s1", "offroad_s2", "offroad_s3", "urban_s1")
+    manifest = {"files": [{"file": n + ".h5"} for n in names]}
     common = ("imu_collision_detector impact_speed_drop_mps 0.3, impact_window_s 0.1, stall_speed_ratio 0.3, "
               "stall_time_s 0.7, flip_tilt_rad 1.0472, quiet_gyro_radps %s, quiet_window_s 1, "
               "moving_gyro_radps 0.15, quiet_accel_mps2 0")
