@@ -57,6 +57,8 @@ def _generated(out_dir, names, camera='fisheye', sim=None):
         path = write_h5(os.path.join(out_dir, name + '.h5'), _episodes())
         with h5py.File(path, 'a') as f:
             f.attrs['generate'] = json.dumps(run.spec(plan), sort_keys=True)
+            f.attrs.update({'source_bag': name, 'source_sha256': run.digest(plan), 'settings_sha256': 'x',
+                            'stats': '{}'})
         entry = {'file': name + '.h5', 'source_bag': name, 'source_sha256': run.digest(plan),
                  'settings_sha256': 'x', 'stats': {}, 'steps': 40, 'sha256': 'x',
                  'run': dataclasses.asdict(run)}
@@ -79,6 +81,22 @@ def test_generated_entries_carry_their_camera_and_field_of_view(tmp_path):
     assert C.of_entry(entry3, d3) == {'model': 'pinhole', 'fov_deg': 106.26}
     # an entry of neither kind (an export made before the camera was recorded) counts as pinhole
     assert C.of_entry({'file': 'old.h5'}) == {'model': 'pinhole'}
+
+
+def test_a_manifest_rewritten_from_generated_files_keeps_their_camera(tmp_path):
+    # the improve loop's training folder: links to generated files, manifest.json written from the files
+    # (export.write_manifest); without the run's camera every file read as pinhole and a fisheye fine-tune
+    # was refused as "fine-tuning across cameras"
+    from badgr_learning.export import write_manifest
+    src = _generated(str(tmp_path / 'fish'), ['offroad_dense_s9', 'urban_s1'])
+    d = tmp_path / 'train_data'
+    d.mkdir()
+    for name in ('offroad_dense_s9.h5', 'urban_s1.h5'):
+        os.symlink(os.path.join(src, name), str(d / name))
+    m = write_manifest(str(d))
+    assert [e['run']['camera'] for e in m['files']] == ['fisheye', 'fisheye']
+    files = [str(d / e['file']) for e in m['files']]
+    assert C.dataset_camera(str(d), files) == {'model': 'fisheye', 'fov_deg': 170.0}
 
 
 def test_fisheye_dataset_trains_a_fisheye_model(tmp_path):
