@@ -2,6 +2,7 @@
 here: 20 s at 50 Hz ground truth, 100 Hz IMU; the collector DRIVING forward at 1 m/s throughout, except a
 reset (BACKING_UP) from 15 s; the body moves at 1 m/s with |w| 0.3 rad/s, except pinned from 5 to 8 s
 (speed 0, |w| 0.02) and a 1-s stop from 11 to 12 s (shorter than the 2 s that counts as pinned)."""
+import json
 import os
 
 import numpy as np
@@ -81,3 +82,15 @@ def test_a_lidar_only_run_is_refused():
                       "p")
     with pytest.raises(ValueError, match="needs the IMU detector"):
         truth.truth_run(plan.runs[0], plan)
+
+
+def test_the_command_runs_its_worlds_in_worker_processes(capsys):
+    # the pool's job must pickle to the workers however the script is loaded (rosrun runs it through
+    # catkin's wrapper, the test through load_executable): a 10-s run of the wall world
+    pytest.importorskip("mujoco")
+    pytest.importorskip("badgr_drivers.cores", reason="needs the built workspace (source scripts/env.sh)")
+    assert dt_script.main(["wall:0", "--duration-s", "10", "--jobs", "1"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    run, total = json.loads(lines[0]), json.loads(lines[-1])
+    assert total["runs"] == 1 and total["overrides"] == {}
+    assert 0.0 < run["driving_s"] <= 10.0 and total["driving_s"] == round(run["driving_s"], 1)

@@ -147,3 +147,24 @@ def truth_run(run, plan, config=None, progress=None):
     out = {'run': run.name, 'sim_s': round(summary['sim_s'], 1), 'collisions': summary['collisions']}
     out.update(metrics(rec, float(imu_cfg['quiet_gyro_radps']), float(imu_cfg['min_cmd_speed_mps'])))
     return out
+
+
+def config_with(overrides):
+    """badgr_drivers' config/detectors.yaml with ``overrides`` ({section: {name: value}}) applied; ValueError
+    naming an unknown section or threshold."""
+    from badgr_drivers.params import thresholds
+    config = thresholds()
+    for section, values in overrides.items():
+        if section not in config:
+            raise ValueError('--set: no section %r in detectors.yaml (%s)' % (section, ', '.join(config)))
+        unknown = sorted(set(values) - set(config[section]))
+        if unknown:
+            raise ValueError('--set: %s.%s is not a threshold of detectors.yaml' % (section, unknown[0]))
+        config[section] = dict(config[section], **values)
+    return config
+
+
+def truth_job(args):
+    """One (run, plan, overrides) of `detector_truth`'s process pool: truth_run with the overrides."""
+    run, plan, overrides = args
+    return truth_run(run, plan, config_with(overrides))
