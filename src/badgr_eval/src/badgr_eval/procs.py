@@ -93,7 +93,14 @@ class StillRunning(RuntimeError):
 
 def die_with_parent():
     """In the child before exec: SIGINT when the parent process dies, even by kill -9 (Linux prctl
-    PR_SET_PDEATHSIG), so a tool is never left running beside a resumed parent; elsewhere a no-op."""
+    PR_SET_PDEATHSIG), so a tool is never left running beside a resumed parent; elsewhere a no-op. SIGINT
+    is first set back to its default: a loop started in the background by a non-interactive shell (`cmd &`
+    in a script) has it ignored, exec keeps an ignored signal ignored, and the tool would then ignore both
+    the interrupt and its parent's death."""
+    try:
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+    except ValueError:   # not the main thread: the disposition stays as inherited
+        pass
     try:
         import ctypes
         ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGINT), 0, 0, 0)   # 1 = PR_SET_PDEATHSIG

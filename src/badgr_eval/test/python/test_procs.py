@@ -28,7 +28,10 @@ def test_tool_of_a_killed_loop_still_running_is_refused_and_a_killed_parent_stop
     code = ("import sys; sys.path[:0] = %r; from badgr_eval import procs; "
             "procs.run_logged([sys.executable, '-c', 'import time; time.sleep(60)'], %r, print, '')"
             % (sys.path[:3], str(tmp_path / "t2.log")))
-    parent = subprocess.Popen([sys.executable, "-c", code])
+    # the parent with SIGINT ignored, as a loop started by `cmd &` in a script has it: its tool must still
+    # stop on the parent's death
+    parent = subprocess.Popen([sys.executable, "-c", code],
+                              preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
     pid_file = tmp_path / "t2.log.pid"
     deadline = time.monotonic() + 60
     while not pid_file.exists() and time.monotonic() < deadline:
