@@ -162,9 +162,3 @@ def config_with(overrides):
             raise ValueError('--set: %s.%s is not a threshold of detectors.yaml' % (section, unknown[0]))
         config[section] = dict(config[section], **values)
     return config
-
-
-def truth_job(args):
-    """One (run, plan, overrides) of `detector_truth`'s process pool: truth_run with the overrides."""
-    run, plan, overrides = args
-    return truth_run(run, plan, config_with(overrides))
