@@ -1,7 +1,9 @@
 """generate.truth.metrics and scripts/detector_truth's argument checks, by hand on a recorded run written
 here: 20 s at 50 Hz ground truth, 100 Hz IMU; the collector DRIVING forward at 1 m/s throughout, except a
 reset (BACKING_UP) from 15 s; the body moves at 1 m/s with |w| 0.3 rad/s, except pinned from 5 to 8 s
-(speed 0, |w| 0.02) and a 1-s stop from 11 to 12 s (shorter than the 2 s that counts as pinned)."""
+(speed 0, |w| 0.02) and a 1-s stop from 11 to 12 s (shorter than the 2 s that counts as pinned). Thick grass
+under the body from 4.5 to 8.5 s (the stuck one), 12.5-12.8 and 13.0-13.5 s (one patch crossed: its 0.2-s
+gap is the centre on the edge) and 16-17 s (backing up: not an entry)."""
 import json
 import os
 
@@ -10,6 +12,7 @@ import pytest
 
 from badgr_learning.collector.state_machine import State
 from badgr_learning.generate import truth
+from badgr_sim.world import TERRAIN_IDS
 from learning_fixtures import load_executable
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -20,7 +23,10 @@ def _recorded():
     rec = truth._Recorder()
     tg = np.arange(0, 1000) * 0.02
     speed = np.where(((tg >= 5) & (tg < 8)) | ((tg >= 11) & (tg < 12)), 0.0, 1.0)
-    rec.gt = list(zip(tg, speed))
+    thick = (((tg >= 4.5) & (tg < 8.5)) | ((tg >= 12.5) & (tg < 12.8)) | ((tg >= 13.0) & (tg < 13.5))
+             | ((tg >= 16) & (tg < 17)))
+    terrain = np.where(thick, TERRAIN_IDS["thick_grass"], TERRAIN_IDS["dirt"])
+    rec.gt = list(zip(tg, speed, terrain))
     ti = np.arange(0, 2000) * 0.01
     w = np.where((ti >= 5) & (ti < 8), 0.02, 0.3)
     rec.imu = list(zip(ti, w))
@@ -55,6 +61,21 @@ def test_pinned_time_onsets_and_gyro_windows_by_hand():
     assert m["gyro_moving_p10_50_90"][1] == pytest.approx(0.3)
     assert m["moving_windows_quiet"] == 0
     assert m["moving_windows"] > 50
+    # thick grass: two entries while driving; the first ended by the stuck onset at 6.0 (1.5 s and 0.5 m
+    # after the entry at 4.5: 1 m/s until 5, then pinned), the second crossed with no onset
+    tg = m["thick_grass"]
+    assert (tg["entries"], tg["crossed"], tg.get("stuck"), tg.get("impact")) == (2, 1, 1, None)
+    assert tg["entry_to_stuck_s"] == pytest.approx([1.5])
+    assert tg["entry_to_stuck_m"] == pytest.approx([0.5], abs=0.03)
+
+
+def test_thick_grass_summary_counts_labels_within_the_horizon():
+    s = dt_script.thick_summary({"entries": 5, "crossed": 1, "stuck": 4,
+                                 "entry_to_stuck_s": [1.0, 2.5, 4.0, 8.0],
+                                 "entry_to_stuck_m": [0.5, 1.0, 1.5, 2.0]}, horizon_s=3.0)
+    assert (s["entries"], s["crossed"], s["stuck"], s["stuck_within_horizon"]) == (5, 1, 4, 2)
+    assert s["entry_to_stuck_s_p10_50_90"][1] == pytest.approx(3.25)
+    assert dt_script.thick_summary({"entries": 0, "crossed": 0}, 3.0)["entry_to_stuck_s_p10_50_90"] is None
 
 
 def test_stretches_counts_only_long_runs():

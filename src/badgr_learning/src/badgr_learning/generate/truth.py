@@ -12,7 +12,12 @@ min_cmd_speed_mps) it measures:
   above `MOVING_SPEED_MPS` the robot was moving (a false stuck), else it had stopped;
 - the collision onsets while DRIVING by kind (impact, stuck, flip);
 - the mean |w| over 1-s windows (every 0.1 s) while pinned and while moving (true speed above
-  `MOVING_SPEED_MPS`), and the share of moving windows below the detector's quiet_gyro_radps.
+  `MOVING_SPEED_MPS`), and the share of moving windows below the detector's quiet_gyro_radps;
+- thick grass: each entry of the body's centre into thick grass while DRIVING, and how it ended: the first
+  collision onset before the robot left the patch (by kind), or crossed (out of the patch, or out of DRIVING,
+  with none). For the stuck ones, the time and distance from the entry to the label: a model with a
+  horizon of H steps sees "stuck" in the frames at the patch's edge only where the label comes within H
+  steps of the entry.
 """
 import numpy as np
 
@@ -24,13 +29,14 @@ MOVING_SPEED_MPS = 0.2
 MOVING_LOOKBACK_S = 0.3
 GYRO_WINDOW_S = 1.0
 KINDS = {2: 'impact', 3: 'stuck', 4: 'flip'}
+THICK_GAP_S = 0.5     # a patch left for less than this (the centre on its edge) is still the same entry
 
 
 class _Recorder:
     """What one run produced, as lists the metrics read."""
 
     def __init__(self):
-        self.gt = []      # (stamp, true planar speed [m/s])
+        self.gt = []      # (stamp, true planar speed [m/s], terrain class)
         self.imu = []     # (stamp, |w|)
         self.pub = []     # (stamp, collision, kind, stuck_quiet, collector state)
         self.ticks = []   # (t, collector state after the tick, commanded linear speed)
@@ -77,10 +83,47 @@ def _window_means(t, x, ends, length_s):
     return out
 
 
+def _close_gaps(mask, t, gap_s):
+    """mask with its runs of False shorter than gap_s between two True ones set True."""
+    out = mask.copy()
+    idx = np.nonzero(mask)[0]
+    for a, b in zip(idx[:-1], idx[1:]):
+        if b > a + 1 and t[b] - t[a] < gap_s:
+            out[a:b] = True
+    return out
+
+
+def thick_grass_entries(tg, speed, terrain, drv, onsets):
+    """How each entry into thick grass while driving ended (the module docstring): {'entries', 'crossed',
+    kind: count for each first onset, 'entry_to_stuck_s', 'entry_to_stuck_m' (one per stuck entry)};
+    onsets: [(stamp, kind name)] collision onsets while DRIVING, in time order."""
+    from badgr_sim.world import TERRAIN_IDS
+    thick = _close_gaps(terrain == TERRAIN_IDS['thick_grass'], tg, THICK_GAP_S)
+    out = {'entries': 0, 'crossed': 0, 'entry_to_stuck_s': [], 'entry_to_stuck_m': []}
+    dist = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(tg))])
+    starts = np.nonzero(thick[1:] & ~thick[:-1] & drv[1:])[0] + 1
+    on_t = np.array([t for t, _ in onsets])
+    for i in starts:
+        out['entries'] += 1
+        left = np.nonzero(~thick[i:] | ~drv[i:])[0]
+        t_end = tg[i + left[0]] if len(left) else np.inf
+        k = np.searchsorted(on_t, tg[i])
+        if k < len(on_t) and on_t[k] <= t_end:
+            kind = onsets[k][1]
+            out[kind] = out.get(kind, 0) + 1
+            if kind == 'stuck':
+                out['entry_to_stuck_s'].append(round(float(on_t[k] - tg[i]), 2))
+                j = min(np.searchsorted(tg, on_t[k]), len(tg) - 1)
+                out['entry_to_stuck_m'].append(round(float(dist[j] - dist[i]), 2))
+        else:
+            out['crossed'] += 1
+    return out
+
+
 def metrics(rec, quiet_gyro_radps, min_cmd_speed_mps):
     """The module docstring's measures of one recorded run, as a dict."""
     gt, imu, pub, ticks = (np.asarray(a, float) for a in (rec.gt, rec.imu, rec.pub, rec.ticks))
-    tg, speed = gt[:, 0], gt[:, 1]
+    tg, speed, terrain = gt[:, 0], gt[:, 1], gt[:, 2].astype(int)
     dt = float(np.median(np.diff(tg)))
 
     def driving_at(t):
@@ -91,11 +134,13 @@ def metrics(rec, quiet_gyro_radps, min_cmd_speed_mps):
     pinned_s = _stretches(drv & (speed < PINNED_SPEED_MPS), dt, PINNED_MIN_S)
     onsets = {'quiet_stopped': 0, 'quiet_moving': 0}
     by_kind = {v: 0 for v in KINDS.values()}
+    collision_onsets = []
     if len(pub):
         coll, quiet, in_drive = pub[:, 1] > 0, pub[:, 3] > 0, pub[:, 4] == int(State.DRIVING)
         for i in np.nonzero(coll & ~np.concatenate([[False], coll[:-1]]) & in_drive)[0]:
             kind = KINDS.get(int(pub[i, 2]), 'other')
             by_kind[kind] = by_kind.get(kind, 0) + 1
+            collision_onsets.append((float(pub[i, 0]), kind))
         for i in np.nonzero(quiet & ~np.concatenate([[False], quiet[:-1]]) & in_drive)[0]:
             v = _window_means(tg, speed, np.array([pub[i, 0]]), MOVING_LOOKBACK_S)[0]
             onsets['quiet_moving' if v > MOVING_SPEED_MPS else 'quiet_stopped'] += 1
@@ -113,6 +158,7 @@ def metrics(rec, quiet_gyro_radps, min_cmd_speed_mps):
             'quiet_onsets': onsets, 'onsets': by_kind,
             'gyro_pinned_p10_50_90': pct(pinned_w), 'gyro_moving_p10_50_90': pct(moving_w),
             'moving_windows': int(len(moving_w)),
+            'thick_grass': thick_grass_entries(tg, speed, terrain, drv, collision_onsets),
             'moving_windows_quiet': int(np.sum(moving_w < quiet_gyro_radps)) if quiet_gyro_radps > 0 else 0}
 
 
@@ -132,7 +178,8 @@ def truth_run(run, plan, config=None, progress=None):
 
     class Run(WorldRun):
         def on_ground_truth(self, samples):
-            rec.gt.extend((g.stamp, float(np.linalg.norm(g.linear_velocity_body[:2]))) for g in samples)
+            rec.gt.extend((g.stamp, float(np.linalg.norm(g.linear_velocity_body[:2])), int(g.terrain))
+                          for g in samples)
 
         def _tick(self, t, prev_state, next_status_t):
             out = super()._tick(t, prev_state, next_status_t)
