@@ -1,13 +1,13 @@
 """Closed-form checks of a trained model against the simulator's ground truth (evaluation only).
 
-`arc_check` renders the camera frame of a robot driving straight in a world, then, for each constant
-command (v, w) held for the model's horizon, drives the simulator from that same state and compares the
-model's predicted positions, collision and bumpiness with what the robot actually did (ground-truth pose,
-contact, terrain). The simulator is deterministic for a given world, noise seed and command sequence, so each
-arc starts from the identical state. Beside the ground truth it reports the robot's own odometry
-(`odometry/filtered`: wheel speed and gyro yaw rate, integrated), which is what the dataset's position labels
-come from: in a skid-steer turn the body slips sideways (about 15 degrees at 1 rad/s in badgr_sim), which
-wheel odometry cannot see, so the two differ most for hard turns.
+`arc_check` renders the camera frame (the model's camera, from its model.json) of a robot driving straight in
+a world, then, for each constant command (v, w) held for the model's horizon, drives the simulator from that
+same state and compares the model's predicted positions, collision and bumpiness with what the robot actually
+did (ground-truth pose, contact, terrain). The simulator is deterministic for a given world, noise seed and
+command sequence, so each arc starts from the identical state. Beside the ground truth it reports the robot's
+own odometry (`odometry/filtered`: wheel speed and gyro yaw rate, integrated), which is what the dataset's
+position labels come from: in a skid-steer turn the body slips sideways (about 15 degrees at 1 rad/s in
+badgr_sim), which wheel odometry cannot see, so the two differ most for hard turns.
 """
 import math
 import os
@@ -57,6 +57,22 @@ def tree_world(x, y, base='concrete'):
     tree['pos'][0], tree['pos'][1], tree['name'] = float(x), float(y), 'tree'
     w['obstacles'].append(tree)
     return w
+
+
+def sim_config(meta):
+    """badgr_sim's SimConfig with the camera a model was trained on (``meta``: its model.json; pinhole
+    without a camera): a fisheye model judged on pinhole frames says nothing about how it drives."""
+    from badgr_learning.model import model_camera
+    from badgr_sim.simulator import SimConfig
+    cam = model_camera(meta)
+    cfg = SimConfig()
+    cfg.camera_model = cam['model']
+    if 'fov_deg' in cam and cam['model'] == 'fisheye':
+        cfg.camera_fisheye_fov_deg = cam['fov_deg']
+    elif 'fov_deg' in cam:  # pinhole: SimConfig's field of view is the vertical one
+        half = math.tan(math.radians(cam['fov_deg']) / 2.0) * cfg.camera_height / cfg.camera_width
+        cfg.camera_fovy_deg = math.degrees(2.0 * math.atan(half))
+    return cfg
 
 
 def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
@@ -116,8 +132,9 @@ def predict(model, frame, commands, meta):
 def arc_check(model, world, start, commands, meta, **kw):
     """Per command held for the model's horizon (``meta``: its model.json): true (ground truth), odometry and
     predicted positions per step and at the end [m, robot frame], collision max, bumpy mean, terrain and
-    contact. ``kw``: drive_arc's warm-up and noise options."""
+    contact; the frame from the model's camera (sim_config). ``kw``: drive_arc's warm-up and noise options."""
     rows = []
+    kw.setdefault('config', sim_config(meta))
     truths = [drive_arc(world, start, c, int(meta['horizon']), **kw) for c in commands]
     frames = truths[0][0]
     coll, bump, pos = predict(model, frames, commands, meta)
@@ -144,8 +161,8 @@ def edge_check(model, world, meta, offset_m=0.8, commands=None, late_steps=4):
     out = {}
     for side, x, own in (('concrete', -offset_m, W.CONCRETE), ('grass', offset_m, W.GRASS)):
         rows = []
-        truths = [drive_arc(world, (x, -4.0, math.pi / 2), c, int(meta['horizon']), warm_s=0.5)
-                  for c in commands]
+        truths = [drive_arc(world, (x, -4.0, math.pi / 2), c, int(meta['horizon']), warm_s=0.5,
+                            config=sim_config(meta)) for c in commands]
         _, bump, _ = predict(model, truths[0][0], commands, meta)
         for k, c in enumerate(commands):
             late = truths[k][3][-late_steps:]
