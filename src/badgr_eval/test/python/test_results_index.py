@@ -1,6 +1,6 @@
-"""The committed results: one canonical folder per committed experiment (and the self-improvement one)
-beside archive/, each summary with a provenance block, and results/README.md's index row of each folder
-giving its summary's episode count and commit."""
+"""The committed results: one canonical folder per committed experiment (and the self-improvement one, and
+one per further training seed of it) beside archive/, each summary with a provenance block, and
+results/README.md's index row of each folder giving its summary's episode count and commit."""
 import glob
 import json
 import os
@@ -8,8 +8,11 @@ import re
 
 EXP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments")
 RES = os.path.join(EXP, "results")
+# self_improvement_seedN: the same experiment, training seed N (`SEED=N rosrun badgr_eval self_improvement`)
 CANONICAL = sorted([os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(EXP, "*.yaml"))]
-                   + ["self_improvement"])
+                   + ["self_improvement"]
+                   + [os.path.basename(p) for p in glob.glob(os.path.join(RES, "self_improvement_seed[1-9]*"))
+                      if re.match(r"^self_improvement_seed[1-9][0-9]*$", os.path.basename(p))])
 
 
 def summary(name):
