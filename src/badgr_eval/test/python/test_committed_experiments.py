@@ -14,7 +14,8 @@ FILES = sorted(glob.glob(os.path.join(EXP, "*.yaml")) + glob.glob(os.path.join(E
                + glob.glob(os.path.join(EXP, "candidates", "*.yaml"))
                + glob.glob(os.path.join(EXP, "results", "*", "*.yaml"))
                + glob.glob(os.path.join(EXP, "results", "archive", "*", "*.yaml"))
-               + [os.path.join(EXP, "self_improvement", f) for f in ("target.yaml", "target_quick.yaml")])
+               + [os.path.join(EXP, "self_improvement", f)
+                  for f in ("target.yaml", "target_quick.yaml", "validation.yaml")])
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: os.path.relpath(p, EXP))
