@@ -46,30 +46,44 @@ def git_state(repo_dir=None):
     return {"commit": commit, "dirty": dirty}
 
 
+#: CPU flags under which badgr_planner's `precision: auto` runs the model in bf16 (its precision.cpp)
+BF16_FLAGS = ("avx512_bf16", "amx_bf16")
+
+
 def parse_lscpu(text):
-    """{"model", "cores"} from `lscpu` output: its "Model name" and its "CPU(s)" (logical CPUs)."""
+    """{"model", "cores", "bf16"} from `lscpu` output: its "Model name", its "CPU(s)" (logical CPUs) and
+    whether its "Flags" hold BF16_FLAGS (None without a Flags line). bf16 matters for lockstep: the planner's
+    default precision is bf16 there, fp32 elsewhere, and the two can end an episode differently."""
     fields = {}
     for line in text.splitlines():
         k, sep, v = line.partition(":")
         if sep:
             fields.setdefault(k.strip(), v.strip())
     cores = fields.get("CPU(s)", "")
-    return {"model": fields.get("Model name"), "cores": int(cores) if cores.isdigit() else None}
+    flags = fields.get("Flags")
+    return {"model": fields.get("Model name"), "cores": int(cores) if cores.isdigit() else None,
+            "bf16": None if flags is None else any(f in flags.split() for f in BF16_FLAGS)}
 
 
 def cpu():
-    """The machine's CPU model name and logical core count (lscpu; /proc/cpuinfo where lscpu is missing)."""
+    """The machine's CPU model name, logical core count and bf16 (parse_lscpu; /proc/cpuinfo where lscpu is
+    missing or says less)."""
     try:
         text = subprocess.run(["lscpu"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, timeout=30,
                               universal_newlines=True, env=dict(os.environ, LC_ALL="C"), check=True).stdout
         info = parse_lscpu(text)
     except (OSError, subprocess.SubprocessError):
-        info = {"model": None, "cores": None}
-    if info["model"] is None:
+        info = {"model": None, "cores": None, "bf16": None}
+    if info["model"] is None or info["bf16"] is None:
         try:
             with open("/proc/cpuinfo") as f:
-                m = re.search(r"^model name\s*:\s*(.+)$", f.read(), re.M)
-            info["model"] = m.group(1).strip() if m else None
+                text = f.read()
+            m = re.search(r"^model name\s*:\s*(.+)$", text, re.M)
+            flags = re.search(r"^flags\s*:\s*(.+)$", text, re.M)
+            if info["model"] is None:
+                info["model"] = m.group(1).strip() if m else None
+            if info["bf16"] is None and flags:
+                info["bf16"] = any(f in flags.group(1).split() for f in BF16_FLAGS)
         except OSError:
             pass
     if info["cores"] is None:

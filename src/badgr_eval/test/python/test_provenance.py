@@ -21,18 +21,21 @@ Vendor ID:                            AuthenticAMD
 Model name:                           AMD EPYC 7B13
 Thread(s) per core:                   2
 NUMA node0 CPU(s):                    0,1
+Flags:                                fpu sse2 avx2 avx512f avx512_bf16 avx512_vnni
 """
 
 
 def test_lscpu_model_name_and_cpu_count():
     # "NUMA node0 CPU(s)" is another key: only the exact "CPU(s)" line counts
-    assert P.parse_lscpu(LSCPU) == {"model": "AMD EPYC 7B13", "cores": 2}
-    assert P.parse_lscpu("") == {"model": None, "cores": None}
+    assert P.parse_lscpu(LSCPU) == {"model": "AMD EPYC 7B13", "cores": 2, "bf16": True}
+    assert P.parse_lscpu("") == {"model": None, "cores": None, "bf16": None}
+    # an AVX2 machine: fp32 under the planner's precision auto
+    assert P.parse_lscpu(LSCPU.replace(" avx512f avx512_bf16 avx512_vnni", ""))["bf16"] is False
 
 
 def test_cpu_of_this_machine_has_a_model_and_cores():
     c = P.cpu()
-    assert c["model"] and c["cores"] >= 1
+    assert c["model"] and c["cores"] >= 1 and c["bf16"] in (True, False)
 
 
 def _git(repo, *args):

@@ -5,6 +5,8 @@
 //   [--goal_x m] [--goal_y m] [--plan_linear 0|1] [--filter_init zero|previous]
 //   [--horizon_reduction mean|sum] [--constant_samples K]
 //   [--goal_angle_form linear|sigmoid] [--goal_sigmoid_center c] [--goal_sigmoid_scale s]
+//   [--precision fp32|auto|bf16 (default fp32: the Python reference's arithmetic; auto picks bf16 on a CPU
+//   with AVX512-BF16 or AMX-BF16, whose rewards differ from fp32's by about 0.1 %)]
 //   [--elapsed s (time since the last step: the warm-start shift is elapsed / dt steps; default the
 //   model's dt)]
 // Inputs are raw little-endian arrays: image uint8 [h, w, 3] (model.json's image size),
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
     ts.warmup_iterations = 1;
     ts.warmup_samples = 8;
     ts.num_threads = static_cast<int>(args.num("threads", 2));
+    ts.precision = bp::precisionFromString(args.str("precision", "fp32"));
     auto model = std::make_unique<bp::TorchModel>(ts, want);
     bp::RewardSettings rs;  // the planner's defaults, validated as the node validates them
     rs.alpha_pos = args.num("alpha_pos", rs.alpha_pos);
