@@ -7,6 +7,7 @@
 # Candidates, in a folder DIR/models/<name>/model.pt (SELF_IMPROVEMENT_MODELS=DIR/models):
 #   finetuned          the committed fine-tuned model (models/finetuned, training seed 0)
 #   finetuned_seed1    the same recipe with training seed 1 (SEED=1 rosrun badgr_eval self_improvement)
+#   target_only_seed1  target_only with training seed 1 (the same run)
 #   ensemble_k1        both as one model (rosrun badgr_learning ensemble --model A B --caution 1): the
 #                      collision probability is the members' mean plus 1 x their standard deviation
 # then, paired on identical episodes:
@@ -32,3 +33,4 @@ methods:
   - {name: finetuned, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/finetuned/model.pt"}
   - {name: finetuned_seed1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/finetuned_seed1/model.pt"}
   - {name: ensemble_k1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_k1/model.pt"}
+  - {name: target_only_seed1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/target_only_seed1/model.pt"}
