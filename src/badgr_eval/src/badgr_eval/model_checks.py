@@ -159,10 +159,11 @@ def edge_check(model, world, meta, offset_m=0.8, commands=None, late_steps=4):
     from badgr_sim import world as W
     commands = commands or [(0.8, w) for w in (-1.0, -0.5, 0.0, 0.5, 1.0)]
     out = {}
+    config = sim_config(meta)
     for side, x, own in (('concrete', -offset_m, W.CONCRETE), ('grass', offset_m, W.GRASS)):
         rows = []
         truths = [drive_arc(world, (x, -4.0, math.pi / 2), c, int(meta['horizon']), warm_s=0.5,
-                            config=sim_config(meta)) for c in commands]
+                            config=config) for c in commands]
         _, bump, _ = predict(model, truths[0][0], commands, meta)
         for k, c in enumerate(commands):
             late = truths[k][3][-late_steps:]

@@ -50,6 +50,11 @@ def git_state(repo_dir=None):
 BF16_FLAGS = ("avx512_bf16", "amx_bf16")
 
 
+def _has_bf16(flags):
+    """Whether a CPU flags string (lscpu's Flags, /proc/cpuinfo's flags) holds one of BF16_FLAGS."""
+    return any(f in flags.split() for f in BF16_FLAGS)
+
+
 def parse_lscpu(text):
     """{"model", "cores", "bf16"} from `lscpu` output: its "Model name", its "CPU(s)" (logical CPUs) and
     whether its "Flags" hold BF16_FLAGS (None without a Flags line). bf16 matters for lockstep: the planner's
@@ -62,7 +67,7 @@ def parse_lscpu(text):
     cores = fields.get("CPU(s)", "")
     flags = fields.get("Flags")
     return {"model": fields.get("Model name"), "cores": int(cores) if cores.isdigit() else None,
-            "bf16": None if flags is None else any(f in flags.split() for f in BF16_FLAGS)}
+            "bf16": None if flags is None else _has_bf16(flags)}
 
 
 def cpu():
@@ -83,7 +88,7 @@ def cpu():
             if info["model"] is None:
                 info["model"] = m.group(1).strip() if m else None
             if info["bf16"] is None and flags:
-                info["bf16"] = any(f in flags.group(1).split() for f in BF16_FLAGS)
+                info["bf16"] = _has_bf16(flags.group(1))
         except OSError:
             pass
     if info["cores"] is None:
