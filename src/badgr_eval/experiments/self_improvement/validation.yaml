@@ -6,10 +6,15 @@
 # are chosen here and only the chosen one drives target.yaml.
 # Candidates, in a folder DIR/models/<name>/model.pt (SELF_IMPROVEMENT_MODELS=DIR/models):
 #   finetuned          the committed fine-tuned model (models/finetuned, training seed 0)
+#   target_only        the committed target-only model (models/target_only, training seed 0)
 #   finetuned_seed1    the same recipe with training seed 1 (SEED=1 rosrun badgr_eval self_improvement)
 #   target_only_seed1  target_only with training seed 1 (the same run)
+#   finetuned_seed2, target_only_seed2   training seed 2 (SEED=2)
 #   ensemble_k1        both as one model (rosrun badgr_learning ensemble --model A B --caution 1): the
 #                      collision probability is the members' mean plus 1 x their standard deviation
+#   ensemble_to3       the three target-only models (seeds 0-2) as one model, their mean probabilities
+#                      (rosrun badgr_learning ensemble --model A B C --caution 0)
+#   ensemble_to3_k1    the same three with caution 1
 # then, paired on identical episodes:
 #   SELF_IMPROVEMENT_MODELS=DIR/models rosrun badgr_eval run validation.yaml --out DIR/val --jobs 2
 #   rosrun badgr_eval compare DIR/val DIR/val --method-a ensemble_k1 --method-b finetuned --out DIR/cmp
@@ -34,3 +39,8 @@ methods:
   - {name: finetuned_seed1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/finetuned_seed1/model.pt"}
   - {name: ensemble_k1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_k1/model.pt"}
   - {name: target_only_seed1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/target_only_seed1/model.pt"}
+  - {name: target_only, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/target_only/model.pt"}
+  - {name: finetuned_seed2, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/finetuned_seed2/model.pt"}
+  - {name: target_only_seed2, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/target_only_seed2/model.pt"}
+  - {name: ensemble_to3, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_to3/model.pt"}
+  - {name: ensemble_to3_k1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_to3_k1/model.pt"}

@@ -311,3 +311,128 @@ def write_rank(run_dir, out_dir, reference, seed=0):
         f.write(md)
     os.replace(os.path.join(out_dir, "rank.md.tmp"), os.path.join(out_dir, "rank.md"))
     return rk, md
+
+
+# ------------------------------------------------------------------------------------- recipes over seeds
+def parse_recipe(text):
+    """'NAME=m1,m2,m3' -> ('NAME', ['m1', 'm2', 'm3']): a recipe and its methods, one per training seed."""
+    name, sep, methods = text.partition("=")
+    ms = [m.strip() for m in methods.split(",") if m.strip()]
+    if not sep or not name.strip() or not ms:
+        raise CompareError("recipe %r: give NAME=METHOD,METHOD,... (one method per training seed)" % text)
+    if len(set(ms)) != len(ms):
+        raise CompareError("recipe %r names a method twice" % text)
+    return name.strip(), ms
+
+
+def compare_seeds(records, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAMPLES):
+    """Two recipes, each trained with several seeds (``recipe_*``: (name, [method per seed])), on identical
+    episodes: each seed's success, each recipe's mean success rate over its seeds with the seeds' sample
+    standard deviation, and the difference of the means A - B with a 95 % interval from a hierarchical
+    paired bootstrap (each resample draws the episodes with replacement, the same for every method, and each
+    recipe's seeds with replacement), so that the interval holds the seed-to-seed spread as well as the
+    episodes'; also how many of the seed pairings (A's seed i against B's seed j) A wins, ties and loses.
+    Episodes that ended in error for any of the methods are left out of all and listed."""
+    (name_a, ms_a), (name_b, ms_b) = recipe_a, recipe_b
+    shared = sorted(set(ms_a) & set(ms_b))
+    if shared:
+        raise CompareError("recipes %s and %s share method(s) %s" % (name_a, name_b, ", ".join(shared)))
+    methods = ms_a + ms_b
+    have = methods_of(records)
+    missing = [m for m in methods if m not in have]
+    if missing:
+        raise CompareError("no records of method(s) %s (the directories hold %s)"
+                           % (", ".join(missing), ", ".join(have) or "none"))
+    by_method = {m: [r for r in records if r["method"] == m] for m in methods}
+    ref = by_method[methods[0]]
+    for m in methods[1:]:
+        match(ref, by_method[m])      # refuses differing episode sets or episodes
+    keyed = {m: {episode_key(r): r for r in rs} for m, rs in by_method.items()}
+    keys = sorted(keyed[methods[0]], key=str)
+    errors = [k for k in keys if any(keyed[m][k]["outcome"] == "error" for m in methods)]
+    keys = [k for k in keys if k not in errors]
+    if not keys:
+        raise CompareError("no episode without an error in every method")
+    # success matrix: methods x episodes
+    ok = np.array([[keyed[m][k]["outcome"] == "goal" for k in keys] for m in methods], dtype=float)
+    na = len(ms_a)
+    rate = ok.mean(axis=1)
+    ra, rb = rate[:na], rate[na:]
+    diff = float(ra.mean() - rb.mean())
+    rng = np.random.default_rng(seed)
+    n, nb = len(keys), len(ms_b)
+    # each resample's episodes as counts (with replacement, the same for every method): methods x resamples
+    sub = ok @ rng.multinomial(n, np.full(n, 1.0 / n), size=resamples).T / n
+    cols = np.arange(resamples)[:, None]
+    sa = sub[rng.integers(0, na, size=(resamples, na)), cols].mean(axis=1)
+    sb = sub[na + rng.integers(0, nb, size=(resamples, nb)), cols].mean(axis=1)
+    boot = sa - sb
+    lo, hi = np.percentile(boot, [2.5, 97.5])
+    wins = sum(1 for x in ra for y in rb if x > y)
+    ties = sum(1 for x in ra for y in rb if x == y)
+    r = S.round_or_none
+
+    def recipe_row(name, ms, rates):
+        sd = float(np.std(rates, ddof=1)) if len(rates) > 1 else None
+        rows = []
+        for m in ms:
+            agg = S.aggregate([keyed[m][k] for k in keys])
+            rows.append({"method": m, "success": agg["success"], "episodes": n,
+                         "collision": agg["collision"], "trapped": agg["trapped"]})
+        return {"name": name, "seeds": rows, "mean_success_rate": r(float(np.mean(rates)), 4),
+                "seed_std": r(sd, 4), "min_success_rate": r(float(np.min(rates)), 4),
+                "max_success_rate": r(float(np.max(rates)), 4)}
+
+    return {"recipe_a": recipe_row(name_a, ms_a, ra), "recipe_b": recipe_row(name_b, ms_b, rb),
+            "episodes": n, "excluded_error": [_key_text(k) for k in errors],
+            "difference": r(diff, 4), "difference_ci95": [r(float(lo), 4), r(float(hi), 4)],
+            "ci_method": "hierarchical paired bootstrap (episodes, then each recipe's seeds, with "
+                         "replacement), %d resamples, seed %d" % (resamples, seed),
+            "seed_pairings": {"a_wins": wins, "ties": ties, "b_wins": na * nb - wins - ties}}
+
+
+def seeds_markdown(c, dirs):
+    a, b, n = c["recipe_a"], c["recipe_b"], c["episodes"]
+    lines = ["# Recipes over training seeds: %s (A) vs %s (B)" % (a["name"], b["name"]), "",
+             "%d episodes, identical for every method (matched by world, pair, run and noise seed), from %s; "
+             "differences are A - B." % (n, ", ".join(dirs)), "",
+             "| recipe | method (one per seed) | reached goal | collision | trapped |",
+             "|---|---|---|---|---|"]
+    for rc in (a, b):
+        for s in rc["seeds"]:
+            lines.append("| %s | %s | %d/%d | %d | %d |"
+                         % (rc["name"], s["method"], s["success"], n, s["collision"], s["trapped"]))
+    lines += ["", "| recipe | seeds | mean success over seeds | seed std | seed range |",
+              "|---|---|---|---|---|"]
+    for rc in (a, b):
+        lines.append("| %s | %d | %s | %s | %s to %s |" % (
+            rc["name"], len(rc["seeds"]), _fmt(rc["mean_success_rate"], 3), _fmt(rc["seed_std"], 3),
+            _fmt(rc["min_success_rate"], 3), _fmt(rc["max_success_rate"], 3)))
+    p = c["seed_pairings"]
+    ci = c["difference_ci95"]
+    lines += ["", "Difference of the means, A - B: **%s** (95 %%: %s to %s; %s). Seed pairings: A wins %d, "
+              "ties %d, B wins %d." % (_fmt(c["difference"], 3), _fmt(ci[0], 3), _fmt(ci[1], 3),
+                                       c["ci_method"], p["a_wins"], p["ties"], p["b_wins"])]
+    if c["excluded_error"]:
+        lines += ["", "Left out (an error in any method): " + "; ".join(c["excluded_error"])]
+    return "\n".join(lines) + "\n"
+
+
+def write_seeds(dirs, out_dir, recipe_a, recipe_b, seed=0):
+    """compare_seeds() of the records of several run directories into out_dir/compare_seeds.json and .md;
+    returns (comparison, markdown). The comparison holds each method's provenance."""
+    from badgr_eval import provenance as P
+    from badgr_learning.fileio import write_json_atomic
+    recs, _ = S.load_records(dirs)
+    if not recs:
+        raise CompareError("%s hold no episode records (DIR/records/*.json)" % ", ".join(dirs))
+    c = compare_seeds(recs, recipe_a, recipe_b, seed)
+    c["dirs"] = [os.path.abspath(d) for d in dirs]
+    c["provenance"] = {m: P.merge([r for r in recs if r["method"] == m]) for m in recipe_a[1] + recipe_b[1]}
+    os.makedirs(out_dir, exist_ok=True)
+    write_json_atomic(os.path.join(out_dir, "compare_seeds.json"), c)
+    md = seeds_markdown(c, dirs)
+    with open(os.path.join(out_dir, "compare_seeds.md.tmp"), "w") as f:
+        f.write(md)
+    os.replace(os.path.join(out_dir, "compare_seeds.md.tmp"), os.path.join(out_dir, "compare_seeds.md"))
+    return c, md

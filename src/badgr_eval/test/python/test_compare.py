@@ -199,3 +199,74 @@ def test_rank_orders_by_success_then_collisions_and_chooses_by_the_declared_rule
     assert "badgr_eval rank: error: no method 'lidar' among a, b, badgr, c" in capsys.readouterr().err
     assert cli.rank_main([write_dir(tmp_path / "alone", ref)]) == 2
     assert "only the reference 'badgr': nothing to rank" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------------------------- recipes over seeds
+def _seeded(method, successes, n=12):
+    """Records of one method on the 12 episodes of rec(): the first ``successes`` reach the goal, the
+    others collide."""
+    return [rec(method, i, i < successes) for i in range(n)]
+
+
+def test_recipes_over_seeds_by_hand():
+    # A: 3 seeds at 8, 6 and 7 of 12; B: 2 seeds at 3 and 6 of 12
+    recs = (_seeded("a0", 8) + _seeded("a1", 6) + _seeded("a2", 7) + _seeded("b0", 3) + _seeded("b1", 6))
+    c = C.compare_seeds(recs, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"]))
+    a, b = c["recipe_a"], c["recipe_b"]
+    assert [s["success"] for s in a["seeds"]] == [8, 6, 7]
+    assert [s["collision"] for s in a["seeds"]] == [4, 6, 5]
+    assert a["mean_success_rate"] == pytest.approx(7 / 12, abs=1e-4)
+    assert a["seed_std"] == pytest.approx(1 / 12, abs=1e-4)            # rates 8/12, 6/12, 7/12: sd 1/12
+    assert b["mean_success_rate"] == pytest.approx(4.5 / 12, abs=1e-4)
+    assert b["seed_std"] == pytest.approx(1.5 * 2 ** 0.5 / 12, abs=1e-4)
+    assert (b["min_success_rate"], b["max_success_rate"]) == (0.25, 0.5)
+    assert c["difference"] == pytest.approx(2.5 / 12, abs=1e-4)
+    lo, hi = c["difference_ci95"]
+    assert lo < c["difference"] < hi
+    # pairings: 8 beats 3 and 6; 6 beats 3 and ties 6; 7 beats 3 and 6
+    assert c["seed_pairings"] == {"a_wins": 5, "ties": 1, "b_wins": 0}
+    assert C.compare_seeds(recs, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"])) == c      # seeded
+    assert C.compare_seeds(recs, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"]), seed=1) != c
+
+
+def test_the_interval_holds_the_seed_spread():
+    # B's two seeds reach every goal; A's seeds reach all and none. Whatever the episodes drawn, a resample
+    # of A's seeds is {all, all} (p 1/4, difference 0), {none, none} (1/4, -1) or mixed (1/2, -0.5)
+    recs = _seeded("a0", 12) + _seeded("a1", 0) + _seeded("b0", 12) + _seeded("b1", 12)
+    c = C.compare_seeds(recs, ("A", ["a0", "a1"]), ("B", ["b0", "b1"]))
+    assert c["difference"] == -0.5 and c["difference_ci95"] == [-1.0, 0.0]
+    # one seed each, every episode apart: no spread at all
+    c = C.compare_seeds(_seeded("a0", 12) + _seeded("b0", 0), ("A", ["a0"]), ("B", ["b0"]))
+    assert c["difference"] == 1.0 and c["difference_ci95"] == [1.0, 1.0] and c["recipe_a"]["seed_std"] is None
+
+
+def test_recipes_over_seeds_leave_out_errors_and_refuse_what_cannot_be_compared():
+    recs = _seeded("a0", 12) + _seeded("b0", 0)
+    recs[0] = dict(recs[0], outcome="error")
+    c = C.compare_seeds(recs, ("A", ["a0"]), ("B", ["b0"]))
+    assert c["episodes"] == 11 and c["excluded_error"] == ["w pair 0 run 0 seed 1"]
+    with pytest.raises(C.CompareError, match="no records of method"):
+        C.compare_seeds(recs, ("A", ["a0", "a9"]), ("B", ["b0"]))
+    with pytest.raises(C.CompareError, match="share method"):
+        C.compare_seeds(recs, ("A", ["a0"]), ("B", ["a0"]))
+    with pytest.raises(C.CompareError, match="the episode sets differ"):
+        C.compare_seeds(_seeded("a0", 12) + _seeded("b0", 0)[:-1], ("A", ["a0"]), ("B", ["b0"]))
+    for bad in ("A", "A=", "=a0", "A=a0,a0"):
+        with pytest.raises(C.CompareError):
+            C.parse_recipe(bad)
+    assert C.parse_recipe("ft=a0, a1") == ("ft", ["a0", "a1"])
+
+
+def test_compare_seeds_command_merges_directories(tmp_path, capsys):
+    d1 = write_dir(tmp_path / "s0", _seeded("a0", 8) + _seeded("b0", 3))
+    d2 = write_dir(tmp_path / "s1", _seeded("a1", 6) + _seeded("b1", 6))
+    out = str(tmp_path / "o")
+    assert cli.compare_seeds_main([d1, d2, "--a", "A=a0,a1", "--b", "B=b0,b1", "--out", out]) == 0
+    c = json.load(open(str(tmp_path / "o" / "compare_seeds.json")))
+    assert c["difference"] == pytest.approx(2.5 / 12, abs=1e-4)
+    assert set(c["provenance"]) == {"a0", "a1", "b0", "b1"}
+    md = open(str(tmp_path / "o" / "compare_seeds.md")).read()
+    assert "| A | a0 | 8/12 | 4 | 0 |" in md and "| B | 2 | 0.375 | 0.177 | 0.250 to 0.500 |" in md
+    assert "Seed pairings: A wins 3, ties 1, B wins 0." in md and md in capsys.readouterr().out
+    assert cli.compare_seeds_main([d1, "--a", "A=a0,a1", "--b", "B=b0"]) == 2
+    assert "compare_seeds: error: no records of method(s) a1" in capsys.readouterr().err
