@@ -176,7 +176,6 @@ def write(dir_a, dir_b, out_dir, method_a=None, method_b=None, seed=0):
     """Compare the records of two run directories; writes out_dir/compare.json and compare.md and returns
     (comparison, markdown). The comparison also holds each side's provenance (badgr_eval.provenance)."""
     from badgr_eval import provenance as P
-    from badgr_learning.fileio import write_json_atomic
     recs_a, _ = S.load_records([dir_a])
     recs_b, _ = S.load_records([dir_b])
     for d, recs in ((dir_a, recs_a), (dir_b, recs_b)):
@@ -186,13 +185,20 @@ def write(dir_a, dir_b, out_dir, method_a=None, method_b=None, seed=0):
     c["dir_a"], c["dir_b"] = os.path.abspath(dir_a), os.path.abspath(dir_b)
     c["provenance_a"] = P.merge([r for r in recs_a if r["method"] == c["method_a"]])
     c["provenance_b"] = P.merge([r for r in recs_b if r["method"] == c["method_b"]])
-    os.makedirs(out_dir, exist_ok=True)
-    write_json_atomic(os.path.join(out_dir, "compare.json"), c)
     md = markdown(c, dir_a, dir_b)
-    with open(os.path.join(out_dir, "compare.md.tmp"), "w") as f:
-        f.write(md)
-    os.replace(os.path.join(out_dir, "compare.md.tmp"), os.path.join(out_dir, "compare.md"))
+    _write_outputs(out_dir, "compare", c, md)
     return c, md
+
+
+def _write_outputs(out_dir, stem, doc, md):
+    """out_dir/STEM.json and STEM.md, each written whole (a temporary file renamed)."""
+    from badgr_learning.fileio import write_json_atomic
+    os.makedirs(out_dir, exist_ok=True)
+    write_json_atomic(os.path.join(out_dir, stem + ".json"), doc)
+    tmp = os.path.join(out_dir, stem + ".md.tmp")
+    with open(tmp, "w") as f:
+        f.write(md)
+    os.replace(tmp, os.path.join(out_dir, stem + ".md"))
 
 
 def _mean(v):
@@ -298,18 +304,13 @@ def rank_markdown(rk, run_dir):
 
 def write_rank(run_dir, out_dir, reference, seed=0):
     """rank() of a run directory's records into out_dir/rank.json and rank.md; returns (ranking, markdown)."""
-    from badgr_learning.fileio import write_json_atomic
     recs, _ = S.load_records([run_dir])
     if not recs:
         raise CompareError("%s holds no episode records (DIR/records/*.json)" % run_dir)
     rk = rank(recs, reference, seed)
     rk["dir"] = os.path.abspath(run_dir)
-    os.makedirs(out_dir, exist_ok=True)
-    write_json_atomic(os.path.join(out_dir, "rank.json"), rk)
     md = rank_markdown(rk, run_dir)
-    with open(os.path.join(out_dir, "rank.md.tmp"), "w") as f:
-        f.write(md)
-    os.replace(os.path.join(out_dir, "rank.md.tmp"), os.path.join(out_dir, "rank.md"))
+    _write_outputs(out_dir, "rank", rk, md)
     return rk, md
 
 
@@ -422,17 +423,12 @@ def write_seeds(dirs, out_dir, recipe_a, recipe_b, seed=0):
     """compare_seeds() of the records of several run directories into out_dir/compare_seeds.json and .md;
     returns (comparison, markdown). The comparison holds each method's provenance."""
     from badgr_eval import provenance as P
-    from badgr_learning.fileio import write_json_atomic
     recs, _ = S.load_records(dirs)
     if not recs:
         raise CompareError("%s hold no episode records (DIR/records/*.json)" % ", ".join(dirs))
     c = compare_seeds(recs, recipe_a, recipe_b, seed)
     c["dirs"] = [os.path.abspath(d) for d in dirs]
     c["provenance"] = {m: P.merge([r for r in recs if r["method"] == m]) for m in recipe_a[1] + recipe_b[1]}
-    os.makedirs(out_dir, exist_ok=True)
-    write_json_atomic(os.path.join(out_dir, "compare_seeds.json"), c)
     md = seeds_markdown(c, dirs)
-    with open(os.path.join(out_dir, "compare_seeds.md.tmp"), "w") as f:
-        f.write(md)
-    os.replace(os.path.join(out_dir, "compare_seeds.md.tmp"), os.path.join(out_dir, "compare_seeds.md"))
+    _write_outputs(out_dir, "compare_seeds", c, md)
     return c, md
