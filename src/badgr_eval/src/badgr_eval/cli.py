@@ -229,16 +229,18 @@ def rank_main(argv=None):
 def compare_seeds_main(argv=None):
     ap = argparse.ArgumentParser(prog="rosrun badgr_eval compare_seeds",
                                  description="Compare two training recipes, each trained with several seeds "
-                                 "(one method per seed), on identical episodes: each seed's success, each "
+                                 "(one member per seed: a method of the DIRs, or DIR:METHOD), on identical "
+                                 "episodes: each seed's success, each "
                                  "recipe's mean over its seeds with the seeds' spread, and the difference of "
                                  "the means with a 95 %% interval from a hierarchical bootstrap over "
                                  "episodes and seeds; compare_seeds.json and compare_seeds.md.")
-    ap.add_argument("dirs", nargs="+", help="run directories (DIR/records/*.json) holding the methods")
+    ap.add_argument("dirs", nargs="*", help="run directories (DIR/records/*.json) holding the members named "
+                    "by method alone")
     ap.add_argument("--a", required=True, metavar="NAME=M1,M2,...", help="recipe A (the candidate): its name "
-                    "and its methods, one per training seed")
+                    "and its members, one per training seed: METHOD (of the DIRs) or DIR:METHOD")
     ap.add_argument("--b", required=True, metavar="NAME=M1,M2,...", help="recipe B (the reference)")
     ap.add_argument("--out", default=None, help="where to write compare_seeds.json and .md (default: the "
-                    "first DIR)")
+                    "first DIR; required without one)")
     ap.add_argument("--seed", type=int, default=0, help="seed of the bootstrap resampling")
     args = ap.parse_args(argv)
     from badgr_eval import compare as C
@@ -246,6 +248,9 @@ def compare_seeds_main(argv=None):
         if not os.path.isdir(d):
             print("badgr_eval compare_seeds: error: %s is not a directory" % d, file=sys.stderr)
             return EXIT_BAD_INPUT
+    if not (args.out or args.dirs):
+        print("badgr_eval compare_seeds: error: --out is required when no DIR is given", file=sys.stderr)
+        return EXIT_BAD_INPUT
     try:
         _, md = C.write_seeds(args.dirs, args.out or args.dirs[0], C.parse_recipe(args.a),
                               C.parse_recipe(args.b), args.seed)

@@ -316,45 +316,65 @@ def write_rank(run_dir, out_dir, reference, seed=0):
 
 # ------------------------------------------------------------------------------------- recipes over seeds
 def parse_recipe(text):
-    """'NAME=m1,m2,m3' -> ('NAME', ['m1', 'm2', 'm3']): a recipe and its methods, one per training seed."""
-    name, sep, methods = text.partition("=")
-    ms = [m.strip() for m in methods.split(",") if m.strip()]
+    """'NAME=m1,m2,m3' -> ('NAME', ['m1', 'm2', 'm3']): a recipe and its members, one per training seed; a
+    member is a METHOD of the run directories given, or DIR:METHOD, that method of that directory alone
+    (the seeds of one recipe often share a method name, each in its own run directory)."""
+    name, sep, members = text.partition("=")
+    ms = [m.strip() for m in members.split(",") if m.strip()]
     if not sep or not name.strip() or not ms:
-        raise CompareError("recipe %r: give NAME=METHOD,METHOD,... (one method per training seed)" % text)
+        raise CompareError("recipe %r: give NAME=METHOD,METHOD,... or NAME=DIR:METHOD,... (one per training "
+                           "seed)" % text)
     if len(set(ms)) != len(ms):
-        raise CompareError("recipe %r names a method twice" % text)
+        raise CompareError("recipe %r names a member twice" % text)
     return name.strip(), ms
 
 
-def compare_seeds(records, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAMPLES):
-    """Two recipes, each trained with several seeds (``recipe_*``: (name, [method per seed])), on identical
-    episodes: each seed's success, each recipe's mean success rate over its seeds with the seeds' sample
-    standard deviation, and the difference of the means A - B with a 95 % interval from a hierarchical
-    paired bootstrap (each resample draws the episodes with replacement, the same for every method, and each
-    recipe's seeds with replacement), so that the interval holds the seed-to-seed spread as well as the
-    episodes'; also how many of the seed pairings (A's seed i against B's seed j) A wins, ties and loses.
-    Episodes that ended in error for any of the methods are left out of all and listed."""
+def member_records(member, records, load=None):
+    """The records of one recipe member: METHOD among ``records`` (the run directories given), or DIR:METHOD
+    read from DIR (``load``: summary.load_records)."""
+    d, sep, m = member.rpartition(":")
+    if sep and d:
+        if not os.path.isdir(d):
+            raise CompareError("member %s: %s is not a directory" % (member, d))
+        recs, _ = (load or S.load_records)([d])
+        out = [r for r in recs if r["method"] == m]
+        have = methods_of(recs)
+    else:
+        out = [r for r in records if r["method"] == member]
+        have = methods_of(records)
+    if not out:
+        raise CompareError("member %s: no records of method %s (there: %s)"
+                           % (member, m if sep and d else member, ", ".join(have) or "none"))
+    return out
+
+
+def compare_seeds(members, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAMPLES):
+    """Two recipes, each trained with several seeds (``recipe_*``: (name, [member per seed]); ``members``:
+    {member: its records, one method's}), on identical episodes: each seed's success, each recipe's mean
+    success rate over its seeds with the seeds' sample standard deviation, and the difference of the means
+    A - B with a 95 % interval from a hierarchical paired bootstrap (each resample draws the episodes with
+    replacement, the same for every member, and each recipe's seeds with replacement), so that the interval
+    holds the seed-to-seed spread as well as the episodes'; also how many of the seed pairings (A's seed i
+    against B's seed j) A wins, ties and loses. Episodes that ended in error for any member are left out of
+    all and listed."""
     (name_a, ms_a), (name_b, ms_b) = recipe_a, recipe_b
     shared = sorted(set(ms_a) & set(ms_b))
     if shared:
-        raise CompareError("recipes %s and %s share method(s) %s" % (name_a, name_b, ", ".join(shared)))
+        raise CompareError("recipes %s and %s share member(s) %s" % (name_a, name_b, ", ".join(shared)))
     methods = ms_a + ms_b
-    have = methods_of(records)
-    missing = [m for m in methods if m not in have]
+    missing = [m for m in methods if not members.get(m)]
     if missing:
-        raise CompareError("no records of method(s) %s (the directories hold %s)"
-                           % (", ".join(missing), ", ".join(have) or "none"))
-    by_method = {m: [r for r in records if r["method"] == m] for m in methods}
-    ref = by_method[methods[0]]
+        raise CompareError("no records of member(s) %s" % ", ".join(missing))
+    ref = members[methods[0]]
     for m in methods[1:]:
-        match(ref, by_method[m])      # refuses differing episode sets or episodes
-    keyed = {m: {episode_key(r): r for r in rs} for m, rs in by_method.items()}
+        match(ref, members[m])      # refuses differing episode sets or episodes
+    keyed = {m: {episode_key(r): r for r in members[m]} for m in methods}
     keys = sorted(keyed[methods[0]], key=str)
     errors = [k for k in keys if any(keyed[m][k]["outcome"] == "error" for m in methods)]
     keys = [k for k in keys if k not in errors]
     if not keys:
-        raise CompareError("no episode without an error in every method")
-    # success matrix: methods x episodes
+        raise CompareError("no episode without an error in every member")
+    # success matrix: members x episodes
     ok = np.array([[keyed[m][k]["outcome"] == "goal" for k in keys] for m in methods], dtype=float)
     na = len(ms_a)
     rate = ok.mean(axis=1)
@@ -362,7 +382,7 @@ def compare_seeds(records, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAM
     diff = float(ra.mean() - rb.mean())
     rng = np.random.default_rng(seed)
     n, nb = len(keys), len(ms_b)
-    # each resample's episodes as counts (with replacement, the same for every method): methods x resamples
+    # each resample's episodes as counts (with replacement, the same for every member): members x resamples
     sub = ok @ rng.multinomial(n, np.full(n, 1.0 / n), size=resamples).T / n
     cols = np.arange(resamples)[:, None]
     sa = sub[rng.integers(0, na, size=(resamples, na)), cols].mean(axis=1)
@@ -378,7 +398,7 @@ def compare_seeds(records, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAM
         rows = []
         for m in ms:
             agg = S.aggregate([keyed[m][k] for k in keys])
-            rows.append({"method": m, "success": agg["success"], "episodes": n,
+            rows.append({"member": m, "success": agg["success"], "episodes": n,
                          "collision": agg["collision"], "trapped": agg["trapped"]})
         return {"name": name, "seeds": rows, "mean_success_rate": r(float(np.mean(rates)), 4),
                 "seed_std": r(sd, 4), "min_success_rate": r(float(np.min(rates)), 4),
@@ -392,17 +412,17 @@ def compare_seeds(records, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAM
             "seed_pairings": {"a_wins": wins, "ties": ties, "b_wins": na * nb - wins - ties}}
 
 
-def seeds_markdown(c, dirs):
+def seeds_markdown(c):
     a, b, n = c["recipe_a"], c["recipe_b"], c["episodes"]
     lines = ["# Recipes over training seeds: %s (A) vs %s (B)" % (a["name"], b["name"]), "",
-             "%d episodes, identical for every method (matched by world, pair, run and noise seed), from %s; "
-             "differences are A - B." % (n, ", ".join(dirs)), "",
-             "| recipe | method (one per seed) | reached goal | collision | trapped |",
+             "%d episodes, identical for every member (matched by world, pair, run and noise seed); "
+             "differences are A - B." % n, "",
+             "| recipe | member (one per seed) | reached goal | collision | trapped |",
              "|---|---|---|---|---|"]
     for rc in (a, b):
         for s in rc["seeds"]:
             lines.append("| %s | %s | %d/%d | %d | %d |"
-                         % (rc["name"], s["method"], s["success"], n, s["collision"], s["trapped"]))
+                         % (rc["name"], s["member"], s["success"], n, s["collision"], s["trapped"]))
     lines += ["", "| recipe | seeds | mean success over seeds | seed std | seed range |",
               "|---|---|---|---|---|"]
     for rc in (a, b):
@@ -420,15 +440,17 @@ def seeds_markdown(c, dirs):
 
 
 def write_seeds(dirs, out_dir, recipe_a, recipe_b, seed=0):
-    """compare_seeds() of the records of several run directories into out_dir/compare_seeds.json and .md;
-    returns (comparison, markdown). The comparison holds each method's provenance."""
+    """compare_seeds() of recipes whose members are methods of the run directories ``dirs`` or DIR:METHOD
+    (parse_recipe) into out_dir/compare_seeds.json and .md; returns (comparison, markdown). The comparison
+    holds each member's provenance."""
     from badgr_eval import provenance as P
-    recs, _ = S.load_records(dirs)
-    if not recs:
+    recs, _ = S.load_records(dirs) if dirs else ([], {})
+    if dirs and not recs:
         raise CompareError("%s hold no episode records (DIR/records/*.json)" % ", ".join(dirs))
-    c = compare_seeds(recs, recipe_a, recipe_b, seed)
+    members = {m: member_records(m, recs) for m in recipe_a[1] + recipe_b[1]}
+    c = compare_seeds(members, recipe_a, recipe_b, seed)
     c["dirs"] = [os.path.abspath(d) for d in dirs]
-    c["provenance"] = {m: P.merge([r for r in recs if r["method"] == m]) for m in recipe_a[1] + recipe_b[1]}
-    md = seeds_markdown(c, dirs)
+    c["provenance"] = {m: P.merge(rs) for m, rs in members.items()}
+    md = seeds_markdown(c)
     _write_outputs(out_dir, "compare_seeds", c, md)
     return c, md

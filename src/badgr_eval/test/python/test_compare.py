@@ -208,10 +208,14 @@ def _seeded(method, successes, n=12):
     return [rec(method, i, i < successes) for i in range(n)]
 
 
+def _members(**counts):
+    return {m: _seeded(m, k) for m, k in counts.items()}
+
+
 def test_recipes_over_seeds_by_hand():
     # A: 3 seeds at 8, 6 and 7 of 12; B: 2 seeds at 3 and 6 of 12
-    recs = (_seeded("a0", 8) + _seeded("a1", 6) + _seeded("a2", 7) + _seeded("b0", 3) + _seeded("b1", 6))
-    c = C.compare_seeds(recs, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"]))
+    ms = _members(a0=8, a1=6, a2=7, b0=3, b1=6)
+    c = C.compare_seeds(ms, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"]))
     a, b = c["recipe_a"], c["recipe_b"]
     assert [s["success"] for s in a["seeds"]] == [8, 6, 7]
     assert [s["collision"] for s in a["seeds"]] == [4, 6, 5]
@@ -225,36 +229,35 @@ def test_recipes_over_seeds_by_hand():
     assert lo < c["difference"] < hi
     # pairings: 8 beats 3 and 6; 6 beats 3 and ties 6; 7 beats 3 and 6
     assert c["seed_pairings"] == {"a_wins": 5, "ties": 1, "b_wins": 0}
-    assert C.compare_seeds(recs, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"])) == c      # seeded
-    assert C.compare_seeds(recs, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"]), seed=1) != c
+    assert C.compare_seeds(ms, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"])) == c      # seeded
+    assert C.compare_seeds(ms, ("A", ["a0", "a1", "a2"]), ("B", ["b0", "b1"]), seed=1) != c
 
 
 def test_the_interval_holds_the_seed_spread():
     # B's two seeds reach every goal; A's seeds reach all and none. Whatever the episodes drawn, a resample
     # of A's seeds is {all, all} (p 1/4, difference 0), {none, none} (1/4, -1) or mixed (1/2, -0.5)
-    recs = _seeded("a0", 12) + _seeded("a1", 0) + _seeded("b0", 12) + _seeded("b1", 12)
-    c = C.compare_seeds(recs, ("A", ["a0", "a1"]), ("B", ["b0", "b1"]))
+    c = C.compare_seeds(_members(a0=12, a1=0, b0=12, b1=12), ("A", ["a0", "a1"]), ("B", ["b0", "b1"]))
     assert c["difference"] == -0.5 and c["difference_ci95"] == [-1.0, 0.0]
     # one seed each, every episode apart: no spread at all
-    c = C.compare_seeds(_seeded("a0", 12) + _seeded("b0", 0), ("A", ["a0"]), ("B", ["b0"]))
+    c = C.compare_seeds(_members(a0=12, b0=0), ("A", ["a0"]), ("B", ["b0"]))
     assert c["difference"] == 1.0 and c["difference_ci95"] == [1.0, 1.0] and c["recipe_a"]["seed_std"] is None
 
 
 def test_recipes_over_seeds_leave_out_errors_and_refuse_what_cannot_be_compared():
-    recs = _seeded("a0", 12) + _seeded("b0", 0)
-    recs[0] = dict(recs[0], outcome="error")
-    c = C.compare_seeds(recs, ("A", ["a0"]), ("B", ["b0"]))
+    ms = _members(a0=12, b0=0)
+    ms["a0"][0] = dict(ms["a0"][0], outcome="error")
+    c = C.compare_seeds(ms, ("A", ["a0"]), ("B", ["b0"]))
     assert c["episodes"] == 11 and c["excluded_error"] == ["w pair 0 run 0 seed 1"]
-    with pytest.raises(C.CompareError, match="no records of method"):
-        C.compare_seeds(recs, ("A", ["a0", "a9"]), ("B", ["b0"]))
-    with pytest.raises(C.CompareError, match="share method"):
-        C.compare_seeds(recs, ("A", ["a0"]), ("B", ["a0"]))
+    with pytest.raises(C.CompareError, match="no records of member"):
+        C.compare_seeds(ms, ("A", ["a0", "a9"]), ("B", ["b0"]))
+    with pytest.raises(C.CompareError, match="share member"):
+        C.compare_seeds(ms, ("A", ["a0"]), ("B", ["a0"]))
     with pytest.raises(C.CompareError, match="the episode sets differ"):
-        C.compare_seeds(_seeded("a0", 12) + _seeded("b0", 0)[:-1], ("A", ["a0"]), ("B", ["b0"]))
+        C.compare_seeds(dict(ms, b0=ms["b0"][:-1]), ("A", ["a0"]), ("B", ["b0"]))
     for bad in ("A", "A=", "=a0", "A=a0,a0"):
         with pytest.raises(C.CompareError):
             C.parse_recipe(bad)
-    assert C.parse_recipe("ft=a0, a1") == ("ft", ["a0", "a1"])
+    assert C.parse_recipe("ft=a0, d/s1:a") == ("ft", ["a0", "d/s1:a"])
 
 
 def test_compare_seeds_command_merges_directories(tmp_path, capsys):
@@ -269,4 +272,27 @@ def test_compare_seeds_command_merges_directories(tmp_path, capsys):
     assert "| A | a0 | 8/12 | 4 | 0 |" in md and "| B | 2 | 0.375 | 0.177 | 0.250 to 0.500 |" in md
     assert "Seed pairings: A wins 3, ties 1, B wins 0." in md and md in capsys.readouterr().out
     assert cli.compare_seeds_main([d1, "--a", "A=a0,a1", "--b", "B=b0"]) == 2
-    assert "compare_seeds: error: no records of method(s) a1" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "compare_seeds: error: member a1: no records of method a1 (there: a0, b0)" in err
+
+
+def test_compare_seeds_of_one_method_name_in_several_directories(tmp_path, capsys):
+    # each seed's run directory holds the recipe's models under the same names, as self_improvement's do
+    dirs = [write_dir(tmp_path / ("seed%d" % k), _seeded("finetuned", f) + _seeded("target_only", t))
+            for k, (f, t) in enumerate([(8, 1), (10, 12), (7, 2)])]
+    ft = "ft=" + ",".join("%s:finetuned" % d for d in dirs)
+    to = "to=" + ",".join("%s:target_only" % d for d in dirs)
+    out = str(tmp_path / "o")
+    assert cli.compare_seeds_main(["--a", ft, "--b", to, "--out", out]) == 0
+    c = json.load(open(os.path.join(out, "compare_seeds.json")))
+    assert [s["success"] for s in c["recipe_a"]["seeds"]] == [8, 10, 7]
+    assert [s["success"] for s in c["recipe_b"]["seeds"]] == [1, 12, 2]
+    assert c["difference"] == pytest.approx((25 - 15) / 36, abs=1e-4)
+    assert c["seed_pairings"] == {"a_wins": 6, "ties": 0, "b_wins": 3}
+    capsys.readouterr()
+    assert cli.compare_seeds_main(["--a", ft, "--b", to]) == 2
+    assert "--out is required" in capsys.readouterr().err
+    assert cli.compare_seeds_main(["--a", "ft=%s:nothing" % dirs[0], "--b", to, "--out", out]) == 2
+    assert "no records of method nothing (there: finetuned, target_only)" in capsys.readouterr().err
+    assert cli.compare_seeds_main(["--a", "ft=%s/none:finetuned" % dirs[0], "--b", to, "--out", out]) == 2
+    assert "is not a directory" in capsys.readouterr().err
