@@ -399,7 +399,8 @@ def compare_seeds(members, recipe_a, recipe_b, seed=0, resamples=BOOTSTRAP_RESAM
         for m in ms:
             agg = S.aggregate([keyed[m][k] for k in keys])
             rows.append({"member": m, "success": agg["success"], "episodes": n,
-                         "collision": agg["collision"], "trapped": agg["trapped"]})
+                         "collision": agg["collision"], "trapped": agg["trapped"],
+                         "distance_mean_m": agg["distance_mean_m"]})
         return {"name": name, "seeds": rows, "mean_success_rate": r(float(np.mean(rates)), 4),
                 "seed_std": r(sd, 4), "min_success_rate": r(float(np.min(rates)), 4),
                 "max_success_rate": r(float(np.max(rates)), 4)}
@@ -441,8 +442,8 @@ def seeds_markdown(c):
 
 def write_seeds(dirs, out_dir, recipe_a, recipe_b, seed=0):
     """compare_seeds() of recipes whose members are methods of the run directories ``dirs`` or DIR:METHOD
-    (parse_recipe) into out_dir/compare_seeds.json and .md; returns (comparison, markdown). The comparison
-    holds each member's provenance."""
+    (parse_recipe) into out_dir/compare_seeds.json, .md and fig_seeds.png; returns (comparison, markdown).
+    The comparison holds each member's provenance."""
     from badgr_eval import provenance as P
     recs, _ = S.load_records(dirs) if dirs else ([], {})
     if dirs and not recs:
@@ -453,4 +454,6 @@ def write_seeds(dirs, out_dir, recipe_a, recipe_b, seed=0):
     c["provenance"] = {m: P.merge(rs) for m, rs in members.items()}
     md = seeds_markdown(c)
     _write_outputs(out_dir, "compare_seeds", c, md)
+    from badgr_eval import figures
+    figures.draw_seeds(c, os.path.join(out_dir, "fig_seeds.png"))
     return c, md

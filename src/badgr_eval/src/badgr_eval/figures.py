@@ -1,7 +1,8 @@
 """One figure per world like the paper's Figs. 5 and 7: the map from above, every run's path (one colour per
 start/goal pair), a marker per outcome at the path's end, the goal circles; one panel per method. And one
 figure of the methods side by side like the paper's self-improvement figure (Fig. 8): success with its
-Wilson interval and the distance travelled."""
+Wilson interval and the distance travelled; and that figure for two recipes over their training seeds
+(compare_seeds)."""
 import os
 
 MARKERS = {"goal": ("o", "success"), "collision": ("X", "collision"), "trapped": ("s", "trapped"),
@@ -101,6 +102,40 @@ def draw_methods(methods, path):
     for ax in (a, b):
         ax.set_xticks(list(xs))
         ax.set_xticklabels(names, rotation=20, ha="right", fontsize=8)
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
+
+
+def draw_seeds(c, path):
+    """fig_seeds.png of a compare_seeds comparison: per recipe its mean success rate over the seeds (the bar,
+    +- the seeds' sample std) with each seed's rate (the dots), and each seed's mean distance travelled over
+    all runs with the recipe's mean."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    recipes = [c["recipe_a"], c["recipe_b"]]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(7.0, 3.6))
+    for x, rc in enumerate(recipes):
+        rates = [s["success"] / s["episodes"] for s in rc["seeds"]]
+        dists = [s.get("distance_mean_m") or 0.0 for s in rc["seeds"]]
+        jitter = [x + 0.12 * (k - (len(rates) - 1) / 2.0) for k in range(len(rates))]
+        a.bar(x, rc["mean_success_rate"], yerr=rc["seed_std"] or 0.0, capsize=4, color=COLOURS[x], alpha=0.55)
+        a.plot(jitter, rates, "o", color="k", ms=5)
+        a.text(x, min(1.0, max(rates)) + 0.04, "%.2f" % rc["mean_success_rate"], ha="center", fontsize=8)
+        b.bar(x, sum(dists) / len(dists), color=COLOURS[x], alpha=0.55)
+        b.plot(jitter, dists, "o", color="k", ms=5)
+    a.set_ylim(0, 1.1)
+    a.set_ylabel("reached goal: seeds (dots), mean +- sd")
+    b.set_ylabel("distance travelled, all runs [m]")
+    for ax in (a, b):
+        ax.set_xticks([0, 1])
+        ax.set_xticklabels(["%s (%d seeds)" % (rc["name"], len(rc["seeds"])) for rc in recipes], fontsize=8)
+    fig.suptitle("%d episodes per seed; A - B %.3f (95 %%: %.3f to %.3f)" % (
+        c["episodes"], c["difference"], c["difference_ci95"][0], c["difference_ci95"][1]), fontsize=9)
     fig.tight_layout()
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=110)

@@ -285,6 +285,7 @@ def test_compare_seeds_of_one_method_name_in_several_directories(tmp_path, capsy
     out = str(tmp_path / "o")
     assert cli.compare_seeds_main(["--a", ft, "--b", to, "--out", out]) == 0
     c = json.load(open(os.path.join(out, "compare_seeds.json")))
+    assert os.path.getsize(os.path.join(out, "fig_seeds.png")) > 1000
     assert [s["success"] for s in c["recipe_a"]["seeds"]] == [8, 10, 7]
     assert [s["success"] for s in c["recipe_b"]["seeds"]] == [1, 12, 2]
     assert c["difference"] == pytest.approx((25 - 15) / 36, abs=1e-4)
