@@ -232,7 +232,7 @@ def compare_seeds_main(argv=None):
                                  "(one member per seed: a method of the DIRs, or DIR:METHOD), on identical "
                                  "episodes: each seed's success, each "
                                  "recipe's mean over its seeds with the seeds' spread, and the difference of "
-                                 "the means with a 95 %% interval from a hierarchical bootstrap over "
+                                 "the means with a 95 % interval from a hierarchical bootstrap over "
                                  "episodes and seeds; compare_seeds.json and compare_seeds.md.")
     ap.add_argument("dirs", nargs="*", help="run directories (DIR/records/*.json) holding the members named "
                     "by method alone")
@@ -265,8 +265,8 @@ def compare_main(argv=None):
     ap = argparse.ArgumentParser(prog="rosrun badgr_eval compare",
                                  description="Compare two methods or two models on the same episodes "
                                  "(records matched by world, pair, run, noise seed): the paired difference "
-                                 "A - B in success (95 %% interval, McNemar's exact p) and in time to goal "
-                                 "(95 %% paired-bootstrap interval); compare.json and compare.md.")
+                                 "A - B in success (95 % interval, McNemar's exact p) and in time to goal "
+                                 "(95 % paired-bootstrap interval); compare.json and compare.md.")
     ap.add_argument("dir_a", help="run directory A (DIR/records/*.json): the candidate")
     ap.add_argument("dir_b", help="run directory B: the reference (may be DIR_A, with two methods)")
     ap.add_argument("--method-a", default=None, help="A's method (default: A's only method, else B's name)")
