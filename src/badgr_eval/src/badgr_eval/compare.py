@@ -443,14 +443,14 @@ def seeds_markdown(c):
 def write_seeds(dirs, out_dir, recipe_a, recipe_b, seed=0):
     """compare_seeds() of recipes whose members are methods of the run directories ``dirs`` or DIR:METHOD
     (parse_recipe) into out_dir/compare_seeds.json, .md and fig_seeds.png; returns (comparison, markdown).
-    The comparison holds each member's provenance."""
+    The comparison holds the directories and members as given and each member's provenance."""
     from badgr_eval import provenance as P
     recs, _ = S.load_records(dirs) if dirs else ([], {})
     if dirs and not recs:
         raise CompareError("%s hold no episode records (DIR/records/*.json)" % ", ".join(dirs))
     members = {m: member_records(m, recs) for m in recipe_a[1] + recipe_b[1]}
     c = compare_seeds(members, recipe_a, recipe_b, seed)
-    c["dirs"] = [os.path.abspath(d) for d in dirs]
+    c["dirs"] = list(dirs)      # as given, like the members' names (relative names keep machine paths out)
     c["provenance"] = {m: P.merge(rs) for m, rs in members.items()}
     md = seeds_markdown(c)
     _write_outputs(out_dir, "compare_seeds", c, md)
