@@ -9,7 +9,10 @@
 # 100: nothing below 72 degrees, a step there); badgr_sigmoid_s10 (scale 10) keeps a pull towards the goal
 # at every angle, less than half the linear one's below 30 degrees (0.018 at 0, 0.089 at 30, 0.18 at 45, 0.5
 # at 72, 0.73 at 90 degrees; linear: angle / 180 degrees), so a paved leg 30 degrees off the goal costs 0.07
-# more per step than the straight line instead of 0.17.
+# more per step than the straight line instead of 0.17. badgr_sigmoid_s15 (scale 15: 0.0025 at 0, 0.029 at
+# 30, 0.095 at 45, 0.27 at 60, 0.5 at 72, 0.82 at 90 degrees) puts the paved leg's extra cost at 30 degrees
+# (0.027 per step) at the size of the bumpy term, and keeps a small pull at every angle; with its
+# badgr_sigmoid_s15_no_bumpy (alpha_bumpy 0) for the issue's ratio of bumpiness with and without the cost.
 name: val_goal_term
 runs: 4
 sim_time_cap_s: 120
@@ -50,3 +53,5 @@ methods:
   - {name: badgr, policy: badgr}
   - {name: badgr_sigmoid, policy: badgr, planner: {goal_angle_form: sigmoid}}
   - {name: badgr_sigmoid_s10, policy: badgr, planner: {goal_angle_form: sigmoid, goal_sigmoid_scale: 10.0}}
+  - {name: badgr_sigmoid_s15, policy: badgr, planner: {goal_angle_form: sigmoid, goal_sigmoid_scale: 15.0}}
+  - {name: badgr_sigmoid_s15_no_bumpy, policy: badgr, planner: {goal_angle_form: sigmoid, goal_sigmoid_scale: 15.0, alpha_bumpy: 0.0}}
