@@ -6,8 +6,12 @@ Output directory layout:
     DIR/records/<episode>.json   one record per finished episode (written atomically); a rerun skips these
     DIR/work/<episode>/          launch log, ROS_HOME and planner override while running (kept for errors)
     DIR/summary.json, DIR/summary.md, DIR/fig_<world>.png   written by summary (run calls it at the end)
+    DIR/run.lock                 held (flock) while a run works in DIR, so a second run there is refused
+                                 (run.shard-K-of-N.lock for a shard: shards hold disjoint episodes)
 """
 import atexit
+import contextlib
+import fcntl
 import json
 import os
 import shutil
@@ -240,6 +244,28 @@ class Runner:
         return records
 
 
+def hold_run_lock(out_dir, shard=None):
+    """Take DIR's run lock (DIR/run.lock, or run.shard-K-of-N.lock) and return its open file, which holds the
+    lock until it is closed or the process ends. Two runs in one directory would run the same episodes in
+    the same work folders, each deleting the other's; the second is refused with the holder's pid."""
+    name = "run.shard-%d-of-%d.lock" % tuple(shard) if shard else "run.lock"
+    path = os.path.join(out_dir, name)
+    f = open(path, "a+")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        f.seek(0)
+        holder = f.read().strip() or "unknown"
+        f.close()
+        raise X.ExperimentError("%s is in use by another badgr_eval run (pid %s, %s): wait for it to end or "
+                                "give another --out" % (out_dir, holder, name))
+    f.seek(0)
+    f.truncate()
+    f.write("%d\n" % os.getpid())
+    f.flush()
+    return f
+
+
 def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True,
                    methods=None, bags=False):
     """Run (or resume) the experiment's episodes of this shard (and of ``methods``, a list of method names,
@@ -248,23 +274,25 @@ def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_lo
     exp = X.load(exp_path, sim=sim)
     cameras = method_cameras(exp)    # a camera that is not its model's: refused before anything runs
     out_dir = os.path.abspath(out_dir)
-    world_files = prepare(exp, out_dir, exp_path)
-    eps = X.select_methods(X.episodes(exp), exp, methods)
-    if shard:
-        eps = X.shard(eps, *shard)
-    todo = [e for e in eps if not os.path.exists(os.path.join(out_dir, "records", e["id"] + ".json"))]
-    skipped = len(eps) - len(todo)
-    print("badgr_eval run: %s: %d episodes%s, %d done before, %d to run, %d jobs, rtf %g -> %s"
-          % (exp["name"], len(eps), " (shard %d/%d)" % shard if shard else "", skipped, len(todo), jobs,
-             exp["rtf"], out_dir), file=sys.stderr)
-    runner = Runner(jobs)
-    runner.install_signals()
-    prov = method_provenance(exp, exp_path)
-    specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags, prov, cameras)
-             for e in todo]
-    records = runner.run(specs, progress=progress)
-    runner.cleanup()
-    if summarize:
-        from badgr_eval import summary
-        summary.write([out_dir], out_dir)
-    return records, skipped
+    os.makedirs(out_dir, exist_ok=True)
+    with contextlib.closing(hold_run_lock(out_dir, shard)):   # held until the run ends
+        world_files = prepare(exp, out_dir, exp_path)
+        eps = X.select_methods(X.episodes(exp), exp, methods)
+        if shard:
+            eps = X.shard(eps, *shard)
+        todo = [e for e in eps if not os.path.exists(os.path.join(out_dir, "records", e["id"] + ".json"))]
+        skipped = len(eps) - len(todo)
+        print("badgr_eval run: %s: %d episodes%s, %d done before, %d to run, %d jobs, rtf %g -> %s"
+              % (exp["name"], len(eps), " (shard %d/%d)" % shard if shard else "", skipped, len(todo), jobs,
+                 exp["rtf"], out_dir), file=sys.stderr)
+        runner = Runner(jobs)
+        runner.install_signals()
+        prov = method_provenance(exp, exp_path)
+        specs = [build_spec(exp, e, out_dir, world_files, runner.token, sim, keep_logs, bags, prov, cameras)
+                 for e in todo]
+        records = runner.run(specs, progress=progress)
+        runner.cleanup()
+        if summarize:
+            from badgr_eval import summary
+            summary.write([out_dir], out_dir)
+        return records, skipped
