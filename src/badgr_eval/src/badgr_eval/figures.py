@@ -122,10 +122,13 @@ def draw_seeds(c, path):
     for x, rc in enumerate(recipes):
         rates = [s["success"] / s["episodes"] for s in rc["seeds"]]
         dists = [s.get("distance_mean_m") or 0.0 for s in rc["seeds"]]
-        jitter = [x + 0.12 * (k - (len(rates) - 1) / 2.0) for k in range(len(rates))]
-        a.bar(x, rc["mean_success_rate"], yerr=rc["seed_std"] or 0.0, capsize=4, color=COLOURS[x], alpha=0.55)
+        # the seeds' dots right of the bar's centre, clear of its error bar; the mean's label above both
+        jitter = [x + 0.12 + 0.08 * k for k in range(len(rates))]
+        sd = rc["seed_std"] or 0.0
+        a.bar(x, rc["mean_success_rate"], yerr=sd, capsize=4, color=COLOURS[x], alpha=0.55)
         a.plot(jitter, rates, "o", color="k", ms=5)
-        a.text(x, min(1.0, max(rates)) + 0.04, "%.2f" % rc["mean_success_rate"], ha="center", fontsize=8)
+        top = max(max(rates), rc["mean_success_rate"] + sd)
+        a.text(x, min(1.0, top) + 0.04, "%.2f" % rc["mean_success_rate"], ha="center", fontsize=8)
         b.bar(x, sum(dists) / len(dists), color=COLOURS[x], alpha=0.55)
         b.plot(jitter, dists, "o", color="k", ms=5)
     a.set_ylim(0, 1.1)
