@@ -15,6 +15,7 @@
 #   ensemble_to3       the three target-only models (seeds 0-2) as one model, their mean probabilities
 #                      (rosrun badgr_learning ensemble --model A B C --caution 0)
 #   ensemble_to3_k1    the same three with caution 1
+#   ensemble_ft3       the three fine-tuned models (seeds 0-2) as one model, their mean probabilities
 # then, paired on identical episodes:
 #   SELF_IMPROVEMENT_MODELS=DIR/models rosrun badgr_eval run validation.yaml --out DIR/val --jobs 2
 #   rosrun badgr_eval compare DIR/val DIR/val --method-a ensemble_k1 --method-b finetuned --out DIR/cmp
@@ -44,3 +45,4 @@ methods:
   - {name: target_only_seed2, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/target_only_seed2/model.pt"}
   - {name: ensemble_to3, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_to3/model.pt"}
   - {name: ensemble_to3_k1, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_to3_k1/model.pt"}
+  - {name: ensemble_ft3, policy: badgr, model: "${SELF_IMPROVEMENT_MODELS}/ensemble_ft3/model.pt"}
