@@ -12,6 +12,7 @@ Output directory layout:
 import atexit
 import contextlib
 import fcntl
+import glob
 import json
 import os
 import shutil
@@ -244,26 +245,72 @@ class Runner:
         return records
 
 
-def hold_run_lock(out_dir, shard=None):
-    """Take DIR's run lock (DIR/run.lock, or run.shard-K-of-N.lock) and return its open file, which holds the
-    lock until it is closed or the process ends. Two runs in one directory would run the same episodes in
-    the same work folders, each deleting the other's; the second is refused with the holder's pid."""
-    name = "run.shard-%d-of-%d.lock" % tuple(shard) if shard else "run.lock"
-    path = os.path.join(out_dir, name)
+class RunLock(object):
+    """The open lock files of one run (hold_run_lock); closing them releases the locks."""
+
+    def __init__(self, files):
+        self.files = files
+
+    def close(self):
+        for f in self.files:
+            f.close()
+
+
+def _lock_holder(out_dir):
+    """Who holds DIR's run lock, for the refusal: the pid of each shard whose lock is taken, else the pid
+    written in run.lock by an unsharded run."""
+    held = []
+    for path in sorted(glob.glob(os.path.join(out_dir, "run.shard-*-of-*.lock"))):
+        with open(path, "a+") as f:
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                f.seek(0)
+                held.append("pid %s, %s" % (f.read().strip() or "unknown", os.path.basename(path)))
+    if held:
+        return "; ".join(held)
+    try:
+        with open(os.path.join(out_dir, "run.lock")) as f:
+            return "pid %s, run.lock" % (f.read().strip() or "unknown")
+    except OSError:
+        return "pid unknown, run.lock"
+
+
+def _take(path, shared):
     f = open(path, "a+")
     try:
-        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(f, (fcntl.LOCK_SH if shared else fcntl.LOCK_EX) | fcntl.LOCK_NB)
     except OSError:
-        f.seek(0)
-        holder = f.read().strip() or "unknown"
         f.close()
-        raise X.ExperimentError("%s is in use by another badgr_eval run (pid %s, %s): wait for it to end or "
-                                "give another --out" % (out_dir, holder, name))
-    f.seek(0)
-    f.truncate()
-    f.write("%d\n" % os.getpid())
-    f.flush()
+        return None
+    if not shared:
+        f.seek(0)
+        f.truncate()
+        f.write("%d\n" % os.getpid())
+        f.flush()
     return f
+
+
+def hold_run_lock(out_dir, shard=None):
+    """Take DIR's run lock and return it (RunLock), held until it is closed or the process ends. Two runs in
+    one directory would run the same episodes in the same work folders, each deleting the other's; the
+    second is refused with the holder's pid. An unsharded run holds DIR/run.lock alone; a shard K of N
+    shares run.lock with the other shards (so an unsharded run is refused while any shard runs, and the
+    reverse) and holds run.shard-K-of-N.lock alone."""
+    files = []
+    paths = [(os.path.join(out_dir, "run.lock"), bool(shard))]
+    if shard:
+        paths.append((os.path.join(out_dir, "run.shard-%d-of-%d.lock" % tuple(shard)), False))
+    for path, shared in paths:
+        f = _take(path, shared)
+        if f is None:
+            holder = _lock_holder(out_dir)
+            for g in files:
+                g.close()
+            raise X.ExperimentError("%s is in use by another badgr_eval run (%s): wait for it to end or give "
+                                    "another --out" % (out_dir, holder))
+        files.append(f)
+    return RunLock(files)
 
 
 def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True,

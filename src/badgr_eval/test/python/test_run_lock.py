@@ -1,6 +1,7 @@
 """Two `badgr_eval run`s in one output directory would run the same episodes in the same work folders, each
 deleting the other's (seen: a FileNotFoundError for a spec.json and two runners writing one record); the
 second is refused, naming the holder, and the lock goes with the holder's process."""
+import os
 import subprocess
 import sys
 
@@ -45,6 +46,19 @@ def test_shards_lock_apart_and_a_closed_lock_is_free(tmp_path):
     a.close()
     b.close()
     R.hold_run_lock(str(tmp_path), (1, 2)).close()
+
+
+def test_a_whole_run_and_a_shard_exclude_each_other(tmp_path):
+    # a whole run's episodes include every shard's: neither may start while the other runs
+    a = R.hold_run_lock(str(tmp_path), (1, 2))
+    with pytest.raises(X.ExperimentError, match=r"pid %d, run.shard-1-of-2.lock" % os.getpid()):
+        R.hold_run_lock(str(tmp_path))
+    a.close()
+    whole = R.hold_run_lock(str(tmp_path))
+    with pytest.raises(X.ExperimentError, match=r"pid %d, run.lock" % os.getpid()):
+        R.hold_run_lock(str(tmp_path), (2, 2))
+    whole.close()
+    R.hold_run_lock(str(tmp_path), (2, 2)).close()
 
 
 def test_run_experiment_refuses_before_it_writes_anything(tmp_path):
