@@ -14,7 +14,7 @@
 # (0.027 per step) at the size of the bumpy term, and keeps a small pull at every angle; with its
 # badgr_sigmoid_s15_no_bumpy (alpha_bumpy 0) for the issue's ratio of bumpiness with and without the cost.
 # badgr_bumpy3 keeps the linear goal term and triples the bumpy term's weight (alpha_bumpy 3: the weighting,
-# not the form), with badgr_no_bumpy (linear, alpha_bumpy 0) for the same ratio.
+# not the form), badgr_bumpy2 doubles it, with badgr_no_bumpy (linear, alpha_bumpy 0) for the same ratio.
 name: val_goal_term
 runs: 4
 sim_time_cap_s: 120
@@ -58,4 +58,5 @@ methods:
   - {name: badgr_sigmoid_s15, policy: badgr, planner: {goal_angle_form: sigmoid, goal_sigmoid_scale: 15.0}}
   - {name: badgr_sigmoid_s15_no_bumpy, policy: badgr, planner: {goal_angle_form: sigmoid, goal_sigmoid_scale: 15.0, alpha_bumpy: 0.0}}
   - {name: badgr_bumpy3, policy: badgr, planner: {alpha_bumpy: 3.0}}
+  - {name: badgr_bumpy2, policy: badgr, planner: {alpha_bumpy: 2.0}}
   - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}
