@@ -6,8 +6,8 @@ Output directory layout:
     DIR/records/<episode>.json   one record per finished episode (written atomically); a rerun skips these
     DIR/work/<episode>/          launch log, ROS_HOME and planner override while running (kept for errors)
     DIR/summary.json, DIR/summary.md, DIR/fig_<world>.png   written by summary (run calls it at the end)
-    DIR/run.lock                 held (flock) while a run works in DIR, so a second run there is refused
-                                 (run.shard-K-of-N.lock for a shard: shards hold disjoint episodes)
+    DIR/run.lock                 held (flock) while a run works in DIR, so a second run there is refused;
+                                 shards share it and each holds its own run.shard-K-of-N.lock
 """
 import atexit
 import contextlib
@@ -245,17 +245,6 @@ class Runner:
         return records
 
 
-class RunLock(object):
-    """The open lock files of one run (hold_run_lock); closing them releases the locks."""
-
-    def __init__(self, files):
-        self.files = files
-
-    def close(self):
-        for f in self.files:
-            f.close()
-
-
 def _lock_holder(out_dir):
     """Who holds DIR's run lock, for the refusal: the pid of each shard whose lock is taken, else the pid
     written in run.lock by an unsharded run."""
@@ -292,25 +281,23 @@ def _take(path, shared):
 
 
 def hold_run_lock(out_dir, shard=None):
-    """Take DIR's run lock and return it (RunLock), held until it is closed or the process ends. Two runs in
+    """Take DIR's run lock and return it (an ExitStack of the lock files), held until it is closed or the
+    process ends. Two runs in
     one directory would run the same episodes in the same work folders, each deleting the other's; the
     second is refused with the holder's pid. An unsharded run holds DIR/run.lock alone; a shard K of N
     shares run.lock with the other shards (so an unsharded run is refused while any shard runs, and the
     reverse) and holds run.shard-K-of-N.lock alone."""
-    files = []
     paths = [(os.path.join(out_dir, "run.lock"), bool(shard))]
     if shard:
         paths.append((os.path.join(out_dir, "run.shard-%d-of-%d.lock" % tuple(shard)), False))
-    for path, shared in paths:
-        f = _take(path, shared)
-        if f is None:
-            holder = _lock_holder(out_dir)
-            for g in files:
-                g.close()
-            raise X.ExperimentError("%s is in use by another badgr_eval run (%s): wait for it to end or give "
-                                    "another --out" % (out_dir, holder))
-        files.append(f)
-    return RunLock(files)
+    with contextlib.ExitStack() as files:
+        for path, shared in paths:
+            f = _take(path, shared)
+            if f is None:    # the files taken so far are closed as the ExitStack unwinds
+                raise X.ExperimentError("%s is in use by another badgr_eval run (%s): wait for it to end or "
+                                        "give another --out" % (out_dir, _lock_holder(out_dir)))
+            files.enter_context(f)
+        return files.pop_all()
 
 
 def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_logs=False, summarize=True,
@@ -322,7 +309,7 @@ def run_experiment(exp_path, out_dir, jobs=1, shard=None, progress=True, keep_lo
     cameras = method_cameras(exp)    # a camera that is not its model's: refused before anything runs
     out_dir = os.path.abspath(out_dir)
     os.makedirs(out_dir, exist_ok=True)
-    with contextlib.closing(hold_run_lock(out_dir, shard)):   # held until the run ends
+    with hold_run_lock(out_dir, shard):   # held until the run ends
         world_files = prepare(exp, out_dir, exp_path)
         eps = X.select_methods(X.episodes(exp), exp, methods)
         if shard:
