@@ -15,6 +15,8 @@ import os
 import numpy as np
 
 DT_S = 0.25
+#: the export's bumpy threshold [rad/s] of every committed generate plan (badgr_learning config/generate_*.yaml)
+BUMPY_THRESHOLD_RADPS = 0.12
 
 
 def model_meta(model_path):
@@ -75,9 +77,43 @@ def sim_config(meta):
     return cfg
 
 
-def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None):
+class BumpinessLabels:
+    """The dataset's bumpy label of each 0.25-s step of an arc, from the simulator's IMU: badgr_drivers'
+    bumpiness labeller (config/detectors.yaml, the sim robot profile) fed every IMU sample as the nodelet
+    is, and a step bumpy when the mean angular speed of the messages published in it exceeds
+    ``threshold_radps`` (the export's bumpy_threshold_radps of the generate plans), as the export labels."""
+
+    def __init__(self, threshold_radps=BUMPY_THRESHOLD_RADPS):
+        from badgr_drivers import cores
+        from badgr_drivers.params import merged, thresholds
+        from badgr_learning.profile import load_profile
+        profile = load_profile('sim')
+        self.core = cores.BumpinessEvents(merged(thresholds(), profile)['bumpiness_labeller'], profile['imu'])
+        self.threshold_radps = float(threshold_radps)
+        self.speeds = []   # (stamp_s, angular_speed_radps) of each published message
+
+    def add(self, readings):
+        for i in readings.imu:
+            for r in self.core.add_imu(i.stamp, i.linear_acceleration, i.angular_velocity):
+                self.speeds.append((r.newest_stamp_s, float(r.angular_speed_radps)))
+
+    def labels(self, t0_s, steps, dt_s=DT_S):
+        """Per step k over [t0 + k dt, t0 + (k + 1) dt): (mean angular speed [rad/s], bumpy); NaN and None
+        for a step no message fell in."""
+        out = []
+        for k in range(steps):
+            lo, hi = t0_s + k * dt_s, t0_s + (k + 1) * dt_s
+            w = [s for t, s in self.speeds if lo <= t < hi]
+            m = float(np.mean(w)) if w else float('nan')
+            out.append((m, bool(m > self.threshold_radps) if w else None))
+        return out
+
+
+def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None,
+              bumpiness=False):
     """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains,
-    odometry positions [horizon, 2] in the robot frame).
+    odometry positions [horizon, 2] in the robot frame), and with ``bumpiness`` a sixth item: each step's
+    (mean angular speed, bumpy label) by the project's labeller (BumpinessLabels).
 
     The robot starts at rest at ``start`` (x, y, yaw), drives ``warm_cmd`` for ``warm_s`` (so it is moving,
     as when planning), the frame is rendered, then ``command`` is held for ``horizon`` steps of 0.25 s.
@@ -87,6 +123,7 @@ def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), n
     cfg = config or SimConfig()
     cfg.seed = noise_seed
     sim = Simulator(world, cfg)
+    bump = BumpinessLabels() if bumpiness else None
     try:
         sim.reset_pose(*start)
         per_s = int(round(1.0 / sim.control_period_s))
@@ -94,22 +131,28 @@ def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), n
         for _ in range(int(round(warm_s * per_s))):
             out = sim.step(warm_cmd)
             odom = out.odom[-1] if out.odom else odom
+            if bump:
+                bump.add(out)
         frame = sim.render()
         o0, oyaw0 = np.array([odom.x, odom.y]), odom.yaw
         g0 = sim.ground_truth()
         p0, yaw0 = np.asarray(g0.position[:2]), quat_yaw(g0.orientation_wxyz)
+        t0 = sim.time
         per_step = int(round(DT_S * per_s))
         pts, contact, terrains, opts = [], False, [], []
         for k in range(horizon * per_step):
             out = sim.step(command)
             odom = out.odom[-1] if out.odom else odom
+            if bump:
+                bump.add(out)
             g = sim.ground_truth()
             contact = contact or bool(g.in_contact)
             if (k + 1) % per_step == 0:
                 pts.append(_robot_frame(p0, yaw0, g.position[:2]))
                 opts.append(_robot_frame(o0, oyaw0, (odom.x, odom.y)))
                 terrains.append(int(g.terrain))
-        return frame, np.array(pts), contact, terrains, np.array(opts)
+        arc = (frame, np.array(pts), contact, terrains, np.array(opts))
+        return arc + (bump.labels(t0, horizon),) if bump else arc
     finally:
         sim.close()
 
@@ -131,19 +174,21 @@ def predict(model, frame, commands, meta):
 
 def arc_check(model, world, start, commands, meta, **kw):
     """Per command held for the model's horizon (``meta``: its model.json): true (ground truth), odometry and
-    predicted positions per step and at the end [m, robot frame], collision max, bumpy mean, terrain and
-    contact; the frame from the model's camera (sim_config). ``kw``: drive_arc's warm-up and noise options."""
+    predicted positions per step and at the end [m, robot frame], collision max, bumpy mean beside the true
+    share of bumpy steps (``bumpy_true``, BumpinessLabels), terrain and contact; the frame from the model's camera (sim_config). ``kw``: drive_arc's warm-up and noise options."""
     rows = []
     kw.setdefault('config', sim_config(meta))
-    truths = [drive_arc(world, start, c, int(meta['horizon']), **kw) for c in commands]
+    truths = [drive_arc(world, start, c, int(meta['horizon']), bumpiness=True, **kw) for c in commands]
     frames = truths[0][0]
     coll, bump, pos = predict(model, frames, commands, meta)
     for k, c in enumerate(commands):
-        _, true, contact, terrains, odom = truths[k]
+        _, true, contact, terrains, odom, labels = truths[k]
+        known = [b for _, b in labels if b is not None]
         rows.append({'command': list(c), 'true_end': true[-1].tolist(), 'odom_end': odom[-1].tolist(),
                      'pred_end': pos[k, -1].tolist(),
                      'true': true.tolist(), 'odom': odom.tolist(), 'pred': pos[k].tolist(),
                      'collision_max': float(coll[k].max()), 'bumpy_mean': float(bump[k].mean()),
+                     'bumpy_true': float(np.mean(known)) if known else None,
                      'contact': contact, 'terrains': terrains})
     return rows
 

@@ -6,7 +6,9 @@ not), puts the robot there at rest with the path's heading, and runs `model_chec
 frame after a short straight warm-up, then, for each constant command, the model's collision probability and
 predicted end point beside the simulator's ground truth (contact, end point) of driving it from the same
 state. A model that gives every command the same collision probability, or none of them a high one before
-an unavoidable contact, shows here.
+an unavoidable contact, shows here. Beside each arc's predicted bumpiness stands the true share of its steps
+the project's labeller marks bumpy; over all the frames given, a last table asks whether the bumpy prediction
+follows the turn where the terrain under every arc is the same (it should not: the labels do not).
 
     rosrun badgr_eval probe DIR/records/urban_101__p03__badgr__r00.json [--model M] [--back-m 1.6,2.4,3.2]
 """
@@ -84,11 +86,56 @@ def format_rows(rows):
             key = (r["episode"], r["back_m"])
             lines.append("%s (%s: %s), %.1f m before the end, pose %s" % (
                 r["episode"], r["outcome"], r["reason"], r["back_m"], r["pose"]))
-            lines.append("  %-14s %-8s %-8s %-16s %-16s %s" % (
-                "command", "contact", "p_coll", "true end [m]", "predicted end", "bumpy"))
-        lines.append("  %-14s %-8s %-8.2f %-16s %-16s %.2f" % (
+            lines.append("  %-14s %-8s %-8s %-16s %-16s %-7s %s" % (
+                "command", "contact", "p_coll", "true end [m]", "predicted end", "bumpy", "true bumpy"))
+        true_b = r.get("bumpy_true")
+        lines.append("  %-14s %-8s %-8.2f %-16s %-16s %-7.2f %s" % (
             "%.1f, %+.1f" % tuple(r["command"]), "yes" if r["contact"] else "no", r["collision_max"],
-            "%.2f, %+.2f" % tuple(r["true_end"]), "%.2f, %+.2f" % tuple(r["pred_end"]), r["bumpy_mean"]))
+            "%.2f, %+.2f" % tuple(r["true_end"]), "%.2f, %+.2f" % tuple(r["pred_end"]), r["bumpy_mean"],
+            "-" if true_b is None else "%.2f" % true_b))
+    return "\n".join(lines)
+
+
+def turn_summary(rows):
+    """Does the bumpy prediction follow the turn where the terrain does not change? Over the frames whose
+    every arc stays on one terrain class without contact: per (terrain, command), the frames, the model's
+    mean bumpy, the true share of bumpy steps, and the model's bumpy minus that of the frame's straightest
+    command (mean, and in how many frames it is lower)."""
+    from badgr_sim import world as W
+    frames = {}
+    for r in rows:
+        frames.setdefault((r["episode"], r["back_m"]), []).append(r)
+    out = {}
+    for arcs in frames.values():
+        kinds = {t for r in arcs for t in r["terrains"]}
+        if len(kinds) != 1 or any(r["contact"] for r in arcs):
+            continue
+        terrain = W.TERRAIN_NAMES.get(kinds.pop(), "?")
+        straight = min(arcs, key=lambda r: abs(r["command"][1]))["bumpy_mean"]
+        for r in arcs:
+            e = out.setdefault((terrain, tuple(r["command"])), {"model": [], "true": [], "minus_straight": []})
+            e["model"].append(r["bumpy_mean"])
+            if r.get("bumpy_true") is not None:
+                e["true"].append(r["bumpy_true"])
+            e["minus_straight"].append(r["bumpy_mean"] - straight)
+    return [{"terrain": t, "command": list(c), "frames": len(e["model"]), "model_bumpy": float(np.mean(e["model"])),
+             "true_bumpy": float(np.mean(e["true"])) if e["true"] else None,
+             "minus_straight": float(np.mean(e["minus_straight"])),
+             "lower_than_straight": int(sum(d < -1e-9 for d in e["minus_straight"]))}
+            for (t, c), e in sorted(out.items())]
+
+
+def format_turn_summary(summary):
+    if not summary:
+        return "turns: no frame whose every arc stays on one terrain class without contact"
+    lines = ["turns, on frames whose every arc stays on one terrain class without contact:",
+             "  %-12s %-14s %-7s %-12s %-11s %s" % ("terrain", "command", "frames", "model bumpy", "true bumpy",
+                                                   "model - straight (lower in)")]
+    for e in summary:
+        lines.append("  %-12s %-14s %-7d %-12.3f %-11s %+.3f (%d of %d)" % (
+            e["terrain"], "%.1f, %+.1f" % tuple(e["command"]), e["frames"], e["model_bumpy"],
+            "-" if e["true_bumpy"] is None else "%.3f" % e["true_bumpy"], e["minus_straight"],
+            e["lower_than_straight"], e["frames"]))
     return "\n".join(lines)
 
 
@@ -104,6 +151,7 @@ def main(argv=None):
     if rows is None:
         return 2
     print(format_rows(rows))
+    print(format_turn_summary(turn_summary(rows)))
     if a.json:
         R.write_rows(a.json, rows)
     return 0

@@ -9,6 +9,7 @@ left as on the right.
 A candidate model is checked the same way before it is shipped: BADGR_CHECK_MODEL=RUN/model.pt pytest
 test_model_checks.py (the default: models/default/model.pt of badgr_planner)."""
 
+import math
 import os
 
 import pytest
@@ -89,6 +90,22 @@ def test_bumpiness_follows_terrain_not_turning(model, worlds, concrete_rows):
     # the bumpy head is trained with pos_weight 0.2 (the released code), so its output is not a calibrated
     # probability: the test asks for separation at every yaw rate, not for a level
     assert best_grass > 3.0 * worst_concrete, (concrete_rows, grass_rows)
+
+
+def test_true_bumpy_labels_follow_the_terrain_not_the_turn(worlds):
+    # the truth beside the model's bumpiness (drive_arc bumpiness=True: the project's labeller on the
+    # simulator's IMU, the export's 0.12 rad/s per 0.25-s step): on grass every arc's steps are bumpy
+    # whatever the turn, on concrete none; measured 0.83-1.0 and 0.0 (x = 4 m east on grass, x = -6 m west
+    # on concrete)
+    for w in (-1.0, 0.0, 1.0):
+        grass = mc.drive_arc(worlds['grass_concrete'], (4.0, 0.0, 0.0), (0.8, w), 12, warm_s=0.5, bumpiness=True)
+        concrete = mc.drive_arc(worlds['grass_concrete'], (-6.0, 0.0, math.pi), (0.8, w), 12, warm_s=0.5,
+                                bumpiness=True)
+        assert set(grass[3]) == {1} and set(concrete[3]) == {0}
+        g = [b for _, b in grass[5]]
+        c = [b for _, b in concrete[5]]
+        assert None not in g and None not in c
+        assert sum(g) >= 9 and sum(c) == 0, (w, grass[5], concrete[5])
 
 
 def test_a_tree_on_the_left_reads_as_one_on_the_right(model, worlds):

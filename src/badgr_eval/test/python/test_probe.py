@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from badgr_eval.probe import format_rows, pose_back
+from badgr_eval.probe import format_rows, format_turn_summary, pose_back, turn_summary
 
 
 def test_pose_back_on_a_straight_path():
@@ -36,6 +36,36 @@ def test_format_rows_one_block_per_pose():
            "true_end": [1.0, -0.8], "pred_end": [1.1, -0.7], "bumpy_mean": 0.1}
     text = format_rows([row, dict(row, command=[0.8, 1.0], contact=False)])
     assert text.count("before the end") == 1 and "0.8, -1.0      yes" in text and "0.8, +1.0      no" in text
+    assert "true bumpy" in text and text.rstrip().endswith("-")      # no true label in this row
+
+
+def _arc(episode, back_m, w, bumpy, true, terrains, contact=False):
+    return {"episode": episode, "back_m": back_m, "command": [0.8, w], "bumpy_mean": bumpy, "bumpy_true": true,
+            "terrains": terrains, "contact": contact}
+
+
+def test_turn_summary_keeps_frames_on_one_terrain_and_differences_against_the_straight_arc():
+    grass, concrete = [1] * 12, [0] * 12
+    rows = [_arc("a", 2.0, w, b, 1.0, grass) for w, b in ((-1.0, 0.80), (0.0, 0.85), (1.0, 0.65))]
+    rows += [_arc("a", 4.0, w, b, 0.5, grass) for w, b in ((-1.0, 0.90), (0.0, 0.85), (1.0, 0.75))]
+    # left out: one arc crosses onto concrete; one arc touches an obstacle
+    rows += [_arc("b", 2.0, w, 0.5, 1.0, grass if w else grass[:6] + concrete[:6]) for w in (-1.0, 0.0, 1.0)]
+    rows += [_arc("c", 2.0, w, 0.5, 1.0, grass, contact=(w == 1.0)) for w in (-1.0, 0.0, 1.0)]
+    rows += [_arc("d", 2.0, w, b, 0.0, concrete) for w, b in ((-1.0, 0.05), (0.0, 0.04), (1.0, 0.04))]
+    s = {(e["terrain"], e["command"][1]): e for e in turn_summary(rows)}
+    assert set(s) == {("grass", w) for w in (-1.0, 0.0, 1.0)} | {("concrete", w) for w in (-1.0, 0.0, 1.0)}
+    left = s[("grass", 1.0)]
+    # frames a@2 and a@4: 0.65 - 0.85 and 0.75 - 0.85, both lower; model mean 0.70, true (1.0 + 0.5) / 2
+    assert left["frames"] == 2 and left["model_bumpy"] == pytest.approx(0.70)
+    assert left["minus_straight"] == pytest.approx(-0.15) and left["lower_than_straight"] == 2
+    assert left["true_bumpy"] == pytest.approx(0.75)
+    right = s[("grass", -1.0)]
+    assert right["minus_straight"] == pytest.approx(0.0) and right["lower_than_straight"] == 1
+    assert s[("grass", 0.0)]["minus_straight"] == 0.0 and s[("grass", 0.0)]["lower_than_straight"] == 0
+    assert s[("concrete", -1.0)]["minus_straight"] == pytest.approx(0.01)
+    text = format_turn_summary(turn_summary(rows))
+    assert "grass        0.8, +1.0      2       0.700        0.750       -0.150 (2 of 2)" in text
+    assert "no frame" in format_turn_summary(turn_summary(rows[6:12]))
 
 
 def test_a_published_record_without_its_world_file_gets_the_generated_world_back(tmp_path):
