@@ -15,7 +15,8 @@ import os
 import numpy as np
 
 DT_S = 0.25
-#: the export's bumpy threshold [rad/s] of every committed generate plan (badgr_learning config/generate_*.yaml)
+#: the export's bumpy threshold [rad/s] of every committed generate plan
+#: (badgr_learning config/generate_*.yaml)
 BUMPY_THRESHOLD_RADPS = 0.12
 
 
@@ -175,7 +176,8 @@ def predict(model, frame, commands, meta):
 def arc_check(model, world, start, commands, meta, **kw):
     """Per command held for the model's horizon (``meta``: its model.json): true (ground truth), odometry and
     predicted positions per step and at the end [m, robot frame], collision max, bumpy mean beside the true
-    share of bumpy steps (``bumpy_true``, BumpinessLabels), terrain and contact; the frame from the model's camera (sim_config). ``kw``: drive_arc's warm-up and noise options."""
+    share of bumpy steps (``bumpy_true``, BumpinessLabels), terrain and contact; the frame from the model's
+    camera (sim_config). ``kw``: drive_arc's warm-up and noise options."""
     rows = []
     kw.setdefault('config', sim_config(meta))
     truths = [drive_arc(world, start, c, int(meta['horizon']), bumpiness=True, **kw) for c in commands]

@@ -113,12 +113,14 @@ def turn_summary(rows):
         terrain = W.TERRAIN_NAMES.get(kinds.pop(), "?")
         straight = min(arcs, key=lambda r: abs(r["command"][1]))["bumpy_mean"]
         for r in arcs:
-            e = out.setdefault((terrain, tuple(r["command"])), {"model": [], "true": [], "minus_straight": []})
+            e = out.setdefault((terrain, tuple(r["command"])),
+                               {"model": [], "true": [], "minus_straight": []})
             e["model"].append(r["bumpy_mean"])
             if r.get("bumpy_true") is not None:
                 e["true"].append(r["bumpy_true"])
             e["minus_straight"].append(r["bumpy_mean"] - straight)
-    return [{"terrain": t, "command": list(c), "frames": len(e["model"]), "model_bumpy": float(np.mean(e["model"])),
+    return [{"terrain": t, "command": list(c), "frames": len(e["model"]),
+             "model_bumpy": float(np.mean(e["model"])),
              "true_bumpy": float(np.mean(e["true"])) if e["true"] else None,
              "minus_straight": float(np.mean(e["minus_straight"])),
              "lower_than_straight": int(sum(d < -1e-9 for d in e["minus_straight"]))}
@@ -128,9 +130,9 @@ def turn_summary(rows):
 def format_turn_summary(summary):
     if not summary:
         return "turns: no frame whose every arc stays on one terrain class without contact"
+    head = ("terrain", "command", "frames", "model bumpy", "true bumpy", "model - straight (lower in)")
     lines = ["turns, on frames whose every arc stays on one terrain class without contact:",
-             "  %-12s %-14s %-7s %-12s %-11s %s" % ("terrain", "command", "frames", "model bumpy", "true bumpy",
-                                                   "model - straight (lower in)")]
+             "  %-12s %-14s %-7s %-12s %-11s %s" % head]
     for e in summary:
         lines.append("  %-12s %-14s %-7d %-12.3f %-11s %+.3f (%d of %d)" % (
             e["terrain"], "%.1f, %+.1f" % tuple(e["command"]), e["frames"], e["model_bumpy"],

@@ -98,7 +98,8 @@ def test_true_bumpy_labels_follow_the_terrain_not_the_turn(worlds):
     # whatever the turn, on concrete none; measured 0.83-1.0 and 0.0 (x = 4 m east on grass, x = -6 m west
     # on concrete)
     for w in (-1.0, 0.0, 1.0):
-        grass = mc.drive_arc(worlds['grass_concrete'], (4.0, 0.0, 0.0), (0.8, w), 12, warm_s=0.5, bumpiness=True)
+        grass = mc.drive_arc(worlds['grass_concrete'], (4.0, 0.0, 0.0), (0.8, w), 12, warm_s=0.5,
+                             bumpiness=True)
         concrete = mc.drive_arc(worlds['grass_concrete'], (-6.0, 0.0, math.pi), (0.8, w), 12, warm_s=0.5,
                                 bumpiness=True)
         assert set(grass[3]) == {1} and set(concrete[3]) == {0}

@@ -40,8 +40,8 @@ def test_format_rows_one_block_per_pose():
 
 
 def _arc(episode, back_m, w, bumpy, true, terrains, contact=False):
-    return {"episode": episode, "back_m": back_m, "command": [0.8, w], "bumpy_mean": bumpy, "bumpy_true": true,
-            "terrains": terrains, "contact": contact}
+    return {"episode": episode, "back_m": back_m, "command": [0.8, w], "bumpy_mean": bumpy,
+            "bumpy_true": true, "terrains": terrains, "contact": contact}
 
 
 def test_turn_summary_keeps_frames_on_one_terrain_and_differences_against_the_straight_arc():
