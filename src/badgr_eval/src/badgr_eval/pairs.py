@@ -12,6 +12,7 @@ import heapq
 import math
 
 import numpy as np
+from badgr_sim.world import terrain_at
 
 GRID_M = 0.2           # analysis grid [m]
 CLEARANCE_M = 0.6      # start and goal keep this far from any obstacle [m]
@@ -35,15 +36,6 @@ def obstacle_clearance(world, X, Y):
             di = np.hypot(X - ox, Y - oy) - o["size"][0]
         d = np.minimum(d, di)
     return d
-
-
-def terrain_at(world, terrain, X, Y):
-    sx, sy = world["size_m"]
-    res = world["resolution_m"]
-    ny, nx = terrain.shape
-    i = np.clip(np.round((np.asarray(Y) + sy / 2) / res).astype(int), 0, ny - 1)
-    j = np.clip(np.round((np.asarray(X) + sx / 2) / res).astype(int), 0, nx - 1)
-    return terrain[i, j]
 
 
 def line_profile(world, terrain, a, b):

@@ -572,6 +572,17 @@ def terrain_map(world):
     return out
 
 
+def terrain_at(world, terrain, X, Y):
+    """TERRAIN_* ids of terrain_map ``terrain`` at points X, Y [m] (arrays or scalars): the nearest cell,
+    points outside the map clamped to its edge."""
+    sx, sy = world["size_m"]
+    res = world["resolution_m"]
+    ny, nx = terrain.shape
+    i = np.clip(np.round((np.asarray(Y) + sy / 2) / res).astype(int), 0, ny - 1)
+    j = np.clip(np.round((np.asarray(X) + sx / 2) / res).astype(int), 0, nx - 1)
+    return terrain[i, j]
+
+
 def heightfield(world, terrain=None):
     """Heights [m] on the terrain grid: per-class noise amplitude times seeded noise, 0 on concrete."""
     if terrain is None:
