@@ -10,7 +10,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>badgr</exec_depend>
-  <exec_depend>badgr_drivers</exec_depend>   <!-- plan_image.launch: the robot profile's camera block -->
+  <exec_depend>badgr_drivers</exec_depend>   <!-- plan_image.launch: the profile's camera; model_checks: the bumpiness labeller -->
   <exec_depend>badgr_learning</exec_depend>
   <exec_depend>badgr_msgs</exec_depend>
   <exec_depend>badgr_planner</exec_depend>
