@@ -3,7 +3,8 @@
 # `rosrun badgr_eval pairs --world W --seed S -n 4`), 4 runs per pair: 64 episodes per method, lockstep, the
 # linear goal term. val_goal_term.yaml (seeds 103-104) could not rank alpha_bumpy 2 and 3 against 1 on its 64
 # episodes (+0.047 each, p 0.6); these are 64 more, and two training seeds of the default recipe: the shipped
-# model (badgr*) and the recipe's rebuild, models/recipe_default (recipe_*). Compare each weight against 1 on
+# model (badgr*) and the recipe's rebuild, models/recipe_default (recipe_*). badgr_no_bumpy (alpha_bumpy 0)
+# asks again whether the bumpy cost is half of BADGR's off-road successes, as on seeds 103-104. Compare each weight against 1 on
 # identical episodes, per model, and pooled with the seeds-103-104 records of val_goal_term:
 #   rosrun badgr_eval run experiments/candidates/val_alpha_bumpy.yaml --out DIR --jobs 2
 #   rosrun badgr_eval compare DIR DIR --method-a badgr_bumpy2 --method-b badgr --out DIR/compare_b2
@@ -48,6 +49,7 @@ methods:
   - {name: badgr, policy: badgr}
   - {name: badgr_bumpy2, policy: badgr, planner: {alpha_bumpy: 2.0}}
   - {name: badgr_bumpy3, policy: badgr, planner: {alpha_bumpy: 3.0}}
+  - {name: badgr_no_bumpy, policy: badgr, planner: {alpha_bumpy: 0.0}}
   - {name: recipe, policy: badgr, model: "$(find badgr_planner)/models/recipe_default/model.pt"}
   - {name: recipe_bumpy2, policy: badgr, model: "$(find badgr_planner)/models/recipe_default/model.pt",
      planner: {alpha_bumpy: 2.0}}

@@ -5,9 +5,9 @@
 # by_type.md: per method and world type, successes, outcomes and urban bumpiness, for this set and for the
 # first one (val_goal_term's seeds 103-104, archive/val_goal_term_s15_alpha_bumpy);
 # compare_*/: a weight against alpha_bumpy 1 on identical episodes, per model (the shipped model: badgr*;
-# the default recipe's rebuild, models/recipe_default: recipe*); pooled_*/: the shipped model's weights
-# over both sets (128 episodes); seeds_bumpy2_bumpy1/: alpha_bumpy 2 against 1 over the two training seeds
-# (compare_seeds).
+# the default recipe's rebuild, models/recipe_default: recipe*), and compare_b1_b0 the default against no
+# bumpy cost; pooled_*/: the same for the shipped model over both sets (128 episodes);
+# seeds_bumpy2_bumpy1/: alpha_bumpy 2 against 1 over the two training seeds (compare_seeds).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 cd "$here/.."   # run directories are named relative to archive/, so the committed files hold no machine path
@@ -20,18 +20,21 @@ cmp() {  # cmp OUT DIR METHOD_A METHOD_B
 cmp compare_b2_b1 "$ab" badgr_bumpy2 badgr
 cmp compare_b3_b1 "$ab" badgr_bumpy3 badgr
 cmp compare_recipe_b2_b1 "$ab" recipe_bumpy2 recipe
+cmp compare_b1_b0 "$ab" badgr badgr_no_bumpy
 # both validation sets in one run directory (records are matched by world, so the two do not collide)
 pooled="$(mktemp -d)"
 trap 'rm -rf "$pooled"' EXIT
 mkdir "$pooled/records"
-for m in badgr badgr_bumpy2 badgr_bumpy3; do
+for m in badgr badgr_bumpy2 badgr_bumpy3 badgr_no_bumpy; do
   cp "$ab"/records/*__"$m"__r*.json "$gt"/records/*__"$m"__r*.json "$pooled/records/"
 done
-for w in 2 3; do
-  rosrun badgr_eval compare "$pooled" "$pooled" --method-a "badgr_bumpy$w" --method-b badgr \
-    --out "$ab/pooled_b${w}_b1" >/dev/null
-  python3 -m badgr_eval.scrub "$ab/pooled_b${w}_b1" --map "$pooled=$ab+$gt" >/dev/null
-done
+pool() {  # pool OUT METHOD_A METHOD_B
+  rosrun badgr_eval compare "$pooled" "$pooled" --method-a "$2" --method-b "$3" --out "$ab/$1" >/dev/null
+  python3 -m badgr_eval.scrub "$ab/$1" --map "$pooled=$ab+$gt" >/dev/null
+}
+pool pooled_b2_b1 badgr_bumpy2 badgr
+pool pooled_b3_b1 badgr_bumpy3 badgr
+pool pooled_b1_b0 badgr badgr_no_bumpy
 rosrun badgr_eval compare_seeds "$ab" --out "$ab/seeds_bumpy2_bumpy1" \
   --a bumpy2=badgr_bumpy2,recipe_bumpy2 --b bumpy1=badgr,recipe >/dev/null
 python3 - "$ab/by_type.md" "$ab" "$gt" <<'PY'
