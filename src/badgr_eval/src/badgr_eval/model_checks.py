@@ -79,35 +79,36 @@ def sim_config(meta):
 
 
 class BumpinessLabels:
-    """The dataset's bumpy label of each 0.25-s step of an arc, from the simulator's IMU: badgr_drivers'
-    bumpiness labeller (config/detectors.yaml, the sim robot profile) fed every IMU sample as the nodelet
-    is, and a step bumpy when the mean angular speed of the messages published in it exceeds
-    ``threshold_radps`` (the export's bumpy_threshold_radps of the generate plans), as the export labels."""
+    """The dataset's bumpy label of each 0.25-s step of an arc, from the simulator's IMU: generate's own
+    detectors (badgr_drivers' bumpiness labeller, config/detectors.yaml, the sim robot profile) fed every IMU
+    sample as the nodelet is, and each step labelled as the export labels it (badgr_learning.labels:
+    the mean angular speed of the messages published in the step, the one in effect when none fell in it,
+    bumpy above ``threshold_radps``, the export's bumpy_threshold_radps of the generate plans)."""
 
     def __init__(self, threshold_radps=BUMPY_THRESHOLD_RADPS):
-        from badgr_drivers import cores
-        from badgr_drivers.params import merged, thresholds
+        from badgr_learning.generate.detectors import RunDetectors
         from badgr_learning.profile import load_profile
-        profile = load_profile('sim')
-        self.core = cores.BumpinessEvents(merged(thresholds(), profile)['bumpiness_labeller'], profile['imu'])
         self.threshold_radps = float(threshold_radps)
-        self.speeds = []   # (stamp_s, angular_speed_radps) of each published message
+        self.stamps, self.values = [], []   # each published message: stamp [s]; (angular speed, bumpy flag)
+        self.detectors = RunDetectors(None, load_profile('sim'), on_collision=None, on_bumpiness=self._on)
+
+    def _on(self, stamp_s, angular_speed_radps, bumpy):
+        self.stamps.append(stamp_s)
+        self.values.append((angular_speed_radps, float(bumpy)))
 
     def add(self, readings):
         for i in readings.imu:
-            for r in self.core.add_imu(i.stamp, i.linear_acceleration, i.angular_velocity):
-                self.speeds.append((r.newest_stamp_s, float(r.angular_speed_radps)))
+            self.detectors.imu_sample(i.stamp, i.linear_acceleration, i.angular_velocity)
 
     def labels(self, t0_s, steps, dt_s=DT_S):
         """Per step k over [t0 + k dt, t0 + (k + 1) dt): (mean angular speed [rad/s], bumpy); NaN and None
-        for a step no message fell in."""
-        out = []
-        for k in range(steps):
-            lo, hi = t0_s + k * dt_s, t0_s + (k + 1) * dt_s
-            w = [s for t, s in self.speeds if lo <= t < hi]
-            m = float(np.mean(w)) if w else float('nan')
-            out.append((m, bool(m > self.threshold_radps) if w else None))
-        return out
+        before the labeller's first message."""
+        from badgr_learning.labels import bumpiness_per_step
+        order = np.argsort(self.stamps, kind='stable')
+        t = np.asarray(self.stamps, float)[order]
+        v = np.asarray(self.values, float).reshape(-1, 2)[order]
+        figure, bumpy = bumpiness_per_step(t, v, t0_s + dt_s * np.arange(steps), dt_s, self.threshold_radps)
+        return [(float(m), bool(b) if np.isfinite(m) else None) for m, b in zip(figure, bumpy)]
 
 
 def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None,

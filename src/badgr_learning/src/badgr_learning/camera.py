@@ -8,9 +8,10 @@ SimConfig defaults, read from the file's `generate` attribute), else pinhole (ev
 camera was recorded). Training refuses a dataset that mixes cameras and writes the camera into model.json;
 badgr_planner refuses a camera whose CameraInfo disagrees with it, badgr_eval runs the sim with it.
 """
-import json
 import math
 import os
+
+from badgr_learning.schema import generate_record
 
 CAMERAS = ('pinhole', 'fisheye')
 #: sensor_msgs/CameraInfo distortion_model -> camera model (the others say nothing about the lens)
@@ -87,8 +88,7 @@ def of_entry(entry, data_dir=None):
         if path and os.path.isfile(path):
             import h5py
             with h5py.File(path, 'r') as f:
-                if 'generate' in f.attrs:
-                    spec = json.loads(f.attrs['generate'])
+                spec = generate_record(f) or spec
         try:
             return from_generate_spec(spec)
         except ValueError as e:

@@ -151,8 +151,8 @@ def write_manifest(out_dir):
                           'stats': json.loads(f.attrs['stats']), 'steps': int(f['stamp'].shape[0])})
             if 'camera' in f.attrs:   # the bag's CameraInfo (absent: no CameraInfo, counts as pinhole)
                 files[-1]['camera'] = json.loads(f.attrs['camera'])
-            elif 'generate' in f.attrs:   # a generated file: its run (camera, world, detector) as generate's
-                run = json.loads(f.attrs['generate']).get('run')   # manifest has it (camera.of_entry)
+            else:   # a generated file: its run (camera, world, detector) as generate's manifest has it
+                run = (schema.generate_record(f) or {}).get('run')   # (camera.of_entry)
                 if run:
                     files[-1]['run'] = run
     manifest = {'format': schema.MANIFEST_FORMAT, 'version': schema.VERSION,

@@ -5,6 +5,8 @@ Per-step arrays of N steps (STEP_ARRAYS: dtype and shape after N), `image` [N, H
 attributes: `format` FORMAT, `version` VERSION, `dt` [s] and `rate_hz`, plus export's provenance
 (source_bag, source_sha256, settings, settings_sha256, stats, software, ...).
 """
+import json
+
 import numpy as np
 
 FORMAT = 'badgr-dataset'
@@ -74,6 +76,14 @@ def write(f, images, arrays, attrs, compression=None):
     f.attrs['version'] = VERSION
     for k, v in attrs.items():
         f.attrs[k] = v
+
+
+def generate_record(f):
+    """The `generate` attribute of an open h5py dataset file, parsed: the spec of the run generate wrote it
+    from (its `run`: world type and seed, camera, detector; the plan's sim settings), or None for a file
+    exported from a bag."""
+    raw = f.attrs.get('generate')
+    return None if raw is None else json.loads(raw)
 
 
 def check_file(f, path, keys=TRAINING_ARRAYS):

@@ -2,11 +2,12 @@
 own code and call sequence), fed the simulator's samples in stamp order, with what each nodelet would
 publish handed to two sinks.
 
-`RunDetectors(detector, profile)`: `detector` lidar | imu | both as `collect.launch detector:=`; the
-thresholds are badgr_drivers' config/detectors.yaml, then the robot profile (footprint, laser pose, IMU
-mounting), merged by badgr_drivers.params.merged as detectors.launch loads them. The bumpiness labeller always
-runs. Each published message calls `on_collision(stamp_s, collision, kind)` or
-`on_bumpiness(stamp_s, angular_speed_radps, bumpy)` (kind: badgr_msgs/Collision KIND_*).
+`RunDetectors(detector, profile)`: `detector` lidar | imu | both as `collect.launch detector:=` (None: the
+bumpiness labeller alone, as badgr_eval's model checks label an arc); the thresholds are badgr_drivers'
+config/detectors.yaml, then the robot profile (footprint, laser pose, IMU mounting), merged by
+badgr_drivers.params.merged as detectors.launch loads them. The bumpiness labeller always runs. Each
+published message calls `on_collision(stamp_s, collision, kind)` or `on_bumpiness(stamp_s,
+angular_speed_radps, bumpy)` (kind: badgr_msgs/Collision KIND_*).
 """
 import numpy as np
 
