@@ -8,7 +8,8 @@ predicted end point beside the simulator's ground truth (contact, end point) of 
 state. A model that gives every command the same collision probability, or none of them a high one before
 an unavoidable contact, shows here. Beside each arc's predicted bumpiness stands the true share of its steps
 the project's labeller marks bumpy; over all the frames given, a last table asks whether the bumpy prediction
-follows the turn where the terrain under every arc is the same (it should not: the labels do not).
+follows the turn where the terrain under every arc is the same (it should not: the labels do not), and a
+last line whether the collision probability ranks the arcs that hit something above those that do not.
 
     rosrun badgr_eval probe DIR/records/urban_101__p03__badgr__r00.json [--model M] [--back-m 1.6,2.4,3.2]
 """
@@ -141,6 +142,39 @@ def format_turn_summary(summary):
     return "\n".join(lines)
 
 
+def collision_summary(rows):
+    """Does the model see the contacts coming? Over every probed arc: how many had a contact by ground
+    truth, the model's mean collision probability on those and on the free ones, the AUC of the probability
+    separating the two (0.5: blind), and within each frame (the choice the planner makes) the share of
+    (contact arc, free arc) pairs the model ranks the right way round (ties count half)."""
+    from badgr_learning.train import auc
+    p = np.array([r["collision_max"] for r in rows], float)
+    hit = np.array([bool(r["contact"]) for r in rows], bool)
+    frames = {}
+    for r in rows:
+        frames.setdefault((r["episode"], r["back_m"]), []).append(r)
+    right = []
+    for arcs in frames.values():
+        for a in (x for x in arcs if x["contact"]):
+            for b in (x for x in arcs if not x["contact"]):
+                d = a["collision_max"] - b["collision_max"]
+                right.append(1.0 if d > 0 else 0.5 if d == 0 else 0.0)
+    return {"arcs": int(len(rows)), "contact_arcs": int(hit.sum()),
+            "p_contact": float(p[hit].mean()) if hit.any() else None,
+            "p_free": float(p[~hit].mean()) if (~hit).any() else None,
+            "auc": None if not len(rows) or hit.all() or not hit.any() else auc(p, hit),
+            "frame_pairs": len(right), "frame_pairs_right": float(np.mean(right)) if right else None}
+
+
+def format_collision_summary(s):
+    def f(v):
+        return "-" if v is None else "%.2f" % v
+    return ("collisions: %d of %d arcs with contact; p_coll %s on them, %s on the free ones; AUC %s; "
+            "within a frame %s of %d (contact, free) pairs ranked right" % (
+                s["contact_arcs"], s["arcs"], f(s["p_contact"]), f(s["p_free"]), f(s["auc"]),
+                f(s["frame_pairs_right"]), s["frame_pairs"]))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="probe", description=__doc__.split("\n\n")[0])
     ap.add_argument("records", nargs="+", help="episode records (DIR/records/*.json of `run`)")
@@ -154,6 +188,7 @@ def main(argv=None):
         return 2
     print(format_rows(rows))
     print(format_turn_summary(turn_summary(rows)))
+    print(format_collision_summary(collision_summary(rows)))
     if a.json:
         R.write_rows(a.json, rows)
     return 0

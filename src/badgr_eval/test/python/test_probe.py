@@ -3,7 +3,8 @@ import math
 
 import pytest
 
-from badgr_eval.probe import format_rows, format_turn_summary, pose_back, turn_summary
+from badgr_eval.probe import (collision_summary, format_collision_summary, format_rows, format_turn_summary,
+                              pose_back, turn_summary)
 
 
 def test_pose_back_on_a_straight_path():
@@ -66,6 +67,32 @@ def test_turn_summary_keeps_frames_on_one_terrain_and_differences_against_the_st
     text = format_turn_summary(turn_summary(rows))
     assert "grass        0.8, +1.0      2       0.700        0.750       -0.150 (2 of 2)" in text
     assert "no frame" in format_turn_summary(turn_summary(rows[6:12]))
+
+
+def _coll(episode, back_m, p, contact):
+    return {"episode": episode, "back_m": back_m, "collision_max": p, "contact": contact}
+
+
+def test_collision_summary_pools_the_arcs_and_ranks_within_each_frame():
+    # frame a: contact arcs 0.9 and 0.4, free 0.6 -> pairs (0.9 > 0.6) right, (0.4 < 0.6) wrong
+    # frame b: contact 0.3, free 0.3 and 0.1 -> a tie (half) and one right; pairs: 1 + 0 + 0.5 + 1 of 4
+    rows = [_coll("a", 1.6, 0.9, True), _coll("a", 1.6, 0.4, True), _coll("a", 1.6, 0.6, False),
+            _coll("b", 1.6, 0.3, True), _coll("b", 1.6, 0.3, False), _coll("b", 1.6, 0.1, False)]
+    s = collision_summary(rows)
+    assert (s["arcs"], s["contact_arcs"], s["frame_pairs"]) == (6, 3, 4)
+    assert s["p_contact"] == pytest.approx(1.6 / 3) and s["p_free"] == pytest.approx(1.0 / 3)
+    assert s["frame_pairs_right"] == pytest.approx(2.5 / 4)
+    # pooled: contact {0.9, 0.4, 0.3} against free {0.6, 0.3, 0.1}: 9 pairs, 1 + 0 + ... by hand:
+    # 0.9 beats all 3; 0.4 beats 0.3 and 0.1; 0.3 ties 0.3 and beats 0.1 -> (3 + 2 + 1.5) / 9
+    assert s["auc"] == pytest.approx(6.5 / 9)
+    text = format_collision_summary(s)
+    assert "3 of 6 arcs with contact" in text and "AUC 0.72" in text and "0.62 of 4" in text
+
+
+def test_collision_summary_without_contacts_has_no_auc():
+    s = collision_summary([_coll("a", 1.6, 0.2, False), _coll("a", 1.6, 0.1, False)])
+    assert s["contact_arcs"] == 0 and s["auc"] is None and s["p_contact"] is None and s["frame_pairs"] == 0
+    assert "AUC -" in format_collision_summary(s)
 
 
 def test_a_published_record_without_its_world_file_gets_the_generated_world_back(tmp_path):
