@@ -112,10 +112,11 @@ class BumpinessLabels:
 
 
 def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), noise_seed=0, config=None,
-              bumpiness=False):
+              bumpiness=False, frame_pose=False):
     """(frame uint8 [h, w, 3], true positions [horizon, 2] in the robot frame, any contact, terrains,
-    odometry positions [horizon, 2] in the robot frame), and with ``bumpiness`` a sixth item: each step's
-    (mean angular speed, bumpy label) by the project's labeller (BumpinessLabels).
+    odometry positions [horizon, 2] in the robot frame), and with ``bumpiness`` a further item: each step's
+    (mean angular speed, bumpy label) by the project's labeller (BumpinessLabels); with ``frame_pose`` a
+    last one: the true pose (x, y, yaw) in the world when the frame was rendered (the robot frame's origin).
 
     The robot starts at rest at ``start`` (x, y, yaw), drives ``warm_cmd`` for ``warm_s`` (so it is moving,
     as when planning), the frame is rendered, then ``command`` is held for ``horizon`` steps of 0.25 s.
@@ -154,7 +155,8 @@ def drive_arc(world, start, command, horizon, warm_s=1.5, warm_cmd=(0.8, 0.0), n
                 opts.append(_robot_frame(o0, oyaw0, (odom.x, odom.y)))
                 terrains.append(int(g.terrain))
         arc = (frame, np.array(pts), contact, terrains, np.array(opts))
-        return arc + (bump.labels(t0, horizon),) if bump else arc
+        arc += (bump.labels(t0, horizon),) if bump else ()
+        return arc + ((float(p0[0]), float(p0[1]), float(yaw0)),) if frame_pose else arc
     finally:
         sim.close()
 
@@ -193,6 +195,45 @@ def arc_check(model, world, start, commands, meta, **kw):
                      'collision_max': float(coll[k].max()), 'bumpy_mean': float(bump[k].mean()),
                      'bumpy_true': float(np.mean(known)) if known else None,
                      'contact': contact, 'terrains': terrains})
+    return rows
+
+
+def pass_check(model, meta, yaw_rates=(0.0, -0.5, 0.5), offsets_m=(0.3, 0.4, 0.5, 0.6, 0.8), step=None,
+               speed_mps=0.8, base='dirt', warm_s=0.5):
+    """Does the collision head know the clearance when the robot passes beside an obstacle? Per yaw rate:
+    the arc of (speed, yaw rate) held for the model's horizon in the empty world (``base`` ground), from
+    (-0.4, 0) heading +x after a straight warm-up; a tree trunk (tree_world) put beside the arc's point at
+    ``step`` (default the horizon's middle), ``offset`` metres off it to the left or right of the direction
+    of travel there; the same arc driven again past it. Rows {'yaw_rate', 'side' (left | right),
+    'turn_side' (inside | outside of the turn; '-' straight), 'offset_m', 'contact' (ground truth),
+    'collision_max' (the model, on the frame before the arc)}."""
+    from badgr_sim import world as W
+    horizon = int(meta['horizon'])
+    step = horizon // 2 if step is None else int(step)
+    if not 1 <= step < horizon - 1:
+        raise ValueError('step %d: between 1 and the horizon - 2 (%d)' % (step, horizon - 2))
+    config = sim_config(meta)
+    empty = W.from_spec('empty', 0)
+    empty['terrain']['base'] = base
+    start = (-0.4, 0.0, 0.0)
+    rows = []
+    for w in yaw_rates:
+        cmd = (float(speed_mps), float(w))
+        arc = drive_arc(empty, start, cmd, horizon, warm_s=warm_s, warm_cmd=(cmd[0], 0.0), config=config,
+                        frame_pose=True)
+        true, (x0, y0, yaw0) = arc[1], arc[-1]
+        t = true[step + 1] - true[step - 1]
+        left = np.array([-t[1], t[0]]) / np.linalg.norm(t)
+        for side, sign in (('left', 1.0), ('right', -1.0)):
+            turn_side = '-' if abs(w) < 1e-9 else ('inside' if sign * w > 0 else 'outside')
+            for off in offsets_m:
+                q = true[step] + sign * float(off) * left     # in the robot frame at the frame
+                c, s = math.cos(yaw0), math.sin(yaw0)
+                world = tree_world(x0 + c * q[0] - s * q[1], y0 + s * q[0] + c * q[1], base=base)
+                r = arc_check(model, world, start, [cmd], meta, warm_s=warm_s, warm_cmd=(cmd[0], 0.0))[0]
+                rows.append({'yaw_rate': float(w), 'side': side, 'turn_side': turn_side,
+                             'offset_m': float(off), 'contact': bool(r['contact']),
+                             'collision_max': float(r['collision_max'])})
     return rows
 
 

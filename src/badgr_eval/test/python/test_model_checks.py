@@ -144,3 +144,19 @@ def test_bumpiness_depends_on_the_turn_at_a_terrain_edge(model, worlds):
         assert len(stay) >= 3, rows
         for s in stay:
             assert sign * (cross[0]['late_bumpy'] - s['late_bumpy']) > 0, (side, rows)
+
+
+def test_a_trunk_squarely_in_the_way_reads_high_on_either_side_of_a_turn(model, worlds):
+    # model_checks.pass_check (rosrun badgr_eval clearance): a tree trunk (r 0.25 m) 0.3 m off the arc's
+    # middle step touches the robot on either side of a straight run and of a 0.5 rad/s turn, and one 0.8 m
+    # off touches on none (the simulator: contact up to 0.44-0.48 m off, the outside of the turn up to
+    # 0.48-0.52). The model reads the 0.3-m trunks above 0.5 (the shipped model 0.59-0.94) and the 0.8-m ones
+    # below 0.1 (0.01-0.03). In between it leans to the inside of the turn, which the test leaves to the
+    # clearance tool (doc/experiments.md, "What BADGR hits off-road").
+    net, meta = model
+    rows = mc.pass_check(net, meta, yaw_rates=(0.0, -0.5, 0.5), offsets_m=(0.3, 0.8))
+    at = {(r['yaw_rate'], r['side'], r['offset_m']): r for r in rows}
+    assert len(at) == 12
+    for (w, side, off), r in at.items():
+        assert r['contact'] == (off == 0.3), r
+        assert (r['collision_max'] > 0.5) if off == 0.3 else (r['collision_max'] < 0.1), r
