@@ -56,8 +56,8 @@ def tree(tmp_path):
     return tmp_path
 
 
-def run(tree, *args):
-    env = dict(os.environ, PATH="%s:%s" % (tree / "bin", os.environ["PATH"]))
+def run(tree, *args, env=None):
+    env = dict(os.environ, PATH="%s:%s" % (tree / "bin", os.environ["PATH"]), **(env or {}))
     return subprocess.run([str(tree / "pkg" / "scripts" / "general_model")] + list(args), env=env,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
 
@@ -110,7 +110,37 @@ def test_stages_refuse_without_the_stage_before_and_unknown_stages(tree):
     p = run(tree, "--out", str(tree / "out"), "select")
     assert p.returncode == 2 and "recipe.json is missing: run stage recipe first" in p.stdout
     p = run(tree, "--out", str(tree / "out"), "train")
-    assert p.returncode == 2 and "unknown stage train (recipe keep select ship)" in p.stdout
+    assert p.returncode == 2 and "unknown stage train (recipe keep select ship check)" in p.stdout
     p = run(tree)                                                         # usage: the header, uncommented
     assert p.returncode == 2 and "general_model --out DIR [STAGE...]" in p.stdout, p.stdout
     assert "set -euo pipefail" not in p.stdout and not p.stdout.startswith("#")
+
+
+# PYTEST for the check stage: reports the model it was given and its arguments, fails when told to
+FAKE_PYTEST = """#!/usr/bin/env bash
+echo "checked $BADGR_CHECK_MODEL with $* in $(basename "$PWD")"
+exit "${FAKE_PYTEST_RC:-0}"
+"""
+
+
+@pytest.mark.parametrize("rc", [0, 1])
+def test_check_runs_the_model_checks_on_the_shipped_model_and_keeps_their_report(tree, rc):
+    (tree / "pkg" / "test" / "python").mkdir(parents=True)
+    _exe(tree / "bin" / "fake_pytest", FAKE_PYTEST)
+    general = tree / "planner" / "models" / "general"
+    (general / "model.pt").write_text("weights")
+    env = {"PYTEST": str(tree / "bin" / "fake_pytest"), "FAKE_PYTEST_RC": str(rc)}
+    p = run(tree, "--out", str(tree / "out"), "check", env=env)
+    assert p.returncode == rc, p.stdout
+    assert ("passes the model checks" in p.stdout) == (rc == 0)
+    assert ("fails a model check" in p.stdout) == bool(rc)
+    # the report without machine paths: the checkout (here the scratch tree's parent) reads REPO
+    report = (general / "model_checks.txt").read_text()
+    assert report.strip() == ("checked REPO/%s/planner/models/general/model.pt with -q -p no:cacheprovider "
+                              "test_model_checks.py in python" % tree.name)
+
+
+def test_check_has_nothing_to_check_when_nothing_was_shipped(tree):
+    p = run(tree, "--out", str(tree / "out"), "check")
+    assert p.returncode == 0 and "nothing to check" in p.stdout, p.stdout
+    assert not (tree / "planner" / "models" / "general" / "model_checks.txt").exists()
