@@ -10,7 +10,8 @@ that touch a high probability and the free ones a low one, on the outside of a t
                                 [--step K] [--json OUT]
 
 Prints one row per yaw rate, side and offset, then per yaw rate and turn side the model's mean collision
-probability on the offsets that touched and on those that did not; the last line is one JSON object.
+probability on the offsets that touched and on those that did not, then the same over all arcs with the
+AUC between them; the last line is one JSON object.
 """
 import argparse
 import json
@@ -36,6 +37,18 @@ def summary(rows):
                     "p_free": float(np.mean(free)) if free else None,
                     "widest_touching_m": max((r["offset_m"] for r in sub if r["contact"]), default=None)})
     return out
+
+
+def overall(rows):
+    """Over every arc: how many touched, the model's mean probability on those and on the free ones, and the
+    AUC between the two (1: every touching offset above every free one)."""
+    from badgr_learning.train import auc
+    p = np.array([r["collision_max"] for r in rows], float)
+    hit = np.array([r["contact"] for r in rows], bool)
+    return {"arcs": int(len(rows)), "touching": int(hit.sum()),
+            "p_touching": float(p[hit].mean()) if hit.any() else None,
+            "p_free": float(p[~hit].mean()) if (~hit).any() else None,
+            "auc": auc(p, hit) if hit.any() and (~hit).any() else None}
 
 
 def format_rows(rows, summ):
@@ -78,9 +91,12 @@ def main(argv=None):
     except (OSError, ValueError, RuntimeError) as e:
         print("clearance: %s" % e, file=sys.stderr)
         return 2
-    summ = summary(rows)
+    summ, total = summary(rows), overall(rows)
     print(format_rows(rows, summ))
+    f = (lambda v: "-" if v is None else "%.2f" % v)
+    print("\nall arcs: %d of %d touch; p_coll %s on them, %s on the free ones; AUC %s" % (
+        total["touching"], total["arcs"], f(total["p_touching"]), f(total["p_free"]), f(total["auc"])))
     if a.json:
         R.write_rows(a.json, rows)
-    print(json.dumps({"model": path, "summary": summ}))
+    print(json.dumps({"model": path, "overall": total, "summary": summ}))
     return 0

@@ -24,6 +24,11 @@ def test_summary_per_yaw_rate_and_side():
     assert ins["p_free"] == pytest.approx(0.3) and ins["turn_side"] == "inside"
     text = C.format_rows(rows, C.summary(rows))
     assert "| -0.50 | left | outside | 2 (0.50) | 0.50 | 0.10 |" in text
+    # all six: touching {0.8, 0.2, 0.9} against free {0.1, 0.6, 0.0}: of 9 pairs, 0.8 and 0.9 beat all
+    # three, 0.2 beats 0.1 and 0.0 -> 8 / 9
+    total = C.overall(rows)
+    assert (total["arcs"], total["touching"]) == (6, 3) and total["auc"] == pytest.approx(8 / 9)
+    assert total["p_touching"] == pytest.approx(1.9 / 3) and total["p_free"] == pytest.approx(0.7 / 3)
 
 
 def test_bad_input_is_refused_with_a_message(tmp_path, capsys):
