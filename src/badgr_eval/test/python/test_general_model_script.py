@@ -15,9 +15,15 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
 VAL = os.path.join(HERE, "..", "..", "experiments", "candidates", "val_general.yaml")
 
-# `rosrun badgr_learning dataset_table DATA --by-type --config X`: prints a table naming its data folder
+# `rosrun badgr_learning dataset_table DATA --by-type --config X`: prints a table naming its data folder;
+# `rosrun badgr_eval clearance --model M --json J`: writes J, and a last line whose AUC is the length of M
 FAKE_ROSRUN = """#!/usr/bin/env bash
-case "$2" in dataset_table) echo "| table of $3 |";; *) echo "unexpected rosrun $*" >&2; exit 3;; esac
+case "$2" in
+  dataset_table) echo "| table of $3 |";;
+  clearance) echo "[]" > "$6"; echo "table"
+    echo '{"overall": {"auc": '"${#4}"', "p_touching": 0.5, "p_free": null, "touching": 14, "arcs": 30}}';;
+  *) echo "unexpected rosrun $*" >&2; exit 3;;
+esac
 """
 
 
@@ -110,7 +116,7 @@ def test_stages_refuse_without_the_stage_before_and_unknown_stages(tree):
     p = run(tree, "--out", str(tree / "out"), "select")
     assert p.returncode == 2 and "recipe.json is missing: run stage recipe first" in p.stdout
     p = run(tree, "--out", str(tree / "out"), "train")
-    assert p.returncode == 2 and "unknown stage train (recipe keep select ship check)" in p.stdout
+    assert p.returncode == 2 and "unknown stage train (recipe keep select clearance ship check)" in p.stdout
     p = run(tree)                                                         # usage: the header, uncommented
     assert p.returncode == 2 and "general_model --out DIR [STAGE...]" in p.stdout, p.stdout
     assert "set -euo pipefail" not in p.stdout and not p.stdout.startswith("#")
@@ -144,3 +150,21 @@ def test_check_has_nothing_to_check_when_nothing_was_shipped(tree):
     p = run(tree, "--out", str(tree / "out"), "check")
     assert p.returncode == 0 and "nothing to check" in p.stdout, p.stdout
     assert not (tree / "planner" / "models" / "general" / "model_checks.txt").exists()
+
+
+def test_clearance_tables_every_candidate_that_exists_and_the_shipped_model(tree):
+    _ranked(tree, "badgr")
+    (tree / "out" / "ensemble_caution" / "model.pt").unlink()                # a candidate not built
+    shipped = tree / "planner" / "models" / "default"
+    shipped.mkdir(parents=True)
+    (shipped / "model.pt").write_text("shipped")
+    p = run(tree, "--out", str(tree / "out"), "clearance")
+    assert p.returncode == 0 and "clearance: 5 models" in p.stdout, p.stdout
+    assert "general_ensemble_caution: no" in p.stdout
+    table = (tree / "out" / "select" / "clearance.md").read_text().splitlines()
+    rows = {line.split(" | ")[0].lstrip("| "): line for line in table[2:]}
+    assert sorted(rows) == ["badgr", "general_ensemble", "general_s0", "general_s1", "general_s2"]
+    assert rows["badgr"] == "| badgr | %.2f | 0.50 | - | 14 of 30 |" % len(str(shipped / "model.pt"))
+    assert (tree / "out" / "select" / "clearance" / "general_s1.json").read_text().strip() == "[]"
+    archived = tree / "pkg" / "experiments" / "results" / "archive" / "val_general" / "clearance.md"
+    assert archived.read_text().splitlines() == table
