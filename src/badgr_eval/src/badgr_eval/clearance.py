@@ -42,18 +42,14 @@ def summary(rows):
 def overall(rows):
     """Over every arc: how many touched, the model's mean probability on those and on the free ones, and the
     AUC between the two (1: every touching offset above every free one)."""
-    from badgr_learning.train import auc
-    p = np.array([r["collision_max"] for r in rows], float)
-    hit = np.array([r["contact"] for r in rows], bool)
-    return {"arcs": int(len(rows)), "touching": int(hit.sum()),
-            "p_touching": float(p[hit].mean()) if hit.any() else None,
-            "p_free": float(p[~hit].mean()) if (~hit).any() else None,
-            "auc": auc(p, hit) if hit.any() and (~hit).any() else None}
+    touching, p_touching, p_free, auc = R.separation([r["collision_max"] for r in rows],
+                                                     [r["contact"] for r in rows])
+    return {"arcs": int(len(rows)), "touching": touching, "p_touching": p_touching, "p_free": p_free,
+            "auc": auc}
 
 
 def format_rows(rows, summ):
-    def f(v):
-        return "-" if v is None else "%.2f" % v
+    f = R.fmt2
     lines = ["| yaw rate [rad/s] | side | of the turn | offset [m] | contact | p_coll |",
              "|---|---|---|---|---|---|"]
     for r in rows:
@@ -93,7 +89,7 @@ def main(argv=None):
         return 2
     summ, total = summary(rows), overall(rows)
     print(format_rows(rows, summ))
-    f = (lambda v: "-" if v is None else "%.2f" % v)
+    f = R.fmt2
     print("\nall arcs: %d of %d touch; p_coll %s on them, %s on the free ones; AUC %s" % (
         total["touching"], total["arcs"], f(total["p_touching"]), f(total["p_free"]), f(total["auc"])))
     if a.json:

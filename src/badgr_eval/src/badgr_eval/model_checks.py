@@ -104,9 +104,8 @@ class BumpinessLabels:
         """Per step k over [t0 + k dt, t0 + (k + 1) dt): (mean angular speed [rad/s], bumpy); NaN and None
         before the labeller's first message."""
         from badgr_learning.labels import bumpiness_per_step
-        order = np.argsort(self.stamps, kind='stable')
-        t = np.asarray(self.stamps, float)[order]
-        v = np.asarray(self.values, float).reshape(-1, 2)[order]
+        t = np.asarray(self.stamps, float)   # published in the order of the IMU samples' sim time
+        v = np.asarray(self.values, float).reshape(-1, 2)
         figure, bumpy = bumpiness_per_step(t, v, t0_s + dt_s * np.arange(steps), dt_s, self.threshold_radps)
         return [(float(m), bool(b) if np.isfinite(m) else None) for m, b in zip(figure, bumpy)]
 

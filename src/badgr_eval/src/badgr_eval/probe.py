@@ -93,7 +93,7 @@ def format_rows(rows):
         lines.append("  %-14s %-8s %-8.2f %-16s %-16s %-7.2f %s" % (
             "%.1f, %+.1f" % tuple(r["command"]), "yes" if r["contact"] else "no", r["collision_max"],
             "%.2f, %+.2f" % tuple(r["true_end"]), "%.2f, %+.2f" % tuple(r["pred_end"]), r["bumpy_mean"],
-            "-" if true_b is None else "%.2f" % true_b))
+            R.fmt2(true_b)))
     return "\n".join(lines)
 
 
@@ -147,9 +147,8 @@ def collision_summary(rows):
     truth, the model's mean collision probability on those and on the free ones, the AUC of the probability
     separating the two (0.5: blind), and within each frame (the choice the planner makes) the share of
     (contact arc, free arc) pairs the model ranks the right way round (ties count half)."""
-    from badgr_learning.train import auc
-    p = np.array([r["collision_max"] for r in rows], float)
-    hit = np.array([bool(r["contact"]) for r in rows], bool)
+    contact_arcs, p_contact, p_free, auc = R.separation([r["collision_max"] for r in rows],
+                                                        [bool(r["contact"]) for r in rows])
     frames = {}
     for r in rows:
         frames.setdefault((r["episode"], r["back_m"]), []).append(r)
@@ -159,16 +158,13 @@ def collision_summary(rows):
             for b in (x for x in arcs if not x["contact"]):
                 d = a["collision_max"] - b["collision_max"]
                 right.append(1.0 if d > 0 else 0.5 if d == 0 else 0.0)
-    return {"arcs": int(len(rows)), "contact_arcs": int(hit.sum()),
-            "p_contact": float(p[hit].mean()) if hit.any() else None,
-            "p_free": float(p[~hit].mean()) if (~hit).any() else None,
-            "auc": None if not len(rows) or hit.all() or not hit.any() else auc(p, hit),
-            "frame_pairs": len(right), "frame_pairs_right": float(np.mean(right)) if right else None}
+    return {"arcs": int(len(rows)), "contact_arcs": contact_arcs, "p_contact": p_contact, "p_free": p_free,
+            "auc": auc, "frame_pairs": len(right),
+            "frame_pairs_right": float(np.mean(right)) if right else None}
 
 
 def format_collision_summary(s):
-    def f(v):
-        return "-" if v is None else "%.2f" % v
+    f = R.fmt2
     return ("collisions: %d of %d arcs with contact; p_coll %s on them, %s on the free ones; AUC %s; "
             "within a frame %s of %d (contact, free) pairs ranked right" % (
                 s["contact_arcs"], s["arcs"], f(s["p_contact"]), f(s["p_free"]), f(s["auc"]),

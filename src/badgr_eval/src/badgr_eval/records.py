@@ -1,5 +1,6 @@
-"""Episode records read back by the diagnosis tools (`collisions`, `probe`): one record, the world it
-ran in, the tools' comma-separated number options and their loop over record files.
+"""Episode records read back by the diagnosis tools (`collisions`, `probe`, `clearance`): one record, the
+world it ran in, the tools' comma-separated number options, their loop over record files, and what they
+print of the model against ground truth (`separation`, `fmt2`).
 
 A record is DIR/records/<episode>.json of `run`; its ``world_file`` is absolute or relative to DIR (the
 runner saves DIR/worlds/<world>.yaml and names it so). A published folder (experiments/results/) keeps the
@@ -72,6 +73,24 @@ def rows_of(prog, record_paths, rows_fn, errors=(OSError, KeyError, ValueError))
             print("%s: %s: %s" % (prog, path, e), file=sys.stderr)
             return None
     return rows
+
+
+def separation(p_coll, contact):
+    """How well collision probabilities ``p_coll`` separate the arcs with a ground-truth ``contact`` from
+    the free ones: (contact arcs, mean p on them, mean p on the free ones, AUC); a mean or the AUC is None
+    where a side is empty (AUC 1: every contact arc above every free one, 0.5: blind)."""
+    import numpy as np
+    from badgr_learning.train import auc
+    p = np.asarray(p_coll, float)
+    hit = np.asarray(contact, bool)
+    both = hit.any() and (~hit).any()
+    return (int(hit.sum()), float(p[hit].mean()) if hit.any() else None,
+            float(p[~hit].mean()) if (~hit).any() else None, auc(p, hit) if both else None)
+
+
+def fmt2(v):
+    """A figure of the tools' tables: two decimals, "-" for None."""
+    return "-" if v is None else "%.2f" % v
 
 
 def write_rows(path, rows):
