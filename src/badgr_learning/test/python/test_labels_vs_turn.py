@@ -50,3 +50,30 @@ def test_a_file_without_its_world_is_refused(tmp_path, capsys):
     assert "not a generated file" in capsys.readouterr().err
     assert lvt.main([str(tmp_path / "empty_dir_that_is_not_there")]) == 2
     assert lvt.main([str(tmp_path), "--edges", "a,b"]) == 2
+
+
+def test_windows_of_a_horizon_and_how_often_a_turn_is_held(tmp_path, capsys):
+    """--horizon 3: windows of 3 steps inside one episode without a collision; counted on one terrain."""
+    steps = [(6.0, 0.0, 0.9, k % 2 == 0, False) for k in range(4)]      # grass, held left: windows 0, 1
+    steps += [(6.0, 0.0, 0.3, True, False) for _ in range(2)]            # windows 2, 3 mix 0.9 and 0.3
+    steps += [(-6.0, 0.0, -0.9, False, False) for _ in range(3)]         # concrete, held right
+    steps += [(6.0, 0.0, 0.0, True, True)]                               # a collision ends the run
+    path = str(tmp_path / "grass_concrete_s0.h5")
+    _file(path, steps)
+    with h5py.File(path, "a") as f:    # two episodes: steps 0-5 and 6-9
+        f["episode"] = np.array([0] * 6 + [1] * 4, np.int32)
+    assert lvt.main([path, "--horizon", "3"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    out = json.loads(lines[-1])
+    rows = {(r["terrain"], r["lo"]): (r["windows"], r["bumpy"]) for r in out["rows"]}
+    # grass windows from steps 0..3: mean yaw 0.9, 0.9, 0.7, 0.5; bumpy shares 2/3, 1/3, 2/3, 2/3
+    assert rows == {("grass", 0.6): (3, pytest.approx((2 / 3 + 1 / 3 + 2 / 3) / 3)),
+                    ("grass", 0.2): (1, pytest.approx(2 / 3)),
+                    ("concrete", -1.0): (1, 0.0)}
+    # inside one episode, no collision: starts 0-3 (episode 0) and 6 (episode 1; 7 reaches the collision)
+    held = out["held_turns"]
+    assert (held["windows"], held["held"]) == (5, 3)
+    assert held["held_share"] == pytest.approx(3 / 5) and held["mean_beyond_0.8"] == pytest.approx(3 / 5)
+    assert held["mean_beyond_0.6"] == pytest.approx(4 / 5)   # and the window at 0.7
+    assert "at least 0.80 rad/s one way at every step 60.00 % (3)" in lines[-2]
+    assert lvt.main([path, "--horizon", "0"]) == 2
