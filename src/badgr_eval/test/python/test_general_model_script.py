@@ -168,3 +168,24 @@ def test_clearance_tables_every_candidate_that_exists_and_the_shipped_model(tree
     assert (tree / "out" / "select" / "clearance" / "general_s1.json").read_text().strip() == "[]"
     archived = tree / "pkg" / "experiments" / "results" / "archive" / "val_general" / "clearance.md"
     assert archived.read_text().splitlines() == table
+
+
+def test_the_turns_recipe_reuses_the_general_recipes_data_and_its_two_fine_tunes_differ_in_data_only():
+    # models/general/turns.yaml runs in the general recipe's folder: its first three stages must be the
+    # general recipe's own (name, kind, plan, data), so they are skipped as done and not made again (74 h);
+    # its candidate and control fine-tune the general model's seed 0 alike, on different data.
+    pytest.importorskip("rospkg")
+    from badgr_learning import recipe_config as RC
+    models = os.path.join(HERE, "..", "..", "..", "badgr_planner", "models", "general")
+    try:
+        general, turns = (RC.load(os.path.join(models, f)) for f in ("recipe.yaml", "turns.yaml"))
+    except RC.RecipeError as e:
+        pytest.skip("workspace not sourced (%s)" % e)
+    assert turns["stages"][:3] == general["stages"][:3]
+    st = {s["name"]: s for s in turns["stages"]}
+    cand, ctrl = st["turns"], st["turns_control"]
+    assert {k: v for k, v in cand.items() if k not in ("name", "data")} == \
+        {k: v for k, v in ctrl.items() if k not in ("name", "data")}
+    assert ctrl["data"] == "data" and st[cand["data"]]["data"] == ["data", "turns_urban"]
+    assert cand["config"] == [s for s in general["stages"] if s["name"] == "train"][0]["config"]
+    assert os.path.isfile(cand["init"]) and cand["init"].endswith("seeds/seed_0/model_state.pt")

@@ -170,3 +170,22 @@ def test_from_dict_sets_every_field():
     assert c.linear.mean == 1.0
     assert (c.angular.lo, c.angular.hi, c.angular.std, c.angular.tau_s) == (-0.5, 0.5, 0.1, 0.5)
     assert c.dt_s == 0.1
+
+
+def _held_share(cfg, n=200000, horizon=12, hold=0.8, seed=0):
+    """Share of the walk's H-step windows that command at least `hold` one way at every step."""
+    w = np.lib.stride_tricks.sliding_window_view(RandomWalk(cfg, rng=seed).sample(n)[:, 1], horizon)
+    return float(((w >= hold).all(axis=1) | (w <= -hold).all(axis=1)).mean())
+
+
+def test_the_turns_plan_walk_holds_hard_turns_through_a_horizon():
+    # config/generate_turns_urban.yaml exists to give the model the hard-turn horizons the planner samples:
+    # the default walk (0.5 rad/s, 1 s) holds >= 0.8 rad/s for 12 steps in ~0.02 % of its windows (as the
+    # general model's urban data: 28 of 182236), the turns plan's (0.8 rad/s, 3 s) in ~4.4 %.
+    import os
+    import yaml
+    plan = os.path.join(os.path.dirname(__file__), "..", "..", "config", "generate_turns_urban.yaml")
+    with open(plan) as f:
+        walk = yaml.safe_load(f)["collector"]
+    assert _held_share(RandomWalkConfig()) < 0.001
+    assert 0.03 < _held_share(RandomWalkConfig.from_dict(walk)) < 0.06
