@@ -17,7 +17,7 @@ stages:
   - name: turns
     kind: train
     data: data_turns
-    init: $(find badgr_planner)/models/general/run/seeds/seed_0/model_state.pt
+    init: &init $(find badgr_planner)/models/general/run/seeds/seed_0/model_state.pt
     seeds: [0]
     config: &config
       - $(find badgr_learning)/config/default_model.yaml
@@ -25,7 +25,6 @@ stages:
       - $(find badgr_learning)/config/horizon12.yaml
       - $(find badgr_learning)/config/mirror.yaml
     overrides: &overrides {steps: 4000, preload_images: false}
-  - {name: turns_control, kind: train, data: data, init: $(find badgr_planner)/models/general/run/seeds/seed_0/model_state.pt,
-     seeds: [0], config: *config, overrides: *overrides}
+  - {name: turns_control, kind: train, data: data, init: *init, seeds: [0], config: *config, overrides: *overrides}
   - {name: model_turns, kind: model, train: turns}
   - {name: model_turns_control, kind: model, train: turns_control}
